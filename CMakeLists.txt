@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.20)
+project(gimbal VERSION 0.1.0 DESCRIPTION "Euler angles and rotation matrices, exact in all 24 conventions"
+        LANGUAGES CXX)
+
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(GIMBAL_IS_TOP ON)
+else()
+  set(GIMBAL_IS_TOP OFF)
+endif()
+
+option(GIMBAL_BUILD_TESTS "Build gimbal's tests" ${GIMBAL_IS_TOP})
+option(GIMBAL_BUILD_BATCH "Build the compiled batch engine (gimbal::batch)" ON)
+option(GIMBAL_BUILD_CLI "Build the gimbal command-line tool" ${GIMBAL_IS_TOP})
+option(GIMBAL_BUILD_PYTHON "Build the Python module when pybind11 and NumPy are found" ${GIMBAL_IS_TOP})
+option(GIMBAL_BUILD_BENCH "Build the benchmarks" OFF)
+option(GIMBAL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(GIMBAL_WERROR "Treat warnings in gimbal's own code as errors" ${GIMBAL_IS_TOP})
+set(GIMBAL_SANITIZE "" CACHE STRING "Sanitizers for every gimbal target, e.g. address,undefined")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GimbalWarnings)
+include(GNUInstallDirs)
+
+if(GIMBAL_SANITIZE)
+  add_compile_options(-fsanitize=${GIMBAL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GIMBAL_SANITIZE})
+endif()
+
+# gimbal::gimbal: the header-only core (types and scalar conversions), standard library only.
+add_library(gimbal INTERFACE)
+add_library(gimbal::gimbal ALIAS gimbal)
+target_compile_features(gimbal INTERFACE cxx_std_17)
+target_include_directories(gimbal INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+set(GIMBAL_EXPORT_TARGETS gimbal)
+
+if(GIMBAL_BUILD_BATCH)
+  add_subdirectory(src/batch)
+endif()
+
+if(GIMBAL_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli/CMakeLists.txt)
+  add_subdirectory(apps/cli)
+endif()
+
+if(GIMBAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(GIMBAL_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+
+if(GIMBAL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(GIMBAL_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
+
+# Install: headers, targets, package config for find_package(gimbal), pkg-config file.
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/gimbal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${GIMBAL_EXPORT_TARGETS} EXPORT gimbalTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT gimbalTargets NAMESPACE gimbal:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gimbal)
+configure_package_config_file(cmake/gimbalConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gimbal)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gimbal)
+configure_file(cmake/gimbal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

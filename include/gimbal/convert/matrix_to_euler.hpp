@@ -1,0 +1,178 @@
+#pragma once
+// Rotation matrix -> Euler angles, for all 24 conventions: both solutions, gimbal lock made
+// explicit, exact to rounding everywhere (docs/conventions.md, "Matrix to Euler angles").
+//
+// Method. Every convention is reduced to one of two canonical cases by a signed permutation of
+// the axes (a proper rotation Q, so angles keep their sign except where noted):
+//   Tait-Bryan  R_i(a) R_j(b) R_k(c)  ->  M = Q R Q^T = Rx(a) Ry(+-b) Rz(c)
+//   proper      R_i(a) R_j(b) R_i(c)  ->  M = Q R Q^T = Rx(a) Ry(b)   Rx(c)
+// and an extrinsic sequence is the intrinsic reversed one with the angles reversed.
+// In the canonical case
+//   a = atan2(-m12, m22) (Tait-Bryan)  or  atan2(m10, -m20) (proper),
+//   h = hypot of that pair = |cos b| (Tait-Bryan) or |sin b| (proper),
+//   b = atan2(m02, h)                  or  atan2(h, m00),
+// and c is read from N = Rx(-a) M, which equals Ry(b) Rz(c) or Ry(b) Rx(c) exactly:
+//   c = atan2(n10, n11)                or  atan2(-n12, n11).
+// No asin appears (seed erratum E7), and because c is taken after removing the first rotation
+// (the approach of Eigen's Matrix::eulerAngles), the three angles reproduce the matrix to
+// rounding even when a is ill-determined near gimbal lock: whatever a the noisy entries give,
+// c absorbs it. The alternate solution uses the other sign of h (seed's second branch,
+// erratum E3). At gimbal lock (h <= tolerance) only a + c or a - c is defined (errata E4, E6);
+// it is split by policy.
+
+#include <cmath>
+
+#include "gimbal/core/euler_angles.hpp"
+#include "gimbal/core/mat3.hpp"
+#include "gimbal/core/scalar.hpp"
+
+namespace gimbal {
+
+/// Which angle is set to zero at gimbal lock; "first" and "third" are in the order of the
+/// convention's letters, as the user wrote them.
+enum class LockSplit : std::uint8_t {
+  third_zero,  ///< third angle = 0, first angle carries the determined combination (SciPy)
+  first_zero,  ///< first angle = 0, third angle carries it
+};
+
+/// At gimbal lock, which combination of the outer angles the matrix determines.
+enum class LockCombination : std::uint8_t {
+  none,        ///< not at gimbal lock: all three angles are determined
+  sum,         ///< first + third is determined
+  difference,  ///< first - third is determined
+};
+
+template <class T>
+struct EulerOptions {
+  /// Gimbal lock when |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper) <= this.
+  /// The default, kLockTolerance<T> = machine epsilon, is the largest value that keeps the
+  /// forced split within the round-trip bar; see scalar.hpp.
+  T lock_tolerance = kLockTolerance<T>;
+  LockSplit split = LockSplit::third_zero;
+};
+
+/// The result of matrix -> Euler angles.
+template <class T>
+struct EulerSolution {
+  /// Primary solution. Tait-Bryan: middle angle in [-pi/2, pi/2]; proper Euler: middle angle
+  /// in [0, pi]; outer angles in (-pi, pi].
+  EulerAngles<T> angles;
+  /// The other solution (seed's second branch): Tait-Bryan middle angle pi - b, proper -b,
+  /// each outer angle moved by pi, all written back into (-pi, pi]. Equal to `angles` at lock.
+  EulerAngles<T> alternate;
+  /// True when the matrix is within `lock_tolerance` of gimbal lock; the split policy chose
+  /// the outer angles.
+  bool gimbal_lock = false;
+  /// At lock, the combination of first and third angle the matrix determines; else none.
+  LockCombination determined = LockCombination::none;
+  /// At lock, the value of that combination in (-pi, pi]; 0 otherwise.
+  T determined_angle = 0;
+  /// |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper) as read off the matrix: how far the
+  /// matrix is from gimbal lock. Near 0 the outer angles are ill-conditioned (they change fast
+  /// with the matrix), although still exact for this matrix.
+  T lock_distance = 0;
+};
+
+namespace detail {
+
+template <class T>
+[[nodiscard]] constexpr T no_minus_pi(T a) noexcept {
+  return a == -kPi<T> ? kPi<T> : a;
+}
+
+template <class T>
+struct CanonicalAngles {
+  T a, b, c;
+  bool lock;
+  T h;
+};
+
+/// Solves M = Rx(a) Ry(b) Rz(c) (proper = false) or M = Rx(a) Ry(b) Rx(c) (proper = true).
+/// branch = +1 gives the primary solution, -1 the alternate. At lock (h <= tol), `first_zero`
+/// sets a = 0, otherwise c = 0.
+template <class T>
+[[nodiscard]] inline CanonicalAngles<T> solve_canonical(const Mat3<T>& M, bool proper, T branch,
+                                                        bool first_zero, T tol) noexcept {
+  // (ya, xa) = h * (sin a, cos a).
+  const T ya = proper ? M(1, 0) : -M(1, 2);
+  const T xa = proper ? -M(2, 0) : M(2, 2);
+  const T h = std::sqrt(ya * ya + xa * xa);
+  const T b = proper ? std::atan2(branch * h, M(0, 0)) : std::atan2(M(0, 2), branch * h);
+  T a, ca, sa;
+  const bool lock = h <= tol;  // false for NaN: NaN propagates through the regular path
+  if (!lock) {
+    a = std::atan2(branch * ya, branch * xa);
+    ca = branch * xa / h;
+    sa = branch * ya / h;
+  } else if (!first_zero) {
+    // c = 0: M = Rx(a) Ry(b) in both cases, so m21 = sin a and m11 = cos a.
+    return {no_minus_pi(std::atan2(M(2, 1), M(1, 1))), b, T(0), true, h};
+  } else {
+    a = 0;
+    ca = 1;
+    sa = 0;
+  }
+  // Rows 1 and 2 of N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
+  const T n10 = ca * M(1, 0) + sa * M(2, 0);
+  const T n11 = ca * M(1, 1) + sa * M(2, 1);
+  const T n12 = ca * M(1, 2) + sa * M(2, 2);
+  const T c = proper ? std::atan2(-n12, n11) : std::atan2(n10, n11);
+  return {no_minus_pi(a), no_minus_pi(b), no_minus_pi(c), lock, h};
+}
+
+}  // namespace detail
+
+/// Decomposes the rotation matrix `R` into Euler angles of convention `conv`.
+///
+/// Precondition: R is a rotation (orthogonal, det +1) to within rounding; check user input
+/// with is_rotation() first. For such R this never fails, never returns NaN, and both
+/// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). NaN
+/// entries give NaN angles. At gimbal lock the third angle is 0 by default (see LockSplit)
+/// and `determined` says which combination of first and third the matrix fixes.
+template <class T>
+[[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
+                                               const EulerOptions<T>& options = {}) noexcept {
+  const Convention ic = conv.as_intrinsic();
+  const bool reversed = !conv.is_intrinsic();
+  const bool proper = ic.is_proper();
+  const int i = index(ic.axes[0]);
+  const int j = index(ic.axes[1]);
+  const int k = 3 - i - j;
+  const bool even = (j - i + 3) % 3 == 1;  // (i, j, k) a cyclic permutation of (x, y, z)
+
+  // M = Q R Q^T with Q e_i = e_0, Q e_j = q1 e_1, Q e_k = q2 e_2 and det Q = +1.
+  const int p[3] = {i, j, k};
+  const T q[3] = {T(1), (!even && !proper) ? T(-1) : T(1), (!even && proper) ? T(-1) : T(1)};
+  Mat3<T> M;
+  for (int r = 0; r < 3; ++r)
+    for (int s = 0; s < 3; ++s) M(r, s) = q[r] * q[s] * R(p[r], p[s]);
+
+  // The user's "first" is the intrinsic third angle when the convention is extrinsic.
+  const bool first_zero = (options.split == LockSplit::first_zero) != reversed;
+  const T middle_sign = (!even && !proper) ? T(-1) : T(1);
+
+  auto to_user = [&](const detail::CanonicalAngles<T>& s) {
+    const T b = detail::no_minus_pi(middle_sign * s.b);
+    return reversed ? EulerAngles<T>{conv, s.c, b, s.a} : EulerAngles<T>{conv, s.a, b, s.c};
+  };
+
+  const auto primary = detail::solve_canonical(M, proper, T(1), first_zero, options.lock_tolerance);
+  EulerSolution<T> out;
+  out.angles = to_user(primary);
+  out.lock_distance = primary.h;
+  out.gimbal_lock = primary.lock;
+  if (!primary.lock) {
+    out.alternate = to_user(detail::solve_canonical(M, proper, T(-1), first_zero, options.lock_tolerance));
+    return out;
+  }
+  out.alternate = out.angles;
+  // Canonical Tait-Bryan: b = +pi/2 fixes a + c, b = -pi/2 fixes a - c.
+  // Canonical proper: b = 0 fixes a + c, b = pi fixes a - c.
+  const bool sum = proper ? primary.b < kHalfPi<T> : primary.b > 0;
+  out.determined = sum ? LockCombination::sum : LockCombination::difference;
+  out.determined_angle = wrap_angle(sum ? out.angles.first + out.angles.third
+                                        : out.angles.first - out.angles.third);
+  return out;
+}
+
+}  // namespace gimbal

@@ -1,0 +1,16 @@
+#pragma once
+// The three coordinate axes.
+
+#include <cstdint>
+
+namespace gimbal {
+
+/// A coordinate axis; the value is the 0-based row/column index it stands for.
+enum class Axis : std::uint8_t { x = 0, y = 1, z = 2 };
+
+[[nodiscard]] constexpr int index(Axis a) noexcept { return static_cast<int>(a); }
+
+[[nodiscard]] constexpr char lower_letter(Axis a) noexcept { return "xyz"[index(a)]; }
+[[nodiscard]] constexpr char upper_letter(Axis a) noexcept { return "XYZ"[index(a)]; }
+
+}  // namespace gimbal

@@ -1,0 +1,1 @@
+gimbal_add_test(test_core SOURCES test_smoke.cpp)
