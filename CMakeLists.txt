@@ -85,5 +85,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gimbal)
+# Relocatable: the .pc file finds the prefix from its own place (pkg-config's ${pcfiledir}).
+file(RELATIVE_PATH GIMBAL_PC_TO_PREFIX /x/${CMAKE_INSTALL_LIBDIR}/pkgconfig /x)
 configure_file(cmake/gimbal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
