@@ -1,0 +1,6 @@
+#pragma once
+// Everything in gimbal's ops layer (above convert): small angles, composition, distances,
+// interpolation, kinematics. docs/toolkit.md documents each function.
+
+#include "gimbal/ops/skew.hpp"
+#include "gimbal/ops/small_angle.hpp"
