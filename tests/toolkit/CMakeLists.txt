@@ -3,3 +3,4 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 gimbal_add_test(test_toolkit_small_angle SOURCES test_small_angle.cpp)
+gimbal_add_test(test_toolkit_kinematics SOURCES test_kinematics.cpp)
