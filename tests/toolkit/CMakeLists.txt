@@ -14,3 +14,5 @@ target_link_libraries(test_toolkit_roundtrip_million PRIVATE gimbal_test_support
 gimbal_set_warnings(test_toolkit_roundtrip_million)
 gtest_discover_tests(test_toolkit_roundtrip_million DISCOVERY_TIMEOUT 60 TEST_SUFFIX .million
                      PROPERTIES LABELS "slow;test_toolkit_roundtrip_million")
+
+gimbal_add_test(test_toolkit_matrix_ops SOURCES test_matrix_ops.cpp LIBS Eigen3::Eigen)
