@@ -16,3 +16,4 @@ gtest_discover_tests(test_toolkit_roundtrip_million DISCOVERY_TIMEOUT 60 TEST_SU
                      PROPERTIES LABELS "slow;test_toolkit_roundtrip_million")
 
 gimbal_add_test(test_toolkit_matrix_ops SOURCES test_matrix_ops.cpp LIBS Eigen3::Eigen)
+gimbal_add_test(test_toolkit_axis_angle_eigen SOURCES test_axis_angle_eigen.cpp LIBS Eigen3::Eigen)
