@@ -205,8 +205,13 @@ TYPED_TEST(SmallAngleTyped, BoundHoldsOnRandomSmallAngles) {
         const EulerAngles<T> et{c, T(e.first), T(e.second), T(e.third)};
         for (int order : {1, 2}) {
           // In long double the error is the exact-arithmetic one to 1e-18: the bound's claim.
-          EXPECT_LE(small_angle_error(e, order), small_angle_error_bound(e, order) * (1 + 1e-12L) + 1e-17L)
-              << c.name() << " order " << order << " scale " << scale;
+          const LD err = small_angle_error(e, order), bound = small_angle_error_bound(e, order);
+          EXPECT_LE(err, bound * (1 + 1e-12L) + 1e-17L) << c.name() << " order " << order << " scale " << scale;
+          // ...and is tight for small angles (measured: within 1.43x for order 1, 1.004x for
+          // order 2 at 1e-3; docs/toolkit.md).
+          if (scale <= 1e-3 && sizeof(T) == 8) {
+            EXPECT_LE(bound, (order == 1 ? 2.0L : 1.05L) * err) << c.name() << " order " << order << " scale " << scale;
+          }
           // In T, rounding of the two matrices adds at most ~ 8 eps.
           const T slack = 8 * std::numeric_limits<T>::epsilon();
           EXPECT_LE(small_angle_error(et, order), small_angle_error_bound(et, order) + slack)

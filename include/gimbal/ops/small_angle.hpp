@@ -30,6 +30,9 @@
 //   |A1 - R|_F <= |A2 - R|_F + sum_{i<j} w_ij |s_i s_j| + sqrt(2) |s_1 s_2 s_3|,
 //            w_ij = |K_i K_j|_F = sqrt(1 + (e_i . e_j)^2): 1 for different axes, sqrt(2) for
 //            the repeated axis of a proper Euler convention.
+//   Taylor (tighter when the quadratic terms partly cancel): |A - R|_F <= |Q|_F +
+//            sqrt(2) sigma^3/6 e^sigma, sigma = sum |s_k|, Q the quadratic part of R - A.
+//   small_angle_error_bound returns the smaller of the two.
 
 #include <cmath>
 #include <limits>
@@ -105,9 +108,13 @@ template <class T>
 }
 
 /// An a-priori upper bound on small_angle_error(e, order) in exact arithmetic, valid for all
-/// angles (it is useful when they are small): see the header comment and docs/toolkit.md.
-/// Leading term: sum_k s_k^2 / sqrt(2) for order 2, plus the sum of |s_i s_j| for order 1.
-/// Tight to a factor of at most about 2 for small angles (equal for a one-axis rotation).
+/// angles (useful when they are small); evaluated in T, so itself rounded by a few eps
+/// (relative). The smaller of two bounds (header comment, docs/toolkit.md):
+///   telescoping: leading term sum_k s_k^2 / sqrt(2) (order 2), plus the sum of |s_i s_j|
+///                (order 1);
+///   Taylor:      |Q|_F + sqrt(2) sigma^3 / 6 e^sigma, sigma = sum |s_k|, Q the exact
+///                quadratic part of R - A (order 2: sum s_k^2 / 2 K_k^2; order 1: that plus
+///                sum_{i<j} s_i s_j K_i K_j), so the bound is tight to 1 + O(sigma).
 /// Any other order gives NaN.
 template <class T>
 [[nodiscard]] inline T small_angle_error_bound(const EulerAngles<T>& e, int order) noexcept {
@@ -115,14 +122,27 @@ template <class T>
   const auto f = detail::factor_order(e);
   const T s1 = f.angle[0], s2 = f.angle[1], s3 = f.angle[2];
   const T n1 = std::sqrt(T(1) + s1 * s1), n2 = std::sqrt(T(1) + s2 * s2);
-  T bound = detail::small_angle_factor_bound(s1) + n1 * detail::small_angle_factor_bound(s2) +
-            n1 * n2 * detail::small_angle_factor_bound(s3);
+  T telescoping = detail::small_angle_factor_bound(s1) + n1 * detail::small_angle_factor_bound(s2) +
+                  n1 * n2 * detail::small_angle_factor_bound(s3);
   if (order == 1) {
     const T w13 = f.axis[0] == f.axis[2] ? std::sqrt(T(2)) : T(1);
-    bound += std::abs(s1 * s2) + std::abs(s2 * s3) + w13 * std::abs(s1 * s3) +
-             std::sqrt(T(2)) * std::abs(s1 * s2 * s3);
+    telescoping += std::abs(s1 * s2) + std::abs(s2 * s3) + w13 * std::abs(s1 * s3) +
+                   std::sqrt(T(2)) * std::abs(s1 * s2 * s3);
   }
-  return bound;
+  // Taylor: R = prod_k sum_n (s_k K_k)^n / n!; every product of K's has spectral norm <= 1
+  // and Frobenius norm <= sqrt(2), so the terms of total degree >= 3 sum to at most
+  // sqrt(2) (e^sigma - 1 - sigma - sigma^2/2) <= sqrt(2) sigma^3 / 6 e^sigma.
+  Mat3<T> K[3];
+  for (int k = 0; k < 3; ++k) K[k] = skew(unit_vector<T>(f.axis[k]));
+  Mat3<T> Q{};
+  for (int k = 0; k < 3; ++k) Q = Q + (f.angle[k] * f.angle[k] / T(2)) * (K[k] * K[k]);
+  if (order == 1)
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j) Q = Q + (f.angle[i] * f.angle[j]) * (K[i] * K[j]);
+  const T sigma = std::abs(s1) + std::abs(s2) + std::abs(s3);
+  const T taylor = frobenius_distance(Q, Mat3<T>{}) +
+                   std::sqrt(T(2)) * sigma * sigma * sigma / T(6) * std::exp(sigma);
+  return std::fmin(telescoping, taylor);
 }
 
 /// First-order inverse for a near-identity rotation R: w = vee(R) (the skew part, so R need
