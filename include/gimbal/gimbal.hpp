@@ -1,5 +1,6 @@
 #pragma once
-// Everything in gimbal's header-only core, in layer order (core <- convert).
+// Everything in gimbal's header-only core, in layer order (core <- convert <- ops).
+// gimbal/eigen.hpp (needs Eigen) and gimbal/batch/batch.hpp (compiled) are included separately.
 
 #include "gimbal/core/axis.hpp"
 #include "gimbal/core/convention.hpp"
@@ -18,3 +19,5 @@
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/convert/rotation_check.hpp"
+
+#include "gimbal/ops.hpp"

@@ -2,6 +2,8 @@
 // Is this matrix a rotation, and if not why not; the nearest rotation to one that is almost.
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/core/mat3.hpp"
