@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""gimbal vs scipy.spatial.transform.Rotation, one run, the same arrays, N rotations (default
+10^6), and the Python wrapper's cost over the raw C++ batch call.
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench_vs_scipy.py [--n 1000000] [--repeats 5]
+
+Each figure is the best of --repeats calls (SciPy: --scipy-repeats). SciPy times the whole user
+operation (Rotation.from_matrix(R).as_euler(seq) etc.), as a SciPy user must write it.
+"gimbal" is the public function returning a new array, "out=" the same writing into a
+preallocated array. "raw" is gimbal._gimbal._time_batch: the C++ batch call alone, timed in C++
+on the same input, writing into a buffer allocated once ("raw"), or into a new NumPy array
+allocated and freed per call ("raw new": the allocation and first-touch page faults any
+function returning a new array pays).
+The wrapper's overhead (argument checks, the NaN/Inf scan, chunking, the Python call) is
+  new array:  gimbal / (raw new) - 1        out=:  (out=) / raw - 1
+and the bar is < 10 %.
+"""
+
+import argparse
+import os
+import platform
+import sys
+import time
+
+# Python puts this script's folder (python/, holding the uncompiled package sources) first on
+# sys.path; drop it so `import gimbal` finds the built package on PYTHONPATH.
+_here = os.path.dirname(os.path.abspath(__file__))
+sys.path = [p for p in sys.path if os.path.abspath(p or ".") != _here]
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation
+
+import gimbal
+from gimbal import _gimbal
+
+
+def best(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", type=int, default=1_000_000)
+    ap.add_argument("--repeats", type=int, default=10)
+    ap.add_argument("--scipy-repeats", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--dtype", choices=["float64", "float32"], default="float64",
+                    help="gimbal's dtype (SciPy always computes in float64)")
+    args = ap.parse_args()
+    n, rep = args.n, args.repeats
+
+    rng = np.random.default_rng(args.seed)
+    q_xyzw = rng.standard_normal((n, 4))
+    q_xyzw /= np.linalg.norm(q_xyzw, axis=1, keepdims=True)
+    R = Rotation.from_quat(q_xyzw).as_matrix()
+    angles = Rotation.from_quat(q_xyzw).as_euler("ZYX")
+    dt = np.dtype(args.dtype)
+    Rg, qg, ag = R.astype(dt), q_xyzw.astype(dt), angles.astype(dt)
+
+    cases = [
+        # name, kind, gimbal call, scipy call, input, output shape, _time_batch extra args
+        ("matrix -> euler ZYX", "matrix_to_euler",
+         lambda out=None: gimbal.matrix_to_euler(Rg, "ZYX", out=out),
+         lambda: Rotation.from_matrix(R).as_euler("ZYX"), Rg, (n, 3), {}),
+        ("euler ZYX -> matrix", "euler_to_matrix",
+         lambda out=None: gimbal.euler_to_matrix(ag, "ZYX", out=out),
+         lambda: Rotation.from_euler("ZYX", angles).as_matrix(), ag, (n, 3, 3), {}),
+        ("matrix -> quat", "matrix_to_quat",
+         lambda out=None: gimbal.matrix_to_quat(Rg, scalar_first=False, out=out),
+         lambda: Rotation.from_matrix(R).as_quat(), Rg, (n, 4), {"scalar_first": False}),
+        ("quat -> euler ZYX", "quat_to_euler",
+         lambda out=None: gimbal.quat_to_euler(qg, "ZYX", scalar_first=False, out=out),
+         lambda: Rotation.from_quat(q_xyzw).as_euler("ZYX"), qg, (n, 3), {"scalar_first": False}),
+    ]
+
+    print(f"gimbal {gimbal.__version__} (batch target: {gimbal.batch_target()}, {args.dtype}), "
+          f"SciPy {scipy.__version__}, NumPy {np.__version__}, Python {platform.python_version()}, "
+          f"{platform.machine()}")
+    print(f"N = {n}, best of {rep} interleaved (SciPy: best of {args.scipy_repeats}); "
+          f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs\n")
+    head = (f"{'conversion':<22}{'SciPy ms':>10}{'gimbal ms':>11}{'speedup':>9}"
+            f"{'raw new ms':>12}{'overhead':>10}{'out= ms':>9}{'raw ms':>9}{'overhead':>10}")
+    print(head)
+    print("-" * len(head))
+    for name, kind, g, s, arr, oshape, extra in cases:
+        g()  # warm-up (page faults of the inputs, code in cache)
+        out = np.empty(oshape, dtype=dt)
+        g(out)
+        # Round robin, so that load from other processes hits all four alike; best of each.
+        t_g = t_out = t_raw = t_new = float("inf")
+        for _ in range(rep):
+            t_g = min(t_g, best(g, 1))
+            t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True, **extra)[0])
+            t_out = min(t_out, best(lambda: g(out), 1))
+            t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", **extra)[0])
+        t_s = best(s, args.scipy_repeats)
+        print(f"{name:<22}{t_s * 1e3:>10.1f}{t_g * 1e3:>11.2f}{t_s / t_g:>8.1f}x"
+              f"{t_new * 1e3:>12.2f}{t_g / t_new - 1:>+10.1%}"
+              f"{t_out * 1e3:>9.2f}{t_raw * 1e3:>9.2f}{t_out / t_raw - 1:>+10.1%}")
+    print("\nper rotation: divide ms by N/1000 (e.g. 2.4 s for 10^6 = 2.4 us each)")
+
+
+if __name__ == "__main__":
+    main()
