@@ -35,12 +35,16 @@ import gimbal
 from gimbal import _gimbal
 
 
+CLOCKS = {"wall": time.perf_counter, "cpu": time.thread_time}
+clock = time.perf_counter
+
+
 def best(fn, repeats):
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return min(times)
 
 
@@ -52,7 +56,12 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--dtype", choices=["float64", "float32"], default="float64",
                     help="gimbal's dtype (SciPy always computes in float64)")
+    ap.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                    help="wall time, or this thread's CPU time (steadier on a shared machine; "
+                         "everything timed here runs on the calling thread)")
     args = ap.parse_args()
+    global clock
+    clock = CLOCKS[args.clock]
     n, rep = args.n, args.repeats
 
     rng = np.random.default_rng(args.seed)
@@ -82,7 +91,7 @@ def main():
     print(f"gimbal {gimbal.__version__} (batch target: {gimbal.batch_target()}, {args.dtype}), "
           f"SciPy {scipy.__version__}, NumPy {np.__version__}, Python {platform.python_version()}, "
           f"{platform.machine()}")
-    print(f"N = {n}, best of {rep} interleaved (SciPy: best of {args.scipy_repeats}); "
+    print(f"N = {n}, {args.clock} clock, best of {rep} interleaved (SciPy: best of {args.scipy_repeats}); "
           f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs\n")
     head = (f"{'conversion':<22}{'SciPy ms':>10}{'gimbal ms':>11}{'speedup':>9}"
             f"{'raw new ms':>12}{'overhead':>10}{'out= ms':>9}{'raw ms':>9}{'overhead':>10}")
@@ -96,9 +105,11 @@ def main():
         t_g = t_out = t_raw = t_new = float("inf")
         for _ in range(rep):
             t_g = min(t_g, best(g, 1))
-            t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True, **extra)[0])
+            t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True,
+                                                        clock=args.clock, **extra)[0])
             t_out = min(t_out, best(lambda: g(out), 1))
-            t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", **extra)[0])
+            t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", clock=args.clock,
+                                                        **extra)[0])
         t_s = best(s, args.scipy_repeats)
         print(f"{name:<22}{t_s * 1e3:>10.1f}{t_g * 1e3:>11.2f}{t_s / t_g:>8.1f}x"
               f"{t_new * 1e3:>12.2f}{t_g / t_new - 1:>+10.1%}"

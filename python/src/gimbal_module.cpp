@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -620,7 +621,8 @@ py::array nearest_rotation_py(const py::object& R) {
 
 template <class T>
 std::vector<double> time_batch_impl(const std::string& kind, const Input& in, int repeats,
-                                    const Convention& conv, batch::QuatOrder qo, bool fresh) {
+                                    const Convention& conv, batch::QuatOrder qo, bool fresh,
+                                    bool cpu_clock) {
   const std::size_t n = in.count;
   const T* src = static_cast<const T*>(in.array.data());
   std::size_t ow = 0;
@@ -652,8 +654,18 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
     py::gil_scoped_release release;
     call(out.data());  // warm-up: pages touched, code and data in cache as in the wrapper's run
   }
+  // CPU time of this thread (user + system, so page faults count) is what the batch call costs
+  // even on a machine shared with other jobs; wall time is what a user waits.
+  auto now = [cpu_clock] {
+    if (cpu_clock) {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  };
   for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = now();
     if (fresh) {
       // As a function returning a new array: a NumPy array allocated, first touched by the
       // batch call (its page faults) and freed again, all inside the timed region.
@@ -665,14 +677,14 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
       py::gil_scoped_release release;
       call(out.data());
     }
-    const auto t1 = std::chrono::steady_clock::now();
-    seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+    seconds.push_back(now() - t0);
   }
   return seconds;
 }
 
 std::vector<double> time_batch_py(const std::string& kind, const py::object& array, int repeats,
-                                  const std::string& seq, bool scalar_first, bool fresh_output) {
+                                  const std::string& seq, bool scalar_first, bool fresh_output,
+                                  const std::string& clock) {
   const Convention conv = take_seq(seq);
   py::array a = py::array::ensure(array);
   if (!a) throw py::value_error("array: cannot be read as a NumPy array");
@@ -681,9 +693,11 @@ std::vector<double> time_batch_py(const std::string& kind, const py::object& arr
   const Input in = matrix ? take_array(a, "array", {3, 3}, "(..., 3, 3)")
                           : take_array(a, "array", {a.ndim() ? a.shape(a.ndim() - 1) : 0}, "(..., k)");
   if (repeats < 1) throw py::value_error("repeats: must be >= 1");
+  if (clock != "wall" && clock != "cpu") throw py::value_error("clock: must be 'wall' or 'cpu'");
+  const bool cpu = clock == "cpu";
   return in.dtype == DType::f64
-             ? time_batch_impl<double>(kind, in, repeats, conv, order(scalar_first), fresh_output)
-             : time_batch_impl<float>(kind, in, repeats, conv, order(scalar_first), fresh_output);
+             ? time_batch_impl<double>(kind, in, repeats, conv, order(scalar_first), fresh_output, cpu)
+             : time_batch_impl<float>(kind, in, repeats, conv, order(scalar_first), fresh_output, cpu);
 }
 
 std::vector<std::string> convention_names() {
@@ -737,12 +751,14 @@ PYBIND11_MODULE(_gimbal, m) {
         "batch_target() -> str\n\nThe SIMD target the batch engine uses on this CPU "
         "('scalar', 'AVX2', 'AVX3', ...).");
   m.def("_time_batch", &time_batch_py,
-        "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=True, fresh_output=False)"
-        " -> list[float]\n\n"
+        "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=True, fresh_output=False, "
+        "clock='wall') -> list[float]\n\n"
         "Private: seconds per call of the raw C++ batch function `kind` on `array` (C-contiguous "
         "float64/float32), timed in C++ after one untimed warm-up call. The output buffer is "
         "allocated once, or, with fresh_output=True, a new NumPy array allocated and freed inside "
-        "each timed call, as a function returning a new array does.",
+        "each timed call, as a function returning a new array does. clock='cpu' times this "
+        "thread's CPU time (CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs.",
         py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
-        py::arg("scalar_first") = true, py::arg("fresh_output") = false);
+        py::arg("scalar_first") = true, py::arg("fresh_output") = false,
+        py::arg("clock") = "wall");
 }

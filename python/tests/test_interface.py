@@ -302,3 +302,25 @@ def test_docstrings_carry_the_conventions():
     for word in ("alternate", "continuous", "return_lock", "lock_split", "[-pi/2, pi/2]", "[0, pi]"):
         assert word in gimbal.matrix_to_euler.__doc__
     assert "(x, y, z, w)" in gimbal.matrix_to_quat.__doc__
+
+
+def test_stubs_match_the_module():
+    """__init__.pyi declares exactly the public functions, with the keywords they accept."""
+    import ast
+    import inspect
+    import pathlib
+    import re
+
+    stub = pathlib.Path(gimbal.__file__).with_name("__init__.pyi")
+    assert pathlib.Path(gimbal.__file__).with_name("py.typed").exists()
+    tree = ast.parse(stub.read_text())
+    declared = {}
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            a = node.args
+            declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
+    assert sorted(declared) == sorted(gimbal.__all__)
+    for name, params in declared.items():
+        first_line = inspect.getdoc(getattr(gimbal, name)).split(")")[0]
+        in_doc = re.findall(r"(\w+)(?:=[^,]*)?(?:,|$)", first_line.split("(", 1)[1].replace("*,", ""))
+        assert params == in_doc, (name, params, in_doc)
