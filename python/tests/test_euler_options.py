@@ -113,3 +113,14 @@ def test_continuity_through_gimbal_lock():
     assert lock.sum() == 1 and lock[100]
     assert np.abs(np.diff(smooth, axis=0)).max() < 0.01
     assert frobenius(reference_matrix(smooth, seq), R).max() <= ROTATION_TOL
+
+
+def test_lock_flags_across_chunks():
+    """The wrapper works in chunks of ~3600 matrices: flags land at the right index in each."""
+    R = np.tile(reference_matrix(np.array([0.1, 0.2, 0.3]), "ZYX"), (20000, 1, 1))
+    locked = [0, 3641, 5000, 19999]
+    R[locked] = reference_matrix(np.array([0.1, PI_LD / 2, 0], dtype=LD), "ZYX")
+    _, lock = gimbal.matrix_to_euler(R, "ZYX", return_lock=True)
+    assert np.flatnonzero(lock).tolist() == locked
+    _, lockq = gimbal.quat_to_euler(gimbal.matrix_to_quat(R), "ZYX", return_lock=True)
+    assert np.flatnonzero(lockq).tolist() == locked
