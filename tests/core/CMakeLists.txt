@@ -1,1 +1,1 @@
-gimbal_add_test(test_core SOURCES test_smoke.cpp)
+gimbal_add_test(test_core SOURCES test_convention.cpp test_units.cpp test_quaternion_convention.cpp)

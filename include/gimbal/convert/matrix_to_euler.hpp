@@ -21,6 +21,7 @@
 // it is split by policy.
 
 #include <cmath>
+#include <limits>
 
 #include "gimbal/core/euler_angles.hpp"
 #include "gimbal/core/mat3.hpp"
@@ -126,12 +127,22 @@ template <class T>
 ///
 /// Precondition: R is a rotation (orthogonal, det +1) to within rounding; check user input
 /// with is_rotation() first. For such R this never fails, never returns NaN, and both
-/// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). NaN
-/// entries give NaN angles. At gimbal lock the third angle is 0 by default (see LockSplit)
+/// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). A NaN or
+/// infinite entry, wherever it is, gives NaN for all angles of both solutions (gimbal_lock
+/// false). At gimbal lock the third angle is 0 by default (see LockSplit)
 /// and `determined` says which combination of first and third the matrix fixes.
 template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
                                                const EulerOptions<T>& options = {}) noexcept {
+  // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish.
+  for (const T v : R.m)
+    if (!std::isfinite(v)) {
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      EulerSolution<T> bad;
+      bad.angles = bad.alternate = EulerAngles<T>{conv, nan, nan, nan};
+      bad.lock_distance = nan;
+      return bad;
+    }
   const Convention ic = conv.as_intrinsic();
   const bool reversed = !conv.is_intrinsic();
   const bool proper = ic.is_proper();

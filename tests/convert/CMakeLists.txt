@@ -1,0 +1,22 @@
+# Euler angles <-> matrix (issue 2): forward, inverse, near-singular set, peers, continuity,
+# seed errata, and the measurement behind docs/conventions.md's choice of inverse method.
+# Eigen is the independent implementation the tests compare against (never used by gimbal).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+set(_gimbal_euler_data_dir "${PROJECT_SOURCE_DIR}/tests/data")
+
+gimbal_add_test(test_euler
+  SOURCES test_euler_forward.cpp test_euler_inverse.cpp test_euler_near_singular.cpp
+          test_euler_peers.cpp test_euler_continuity.cpp test_seed_errata.cpp
+          test_inverse_methods.cpp
+  LIBS Eigen3::Eigen)
+target_compile_definitions(test_euler PRIVATE GIMBAL_TEST_DATA_DIR="${_gimbal_euler_data_dir}")
+
+# The issue's full bar: 10^6 uniform rotations x 24 conventions, double and float. Labeled
+# `slow` (the sanitizer pass runs `ctest -LE slow`); test_euler always runs a 2*10^4 variant.
+# Registered with add_test, not gimbal_add_test, so that it carries the `slow` label.
+add_executable(test_euler_slow test_euler_slow.cpp)
+target_link_libraries(test_euler_slow PRIVATE gimbal_test_support Eigen3::Eigen)
+gimbal_set_warnings(test_euler_slow)
+add_test(NAME test_euler_slow COMMAND test_euler_slow)
+set_tests_properties(test_euler_slow PROPERTIES LABELS "slow;test_euler_slow" TIMEOUT 300)

@@ -1,0 +1,1 @@
+#include "gimbal_test/support.hpp"
