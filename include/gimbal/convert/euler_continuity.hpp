@@ -29,7 +29,8 @@ template <class T>
 /// each angle moved by a multiple of 2*pi, and, at gimbal lock, the split of the determined
 /// sum or difference that moves first and third angle by equal amounts. The angles are not
 /// wrapped into the canonical ranges: a slowly turning series stays continuous across +-pi.
-/// Same preconditions and accuracy as to_euler; `previous` must be finite.
+/// Same preconditions as to_euler; `previous` must be finite. Same accuracy, plus the rounding
+/// of the unwrapped angles themselves (up to eps * |angle| / 2 each once they leave [-pi, pi]).
 template <class T>
 [[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R, const EulerAngles<T>& previous,
                                                      const EulerOptions<T>& options = {}) noexcept {
