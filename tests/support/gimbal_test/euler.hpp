@@ -83,11 +83,21 @@ T max_angle_distance(const EulerAngles<T>& a, const EulerAngles<T>& b) {
 /// The intrinsic/extrinsic sequence name for messages, e.g. "ZYX" or "zyx".
 inline std::string label(const Convention& c) { return c.name(); }
 
+/// Round-trip bar for the *alternate* solution on uniform rotations. Its outer angles are the
+/// primary's +- pi, so they mostly lie in [2, pi] where one ulp is 4.4e-16 (twice that at
+/// [1, 2)); a one-ulp atan2 error in each of them adds up to ~2.5e-16 over the primary's bar.
+/// Measured: with one random stream per convention, 1 alternate in 24 x 10^6 (zxz) reached
+/// 1.038e-15 (its angles were each within ~1 ulp of exact); the shared 10^6 set of
+/// test_euler_slow peaks at 9.75e-16. The primary solution always met tol<T>::roundtrip.
+template <class T>
+inline constexpr T kAlternateRoundTrip = sizeof(T) == 8 ? T(1.25e-15) : T(1e-6);
+
 /// Worst round trips over n random rotations for one convention.
 struct RoundTripStats {
   double primary = 0;    ///< worst Frobenius error of the primary solution
   double alternate = 0;  ///< worst Frobenius error of the alternate solution
   long out_of_range = 0; ///< primary solutions outside the documented ranges
+  long alternate_over_bar = 0;  ///< alternate solutions over tol<T>::roundtrip
   long non_finite = 0;
 };
 
@@ -102,6 +112,7 @@ RoundTripStats random_roundtrips(const Convention& conv, long n, Rng& rng) {
     if (!(ep == ep) || !(ea == ea)) ++s.non_finite;
     s.primary = std::max(s.primary, ep);
     s.alternate = std::max(s.alternate, ea);
+    s.alternate_over_bar += ea > static_cast<double>(tol<T>::roundtrip);
     if (!in_primary_ranges(sol.angles) || !in_outer_ranges(sol.alternate)) ++s.out_of_range;
   }
   return s;
