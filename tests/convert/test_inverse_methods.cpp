@@ -1,7 +1,7 @@
 // The measurement behind docs/conventions.md's choice of inverse method: worst Frobenius round
 // trip matrix -> angles -> matrix of
 //   gimbal      atan2 + hypot, third angle read after removing the first rotation;
-//   bv2022      Bernardes & Viollet, PLoS ONE 17(11) 2022, quaternion-based (as in SciPy >= 1.10),
+//   bv2022      Bernardes & Viollet, PLoS ONE 17(11) 2022, quaternion-based,
 //               fed by gimbal's Shepperd quaternion of the matrix, lock test at eps;
 //   hypot       atan2 + hypot, third angle from the matrix entries directly (no de-rotation);
 //   asin        the seed's: middle = asin(entry) (acos for proper), outer from entries;
