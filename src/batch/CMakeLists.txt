@@ -1,7 +1,34 @@
-# gimbal::batch: the compiled batch engine.
-add_library(gimbal_batch STATIC batch_scalar.cpp)
+# gimbal::batch: the compiled batch engine. SIMD kernels for SSE4, AVX2 and AVX-512 (Highway
+# targets, runtime dispatch) with SLEEF's 1.0-ulp vector atan2 / sincos; see docs/batch.md.
+find_package(Threads REQUIRED)
+find_path(GIMBAL_HWY_INCLUDE_DIR hwy/highway.h)
+find_library(GIMBAL_HWY_LIBRARY NAMES hwy)
+find_library(GIMBAL_SLEEF_LIBRARY NAMES sleef)
+if(NOT GIMBAL_HWY_INCLUDE_DIR OR NOT GIMBAL_HWY_LIBRARY OR NOT GIMBAL_SLEEF_LIBRARY)
+  message(FATAL_ERROR "gimbal::batch needs Google Highway and SLEEF (Debian: libhwy-dev "
+                      "libsleef-dev; scripts/setup.sh installs them), or -DGIMBAL_BUILD_BATCH=OFF")
+endif()
+
+add_library(gimbal_batch STATIC
+  batch.cpp
+  dispatch.cpp
+  kernel_matrix_to_euler.cpp
+  kernel_euler_to_matrix.cpp
+  kernel_euler_to_quat.cpp
+  kernel_quaternion.cpp)
 add_library(gimbal::batch ALIAS gimbal_batch)
 target_link_libraries(gimbal_batch PUBLIC gimbal::gimbal)
+# Libraries by full path: they land in the exported link interface as plain files, so an
+# installed gimbal::batch needs no find_package(hwy) in its users.
+target_link_libraries(gimbal_batch PRIVATE ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY}
+                      ${CMAKE_THREAD_LIBS_INIT})
+target_include_directories(gimbal_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GIMBAL_HWY_INCLUDE_DIR})
+# HWY_SHARED_DEFINE: we link Debian's shared libhwy. SSSE3 is left out (no SLEEF code for it;
+# such CPUs take the scalar path); Highway's EMU128 baseline has no kernels either.
+target_compile_definitions(gimbal_batch PRIVATE HWY_SHARED_DEFINE HWY_DISABLED_TARGETS=HWY_SSSE3)
+# No FMA contraction: the kernels repeat the scalar reference operation by operation, so that
+# h (and with it every gimbal-lock decision) and the quaternion paths agree bit for bit.
+target_compile_options(gimbal_batch PRIVATE -ffp-contract=off)
 set_target_properties(gimbal_batch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME batch)
 gimbal_set_warnings(gimbal_batch)
 set(GIMBAL_EXPORT_TARGETS ${GIMBAL_EXPORT_TARGETS} gimbal_batch PARENT_SCOPE)

@@ -1,0 +1,178 @@
+// SIMD kernels: rotation matrix -> Euler angles and quaternion -> Euler angles, all 24
+// conventions. Each lane repeats gimbal::to_euler (convert/matrix_to_euler.hpp) operation by
+// operation: the convention's signed permutation M = Q R Q^T is uniform across lanes, so it is
+// folded into which entries are loaded and with which sign (EulerParams), and one solver per
+// canonical case (Tait-Bryan, proper) serves every convention. h and the lock test are the
+// same IEEE operations as the scalar code (this file is compiled with -ffp-contract=off), so
+// every lane takes the scalar's gimbal-lock decision bit for bit; the angles differ from the
+// scalar ones only through SLEEF's atan2 against glibc's (each within 1 ulp).
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernel_matrix_to_euler.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include <limits>
+
+#include "hwy/highway.h"
+#include "simd-inl.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace gimbal::batch::HWY_NAMESPACE {
+
+#if GIMBAL_BATCH_SIMD
+
+/// detail::solve_canonical + the to_user step of to_euler, on Lanes(d) elements at once.
+/// M holds the signed canonical entries; `bad` marks lanes with a NaN input (all-NaN output).
+template <bool kProper, class D, class V = hn::Vec<D>>
+HWY_INLINE void SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
+                              const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
+                              hn::TFromD<D>* out, std::uint8_t* flags) {
+  using namespace detail;
+  using T = hn::TFromD<D>;
+  const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+  // (ya, xa) = h * (sin a, cos a).
+  const V ya = kProper ? M[kM10] : hn::Neg(M[kM12]);
+  const V xa = kProper ? hn::Neg(M[kM20]) : M[kM22];
+  const V h = hn::Sqrt(hn::Add(hn::Mul(ya, ya), hn::Mul(xa, xa)));
+  const auto lock = hn::Le(h, hn::Set(d, p.tolerance));  // false for NaN, as in the scalar
+  const bool any_lock = !hn::AllFalse(d, lock);
+  // The alternate solution (branch -1) exists only away from lock; at lock to_euler returns the
+  // primary one as the alternate, so those lanes keep branch +1.
+  const V branch = p.alternate ? hn::IfThenElse(lock, one, hn::Neg(one)) : one;
+  const V bh = hn::Mul(branch, h);
+  const V b = kProper ? Atan2(bh, M[kM00]) : Atan2(M[kM02], bh);
+  const V bya = hn::Mul(branch, ya), bxa = hn::Mul(branch, xa);
+  V a = Atan2(bya, bxa);
+  V ca = hn::Div(bxa, h);
+  V sa = hn::Div(bya, h);
+  if (any_lock) {
+    if (p.first_zero) {
+      a = hn::IfThenElse(lock, zero, a);
+      ca = hn::IfThenElse(lock, one, ca);
+      sa = hn::IfThenElse(lock, zero, sa);
+    } else {
+      // c = 0: M = Rx(a) Ry(b) in both cases, so m21 = sin a and m11 = cos a.
+      a = hn::IfThenElse(lock, Atan2(M[kM21], M[kM11]), a);
+    }
+  }
+  // Rows 1 and 2 of N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
+  V c;
+  if (kProper) {
+    const V n11 = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));
+    const V n12 = hn::Add(hn::Mul(ca, M[kM12]), hn::Mul(sa, M[kM22]));
+    c = Atan2(hn::Neg(n12), n11);
+  } else {
+    const V n10 = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));
+    const V n11 = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));
+    c = Atan2(n10, n11);
+  }
+  if (any_lock && !p.first_zero) c = hn::IfThenElse(lock, zero, c);
+
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  const V A = hn::IfThenElse(bad, nan, NoMinusPi(d, a));
+  const V B = hn::IfThenElse(bad, nan,
+                             NoMinusPi(d, hn::Mul(hn::Set(d, p.middle_sign), NoMinusPi(d, b))));
+  const V C = hn::IfThenElse(bad, nan, NoMinusPi(d, c));
+  if (p.reversed)
+    hn::StoreInterleaved3(C, B, A, d, out);
+  else
+    hn::StoreInterleaved3(A, B, C, d, out);
+  if (flags) StoreFlags(d, hn::AndNot(bad, lock), flags);
+}
+
+template <class T, bool kProper>
+std::size_t MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerParams<T>& p,
+                              T* angles, std::uint8_t* flags) {
+  using namespace detail;
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const auto idx9 = StrideIndices(d, 9);
+  V sign[kNumCanonical];
+  for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
+  // The entry the solver never reads (canonical m01; for proper also m02): loaded only for the
+  // NaN check, so that a NaN anywhere in an element's 9 inputs makes its output NaN.
+  int unused[2] = {0, 0};
+  int n_unused = 0;
+  {
+    bool used[9] = {};
+    for (int e = 0; e < kNumCanonical; ++e)
+      if (!(kProper ? e == kM02 : e == kM00)) used[p.index[e]] = true;
+    for (int k = 0; k < 9; ++k)
+      if (!used[k]) unused[n_unused++] = k;
+  }
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    const T* block = m + 9 * i;
+    V M[kNumCanonical];
+    V any = hn::Zero(d);
+    for (int e = 0; e < kNumCanonical; ++e) {
+      if (kProper ? e == kM02 : e == kM00) {
+        M[e] = hn::Zero(d);
+        continue;
+      }
+      const V r = LoadEntry(d, block, p.index[e], idx9);
+      any = hn::Add(any, hn::Mul(r, hn::Zero(d)));  // NaN (or Inf) anywhere -> NaN
+      M[e] = hn::Mul(sign[e], r);
+    }
+    for (int u = 0; u < n_unused; ++u)
+      any = hn::Add(any, hn::Mul(LoadEntry(d, block, unused[u], idx9), hn::Zero(d)));
+    SolveAndStore<kProper>(d, M, p, hn::IsNaN(any), angles + 3 * i, flags ? flags + i : nullptr);
+  }
+  return i;
+}
+
+template <class T>
+std::size_t MatrixToEuler(const T* m, std::size_t n, const detail::EulerParams<T>& p, T* angles,
+                          std::uint8_t* flags) {
+  return p.proper ? MatrixToEulerImpl<T, true>(m, n, p, angles, flags)
+                  : MatrixToEulerImpl<T, false>(m, n, p, angles, flags);
+}
+
+template <class T, bool kProper>
+std::size_t QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
+                            T* angles, std::uint8_t* flags) {
+  using namespace detail;
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    V w, x, y, z;
+    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    const auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, hn::Zero(d)), hn::Mul(x, hn::Zero(d))),
+                                       hn::Add(hn::Mul(y, hn::Zero(d)), hn::Mul(z, hn::Zero(d)))));
+    V r[9];
+    QuatToMatrix(d, w, x, y, z, r);
+    V M[kNumCanonical];
+    for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(hn::Set(d, p.sign[e]), r[p.index[e]]);
+    SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
+  }
+  return i;
+}
+
+template <class T>
+std::size_t QuatToEuler(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
+                        T* angles, std::uint8_t* flags) {
+  return p.proper ? QuatToEulerImpl<T, true>(q, n, xyzw, p, angles, flags)
+                  : QuatToEulerImpl<T, false>(q, n, xyzw, p, angles, flags);
+}
+
+void FillEuler(detail::KernelTable& t) {
+  t.d.matrix_to_euler = &MatrixToEuler<double>;
+  t.f.matrix_to_euler = &MatrixToEuler<float>;
+  t.d.quat_to_euler = &QuatToEuler<double>;
+  t.f.quat_to_euler = &QuatToEuler<float>;
+}
+
+#else
+void FillEuler(detail::KernelTable&) {}
+#endif  // GIMBAL_BATCH_SIMD
+
+}  // namespace gimbal::batch::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "fill_table.hpp"
+GIMBAL_BATCH_DEFINE_FILL(fill_euler_kernels, FillEuler)
+#endif

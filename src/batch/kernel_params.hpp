@@ -1,0 +1,119 @@
+#pragma once
+// Parameters the SIMD kernels share with the scalar reference loop, and the kernel table the
+// dispatcher fills per target. Internal to src/batch.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gimbal/batch/batch.hpp"
+#include "gimbal/convert/matrix_to_euler.hpp"
+#include "gimbal/core/convention.hpp"
+
+namespace gimbal::batch::detail {
+
+/// Rotations per work item: chunk boundaries (threads) are multiples of this, so every element
+/// takes the same path (SIMD or scalar tail) whatever the thread count. A multiple of every
+/// vector width (2, 4, 8 doubles; 4, 8, 16 floats).
+inline constexpr std::size_t kBlock = 64;
+
+/// Canonical entries of M = Q R Q^T the matrix -> Euler solver reads, in this order.
+enum CanonicalEntry : int { kM00, kM02, kM10, kM11, kM12, kM20, kM21, kM22, kNumCanonical };
+inline constexpr int kCanonicalRow[kNumCanonical] = {0, 0, 1, 1, 1, 2, 2, 2};
+inline constexpr int kCanonicalCol[kNumCanonical] = {0, 2, 0, 1, 2, 0, 1, 2};
+
+/// Everything about a convention and the options that is uniform across lanes: which entry of
+/// R (row-major index) and which sign each canonical entry takes, as in to_euler().
+template <class T>
+struct EulerParams {
+  int index[kNumCanonical];  ///< row-major index into R of canonical entry e
+  T sign[kNumCanonical];     ///< q[r] * q[s] for that entry (+-1)
+  bool proper;               ///< canonical Rx Ry Rx (else Rx Ry Rz)
+  bool reversed;             ///< extrinsic: output (c, b, a) instead of (a, b, c)
+  bool first_zero;           ///< at lock, canonical a = 0 (else c = 0)
+  bool alternate;            ///< write the alternate solution where not locked
+  T middle_sign;             ///< sign applied to the canonical middle angle
+  T tolerance;               ///< lock when h <= tolerance
+};
+
+/// Mirrors the set-up at the top of gimbal::to_euler (matrix_to_euler.hpp) line by line.
+template <class T>
+[[nodiscard]] EulerParams<T> make_euler_params(const Convention& conv, const EulerBatchOptions& o) {
+  const Convention ic = conv.as_intrinsic();
+  const bool reversed = !conv.is_intrinsic();
+  const bool proper = ic.is_proper();
+  const int i = index(ic.axes[0]);
+  const int j = index(ic.axes[1]);
+  const int k = 3 - i - j;
+  const bool even = (j - i + 3) % 3 == 1;
+  const int p[3] = {i, j, k};
+  const T q[3] = {T(1), (!even && !proper) ? T(-1) : T(1), (!even && proper) ? T(-1) : T(1)};
+  EulerParams<T> out{};
+  for (int e = 0; e < kNumCanonical; ++e) {
+    const int r = kCanonicalRow[e], s = kCanonicalCol[e];
+    out.index[e] = 3 * p[r] + p[s];
+    out.sign[e] = q[r] * q[s];
+  }
+  out.proper = proper;
+  out.reversed = reversed;
+  out.first_zero = (o.split == LockSplit::first_zero) != reversed;
+  out.alternate = o.alternate;
+  out.middle_sign = (!even && !proper) ? T(-1) : T(1);
+  out.tolerance = o.lock_tolerance >= 0 ? static_cast<T>(o.lock_tolerance) : kLockTolerance<T>;
+  return out;
+}
+
+/// Euler -> matrix / quaternion: the three axes (0, 1, 2 = x, y, z) and the frame.
+struct AxisParams {
+  int axis[3];
+  bool intrinsic;
+};
+
+[[nodiscard]] inline AxisParams make_axis_params(const Convention& conv) {
+  return {{index(conv.axes[0]), index(conv.axes[1]), index(conv.axes[2])}, conv.is_intrinsic()};
+}
+
+/// One target's kernels for one scalar type. Each processes the largest multiple of its vector
+/// width not above n, starting at element 0, and returns that count; the caller finishes the
+/// tail with the scalar reference. A null entry means "no kernel: scalar for all of it".
+template <class T>
+struct TypedKernels {
+  std::size_t (*matrix_to_euler)(const T* m, std::size_t n, const EulerParams<T>& p, T* angles,
+                                 std::uint8_t* flags) = nullptr;
+  std::size_t (*quat_to_euler)(const T* q, std::size_t n, bool xyzw, const EulerParams<T>& p,
+                               T* angles, std::uint8_t* flags) = nullptr;
+  std::size_t (*euler_to_matrix)(const T* angles, std::size_t n, const AxisParams& p,
+                                 T* m) = nullptr;
+  std::size_t (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
+                               T* q) = nullptr;
+  std::size_t (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, T* q) = nullptr;
+  std::size_t (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T* m) = nullptr;
+};
+
+struct KernelTable {
+  std::int64_t target = 0;  ///< Highway target bit; 0 = scalar
+  TypedKernels<double> d;
+  TypedKernels<float> f;
+};
+
+template <class T>
+[[nodiscard]] const TypedKernels<T>& typed(const KernelTable& t);
+template <>
+[[nodiscard]] inline const TypedKernels<double>& typed<double>(const KernelTable& t) {
+  return t.d;
+}
+template <>
+[[nodiscard]] inline const TypedKernels<float>& typed<float>(const KernelTable& t) {
+  return t.f;
+}
+
+// Each kernel file fills its entries of the table for one Highway target bit (no-op for a
+// target it has no code for).
+void fill_euler_kernels(std::int64_t target, KernelTable& table);
+void fill_euler_to_matrix_kernels(std::int64_t target, KernelTable& table);
+void fill_euler_to_quat_kernels(std::int64_t target, KernelTable& table);
+void fill_quaternion_kernels(std::int64_t target, KernelTable& table);
+
+/// The table the batch functions use now (forced or automatic); null means scalar.
+[[nodiscard]] const KernelTable* current_kernels();
+
+}  // namespace gimbal::batch::detail

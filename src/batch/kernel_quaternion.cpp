@@ -1,0 +1,118 @@
+// SIMD kernels: rotation matrix <-> unit quaternion. No transcendental function is involved:
+// each lane repeats gimbal::to_quaternion(Mat3) (Shepperd's method, the four cases chosen by
+// the same comparisons, then normalized() and canonical()) and gimbal::to_matrix(Quaternion)
+// operation by operation, so (compiled with -ffp-contract=off) the results equal the scalar
+// ones bit for bit.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernel_quaternion.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+
+#include <limits>
+
+#include "hwy/highway.h"
+#include "simd-inl.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace gimbal::batch::HWY_NAMESPACE {
+
+#if GIMBAL_BATCH_SIMD
+
+template <class T>
+std::size_t MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const auto idx9 = StrideIndices(d, 9);
+  const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
+  const V quarter = hn::Set(d, T(0.25));  // s / 4 == s * 0.25 exactly
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    V R[9];
+    V any = zero;
+    for (int k = 0; k < 9; ++k) {
+      R[k] = LoadEntry(d, m + 9 * i, k, idx9);
+      any = hn::Add(any, hn::Mul(R[k], zero));
+    }
+    const auto bad = hn::IsNaN(any);
+    const V r00 = R[0], r11 = R[4], r22 = R[8];
+    const V t = hn::Add(hn::Add(r00, r11), r22);
+    // Shepperd's case: the scalar's if / else if chain as disjoint masks.
+    const auto c0 = hn::And(hn::And(hn::Ge(t, r00), hn::Ge(t, r11)), hn::Ge(t, r22));
+    const auto c1 = hn::AndNot(c0, hn::And(hn::Ge(r00, r11), hn::Ge(r00, r22)));
+    const auto c2 = hn::AndNot(hn::Or(c0, c1), hn::Ge(r11, r22));
+    const auto c3 = hn::Not(hn::Or(hn::Or(c0, c1), c2));
+    // Radicand per case: 1 + t, 1 + r00 - r11 - r22, 1 + r11 - r00 - r22, 1 + r22 - r00 - r11.
+    V rad = hn::Add(one, t);
+    rad = hn::IfThenElse(c1, hn::Sub(hn::Sub(hn::Add(one, r00), r11), r22), rad);
+    rad = hn::IfThenElse(c2, hn::Sub(hn::Sub(hn::Add(one, r11), r00), r22), rad);
+    rad = hn::IfThenElse(c3, hn::Sub(hn::Sub(hn::Add(one, r22), r00), r11), rad);
+    const V s = hn::Mul(two, hn::Sqrt(rad));
+    const V d21 = hn::Sub(R[7], R[5]), d02 = hn::Sub(R[2], R[6]), d10 = hn::Sub(R[3], R[1]);
+    const V s01 = hn::Add(R[1], R[3]), s02 = hn::Add(R[2], R[6]), s12 = hn::Add(R[5], R[7]);
+    // Numerators per component and case (case k puts s / 4 in its own component).
+    const V wn = hn::IfThenElse(c0, zero, hn::IfThenElse(c1, d21, hn::IfThenElse(c2, d02, d10)));
+    const V xn = hn::IfThenElse(c0, d21, hn::IfThenElse(c1, zero, hn::IfThenElse(c2, s01, s02)));
+    const V yn = hn::IfThenElse(c0, d02, hn::IfThenElse(c1, s01, hn::IfThenElse(c2, zero, s12)));
+    const V zn = hn::IfThenElse(c0, d10, hn::IfThenElse(c1, s02, hn::IfThenElse(c2, s12, zero)));
+    const V s4 = hn::Mul(s, quarter);
+    V w = hn::IfThenElse(c0, s4, hn::Div(wn, s));
+    V x = hn::IfThenElse(c1, s4, hn::Div(xn, s));
+    V y = hn::IfThenElse(c2, s4, hn::Div(yn, s));
+    V z = hn::IfThenElse(c3, s4, hn::Div(zn, s));
+    // normalized(): n = sqrt(w w + x x + y y + z z), each component / n.
+    const V nrm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)),
+                                   hn::Mul(z, z)));
+    w = hn::Div(w, nrm);
+    x = hn::Div(x, nrm);
+    y = hn::Div(y, nrm);
+    z = hn::Div(z, nrm);
+    Canonicalize(d, w, x, y, z);
+    w = hn::IfThenElse(bad, nan, w);
+    x = hn::IfThenElse(bad, nan, x);
+    y = hn::IfThenElse(bad, nan, y);
+    z = hn::IfThenElse(bad, nan, z);
+    StoreQuats(d, w, x, y, z, xyzw, q + 4 * i);
+  }
+  return i;
+}
+
+template <class T>
+std::size_t QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* m) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    V w, x, y, z;
+    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    const auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, zero), hn::Mul(x, zero)),
+                                       hn::Add(hn::Mul(y, zero), hn::Mul(z, zero))));
+    V r[9];
+    QuatToMatrix(d, w, x, y, z, r);
+    for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);
+    StoreMatrices(d, r, m + 9 * i);
+  }
+  return i;
+}
+
+void FillQuaternion(detail::KernelTable& t) {
+  t.d.matrix_to_quat = &MatrixToQuat<double>;
+  t.f.matrix_to_quat = &MatrixToQuat<float>;
+  t.d.quat_to_matrix = &QuatToMatrixKernel<double>;
+  t.f.quat_to_matrix = &QuatToMatrixKernel<float>;
+}
+
+#else
+void FillQuaternion(detail::KernelTable&) {}
+#endif  // GIMBAL_BATCH_SIMD
+
+}  // namespace gimbal::batch::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "fill_table.hpp"
+GIMBAL_BATCH_DEFINE_FILL(fill_quaternion_kernels, FillQuaternion)
+#endif

@@ -1,0 +1,169 @@
+// Per-target SIMD helpers shared by the kernel files: SLEEF's 1.0-ulp atan2 and sincos for the
+// target's full vectors, strided loads and stores of the batch layouts, and the small pieces
+// of the scalar reference (no_minus_pi, canonical quaternion sign) written lane-wise.
+// Included once per Highway target (foreach_target.h), hence the toggle guard.
+
+#if defined(GIMBAL_BATCH_SIMD_INL_HPP_) == defined(HWY_TARGET_TOGGLE)
+#ifdef GIMBAL_BATCH_SIMD_INL_HPP_
+#undef GIMBAL_BATCH_SIMD_INL_HPP_
+#else
+#define GIMBAL_BATCH_SIMD_INL_HPP_
+#endif
+
+#include <cstddef>
+#include <cstdint>
+
+#include "gimbal/core/scalar.hpp"
+#include "hwy/highway.h"
+#include "kernel_params.hpp"
+#include "sleef_x86.hpp"
+
+// GIMBAL_BATCH_SIMD is 1 for the targets that have SLEEF code (SSE4, AVX2, AVX3) and 0 for the
+// others (the EMU128 baseline Highway always compiles): those get no kernels, and the batch
+// functions run the scalar reference for them.
+#undef GIMBAL_BATCH_SIMD
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_SSE4
+#define GIMBAL_BATCH_SIMD 1
+#else
+#define GIMBAL_BATCH_SIMD 0
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace gimbal::batch::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+#if GIMBAL_BATCH_SIMD
+
+using VD = hn::Vec<hn::ScalableTag<double>>;
+using VF = hn::Vec<hn::ScalableTag<float>>;
+
+#if HWY_TARGET == HWY_AVX3
+#define GIMBAL_SLEEF_D(name) Sleef_##name##d8_u10avx512f
+#define GIMBAL_SLEEF_F(name) Sleef_##name##f16_u10avx512f
+#elif HWY_TARGET == HWY_AVX2
+#define GIMBAL_SLEEF_D(name) Sleef_##name##d4_u10avx2
+#define GIMBAL_SLEEF_F(name) Sleef_##name##f8_u10avx2
+#else
+#define GIMBAL_SLEEF_D(name) Sleef_##name##d2_u10sse4
+#define GIMBAL_SLEEF_F(name) Sleef_##name##f4_u10sse4
+#endif
+
+/// atan2(y, x) per lane, SLEEF 1.0 ulp.
+HWY_INLINE VD Atan2(VD y, VD x) { return VD{GIMBAL_SLEEF_D(atan2)(y.raw, x.raw)}; }
+HWY_INLINE VF Atan2(VF y, VF x) { return VF{GIMBAL_SLEEF_F(atan2)(y.raw, x.raw)}; }
+
+/// sin and cos per lane, SLEEF 1.0 ulp, any finite argument.
+HWY_INLINE void SinCos(VD a, VD& s, VD& c) {
+  const auto r = GIMBAL_SLEEF_D(sincos)(a.raw);
+  s = VD{r.x};
+  c = VD{r.y};
+}
+HWY_INLINE void SinCos(VF a, VF& s, VF& c) {
+  const auto r = GIMBAL_SLEEF_F(sincos)(a.raw);
+  s = VF{r.x};
+  c = VF{r.y};
+}
+
+#undef GIMBAL_SLEEF_D
+#undef GIMBAL_SLEEF_F
+
+/// Lane offsets 0, k, 2k, ... as gather/scatter indices.
+template <class D>
+HWY_INLINE hn::Vec<hn::RebindToSigned<D>> StrideIndices(D d, int stride) {
+  const hn::RebindToSigned<D> di;
+  using TI = hn::TFromD<decltype(di)>;
+  TI lanes[64];
+  for (std::size_t i = 0; i < hn::Lanes(di); ++i) lanes[i] = static_cast<TI>(i) * static_cast<TI>(stride);
+  return hn::LoadU(di, lanes);
+}
+
+/// detail::no_minus_pi lane-wise: -pi becomes +pi, everything else (NaN included) stays.
+template <class D, class V>
+HWY_INLINE V NoMinusPi(D d, V a) {
+  using T = hn::TFromD<D>;
+  return hn::IfThenElse(hn::Eq(a, hn::Set(d, -kPi<T>)), hn::Set(d, kPi<T>), a);
+}
+
+/// Writes one 0/1 byte per lane of `m` to flags[0 .. Lanes(d)).
+template <class D, class M>
+HWY_INLINE void StoreFlags(D d, M m, std::uint8_t* flags) {
+  std::uint8_t bits[8] = {};
+  hn::StoreMaskBits(d, m, bits);
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t i = 0; i < lanes; ++i)
+    flags[i] = static_cast<std::uint8_t>((bits[i / 8] >> (i % 8)) & 1u);
+}
+
+/// Quaternion::canonical() lane-wise: flips the sign where w < 0, or w == 0 and the first
+/// non-zero of x, y, z is negative.
+template <class D, class V>
+HWY_INLINE void Canonicalize(D d, V& w, V& x, V& y, V& z) {
+  const V zero = hn::Zero(d);
+  const auto w0 = hn::Eq(w, zero), x0 = hn::Eq(x, zero), y0 = hn::Eq(y, zero);
+  const auto inner_y = hn::Or(hn::Lt(y, zero), hn::And(y0, hn::Lt(z, zero)));
+  const auto inner_x = hn::Or(hn::Lt(x, zero), hn::And(x0, inner_y));
+  const auto flip = hn::Or(hn::Lt(w, zero), hn::And(w0, inner_x));
+  w = hn::IfThenElse(flip, hn::Neg(w), w);
+  x = hn::IfThenElse(flip, hn::Neg(x), x);
+  y = hn::IfThenElse(flip, hn::Neg(y), y);
+  z = hn::IfThenElse(flip, hn::Neg(z), z);
+}
+
+/// Loads a block of Lanes(d) quaternions (n x 4) as w, x, y, z.
+template <class D, class V>
+HWY_INLINE void LoadQuats(D d, const hn::TFromD<D>* p, bool xyzw, V& w, V& x, V& y, V& z) {
+  V a, b, c, e;
+  hn::LoadInterleaved4(d, p, a, b, c, e);
+  if (xyzw) {
+    x = a; y = b; z = c; w = e;
+  } else {
+    w = a; x = b; y = c; z = e;
+  }
+}
+
+template <class D, class V>
+HWY_INLINE void StoreQuats(D d, V w, V x, V y, V z, bool xyzw, hn::TFromD<D>* p) {
+  if (xyzw)
+    hn::StoreInterleaved4(x, y, z, w, d, p);
+  else
+    hn::StoreInterleaved4(w, x, y, z, d, p);
+}
+
+/// gimbal::to_matrix(Quaternion) lane-wise, same operations in the same order.
+template <class D, class V>
+HWY_INLINE void QuatToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
+  const V one = hn::Set(d, 1), two = hn::Set(d, 2);
+  const V xx = hn::Mul(x, x), yy = hn::Mul(y, y), zz = hn::Mul(z, z);
+  const V xy = hn::Mul(x, y), xz = hn::Mul(x, z), yz = hn::Mul(y, z);
+  const V wx = hn::Mul(w, x), wy = hn::Mul(w, y), wz = hn::Mul(w, z);
+  r[0] = hn::Sub(one, hn::Mul(two, hn::Add(yy, zz)));
+  r[1] = hn::Mul(two, hn::Sub(xy, wz));
+  r[2] = hn::Mul(two, hn::Add(xz, wy));
+  r[3] = hn::Mul(two, hn::Add(xy, wz));
+  r[4] = hn::Sub(one, hn::Mul(two, hn::Add(xx, zz)));
+  r[5] = hn::Mul(two, hn::Sub(yz, wx));
+  r[6] = hn::Mul(two, hn::Sub(xz, wy));
+  r[7] = hn::Mul(two, hn::Add(yz, wx));
+  r[8] = hn::Sub(one, hn::Mul(two, hn::Add(xx, yy)));
+}
+
+/// Stores 9 entry vectors as Lanes(d) row-major matrices (n x 9).
+template <class D, class V>
+HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
+  const auto idx = StrideIndices(d, 9);
+  for (int k = 0; k < 9; ++k) hn::ScatterIndex(r[k], d, p + k, idx);
+}
+
+/// Loads entry k (row-major 0..8) of Lanes(d) matrices (n x 9).
+template <class D>
+HWY_INLINE hn::Vec<D> LoadEntry(D d, const hn::TFromD<D>* p, int k,
+                                hn::Vec<hn::RebindToSigned<D>> idx9) {
+  return hn::GatherIndex(d, p + k, idx9);
+}
+
+#endif  // GIMBAL_BATCH_SIMD
+
+}  // namespace gimbal::batch::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // toggle guard

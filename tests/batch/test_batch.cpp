@@ -1,0 +1,588 @@
+// Batch functions against the scalar reference (gimbal/convert, called here element by element)
+// on every dispatch target this CPU runs, forced one after the other: random input in all 24
+// conventions, both quaternion orders, double and float; tails of every length 0..17; unaligned
+// pointers; the near-singular sets; NaN propagation; thread counts; in-place use.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gimbal/batch/batch.hpp"
+#include "gimbal/convert/euler_continuity.hpp"
+#include "gimbal/convert/euler_quaternion.hpp"
+#include "gimbal/convert/euler_to_matrix.hpp"
+#include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal_test/batch.hpp"
+#include "gimbal_test/support.hpp"
+
+namespace gimbal::test {
+namespace {
+
+using batch::kBatchUlpBudget;
+using batch::QuatOrder;
+
+constexpr QuatOrder kOrders[2] = {QuatOrder::wxyz, QuatOrder::xyzw};
+
+const char* order_name(QuatOrder o) { return o == QuatOrder::wxyz ? "wxyz" : "xyzw"; }
+
+template <class T>
+Mat3<T> matrix_at(const std::vector<T>& m, std::size_t i) {
+  Mat3<T> r;
+  for (int k = 0; k < 9; ++k) r.m[k] = m[9 * i + k];
+  return r;
+}
+
+template <class T>
+Quaternion<T> quat_at(const T* q, QuatOrder o) {
+  return o == QuatOrder::wxyz ? Quaternion<T>::from_wxyz(q[0], q[1], q[2], q[3])
+                              : Quaternion<T>::from_xyzw(q[0], q[1], q[2], q[3]);
+}
+
+template <class T>
+std::array<T, 4> quat_out(const Quaternion<T>& q, QuatOrder o) {
+  return o == QuatOrder::wxyz ? q.to_wxyz() : q.to_xyzw();
+}
+
+/// Re-orders an n x 4 w x y z array into `o`.
+template <class T>
+std::vector<T> in_order(const std::vector<T>& wxyz, QuatOrder o) {
+  if (o == QuatOrder::wxyz) return wxyz;
+  std::vector<T> out(wxyz.size());
+  for (std::size_t i = 0; i < wxyz.size() / 4; ++i)
+    for (int k = 0; k < 4; ++k) out[4 * i + k] = wxyz[4 * i + (k + 1) % 4];
+  return out;
+}
+
+template <class T>
+EulerOptions<T> scalar_options(const batch::EulerBatchOptions& o) {
+  EulerOptions<T> s;
+  s.split = o.split;
+  if (o.lock_tolerance >= 0) s.lock_tolerance = static_cast<T>(o.lock_tolerance);
+  return s;
+}
+
+/// Checks batch angles + flags against to_euler of each element's matrix.
+template <class T, class MatrixOf>
+void expect_euler_matches(const MatrixOf& matrix_of, std::size_t n, const Convention& conv,
+                          const batch::EulerBatchOptions& o, const T* angles,
+                          const std::uint8_t* flags, const std::string& what) {
+  const EulerOptions<T> so = scalar_options<T>(o);
+  int failures = 0;
+  for (std::size_t i = 0; i < n && failures < 5; ++i) {
+    const Mat3<T> m = matrix_of(i);
+    const EulerSolution<T> s = to_euler(m, conv, so);
+    const EulerAngles<T>& e = o.alternate ? s.alternate : s.angles;
+    const T ref[3] = {e.first, e.second, e.third};
+    bool ok = true;
+    for (int k = 0; k < 3; ++k)
+      ok = ok && angle_ulp_distance(angles[3 * i + k], ref[k]) <= kBatchUlpBudget;
+    if (flags) ok = ok && flags[i] == (s.gimbal_lock ? 1 : 0);
+    if (!ok) {
+      ++failures;
+      ADD_FAILURE() << what << " " << conv.name() << " element " << i << ": batch ("
+                    << angles[3 * i] << ", " << angles[3 * i + 1] << ", " << angles[3 * i + 2]
+                    << ") flag " << (flags ? int(flags[i]) : -1) << " vs scalar (" << ref[0]
+                    << ", " << ref[1] << ", " << ref[2] << ") lock " << s.gimbal_lock;
+    }
+  }
+}
+
+template <class T>
+void expect_entries_match(const T* got, const T* ref, std::size_t count, const std::string& what,
+                          std::int64_t budget = kBatchUlpBudget) {
+  int failures = 0;
+  for (std::size_t k = 0; k < count && failures < 5; ++k)
+    if (unit_ulp_distance(got[k], ref[k]) > budget) {
+      ++failures;
+      ADD_FAILURE() << what << " entry " << k << " (element " << k / 9 << " of 9, "
+                    << k / 4 << " of 4): batch " << got[k] << " vs scalar " << ref[k];
+    }
+}
+
+template <class T>
+void expect_bits_equal(const T* got, const T* ref, std::size_t count, const std::string& what) {
+  int failures = 0;
+  for (std::size_t k = 0; k < count && failures < 5; ++k)
+    if (std::memcmp(got + k, ref + k, sizeof(T)) != 0 && !(std::isnan(got[k]) && std::isnan(ref[k]))) {
+      ++failures;
+      ADD_FAILURE() << what << " value " << k << ": " << got[k] << " vs " << ref[k];
+    }
+}
+
+// ---- one check per batch function, against the scalar reference ----
+
+template <class T>
+void check_matrix_to_euler(const std::vector<T>& m, std::size_t n, const Convention& conv,
+                           batch::EulerBatchOptions o, const std::string& what) {
+  std::vector<T> out(3 * n + 1, T(7));
+  std::vector<std::uint8_t> flags(n + 1, 9);
+  o.lock_flags = flags.data();
+  batch::matrix_to_euler(m.data(), n, conv, out.data(), o);
+  expect_euler_matches<T>([&](std::size_t i) { return matrix_at(m, i); }, n, conv, o, out.data(),
+                          flags.data(), what + " matrix_to_euler");
+  EXPECT_EQ(out[3 * n], T(7)) << what << ": wrote past the end";
+  EXPECT_EQ(flags[n], 9) << what << ": flag written past the end";
+}
+
+template <class T>
+void check_quat_to_euler(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder order,
+                         const Convention& conv, batch::EulerBatchOptions o, const std::string& what) {
+  const std::vector<T> q = in_order(q_wxyz, order);
+  std::vector<T> out(3 * n + 1, T(7));
+  std::vector<std::uint8_t> flags(n + 1, 9);
+  o.lock_flags = flags.data();
+  batch::quat_to_euler(q.data(), n, order, conv, out.data(), o);
+  expect_euler_matches<T>([&](std::size_t i) { return to_matrix(quat_at(q.data() + 4 * i, order)); },
+                          n, conv, o, out.data(), flags.data(),
+                          what + " quat_to_euler " + order_name(order));
+  EXPECT_EQ(out[3 * n], T(7)) << what;
+}
+
+template <class T>
+void check_euler_to_matrix(const std::vector<T>& a, std::size_t n, const Convention& conv,
+                           const std::string& what) {
+  std::vector<T> out(9 * n + 1, T(7)), ref(9 * n);
+  batch::euler_to_matrix(a.data(), n, conv, out.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mat3<T> r = to_matrix(EulerAngles<T>{conv, a[3 * i], a[3 * i + 1], a[3 * i + 2]});
+    for (int k = 0; k < 9; ++k) ref[9 * i + k] = r.m[k];
+  }
+  expect_entries_match(out.data(), ref.data(), 9 * n, what + " euler_to_matrix " + conv.name());
+  EXPECT_EQ(out[9 * n], T(7)) << what;
+}
+
+template <class T>
+void check_euler_to_quat(const std::vector<T>& a, std::size_t n, const Convention& conv,
+                         QuatOrder order, const std::string& what) {
+  std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
+  batch::euler_to_quat(a.data(), n, conv, order, out.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto q = quat_out(to_quaternion(EulerAngles<T>{conv, a[3 * i], a[3 * i + 1], a[3 * i + 2]}), order);
+    for (int k = 0; k < 4; ++k) ref[4 * i + k] = q[k];
+  }
+  expect_entries_match(out.data(), ref.data(), 4 * n,
+                       what + " euler_to_quat " + conv.name() + " " + order_name(order));
+  EXPECT_EQ(out[4 * n], T(7)) << what;
+}
+
+/// matrix -> quaternion uses no transcendental function: the batch result is the scalar's,
+/// bit for bit.
+template <class T>
+void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder order,
+                          const std::string& what) {
+  std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
+  batch::matrix_to_quat(m.data(), n, order, out.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto q = quat_out(to_quaternion(matrix_at(m, i)), order);
+    for (int k = 0; k < 4; ++k) ref[4 * i + k] = q[k];
+  }
+  expect_bits_equal(out.data(), ref.data(), 4 * n, what + " matrix_to_quat " + order_name(order));
+  EXPECT_EQ(out[4 * n], T(7)) << what;
+}
+
+template <class T>
+void check_quat_to_matrix(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder order,
+                          const std::string& what) {
+  const std::vector<T> q = in_order(q_wxyz, order);
+  std::vector<T> out(9 * n + 1, T(7)), ref(9 * n);
+  batch::quat_to_matrix(q.data(), n, order, out.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mat3<T> r = to_matrix(quat_at(q.data() + 4 * i, order));
+    for (int k = 0; k < 9; ++k) ref[9 * i + k] = r.m[k];
+  }
+  expect_bits_equal(out.data(), ref.data(), 9 * n, what + " quat_to_matrix " + order_name(order));
+  EXPECT_EQ(out[9 * n], T(7)) << what;
+}
+
+/// Every function, every convention and quaternion order, on n elements of random input.
+template <class T>
+void check_everything(std::mt19937_64& rng, std::size_t n, const std::string& what) {
+  const auto m = random_matrices<T>(rng, n);
+  const auto q = random_quats<T>(rng, n);
+  const auto a = random_angles<T>(rng, n);
+  for (const Convention& conv : all_conventions()) {
+    batch::EulerBatchOptions o;
+    check_matrix_to_euler(m, n, conv, o, what);
+    o.alternate = true;
+    o.split = LockSplit::first_zero;
+    check_matrix_to_euler(m, n, conv, o, what + " alternate");
+    check_euler_to_matrix(a, n, conv, what);
+    for (QuatOrder order : kOrders) {
+      check_quat_to_euler(q, n, order, conv, {}, what);
+      check_euler_to_quat(a, n, conv, order, what);
+    }
+  }
+  for (QuatOrder order : kOrders) {
+    check_matrix_to_quat(m, n, order, what);
+    check_quat_to_matrix(q, n, order, what);
+  }
+}
+
+class BatchOnTarget : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { ASSERT_TRUE(batch::force_target(GetParam())); }
+  void TearDown() override { batch::force_target(""); }
+};
+
+TEST_P(BatchOnTarget, ForcedTargetIsActive) { EXPECT_EQ(batch::active_target(), GetParam()); }
+
+TEST_P(BatchOnTarget, RandomInputMatchesScalarInEveryConventionDouble) {
+  std::mt19937_64 rng(test_seed());
+  check_everything<double>(rng, 301, GetParam() + " double");
+}
+
+TEST_P(BatchOnTarget, RandomInputMatchesScalarInEveryConventionFloat) {
+  std::mt19937_64 rng(test_seed() + 1);
+  check_everything<float>(rng, 301, GetParam() + " float");
+}
+
+TEST_P(BatchOnTarget, TailsOfEveryLengthMatchScalar) {
+  std::mt19937_64 rng(test_seed() + 2);
+  for (std::size_t n = 0; n <= 17; ++n) {
+    const std::string what = GetParam() + " n=" + std::to_string(n);
+    const auto md = random_matrices<double>(rng, n);
+    const auto mf = random_matrices<float>(rng, n);
+    const auto qd = random_quats<double>(rng, n);
+    const auto qf = random_quats<float>(rng, n);
+    const auto ad = random_angles<double>(rng, n);
+    const auto af = random_angles<float>(rng, n);
+    for (const char* name : {"ZYX", "xyz", "ZXZ", "yzy"}) {
+      const Convention conv = *Convention::parse(name);
+      check_matrix_to_euler(md, n, conv, {}, what);
+      check_matrix_to_euler(mf, n, conv, {}, what);
+      check_quat_to_euler(qd, n, QuatOrder::xyzw, conv, {}, what);
+      check_quat_to_euler(qf, n, QuatOrder::wxyz, conv, {}, what);
+      check_euler_to_matrix(ad, n, conv, what);
+      check_euler_to_matrix(af, n, conv, what);
+      check_euler_to_quat(ad, n, conv, QuatOrder::wxyz, what);
+      check_euler_to_quat(af, n, conv, QuatOrder::xyzw, what);
+    }
+    check_matrix_to_quat(md, n, QuatOrder::wxyz, what);
+    check_matrix_to_quat(mf, n, QuatOrder::xyzw, what);
+    check_quat_to_matrix(qd, n, QuatOrder::xyzw, what);
+    check_quat_to_matrix(qf, n, QuatOrder::wxyz, what);
+  }
+}
+
+/// Angles far outside (-pi, pi] (any finite value is valid input): SLEEF's and glibc's
+/// argument reductions must agree to the same budget.
+TEST_P(BatchOnTarget, LargeAnglesMatchScalar) {
+  std::mt19937_64 rng(test_seed() + 9);
+  const std::size_t n = 131;
+  for (double range : {100.0, 1e5}) {
+    const auto ad = random_angles<double>(rng, n, range);
+    const auto af = random_angles<float>(rng, n, range);
+    for (const char* name : {"ZYX", "zxz"}) {
+      const Convention conv = *Convention::parse(name);
+      const std::string what = GetParam() + " range " + std::to_string(range);
+      check_euler_to_matrix(ad, n, conv, what);
+      check_euler_to_matrix(af, n, conv, what);
+      check_euler_to_quat(ad, n, conv, QuatOrder::wxyz, what);
+      check_euler_to_quat(af, n, conv, QuatOrder::xyzw, what);
+    }
+  }
+}
+
+/// Input and output one element (8 or 4 bytes) off any vector alignment.
+template <class T>
+void check_unaligned(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 77;
+  const Convention conv = *Convention::parse("YXZ");
+  const auto m = random_matrices<T>(rng, n + 1);
+  const auto q = random_quats<T>(rng, n + 1);
+  const auto a = random_angles<T>(rng, n + 1);
+  // Shift by one value: the data start 4 or 8 bytes past the vector's allocation.
+  const std::vector<T> m1(m.begin() + 1, m.begin() + 1 + 9 * n);
+  std::vector<T> buf(9 * n + 16);
+  T* out = buf.data() + 1;
+  batch::matrix_to_euler(m.data() + 1, n, conv, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto e = to_euler(matrix_at(m1, i), conv).angles;
+    EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
+    EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
+    EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
+  }
+  batch::quat_to_matrix(q.data() + 1, n, QuatOrder::wxyz, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Mat3<T> r = to_matrix(quat_at(q.data() + 1 + 4 * i, QuatOrder::wxyz));
+    for (int k = 0; k < 9; ++k) EXPECT_EQ(out[9 * i + k], r.m[k]) << what << " " << i;
+  }
+  batch::matrix_to_quat(m.data() + 1, n, QuatOrder::xyzw, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto r = to_quaternion(matrix_at(m1, i)).to_xyzw();
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(out[4 * i + k], r[k]) << what << " " << i;
+  }
+  batch::euler_to_matrix(a.data() + 1, n, conv, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T* t = a.data() + 1 + 3 * i;
+    const Mat3<T> r = to_matrix(EulerAngles<T>{conv, t[0], t[1], t[2]});
+    for (int k = 0; k < 9; ++k)
+      EXPECT_LE(unit_ulp_distance(out[9 * i + k], r.m[k]), kBatchUlpBudget) << what << " " << i;
+  }
+  batch::euler_to_quat(a.data() + 1, n, conv, QuatOrder::wxyz, out);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T* t = a.data() + 1 + 3 * i;
+    const auto r = to_quaternion(EulerAngles<T>{conv, t[0], t[1], t[2]}).to_wxyz();
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LE(unit_ulp_distance(out[4 * i + k], r[k]), kBatchUlpBudget) << what << " " << i;
+  }
+}
+
+TEST_P(BatchOnTarget, UnalignedPointersMatchScalar) {
+  std::mt19937_64 rng(test_seed() + 3);
+  check_unaligned<double>(rng, GetParam() + " double");
+  check_unaligned<float>(rng, GetParam() + " float");
+}
+
+/// Matrices at and near every pole (offsets 0, +-10^-k), random outer angles, rounded from
+/// long double: the gimbal-lock flag must be the scalar's for every element, both splits.
+template <class T>
+void check_near_singular(std::mt19937_64& rng, const std::string& what) {
+  std::uniform_real_distribution<double> u(-3.14159, 3.14159);
+  for (const Convention& conv : all_conventions()) {
+    std::vector<T> m;
+    for (LD pole : poles(conv))
+      for (LD off : pole_offsets())
+        for (int rep = 0; rep < 3; ++rep) {
+          const LD outer1 = rep == 0 ? 0.0L : static_cast<LD>(u(rng));
+          const LD outer3 = rep == 1 ? 0.0L : static_cast<LD>(u(rng));
+          const Mat3<T> r = exact_matrix<T>(EulerAngles<LD>{conv, outer1, pole + off, outer3});
+          m.insert(m.end(), r.m.begin(), r.m.end());
+        }
+    const std::size_t n = m.size() / 9;
+    batch::EulerBatchOptions o;
+    check_matrix_to_euler(m, n, conv, o, what + " near-singular");
+    o.split = LockSplit::first_zero;
+    check_matrix_to_euler(m, n, conv, o, what + " near-singular first_zero");
+    o.alternate = true;
+    check_matrix_to_euler(m, n, conv, o, what + " near-singular alternate");
+    o = {};
+    o.lock_tolerance = 1e-6;  // a caller's wider tolerance takes the same decision too
+    check_matrix_to_euler(m, n, conv, o, what + " near-singular tol 1e-6");
+    // The same rotations as quaternions.
+    std::vector<T> q;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto w = to_quaternion(matrix_at(m, i)).to_wxyz();
+      q.insert(q.end(), w.begin(), w.end());
+    }
+    check_quat_to_euler(q, n, QuatOrder::wxyz, conv, {}, what + " near-singular");
+  }
+}
+
+TEST_P(BatchOnTarget, NearSingularSetsTakeTheScalarLockDecision) {
+  std::mt19937_64 rng(test_seed() + 4);
+  check_near_singular<double>(rng, GetParam() + " double");
+  check_near_singular<float>(rng, GetParam() + " float");
+}
+
+/// Identity, 180-degree rotations about each axis and the diagonals: Shepperd's other cases.
+TEST_P(BatchOnTarget, SpecialRotationsMatchScalar) {
+  std::vector<double> m;
+  const auto add = [&](const Mat3<double>& r) { m.insert(m.end(), r.m.begin(), r.m.end()); };
+  add(Mat3<double>::identity());
+  add(Mat3<double>::from_rows(1, 0, 0, 0, -1, 0, 0, 0, -1));
+  add(Mat3<double>::from_rows(-1, 0, 0, 0, 1, 0, 0, 0, -1));
+  add(Mat3<double>::from_rows(-1, 0, 0, 0, -1, 0, 0, 0, 1));
+  add(Mat3<double>::from_rows(0, 1, 0, 1, 0, 0, 0, 0, -1));
+  add(Mat3<double>::from_rows(0, 0, 1, 0, -1, 0, 1, 0, 0));
+  add(Mat3<double>::from_rows(-1, 0, 0, 0, 0, 1, 0, 1, 0));
+  while (m.size() < 9 * 16) add(Mat3<double>::from_rows(0, -1, 0, 1, 0, 0, 0, 0, 1));
+  const std::size_t n = m.size() / 9;
+  for (const Convention& conv : all_conventions()) check_matrix_to_euler(m, n, conv, {}, GetParam());
+  check_matrix_to_quat(m, n, QuatOrder::wxyz, GetParam());
+}
+
+/// A NaN (or Inf) in any input value of element k makes all of element k's outputs NaN (and
+/// its lock flag 0) and leaves every other element exactly as without it.
+template <class T>
+void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 37;
+  const Convention conv = *Convention::parse("zxy");
+  const auto m = random_matrices<T>(rng, n);
+  const auto q = random_quats<T>(rng, n);
+  const auto a = random_angles<T>(rng, n);
+  const T bad_values[2] = {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity()};
+  auto check = [&](const std::vector<T>& in, int width, int out_width, auto run, const char* fn) {
+    std::vector<T> clean(out_width * n);
+    std::vector<std::uint8_t> clean_flags(n);
+    run(in.data(), clean.data(), clean_flags.data());
+    for (std::size_t k : {std::size_t{0}, std::size_t{5}, std::size_t{17}, n - 1})
+      for (int j = 0; j < width; ++j)
+        for (T bad : bad_values) {
+          std::vector<T> dirty = in;
+          dirty[width * k + j] = bad;
+          std::vector<T> out(out_width * n);
+          std::vector<std::uint8_t> flags(n, 9);
+          run(dirty.data(), out.data(), flags.data());
+          for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < out_width; ++c) {
+              const T v = out[out_width * i + c];
+              if (i == k)
+                EXPECT_TRUE(std::isnan(v)) << what << " " << fn << " element " << k << " input " << j;
+              else
+                EXPECT_EQ(v, clean[out_width * i + c]) << what << " " << fn << " neighbour " << i;
+            }
+          EXPECT_EQ(flags[k], 0) << what << " " << fn;
+        }
+  };
+  check(m, 9, 3, [&](const T* in, T* out, std::uint8_t* f) {
+    batch::EulerBatchOptions o; o.lock_flags = f;
+    batch::matrix_to_euler(in, n, conv, out, o);
+  }, "matrix_to_euler");
+  check(q, 4, 3, [&](const T* in, T* out, std::uint8_t* f) {
+    batch::EulerBatchOptions o; o.lock_flags = f;
+    batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
+  }, "quat_to_euler");
+  check(m, 9, 4, [&](const T* in, T* out, std::uint8_t* f) {
+    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
+    batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
+  }, "matrix_to_quat");
+  check(q, 4, 9, [&](const T* in, T* out, std::uint8_t* f) {
+    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
+    batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
+  }, "quat_to_matrix");
+  check(a, 3, 9, [&](const T* in, T* out, std::uint8_t* f) {
+    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
+    batch::euler_to_matrix(in, n, conv, out);
+  }, "euler_to_matrix");
+  check(a, 3, 4, [&](const T* in, T* out, std::uint8_t* f) {
+    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
+    batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
+  }, "euler_to_quat");
+}
+
+TEST_P(BatchOnTarget, NanAndInfAreElementLocal) {
+  std::mt19937_64 rng(test_seed() + 5);
+  check_nan_is_element_local<double>(rng, GetParam() + " double");
+  check_nan_is_element_local<float>(rng, GetParam() + " float");
+}
+
+/// Threads split the array into chunks; the bits must not depend on how many.
+template <class T>
+void check_thread_counts(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 3 * 16384 + 37;  // enough for three threads to be used
+  const Convention conv = *Convention::parse("XZY");
+  const auto m = random_matrices<T>(rng, n);
+  const auto q = random_quats<T>(rng, n);
+  const auto a = random_angles<T>(rng, n);
+  std::vector<T> ref_e, ref_m, ref_q, ref_qm, ref_eq, ref_qe;
+  std::vector<std::uint8_t> ref_flags;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    std::vector<T> e(3 * n), mm(9 * n), qq(4 * n), qm(9 * n), eq(4 * n), qe(3 * n);
+    std::vector<std::uint8_t> flags(n);
+    batch::EulerBatchOptions o;
+    o.threads = threads;
+    o.lock_flags = flags.data();
+    batch::matrix_to_euler(m.data(), n, conv, e.data(), o);
+    batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, qe.data(), o);
+    batch::euler_to_matrix(a.data(), n, conv, mm.data(), threads);
+    batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, qq.data(), threads);
+    batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), threads);
+    batch::euler_to_quat(a.data(), n, conv, QuatOrder::wxyz, eq.data(), threads);
+    if (threads == 1) {
+      ref_e = e; ref_m = mm; ref_q = qq; ref_qm = qm; ref_eq = eq; ref_qe = qe; ref_flags = flags;
+      continue;
+    }
+    const std::string w = what + " threads=" + std::to_string(threads);
+    expect_bits_equal(e.data(), ref_e.data(), e.size(), w + " matrix_to_euler");
+    expect_bits_equal(qe.data(), ref_qe.data(), qe.size(), w + " quat_to_euler");
+    expect_bits_equal(mm.data(), ref_m.data(), mm.size(), w + " euler_to_matrix");
+    expect_bits_equal(qq.data(), ref_q.data(), qq.size(), w + " matrix_to_quat");
+    expect_bits_equal(qm.data(), ref_qm.data(), qm.size(), w + " quat_to_matrix");
+    expect_bits_equal(eq.data(), ref_eq.data(), eq.size(), w + " euler_to_quat");
+    EXPECT_EQ(flags, ref_flags) << w;
+  }
+}
+
+TEST_P(BatchOnTarget, ThreadCountsGiveIdenticalBits) {
+  std::mt19937_64 rng(test_seed() + 6);
+  check_thread_counts<double>(rng, GetParam() + " double");
+  check_thread_counts<float>(rng, GetParam() + " float");
+}
+
+/// Output over input where batch.hpp allows it: the same values as out of place.
+template <class T>
+void check_in_place(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 53;
+  const Convention conv = *Convention::parse("ZYZ");
+  const auto m = random_matrices<T>(rng, n);
+  const auto q = random_quats<T>(rng, n);
+  for (unsigned threads : {1u, 3u}) {
+    batch::EulerBatchOptions o;
+    o.threads = threads;
+    std::vector<T> ref(3 * n), buf = m;
+    batch::matrix_to_euler(m.data(), n, conv, ref.data(), o);
+    batch::matrix_to_euler(buf.data(), n, conv, buf.data(), o);
+    expect_bits_equal(buf.data(), ref.data(), ref.size(), what + " matrix_to_euler in place");
+    std::vector<T> refq(4 * n), bufq = m;
+    batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, refq.data(), threads);
+    batch::matrix_to_quat(bufq.data(), n, QuatOrder::wxyz, bufq.data(), threads);
+    expect_bits_equal(bufq.data(), refq.data(), refq.size(), what + " matrix_to_quat in place");
+    std::vector<T> refe(3 * n), bufe = q;
+    batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, refe.data(), o);
+    batch::quat_to_euler(bufe.data(), n, QuatOrder::xyzw, conv, bufe.data(), o);
+    expect_bits_equal(bufe.data(), refe.data(), refe.size(), what + " quat_to_euler in place");
+  }
+}
+
+TEST_P(BatchOnTarget, InPlaceEqualsOutOfPlace) {
+  std::mt19937_64 rng(test_seed() + 7);
+  check_in_place<double>(rng, GetParam() + " double");
+  check_in_place<float>(rng, GetParam() + " float");
+}
+
+/// Continuity mode equals the sequential to_euler_nearest chain written out here.
+TEST_P(BatchOnTarget, ContinuityFollowsNearestChain) {
+  // A slowly turning sequence that crosses +-pi in yaw and passes near gimbal lock.
+  const std::size_t n = 400;
+  const Convention conv = Convention::zyx_intrinsic();
+  std::vector<double> m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Mat3<double> r = to_matrix(EulerAnglesd{conv, 2.5 + 2.0 * t, 1.5 * std::sin(6 * t), 0.3 * t});
+    m.insert(m.end(), r.m.begin(), r.m.end());
+  }
+  const double previous[3] = {2.4, 0.0, 0.0};
+  batch::EulerBatchOptions o;
+  o.continuous = true;
+  o.previous = previous;
+  std::vector<double> out(3 * n);
+  batch::matrix_to_euler(m.data(), n, conv, out.data(), o);
+  EulerAnglesd prev{conv, previous[0], previous[1], previous[2]};
+  for (std::size_t i = 0; i < n; ++i) {
+    const EulerAnglesd e = to_euler_nearest(matrix_at(m, i), prev);
+    EXPECT_EQ(out[3 * i], e.first) << i;
+    EXPECT_EQ(out[3 * i + 1], e.second) << i;
+    EXPECT_EQ(out[3 * i + 2], e.third) << i;
+    prev = e;
+  }
+  // The series is continuous: no step near 2 pi.
+  for (std::size_t i = 1; i < n; ++i) EXPECT_LT(std::fabs(out[3 * i] - out[3 * i - 3]), 0.5) << i;
+}
+
+/// Batch round trip matrix -> angles -> matrix holds the scalar bar (a property of the
+/// composition, not a comparison with the scalar path).
+TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
+  std::mt19937_64 rng(test_seed() + 8);
+  const std::size_t n = 203;
+  const auto m = random_matrices<double>(rng, n);
+  for (const Convention& conv : all_conventions()) {
+    std::vector<double> e(3 * n), back(9 * n);
+    batch::matrix_to_euler(m.data(), n, conv, e.data());
+    batch::euler_to_matrix(e.data(), n, conv, back.data());
+    for (std::size_t i = 0; i < n; ++i)
+      EXPECT_SAME_MATRIX(matrix_at(back, i), matrix_at(m, i), tol<double>::roundtrip)
+          << conv.name() << " " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, BatchOnTarget, ::testing::ValuesIn(batch::available_targets()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+}  // namespace
+}  // namespace gimbal::test
