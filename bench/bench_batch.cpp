@@ -1,0 +1,286 @@
+// gimbal batch vs gimbal scalar vs Eigen 3.4, in one process, on the same arrays:
+// N = 10^6 random rotations (row-major matrices, ZYX angles, w x y z quaternions), double and
+// float. Items are rotations, so items_per_second is rotations per second.
+//   matrix -> ZYX   gimbal batch (1, 2 threads) | gimbal scalar to_euler loop |
+//                   Eigen Matrix3::eulerAngles(2, 1, 0) loop | Eigen EulerAnglesZYX(R) loop
+//   ZYX -> matrix   batch | scalar to_matrix | Eigen AngleAxis product | EulerAnglesZYX::toRotationMatrix
+//   matrix -> quat  batch | scalar to_quaternion | Eigen Quaternion(Matrix3)
+//   quat -> matrix  batch | scalar to_matrix | Eigen Quaternion::toRotationMatrix
+// Run bench/run_batch.sh for the side-by-side table (docs/benchmarks.md).
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+#include <unsupported/Eigen/EulerAngles>
+
+#include "gimbal/batch/batch.hpp"
+#include "gimbal/convert/euler_to_matrix.hpp"
+#include "gimbal/convert/matrix_to_euler.hpp"
+#include "gimbal/convert/quaternion_matrix.hpp"
+
+namespace {
+
+constexpr std::size_t kN = 1000000;
+
+template <class T>
+struct Data {
+  std::vector<T> matrices, angles, quats;   // inputs
+  std::vector<T> out9, out4, out3;          // outputs
+  Data() : matrices(9 * kN), angles(3 * kN), quats(4 * kN), out9(9 * kN), out4(4 * kN), out3(3 * kN) {
+    std::mt19937_64 rng(12345);
+    std::normal_distribution<double> g;
+    const auto zyx = gimbal::Convention::zyx_intrinsic();
+    for (std::size_t i = 0; i < kN; ++i) {
+      const auto q = gimbal::Quaternion<double>::from_wxyz(g(rng), g(rng), g(rng), g(rng))
+                         .normalized()
+                         .canonical();
+      const auto m = gimbal::to_matrix(q);
+      const auto e = gimbal::to_euler(m, zyx).angles;
+      const auto w = q.to_wxyz();
+      for (int k = 0; k < 9; ++k) matrices[9 * i + k] = static_cast<T>(m.m[k]);
+      for (int k = 0; k < 4; ++k) quats[4 * i + k] = static_cast<T>(w[k]);
+      angles[3 * i] = static_cast<T>(e.first);
+      angles[3 * i + 1] = static_cast<T>(e.second);
+      angles[3 * i + 2] = static_cast<T>(e.third);
+    }
+  }
+};
+
+template <class T>
+Data<T>& data() {
+  static Data<T> d;
+  return d;
+}
+
+template <class T>
+void finish(benchmark::State& state, std::vector<T>& out) {
+  benchmark::DoNotOptimize(out.data());
+  benchmark::ClobberMemory();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kN));
+}
+
+template <class T>
+using EigenRowMajor = Eigen::Matrix<T, 3, 3, Eigen::RowMajor>;
+
+// ---- matrix -> ZYX ----
+
+template <class T>
+void BM_MatrixToZYX_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  gimbal::batch::EulerBatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state)
+    gimbal::batch::matrix_to_euler(d.matrices.data(), kN, gimbal::Convention::zyx_intrinsic(),
+                                   d.out3.data(), o);
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZYX_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  const auto conv = gimbal::Convention::zyx_intrinsic();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      gimbal::Mat3<T> m;
+      std::memcpy(m.m.data(), d.matrices.data() + 9 * i, sizeof(T) * 9);
+      const auto e = gimbal::to_euler(m, conv).angles;
+      d.out3[3 * i] = e.first;
+      d.out3[3 * i + 1] = e.second;
+      d.out3[3 * i + 2] = e.third;
+    }
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZYX_EigenEulerAngles(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const Eigen::Map<const EigenRowMajor<T>> r(d.matrices.data() + 9 * i);
+      const Eigen::Matrix<T, 3, 3> m = r;
+      const Eigen::Matrix<T, 3, 1> e = m.eulerAngles(2, 1, 0);
+      d.out3[3 * i] = e[0];
+      d.out3[3 * i + 1] = e[1];
+      d.out3[3 * i + 2] = e[2];
+    }
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZYX_EigenModule(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const Eigen::Map<const EigenRowMajor<T>> r(d.matrices.data() + 9 * i);
+      const Eigen::Matrix<T, 3, 3> m = r;
+      const Eigen::EulerAngles<T, Eigen::EulerSystemZYX> e(m);
+      d.out3[3 * i] = e.alpha();
+      d.out3[3 * i + 1] = e.beta();
+      d.out3[3 * i + 2] = e.gamma();
+    }
+  finish(state, d.out3);
+}
+
+// ---- ZYX -> matrix ----
+
+template <class T>
+void store_matrix(const Eigen::Matrix<T, 3, 3>& m, T* p) {
+  Eigen::Map<EigenRowMajor<T>> out(p);
+  out = m;
+}
+
+template <class T>
+void BM_ZYXToMatrix_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    gimbal::batch::euler_to_matrix(d.angles.data(), kN, gimbal::Convention::zyx_intrinsic(),
+                                   d.out9.data(), static_cast<unsigned>(state.range(0)));
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_ZYXToMatrix_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  const auto conv = gimbal::Convention::zyx_intrinsic();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* a = d.angles.data() + 3 * i;
+      const auto m = gimbal::to_matrix(gimbal::EulerAngles<T>{conv, a[0], a[1], a[2]});
+      std::memcpy(d.out9.data() + 9 * i, m.m.data(), sizeof(T) * 9);
+    }
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_ZYXToMatrix_EigenAngleAxis(benchmark::State& state) {
+  auto& d = data<T>();
+  using V3 = Eigen::Matrix<T, 3, 1>;
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* a = d.angles.data() + 3 * i;
+      const Eigen::Matrix<T, 3, 3> m = (Eigen::AngleAxis<T>(a[0], V3::UnitZ()) *
+                                        Eigen::AngleAxis<T>(a[1], V3::UnitY()) *
+                                        Eigen::AngleAxis<T>(a[2], V3::UnitX()))
+                                           .toRotationMatrix();
+      store_matrix<T>(m, d.out9.data() + 9 * i);
+    }
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_ZYXToMatrix_EigenModule(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* a = d.angles.data() + 3 * i;
+      const Eigen::EulerAngles<T, Eigen::EulerSystemZYX> e(a[0], a[1], a[2]);
+      store_matrix<T>(e.toRotationMatrix(), d.out9.data() + 9 * i);
+    }
+  finish(state, d.out9);
+}
+
+// ---- matrix -> quaternion ----
+
+template <class T>
+void BM_MatrixToQuat_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    gimbal::batch::matrix_to_quat(d.matrices.data(), kN, gimbal::batch::QuatOrder::wxyz,
+                                  d.out4.data(), static_cast<unsigned>(state.range(0)));
+  finish(state, d.out4);
+}
+
+template <class T>
+void BM_MatrixToQuat_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      gimbal::Mat3<T> m;
+      std::memcpy(m.m.data(), d.matrices.data() + 9 * i, sizeof(T) * 9);
+      const auto q = gimbal::to_quaternion(m).to_wxyz();
+      std::memcpy(d.out4.data() + 4 * i, q.data(), sizeof(T) * 4);
+    }
+  finish(state, d.out4);
+}
+
+template <class T>
+void BM_MatrixToQuat_EigenQuaternion(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const Eigen::Map<const EigenRowMajor<T>> r(d.matrices.data() + 9 * i);
+      const Eigen::Matrix<T, 3, 3> m = r;
+      const Eigen::Quaternion<T> q(m);
+      T* o = d.out4.data() + 4 * i;
+      o[0] = q.w();
+      o[1] = q.x();
+      o[2] = q.y();
+      o[3] = q.z();
+    }
+  finish(state, d.out4);
+}
+
+// ---- quaternion -> matrix ----
+
+template <class T>
+void BM_QuatToMatrix_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    gimbal::batch::quat_to_matrix(d.quats.data(), kN, gimbal::batch::QuatOrder::wxyz,
+                                  d.out9.data(), static_cast<unsigned>(state.range(0)));
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_QuatToMatrix_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* p = d.quats.data() + 4 * i;
+      const auto m = gimbal::to_matrix(gimbal::Quaternion<T>::from_wxyz(p[0], p[1], p[2], p[3]));
+      std::memcpy(d.out9.data() + 9 * i, m.m.data(), sizeof(T) * 9);
+    }
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_QuatToMatrix_EigenQuaternion(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* p = d.quats.data() + 4 * i;
+      const Eigen::Quaternion<T> q(p[0], p[1], p[2], p[3]);  // Eigen's constructor is (w, x, y, z)
+      store_matrix<T>(q.toRotationMatrix(), d.out9.data() + 9 * i);
+    }
+  finish(state, d.out9);
+}
+
+#define GIMBAL_BENCH_BOTH(name)                                                   \
+  BENCHMARK_TEMPLATE(name, double)->Unit(benchmark::kMillisecond)->UseRealTime(); \
+  BENCHMARK_TEMPLATE(name, float)->Unit(benchmark::kMillisecond)->UseRealTime();
+#define GIMBAL_BENCH_THREADS(name)                                                            \
+  BENCHMARK_TEMPLATE(name, double)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime(); \
+  BENCHMARK_TEMPLATE(name, float)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+GIMBAL_BENCH_THREADS(BM_MatrixToZYX_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenEulerAngles)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenModule)
+GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenAngleAxis)
+GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenModule)
+GIMBAL_BENCH_THREADS(BM_MatrixToQuat_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuat_EigenQuaternion)
+GIMBAL_BENCH_THREADS(BM_QuatToMatrix_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_QuatToMatrix_EigenQuaternion)
+
+}  // namespace
+
+BENCHMARK_MAIN();
