@@ -24,7 +24,8 @@ TEST(BatchTargets, ListMatchesTheCpu) {
                     __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
                     __builtin_cpu_supports("bmi2");
-  const bool sse4 = __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("pclmul");
+  const bool sse4 = __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("pclmul") &&
+                    __builtin_cpu_supports("aes");
   EXPECT_EQ(has(targets, "AVX3"), avx3);
   EXPECT_EQ(has(targets, "AVX2"), avx2);
   EXPECT_EQ(has(targets, "SSE4"), sse4);

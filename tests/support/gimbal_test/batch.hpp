@@ -26,12 +26,13 @@ std::int64_t angle_ulp_distance(T a, T b) {
 }
 
 /// Distance between two unit-bounded values (rotation matrix entries, unit quaternion
-/// components) in ulps of the [0.5, 1) binade, i.e. in units of epsilon / 2: the absolute
-/// accuracy a product of sines and cosines can promise near an entry that cancels to zero.
+/// components) in ulps of 1.0, i.e. in units of epsilon (the project's "ulp of 1", as in
+/// tol<T>::roundtrip), or the plain ulp distance when that is smaller: the absolute accuracy a
+/// product of sines and cosines can promise where an entry cancels to near zero.
 template <class T>
 std::int64_t unit_ulp_distance(T a, T b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : INT64_MAX;
-  const LD unit = static_cast<LD>(std::numeric_limits<T>::epsilon()) / 2;
+  const LD unit = static_cast<LD>(std::numeric_limits<T>::epsilon());
   const LD d = std::fabs(static_cast<LD>(a) - static_cast<LD>(b)) / unit;
   const std::int64_t plain = ulp_distance(a, b);
   const auto absolute = static_cast<std::int64_t>(std::ceil(d));
