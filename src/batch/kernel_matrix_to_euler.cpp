@@ -87,36 +87,18 @@ std::size_t MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerPara
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  const auto idx9 = StrideIndices(d, 9);
   V sign[kNumCanonical];
   for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
-  // The entry the solver never reads (canonical m01; for proper also m02): loaded only for the
-  // NaN check, so that a NaN anywhere in an element's 9 inputs makes its output NaN.
-  int unused[2] = {0, 0};
-  int n_unused = 0;
-  {
-    bool used[9] = {};
-    for (int e = 0; e < kNumCanonical; ++e)
-      if (!(kProper ? e == kM02 : e == kM00)) used[p.index[e]] = true;
-    for (int k = 0; k < 9; ++k)
-      if (!used[k]) unused[n_unused++] = k;
-  }
+  const V zero = hn::Zero(d);
   std::size_t i = 0;
   for (; i + N <= n; i += N) {
-    const T* block = m + 9 * i;
+    V R[9];
+    LoadMatrices(d, m + 9 * i, R);
+    // NaN (or Inf) in any of the 9 inputs -> NaN, also in the entries the solver never reads.
+    V any = hn::Mul(R[0], zero);
+    for (int k = 1; k < 9; ++k) any = hn::Add(any, hn::Mul(R[k], zero));
     V M[kNumCanonical];
-    V any = hn::Zero(d);
-    for (int e = 0; e < kNumCanonical; ++e) {
-      if (kProper ? e == kM02 : e == kM00) {
-        M[e] = hn::Zero(d);
-        continue;
-      }
-      const V r = LoadEntry(d, block, p.index[e], idx9);
-      any = hn::Add(any, hn::Mul(r, hn::Zero(d)));  // NaN (or Inf) anywhere -> NaN
-      M[e] = hn::Mul(sign[e], r);
-    }
-    for (int u = 0; u < n_unused; ++u)
-      any = hn::Add(any, hn::Mul(LoadEntry(d, block, unused[u], idx9), hn::Zero(d)));
+    for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
     SolveAndStore<kProper>(d, M, p, hn::IsNaN(any), angles + 3 * i, flags ? flags + i : nullptr);
   }
   return i;

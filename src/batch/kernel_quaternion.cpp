@@ -23,18 +23,15 @@ std::size_t MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  const auto idx9 = StrideIndices(d, 9);
   const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
   const V quarter = hn::Set(d, T(0.25));  // s / 4 == s * 0.25 exactly
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   std::size_t i = 0;
   for (; i + N <= n; i += N) {
     V R[9];
+    LoadMatrices(d, m + 9 * i, R);
     V any = zero;
-    for (int k = 0; k < 9; ++k) {
-      R[k] = LoadEntry(d, m + 9 * i, k, idx9);
-      any = hn::Add(any, hn::Mul(R[k], zero));
-    }
+    for (int k = 0; k < 9; ++k) any = hn::Add(any, hn::Mul(R[k], zero));
     const auto bad = hn::IsNaN(any);
     const V r00 = R[0], r11 = R[4], r22 = R[8];
     const V t = hn::Add(hn::Add(r00, r11), r22);

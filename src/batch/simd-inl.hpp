@@ -67,16 +67,6 @@ HWY_INLINE void SinCos(VF a, VF& s, VF& c) {
 #undef GIMBAL_SLEEF_D
 #undef GIMBAL_SLEEF_F
 
-/// Lane offsets 0, k, 2k, ... as gather/scatter indices.
-template <class D>
-HWY_INLINE hn::Vec<hn::RebindToSigned<D>> StrideIndices(D d, int stride) {
-  const hn::RebindToSigned<D> di;
-  using TI = hn::TFromD<decltype(di)>;
-  TI lanes[64];
-  for (std::size_t i = 0; i < hn::Lanes(di); ++i) lanes[i] = static_cast<TI>(i) * static_cast<TI>(stride);
-  return hn::LoadU(di, lanes);
-}
-
 /// detail::no_minus_pi lane-wise: -pi becomes +pi, everything else (NaN included) stays.
 template <class D, class V>
 HWY_INLINE V NoMinusPi(D d, V a) {
@@ -147,18 +137,38 @@ HWY_INLINE void QuatToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
   r[8] = hn::Sub(one, hn::Mul(two, hn::Add(xx, yy)));
 }
 
-/// Stores 9 entry vectors as Lanes(d) row-major matrices (n x 9).
+// Matrices (n x 9) <-> 9 entry vectors, without gathers (which starve the memory pipeline on
+// Zen 4: 60% of the matrix -> Euler time went into them). Matrix m's entry (r, c) sits at
+// 9 m + 3 r + c = 3 t + c with t = 3 m + r: LoadInterleaved3 over the L-matrix block (three
+// calls, 3 L triples) gives, per column c, entry c of every triple t; those 3 L values,
+// stored in order, deinterleave once more by 3 into rows r = 0, 1, 2. Two stride-3 steps
+// make the stride 9; the stores are the same steps backwards.
+inline constexpr std::size_t kMaxVectorBytes = 64;
+
+/// Loads Lanes(d) row-major matrices (n x 9) as 9 entry vectors r[3 row + col].
 template <class D, class V>
-HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
-  const auto idx = StrideIndices(d, 9);
-  for (int k = 0; k < 9; ++k) hn::ScatterIndex(r[k], d, p + k, idx);
+HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
+  using T = hn::TFromD<D>;
+  const std::size_t N = hn::Lanes(d);
+  V x[3][3];  // x[block][c]
+  for (std::size_t b = 0; b < 3; ++b) hn::LoadInterleaved3(d, p + 3 * N * b, x[b][0], x[b][1], x[b][2]);
+  HWY_ALIGN T buf[3 * kMaxVectorBytes / sizeof(T)];
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t b = 0; b < 3; ++b) hn::Store(x[b][c], d, buf + N * b);
+    hn::LoadInterleaved3(d, buf, r[c], r[3 + c], r[6 + c]);
+  }
 }
 
-/// Loads entry k (row-major 0..8) of Lanes(d) matrices (n x 9).
-template <class D>
-HWY_INLINE hn::Vec<D> LoadEntry(D d, const hn::TFromD<D>* p, int k,
-                                hn::Vec<hn::RebindToSigned<D>> idx9) {
-  return hn::GatherIndex(d, p + k, idx9);
+/// Stores 9 entry vectors r[3 row + col] as Lanes(d) row-major matrices (n x 9).
+template <class D, class V>
+HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
+  using T = hn::TFromD<D>;
+  const std::size_t N = hn::Lanes(d);
+  HWY_ALIGN T buf[3][3 * kMaxVectorBytes / sizeof(T)];
+  for (int c = 0; c < 3; ++c) hn::StoreInterleaved3(r[c], r[3 + c], r[6 + c], d, buf[c]);
+  for (std::size_t b = 0; b < 3; ++b)
+    hn::StoreInterleaved3(hn::Load(d, buf[0] + N * b), hn::Load(d, buf[1] + N * b),
+                          hn::Load(d, buf[2] + N * b), d, p + 3 * N * b);
 }
 
 #endif  // GIMBAL_BATCH_SIMD
