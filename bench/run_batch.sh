@@ -4,7 +4,8 @@
 #   bash bench/run_batch.sh [BUILD_DIR] [REPETITIONS]
 # It configures and builds BUILD_DIR (default build-bench) with GIMBAL_BUILD_BENCH=ON if needed.
 # Each benchmark runs REPETITIONS times (default 5); the table shows the best repetition (the
-# one least disturbed by other processes) and, in the JSON file it leaves, every repetition.
+# one least disturbed by other processes), then the same on CPU time; the JSON file it leaves
+# in BUILD_DIR has every repetition.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build-bench}
@@ -21,7 +22,9 @@ json=$build/bench_batch.json
 import json, re, sys
 from collections import defaultdict
 doc = json.load(open(sys.argv[1]))
-best = defaultdict(float)   # (op, impl, dtype, threads) -> best rotations/s
+best = defaultdict(float)   # (op, impl, dtype, threads) -> best rotations/s (wall clock)
+cpu = defaultdict(float)    # the same on the calling thread's CPU time (1 thread only)
+scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 for b in doc["benchmarks"]:
     if b.get("run_type") != "iteration":
         continue
@@ -29,6 +32,8 @@ for b in doc["benchmarks"]:
     op, impl, dtype, thr = m.group(1), m.group(2), m.group(3), int(m.group(4) or 1)
     key = (op, impl, dtype, thr)
     best[key] = max(best[key], b["items_per_second"])
+    if thr == 1:
+        cpu[key] = max(cpu[key], 1e6 / (b["cpu_time"] * scale[b["time_unit"]]))
 ctx = doc["context"]
 print(f"host: {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
       f"load avg {ctx.get('load_avg')}, best of {doc['benchmarks'][0].get('repetitions', '?')} repetitions")
@@ -46,7 +51,16 @@ for op in ["MatrixToZYX", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]:
         pes = ", ".join(f"{p} {M(v).strip()}" for p, v in pe.items())
         bestpeer = max(pe.values())
         print(f"| {op} | {dt} | {M(b1)} | {M(b2)} | {M(sc)} | {pes} | {b1 / bestpeer:5.1f}x | {b1 / sc:5.1f}x | {b2 / b1:4.2f}x |")
-print("\nfloat / double, batch 1 thread:")
+print("\nOn CPU time (the thread's own time; less disturbed when other processes share the cores), 1 thread, M/s:\n")
+print("| operation | type | batch | gimbal scalar | Eigen peers | batch / best Eigen |")
+print("|---|---|---|---|---|---|")
+for op in ["MatrixToZYX", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]:
+    for dt in ["double", "float"]:
+        b1 = cpu[(op, "GimbalBatch", dt, 1)]; sc = cpu[(op, "GimbalScalar", dt, 1)]
+        pe = {p: cpu[(op, p, dt, 1)] for p in peers[op]}
+        pes = ", ".join(f"{p} {M(v).strip()}" for p, v in pe.items())
+        print(f"| {op} | {dt} | {M(b1)} | {M(sc)} | {pes} | {b1 / max(pe.values()):5.1f}x |")
+print("\nfloat / double, batch 1 thread (wall clock):")
 for op in ["MatrixToZYX", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]:
     print(f"  {op}: {best[(op, 'GimbalBatch', 'float', 1)] / best[(op, 'GimbalBatch', 'double', 1)]:4.2f}x")
 PY
