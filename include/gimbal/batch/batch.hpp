@@ -8,7 +8,11 @@
 //   angles      n x 3  (in the order of the convention's letters, radians)
 //   quaternions n x 4  (QuatOrder says wxyz or xyzw)
 // Output may alias input when its element is no larger than the input's (matrix -> euler,
-// matrix -> quat, quat -> euler): each block is read in full before it is written.
+// matrix -> quat, quat -> euler): each block is read in full before it is written, and
+// overlapping arrays run on one thread.
+// An element with a NaN or Inf among its inputs gets NaN in all its outputs (lock flag 0);
+// other elements are unaffected. Threads split the array on 64-element boundaries, so results
+// are bit-identical for every thread count. Continuity mode runs the scalar chain on one thread.
 
 #include <cstddef>
 #include <cstdint>
