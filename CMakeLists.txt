@@ -89,3 +89,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfig.cmake
 file(RELATIVE_PATH GIMBAL_PC_TO_PREFIX /x/${CMAKE_INSTALL_LIBDIR}/pkgconfig /x)
 configure_file(cmake/gimbal.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbal.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(GIMBAL_BUILD_BATCH)
+  configure_file(cmake/gimbal-batch.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gimbal-batch.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbal-batch.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

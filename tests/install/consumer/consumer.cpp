@@ -3,6 +3,9 @@
 #include <cstdio>
 
 #include "gimbal/gimbal.hpp"
+#ifdef GIMBAL_CONSUMER_BATCH
+#include "gimbal/batch/batch.hpp"
+#endif
 
 int main() {
   using namespace gimbal;
@@ -14,6 +17,14 @@ int main() {
   if (std::abs(s.angles.first - 0.3) > 1e-15 || std::abs(s.angles.second + 0.2) > 1e-15 ||
       std::abs(s.angles.third - 0.1) > 1e-15)
     return 2;
+#ifdef GIMBAL_CONSUMER_BATCH
+  double batch_angles[3];
+  gimbal::batch::matrix_to_euler(R.m.data(), 1, Convention::zyx_intrinsic(), batch_angles);
+  if (std::abs(batch_angles[0] - 0.3) > 1e-15 || std::abs(batch_angles[1] + 0.2) > 1e-15 ||
+      std::abs(batch_angles[2] - 0.1) > 1e-15)
+    return 3;
+  std::printf("batch(%s) ", gimbal::batch::active_target().c_str());
+#endif
   std::printf("ok %.17g %.17g %.17g\n", s.angles.first, s.angles.second, s.angles.third);
   return 0;
 }
