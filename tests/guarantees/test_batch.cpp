@@ -1,0 +1,140 @@
+// The batch API keeps the scalar policy element by element: for NaN, Inf, subnormal, huge,
+// non-orthogonal, reflected, zero and non-unit input, each batch output element is NaN where
+// the scalar one is, else within kBatchUlpBudget ulp of it, and a bad element does not change
+// its neighbours (docs/guarantees.md, "Batch"). Run on every SIMD target the CPU offers.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gimbal/batch/batch.hpp"
+#include "guarantees_common.hpp"
+
+namespace gimbal::test {
+namespace {
+
+template <class T>
+class GuaranteesBatch : public ::testing::Test {};
+TYPED_TEST_SUITE(GuaranteesBatch, ScalarTypes, ScalarName);
+
+template <class T>
+std::vector<Mat3<T>> special_matrices() {
+  std::mt19937_64 rng(test_seed());
+  std::vector<Mat3<T>> out;
+  for (std::size_t k = 0; k < 9; k += 4) {
+    out.push_back(identity_with(k, kNaN<T>));
+    out.push_back(identity_with(k, kInf<T>));
+    out.push_back(identity_with(k, -kInf<T>));
+  }
+  const T d = std::numeric_limits<T>::denorm_min() * T(3);
+  out.push_back(Mat3<T>::from_rows(1, -d, 0, d, 1, 0, 0, 0, 1));
+  out.push_back(T(2) * Mat3<T>::identity());
+  out.push_back(Mat3<T>::from_rows(-1, 0, 0, 0, 1, 0, 0, 0, 1));
+  out.push_back(Mat3<T>{});
+  out.push_back(Mat3<T>::from_rows(0, 0, 1, 0, 1, 0, -1, 0, 0));  // ZYX gimbal lock
+  for (int i = 0; i < 4; ++i) out.push_back(random_rotation<T>(rng));
+  return out;
+}
+
+template <class T>
+std::vector<std::array<T, 3>> special_angles() {
+  const T big = sizeof(T) >= 8 ? T(1e300) : T(1e38f);
+  const T d = std::numeric_limits<T>::denorm_min();
+  return {{kNaN<T>, T(0.1), T(0.2)}, {T(0.1), kInf<T>, T(0.2)}, {T(0.3), T(0.1), -kInf<T>},
+          {big, -big, big / T(3)},   {d, -d, d},                 {T(0.3), T(-0.2), T(1.1)},
+          {kPi<T>, -kPi<T>, T(0)}};
+}
+
+template <class T>
+std::vector<Quaternion<T>> special_quaternions() {
+  return {Quaternion<T>::from_wxyz(0, 0, 0, 0),       Quaternion<T>::from_wxyz(2, 0, 0, 0),
+          Quaternion<T>::from_wxyz(1, 1, 1, 1),       Quaternion<T>::from_wxyz(kNaN<T>, 0, 0, 1),
+          Quaternion<T>::from_wxyz(0, kInf<T>, 0, 0), Quaternion<T>::from_wxyz(T(0.6), 0, T(0.8), 0)};
+}
+
+template <class T>
+void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, const std::string& what) {
+  ASSERT_EQ(batch.size(), scalar.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    if (std::isnan(scalar[i])) {
+      EXPECT_TRUE(std::isnan(batch[i])) << what << " element " << i;
+    } else {
+      ASSERT_FALSE(std::isnan(batch[i])) << what << " element " << i;
+      EXPECT_LE(ulp_distance(batch[i], scalar[i]), batch::kBatchUlpBudget) << what << " element " << i;
+    }
+  }
+}
+
+template <class T>
+void run_all(const std::string& target) {
+  const auto mats = special_matrices<T>();
+  const std::size_t n = mats.size();
+  std::vector<T> flat(9 * n);
+  for (std::size_t i = 0; i < n; ++i) std::copy(mats[i].m.begin(), mats[i].m.end(), flat.begin() + 9 * i);
+
+  for (const Convention& c : all_conventions()) {
+    std::vector<T> got(3 * n), ref(3 * n);
+    std::vector<std::uint8_t> flags(n);
+    batch::EulerBatchOptions opt;
+    opt.lock_flags = flags.data();
+    batch::matrix_to_euler(flat.data(), n, c, got.data(), opt);
+    for (std::size_t i = 0; i < n; ++i) {
+      const EulerSolution<T> s = to_euler(mats[i], c);
+      ref[3 * i] = s.angles.first, ref[3 * i + 1] = s.angles.second, ref[3 * i + 2] = s.angles.third;
+      EXPECT_EQ(flags[i], s.gimbal_lock ? 1 : 0) << target << " " << c.name() << " element " << i;
+    }
+    expect_same(got, ref, target + " matrix_to_euler " + c.name());
+
+    const auto ang = special_angles<T>();
+    std::vector<T> a(3 * ang.size()), m(9 * ang.size()), mref(9 * ang.size());
+    std::vector<T> q(4 * ang.size()), qref(4 * ang.size());
+    for (std::size_t i = 0; i < ang.size(); ++i) {
+      std::copy(ang[i].begin(), ang[i].end(), a.begin() + 3 * i);
+      const EulerAngles<T> e{c, ang[i][0], ang[i][1], ang[i][2]};
+      const Mat3<T> M = to_matrix(e);
+      std::copy(M.m.begin(), M.m.end(), mref.begin() + 9 * i);
+      const auto w = to_quaternion(e).to_wxyz();
+      std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
+    }
+    batch::euler_to_matrix(a.data(), ang.size(), c, m.data());
+    expect_same(m, mref, target + " euler_to_matrix " + c.name());
+    batch::euler_to_quat(a.data(), ang.size(), c, batch::QuatOrder::wxyz, q.data());
+    expect_same(q, qref, target + " euler_to_quat " + c.name());
+  }
+
+  std::vector<T> q(4 * n), qref(4 * n);
+  batch::matrix_to_quat(flat.data(), n, batch::QuatOrder::wxyz, q.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto w = to_quaternion(mats[i]).to_wxyz();
+    std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
+  }
+  expect_same(q, qref, target + " matrix_to_quat");
+
+  const auto qs = special_quaternions<T>();
+  std::vector<T> qin(4 * qs.size()), m(9 * qs.size()), mref(9 * qs.size());
+  std::vector<T> e(3 * qs.size()), eref(3 * qs.size());
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    const auto w = qs[i].to_wxyz();
+    std::copy(w.begin(), w.end(), qin.begin() + 4 * i);
+    const Mat3<T> M = to_matrix(qs[i]);
+    std::copy(M.m.begin(), M.m.end(), mref.begin() + 9 * i);
+    const EulerSolution<T> s = to_euler(qs[i], Convention::zyx_intrinsic());
+    eref[3 * i] = s.angles.first, eref[3 * i + 1] = s.angles.second, eref[3 * i + 2] = s.angles.third;
+  }
+  batch::quat_to_matrix(qin.data(), qs.size(), batch::QuatOrder::wxyz, m.data());
+  expect_same(m, mref, target + " quat_to_matrix");
+  batch::quat_to_euler(qin.data(), qs.size(), batch::QuatOrder::wxyz, Convention::zyx_intrinsic(), e.data());
+  expect_same(e, eref, target + " quat_to_euler");
+}
+
+TYPED_TEST(GuaranteesBatch, SpecialInputsMatchScalar) {
+  using T = TypeParam;
+  for (const std::string& target : batch::available_targets()) {
+    ASSERT_TRUE(batch::force_target(target)) << target;
+    run_all<T>(target);
+  }
+  batch::force_target("");
+}
+
+}  // namespace
+}  // namespace gimbal::test
