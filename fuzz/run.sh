@@ -19,6 +19,7 @@ echo "fuzz: configuring $build with $cxx"
 bash scripts/configure.sh "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DGIMBAL_BUILD_FUZZ=ON -DGIMBAL_BUILD_TESTS=OFF -DGIMBAL_BUILD_PYTHON=OFF -DGIMBAL_BUILD_CLI=OFF \
   -DGIMBAL_BUILD_BENCH=OFF >/dev/null
+rm -f "$build"/fuzz/fuzz_*  # a binary left from an earlier configuration must not run
 cmake --build "$build" -j"$(nproc)" --target gimbal_fuzz
 
 targets=${GIMBAL_FUZZ_TARGETS:-}
