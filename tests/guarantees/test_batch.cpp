@@ -52,15 +52,25 @@ std::vector<Quaternion<T>> special_quaternions() {
           Quaternion<T>::from_wxyz(0, kInf<T>, 0, 0), Quaternion<T>::from_wxyz(T(0.6), 0, T(0.8), 0)};
 }
 
+// The batch rule (docs/batch.md): an element with a NaN or Inf among its inputs gets NaN in
+// every output; the scalar functions propagate NaN only into the entries that depend on it.
+// So: where the scalar element has any NaN, every batch value of that element is NaN; else
+// each value is within the ulp budget.
 template <class T>
-void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, const std::string& what) {
+void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, std::size_t width,
+                 const std::string& what) {
   ASSERT_EQ(batch.size(), scalar.size());
-  for (std::size_t i = 0; i < batch.size(); ++i) {
-    if (std::isnan(scalar[i])) {
-      EXPECT_TRUE(std::isnan(batch[i])) << what << " element " << i;
-    } else {
-      ASSERT_FALSE(std::isnan(batch[i])) << what << " element " << i;
-      EXPECT_LE(ulp_distance(batch[i], scalar[i]), batch::kBatchUlpBudget) << what << " element " << i;
+  for (std::size_t e = 0; e < batch.size() / width; ++e) {
+    bool scalar_nan = false;
+    for (std::size_t k = 0; k < width; ++k) scalar_nan |= std::isnan(scalar[e * width + k]);
+    for (std::size_t k = 0; k < width; ++k) {
+      const std::size_t i = e * width + k;
+      if (scalar_nan) {
+        EXPECT_TRUE(std::isnan(batch[i])) << what << " element " << e << " value " << k;
+      } else {
+        ASSERT_FALSE(std::isnan(batch[i])) << what << " element " << e << " value " << k;
+        EXPECT_LE(ulp_distance(batch[i], scalar[i]), batch::kBatchUlpBudget) << what << " element " << e;
+      }
     }
   }
 }
@@ -83,7 +93,7 @@ void run_all(const std::string& target) {
       ref[3 * i] = s.angles.first, ref[3 * i + 1] = s.angles.second, ref[3 * i + 2] = s.angles.third;
       EXPECT_EQ(flags[i], s.gimbal_lock ? 1 : 0) << target << " " << c.name() << " element " << i;
     }
-    expect_same(got, ref, target + " matrix_to_euler " + c.name());
+    expect_same(got, ref, 3, target + " matrix_to_euler " + c.name());
 
     const auto ang = special_angles<T>();
     std::vector<T> a(3 * ang.size()), m(9 * ang.size()), mref(9 * ang.size());
@@ -97,9 +107,9 @@ void run_all(const std::string& target) {
       std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
     }
     batch::euler_to_matrix(a.data(), ang.size(), c, m.data());
-    expect_same(m, mref, target + " euler_to_matrix " + c.name());
+    expect_same(m, mref, 9, target + " euler_to_matrix " + c.name());
     batch::euler_to_quat(a.data(), ang.size(), c, batch::QuatOrder::wxyz, q.data());
-    expect_same(q, qref, target + " euler_to_quat " + c.name());
+    expect_same(q, qref, 4, target + " euler_to_quat " + c.name());
   }
 
   std::vector<T> q(4 * n), qref(4 * n);
@@ -108,7 +118,7 @@ void run_all(const std::string& target) {
     const auto w = to_quaternion(mats[i]).to_wxyz();
     std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
   }
-  expect_same(q, qref, target + " matrix_to_quat");
+  expect_same(q, qref, 4, target + " matrix_to_quat");
 
   const auto qs = special_quaternions<T>();
   std::vector<T> qin(4 * qs.size()), m(9 * qs.size()), mref(9 * qs.size());
@@ -122,9 +132,9 @@ void run_all(const std::string& target) {
     eref[3 * i] = s.angles.first, eref[3 * i + 1] = s.angles.second, eref[3 * i + 2] = s.angles.third;
   }
   batch::quat_to_matrix(qin.data(), qs.size(), batch::QuatOrder::wxyz, m.data());
-  expect_same(m, mref, target + " quat_to_matrix");
+  expect_same(m, mref, 9, target + " quat_to_matrix");
   batch::quat_to_euler(qin.data(), qs.size(), batch::QuatOrder::wxyz, Convention::zyx_intrinsic(), e.data());
-  expect_same(e, eref, target + " quat_to_euler");
+  expect_same(e, eref, 3, target + " quat_to_euler");
 }
 
 TYPED_TEST(GuaranteesBatch, SpecialInputsMatchScalar) {

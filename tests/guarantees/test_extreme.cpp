@@ -74,7 +74,7 @@ TYPED_TEST(GuaranteesSubnormal, MatrixToEulerAndQuaternion) {
 // Rotation vector -> quaternion with a subnormal norm: the series keeps it exact, (1, r/2).
 // Quaternion -> rotation vector: |v|^2 underflows below sqrt(min) (1.5e-154 double, 1.1e-19
 // float) and the result is the zero vector, an absolute error below 2 sqrt(min); exact with
-// fix F3 (DISABLED_ToRotvecIsExact).
+// fix F3 (ToRotvecIsExact).
 TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
   using T = TypeParam;
   const T floor = T(2) * std::sqrt(std::numeric_limits<T>::min());
@@ -90,7 +90,7 @@ TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
   EXPECT_LE(std::abs(to_rotvec(Quaternion<T>::from_wxyz(T(1), tiny, T(0), T(0)))[0] - T(2) * tiny), floor);
 }
 
-TYPED_TEST(GuaranteesSubnormal, DISABLED_ToRotvecIsExact) {
+TYPED_TEST(GuaranteesSubnormal, ToRotvecIsExact) {
   using T = TypeParam;
   for (T d : subnormals<T>())
     EXPECT_EQ(to_rotvec(Quaternion<T>::from_wxyz(T(1), T(0), d, T(0)))[1], T(2) * d);
@@ -187,7 +187,7 @@ TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
   EXPECT_TRUE(nan_count(q) == 4 || strict_quat_distance(q, ref) <= 4 * kEps<T>);
 }
 
-TYPED_TEST(GuaranteesHugeAngle, DISABLED_RotvecAnyFiniteNorm) {
+TYPED_TEST(GuaranteesHugeAngle, RotvecAnyFiniteNorm) {
   using T = TypeParam;
   for (T t : huge_angles<T>()) {
     const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{T(0), T(0), t}});
@@ -230,7 +230,7 @@ TYPED_TEST(GuaranteesWrap, ModerateAnglesAreConsistent) {
 }
 
 // Enable with fix F4: wrap_angle(x) is the same angle as x to a few eps for every finite x.
-TYPED_TEST(GuaranteesWrap, DISABLED_HugeAnglesAreConsistent) {
+TYPED_TEST(GuaranteesWrap, HugeAnglesAreConsistent) {
   using T = TypeParam;
   for (T x : huge_angles<T>()) {
     const T w = wrap_angle(x);
@@ -323,7 +323,7 @@ TYPED_TEST(GuaranteesAxis, AxisIsNormalised) {
 // Enable with fix F3: axes of any non-zero finite norm (subnormal, near max) are normalised.
 // Today a subnormal axis gives inf/NaN and a norm above sqrt(max) gives a finite non-unit
 // quaternion (w = cos(angle/2), x = y = z = 0).
-TYPED_TEST(GuaranteesAxis, DISABLED_AnyFiniteAxisIsNormalised) {
+TYPED_TEST(GuaranteesAxis, AnyFiniteAxisIsNormalised) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;
   const Quaternion<T> ref = to_quaternion(AxisAngle<T>{{{T(0.6), T(0), T(0.8)}}, T(1.25)});

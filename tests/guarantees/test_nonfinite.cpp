@@ -50,7 +50,7 @@ TYPED_TEST(GuaranteesNaN, IsRotationReportsNonFinite) {
 // with a NaN in an entry the method never reads, the angles are finite (for example a NaN
 // r11 in XYZ is never read: the identity with it gives 0, 0, 0). Enable when the fix proposed in docs/guarantees.md ("Open fixes", F1)
 // lands: every angle NaN for a NaN in any entry, all 24 conventions, both solutions.
-TYPED_TEST(GuaranteesNaN, DISABLED_ToEulerPropagatesEveryEntry) {
+TYPED_TEST(GuaranteesNaN, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (const Convention& c : all_conventions()) {
@@ -154,7 +154,7 @@ TYPED_TEST(GuaranteesInf, MatrixToQuaternionHasNaN) {
 }
 
 // Enable with fix F2: every component NaN for any non-finite entry.
-TYPED_TEST(GuaranteesInf, DISABLED_MatrixToQuaternionAllNaN) {
+TYPED_TEST(GuaranteesInf, MatrixToQuaternionAllNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (T v : {kInf<T>, -kInf<T>}) EXPECT_EQ(nan_count(to_quaternion(identity_with(k, v))), 4) << k;
@@ -162,7 +162,7 @@ TYPED_TEST(GuaranteesInf, DISABLED_MatrixToQuaternionAllNaN) {
 
 // Enable with fix F1: an infinite entry gives NaN angles (today most conventions return
 // finite angles for an infinite entry, e.g. atan2(inf, inf) = pi/4).
-TYPED_TEST(GuaranteesInf, DISABLED_ToEulerPropagatesEveryEntry) {
+TYPED_TEST(GuaranteesInf, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (const Convention& c : all_conventions()) {

@@ -2,6 +2,7 @@
 // Axis-angle and rotation vector <-> quaternion and matrix.
 
 #include <cmath>
+#include <limits>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/core/quaternion.hpp"
@@ -36,13 +37,30 @@ template <class T>
   return std::sin(t / T(2)) / t;
 }
 
+/// |v| without spurious underflow or overflow: norm() squares the components, which loses a
+/// vector shorter than sqrt(min) (1.5e-154 double) and overflows above sqrt(max) (1.3e154).
+/// Outside that range, scale by the largest component first. (Not std::hypot(x, y, z):
+/// libstdc++ 12 returns 0 for hypot(0, NaN, 0).)
+template <class T>
+[[nodiscard]] inline T scaled_norm(const Vec3<T>& v) noexcept {
+  const T n = norm(v);
+  // n >= 2 sqrt(min): underflow cost the squares less than eps/2 of n^2; n finite: no overflow.
+  // NaN falls through both tests and is returned.
+  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max())) return n;
+  const T s = std::fmax(std::abs(v[0]), std::fmax(std::abs(v[1]), std::abs(v[2])));
+  if (s == T(0) || s > std::numeric_limits<T>::max()) return s;  // zero vector, or an infinite component
+  return s * norm(Vec3<T>{{v[0] / s, v[1] / s, v[2] / s}});
+}
+
 }  // namespace detail
 
-/// The unit quaternion of `aa`, canonical sign. The axis is normalised here; a zero axis
-/// is a precondition violation and gives NaN components (never a silent identity).
+/// The unit quaternion of `aa`, canonical sign. The axis, of any non-zero finite length, is
+/// normalised here; a zero axis is a precondition violation and gives NaN x, y, z (never a
+/// silent identity).
 template <class T>
 [[nodiscard]] inline Quaternion<T> to_quaternion(const AxisAngle<T>& aa) noexcept {
-  const Vec3<T> u = (T(1) / norm(aa.axis)) * aa.axis;
+  const T n = detail::scaled_norm(aa.axis);
+  const Vec3<T> u{{aa.axis[0] / n, aa.axis[1] / n, aa.axis[2] / n}};
   const T s = std::sin(aa.angle / T(2));
   return Quaternion<T>::from_wxyz(std::cos(aa.angle / T(2)), s * u[0], s * u[1], s * u[2]).canonical();
 }
@@ -54,7 +72,7 @@ template <class T>
 [[nodiscard]] inline AxisAngle<T> to_axis_angle(const Quaternion<T>& q) noexcept {
   const Quaternion<T> c = q.canonical();
   const Vec3<T> v = c.vec();
-  const T n = norm(v);
+  const T n = detail::scaled_norm(v);
   if (n == T(0)) return {};
   return {(T(1) / n) * v, T(2) * std::atan2(n, c.w())};
 }
@@ -75,7 +93,7 @@ template <class T>
 /// zero through a series for sin(t/2)/t; the zero vector is the identity.
 template <class T>
 [[nodiscard]] inline Quaternion<T> rotvec_to_quaternion(const Vec3<T>& r) noexcept {
-  const T t = norm(r);
+  const T t = detail::scaled_norm(r);
   const T k = detail::half_sinc(t);
   return Quaternion<T>::from_wxyz(std::cos(t / T(2)), k * r[0], k * r[1], k * r[2]).canonical();
 }
@@ -85,7 +103,7 @@ template <class T>
 [[nodiscard]] inline Vec3<T> to_rotvec(const Quaternion<T>& q) noexcept {
   const Quaternion<T> c = q.canonical();
   const Vec3<T> v = c.vec();
-  const T n = norm(v);
+  const T n = detail::scaled_norm(v);
   if (n == T(0)) return {};
   const T angle = T(2) * std::atan2(n, c.w());
   return (angle / n) * v;

@@ -12,7 +12,8 @@
 namespace gimbal {
 
 /// The rotation matrix of the unit quaternion q (Hamilton; v -> q v q*).
-/// Precondition: |q| = 1 to rounding; a non-unit q gives a scaled, non-orthogonal matrix.
+/// Precondition: |q| = 1 to rounding. A non-unit q = s u gives (1 - s^2) I + s^2 R(u), not a
+/// rotation; the zero quaternion gives exactly the identity (docs/guarantees.md).
 template <class T>
 [[nodiscard]] constexpr Mat3<T> to_matrix(const Quaternion<T>& q) noexcept {
   const T w = q.w(), x = q.x(), y = q.y(), z = q.z();
@@ -55,9 +56,13 @@ struct ShepperdPrecision<double> {
 /// (detail::ShepperdPrecision) and normalised there, so the result is a unit quaternion
 /// within rounding even for a matrix a few ulp off orthogonal, and R -> q -> R is within
 /// 1e-15 (double) in Frobenius norm. Precondition: R is a rotation to rounding; for other
-/// matrices use nearest_rotation first (rotation_check.hpp).
+/// matrices use nearest_rotation first (rotation_check.hpp). A NaN or infinite entry gives
+/// four NaNs.
 template <class T>
 [[nodiscard]] inline Quaternion<T> to_quaternion(const Mat3<T>& Rin) noexcept {
+  T poison = T(0);  // NaN when an entry is NaN or +-Inf: then every component is NaN
+  for (T v : Rin.m) poison += T(0) * v;
+  if (poison != T(0)) return Quaternion<T>::from_wxyz(poison, poison, poison, poison);
   using W = typename detail::ShepperdPrecision<T>::type;
   Mat3<W> R;
   for (std::size_t k = 0; k < 9; ++k) R.m[k] = static_cast<W>(Rin.m[k]);

@@ -29,11 +29,16 @@ template <class T>
 }
 
 /// Wraps an angle in radians into (-pi, pi]. Exact for inputs already in [-pi, pi]
-/// (only -pi moves, to +pi); otherwise uses std::remainder, which is exact too, so the
-/// result differs from the true wrapped angle only by how 2*pi itself rounds.
+/// (only -pi moves, to +pi). Up to 4 pi, std::remainder by the rounded 2 pi (exact, so the
+/// error is how 2 pi rounds: at most 2 * 2.4e-16 double); beyond, atan2(sin x, cos x), whose
+/// sin and cos reduce the argument exactly (a remainder by the rounded 2 pi would be off by
+/// |x| / (2 pi) * 2.4e-16: order 1 at 1e16). The same angle as std::sin/std::cos see, to a
+/// few ulp, for every finite x; NaN for NaN and +-Inf.
 template <class T>
 [[nodiscard]] inline T wrap_angle(T radians) noexcept {
-  if (radians > kPi<T> || radians < -kPi<T>) radians = std::remainder(radians, kTwoPi<T>);
+  if (radians > kPi<T> || radians < -kPi<T>)
+    radians = std::abs(radians) <= T(4) * kPi<T> ? std::remainder(radians, kTwoPi<T>)
+                                                 : std::atan2(std::sin(radians), std::cos(radians));
   return radians == -kPi<T> ? kPi<T> : radians;
 }
 

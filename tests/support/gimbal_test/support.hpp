@@ -121,6 +121,8 @@ T angle_distance(T a, T b) {
 template <class T>
 T quat_distance(const Quaternion<T>& p, const Quaternion<T>& q) {
   const auto a = p.to_wxyz(), b = q.to_wxyz();
+  for (int i = 0; i < 4; ++i)  // std::fmax drops NaN: a NaN quaternion must never match
+    if (std::isnan(a[i]) || std::isnan(b[i])) return std::numeric_limits<T>::quiet_NaN();
   T dm = 0, dp = 0;
   for (int i = 0; i < 4; ++i) {
     dm = std::fmax(dm, std::abs(a[i] - b[i]));
