@@ -1,0 +1,15 @@
+# The gimbal command-line tool (docs/cli.md).
+find_package(CLI11 CONFIG REQUIRED)
+
+# The row parser on its own, so the fuzz target can link it (fuzz/ links gimbal_cli_rows).
+add_library(gimbal_cli_rows STATIC row_parser.cpp)
+target_include_directories(gimbal_cli_rows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(gimbal_cli_rows PUBLIC cxx_std_17)
+set_target_properties(gimbal_cli_rows PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gimbal_set_warnings(gimbal_cli_rows)
+
+add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp rep.cpp format.cpp line_reader.cpp)
+set_target_properties(gimbal_cli PROPERTIES OUTPUT_NAME gimbal)
+target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_rows CLI11::CLI11)
+gimbal_set_warnings(gimbal_cli)
+install(TARGETS gimbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

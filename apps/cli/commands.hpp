@@ -1,0 +1,52 @@
+#pragma once
+// The four subcommands. Each returns the process exit status (docs/cli.md, "Exit status").
+
+#include <string>
+#include <vector>
+
+#include "rep.hpp"
+
+namespace gimbal::cli {
+
+/// Exit statuses.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;   ///< unreadable or rejected input, unknown REP
+inline constexpr int kExitUsage = 2;      ///< malformed command line
+inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed input, not a rotation
+
+enum class Format { text, csv, json };
+
+struct ConvertArgs {
+  std::string from, to;  ///< `to` empty: every representation
+  bool degrees = false;
+  bool format_given = false;
+  Format format = Format::text;
+  std::vector<std::string> values;  ///< empty: rows from standard input
+  InputOptions input;
+  EulerOutputOptions euler;
+  bool skip_errors = false;  ///< --on-error skip
+  int digits = 0;            ///< text output significant digits; 0 = shortest round-trip
+};
+
+struct CheckArgs {
+  double tolerance = kRotationTolerance<double>;
+  Format format = Format::text;
+  std::vector<std::string> values;
+  int digits = 0;
+};
+
+int run_convert(const ConvertArgs& args);
+int run_check(const CheckArgs& args);
+int run_conventions();
+int run_demo();
+
+/// Joins command-line VALUES into one row for parse_row and maps a column of that row back to
+/// the argument it came from: "value 3 ("abc")" or "value 2 ("1,x"), column 3".
+struct JoinedValues {
+  std::string row;
+  std::vector<std::size_t> starts;  ///< offset of each argument in `row`
+  [[nodiscard]] std::string where(std::size_t column, const std::vector<std::string>& values) const;
+};
+[[nodiscard]] JoinedValues join_values(const std::vector<std::string>& values);
+
+}  // namespace gimbal::cli
