@@ -58,7 +58,7 @@ bool report(std::string& s, const double* v, const CheckArgs& a, std::size_t row
     return false;
   }
   s += "\n  max |M^T M - I| = " + format_double(check.orthogonality_error, 3) + " (tolerance " +
-       format_double(a.tolerance, 3) + "), det M = " + format_double(check.determinant, d ? d : 17) + "\n";
+       format_double(a.tolerance, 3) + "), det M = " + format_double(check.determinant, d) + "\n";
   s += "  nearest rotation (Frobenius distance " + format_double(distance, 3) + "):\n";
   for (int i = 0; i < 3; ++i) {
     s += "   ";

@@ -16,6 +16,11 @@ inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed inp
 
 enum class Format { text, csv, json };
 
+/// Significant digits of the text written for people: 15 hide the last-bit noise of a
+/// computed value (29.999999999999996 reads 30) and stay within 1e-15 relative of it; csv
+/// and json always write the shortest form that reads back as the same double.
+inline constexpr int kTextDigits = 15;
+
 struct ConvertArgs {
   std::string from, to;  ///< `to` empty: every representation
   bool degrees = false;
@@ -25,14 +30,14 @@ struct ConvertArgs {
   InputOptions input;
   EulerOutputOptions euler;
   bool skip_errors = false;  ///< --on-error skip
-  int digits = 0;            ///< text output significant digits; 0 = shortest round-trip
+  int digits = kTextDigits;  ///< significant digits of text output for one rotation
 };
 
 struct CheckArgs {
   double tolerance = kRotationTolerance<double>;
   Format format = Format::text;
   std::vector<std::string> values;
-  int digits = 0;
+  int digits = kTextDigits;
 };
 
 int run_convert(const ConvertArgs& args);

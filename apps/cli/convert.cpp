@@ -252,7 +252,7 @@ void text_section(std::string& s, const Rep& rep, Rotation& rotation, const Conv
       return;
     case RepKind::axisangle:
       output_values(rep, rotation, a.degrees, a.euler, v);
-      s += "Axis-angle (unit axis x y z, angle in " + std::string(unit_word) + ", angle in [0, 180 deg]):  axis " +
+      s += "Axis-angle (unit axis x y z, angle in " + std::string(unit_word) + (a.degrees ? ", in [0, 180]" : ", in [0, pi]") + "):  axis " +
            list(v, 3, d) + "  angle " + format_double(v[3], d) + "\n";
       return;
     case RepKind::rotvec:

@@ -2,7 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -25,15 +28,47 @@ const char* const kConvertExamples =
     "# comments skipped; one output row per input row (csv by default, --to needed unless json).\n"
     "Exit status: 0 ok, 1 bad input (message names row, column and problem), 2 usage error.\n";
 
-/// CLI11 reads "-.5" as an option name; "-0.5" is the same number and reads as a value.
+/// Whether `a` is a number as the row parser reads it (NaN and infinity included, so that
+/// they reach the parser and get its message).
+bool is_number(const std::string& a) {
+  double v = 0;
+  const char* first = a.data() + (a.size() > 1 && a[0] == '+' ? 1 : 0);
+  const auto r = std::from_chars(first, a.data() + a.size(), v);
+  return r.ptr == a.data() + a.size() &&
+         (r.ec == std::errc() || r.ec == std::errc::result_out_of_range);
+}
+
+/// CLI11 reads "-.5", "-inf" or "-nan" as option names. So every argument after the command
+/// name that is not an option or an option's value (numbers, and words such as "x" that the
+/// row parser will reject with a message) is moved, in order, behind a "--", where CLI11 takes
+/// everything as VALUES. Values keep their relative order; options their positions.
 std::vector<std::string> normalise_arguments(int argc, char** argv) {
-  std::vector<std::string> args;
+  static const char* const kTakesValue[] = {"--from", "--to", "--format", "--on-error", "--tol",
+                                            "--lock-split", "--digits"};
+  std::vector<std::string> kept, values;
+  bool have_command = false;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a.size() > 2 && a[0] == '-' && a[1] == '.' && a[2] >= '0' && a[2] <= '9') a.insert(1, "0");
-    args.push_back(a);
+    const std::string a = argv[i];
+    if (a == "--") {
+      values.insert(values.end(), argv + i + 1, argv + argc);
+      break;
+    }
+    const bool takes_value = std::find(std::begin(kTakesValue), std::end(kTakesValue), a) != std::end(kTakesValue);
+    if (takes_value && i + 1 < argc) {
+      kept.push_back(a);
+      kept.push_back(argv[++i]);
+    } else if (is_number(a) || (have_command && !a.empty() && a[0] != '-')) {
+      values.push_back(a);
+    } else {
+      if (!a.empty() && a[0] != '-') have_command = true;
+      kept.push_back(a);
+    }
   }
-  return args;
+  if (!values.empty()) {
+    kept.push_back("--");
+    kept.insert(kept.end(), values.begin(), values.end());
+  }
+  return kept;
 }
 
 }  // namespace
@@ -76,7 +111,9 @@ int main(int argc, char** argv) {
   convert->add_flag("--alternate", c.euler.alternate,
                     "csv/text stream output of Euler angles: the second solution instead of the first");
   convert->add_option("--digits", c.digits,
-                      "Significant digits of text output (default: shortest form that reads back exactly)")
+                      "Significant digits of text output for one rotation (csv and json always write\n"
+                      "the shortest form that reads back as the same double)")
+      ->capture_default_str()
       ->check(CLI::Range(1, 17));
   convert->add_option("VALUES", c.values, "Numbers of one rotation; none: read rows from stdin");
   convert->footer("\n" + rep_help() + "\n" + kConvertExamples);
@@ -88,7 +125,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   check->add_option("--format", check_format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
-  check->add_option("--digits", k.digits, "Significant digits of text output")->check(CLI::Range(1, 17));
+  check->add_option("--digits", k.digits, "Significant digits of text output")->capture_default_str()->check(CLI::Range(1, 17));
   check->add_option("VALUES", k.values, "r11 r12 r13 r21 r22 r23 r31 r32 r33; none: rows from stdin");
   check->footer(
       "\nExamples:\n  gimbal check 1 0 0 0 1 0 0 0 -1\n  gimbal check --tol 1e-6 < matrices.txt\n"
