@@ -52,7 +52,9 @@ bool report(std::string& s, const double* v, const CheckArgs& a, std::size_t row
   }
   const int d = a.digits;
   if (row) s += "row " + std::to_string(row) + ": ";
-  s += check ? "a rotation" : std::string("NOT a rotation: ") + check.reason();
+  s += check ? std::string("a rotation")
+             : std::string("NOT a rotation: ") +
+                   (check.defect == RotationDefect::reflection ? "a reflection (determinant -1)" : check.reason());
   if (!finite) {
     s += "\n";
     return false;

@@ -58,7 +58,7 @@ void matrix(std::string& s, const char* name, const Mat3d& R) {
     s += "     [";
     for (int j = 0; j < 3; ++j) {
       const std::string c = num(R(i, j));
-      s += std::string(15 - c.size(), ' ') + c;
+      s += std::string(c.size() < 16 ? 16 - c.size() : 1, ' ') + c;
     }
     s += " ]\n";
   }
