@@ -7,10 +7,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 
-#if __has_include("gimbal/ops/small_angle.hpp")
 #include "gimbal/ops/small_angle.hpp"
-#define GIMBAL_CLI_HAVE_SMALL_ANGLE 1
-#endif
 
 namespace gimbal::cli {
 
@@ -134,24 +131,20 @@ int run_demo() {
   // 5. Small angles.
   const EulerAnglesd small{zyx, 0.02, -0.01, 0.03};
   const Mat3d exact = to_matrix(small);
-#ifdef GIMBAL_CLI_HAVE_SMALL_ANGLE
   const Mat3d first = small_angle_matrix_first_order(small);
   const Mat3d second = small_angle_matrix_second_order(small);
-#else
-  const double p = small.first, t = small.second, f = small.third;  // psi, theta, phi
-  const Mat3d first = Mat3d::from_rows(1, -p, t, p, 1, -f, -t, f, 1);
-  const Mat3d second = Mat3d::from_rows(1, f * t - p, t + f * p, p, 1 + f * t * p, t * p - f, -t, f, 1);
-#endif
   s += "5. Small angles (seed section 4, erratum E2): psi = 0.02, theta = -0.01, phi = 0.03 rad.\n"
        "   cos a ~ 1 and sin a ~ a turn R_ZYX into simpler forms; each has an error of order a^2.\n";
   matrix(s, "R_exact", exact);
   s += "   First order, I + [phi theta psi]x = [[1, -psi, theta], [psi, 1, -phi], [-theta, phi, 1]]\n"
        "   (the same for XYZ and every other order):\n";
   matrix(s, "R_first", first);
-  s += "   first-order error |R_first - R_exact| = " + num(frobenius_distance(first, exact)) + "\n"
+  s += "   first-order error |R_first - R_exact| = " + num(small_angle_error(small, 1)) +
+       "  (a-priori bound " + format_double(small_angle_error_bound(small, 1), 3) + ")\n"
        "   Second order (products of angles kept; erratum E2 swaps the seed's phi and psi):\n";
   matrix(s, "R_second", second);
-  s += "   second-order error |R_second - R_exact| = " + num(frobenius_distance(second, exact)) + "\n\n"
+  s += "   second-order error |R_second - R_exact| = " + num(small_angle_error(small, 2)) +
+       "  (a-priori bound " + format_double(small_angle_error_bound(small, 2), 3) + ")\n\n"
        "More: gimbal conventions (all 24 conventions), gimbal convert --help, docs/cli.md.\n";
   std::fwrite(s.data(), 1, s.size(), stdout);
   return kExitOk;
