@@ -1,11 +1,21 @@
 # Tests of the gimbal command-line tool. test_cli runs the real binary (path compiled in) and
 # compares what it prints with gimbal's scalar functions and with independent formulas;
-# test_cli_rows tests the row parser on its own.
+# test_cli_degrees repeats every REP-to-REP pair in degrees (label slow: the sanitizer pass
+# skips it); test_cli_rows tests the row parser on its own.
 if(TARGET gimbal_cli)
-  gimbal_add_test(test_cli SOURCES test_cli.cpp test_cli_errors.cpp test_cli_commands.cpp)
-  target_compile_definitions(test_cli PRIVATE GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>"
-                                              GIMBAL_PYTHON3="/usr/bin/python3")
+  set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="/usr/bin/python3")
+
+  gimbal_add_test(test_cli SOURCES test_cli.cpp test_cli_convert_all.cpp test_cli_errors.cpp
+                  test_cli_commands.cpp)
+  target_compile_definitions(test_cli PRIVATE ${_cli_defs})
   add_dependencies(test_cli gimbal_cli)
+
+  add_executable(test_cli_degrees test_cli_convert_all.cpp)
+  target_link_libraries(test_cli_degrees PRIVATE gimbal_test_support)
+  target_compile_definitions(test_cli_degrees PRIVATE ${_cli_defs} GIMBAL_CLI_ALL_DEGREES)
+  gimbal_set_warnings(test_cli_degrees)
+  add_dependencies(test_cli_degrees gimbal_cli)
+  gtest_discover_tests(test_cli_degrees DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
   gimbal_add_test(test_cli_rows SOURCES test_row_parser.cpp LIBS gimbal_cli_rows)
 endif()

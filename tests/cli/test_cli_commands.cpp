@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 
 #include "cli_model.hpp"
@@ -121,50 +120,59 @@ TEST(Check, StreamAndJson) {
 
 // ---- conventions --------------------------------------------------------------------------
 
-/// The matrix the listing's formula "R = Rz(a1) Ry(a2) Rx(a3)" means, built here from
-/// elementary rotations for the given angles.
-Mat3d formula_matrix(const std::string& formula, const double a[3]) {
-  const std::regex factor(R"(R([xyz])\(a([123])\))");
-  Mat3d M = Mat3d::identity();
-  for (auto it = std::sregex_iterator(formula.begin(), formula.end(), factor); it != std::sregex_iterator(); ++it) {
-    const char axis = (*it)[1].str()[0];
-    const double t = a[(*it)[2].str()[0] - '1'];
-    M = M * (axis == 'x' ? Rx(t) : axis == 'y' ? Ry(t) : Rz(t));
+/// The matrix of the factors "Rz(a1)" "Ry(a2)" "Rx(a3)" (in product order), built here from
+/// elementary rotations for the given angles; false if a factor is malformed.
+bool formula_matrix(const std::vector<std::string>& factors, const double a[3], Mat3d& M) {
+  M = Mat3d::identity();
+  for (const std::string& f : factors) {
+    if (f.size() != 6 || f[0] != 'R' || f.substr(2, 2) != "(a" || f[5] != ')' || f[4] < '1' || f[4] > '3') return false;
+    const double t = a[f[4] - '1'];
+    M = M * (f[1] == 'x' ? Rx(t) : f[1] == 'y' ? Ry(t) : f[1] == 'z' ? Rz(t) : Mat3d{});
   }
-  return M;
+  return true;
 }
 
+// (std::regex is avoided here: GCC 12 warns inside <regex> under the sanitizer build.)
 TEST(Conventions, ListsAll24AndThePresets) {
   const CliResult r = run_cli({"conventions"});
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::regex row(R"(^([XYZxyz]{3})\s+(intrinsic|extrinsic)\s+(Tait-Bryan|proper Euler)\s+(R = R[xyz]\(a\d\) R[xyz]\(a\d\) R[xyz]\(a\d\))\s+([rs][xyz]{3})$)");
   std::set<std::string> names;
   const double angles[3] = {0.3, -1.1, 2.0};
   for (const auto& line : lines(r.out)) {
-    std::smatch m;
-    if (!std::regex_match(line, m, row)) continue;
-    const std::string name = m[1];
+    std::stringstream words(line);
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    // name frame kind(1 or 2 words) R = f1 f2 f3 transforms3d
+    if (w.size() < 9 || (w[1] != "intrinsic" && w[1] != "extrinsic")) continue;
+    const bool two_word_kind = w[2] == "proper";
+    ASSERT_EQ(w.size(), two_word_kind ? 10u : 9u) << line;
+    const std::string name = w[0], kind = two_word_kind ? w[2] + " " + w[3] : w[2];
+    const std::size_t f0 = two_word_kind ? 6 : 5;
+    ASSERT_EQ(w[f0 - 2] + w[f0 - 1], "R=") << line;
+    const std::vector<std::string> factors(w.begin() + static_cast<long>(f0), w.begin() + static_cast<long>(f0) + 3);
+    const std::string t3d_listed = w.back();
+    ASSERT_EQ(name.size(), 3u) << line;
     names.insert(name);
     const bool intrinsic = std::isupper(static_cast<unsigned char>(name[0]));
-    EXPECT_EQ(m[2].str(), intrinsic ? "intrinsic" : "extrinsic") << line;
-    EXPECT_EQ(m[3].str(), name[0] == name[2] ? "proper Euler" : "Tait-Bryan") << line;
+    EXPECT_EQ(w[1], intrinsic ? "intrinsic" : "extrinsic") << line;
+    EXPECT_EQ(kind, name[0] == name[2] ? "proper Euler" : "Tait-Bryan") << line;
     // transforms3d: r (rotating) for intrinsic, s (static) for extrinsic, letters in order
     std::string t3d = intrinsic ? "r" : "s";
     for (char c : name) t3d += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    EXPECT_EQ(m[5].str(), t3d) << line;
+    EXPECT_EQ(t3d_listed, t3d) << line;
     // the formula: intrinsic a1 a2 a3 multiply in order, extrinsic in reverse (docs/conventions.md)
-    std::string want = "R = ";
     for (int i = 0; i < 3; ++i) {
       const int k = intrinsic ? i : 2 - i;
-      want += std::string(i ? " " : "") + "R" + static_cast<char>(std::tolower(static_cast<unsigned char>(name[k]))) +
-              "(a" + std::to_string(k + 1) + ")";
+      const std::string want = std::string("R") + static_cast<char>(std::tolower(static_cast<unsigned char>(name[k]))) +
+                               "(a" + std::to_string(k + 1) + ")";
+      EXPECT_EQ(factors[static_cast<std::size_t>(i)], want) << line;
     }
-    EXPECT_EQ(m[4].str(), want) << line;
     const auto conv = Convention::parse(name);
     ASSERT_TRUE(conv) << name;
     EXPECT_EQ(*Convention::parse(t3d), *conv);
-    EXPECT_SAME_MATRIX(formula_matrix(m[4], angles), to_matrix(EulerAnglesd{*conv, angles[0], angles[1], angles[2]}), 1e-15)
-        << line;
+    Mat3d M;
+    ASSERT_TRUE(formula_matrix(factors, angles, M)) << line;
+    EXPECT_SAME_MATRIX(M, to_matrix(EulerAnglesd{*conv, angles[0], angles[1], angles[2]}), 1e-15) << line;
   }
   EXPECT_EQ(names.size(), 24u) << r.out;
   std::set<std::string> library;
