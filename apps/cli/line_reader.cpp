@@ -9,6 +9,11 @@
 
 namespace gimbal::cli {
 
+LineReader::LineReader(int fd, Output& out) noexcept : fd_(fd), out_(out) {
+  if (::isatty(fd))
+    std::fputs("gimbal: reading rows from the terminal, one rotation per line (Ctrl-D ends)\n", stderr);
+}
+
 bool LineReader::fill() {
   if (eof_) return false;
   if (begin_ > 0) {

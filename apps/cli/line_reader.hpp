@@ -18,7 +18,8 @@ class LineReader {
   /// Rows may be up to kSize - 1 bytes; a longer row is reported as too_long and skipped.
   static constexpr std::size_t kSize = std::size_t(1) << 20;
 
-  LineReader(int fd, Output& out) noexcept : fd_(fd), out_(out) {}
+  /// When `fd` is a terminal, says once on stderr that rows are expected (Ctrl-D ends them).
+  LineReader(int fd, Output& out) noexcept;
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;
 
