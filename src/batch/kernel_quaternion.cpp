@@ -1,8 +1,9 @@
 // SIMD kernels: rotation matrix <-> unit quaternion. No transcendental function is involved:
 // each lane repeats gimbal::to_quaternion(Mat3) (Shepperd's method, the four cases chosen by
 // the same comparisons, then normalized() and canonical()) and gimbal::to_matrix(Quaternion)
-// operation by operation, so (compiled with -ffp-contract=off) the results equal the scalar
-// ones bit for bit.
+// operation by operation (compiled with -ffp-contract=off). quaternion -> matrix equals the
+// scalar bit for bit; matrix -> quaternion runs in the working type while the scalar runs in
+// a wider one (detail::ShepperdPrecision), so it is within kBatchUlpBudget ulps of 1 of it.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_quaternion.cpp"

@@ -170,8 +170,9 @@ void check_euler_to_quat(const std::vector<T>& a, std::size_t n, const Conventio
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
 
-/// matrix -> quaternion uses no transcendental function: the batch result is the scalar's,
-/// bit for bit.
+/// matrix -> quaternion: the scalar reference runs Shepperd's method in a wider type (long
+/// double for double, double for float: quaternion_matrix.hpp), the kernels in the working
+/// type, so they differ by the kernel's own rounding: within the budget in ulps of 1.
 template <class T>
 void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder order,
                           const std::string& what) {
@@ -181,7 +182,7 @@ void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder orde
     const auto q = quat_out(to_quaternion(matrix_at(m, i)), order);
     for (int k = 0; k < 4; ++k) ref[4 * i + k] = q[k];
   }
-  expect_bits_equal(out.data(), ref.data(), 4 * n, what + " matrix_to_quat " + order_name(order));
+  expect_entries_match(out.data(), ref.data(), 4 * n, what + " matrix_to_quat " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
 
@@ -315,7 +316,8 @@ void check_unaligned(std::mt19937_64& rng, const std::string& what) {
   batch::matrix_to_quat(m.data() + 1, n, QuatOrder::xyzw, out);
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = to_quaternion(matrix_at(m1, i)).to_xyzw();
-    for (int k = 0; k < 4; ++k) EXPECT_EQ(out[4 * i + k], r[k]) << what << " " << i;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_LE(unit_ulp_distance(out[4 * i + k], r[k]), kBatchUlpBudget) << what << " " << i;
   }
   batch::euler_to_matrix(a.data() + 1, n, conv, out);
   for (std::size_t i = 0; i < n; ++i) {
