@@ -1,0 +1,103 @@
+"""The Python rows of docs/guarantees.md (section 4) not covered by test_interface.py: huge finite
+angles give a rotation, quaternions of any finite non-zero scale are normalised exactly, and the
+ValueError for NaN names the index in the caller's array also for non-contiguous and float32
+input."""
+
+import math
+
+import numpy as np
+import pytest
+
+import gimbal
+from conftest import LD, frobenius, quat_wxyz_to_matrix, random_quaternions
+
+
+def zyx_closed_form(a1, a2, a3):
+    """Rz(a1) Ry(a2) Rx(a3) entry by entry, from math.sin/math.cos (glibc: exact argument
+    reduction for every finite double), in long double."""
+    c1, s1, c2, s2, c3, s3 = (LD(f(a)) for a in (a1, a2, a3) for f in (math.cos, math.sin))
+    return np.array([
+        [c1 * c2, c1 * s2 * s3 - s1 * c3, c1 * s2 * c3 + s1 * s3],
+        [s1 * c2, s1 * s2 * s3 + c1 * c3, s1 * s2 * c3 - c1 * s3],
+        [-s2, c2 * s3, c2 * c3],
+    ])
+
+
+HUGE = [(1e300, -1e300, 1e22), (1e22, 0.5, -1e200), (-1.7976931348623157e308, 1e300, 3.0)]
+
+
+@pytest.mark.parametrize("dtype, huge, tol", [
+    (np.float64, HUGE, 8 * np.finfo(np.float64).eps),
+    (np.float32, [(1e38, -1e38, 3e37), (3.4e38, 1e20, -2.5)], 8 * np.finfo(np.float32).eps),
+])
+def test_huge_angles_give_a_rotation(dtype, huge, tol):
+    a = np.array(huge, dtype=dtype)
+    R = gimbal.euler_to_matrix(a, "ZYX")
+    assert R.dtype == dtype
+    eye = np.broadcast_to(np.eye(3), R.shape)
+    R64 = R.astype(np.float64)
+    assert np.abs(R64.transpose(0, 2, 1) @ R64 - eye).max() <= tol
+    assert np.abs(np.linalg.det(R64) - 1).max() <= tol
+    for k, (a1, a2, a3) in enumerate(a.tolist()):  # the float32 values, exactly, as doubles
+        ref = zyx_closed_form(a1, a2, a3)
+        assert np.abs(R64[k] - ref.astype(np.float64)).max() <= tol, k
+    # The quaternion path gives the same rotation.
+    q = gimbal.euler_to_quat(a, "ZYX")
+    assert frobenius(quat_wxyz_to_matrix(q.astype(np.float64)), R64).max() <= 4 * tol
+    # Back to angles: canonical ranges, reproducing the matrix.
+    e = gimbal.matrix_to_euler(R, "ZYX").astype(np.float64)
+    assert (e > -np.pi).all() and (e <= np.pi).all() and (np.abs(e[:, 1]) <= np.pi / 2).all()
+    back = np.array([zyx_closed_form(*row).astype(np.float64) for row in e.tolist()])
+    assert frobenius(back, R64).max() <= 4 * tol
+    # In degrees: the largest finite value converts to a finite radian angle.
+    Rd = gimbal.euler_to_matrix(np.array([np.finfo(dtype).max, -1e30, 7.0], dtype=dtype), "xyz", degrees=True)
+    Rd = Rd.astype(np.float64)
+    assert np.abs(Rd.T @ Rd - np.eye(3)).max() <= tol
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-310, 1e300, 1e-3, 1e3, -2.0])
+def test_quaternions_of_any_finite_scale_are_normalised(scale, rng):
+    q = random_quaternions(rng, 50) * scale
+    # Reference: normalised in long double, whose exponent range holds the squares.
+    ref = quat_wxyz_to_matrix(q)
+    got = gimbal.quat_to_matrix(q)
+    assert np.isfinite(got).all()
+    assert frobenius(got, ref).max() <= 1e-15
+    # orthogonal within the C++ bound for quaternion -> matrix (16 eps, GuaranteesAccuracy)
+    assert np.abs(got.transpose(0, 2, 1) @ got - np.eye(3)).max() <= 16 * np.finfo(np.float64).eps
+    e = gimbal.quat_to_euler(q, "ZYX")
+    assert frobenius(gimbal.euler_to_matrix(e, "ZYX"), ref).max() <= 1e-14
+
+
+def test_non_finite_index_in_non_contiguous_and_float32_input(rng):
+    big = np.zeros((8, 3, 3))
+    big[:] = np.eye(3)
+    view = big[::2]  # (4, 3, 3), not contiguous
+    view[3, 1, 2] = np.nan
+    assert not view.flags.c_contiguous
+    with pytest.raises(ValueError, match=r"^R: non-finite value nan at index \(3, 1, 2\)$"):
+        gimbal.matrix_to_euler(view, "ZYX")
+    f = np.asfortranarray(view.astype(np.float32))
+    with pytest.raises(ValueError, match=r"^R: non-finite value nan at index \(3, 1, 2\)$"):
+        gimbal.matrix_to_quat(f)
+    q = np.tile(np.array([1, 0, 0, 0], dtype=np.float32), (6, 1))
+    q[5, 0] = np.float32(np.inf)
+    with pytest.raises(ValueError, match=r"^q: non-finite value inf at index \(5, 0\)$"):
+        gimbal.quat_to_euler(q[:, :], "XYZ")
+    q[5] = 0
+    with pytest.raises(ValueError, match=r"^q: zero quaternion \(no rotation\) at index \(5,\)$"):
+        gimbal.quat_to_matrix(q)
+    a = np.zeros((3, 5), dtype=np.float32).T  # (5, 3), transposed view
+    a[2, 1] = -np.inf
+    with pytest.raises(ValueError, match=r"^angles: non-finite value -inf at index \(2, 1\)$"):
+        gimbal.euler_to_quat(a, "zxz")
+    # The input arrays are not modified by the failed calls.
+    assert np.isnan(view[3, 1, 2]) and q[5].tolist() == [0, 0, 0, 0]
+
+
+def test_check_rotation_float32_uses_the_float32_tolerance(rng):
+    R = quat_wxyz_to_matrix(random_quaternions(rng, 10)).astype(np.float32)
+    gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)  # rounded rotations pass (1e-4)
+    R[6] = -R[6]
+    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(6,\): a reflection"):
+        gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)
