@@ -234,7 +234,13 @@ void check_euler(const Mat3<T>& M, const Convention& conv, LockSplit split, LD t
   if (s.gimbal_lock) {
     GIMBAL_FUZZ_CHECK(s.determined != LockCombination::none, "%s %s: lock without combination",
                       name, cname.c_str());
-    GIMBAL_FUZZ_CHECK(std::memcmp(&s.angles, &s.alternate, sizeof(s.angles)) == 0,
+    // Member by member, bit for bit (-0 is not 0 here): a memcmp of the whole struct would
+    // also compare the padding after the convention, which a copy need not preserve.
+    const auto bits_equal = [](T x, T y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+    GIMBAL_FUZZ_CHECK(s.angles.convention == s.alternate.convention &&
+                          bits_equal(s.angles.first, s.alternate.first) &&
+                          bits_equal(s.angles.second, s.alternate.second) &&
+                          bits_equal(s.angles.third, s.alternate.third),
                       "%s %s: at lock the alternate differs", name, cname.c_str());
     const T zero = split == LockSplit::third_zero ? s.angles.third : s.angles.first;
     GIMBAL_FUZZ_CHECK(zero == 0, "%s %s: split angle %g not 0", name, cname.c_str(),

@@ -1,7 +1,10 @@
 #include "row_parser.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
@@ -10,9 +13,10 @@ namespace gimbal::cli {
 
 namespace {
 
-// Tokens longer than this that from_chars reports out of range are "too large" without a
-// second look; a tiny number needs far fewer characters to be written (e.g. 1e-400).
-constexpr std::size_t kMaxRangeRecheck = 127;
+// A double, or the midpoint of two, has at most 767 significant decimal digits; a number
+// written with more rounds as its first kKeptDigits digits followed by one non-zero digit
+// standing for the rest (when any of it is non-zero), so that is all strtod needs to see.
+constexpr std::size_t kKeptDigits = 780;
 
 constexpr bool is_blank(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
@@ -26,13 +30,51 @@ constexpr RowResult error_at(std::size_t index, std::string_view problem) noexce
 
 // from_chars reports result_out_of_range for both overflow and underflow, leaving the value
 // untouched; strtod (C locale: gimbal never calls setlocale) tells them apart, rounding
-// underflow to a subnormal or zero and overflow to HUGE_VAL.
+// underflow to a subnormal or zero and overflow to HUGE_VAL. [first, last) is what from_chars
+// read: [-]digits[.digits][(e|E)[+|-]digits]. It is copied, NUL-terminated, into a fixed
+// buffer without leading zeros and with at most kKeptDigits + 1 significant digits, so a
+// token of any length is read the way strtod reads it whole.
 bool parse_out_of_range(const char* first, const char* last, double& value) noexcept {
-  const auto length = static_cast<std::size_t>(last - first);
-  if (length > kMaxRangeRecheck) return false;
-  char copy[kMaxRangeRecheck + 1];
-  std::memcpy(copy, first, length);
-  copy[length] = '\0';
+  char copy[kKeptDigits + 32];
+  std::size_t n = 0;
+  const char* p = first;
+  if (p < last && *p == '-') copy[n++] = *p++;
+  long long shift = 0;  // decimal exponent to add for the digits dropped or the point moved
+  std::size_t kept = 0;
+  bool sticky = false, point = false;
+  for (; p < last && (std::isdigit(static_cast<unsigned char>(*p)) || *p == '.'); ++p) {
+    if (*p == '.') {
+      point = true;
+      continue;
+    }
+    if (kept == 0 && *p == '0') {  // leading zero: after the point it scales the number down
+      if (point) --shift;
+      continue;
+    }
+    if (kept < kKeptDigits) {
+      copy[n++] = *p;
+      ++kept;
+      if (point) --shift;
+    } else {
+      sticky |= *p != '0';
+      if (!point) ++shift;
+    }
+  }
+  if (kept == 0) {  // every digit zero: from_chars does not call that out of range
+    value = n == 1 ? -0.0 : 0.0;
+    return true;
+  }
+  if (sticky) copy[n++] = '1', --shift;
+  long long exponent = 0;
+  if (p < last && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool negative = p < last && *p == '-';
+    if (p < last && (*p == '-' || *p == '+')) ++p;
+    for (; p < last; ++p) exponent = std::min(exponent * 10 + (*p - '0'), 1000000000000000LL);  // saturate
+    if (negative) exponent = -exponent;
+  }
+  const int written = std::snprintf(copy + n, sizeof copy - n, "e%lld", exponent + shift);
+  if (written < 0) return false;
   const double v = std::strtod(copy, nullptr);
   if (std::isinf(v)) return false;
   value = v;

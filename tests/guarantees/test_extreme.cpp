@@ -72,9 +72,8 @@ TYPED_TEST(GuaranteesSubnormal, MatrixToEulerAndQuaternion) {
 }
 
 // Rotation vector -> quaternion with a subnormal norm: the series keeps it exact, (1, r/2).
-// Quaternion -> rotation vector: |v|^2 underflows below sqrt(min) (1.5e-154 double, 1.1e-19
-// float) and the result is the zero vector, an absolute error below 2 sqrt(min); exact with
-// fix F3 (ToRotvecIsExact).
+// Quaternion -> rotation vector: within 2 sqrt(min) even where |v|^2 underflows (below
+// sqrt(min), 1.5e-154 double, 1.1e-19 float); exact since fix F3 (ToRotvecIsExact).
 TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
   using T = TypeParam;
   const T floor = T(2) * std::sqrt(std::numeric_limits<T>::min());
@@ -170,9 +169,8 @@ TYPED_TEST(GuaranteesHugeAngle, ToEulerIsCanonical) {
 }
 
 // Rotation vectors: |r| up to sqrt(max)/4 (1e153 double, 4e18 float) works, the quaternion
-// equals the one of the same angle about the same axis. Beyond, the norm overflows and the
-// result is NaN today, never a wrong rotation (fix F3 makes every finite r work; this test
-// holds before and after it).
+// equals the one of the same angle about the same axis. Beyond, NaN or the right rotation,
+// never a wrong one (written before fix F3; RotvecAnyFiniteNorm is the exact statement now).
 TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
   using T = TypeParam;
   const T big = std::sqrt(std::numeric_limits<T>::max()) / T(4);
@@ -229,7 +227,7 @@ TYPED_TEST(GuaranteesWrap, ModerateAnglesAreConsistent) {
   }
 }
 
-// Enable with fix F4: wrap_angle(x) is the same angle as x to a few eps for every finite x.
+// Fix F4: wrap_angle(x) is the same angle as x to a few eps for every finite x.
 TYPED_TEST(GuaranteesWrap, HugeAnglesAreConsistent) {
   using T = TypeParam;
   for (T x : huge_angles<T>()) {
@@ -320,9 +318,8 @@ TYPED_TEST(GuaranteesAxis, AxisIsNormalised) {
   }
 }
 
-// Enable with fix F3: axes of any non-zero finite norm (subnormal, near max) are normalised.
-// Today a subnormal axis gives inf/NaN and a norm above sqrt(max) gives a finite non-unit
-// quaternion (w = cos(angle/2), x = y = z = 0).
+// Fix F3: axes of any non-zero finite norm (subnormal, near max) are normalised (before it, a
+// subnormal axis gave inf/NaN and a norm above sqrt(max) a finite non-unit quaternion).
 TYPED_TEST(GuaranteesAxis, AnyFiniteAxisIsNormalised) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;

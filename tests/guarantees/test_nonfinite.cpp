@@ -46,10 +46,9 @@ TYPED_TEST(GuaranteesNaN, IsRotationReportsNonFinite) {
   }
 }
 
-// The documented contract of to_euler ("NaN entries give NaN angles") does not hold today:
-// with a NaN in an entry the method never reads, the angles are finite (for example a NaN
-// r11 in XYZ is never read: the identity with it gives 0, 0, 0). Enable when the fix proposed in docs/guarantees.md ("Open fixes", F1)
-// lands: every angle NaN for a NaN in any entry, all 24 conventions, both solutions.
+// The documented contract of to_euler ("NaN entries give NaN angles"), also for an entry the
+// method never reads (a NaN r11 in XYZ once gave 0, 0, 0; fix F1 in docs/guarantees.md): every
+// angle NaN for a NaN in any entry, all 24 conventions, both solutions, no lock report.
 TYPED_TEST(GuaranteesNaN, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
@@ -60,8 +59,7 @@ TYPED_TEST(GuaranteesNaN, ToEulerPropagatesEveryEntry) {
     }
 }
 
-// What holds today: a NaN in an entry the method reads gives NaN angles and no lock report;
-// the lock decision is false for NaN (h <= tol is false).
+// NaN never triggers a lock report: the lock decision is false for NaN (h <= tol is false).
 TYPED_TEST(GuaranteesNaN, ToEulerNeverReportsLock) {
   using T = TypeParam;
   Mat3<T> all;
@@ -145,23 +143,23 @@ TYPED_TEST(GuaranteesInf, IsRotationReportsNonFinite) {
     }
 }
 
-// Matrix -> quaternion with an infinite entry: at least one component is NaN today, so the
-// result never passes for a rotation; with fix F2 (docs/guarantees.md) all four are.
+// Matrix -> quaternion with an infinite entry: at least one component is NaN, so the result
+// never passes for a rotation (the weaker property, kept; MatrixToQuaternionAllNaN is fix F2's).
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionHasNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (T v : {kInf<T>, -kInf<T>}) EXPECT_GE(nan_count(to_quaternion(identity_with(k, v))), 1) << k;
 }
 
-// Enable with fix F2: every component NaN for any non-finite entry.
+// Fix F2: every component NaN for any non-finite entry.
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionAllNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (T v : {kInf<T>, -kInf<T>}) EXPECT_EQ(nan_count(to_quaternion(identity_with(k, v))), 4) << k;
 }
 
-// Enable with fix F1: an infinite entry gives NaN angles (today most conventions return
-// finite angles for an infinite entry, e.g. atan2(inf, inf) = pi/4).
+// Fix F1: an infinite entry gives NaN angles (before it, most conventions returned finite
+// angles for an infinite entry, e.g. atan2(inf, inf) = pi/4).
 TYPED_TEST(GuaranteesInf, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
