@@ -76,6 +76,7 @@ rows = [
     (3, "nan 0 0"), (3, "inf 0 0"), (3, "1 2"), (3, "1 2 3 4"), (3, "1 x 3"), (3, "0x1p3 0 0"),
     (3, ""), (3, "   "), (3, "# comment"), (3, "1 2 3 # trailing"), (3, "1,,3"), (3, "1 2 3\r"),
     (3, "1.5e 2 3"), (3, ".5 5. 5"), (16, " ".join(str(k) for k in range(16))),
+    (1, "0." + "0" * 320 + "4940656458412465441765687928682213723651e-3"),  # long, subnormal
 ]
 for i, (n, line) in enumerate(rows):
     write("fuzz_row_parser", "row-%02d" % i, bytes([n - 1]) + line.encode())
