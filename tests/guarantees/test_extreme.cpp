@@ -253,6 +253,23 @@ TYPED_TEST(GuaranteesQuaternion, ZeroGivesIdentityMatrix) {
   EXPECT_EQ(to_axis_angle(zero).angle, T(0));
 }
 
+// normalized() works for every non-zero finite scale: components far below sqrt(min) or far
+// above sqrt(max) are rescaled before squaring (core/scalar.hpp, detail::scaled_norm), so a
+// tiny or huge (3, 4, 0, 0) * s still gives (0.6, 0.8, 0, 0) to rounding, never a non-unit
+// or zero result.
+TYPED_TEST(GuaranteesQuaternion, NormalizedAtEveryScale) {
+  using T = TypeParam;
+  // Powers of two, so 3 s and 4 s are exact even where s is subnormal.
+  const T tiny = std::numeric_limits<T>::denorm_min() * T(1024);
+  const T huge_pow2 = std::ldexp(T(1), std::numeric_limits<T>::max_exponent - 4);
+  for (T s : {tiny, std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 2 - 8), T(1), huge_pow2}) {
+    const Quaternion<T> q = Quaternion<T>::from_wxyz(T(3) * s, T(4) * s, 0, 0).normalized();
+    EXPECT_NEAR(q.w(), T(0.6), 4 * kEps<T>) << s;
+    EXPECT_NEAR(q.x(), T(0.8), 4 * kEps<T>) << s;
+    EXPECT_NEAR(q.norm(), T(1), 4 * kEps<T>) << s;
+  }
+}
+
 // Non-unit q = lambda u: to_matrix is (1 - lambda^2) I + lambda^2 R(u) (the formula is
 // I + quadratic terms), which is not orthogonal for lambda != 1 unless R(u) = I; is_rotation
 // rejects it. to_euler(q) decomposes that matrix, so it is meaningless too.

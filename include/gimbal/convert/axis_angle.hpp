@@ -37,19 +37,10 @@ template <class T>
   return std::sin(t / T(2)) / t;
 }
 
-/// |v| without spurious underflow or overflow: norm() squares the components, which loses a
-/// vector shorter than sqrt(min) (1.5e-154 double) and overflows above sqrt(max) (1.3e154).
-/// Outside that range, scale by the largest component first. (Not std::hypot(x, y, z):
-/// libstdc++ 12 returns 0 for hypot(0, NaN, 0).)
+/// |v| without spurious underflow or overflow (core/scalar.hpp).
 template <class T>
 [[nodiscard]] inline T scaled_norm(const Vec3<T>& v) noexcept {
-  const T n = norm(v);
-  // n >= 2 sqrt(min): underflow cost the squares less than eps/2 of n^2; n finite: no overflow.
-  // NaN falls through both tests and is returned.
-  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max())) return n;
-  const T s = std::fmax(std::abs(v[0]), std::fmax(std::abs(v[1]), std::abs(v[2])));
-  if (s == T(0) || s > std::numeric_limits<T>::max()) return s;  // zero vector, or an infinite component
-  return s * norm(Vec3<T>{{v[0] / s, v[1] / s, v[2] / s}});
+  return scaled_norm(v.v);
 }
 
 }  // namespace detail

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "gimbal/core/scalar.hpp"
 #include "gimbal/core/vec3.hpp"
 
 namespace gimbal {
@@ -39,8 +40,9 @@ class Quaternion {
   [[nodiscard]] constexpr T squared_norm() const noexcept {
     return w_ * w_ + x_ * x_ + y_ * y_ + z_ * z_;
   }
-  [[nodiscard]] T norm() const noexcept { return std::sqrt(squared_norm()); }
-  /// q / |q|. Precondition: |q| > 0 (a zero quaternion gives NaN components).
+  /// |q|, without spurious underflow or overflow for tiny or huge components.
+  [[nodiscard]] T norm() const noexcept { return detail::scaled_norm(to_wxyz()); }
+  /// q / |q|, for any non-zero finite q. A zero quaternion gives NaN components.
   [[nodiscard]] Quaternion normalized() const noexcept {
     const T n = norm();
     return Quaternion(w_ / n, x_ / n, y_ / n, z_ / n);

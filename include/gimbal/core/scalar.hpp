@@ -1,7 +1,9 @@
 #pragma once
 // Scalar vocabulary: pi, degree <-> radian conversion, angle wrapping, named tolerances.
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
@@ -61,5 +63,29 @@ template <class T>
 /// needed; EulerSolution::lock_distance lets callers warn earlier.
 template <class T>
 inline constexpr T kLockTolerance = std::numeric_limits<T>::epsilon();
+
+namespace detail {
+
+/// Euclidean norm of N values without spurious underflow or overflow. The plain sqrt of the
+/// sum of squares loses values shorter than sqrt(min) (1.5e-154 double) and overflows above
+/// sqrt(max) (1.3e154); only then is it recomputed scaled by the largest magnitude, so in the
+/// normal range the result is bit for bit the plain one. NaN in, NaN out. (Not std::hypot:
+/// libstdc++ 12's three-argument hypot returns 0 for hypot(0, NaN, 0).)
+template <class T, std::size_t N>
+[[nodiscard]] inline T scaled_norm(const std::array<T, N>& v) noexcept {
+  T ss = 0;
+  for (T x : v) ss += x * x;
+  const T n = std::sqrt(ss);
+  // n >= 2 sqrt(min): underflow cost the squares less than eps/2 of n^2; n finite: no overflow.
+  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max())) return n;
+  T s = 0;
+  for (T x : v) s = std::fmax(s, std::abs(x));
+  if (s == T(0) || s > std::numeric_limits<T>::max()) return s;  // zero, or an infinite value
+  T scaled = 0;
+  for (T x : v) scaled += (x / s) * (x / s);
+  return s * std::sqrt(scaled);
+}
+
+}  // namespace detail
 
 }  // namespace gimbal
