@@ -197,3 +197,26 @@ TEST(CliGuarantees, LongNumbersReadAsStrtodReadsThem) {
 
 }  // namespace
 }  // namespace gimbal::test
+
+namespace gimbal::test {
+namespace {
+
+// --orthonormalize of a quaternion at any scale gives the unit quaternion: (3, 4, 0, 0) * s
+// for s tiny or huge comes back as (0.6, 0.8, 0, 0), never a non-unit answer.
+TEST(CliGuarantees, OrthonormalizeQuaternionAtAnyScale) {
+  for (const char* s : {"1e-160", "1e-300", "1e150"}) {
+    const double scale = std::strtod(s, nullptr);
+    const CliResult r = run_cli({"convert", "--from", "quat", "--to", "quat", "--format", "csv",
+                                 "--orthonormalize", exact_row({3 * scale, 4 * scale, 0.0, 0.0})});
+    ASSERT_EQ(r.status, 0) << s << "\n" << r.err;
+    const std::vector<double> q = csv_row(r);
+    ASSERT_EQ(q.size(), 4u);
+    EXPECT_NEAR(q[0], 0.6, 1e-15) << s;
+    EXPECT_NEAR(q[1], 0.8, 1e-15) << s;
+    EXPECT_EQ(q[2], 0.0);
+    EXPECT_EQ(q[3], 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace gimbal::test
