@@ -35,29 +35,21 @@ struct EulerParams {
   T tolerance;               ///< lock when h <= tolerance
 };
 
-/// Mirrors the set-up at the top of gimbal::to_euler (matrix_to_euler.hpp) line by line.
+/// The per-convention set-up of gimbal::to_euler, from the same detail::canonical_frame.
 template <class T>
 [[nodiscard]] EulerParams<T> make_euler_params(const Convention& conv, const EulerBatchOptions& o) {
-  const Convention ic = conv.as_intrinsic();
-  const bool reversed = !conv.is_intrinsic();
-  const bool proper = ic.is_proper();
-  const int i = index(ic.axes[0]);
-  const int j = index(ic.axes[1]);
-  const int k = 3 - i - j;
-  const bool even = (j - i + 3) % 3 == 1;
-  const int p[3] = {i, j, k};
-  const T q[3] = {T(1), (!even && !proper) ? T(-1) : T(1), (!even && proper) ? T(-1) : T(1)};
+  const gimbal::detail::CanonicalFrame f = gimbal::detail::canonical_frame(conv, o.split);
   EulerParams<T> out{};
   for (int e = 0; e < kNumCanonical; ++e) {
     const int r = kCanonicalRow[e], s = kCanonicalCol[e];
-    out.index[e] = 3 * p[r] + p[s];
-    out.sign[e] = q[r] * q[s];
+    out.index[e] = 3 * f.p[r] + f.p[s];
+    out.sign[e] = T(f.q[r] * f.q[s]);
   }
-  out.proper = proper;
-  out.reversed = reversed;
-  out.first_zero = (o.split == LockSplit::first_zero) != reversed;
+  out.proper = f.proper;
+  out.reversed = f.reversed;
+  out.first_zero = f.first_zero;
   out.alternate = o.alternate;
-  out.middle_sign = (!even && !proper) ? T(-1) : T(1);
+  out.middle_sign = T(f.middle_sign);
   out.tolerance = o.lock_tolerance >= 0 ? static_cast<T>(o.lock_tolerance) : kLockTolerance<T>;
   return out;
 }

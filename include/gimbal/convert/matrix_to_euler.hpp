@@ -121,6 +121,38 @@ template <class T>
   return {no_minus_pi(a), no_minus_pi(b), no_minus_pi(c), lock, h};
 }
 
+/// The signed permutation that takes a convention to its canonical case (header comment):
+/// canonical index a stands for axis p[a] with sign q[a], so M(r, s) = q[r] q[s] R(p[r], p[s])
+/// with det Q = +1. Shared by to_euler and the batch kernels, so both take the same path.
+struct CanonicalFrame {
+  int p[3];          ///< axis index (0, 1, 2 = x, y, z) behind canonical index 0, 1, 2
+  int q[3];          ///< its sign, +-1
+  bool proper;       ///< canonical Rx Ry Rx (else Rx Ry Rz)
+  bool reversed;     ///< extrinsic: the user's angles are the intrinsic ones reversed
+  bool first_zero;   ///< at lock, the canonical first angle is the one set to 0
+  int middle_sign;   ///< the middle angle is middle_sign times the canonical one
+};
+
+[[nodiscard]] constexpr CanonicalFrame canonical_frame(const Convention& conv, LockSplit split) noexcept {
+  const Convention ic = conv.as_intrinsic();
+  const bool reversed = !conv.is_intrinsic();
+  const bool proper = ic.is_proper();
+  const int i = index(ic.axes[0]);
+  const int j = index(ic.axes[1]);
+  const int k = 3 - i - j;
+  const bool even = (j - i + 3) % 3 == 1;  // (i, j, k) a cyclic permutation of (x, y, z)
+  // Q e_i = e_0, Q e_j = q1 e_1, Q e_k = q2 e_2: an odd permutation takes one sign flip to
+  // keep det Q = +1, on e_1 for Tait-Bryan (the middle angle changes sign; its range is
+  // symmetric) and on e_2 for proper Euler (axis k does not appear: no angle changes).
+  // The user's "first" is the intrinsic third angle when the convention is extrinsic.
+  return {{i, j, k},
+          {1, (!even && !proper) ? -1 : 1, (!even && proper) ? -1 : 1},
+          proper,
+          reversed,
+          (split == LockSplit::first_zero) != reversed,
+          (!even && !proper) ? -1 : 1};
+}
+
 }  // namespace detail
 
 /// Decomposes the rotation matrix `R` into Euler angles of convention `conv`.
@@ -143,24 +175,12 @@ template <class T>
       bad.lock_distance = nan;
       return bad;
     }
-  const Convention ic = conv.as_intrinsic();
-  const bool reversed = !conv.is_intrinsic();
-  const bool proper = ic.is_proper();
-  const int i = index(ic.axes[0]);
-  const int j = index(ic.axes[1]);
-  const int k = 3 - i - j;
-  const bool even = (j - i + 3) % 3 == 1;  // (i, j, k) a cyclic permutation of (x, y, z)
-
-  // M = Q R Q^T with Q e_i = e_0, Q e_j = q1 e_1, Q e_k = q2 e_2 and det Q = +1.
-  const int p[3] = {i, j, k};
-  const T q[3] = {T(1), (!even && !proper) ? T(-1) : T(1), (!even && proper) ? T(-1) : T(1)};
+  const detail::CanonicalFrame f = detail::canonical_frame(conv, options.split);
+  const bool proper = f.proper, reversed = f.reversed, first_zero = f.first_zero;
+  const T middle_sign = T(f.middle_sign);
   Mat3<T> M;
   for (int r = 0; r < 3; ++r)
-    for (int s = 0; s < 3; ++s) M(r, s) = q[r] * q[s] * R(p[r], p[s]);
-
-  // The user's "first" is the intrinsic third angle when the convention is extrinsic.
-  const bool first_zero = (options.split == LockSplit::first_zero) != reversed;
-  const T middle_sign = (!even && !proper) ? T(-1) : T(1);
+    for (int s = 0; s < 3; ++s) M(r, s) = T(f.q[r] * f.q[s]) * R(f.p[r], f.p[s]);
 
   auto to_user = [&](const detail::CanonicalAngles<T>& s) {
     const T b = detail::no_minus_pi(middle_sign * s.b);
