@@ -43,8 +43,8 @@ HWY_INLINE void SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
   const V b = kProper ? Atan2(bh, M[kM00]) : Atan2(M[kM02], bh);
   const V bya = hn::Mul(branch, ya), bxa = hn::Mul(branch, xa);
   V a = Atan2(bya, bxa);
-  V ca = hn::Div(bxa, h);
-  V sa = hn::Div(bya, h);
+  V ca = bxa;  // h (cos a, sin a): atan2 below ignores the factor h, as in the scalar
+  V sa = bya;
   if (any_lock) {
     if (p.first_zero) {
       a = hn::IfThenElse(lock, zero, a);
@@ -55,7 +55,7 @@ HWY_INLINE void SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
       a = hn::IfThenElse(lock, Atan2(M[kM21], M[kM11]), a);
     }
   }
-  // Rows 1 and 2 of N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
+  // Rows 1 and 2 of h N, N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
   V c;
   if (kProper) {
     const V n11 = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));

@@ -11,7 +11,8 @@
 //   a = atan2(-m12, m22) (Tait-Bryan)  or  atan2(m10, -m20) (proper),
 //   h = hypot of that pair = |cos b| (Tait-Bryan) or |sin b| (proper),
 //   b = atan2(m02, h)                  or  atan2(h, m00),
-// and c is read from N = Rx(-a) M, which equals Ry(b) Rz(c) or Ry(b) Rx(c) exactly:
+// and c is read from N = Rx(-a) M, which equals Ry(b) Rz(c) or Ry(b) Rx(c) exactly (taken as
+// h N, from h (cos a, sin a) = (xa, ya), since atan2 ignores the positive factor):
 //   c = atan2(n10, n11)                or  atan2(-n12, n11).
 // No asin appears (seed erratum E7), and because c is taken after removing the first rotation
 // (the approach of Eigen's Matrix::eulerAngles), the three angles reproduce the matrix to
@@ -102,9 +103,11 @@ template <class T>
   T a, ca, sa;
   const bool lock = h <= tol;  // false for NaN: NaN propagates through the regular path
   if (!lock) {
-    a = std::atan2(branch * ya, branch * xa);
-    ca = branch * xa / h;
-    sa = branch * ya / h;
+    // (ca, sa) = h (cos a, sin a): c below is an atan2 of a linear combination of them, and
+    // atan2 does not see the common factor h > 0, so the de-rotation needs no division.
+    ca = branch * xa;
+    sa = branch * ya;
+    a = std::atan2(sa, ca);
   } else if (!first_zero) {
     // c = 0: M = Rx(a) Ry(b) in both cases, so m21 = sin a and m11 = cos a.
     return {no_minus_pi(std::atan2(M(2, 1), M(1, 1))), b, T(0), true, h};
@@ -113,7 +116,7 @@ template <class T>
     ca = 1;
     sa = 0;
   }
-  // Rows 1 and 2 of N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
+  // Rows 1 and 2 of N = Rx(-a) M (times h away from lock); N is Ry(b) Rz(c) or Ry(b) Rx(c).
   const T n10 = ca * M(1, 0) + sa * M(2, 0);
   const T n11 = ca * M(1, 1) + sa * M(2, 1);
   const T n12 = ca * M(1, 2) + sa * M(2, 2);
