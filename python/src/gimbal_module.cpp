@@ -202,6 +202,26 @@ GIMBAL_PY_CLONES bool all_finite(const float* p, std::size_t count) {
   return all_finite_impl(p, count);
 }
 
+/// True when every one of the n quaternions has | |q|^2 - 1 | <= tol (false for NaN and Inf).
+/// Branch-free, so it vectorises; cloned for the wider targets like all_finite.
+template <class T>
+inline __attribute__((always_inline)) bool all_unit_impl(const T* q, std::size_t n, T tol) {
+  int bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const T n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] +
+                 q[4 * i + 3] * q[4 * i + 3];
+    bad |= !(std::abs(n2 - T(1)) <= tol);
+  }
+  return bad == 0;
+}
+
+GIMBAL_PY_CLONES bool all_unit(const double* q, std::size_t n, double tol) {
+  return all_unit_impl(q, n, tol);
+}
+GIMBAL_PY_CLONES bool all_unit(const float* q, std::size_t n, float tol) {
+  return all_unit_impl(q, n, tol);
+}
+
 enum class Problem : std::uint8_t { none, non_finite, zero_norm, not_rotation };
 
 /// The first problem found, as the flat index of the rotation it is in.
@@ -230,17 +250,13 @@ bool check_finite(const T* p, std::size_t first, std::size_t n, std::size_t widt
 template <class T>
 const T* check_quats(const T* p, std::size_t first, std::size_t n, std::vector<T>& scratch,
                      Failure& f) {
-  if (!check_finite(p, first, n, 4, f)) return nullptr;
   const T* q = p + 4 * first;
   // |q|^2 of a quaternion rounded from a unit one is 1 within a few ulp; 8 eps leaves room.
+  // A NaN or Inf component fails this test too, so in the usual case (all unit) this one pass
+  // over the chunk is the whole check; only otherwise is it scanned for non-finite values.
   constexpr T kUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
-  bool unit = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    const T n2 = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] +
-                 q[4 * i + 3] * q[4 * i + 3];
-    unit &= std::abs(n2 - T(1)) <= kUnitTolerance;
-  }
-  if (unit) return q;
+  if (all_unit(q, n, kUnitTolerance)) return q;
+  if (!check_finite(p, first, n, 4, f)) return nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     // hypot-style scaling keeps tiny and huge quaternions from under/overflowing.
     const T m = std::max({std::abs(q[4 * i]), std::abs(q[4 * i + 1]), std::abs(q[4 * i + 2]),
@@ -269,6 +285,25 @@ bool check_rotations(const T* p, std::size_t first, std::size_t n, Failure& f) {
     }
   }
   return true;
+}
+
+/// After a batch call on matrices (9 numbers in, `out_width` out): the batch engine turns an
+/// element with any NaN or Inf input into all-NaN output (docs/batch.md), so scanning the
+/// smaller output finds every non-finite input without a pass over the input; only then is
+/// the input chunk searched, for the message. A NaN output from finite input (entries far
+/// too large for a rotation) is reported as not a rotation.
+template <class T>
+bool check_matrix_outputs(const T* in, const T* out, std::size_t first, std::size_t n,
+                          std::size_t out_width, Failure& f) {
+  if (all_finite(out + first * out_width, n * out_width)) return true;
+  if (!check_finite(in, first, n, 9, f)) return false;
+  for (std::size_t i = first; i < first + n; ++i)
+    for (std::size_t k = 0; k < out_width; ++k)
+      if (!std::isfinite(out[i * out_width + k])) {
+        f = {Problem::not_rotation, i, 0, 0, "its entries are far too large to be a rotation"};
+        return false;
+      }
+  return true;  // not reached
 }
 
 [[noreturn]] void raise(const Failure& f, const char* name, const Input& in) {
@@ -456,9 +491,9 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
       T* a = dst + 3 * s;
       o.lock_flags = flags ? flags + s : nullptr;
       if (source == EulerSource::matrix) {
-        if (!check_finite(src, s, m, 9, f)) break;
-        if (k.check_rotation && !check_rotations(src, s, m, f)) break;
+        if (k.check_rotation && (!check_finite(src, s, m, 9, f) || !check_rotations(src, s, m, f))) break;
         batch::matrix_to_euler(src + 9 * s, m, conv, a, o);
+        if (!check_matrix_outputs(src, dst, s, m, 3, f)) break;
       } else {
         const T* q = check_quats(src, s, m, scratch, f);
         if (!q) break;
@@ -520,9 +555,9 @@ py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, bool check_r
     py::gil_scoped_release release;
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      if (!check_finite(src, s, m, 9, f)) break;
-      if (check_rotation && !check_rotations(src, s, m, f)) break;
+      if (check_rotation && (!check_finite(src, s, m, 9, f) || !check_rotations(src, s, m, f))) break;
       batch::matrix_to_quat(src + 9 * s, m, qo, dst + 4 * s);
+      if (!check_matrix_outputs(src, dst, s, m, 4, f)) break;
     }
   }
   if (f.problem != Problem::none) raise(f, "R", in);
