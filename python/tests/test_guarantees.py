@@ -101,3 +101,31 @@ def test_check_rotation_float32_uses_the_float32_tolerance(rng):
     R[6] = -R[6]
     with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(6,\): a reflection"):
         gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)
+
+
+@pytest.mark.parametrize("func, euler", [
+    (lambda R: gimbal.matrix_to_euler(R, "ZYX"), True),
+    (lambda R: gimbal.matrix_to_euler(R, "zxz"), True),
+    (lambda R: gimbal.matrix_to_quat(R), False),
+])
+def test_non_finite_matrix_found_from_the_output_scan(func, euler, rng):
+    """Matrix inputs are validated by scanning the batch's output (an element with a NaN/Inf
+    input comes back all NaN): the error must still name the exact input index and value, at
+    every position of a large batch, and finite entries far too large for a rotation (whose
+    angles overflow) must raise too, never return NaN. (matrix_to_quat of such a matrix is a
+    finite unit quaternion of some rotation, as for any non-rotation without check_rotation.)"""
+    n = 70_000  # several of the wrapper's chunks
+    R = quat_wxyz_to_matrix(random_quaternions(rng, n)).astype(np.float64)
+    for idx, (i, j) in [(0, (0, 1)), (n // 2, (2, 2)), (n - 1, (1, 0))]:
+        bad = R.copy()
+        bad[idx, i, j] = np.inf
+        with pytest.raises(ValueError, match=rf"R: non-finite value inf at index \({idx}, {i}, {j}\)"):
+            func(bad)
+    huge = R.copy()
+    huge[123] = 1e300
+    if euler:
+        with pytest.raises(ValueError, match=r"R: not a rotation matrix at index \(123,\)"):
+            func(huge)
+    else:
+        q = func(huge)
+        assert np.all(np.isfinite(q)) and abs(np.linalg.norm(q[123]) - 1) < 1e-15
