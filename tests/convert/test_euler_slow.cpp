@@ -1,7 +1,7 @@
 // Issue 2's full accuracy bar: 10^6 uniform rotations (fixed seed) in each of the 24
 // conventions, matrix -> angles -> matrix within tol<double>::roundtrip = 1e-15 Frobenius for
-// for the primary solution (float: 1e-6), the alternate within kAlternateRoundTrip (1.25e-15;
-// measured worst 1.04e-15, one in 24 x 10^6), all primary solutions in range. Labeled `slow` in CMake: the
+// for the primary and the alternate solution (float: 1e-6; kAlternateRoundTrip is the same
+// bar, see its comment), all primary solutions in range. Labeled `slow` in CMake: the
 // sanitizer pass skips it; test_euler runs the same check on 2*10^4 rotations per convention.
 #include <random>
 
