@@ -247,6 +247,10 @@ bool check_finite(const T* p, std::size_t first, std::size_t n, std::size_t widt
   return true;  // not reached
 }
 
+/// |q|^2 of a quaternion rounded from a unit one is 1 within a few ulp; 8 eps leaves room.
+template <class T>
+constexpr T kQuatUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
+
 /// Quaternions: finite, non-zero. Returns the chunk pointer to use: `p` itself when every
 /// quaternion is unit to rounding (the usual case: no copy), else `scratch` holding the
 /// normalised quaternions (SciPy normalises too).
@@ -254,11 +258,9 @@ template <class T>
 const T* check_quats(const T* p, std::size_t first, std::size_t n, std::vector<T>& scratch,
                      Failure& f) {
   const T* q = p + 4 * first;
-  // |q|^2 of a quaternion rounded from a unit one is 1 within a few ulp; 8 eps leaves room.
   // A NaN or Inf component fails this test too, so in the usual case (all unit) this one pass
   // over the chunk is the whole check; only otherwise is it scanned for non-finite values.
-  constexpr T kUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
-  if (all_unit(q, n, kUnitTolerance)) return q;
+  if (all_unit(q, n, kQuatUnitTolerance<T>)) return q;
   if (!check_finite(p, first, n, 4, f)) return nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     // hypot-style scaling keeps tiny and huge quaternions from under/overflowing.
@@ -373,7 +375,6 @@ py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, E
     py::gil_scoped_release release;
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      if (!check_finite(src, s, m, 3, f)) break;
       const T* a = src + 3 * s;
       if (degrees) {
         for (std::size_t i = 0; i < 3 * m; ++i) scratch[i] = a[i] * kDegToRad<T>;
@@ -383,6 +384,9 @@ py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, E
         batch::euler_to_matrix(a, m, conv, dst + 9 * s);
       else
         batch::euler_to_quat(a, m, conv, qo, dst + 4 * s);
+      // Checked after the call, while the chunk the batch engine just read is still in cache
+      // (a scan first would add a pass over memory); a bad chunk raises before it is returned.
+      if (!check_finite(src, s, m, 3, f)) break;
     }
   }
   if (f.problem != Problem::none) raise(f, "angles", in);
@@ -498,9 +502,18 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
         batch::matrix_to_euler(src + 9 * s, m, conv, a, o);
         if (!check_matrix_outputs(src, dst, s, m, 3, f)) break;
       } else {
-        const T* q = check_quats(src, s, m, scratch, f);
-        if (!q) break;
-        batch::quat_to_euler(q, m, qo, conv, a, o);
+        // Fast path: the batch engine marks non-finite and non-unit elements NaN
+        // (unit_tolerance), so one scan of the smaller output validates the chunk. A NaN there
+        // sends the chunk down the checked path: exact messages for non-finite and zero
+        // quaternions, and normalisation of non-unit ones into `scratch` (as SciPy).
+        o.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
+        batch::quat_to_euler(src + 4 * s, m, qo, conv, a, o);
+        o.unit_tolerance = -1;
+        if (!all_finite(a, 3 * m)) {
+          const T* q = check_quats(src, s, m, scratch, f);
+          if (!q) break;
+          batch::quat_to_euler(q, m, qo, conv, a, o);
+        }
       }
       // The next chunk continues from this chunk's last angles (radians, before degrees).
       if (k.continuous) {

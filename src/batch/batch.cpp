@@ -186,7 +186,14 @@ template <class T>
 void quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const Convention& conv,
                         T* angles, const EulerBatchOptions& o) {
   const auto load = [q, order](std::size_t i) { return to_matrix(load_quat(q + 4 * i, order)); };
-  const auto finite = [q](std::size_t i) { return all_finite(q + 4 * i, 4); };
+  // With unit_tolerance, a non-unit element counts as bad too, on the scalar tail as in the
+  // kernels (batch.hpp).
+  const T unit_tolerance = static_cast<T>(o.unit_tolerance);
+  const auto finite = [q, order, unit_tolerance](std::size_t i) {
+    if (!all_finite(q + 4 * i, 4)) return false;
+    return unit_tolerance < 0 ||
+           std::abs(load_quat(q + 4 * i, order).squared_norm() - T(1)) <= unit_tolerance;
+  };
   if (o.continuous) return to_euler_continuous<T>(load, finite, n, conv, angles, o);
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).quat_to_euler : nullptr;

@@ -122,8 +122,14 @@ std::size_t QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    const auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, hn::Zero(d)), hn::Mul(x, hn::Zero(d))),
-                                       hn::Add(hn::Mul(y, hn::Zero(d)), hn::Mul(z, hn::Zero(d)))));
+    auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, hn::Zero(d)), hn::Mul(x, hn::Zero(d))),
+                                 hn::Add(hn::Mul(y, hn::Zero(d)), hn::Mul(z, hn::Zero(d)))));
+    if (p.unit_tolerance >= 0) {
+      // | |q|^2 - 1 | <= tolerance, |q|^2 summed left to right as Quaternion::squared_norm.
+      const V ss = hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
+      const auto unit = hn::Le(hn::Abs(hn::Sub(ss, hn::Set(d, T(1)))), hn::Set(d, p.unit_tolerance));
+      bad = hn::Or(bad, hn::Not(unit));
+    }
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     V M[kNumCanonical];

@@ -31,6 +31,7 @@ struct EulerParams {
   bool reversed;             ///< extrinsic: output (c, b, a) instead of (a, b, c)
   bool first_zero;           ///< at lock, canonical a = 0 (else c = 0)
   bool alternate;            ///< write the alternate solution where not locked
+  T unit_tolerance;          ///< quaternion input: NaN where | |q|^2 - 1 | > this (if >= 0)
   T middle_sign;             ///< sign applied to the canonical middle angle
   T tolerance;               ///< lock when h <= tolerance
 };
@@ -49,6 +50,7 @@ template <class T>
   out.reversed = f.reversed;
   out.first_zero = f.first_zero;
   out.alternate = o.alternate;
+  out.unit_tolerance = static_cast<T>(o.unit_tolerance);
   out.middle_sign = T(f.middle_sign);
   out.tolerance = o.lock_tolerance >= 0 ? static_cast<T>(o.lock_tolerance) : kLockTolerance<T>;
   return out;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -581,6 +582,46 @@ TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
       EXPECT_SAME_MATRIX(matrix_at(back, i), matrix_at(m, i), tol<double>::roundtrip)
           << conv.name() << " " << i;
   }
+}
+
+/// unit_tolerance: elements with | |q|^2 - 1 | within it equal the scalar to_euler(q) within
+/// the budget; zero, non-finite and non-unit quaternions give NaN for that element only, on
+/// the SIMD lanes and the scalar tail alike (n = 37 leaves a tail on every target).
+template <class T>
+void check_unit_tolerance_quat_to_euler(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 37;
+  std::vector<T> q = random_quats<T>(rng, n);
+  const T tol = 8 * std::numeric_limits<T>::epsilon();
+  for (int k = 0; k < 4; ++k) {
+    q[4 * 3 + k] = 0;
+    q[4 * 20 + k] *= T(1) + T(16) * std::numeric_limits<T>::epsilon();  // just outside
+    q[4 * 36 + k] *= T(2);
+  }
+  q[4 * 9 + 2] = std::numeric_limits<T>::quiet_NaN();
+  const std::size_t bad[] = {3, 9, 20, 36};
+  for (const Convention& conv : {Convention::zyx_intrinsic(), *Convention::parse("zxz")}) {
+    std::vector<T> out(3 * n);
+    batch::EulerBatchOptions o;
+    o.unit_tolerance = static_cast<double>(tol);
+    batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
+      if (is_bad) {
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(out[3 * i + k])) << what << " element " << i;
+        continue;
+      }
+      const EulerAngles<T> e = to_euler(quat_at(q.data() + 4 * i, QuatOrder::wxyz), conv).angles;
+      EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
+      EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
+      EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
+    }
+  }
+}
+
+TEST_P(BatchOnTarget, UnitToleranceMarksNonUnitQuaternionsNaN) {
+  std::mt19937_64 rng(test_seed() + 11);
+  check_unit_tolerance_quat_to_euler<double>(rng, GetParam() + " double");
+  check_unit_tolerance_quat_to_euler<float>(rng, GetParam() + " float");
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, BatchOnTarget, ::testing::ValuesIn(batch::available_targets()),

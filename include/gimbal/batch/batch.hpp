@@ -44,6 +44,10 @@ struct EulerBatchOptions {
   std::uint8_t* lock_flags = nullptr;
   /// Worker threads over contiguous chunks; results do not depend on the count.
   unsigned threads = 1;
+  /// quat_to_euler only, when >= 0: an element whose | |q|^2 - 1 | exceeds this gives NaN,
+  /// like one with a non-finite component, so a caller that must reject or normalise non-unit
+  /// quaternions can validate a batch by scanning the (smaller) output instead of the input.
+  double unit_tolerance = -1;
 };
 
 void matrix_to_euler(const double* matrices, std::size_t n, const Convention& conv, double* angles,
