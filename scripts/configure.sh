@@ -5,5 +5,5 @@ set -euo pipefail
 build=${1:?usage: configure.sh BUILD_DIR [cmake args]}
 shift
 here=$(cd "$(dirname "$0")/.." && pwd)
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+cmake --no-warn-unused-cli -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@"
