@@ -82,12 +82,20 @@ double combination_value(const EulerSolution<double>& s, LockCombination c) {
                                               : s.angles.first - s.angles.third);
 }
 
-void json_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a) {
-  double v[3];
+/// The primary solution as the output row shows it (v, in the output unit) and the whole
+/// solution behind it, for the text and json writers that also show the alternate and lock.
+EulerSolution<double> primary_euler(Rotation& rotation, const Convention& conv, const ConvertArgs& a,
+                                    double (&v)[3]) {
   EulerSolution<double> sol;
   EulerOutputOptions eo = a.euler;
   eo.alternate = false;
   output_values(Rep{RepKind::euler, conv, {}}, rotation, a.degrees, eo, v, &sol);
+  return sol;
+}
+
+void json_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a) {
+  double v[3];
+  const EulerSolution<double> sol = primary_euler(rotation, conv, a, v);
   const auto deg = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
   const double alt[3] = {deg(sol.alternate.first), deg(sol.alternate.second), deg(sol.alternate.third)};
   s += "{\"convention\":\"" + conv.name() + "\",\"frame\":\"" +
@@ -181,10 +189,7 @@ std::string list(const double* v, std::size_t n, int digits) {
 void text_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a) {
   const int d = a.digits;
   double v[3];
-  EulerSolution<double> sol;
-  EulerOutputOptions eo = a.euler;
-  eo.alternate = false;
-  output_values(Rep{RepKind::euler, conv, {}}, rotation, a.degrees, eo, v, &sol);
+  const EulerSolution<double> sol = primary_euler(rotation, conv, a, v);
   const auto deg = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
   const char* u = units(a.degrees);
   const auto triple = [&](const EulerAnglesd& e) {

@@ -209,25 +209,40 @@ void quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const Conven
   });
 }
 
+/// The shape every element-wise conversion shares: the target's kernel takes as much of each
+/// chunk as it can (`kernel(b, e)` returns how many elements from b it did), the scalar
+/// reference finishes the tail (`convert(i)` writes element i), and an element with a
+/// non-finite input is all NaN (batch.hpp). Overlapping arrays run on one thread.
+template <class T, class Kernel, class Convert>
+void run_elementwise(const T* in, int in_width, T* out, int out_width, std::size_t n,
+                     unsigned threads, const Kernel& kernel, const Convert& convert) {
+  const std::size_t wi = static_cast<std::size_t>(in_width), wo = static_cast<std::size_t>(out_width);
+  const bool alias = overlaps(in, n * wi * sizeof(T), out, n * wo * sizeof(T));
+  run_chunks(n, alias ? 1 : threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b + kernel(b, e); i < e; ++i) {
+      if (!all_finite(in + wi * i, in_width))
+        fill_nan(out + wo * i, out_width);
+      else
+        convert(i);
+    }
+  });
+}
+
+template <class T>
+void store_matrix(const Mat3<T>& r, T* p) {
+  std::memcpy(p, r.m.data(), sizeof(T) * 9);
+}
+
 template <class T>
 void euler_to_matrix_impl(const T* a, std::size_t n, const Convention& conv, T* m,
                           unsigned threads) {
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).euler_to_matrix : nullptr;
   const detail::AxisParams p = detail::make_axis_params(conv);
-  const bool alias = overlaps(a, n * 3 * sizeof(T), m, n * 9 * sizeof(T));
-  run_chunks(n, alias ? 1 : threads, [&](std::size_t b, std::size_t e) {
-    std::size_t i = b;
-    if (kernel) i += kernel(a + 3 * b, e - b, p, m + 9 * b);
-    for (; i < e; ++i) {
-      if (!all_finite(a + 3 * i, 3)) {
-        fill_nan(m + 9 * i, 9);
-        continue;
-      }
-      const Mat3<T> r = to_matrix(load_angles(a + 3 * i, conv));
-      std::memcpy(m + 9 * i, r.m.data(), sizeof(T) * 9);
-    }
-  });
+  run_elementwise(
+      a, 3, m, 9, n, threads,
+      [&](std::size_t b, std::size_t e) { return kernel ? kernel(a + 3 * b, e - b, p, m + 9 * b) : 0; },
+      [&](std::size_t i) { store_matrix(to_matrix(load_angles(a + 3 * i, conv)), m + 9 * i); });
 }
 
 template <class T>
@@ -236,55 +251,35 @@ void euler_to_quat_impl(const T* a, std::size_t n, const Convention& conv, QuatO
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).euler_to_quat : nullptr;
   const detail::AxisParams p = detail::make_axis_params(conv);
-  const bool alias = overlaps(a, n * 3 * sizeof(T), q, n * 4 * sizeof(T));
-  run_chunks(n, alias ? 1 : threads, [&](std::size_t b, std::size_t e) {
-    std::size_t i = b;
-    if (kernel) i += kernel(a + 3 * b, e - b, p, order == QuatOrder::xyzw, q + 4 * b);
-    for (; i < e; ++i) {
-      if (!all_finite(a + 3 * i, 3)) {
-        fill_nan(q + 4 * i, 4);
-        continue;
-      }
-      store_quat(to_quaternion(load_angles(a + 3 * i, conv)), order, q + 4 * i);
-    }
-  });
+  const bool xyzw = order == QuatOrder::xyzw;
+  run_elementwise(
+      a, 3, q, 4, n, threads,
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(a + 3 * b, e - b, p, xyzw, q + 4 * b) : 0;
+      },
+      [&](std::size_t i) { store_quat(to_quaternion(load_angles(a + 3 * i, conv)), order, q + 4 * i); });
 }
 
 template <class T>
 void matrix_to_quat_impl(const T* m, std::size_t n, QuatOrder order, T* q, unsigned threads) {
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).matrix_to_quat : nullptr;
-  const bool alias = overlaps(m, n * 9 * sizeof(T), q, n * 4 * sizeof(T));
-  run_chunks(n, alias ? 1 : threads, [&](std::size_t b, std::size_t e) {
-    std::size_t i = b;
-    if (kernel) i += kernel(m + 9 * b, e - b, order == QuatOrder::xyzw, q + 4 * b);
-    for (; i < e; ++i) {
-      if (!all_finite(m + 9 * i, 9)) {
-        fill_nan(q + 4 * i, 4);
-        continue;
-      }
-      store_quat(to_quaternion(load_matrix(m + 9 * i)), order, q + 4 * i);
-    }
-  });
+  const bool xyzw = order == QuatOrder::xyzw;
+  run_elementwise(
+      m, 9, q, 4, n, threads,
+      [&](std::size_t b, std::size_t e) { return kernel ? kernel(m + 9 * b, e - b, xyzw, q + 4 * b) : 0; },
+      [&](std::size_t i) { store_quat(to_quaternion(load_matrix(m + 9 * i)), order, q + 4 * i); });
 }
 
 template <class T>
 void quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m, unsigned threads) {
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).quat_to_matrix : nullptr;
-  const bool alias = overlaps(q, n * 4 * sizeof(T), m, n * 9 * sizeof(T));
-  run_chunks(n, alias ? 1 : threads, [&](std::size_t b, std::size_t e) {
-    std::size_t i = b;
-    if (kernel) i += kernel(q + 4 * b, e - b, order == QuatOrder::xyzw, m + 9 * b);
-    for (; i < e; ++i) {
-      if (!all_finite(q + 4 * i, 4)) {
-        fill_nan(m + 9 * i, 9);
-        continue;
-      }
-      const Mat3<T> r = to_matrix(load_quat(q + 4 * i, order));
-      std::memcpy(m + 9 * i, r.m.data(), sizeof(T) * 9);
-    }
-  });
+  const bool xyzw = order == QuatOrder::xyzw;
+  run_elementwise(
+      q, 4, m, 9, n, threads,
+      [&](std::size_t b, std::size_t e) { return kernel ? kernel(q + 4 * b, e - b, xyzw, m + 9 * b) : 0; },
+      [&](std::size_t i) { store_matrix(to_matrix(load_quat(q + 4 * i, order)), m + 9 * i); });
 }
 
 }  // namespace
