@@ -42,12 +42,12 @@ HWY_INLINE void MatMul(const V (&a)[9], const V (&b)[9], V (&c)[9]) {
 }
 
 template <class T>
-std::size_t EulerToMatrix(const T* angles, std::size_t n, const detail::AxisParams& p, T* m) {
+detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::AxisParams& p, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V t[3];
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
@@ -72,8 +72,11 @@ std::size_t EulerToMatrix(const T* angles, std::size_t n, const detail::AxisPara
     }
     for (int k = 0; k < 9; ++k) out[k] = hn::IfThenElse(bad, nan, out[k]);
     StoreMatrices(d, out, m + 9 * i);
+    // Finite angles give entries that are sums of products of sines and cosines (|x| <= 3):
+    // the non-finite outputs are exactly the `bad` lanes.
+    nonfinite += hn::CountTrue(d, bad);
   }
-  return i;
+  return {i, nonfinite};
 }
 
 void FillEulerToMatrix(detail::KernelTable& t) {

@@ -36,14 +36,14 @@ HWY_INLINE QuatV<V> Hamilton(const QuatV<V>& a, const QuatV<V>& b) {
 }
 
 template <class T>
-std::size_t EulerToQuat(const T* angles, std::size_t n, const detail::AxisParams& p, bool xyzw,
-                        T* q) {
+detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::AxisParams& p,
+                                bool xyzw, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), half = hn::Set(d, T(0.5));
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V t[3];
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
@@ -63,8 +63,11 @@ std::size_t EulerToQuat(const T* angles, std::size_t n, const detail::AxisParams
     r = {hn::IfThenElse(bad, nan, r.w), hn::IfThenElse(bad, nan, r.x),
          hn::IfThenElse(bad, nan, r.y), hn::IfThenElse(bad, nan, r.z)};
     StoreQuats(d, r.w, r.x, r.y, r.z, xyzw, q + 4 * i);
+    // Finite angles give products of sines and cosines (|x| <= 1): the non-finite outputs are
+    // exactly the `bad` lanes.
+    nonfinite += hn::CountTrue(d, bad);
   }
-  return i;
+  return {i, nonfinite};
 }
 
 void FillEulerToQuat(detail::KernelTable& t) {

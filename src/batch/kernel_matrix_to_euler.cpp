@@ -23,8 +23,9 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 /// detail::solve_canonical + the to_user step of to_euler, on Lanes(d) elements at once.
 /// M holds the signed canonical entries; `bad` marks lanes with a NaN input (all-NaN output).
+/// Returns how many lanes got a non-finite angle.
 template <bool kProper, class D, class V = hn::Vec<D>>
-HWY_INLINE void SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
+HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
                               const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
                               hn::TFromD<D>* out, std::uint8_t* flags) {
   using namespace detail;
@@ -78,10 +79,12 @@ HWY_INLINE void SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
   else
     hn::StoreInterleaved3(A, B, C, d, out);
   if (flags) StoreFlags(d, hn::AndNot(bad, lock), flags);
+  // Each angle is an atan2 (|x| <= pi) or NaN: the sum finds the NaN lanes.
+  return hn::CountTrue(d, hn::IsNaN(hn::Add(hn::Add(A, B), C)));
 }
 
 template <class T, bool kProper>
-std::size_t MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerParams<T>& p,
+detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerParams<T>& p,
                               T* angles, std::uint8_t* flags) {
   using namespace detail;
   const hn::ScalableTag<T> d;
@@ -90,7 +93,7 @@ std::size_t MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerPara
   V sign[kNumCanonical];
   for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
   const V zero = hn::Zero(d);
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
@@ -99,26 +102,27 @@ std::size_t MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerPara
     for (int k = 1; k < 9; ++k) any = hn::Add(any, hn::Mul(R[k], zero));
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
-    SolveAndStore<kProper>(d, M, p, hn::IsNaN(any), angles + 3 * i, flags ? flags + i : nullptr);
+    nonfinite += SolveAndStore<kProper>(d, M, p, hn::IsNaN(any), angles + 3 * i,
+                                        flags ? flags + i : nullptr);
   }
-  return i;
+  return {i, nonfinite};
 }
 
 template <class T>
-std::size_t MatrixToEuler(const T* m, std::size_t n, const detail::EulerParams<T>& p, T* angles,
+detail::KernelCount MatrixToEuler(const T* m, std::size_t n, const detail::EulerParams<T>& p, T* angles,
                           std::uint8_t* flags) {
   return p.proper ? MatrixToEulerImpl<T, true>(m, n, p, angles, flags)
                   : MatrixToEulerImpl<T, false>(m, n, p, angles, flags);
 }
 
 template <class T, bool kProper>
-std::size_t QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
+detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
                             T* angles, std::uint8_t* flags) {
   using namespace detail;
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
@@ -134,13 +138,13 @@ std::size_t QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::
     QuatToMatrix(d, w, x, y, z, r);
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(hn::Set(d, p.sign[e]), r[p.index[e]]);
-    SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
+    nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
   }
-  return i;
+  return {i, nonfinite};
 }
 
 template <class T>
-std::size_t QuatToEuler(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
+detail::KernelCount QuatToEuler(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
                         T* angles, std::uint8_t* flags) {
   return p.proper ? QuatToEulerImpl<T, true>(q, n, xyzw, p, angles, flags)
                   : QuatToEulerImpl<T, false>(q, n, xyzw, p, angles, flags);

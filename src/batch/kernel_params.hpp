@@ -66,21 +66,28 @@ struct AxisParams {
   return {{index(conv.axes[0]), index(conv.axes[1]), index(conv.axes[2])}, conv.is_intrinsic()};
 }
 
-/// One target's kernels for one scalar type. Each processes the largest multiple of its vector
-/// width not above n, starting at element 0, and returns that count; the caller finishes the
-/// tail with the scalar reference. A null entry means "no kernel: scalar for all of it".
+/// What a kernel call did: the first `done` elements (the largest multiple of its vector width
+/// not above n), of which `nonfinite` got a NaN or Inf among their outputs.
+struct KernelCount {
+  std::size_t done = 0;
+  std::size_t nonfinite = 0;
+};
+
+/// One target's kernels for one scalar type. Each processes elements [0, done) and returns
+/// KernelCount; the caller finishes the tail with the scalar reference. A null entry means
+/// "no kernel: scalar for all of it".
 template <class T>
 struct TypedKernels {
-  std::size_t (*matrix_to_euler)(const T* m, std::size_t n, const EulerParams<T>& p, T* angles,
+  KernelCount (*matrix_to_euler)(const T* m, std::size_t n, const EulerParams<T>& p, T* angles,
                                  std::uint8_t* flags) = nullptr;
-  std::size_t (*quat_to_euler)(const T* q, std::size_t n, bool xyzw, const EulerParams<T>& p,
+  KernelCount (*quat_to_euler)(const T* q, std::size_t n, bool xyzw, const EulerParams<T>& p,
                                T* angles, std::uint8_t* flags) = nullptr;
-  std::size_t (*euler_to_matrix)(const T* angles, std::size_t n, const AxisParams& p,
+  KernelCount (*euler_to_matrix)(const T* angles, std::size_t n, const AxisParams& p,
                                  T* m) = nullptr;
-  std::size_t (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
+  KernelCount (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
                                T* q) = nullptr;
-  std::size_t (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, T* q) = nullptr;
-  std::size_t (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T* m) = nullptr;
+  KernelCount (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, T* q) = nullptr;
+  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T* m) = nullptr;
 };
 
 struct KernelTable {

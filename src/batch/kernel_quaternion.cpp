@@ -20,14 +20,14 @@ namespace gimbal::batch::HWY_NAMESPACE {
 #if GIMBAL_BATCH_SIMD
 
 template <class T>
-std::size_t MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
+detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
   const V quarter = hn::Set(d, T(0.25));  // s / 4 == s * 0.25 exactly
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
@@ -72,17 +72,19 @@ std::size_t MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
     y = hn::IfThenElse(bad, nan, y);
     z = hn::IfThenElse(bad, nan, z);
     StoreQuats(d, w, x, y, z, xyzw, q + 4 * i);
+    // Each component is in [-1, 1] after the division by the norm, or NaN: the sum finds them.
+    nonfinite += hn::CountTrue(d, hn::IsNaN(hn::Add(hn::Add(w, x), hn::Add(y, z))));
   }
-  return i;
+  return {i, nonfinite};
 }
 
 template <class T>
-std::size_t QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* m) {
+detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  std::size_t i = 0;
+  std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
@@ -92,8 +94,9 @@ std::size_t QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* m) {
     QuatToMatrix(d, w, x, y, z, r);
     for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);
     StoreMatrices(d, r, m + 9 * i);
+    nonfinite += CountNonFinite(d, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]);
   }
-  return i;
+  return {i, nonfinite};
 }
 
 void FillQuaternion(detail::KernelTable& t) {

@@ -74,6 +74,16 @@ HWY_INLINE V NoMinusPi(D d, V a) {
   return hn::IfThenElse(hn::Eq(a, hn::Set(d, -kPi<T>)), hn::Set(d, kPi<T>), a);
 }
 
+/// How many lanes hold a NaN or Inf in any of the vectors `v...`: v * 0 is NaN exactly for
+/// those, and NaN survives the sum. The batch functions return this count (batch.hpp).
+template <class D, class V, class... Vs>
+HWY_INLINE std::size_t CountNonFinite(D d, V v, Vs... vs) {
+  const V zero = hn::Zero(d);
+  V acc = hn::Mul(v, zero);
+  ((acc = hn::Add(acc, hn::Mul(vs, zero))), ...);
+  return hn::CountTrue(d, hn::IsNaN(acc));
+}
+
 /// Writes one 0/1 byte per lane of `m` to flags[0 .. Lanes(d)).
 template <class D, class M>
 HWY_INLINE void StoreFlags(D d, M m, std::uint8_t* flags) {

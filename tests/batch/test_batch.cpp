@@ -401,7 +401,8 @@ TEST_P(BatchOnTarget, SpecialRotationsMatchScalar) {
 }
 
 /// A NaN (or Inf) in any input value of element k makes all of element k's outputs NaN (and
-/// its lock flag 0) and leaves every other element exactly as without it.
+/// its lock flag 0) and leaves every other element exactly as without it; the function then
+/// returns 1 (one element with non-finite output), 0 for the clean input.
 template <class T>
 void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
   const std::size_t n = 37;
@@ -413,7 +414,7 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
   auto check = [&](const std::vector<T>& in, int width, int out_width, auto run, const char* fn) {
     std::vector<T> clean(out_width * n);
     std::vector<std::uint8_t> clean_flags(n);
-    run(in.data(), clean.data(), clean_flags.data());
+    EXPECT_EQ(run(in.data(), clean.data(), clean_flags.data()), 0u) << what << " " << fn;
     for (std::size_t k : {std::size_t{0}, std::size_t{5}, std::size_t{17}, n - 1})
       for (int j = 0; j < width; ++j)
         for (T bad : bad_values) {
@@ -421,7 +422,8 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
           dirty[width * k + j] = bad;
           std::vector<T> out(out_width * n);
           std::vector<std::uint8_t> flags(n, 9);
-          run(dirty.data(), out.data(), flags.data());
+          EXPECT_EQ(run(dirty.data(), out.data(), flags.data()), 1u)
+              << what << " " << fn << " element " << k << " input " << j;
           for (std::size_t i = 0; i < n; ++i)
             for (int c = 0; c < out_width; ++c) {
               const T v = out[out_width * i + c];
@@ -435,27 +437,27 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
   };
   check(m, 9, 3, [&](const T* in, T* out, std::uint8_t* f) {
     batch::EulerBatchOptions o; o.lock_flags = f;
-    batch::matrix_to_euler(in, n, conv, out, o);
+    return batch::matrix_to_euler(in, n, conv, out, o);
   }, "matrix_to_euler");
   check(q, 4, 3, [&](const T* in, T* out, std::uint8_t* f) {
     batch::EulerBatchOptions o; o.lock_flags = f;
-    batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
+    return batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
   }, "quat_to_euler");
   check(m, 9, 4, [&](const T* in, T* out, std::uint8_t* f) {
     f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
+    return batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
   }, "matrix_to_quat");
   check(q, 4, 9, [&](const T* in, T* out, std::uint8_t* f) {
     f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
+    return batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
   }, "quat_to_matrix");
   check(a, 3, 9, [&](const T* in, T* out, std::uint8_t* f) {
     f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    batch::euler_to_matrix(in, n, conv, out);
+    return batch::euler_to_matrix(in, n, conv, out);
   }, "euler_to_matrix");
   check(a, 3, 4, [&](const T* in, T* out, std::uint8_t* f) {
     f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
+    return batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
   }, "euler_to_quat");
 }
 
@@ -463,6 +465,82 @@ TEST_P(BatchOnTarget, NanAndInfAreElementLocal) {
   std::mt19937_64 rng(test_seed() + 5);
   check_nan_is_element_local<double>(rng, GetParam() + " double");
   check_nan_is_element_local<float>(rng, GetParam() + " float");
+}
+
+/// Number of elements (rows of `width`) of `out` holding a NaN or Inf: the ground truth for the
+/// count the batch functions return, found by scanning here.
+template <class T>
+std::size_t scan_nonfinite(const std::vector<T>& out, std::size_t width) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < out.size() / width; ++i) {
+    bool bad = false;
+    for (std::size_t k = 0; k < width; ++k) bad = bad || !std::isfinite(out[width * i + k]);
+    count += bad ? 1 : 0;
+  }
+  return count;
+}
+
+/// The returned count equals the number of elements with a non-finite output, on the SIMD
+/// lanes and the scalar tails, for every thread count and in continuity mode: a few hundred
+/// elements spoiled with NaN, Inf, or finite entries near the largest number (which overflow
+/// in some conversions and not in others), scattered over an array long enough for threads.
+template <class T>
+void check_nonfinite_count(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 3 * 16384 + 37;
+  const Convention conv = *Convention::parse("YXY");
+  auto m = random_matrices<T>(rng, n);
+  auto q = random_quats<T>(rng, n);
+  auto a = random_angles<T>(rng, n);
+  const T spoil[3] = {std::numeric_limits<T>::quiet_NaN(), -std::numeric_limits<T>::infinity(),
+                      std::numeric_limits<T>::max() / 2};
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::size_t spoiled = 0;
+  for (int s = 0; s < 300; ++s) {
+    const std::size_t i = s < 3 ? n - 1 - static_cast<std::size_t>(s) : pick(rng);  // tail too
+    const T v = spoil[s % 3];
+    m[9 * i + static_cast<std::size_t>(s) % 9] = v;
+    q[4 * i + static_cast<std::size_t>(s) % 4] = v;
+    a[3 * i + static_cast<std::size_t>(s) % 3] = v;
+    ++spoiled;
+  }
+  for (unsigned threads : {1u, 2u, 3u}) {
+    const std::string w = what + " threads=" + std::to_string(threads);
+    std::vector<T> e(3 * n), qe(3 * n), mm(9 * n), qq(4 * n), qm(9 * n), eq(4 * n);
+    batch::EulerBatchOptions o;
+    o.threads = threads;
+    // Each call first, then the scan (inside one EXPECT_EQ the order would be unspecified).
+    const std::size_t ce = batch::matrix_to_euler(m.data(), n, conv, e.data(), o);
+    const std::size_t cqe = batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, qe.data(), o);
+    const std::size_t cmm = batch::euler_to_matrix(a.data(), n, conv, mm.data(), threads);
+    const std::size_t cqq = batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, qq.data(), threads);
+    const std::size_t cqm = batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), threads);
+    const std::size_t ceq =
+        batch::euler_to_quat(a.data(), n, conv, QuatOrder::xyzw, eq.data(), threads);
+    EXPECT_EQ(ce, scan_nonfinite(e, 3)) << w << " matrix_to_euler";
+    EXPECT_EQ(cqe, scan_nonfinite(qe, 3)) << w << " quat_to_euler";
+    EXPECT_EQ(cmm, scan_nonfinite(mm, 9)) << w << " euler_to_matrix";
+    EXPECT_EQ(cqq, scan_nonfinite(qq, 4)) << w << " matrix_to_quat";
+    EXPECT_EQ(cqm, scan_nonfinite(qm, 9)) << w << " quat_to_matrix";
+    EXPECT_EQ(ceq, scan_nonfinite(eq, 4)) << w << " euler_to_quat";
+    // At least the elements spoiled with NaN or Inf (2 in 3; a few picks may coincide).
+    EXPECT_GE(ce, 2 * spoiled / 3 - 3) << w;
+    EXPECT_GE(cmm, 2 * spoiled / 3 - 3) << w;
+  }
+  for (const std::vector<T>* in : {&m, &q}) {
+    std::vector<T> e(3 * n);
+    batch::EulerBatchOptions o;
+    o.continuous = true;
+    const std::size_t c =
+        in == &m ? batch::matrix_to_euler(m.data(), n, conv, e.data(), o)
+                 : batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, e.data(), o);
+    EXPECT_EQ(c, scan_nonfinite(e, 3)) << what << " continuous " << (in == &m ? "matrix" : "quat");
+  }
+}
+
+TEST_P(BatchOnTarget, ReturnedCountIsTheNonFiniteOutputs) {
+  std::mt19937_64 rng(test_seed() + 12);
+  check_nonfinite_count<double>(rng, GetParam() + " double");
+  check_nonfinite_count<float>(rng, GetParam() + " float");
 }
 
 /// Threads split the array into chunks; the bits must not depend on how many.
@@ -603,7 +681,8 @@ void check_unit_tolerance_quat_to_euler(std::mt19937_64& rng, const std::string&
     std::vector<T> out(3 * n);
     batch::EulerBatchOptions o;
     o.unit_tolerance = static_cast<double>(tol);
-    batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o);
+    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o), std::size(bad))
+        << what;
     for (std::size_t i = 0; i < n; ++i) {
       const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
       if (is_bad) {

@@ -11,8 +11,13 @@
 // matrix -> quat, quat -> euler): each block is read in full before it is written, and
 // overlapping arrays run on one thread.
 // An element with a NaN or Inf among its inputs gets NaN in all its outputs (lock flag 0);
-// other elements are unaffected. Threads split the array on 64-element boundaries, so results
-// are bit-identical for every thread count. Continuity mode runs the scalar chain on one thread.
+// other elements are unaffected. Every function returns how many elements have a NaN or Inf
+// among their outputs: 0 means the whole output is finite, so a caller that must reject bad
+// input can test that instead of scanning either array. Non-finite input always counts; finite
+// input only when its entries are so large that the arithmetic overflows (no rotation's are),
+// or, with unit_tolerance, a quaternion that is not unit. Threads split the array on 64-element
+// boundaries, so results are bit-identical for every thread count. Continuity mode runs the scalar
+// chain on one thread.
 
 #include <cstddef>
 #include <cstdint>
@@ -50,35 +55,37 @@ struct EulerBatchOptions {
   double unit_tolerance = -1;
 };
 
-void matrix_to_euler(const double* matrices, std::size_t n, const Convention& conv, double* angles,
-                     const EulerBatchOptions& options = {});
-void matrix_to_euler(const float* matrices, std::size_t n, const Convention& conv, float* angles,
-                     const EulerBatchOptions& options = {});
+std::size_t matrix_to_euler(const double* matrices, std::size_t n, const Convention& conv,
+                            double* angles, const EulerBatchOptions& options = {});
+std::size_t matrix_to_euler(const float* matrices, std::size_t n, const Convention& conv,
+                            float* angles, const EulerBatchOptions& options = {});
 
-void euler_to_matrix(const double* angles, std::size_t n, const Convention& conv, double* matrices,
-                     unsigned threads = 1);
-void euler_to_matrix(const float* angles, std::size_t n, const Convention& conv, float* matrices,
-                     unsigned threads = 1);
+std::size_t euler_to_matrix(const double* angles, std::size_t n, const Convention& conv,
+                            double* matrices, unsigned threads = 1);
+std::size_t euler_to_matrix(const float* angles, std::size_t n, const Convention& conv,
+                            float* matrices, unsigned threads = 1);
 
-void matrix_to_quat(const double* matrices, std::size_t n, QuatOrder order, double* quats,
-                    unsigned threads = 1);
-void matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order, float* quats,
-                    unsigned threads = 1);
+std::size_t matrix_to_quat(const double* matrices, std::size_t n, QuatOrder order, double* quats,
+                           unsigned threads = 1);
+std::size_t matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order, float* quats,
+                           unsigned threads = 1);
 
-void quat_to_matrix(const double* quats, std::size_t n, QuatOrder order, double* matrices,
-                    unsigned threads = 1);
-void quat_to_matrix(const float* quats, std::size_t n, QuatOrder order, float* matrices,
-                    unsigned threads = 1);
+std::size_t quat_to_matrix(const double* quats, std::size_t n, QuatOrder order, double* matrices,
+                           unsigned threads = 1);
+std::size_t quat_to_matrix(const float* quats, std::size_t n, QuatOrder order, float* matrices,
+                           unsigned threads = 1);
 
-void quat_to_euler(const double* quats, std::size_t n, QuatOrder order, const Convention& conv,
-                   double* angles, const EulerBatchOptions& options = {});
-void quat_to_euler(const float* quats, std::size_t n, QuatOrder order, const Convention& conv,
-                   float* angles, const EulerBatchOptions& options = {});
+std::size_t quat_to_euler(const double* quats, std::size_t n, QuatOrder order,
+                          const Convention& conv, double* angles,
+                          const EulerBatchOptions& options = {});
+std::size_t quat_to_euler(const float* quats, std::size_t n, QuatOrder order,
+                          const Convention& conv, float* angles,
+                          const EulerBatchOptions& options = {});
 
-void euler_to_quat(const double* angles, std::size_t n, const Convention& conv, QuatOrder order,
-                   double* quats, unsigned threads = 1);
-void euler_to_quat(const float* angles, std::size_t n, const Convention& conv, QuatOrder order,
-                   float* quats, unsigned threads = 1);
+std::size_t euler_to_quat(const double* angles, std::size_t n, const Convention& conv,
+                          QuatOrder order, double* quats, unsigned threads = 1);
+std::size_t euler_to_quat(const float* angles, std::size_t n, const Convention& conv,
+                          QuatOrder order, float* quats, unsigned threads = 1);
 
 /// The SIMD target the batch functions use now ("scalar", "SSE4", "AVX2", "AVX3", ...).
 [[nodiscard]] std::string active_target();
