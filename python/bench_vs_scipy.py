@@ -8,9 +8,9 @@ Each figure is the best of --repeats calls (SciPy: --scipy-repeats). SciPy times
 operation (Rotation.from_matrix(R).as_euler(seq) etc.), as a SciPy user must write it.
 "gimbal" is the public function returning a new array, "out=" the same writing into a
 preallocated array. "raw" is gimbal._gimbal._time_batch: the C++ batch call alone, timed in C++
-on the same input, writing into a buffer allocated once ("raw"), or into a new NumPy array
-allocated and freed per call ("raw new": the allocation and first-touch page faults any
-function returning a new array pays).
+on the same input, writing into the same preallocated array as "out=" ("raw"), or into a new
+NumPy array allocated and freed per call ("raw new": the allocation and first-touch page faults
+any function returning a new array pays).
 The wrapper's overhead (argument checks, the NaN/Inf scan, chunking, the Python call) is
   new array:  gimbal / (raw new) - 1        out=:  (out=) / raw - 1
 and the bar is < 10 %.
@@ -101,15 +101,20 @@ def main():
         g()  # warm-up (page faults of the inputs, code in cache)
         out = np.empty(oshape, dtype=dt)
         g(out)
-        # Round robin, so that load from other processes hits all four alike; best of each.
+        # Each pair compared is timed round robin (load from other processes hits both alike),
+        # best of each, and the two pairs in separate loops: a call that follows one freeing a
+        # fresh 72 MB array runs ~0.35 ms slower (measured: unmapping's aftermath), so "out="
+        # and "raw" must not follow the new-array calls, and within a pair each call follows
+        # the other's kind.
         t_g = t_out = t_raw = t_new = float("inf")
         for _ in range(rep):
             t_g = min(t_g, best(g, 1))
             t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True,
                                                         clock=args.clock, **extra)[0])
+        for _ in range(rep):
             t_out = min(t_out, best(lambda: g(out), 1))
             t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", clock=args.clock,
-                                                        **extra)[0])
+                                                        out=out, **extra)[0])
         t_s = best(s, args.scipy_repeats)
         print(f"{name:<22}{t_s * 1e3:>10.1f}{t_g * 1e3:>11.2f}{t_s / t_g:>8.1f}x"
               f"{t_new * 1e3:>12.2f}{t_g / t_new - 1:>+10.1%}"

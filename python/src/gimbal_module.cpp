@@ -4,9 +4,11 @@
 // or (3, 3)) and any number of leading batch axes. The flow is the same everywhere:
 //   1. with the GIL held: dtype and shape checks (float64 and float32 pass through, integers
 //      become float64, a non-C-contiguous array is copied once), output allocation;
-//   2. GIL released: the batch is walked in cache-sized chunks; each chunk is checked for
-//      NaN/Inf (and, where asked, for being a rotation / a unit quaternion) while it is in
-//      cache and then handed to gimbal::batch, so the checks add no pass over main memory;
+//   2. GIL released: the batch is walked in cache-sized chunks handed to gimbal::batch. The
+//      batch functions return how many elements got non-finite output (which every NaN/Inf
+//      input does), so a valid chunk is validated by that count alone, with no scan; only a
+//      bad chunk is searched, while it is in cache, for the message. Checks the engine cannot
+//      do (is it a rotation, a unit quaternion to normalise) run on the chunk in cache;
 //   3. with the GIL held again: a ValueError naming the argument, the problem and the index,
 //      or the result.
 // No Python code runs per element. docs/python.md documents every choice made here.
@@ -33,6 +35,9 @@
 #include "gimbal/convert/rotation_check.hpp"
 #include "gimbal/core/convention.hpp"
 #include "gimbal/core/scalar.hpp"
+
+
+
 
 namespace py = pybind11;
 
@@ -225,7 +230,7 @@ GIMBAL_PY_CLONES bool all_unit(const float* q, std::size_t n, float tol) {
   return all_unit_impl(q, n, tol);
 }
 
-enum class Problem : std::uint8_t { none, non_finite, zero_norm, not_rotation };
+enum class Problem : std::uint8_t { none, non_finite, zero_norm, not_rotation, out_of_range };
 
 /// The first problem found, as the flat index of the rotation it is in.
 struct Failure {
@@ -292,23 +297,27 @@ bool check_rotations(const T* p, std::size_t first, std::size_t n, Failure& f) {
   return true;
 }
 
-/// After a batch call on matrices (9 numbers in, `out_width` out): the batch engine turns an
-/// element with any NaN or Inf input into all-NaN output (docs/batch.md), so scanning the
-/// smaller output finds every non-finite input without a pass over the input; only then is
-/// the input chunk searched, for the message. A NaN output from finite input (entries far
-/// too large for a rotation) is reported as not a rotation.
+/// After a batch call on elements [first, first + n) that returned `nonfinite` (the number of
+/// elements whose output holds a NaN or Inf, batch.hpp): true when that is 0, the usual case,
+/// so a valid batch costs no scan of either array. Otherwise the input is searched for the
+/// message: a NaN or Inf input is named by its index and value, and an element whose finite
+/// input still gave non-finite output (entries so large that the arithmetic overflows) is
+/// reported as not a rotation (matrices) or as out of range (other inputs).
 template <class T>
-bool check_matrix_outputs(const T* in, const T* out, std::size_t first, std::size_t n,
-                          std::size_t out_width, Failure& f) {
-  if (all_finite(out + first * out_width, n * out_width)) return true;
-  if (!check_finite(in, first, n, 9, f)) return false;
+bool check_batch_result(std::size_t nonfinite, const T* in, std::size_t in_width, const T* out,
+                        std::size_t out_width, std::size_t first, std::size_t n, Failure& f) {
+  if (nonfinite == 0) return true;
+  if (!check_finite(in, first, n, in_width, f)) return false;
   for (std::size_t i = first; i < first + n; ++i)
     for (std::size_t k = 0; k < out_width; ++k)
       if (!std::isfinite(out[i * out_width + k])) {
-        f = {Problem::not_rotation, i, 0, 0, "its entries are far too large to be a rotation"};
+        if (in_width == 9)
+          f = {Problem::not_rotation, i, 0, 0, "its entries are far too large to be a rotation"};
+        else
+          f = {Problem::out_of_range, i, 0, 0, {}};
         return false;
       }
-  return true;  // not reached
+  return true;  // not reached: the batch engine counted a non-finite output
 }
 
 [[noreturn]] void raise(const Failure& f, const char* name, const Input& in) {
@@ -330,6 +339,9 @@ bool check_matrix_outputs(const T* in, const T* out, std::size_t first, std::siz
       break;
     }
     case Problem::zero_norm: s << name << ": zero quaternion (no rotation)" << where; break;
+    case Problem::out_of_range:
+      s << name << ": values too large to convert" << where << " (the result overflows)";
+      break;
     case Problem::not_rotation:
       s << name << ": not a rotation matrix" << where << ": " << f.detail
         << " (check with gimbal.is_rotation, project with gimbal.nearest_rotation)";
@@ -380,13 +392,13 @@ py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, E
         for (std::size_t i = 0; i < 3 * m; ++i) scratch[i] = a[i] * kDegToRad<T>;
         a = scratch.data();
       }
-      if (target == EulerTarget::matrix)
-        batch::euler_to_matrix(a, m, conv, dst + 9 * s);
-      else
-        batch::euler_to_quat(a, m, conv, qo, dst + 4 * s);
-      // Checked after the call, while the chunk the batch engine just read is still in cache
-      // (a scan first would add a pass over memory); a bad chunk raises before it is returned.
-      if (!check_finite(src, s, m, 3, f)) break;
+      // Checked by the count the batch call returns: a NaN or Inf angle gives NaN output
+      // (batch.hpp), so a valid chunk needs no scan; a bad one raises before it is returned.
+      const std::size_t bad = target == EulerTarget::matrix
+                                  ? batch::euler_to_matrix(a, m, conv, dst + 9 * s)
+                                  : batch::euler_to_quat(a, m, conv, qo, dst + 4 * s);
+      if (!check_batch_result(bad, src, 3, dst, target == EulerTarget::matrix ? 9 : 4, s, m, f))
+        break;
     }
   }
   if (f.problem != Problem::none) raise(f, "angles", in);
@@ -499,17 +511,17 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
       o.lock_flags = flags ? flags + s : nullptr;
       if (source == EulerSource::matrix) {
         if (k.check_rotation && (!check_finite(src, s, m, 9, f) || !check_rotations(src, s, m, f))) break;
-        batch::matrix_to_euler(src + 9 * s, m, conv, a, o);
-        if (!check_matrix_outputs(src, dst, s, m, 3, f)) break;
+        const std::size_t bad = batch::matrix_to_euler(src + 9 * s, m, conv, a, o);
+        if (!check_batch_result(bad, src, 9, dst, 3, s, m, f)) break;
       } else {
         // Fast path: the batch engine marks non-finite and non-unit elements NaN
-        // (unit_tolerance), so one scan of the smaller output validates the chunk. A NaN there
-        // sends the chunk down the checked path: exact messages for non-finite and zero
+        // (unit_tolerance) and counts them, so a count of 0 validates the chunk. Otherwise the
+        // chunk goes down the checked path: exact messages for non-finite and zero
         // quaternions, and normalisation of non-unit ones into `scratch` (as SciPy).
         o.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
-        batch::quat_to_euler(src + 4 * s, m, qo, conv, a, o);
+        const std::size_t bad = batch::quat_to_euler(src + 4 * s, m, qo, conv, a, o);
         o.unit_tolerance = -1;
-        if (!all_finite(a, 3 * m)) {
+        if (bad != 0) {
           const T* q = check_quats(src, s, m, scratch, f);
           if (!q) break;
           batch::quat_to_euler(q, m, qo, conv, a, o);
@@ -572,8 +584,8 @@ py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, bool check_r
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
       if (check_rotation && (!check_finite(src, s, m, 9, f) || !check_rotations(src, s, m, f))) break;
-      batch::matrix_to_quat(src + 9 * s, m, qo, dst + 4 * s);
-      if (!check_matrix_outputs(src, dst, s, m, 4, f)) break;
+      const std::size_t bad = batch::matrix_to_quat(src + 9 * s, m, qo, dst + 4 * s);
+      if (!check_batch_result(bad, src, 9, dst, 4, s, m, f)) break;
     }
   }
   if (f.problem != Problem::none) raise(f, "R", in);
@@ -673,7 +685,7 @@ py::array nearest_rotation_py(const py::object& R) {
 template <class T>
 std::vector<double> time_batch_impl(const std::string& kind, const Input& in, int repeats,
                                     const Convention& conv, batch::QuatOrder qo, bool fresh,
-                                    bool cpu_clock) {
+                                    bool cpu_clock, const py::object& out_obj) {
   const std::size_t n = in.count;
   const T* src = static_cast<const T*>(in.array.data());
   std::size_t ow = 0;
@@ -700,10 +712,24 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
     throw py::value_error("kind: unknown kind '" + kind + "' for an input of this shape");
   }
   std::vector<double> seconds;
-  std::vector<T> out(n * ow);
-  {
+  // The output buffer: the caller's array when given (the very memory the wrapper's out= run
+  // writes, so the two figures differ by nothing but the wrapper), else one allocated here.
+  std::vector<T> own;
+  T* buffer = nullptr;
+  if (!out_obj.is_none()) {
+    auto a = py::array::ensure(out_obj);
+    if (!a || !(a.flags() & py::array::c_style) || !a.writeable() ||
+        static_cast<std::size_t>(a.size()) != n * ow || a.itemsize() != sizeof(T))
+      throw py::value_error("out: must be a writeable C-contiguous array of the output's size "
+                            "and dtype");
+    buffer = static_cast<T*>(a.mutable_data());
+  } else if (!fresh) {
+    own.resize(n * ow);  // not when fresh: the heap then looks as it does to the wrapper's call
+    buffer = own.data();
+  }
+  if (!fresh) {
     py::gil_scoped_release release;
-    call(out.data());  // warm-up: pages touched, code and data in cache as in the wrapper's run
+    call(buffer);  // warm-up: pages touched, code and data in cache as in the wrapper's run
   }
   // CPU time of this thread (user + system, so page faults count) is what the batch call costs
   // even on a machine shared with other jobs; wall time is what a user waits.
@@ -726,7 +752,7 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
       call(o);
     } else {
       py::gil_scoped_release release;
-      call(out.data());
+      call(buffer);
     }
     seconds.push_back(now() - t0);
   }
@@ -735,7 +761,7 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
 
 std::vector<double> time_batch_py(const std::string& kind, const py::object& array, int repeats,
                                   const std::string& seq, bool scalar_first, bool fresh_output,
-                                  const std::string& clock) {
+                                  const std::string& clock, const py::object& out) {
   const Convention conv = take_seq(seq);
   py::array a = py::array::ensure(array);
   if (!a) throw py::value_error("array: cannot be read as a NumPy array");
@@ -747,8 +773,10 @@ std::vector<double> time_batch_py(const std::string& kind, const py::object& arr
   if (clock != "wall" && clock != "cpu") throw py::value_error("clock: must be 'wall' or 'cpu'");
   const bool cpu = clock == "cpu";
   return in.dtype == DType::f64
-             ? time_batch_impl<double>(kind, in, repeats, conv, order(scalar_first), fresh_output, cpu)
-             : time_batch_impl<float>(kind, in, repeats, conv, order(scalar_first), fresh_output, cpu);
+             ? time_batch_impl<double>(kind, in, repeats, conv, order(scalar_first), fresh_output,
+                                       cpu, out)
+             : time_batch_impl<float>(kind, in, repeats, conv, order(scalar_first), fresh_output,
+                                      cpu, out);
 }
 
 std::vector<std::string> convention_names() {
@@ -803,13 +831,14 @@ PYBIND11_MODULE(_gimbal, m) {
         "('scalar', 'AVX2', 'AVX3', ...).");
   m.def("_time_batch", &time_batch_py,
         "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=True, fresh_output=False, "
-        "clock='wall') -> list[float]\n\n"
+        "clock='wall', out=None) -> list[float]\n\n"
         "Private: seconds per call of the raw C++ batch function `kind` on `array` (C-contiguous "
-        "float64/float32), timed in C++ after one untimed warm-up call. The output buffer is "
-        "allocated once, or, with fresh_output=True, a new NumPy array allocated and freed inside "
-        "each timed call, as a function returning a new array does. clock='cpu' times this "
-        "thread's CPU time (CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs.",
+        "float64/float32), timed in C++. The output is `out` (an array of the output's size and "
+        "dtype) or a buffer allocated once, written by one untimed warm-up call first; or, with "
+        "fresh_output=True, a new NumPy array allocated and freed inside each timed call, as a "
+        "function returning a new array does. clock='cpu' times this thread's CPU time "
+        "(CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs.",
         py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
         py::arg("scalar_first") = true, py::arg("fresh_output") = false,
-        py::arg("clock") = "wall");
+        py::arg("clock") = "wall", py::arg("out") = py::none());
 }

@@ -103,29 +103,54 @@ def test_check_rotation_float32_uses_the_float32_tolerance(rng):
         gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)
 
 
-@pytest.mark.parametrize("func, euler", [
-    (lambda R: gimbal.matrix_to_euler(R, "ZYX"), True),
-    (lambda R: gimbal.matrix_to_euler(R, "zxz"), True),
-    (lambda R: gimbal.matrix_to_quat(R), False),
+@pytest.mark.parametrize("func, euler, huge_value", [
+    (lambda R: gimbal.matrix_to_euler(R, "ZYX"), True, 1e300),
+    (lambda R: gimbal.matrix_to_euler(R, "zxz"), True, 1e300),
+    (lambda R: gimbal.matrix_to_euler(R, "XYZ", out=np.empty(R.shape[:-1])), True, 1e300),
+    (lambda R: gimbal.matrix_to_euler(R.astype(np.float32), "yxy"), True, 3e38),  # < float32 max
+    (lambda R: gimbal.matrix_to_quat(R), False, 1e300),
+    (lambda R: gimbal.matrix_to_quat(R, out=np.empty(R.shape[:-2] + (4,))), False, 1e300),
 ])
-def test_non_finite_matrix_found_from_the_output_scan(func, euler, rng):
-    """Matrix inputs are validated by scanning the batch's output (an element with a NaN/Inf
-    input comes back all NaN): the error must still name the exact input index and value, at
-    every position of a large batch, and finite entries far too large for a rotation (whose
-    angles overflow) must raise too, never return NaN. (matrix_to_quat of such a matrix is a
-    finite unit quaternion of some rotation, as for any non-rotation without check_rotation.)"""
-    n = 70_000  # several of the wrapper's chunks
+def test_non_finite_matrix_found_from_the_batch_count(func, euler, huge_value, rng):
+    """Matrix inputs are validated by the count of non-finite outputs the batch call returns
+    (an element with a NaN/Inf input comes back all NaN and is counted): the error must still
+    name the exact input index and value, at every position of a batch of several chunks with
+    a scalar tail (n = 70001), and finite entries far too large for a rotation (whose angles
+    overflow) must raise too, never return NaN. (matrix_to_quat of such a matrix is a finite
+    unit quaternion of some rotation, as for any non-rotation without check_rotation.)"""
+    n = 70_001  # 19 of the wrapper's chunks, the last one ending in a scalar tail
     R = quat_wxyz_to_matrix(random_quaternions(rng, n)).astype(np.float64)
-    for idx, (i, j) in [(0, (0, 1)), (n // 2, (2, 2)), (n - 1, (1, 0))]:
+    for idx, (i, j) in [(0, (0, 1)), (n // 2, (2, 2)), (n - 2, (0, 0)), (n - 1, (1, 0))]:
         bad = R.copy()
         bad[idx, i, j] = np.inf
         with pytest.raises(ValueError, match=rf"R: non-finite value inf at index \({idx}, {i}, {j}\)"):
             func(bad)
     huge = R.copy()
-    huge[123] = 1e300
+    huge[123] = huge_value
     if euler:
         with pytest.raises(ValueError, match=r"R: not a rotation matrix at index \(123,\)"):
             func(huge)
     else:
         q = func(huge)
         assert np.all(np.isfinite(q)) and abs(np.linalg.norm(q[123]) - 1) < 1e-15
+
+
+@pytest.mark.parametrize("func, width, name", [
+    (lambda a: gimbal.euler_to_matrix(a, "ZYX"), 3, "angles"),
+    (lambda a: gimbal.euler_to_matrix(a, "xzx", out=np.empty(a.shape + (3,), a.dtype)), 3, "angles"),
+    (lambda a: gimbal.euler_to_quat(a.astype(np.float32), "YZX"), 3, "angles"),
+    (lambda q: gimbal.quat_to_euler(q, "ZYX"), 4, "q"),
+    (lambda q: gimbal.quat_to_euler(q.astype(np.float32), "zyz", scalar_first=False), 4, "q"),
+])
+def test_non_finite_angles_and_quaternions_found_from_the_batch_count(func, width, name, rng):
+    """The same for angle and quaternion input: every position of a batch of several chunks
+    with a scalar tail, NaN and -Inf, named by index and value."""
+    n = 100_003
+    x = rng.uniform(-3, 3, (n, 3)) if width == 3 else random_quaternions(rng, n)
+    for idx, k, value, text in [(0, 0, np.nan, "nan"), (n // 3, width - 1, -np.inf, "-inf"),
+                                (n - 1, 1, np.nan, "nan")]:
+        bad = x.copy()
+        bad[idx, k] = value
+        with pytest.raises(ValueError, match=rf"^{name}: non-finite value {text} at index \({idx}, {k}\)$"):
+            func(bad)
+    assert np.isfinite(func(x)).all()
