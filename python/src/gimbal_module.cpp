@@ -36,9 +36,6 @@
 #include "gimbal/core/convention.hpp"
 #include "gimbal/core/scalar.hpp"
 
-
-
-
 namespace py = pybind11;
 
 namespace gimbal::python {
