@@ -254,8 +254,9 @@ template <class T>
 constexpr T kQuatUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
 
 /// Quaternions: finite, non-zero. Returns the chunk pointer to use: `p` itself when every
-/// quaternion is unit to rounding (the usual case: no copy), else `scratch` holding the
-/// normalised quaternions (SciPy normalises too).
+/// quaternion is unit to rounding (the usual case: no copy), else `scratch` holding the chunk
+/// with the non-unit quaternions normalised (SciPy normalises too) and the unit ones copied
+/// unchanged, so that an element's result never depends on its neighbours.
 template <class T>
 const T* check_quats(const T* p, std::size_t first, std::size_t n, std::vector<T>& scratch,
                      Failure& f) {
@@ -265,6 +266,10 @@ const T* check_quats(const T* p, std::size_t first, std::size_t n, std::vector<T
   if (all_unit(q, n, kQuatUnitTolerance<T>)) return q;
   if (!check_finite(p, first, n, 4, f)) return nullptr;
   for (std::size_t i = 0; i < n; ++i) {
+    if (all_unit(q + 4 * i, 1, kQuatUnitTolerance<T>)) {
+      std::copy(q + 4 * i, q + 4 * i + 4, scratch.begin() + static_cast<std::ptrdiff_t>(4 * i));
+      continue;
+    }
     // hypot-style scaling keeps tiny and huge quaternions from under/overflowing.
     const T m = std::max({std::abs(q[4 * i]), std::abs(q[4 * i + 1]), std::abs(q[4 * i + 2]),
                           std::abs(q[4 * i + 3])});
@@ -601,9 +606,16 @@ py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const py::ob
     py::gil_scoped_release release;
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      const T* q = check_quats(src, s, m, scratch, f);
-      if (!q) break;
-      batch::quat_to_matrix(q, m, qo, dst + 9 * s);
+      // As quat_to_euler: the engine marks and counts non-finite and non-unit elements, so a
+      // count of 0 validates the chunk; otherwise the checked path (exact messages, or
+      // normalisation into `scratch`) and the call again.
+      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, 1,
+                                                    static_cast<double>(kQuatUnitTolerance<T>));
+      if (bad != 0) {
+        const T* q = check_quats(src, s, m, scratch, f);
+        if (!q) break;
+        batch::quat_to_matrix(q, m, qo, dst + 9 * s);
+      }
     }
   }
   if (f.problem != Problem::none) raise(f, "q", in);

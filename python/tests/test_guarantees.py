@@ -154,3 +154,32 @@ def test_non_finite_angles_and_quaternions_found_from_the_batch_count(func, widt
         with pytest.raises(ValueError, match=rf"^{name}: non-finite value {text} at index \({idx}, {k}\)$"):
             func(bad)
     assert np.isfinite(func(x)).all()
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_non_unit_quaternions_anywhere_in_a_large_batch_are_normalised(dtype, rng):
+    """quat_to_matrix and quat_to_euler validate through the batch engine's count (non-unit
+    quaternions come back NaN and counted); a chunk with any goes down the normalising path.
+    Scaled quaternions at the start, middle and scalar tail of a many-chunk batch must give the
+    matrix of their unit quaternion (long-double reference) and the same angles as the unit
+    input, and their neighbours must be untouched."""
+    n = 100_003
+    q = random_quaternions(rng, n)
+    scaled = q.copy()
+    picks = [0, n // 2, n - 1]
+    scaled[picks] *= np.array([[3.0], [0.25], [1 + 1e-10]])
+    q_t, scaled_t = q.astype(dtype), scaled.astype(dtype)
+    tol = 16 * np.finfo(dtype).eps  # the C++ bound for quaternion -> matrix (16 eps)
+    ref = quat_wxyz_to_matrix(q_t.astype(np.float64))
+    got = gimbal.quat_to_matrix(scaled_t)
+    assert got.dtype == dtype
+    assert frobenius(got.astype(np.float64), ref).max() <= tol
+    unit = gimbal.quat_to_matrix(q_t)
+    mask = np.ones(n, bool)
+    mask[picks] = False
+    assert np.array_equal(got[mask], unit[mask])
+    e_scaled = gimbal.quat_to_euler(scaled_t, "XZY")
+    e_unit = gimbal.quat_to_euler(q_t, "XZY")
+    assert np.array_equal(e_scaled[mask], e_unit[mask])
+    d = np.abs(np.angle(np.exp(1j * (e_scaled[picks].astype(np.float64) - e_unit[picks]))))
+    assert d.max() <= (1e-14 if dtype == np.float64 else 2e-6)

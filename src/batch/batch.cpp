@@ -99,6 +99,13 @@ void store_quat(const Quaternion<T>& q, QuatOrder order, T* p) {
   std::memcpy(p, a.data(), sizeof(T) * 4);
 }
 
+/// The unit_tolerance test (batch.hpp), as the kernels do it (NotUnit in simd-inl.hpp): true
+/// when the tolerance is off (< 0) or | |q|^2 - 1 | is within it.
+template <class T>
+bool unit_within(const Quaternion<T>& q, T tolerance) {
+  return tolerance < 0 || std::abs(q.squared_norm() - T(1)) <= tolerance;
+}
+
 template <class T>
 EulerAngles<T> load_angles(const T* p, const Convention& conv) {
   return EulerAngles<T>{conv, p[0], p[1], p[2]};
@@ -207,9 +214,7 @@ std::size_t quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const
   // kernels (batch.hpp).
   const T unit_tolerance = static_cast<T>(o.unit_tolerance);
   const auto finite = [q, order, unit_tolerance](std::size_t i) {
-    if (!all_finite(q + 4 * i, 4)) return false;
-    return unit_tolerance < 0 ||
-           std::abs(load_quat(q + 4 * i, order).squared_norm() - T(1)) <= unit_tolerance;
+    return all_finite(q + 4 * i, 4) && unit_within(load_quat(q + 4 * i, order), unit_tolerance);
   };
   if (o.continuous) return to_euler_continuous<T>(load, finite, n, conv, angles, o);
   const detail::KernelTable* k = detail::current_kernels();
@@ -303,16 +308,23 @@ std::size_t matrix_to_quat_impl(const T* m, std::size_t n, QuatOrder order, T* q
 
 template <class T>
 std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m,
-                                unsigned threads) {
+                                unsigned threads, double unit_tolerance) {
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).quat_to_matrix : nullptr;
   const bool xyzw = order == QuatOrder::xyzw;
+  const T tol = static_cast<T>(unit_tolerance);
   return run_elementwise(
       q, 4, m, 9, n, threads,
       [&](std::size_t b, std::size_t e) {
-        return kernel ? kernel(q + 4 * b, e - b, xyzw, m + 9 * b) : detail::KernelCount{};
+        return kernel ? kernel(q + 4 * b, e - b, xyzw, tol, m + 9 * b) : detail::KernelCount{};
       },
-      [&](std::size_t i) { store_matrix(to_matrix(load_quat(q + 4 * i, order)), m + 9 * i); });
+      [&](std::size_t i) {
+        const Quaternion<T> qi = load_quat(q + 4 * i, order);
+        if (unit_within(qi, tol))
+          store_matrix(to_matrix(qi), m + 9 * i);
+        else
+          fill_nan(m + 9 * i, 9);
+      });
 }
 
 }  // namespace
@@ -335,8 +347,8 @@ std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m
     return matrix_to_quat_impl<T>(matrices, n, order, quats, threads);                             \
   }                                                                                                \
   std::size_t quat_to_matrix(const T* quats, std::size_t n, QuatOrder order, T* matrices,          \
-                             unsigned threads) {                                                   \
-    return quat_to_matrix_impl<T>(quats, n, order, matrices, threads);                             \
+                             unsigned threads, double unit_tolerance) {                            \
+    return quat_to_matrix_impl<T>(quats, n, order, matrices, threads, unit_tolerance);             \
   }                                                                                                \
   std::size_t euler_to_quat(const T* angles, std::size_t n, const Convention& conv,                \
                             QuatOrder order, T* quats, unsigned threads) {                         \

@@ -128,12 +128,7 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const 
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, hn::Zero(d)), hn::Mul(x, hn::Zero(d))),
                                  hn::Add(hn::Mul(y, hn::Zero(d)), hn::Mul(z, hn::Zero(d)))));
-    if (p.unit_tolerance >= 0) {
-      // | |q|^2 - 1 | <= tolerance, |q|^2 summed left to right as Quaternion::squared_norm.
-      const V ss = hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
-      const auto unit = hn::Le(hn::Abs(hn::Sub(ss, hn::Set(d, T(1)))), hn::Set(d, p.unit_tolerance));
-      bad = hn::Or(bad, hn::Not(unit));
-    }
+    if (p.unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     V M[kNumCanonical];

@@ -87,7 +87,8 @@ struct TypedKernels {
   KernelCount (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
                                T* q) = nullptr;
   KernelCount (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, T* q) = nullptr;
-  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T* m) = nullptr;
+  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T unit_tolerance,
+                                T* m) = nullptr;
 };
 
 struct KernelTable {

@@ -79,7 +79,8 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
 }
 
 template <class T>
-detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* m) {
+detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T unit_tolerance,
+                                       T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -88,8 +89,9 @@ detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T* 
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    const auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, zero), hn::Mul(x, zero)),
-                                       hn::Add(hn::Mul(y, zero), hn::Mul(z, zero))));
+    auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, zero), hn::Mul(x, zero)),
+                                 hn::Add(hn::Mul(y, zero), hn::Mul(z, zero))));
+    if (unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);

@@ -84,6 +84,15 @@ HWY_INLINE std::size_t CountNonFinite(D d, V v, Vs... vs) {
   return hn::CountTrue(d, hn::IsNaN(acc));
 }
 
+/// Lanes where | |q|^2 - 1 | > tolerance (or |q|^2 is NaN), |q|^2 summed left to right as
+/// Quaternion::squared_norm: the `unit_tolerance` test of batch.hpp.
+template <class D, class V>
+HWY_INLINE hn::Mask<D> NotUnit(D d, V w, V x, V y, V z, hn::TFromD<D> tolerance) {
+  using T = hn::TFromD<D>;
+  const V ss = hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
+  return hn::Not(hn::Le(hn::Abs(hn::Sub(ss, hn::Set(d, T(1)))), hn::Set(d, tolerance)));
+}
+
 /// Writes one 0/1 byte per lane of `m` to flags[0 .. Lanes(d)).
 template <class D, class M>
 HWY_INLINE void StoreFlags(D d, M m, std::uint8_t* flags) {

@@ -663,10 +663,11 @@ TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
 }
 
 /// unit_tolerance: elements with | |q|^2 - 1 | within it equal the scalar to_euler(q) within
-/// the budget; zero, non-finite and non-unit quaternions give NaN for that element only, on
-/// the SIMD lanes and the scalar tail alike (n = 37 leaves a tail on every target).
+/// the budget (to_matrix(q) exactly); zero, non-finite and non-unit quaternions give NaN for
+/// that element only and are counted, on the SIMD lanes and the scalar tail alike (n = 37
+/// leaves a tail on every target); in quat_to_euler and in quat_to_matrix.
 template <class T>
-void check_unit_tolerance_quat_to_euler(std::mt19937_64& rng, const std::string& what) {
+void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
   const std::size_t n = 37;
   std::vector<T> q = random_quats<T>(rng, n);
   const T tol = 8 * std::numeric_limits<T>::epsilon();
@@ -695,12 +696,32 @@ void check_unit_tolerance_quat_to_euler(std::mt19937_64& rng, const std::string&
       EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
     }
   }
+  // quat_to_matrix takes the same tolerance: the same elements NaN and counted, the others
+  // bit for bit the scalar to_matrix(q) (the kernel repeats its operations exactly).
+  std::vector<T> m(9 * n);
+  EXPECT_EQ(
+      batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), 1, static_cast<double>(tol)),
+      std::size(bad))
+      << what << " quat_to_matrix";
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
+    const Mat3<T> ref = to_matrix(quat_at(q.data() + 4 * i, QuatOrder::wxyz));
+    for (int k = 0; k < 9; ++k) {
+      if (is_bad)
+        EXPECT_TRUE(std::isnan(m[9 * i + k])) << what << " quat_to_matrix element " << i;
+      else
+        EXPECT_EQ(m[9 * i + k], ref.m[k]) << what << " quat_to_matrix element " << i;
+    }
+  }
+  // Off (the default): every finite quaternion is converted by the formula as it is (the zero
+  // one included, to the identity): only the NaN element is non-finite.
+  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data()), 1u) << what;
 }
 
 TEST_P(BatchOnTarget, UnitToleranceMarksNonUnitQuaternionsNaN) {
   std::mt19937_64 rng(test_seed() + 11);
-  check_unit_tolerance_quat_to_euler<double>(rng, GetParam() + " double");
-  check_unit_tolerance_quat_to_euler<float>(rng, GetParam() + " float");
+  check_unit_tolerance<double>(rng, GetParam() + " double");
+  check_unit_tolerance<float>(rng, GetParam() + " float");
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, BatchOnTarget, ::testing::ValuesIn(batch::available_targets()),

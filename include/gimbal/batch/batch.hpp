@@ -50,8 +50,9 @@ struct EulerBatchOptions {
   /// Worker threads over contiguous chunks; results do not depend on the count.
   unsigned threads = 1;
   /// quat_to_euler only, when >= 0: an element whose | |q|^2 - 1 | exceeds this gives NaN,
-  /// like one with a non-finite component, so a caller that must reject or normalise non-unit
-  /// quaternions can validate a batch by scanning the (smaller) output instead of the input.
+  /// like one with a non-finite component, and is counted in the returned number, so a caller
+  /// that must reject or normalise non-unit quaternions can validate a batch by that count
+  /// instead of a pass over the input. (quat_to_matrix takes the same as a parameter.)
   double unit_tolerance = -1;
 };
 
@@ -70,10 +71,12 @@ std::size_t matrix_to_quat(const double* matrices, std::size_t n, QuatOrder orde
 std::size_t matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order, float* quats,
                            unsigned threads = 1);
 
+/// `unit_tolerance`, when >= 0: as EulerBatchOptions::unit_tolerance, an element whose
+/// | |q|^2 - 1 | exceeds it gives NaN and is counted.
 std::size_t quat_to_matrix(const double* quats, std::size_t n, QuatOrder order, double* matrices,
-                           unsigned threads = 1);
+                           unsigned threads = 1, double unit_tolerance = -1);
 std::size_t quat_to_matrix(const float* quats, std::size_t n, QuatOrder order, float* matrices,
-                           unsigned threads = 1);
+                           unsigned threads = 1, double unit_tolerance = -1);
 
 std::size_t quat_to_euler(const double* quats, std::size_t n, QuatOrder order,
                           const Convention& conv, double* angles,
