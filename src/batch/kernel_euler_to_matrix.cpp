@@ -42,7 +42,8 @@ HWY_INLINE void MatMul(const V (&a)[9], const V (&b)[9], V (&c)[9]) {
 }
 
 template <class T>
-detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::AxisParams& p, T* m) {
+detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::AxisParams& p,
+                                  T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -51,8 +52,7 @@ detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::
   for (; i + N <= n; i += N) {
     V t[3];
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
-    const auto bad = hn::IsNaN(
-        hn::Add(hn::Add(hn::Mul(t[0], zero), hn::Mul(t[1], zero)), hn::Mul(t[2], zero)));
+    const auto bad = NonFinite(d, t);
     V r[3][9];
     for (int k = 0; k < 3; ++k) {
       V s, c;

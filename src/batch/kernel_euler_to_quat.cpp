@@ -47,8 +47,7 @@ detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::Ax
   for (; i + N <= n; i += N) {
     V t[3];
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
-    const auto bad = hn::IsNaN(
-        hn::Add(hn::Add(hn::Mul(t[0], zero), hn::Mul(t[1], zero)), hn::Mul(t[2], zero)));
+    const auto bad = NonFinite(d, t);
     QuatV<V> e[3];
     for (int k = 0; k < 3; ++k) {
       V s, c;

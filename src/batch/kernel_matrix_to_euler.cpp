@@ -92,32 +92,31 @@ detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::E
   const std::size_t N = hn::Lanes(d);
   V sign[kNumCanonical];
   for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
-  const V zero = hn::Zero(d);
   std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
     // NaN (or Inf) in any of the 9 inputs -> NaN, also in the entries the solver never reads.
-    V any = hn::Mul(R[0], zero);
-    for (int k = 1; k < 9; ++k) any = hn::Add(any, hn::Mul(R[k], zero));
+    const auto bad = NonFinite(d, R);
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
-    nonfinite += SolveAndStore<kProper>(d, M, p, hn::IsNaN(any), angles + 3 * i,
+    nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i,
                                         flags ? flags + i : nullptr);
   }
   return {i, nonfinite};
 }
 
 template <class T>
-detail::KernelCount MatrixToEuler(const T* m, std::size_t n, const detail::EulerParams<T>& p, T* angles,
-                          std::uint8_t* flags) {
+detail::KernelCount MatrixToEuler(const T* m, std::size_t n, const detail::EulerParams<T>& p,
+                                  T* angles, std::uint8_t* flags) {
   return p.proper ? MatrixToEulerImpl<T, true>(m, n, p, angles, flags)
                   : MatrixToEulerImpl<T, false>(m, n, p, angles, flags);
 }
 
 template <class T, bool kProper>
-detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
-                            T* angles, std::uint8_t* flags) {
+detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw,
+                                    const detail::EulerParams<T>& p, T* angles,
+                                    std::uint8_t* flags) {
   using namespace detail;
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
@@ -126,8 +125,7 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const 
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, hn::Zero(d)), hn::Mul(x, hn::Zero(d))),
-                                 hn::Add(hn::Mul(y, hn::Zero(d)), hn::Mul(z, hn::Zero(d)))));
+    auto bad = NonFinite(d, w, x, y, z);
     if (p.unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
@@ -139,8 +137,8 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw, const 
 }
 
 template <class T>
-detail::KernelCount QuatToEuler(const T* q, std::size_t n, bool xyzw, const detail::EulerParams<T>& p,
-                        T* angles, std::uint8_t* flags) {
+detail::KernelCount QuatToEuler(const T* q, std::size_t n, bool xyzw,
+                                const detail::EulerParams<T>& p, T* angles, std::uint8_t* flags) {
   return p.proper ? QuatToEulerImpl<T, true>(q, n, xyzw, p, angles, flags)
                   : QuatToEulerImpl<T, false>(q, n, xyzw, p, angles, flags);
 }

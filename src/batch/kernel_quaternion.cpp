@@ -31,9 +31,7 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
-    V any = zero;
-    for (int k = 0; k < 9; ++k) any = hn::Add(any, hn::Mul(R[k], zero));
-    const auto bad = hn::IsNaN(any);
+    const auto bad = NonFinite(d, R);
     const V r00 = R[0], r11 = R[4], r22 = R[8];
     const V t = hn::Add(hn::Add(r00, r11), r22);
     // Shepperd's case: the scalar's if / else if chain as disjoint masks.
@@ -84,19 +82,19 @@ detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T u
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  const V zero = hn::Zero(d), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    auto bad = hn::IsNaN(hn::Add(hn::Add(hn::Mul(w, zero), hn::Mul(x, zero)),
-                                 hn::Add(hn::Mul(y, zero), hn::Mul(z, zero))));
+    auto bad = NonFinite(d, w, x, y, z);
     if (unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);
     StoreMatrices(d, r, m + 9 * i);
-    nonfinite += CountNonFinite(d, r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]);
+    // Huge finite components overflow the products: test every entry.
+    nonfinite += hn::CountTrue(d, NonFinite(d, r));
   }
   return {i, nonfinite};
 }

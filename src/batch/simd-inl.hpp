@@ -74,14 +74,24 @@ HWY_INLINE V NoMinusPi(D d, V a) {
   return hn::IfThenElse(hn::Eq(a, hn::Set(d, -kPi<T>)), hn::Set(d, kPi<T>), a);
 }
 
-/// How many lanes hold a NaN or Inf in any of the vectors `v...`: v * 0 is NaN exactly for
-/// those, and NaN survives the sum. The batch functions return this count (batch.hpp).
+/// Lanes where any of the vectors `v...` holds a NaN or Inf: v * 0 is NaN exactly for those,
+/// and NaN survives the sum. The kernels' bad-input masks, and the count they return where
+/// finite input can overflow (batch.hpp).
 template <class D, class V, class... Vs>
-HWY_INLINE std::size_t CountNonFinite(D d, V v, Vs... vs) {
+HWY_INLINE hn::Mask<D> NonFinite(D d, V v, Vs... vs) {
   const V zero = hn::Zero(d);
   V acc = hn::Mul(v, zero);
   ((acc = hn::Add(acc, hn::Mul(vs, zero))), ...);
-  return hn::CountTrue(d, hn::IsNaN(acc));
+  return hn::IsNaN(acc);
+}
+
+/// The same over an array of K vectors (matrix entries, angle triples).
+template <class D, class V, std::size_t K>
+HWY_INLINE hn::Mask<D> NonFinite(D d, const V (&v)[K]) {
+  const V zero = hn::Zero(d);
+  V acc = hn::Mul(v[0], zero);
+  for (std::size_t k = 1; k < K; ++k) acc = hn::Add(acc, hn::Mul(v[k], zero));
+  return hn::IsNaN(acc);
 }
 
 /// Lanes where | |q|^2 - 1 | > tolerance (or |q|^2 is NaN), |q|^2 summed left to right as
@@ -89,7 +99,8 @@ HWY_INLINE std::size_t CountNonFinite(D d, V v, Vs... vs) {
 template <class D, class V>
 HWY_INLINE hn::Mask<D> NotUnit(D d, V w, V x, V y, V z, hn::TFromD<D> tolerance) {
   using T = hn::TFromD<D>;
-  const V ss = hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
+  const V ss =
+      hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
   return hn::Not(hn::Le(hn::Abs(hn::Sub(ss, hn::Set(d, T(1)))), hn::Set(d, tolerance)));
 }
 

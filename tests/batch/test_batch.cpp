@@ -682,7 +682,8 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
     std::vector<T> out(3 * n);
     batch::EulerBatchOptions o;
     o.unit_tolerance = static_cast<double>(tol);
-    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o), std::size(bad))
+    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o),
+              std::size(bad))
         << what;
     for (std::size_t i = 0; i < n; ++i) {
       const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
