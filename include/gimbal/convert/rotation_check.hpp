@@ -16,6 +16,14 @@ namespace gimbal {
 template <class T>
 inline constexpr T kRotationTolerance = sizeof(T) >= 8 ? T(1e-9) : T(1e-4);
 
+/// Default tolerance for rotations that arrive as user input (CLI rows, Python arrays): a
+/// matrix whose max |M^T M - I| or |det M - 1|, or a quaternion whose | |q| - 1 |, is within it
+/// is accepted (a quaternion normalised); beyond it, rejected with the measured deviation. 1e-5
+/// lets a rotation printed to six decimals pass (docs/guarantees.md, "Input tolerance"); float
+/// keeps is_rotation's float default, which rounding alone can reach.
+template <class T>
+inline constexpr T kInputTolerance = sizeof(T) >= 8 ? T(1e-5) : kRotationTolerance<T>;
+
 enum class RotationDefect : std::uint8_t {
   none,            ///< a rotation within tolerance
   non_finite,      ///< an entry is NaN or infinite
