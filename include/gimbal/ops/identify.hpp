@@ -100,6 +100,10 @@ enum DegeneracyFlag : std::uint8_t {
   kNear180 = 2,        ///< rotation angle near 180 deg: R = R^T, so transposed readings coincide
   kNearGimbalLock = 4, ///< middle angle at the sequence's pole: only first +- third is fixed
   kZeroAngle = 8,      ///< a printed angle near 0: sequences that differ in that axis coincide
+  /// None of the above, but this sample alone fits several groups: the rotation is near one
+  /// where two hypotheses coincide (e.g. a rotation symmetric under swapping two axes, where
+  /// XZX (a, b, c) and YZY (c, b, a) agree), closer than the tolerance can tell.
+  kCoincidence = 16,
 };
 
 struct IdentifySampleReport {
@@ -566,6 +570,7 @@ struct PreparedSample {
       const std::size_t u = h.unit == AngleUnit::radians ? 0 : 1;
       rep.tolerance = prepared[i].tolerance[u];
       rep.flags = detail::degeneracy(prepared[i], h, kIdentifyDegenerateFactor * rep.tolerance);
+      if (rep.flags == 0 && rep.fitting_alone > 1) rep.flags = kCoincidence;
     }
   }
   result.advice = detail::separating_advice(result.groups, result.kind);
