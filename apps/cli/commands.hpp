@@ -13,6 +13,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;   ///< unreadable or rejected input, unknown REP
 inline constexpr int kExitUsage = 2;      ///< malformed command line
 inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed input, not a rotation
+inline constexpr int kExitNoMatch = 4;      ///< `gimbal identify`: no hypothesis fits
 
 enum class Format { text, csv, json };
 
@@ -44,6 +45,8 @@ int run_convert(const ConvertArgs& args);
 int run_check(const CheckArgs& args);
 int run_conventions();
 int run_demo();
+/// `gimbal identify` parses its own arguments (argv[1] is "identify"); docs/identify.md.
+int run_identify(int argc, char** argv);
 
 /// Joins command-line VALUES into one row for parse_row and maps a column of that row back to
 /// the argument it came from: "value 3 ("abc")" or "value 2 ("1,x"), column 3".

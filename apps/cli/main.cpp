@@ -134,7 +134,9 @@ int main(int argc, char** argv) {
 
   auto* conventions = app.add_subcommand("conventions", "List the 24 Euler conventions and the presets.");
   auto* demo = app.add_subcommand("demo", "A guided tour of the seed document's worked example.");
+  app.add_subcommand("identify", "Which convention is this? The conventions that turn a rotation into the printed angles.");
 
+  if (argc > 1 && std::string(argv[1]) == "identify") return run_identify(argc, argv);
   const std::vector<std::string> args = normalise_arguments(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {

@@ -43,11 +43,14 @@ namespace detail {
   return inv;
 }
 
-/// "" for letter order, else " -> printed (t3, t1, t2)" with the library's names of the angles.
-[[nodiscard]] inline std::string printed_note(const IdentifyHypothesis& h, const char* const names[3]) {
+/// "" for letter order, else "  // printed order: (t3, t1, t2)" with the library's names of the
+/// angles, after the comment marker of the language ("//" or "#").
+[[nodiscard]] inline std::string printed_note(const IdentifyHypothesis& h, const char* const names[3],
+                                              const char* comment = "//") {
   if (h.letter_order()) return "";
   const auto inv = printed_from(h);
-  return std::string("; printed order (") + names[inv[0]] + ", " + names[inv[1]] + ", " + names[inv[2]] + ")";
+  return std::string("  ") + comment + " printed order: (" + names[inv[0]] + ", " + names[inv[1]] + ", " +
+         names[inv[2]] + ")";
 }
 
 /// "[2, 0, 1]" NumPy index that puts a letter-order triple into the printed order.
@@ -141,7 +144,7 @@ namespace detail {
       c += "matrix --to euler:" + name + (deg ? " --deg " : " ") +
            (conj ? "r11 r21 r31 r12 r22 r32 r13 r23 r33   # the transpose" : "r11 r12 r13 r21 r22 r23 r31 r32 r33");
     }
-    out.push_back({"gimbal CLI", c + detail::printed_note(lead, kNum)});
+    out.push_back({"gimbal CLI", c + detail::printed_note(lead, kNum, "#")});
   }
   {  // SciPy: same letters as gimbal; from_quat is scalar-last.
     std::string c = quat ? std::string("Rotation.from_quat(") +
@@ -158,8 +161,8 @@ namespace detail {
                          : std::string(conj ? "R.transpose()" : "R");
     std::string c = m + ".eulerAngles(" + idx + ")";
     if (deg) c += " * 180 / EIGEN_PI";
-    c += "  // first angle in [0, pi]: the same rotation, possibly the other solution";
     c += detail::printed_note(*in, kNum);
+    c += "  // first angle in [0, pi]: the same rotation, possibly the other solution";
     std::string s = "Eigen::EulerAngles<double, Eigen::EulerSystem";
     for (Axis a : ax) s += detail::axis_letter(a, true);
     s += ">(" + m + ").angles()";
