@@ -37,3 +37,14 @@ __all__ = [
     "quat_to_matrix",
     "valid_convention_names",
 ]
+
+# Which convention is this? (docs/identify.md)
+from ._gimbal import (  # noqa: E402
+    IdentifyGroup,
+    IdentifyHypothesis,
+    IdentifyResult,
+    IdentifySampleReport,
+    identify,
+)
+
+__all__ += ["identify", "IdentifyResult", "IdentifyGroup", "IdentifyHypothesis", "IdentifySampleReport"]

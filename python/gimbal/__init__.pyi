@@ -98,3 +98,58 @@ def nearest_rotation(R: _ArrayIn) -> _FloatArray: ...
 def conventions() -> list[str]: ...
 def valid_convention_names() -> str: ...
 def batch_target() -> str: ...
+
+# Which convention is this? (docs/identify.md)
+class IdentifyHypothesis:
+    convention: str
+    frame: Literal["intrinsic", "extrinsic"]
+    position: Tuple[int, int, int]
+    printed_order: Tuple[int, int, int]
+    letter_order: bool
+    degrees: bool
+    transposed: bool
+    quaternion_order: Optional[Literal["wxyz", "xyzw"]]
+    jpl: Optional[bool]
+
+class IdentifyGroup:
+    residual: float
+    worst_ratio: float
+    fits: bool
+    residuals: list[float]
+    members: list[IdentifyHypothesis]
+    hypothesis: IdentifyHypothesis
+    named_software: list[str]
+    calls: dict[str, str]
+
+class IdentifySampleReport:
+    degenerate: list[str]
+    fitting_alone: int
+    rotation_angle: float
+    tolerance: float
+
+class IdentifyResult:
+    groups: list[IdentifyGroup]
+    nearest: list[IdentifyGroup]
+    matched: bool
+    best_residual: float
+    kind: Literal["matrix", "quaternion"]
+    samples: list[IdentifySampleReport]
+    advice: list[str]
+    def __len__(self) -> int: ...
+    def __getitem__(self, i: int) -> IdentifyGroup: ...
+
+def identify(
+    rotations: _ArrayIn,
+    angles: _ArrayIn,
+    *,
+    decimals: Union[None, int, Literal["auto"]] = None,
+    rotation_decimals: Union[None, int, Literal["auto"]] = None,
+    tolerance: Optional[float] = None,
+    unit: Optional[Literal["rad", "deg"]] = None,
+    frame: Optional[Literal["intrinsic", "extrinsic"]] = None,
+    transposed: Optional[bool] = None,
+    letter_order: Optional[bool] = None,
+    quaternion_order: Optional[Literal["wxyz", "xyzw"]] = None,
+    jpl: Optional[bool] = None,
+    proper: Optional[bool] = None,
+) -> IdentifyResult: ...

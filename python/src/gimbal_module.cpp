@@ -799,6 +799,8 @@ std::vector<std::string> convention_names() {
 
 #include "docstrings.inc"
 
+void bind_identify(py::module_& m);  // bind_identify.cpp
+
 PYBIND11_MODULE(_gimbal, m) {
   using namespace gimbal::python;
   namespace gb = gimbal::batch;
@@ -830,6 +832,7 @@ PYBIND11_MODULE(_gimbal, m) {
         py::arg("scalar_first") = true, py::kw_only(), py::arg("out") = py::none());
   m.def("is_rotation", &is_rotation_py, kIsRotationDoc, py::arg("R"), py::arg("tol") = py::none());
   m.def("nearest_rotation", &nearest_rotation_py, kNearestRotationDoc, py::arg("R"));
+  bind_identify(m);
   m.def("conventions", &convention_names,
         "conventions() -> list[str]\n\nThe 24 Euler conventions: the 12 axis sequences intrinsic "
         "(upper case, 'XYZ' ... 'ZYZ'), then the same 12 extrinsic (lower case).");

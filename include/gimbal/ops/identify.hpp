@@ -264,9 +264,9 @@ struct PreparedSample {
   return true;
 }
 
-[[nodiscard]] inline std::string short_number(double v) {
+[[nodiscard]] inline std::string short_number(double v, int digits = 3) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 3);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
   return std::string(buf, r.ptr);
 }
 
@@ -296,8 +296,8 @@ struct PreparedSample {
       message = where + "the matrix is not a rotation: " + std::string(check.reason()) +
                 ", max |M^T M - I| = " + short_number(check.orthogonality_error) +
                 ", det = " + short_number(check.determinant) + " (allowed " + short_number(slack) +
-                " for its printed precision); give a rotation matrix, or its precision "
-                "(rotation_half_ulp) if it was printed with few digits";
+                " for its printed precision); give a rotation matrix, or the precision it was printed with "
+                "(rotation_half_ulp; Python: rotation_decimals)";
       return false;
     }
     // Within the slack but not to rounding: the nearest rotation is at most twice as far from
@@ -316,10 +316,10 @@ struct PreparedSample {
     const Quatd raw = Quatd::from_wxyz(v[0], v[1], v[2], v[3]);
     const double n = raw.norm();
     if (!(std::abs(n - 1.0) <= slack)) {
-      message = where + "the quaternion is not a unit quaternion: norm " + short_number(n) +
+      message = where + "the quaternion is not a unit quaternion: norm " + short_number(n, 9) +
                 " (| |q| - 1 | = " + short_number(std::abs(n - 1.0)) + " > " + short_number(slack) +
-                " allowed for its printed precision); give a unit quaternion, or its precision "
-                "(rotation_half_ulp) if it was printed with few digits";
+                " allowed for its printed precision); give a unit quaternion, or the precision it was printed "
+                "with (rotation_half_ulp; Python: rotation_decimals)";
       return false;
     }
     const Quatd u = raw.normalized();

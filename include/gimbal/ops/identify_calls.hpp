@@ -175,7 +175,9 @@ namespace detail {
     const std::string axes = detail::transforms3d_axes(lead.convention);
     std::string c = quat ? "transforms3d.euler.quat2euler([" + detail::wxyz_expression(qo, conj) + "], \"" + axes + "\")"
                          : std::string("transforms3d.euler.mat2euler(R") + (conj ? ".T" : "") + ", \"" + axes + "\")";
+    // mat2euler returns a tuple: an array for the unit change or the reordering.
     if (deg) c = "np.degrees(" + c + ")";
+    else if (!lead.letter_order()) c = "np.array(" + c + ")";
     out.push_back({"transforms3d", c + detail::numpy_index(lead)});
   }
   {  // ROS tf2: getRPY = extrinsic xyz, getEulerYPR = intrinsic ZYX.
