@@ -47,4 +47,5 @@ from ._gimbal import (  # noqa: E402
     identify,
 )
 
-__all__ += ["identify", "IdentifyResult", "IdentifyGroup", "IdentifyHypothesis", "IdentifySampleReport"]
+# The result classes are importable from gimbal; __all__ lists the functions.
+__all__ += ["identify"]
