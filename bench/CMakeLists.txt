@@ -8,6 +8,11 @@ target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eig
 gimbal_set_warnings(bench_batch)
 # The Eigen peers are compiled as their users would: -O3 (Release), no -march, no fast-math.
 
+# identify(): one sample against the whole hypothesis space, beside an Eigen brute force.
+add_executable(bench_identify bench_identify.cpp)
+target_link_libraries(bench_identify PRIVATE gimbal::gimbal benchmark::benchmark Eigen3::Eigen)
+gimbal_set_warnings(bench_identify)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -161,8 +161,9 @@ namespace detail {
                          : std::string(conj ? "R.transpose()" : "R");
     std::string c = m + ".eulerAngles(" + idx + ")";
     if (deg) c += " * 180 / EIGEN_PI";
-    c += detail::printed_note(*in, kNum);
-    c += "  // first angle in [0, pi]: the same rotation, possibly the other solution";
+    const std::string order = detail::printed_note(*in, kNum);
+    c += (order.empty() ? std::string("  //") : order + ";") +
+         " first angle in [0, pi]: the same rotation, possibly the other solution";
     std::string s = "Eigen::EulerAngles<double, Eigen::EulerSystem";
     for (Axis a : ax) s += detail::axis_letter(a, true);
     s += ">(" + m + ").angles()";
@@ -189,8 +190,9 @@ namespace detail {
                                  (conj ? ".transpose()" : "");
       static const char* const kRpy[3] = {"roll", "pitch", "yaw"};
       static const char* const kYpr[3] = {"yaw", "pitch", "roll"};
-      std::string c = rpy ? m + ".getRPY(roll, pitch, yaw)" + detail::printed_note(*rpy, kRpy)
-                          : m + ".getEulerYPR(yaw, pitch, roll)" + detail::printed_note(*ypr, kYpr);
+      const bool use_rpy = rpy && !(ypr && ypr->letter_order());  // the call in the printed order
+      std::string c = use_rpy ? m + ".getRPY(roll, pitch, yaw)" + detail::printed_note(*rpy, kRpy)
+                              : m + ".getEulerYPR(yaw, pitch, roll)" + detail::printed_note(*ypr, kYpr);
       if (deg) c += "  (then to degrees)";
       out.push_back({"ROS tf2", c});
     } else {
