@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -186,6 +187,67 @@ TEST(CliIdentify, EulerInputAndNegativeValues) {
   ASSERT_EQ(r.status, 0) << r.err;
   // Printed in reverse: ZYZ printed (t3, t2, t1), the same group as extrinsic zyz in letter order.
   EXPECT_TRUE(contains(r.out, "extrinsic zyz, printed (t1, t2, t3), radians")) << r.out;
+}
+
+/// Runs the `gimbal CLI` call printed for the first group, with the sample's numbers put in,
+/// and returns its three angles in the printed order.
+std::vector<double> run_printed_cli_call(const std::string& json, const std::vector<double>& rot) {
+  std::string code = python_on_json(json, "[c['code'] for c in d['groups'][0]['calls'] if c['library'] == 'gimbal CLI'][0]");
+  code.pop_back();  // '\n'
+  std::string order = "a1, a2, a3";
+  if (const auto at = code.find("# printed order: ("); at != std::string::npos)
+    order = code.substr(at + 18, code.find(')', at) - at - 18);
+  code = code.substr(0, code.find('#'));
+  std::vector<std::string> args;
+  std::stringstream words(code);
+  for (std::string w; words >> w;) {
+    const bool neg = w[0] == '-' && w.size() > 1 && (w[1] == 'p' || w[1] == 'r');
+    const std::string name = neg ? w.substr(1) : w;
+    int index = -1;
+    if (name.size() == 2 && name[0] == 'p') index = name[1] - '0';
+    if (name.size() == 3 && name[0] == 'r') index = (name[1] - '1') * 3 + (name[2] - '1');
+    if (index >= 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", neg ? -rot[std::size_t(index)] : rot[std::size_t(index)]);
+      w = buf;
+    }
+    args.push_back(w);
+  }
+  EXPECT_EQ(args.front(), "gimbal");
+  args.erase(args.begin());
+  args.insert(args.end(), {"--format", "csv"});
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.status, 0) << code << r.err;
+  bool ok = false;
+  const std::vector<double> a = gimbal::test::csv_numbers(r.out.substr(0, r.out.find('\n')), &ok);
+  EXPECT_TRUE(ok && a.size() == 3) << r.out;
+  std::vector<double> printed;
+  for (std::size_t k = 0; k < 3; ++k) printed.push_back(a.at(std::size_t(order[4 * k + 1] - '1')));
+  return printed;
+}
+
+TEST(CliIdentify, PrintedCliCallReproducesThePrintedAngles) {
+  // Intrinsic ZYX, printed (roll, yaw, pitch) in degrees, of the transpose; and a w-first
+  // quaternion printed by extrinsic zxz in letter order.
+  const double d = 180 / 3.14159265358979323846;
+  const M3 R = mul(rz(kYaw), mul(ry(kPitch), rx(kRoll)));
+  M3 Rt{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Rt[3 * i + j] = R[3 * j + i];
+  const std::vector<double> printed{kRoll * d, kYaw * d, kPitch * d};
+  CliResult r = run_cli(identify_args("matrix", numbers({Rt.begin(), Rt.end()}), numbers(printed), {"--format", "json"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<double> got = run_printed_cli_call(r.out, {Rt.begin(), Rt.end()});
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(got[k], printed[k], 1e-9) << k;
+  // zxz (0.4, 1.2, -2.2): R = Rz(-2.2) Rx(1.2) Rz(0.4), quaternion w x y z written out.
+  const double a = 0.4, b = 1.2, c = -2.2;
+  const double w = std::cos(b / 2) * std::cos((a + c) / 2), x = std::sin(b / 2) * std::cos((a - c) / 2),
+               y = std::sin(b / 2) * std::sin((a - c) / 2), z = std::cos(b / 2) * std::sin((a + c) / 2);
+  r = run_cli(identify_args("quat", numbers({w, x, y, z}), numbers({a, b, c}), {"--format", "json"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  got = run_printed_cli_call(r.out, {w, x, y, z});
+  const std::vector<double> want{a, b, c};
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1e-9) << k;
 }
 
 }  // namespace

@@ -163,9 +163,11 @@ inline constexpr double kIdentifyToleranceSafety = 1.25;
 /// there the differences between hypotheses (products of the small quantity and an angle) are
 /// only a few tolerances, so noise can make a wrong one fit.
 inline constexpr double kIdentifyDegenerateFactor = 100;
-/// Deviation of a matrix from orthogonal (max |M^T M - I|) or of a quaternion's norm from 1,
-/// in half-ulps of its printed numbers, beyond which it is not a rotation printed with that
-/// precision: |(M + E)^T (M + E) - I| <= 2 |E| + |E|^2 entry-wise with |E| <= 3 h per column.
+/// Deviation of a matrix from orthogonal (max |M^T M - I|, |det M - 1|) or of a quaternion's
+/// norm from 1, in half-ulps h of its printed numbers, up to which it counts as a rotation printed
+/// with that precision. Entries off by at most h: each entry of E^T M + M^T E is at most
+/// 2 sqrt(3) h < 3.5 h, and | |q + e| - 1 | <= |e| <= 2 h; 8 h leaves room for the quadratic
+/// term and for a source that rounded once before printing.
 inline constexpr double kIdentifyRotationSlack = 8;
 
 /// Half a unit in the last decimal of a number written as text: "12.3457" -> 5e-5, "1.5e-3" ->
