@@ -1,14 +1,36 @@
 #pragma once
 // Matrix -> Euler angles nearest to a previous sample: smooth angle series from a sequence of
-// orientations, without the jumps of the canonical ranges.
+// orientations, without the jumps of the canonical ranges, and without the jumps that noise
+// causes near gimbal lock (docs/conventions.md, "Continuity mode").
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "gimbal/convert/matrix_to_euler.hpp"
 
 namespace gimbal {
 
+/// Options of to_euler_nearest: those of to_euler, plus the noise level of the input.
+template <class T>
+struct ContinuityOptions : EulerOptions<T> {
+  /// How far (rotation angle, radians) an input matrix may be from the orientation it
+  /// measures. Near gimbal lock a rotation that small moves the undetermined combination of the
+  /// outer angles by up to ~2 noise / lock_distance; within that reach the previous sample's
+  /// split is kept (see to_euler_nearest). Negative (the default): estimated per matrix from
+  /// its own defect, 2 |M^T M - I|_F less kNoiseFloor<T> (detail::input_noise), so that exact
+  /// and merely rounded matrices (defect ~ eps) follow the matrix to the last bit. 0: the input is
+  /// exact; the split follows the matrix down to lock_tolerance.
+  T noise = T(-1);
+};
+
 namespace detail {
+
+/// Orthogonality defect that rounding alone reaches in a matrix computed from angles or a
+/// quaternion (a few eps); below it the input counts as exact. 16 eps: 3.6e-15 double,
+/// 1.9e-6 float.
+template <class T>
+inline constexpr T kNoiseFloor = 16 * std::numeric_limits<T>::epsilon();
 
 template <class T>
 [[nodiscard]] inline EulerAngles<T> unwrap_all(const EulerAngles<T>& e, const EulerAngles<T>& prev) noexcept {
@@ -22,22 +44,120 @@ template <class T>
   return d1 * d1 + d2 * d2 + d3 * d3;
 }
 
+/// +1 when the pole nearest to e's middle angle determines first + third, -1 when it
+/// determines first - third (the same answer as to_euler's `determined` at that pole). In the
+/// canonical case (matrix_to_euler.hpp) Tait-Bryan b = +pi/2 fixes a + c and b = -pi/2 fixes
+/// a - c, i.e. the sign of sin b; proper b = 0 fixes a + c and b = pi fixes a - c, the sign of
+/// cos b. The user's middle angle is middle_sign * b; first and third are a and c (swapped
+/// for an extrinsic convention, which leaves sum and difference as they are up to sign).
+template <class T>
+[[nodiscard]] inline T lock_sign(const EulerAngles<T>& e) noexcept {
+  const CanonicalFrame f = canonical_frame(e.convention, LockSplit::third_zero);
+  const T s = f.proper ? std::cos(e.second) : T(f.middle_sign) * std::sin(e.second);
+  return s >= 0 ? T(1) : T(-1);
+}
+
+/// The noise level used for R: `noise` when >= 0, else estimated from R's own defect as
+/// 2 |M^T M - I|_F less the rounding floor. For M = R (I + P) with entry-wise noise P of
+/// deviation sigma, M^T M - I ~ P + P^T has Frobenius norm ~ sqrt(24) sigma (4.9 sigma; 5th
+/// percentile 2.5 sigma: chi with 6 degrees of freedom), while the rotation the noise adds,
+/// the axial vector of (P - P^T) / 2, which no single matrix shows, has angle ~ 1.1 sigma
+/// (99th percentile 2.4 sigma). The Frobenius norm is steadier than the largest entry; twice
+/// it covers that rotation but in rare samples (measured: none in 40 seeds x 48 noisy pole
+/// series, tests/convert/test_euler_continuity.cpp), where the held split then gives way by
+/// the excess only.
+template <class T>
+[[nodiscard]] inline T input_noise(const Mat3<T>& R, T noise) noexcept {
+  if (noise >= 0) return noise;
+  const Mat3<T> g = R.transpose() * R;
+  T sum = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const T d = g(i, j) - (i == j ? T(1) : T(0));
+      sum += d * d;
+    }
+  return std::fmax(T(0), T(2) * std::sqrt(sum) - kNoiseFloor<T>);
+}
+
+/// The middle-angle pole nearest to the (possibly unwrapped) middle angle m: pi/2 + k pi
+/// (Tait-Bryan) or k pi (proper).
+template <class T>
+[[nodiscard]] inline T nearest_pole(const Convention& c, T m) noexcept {
+  const T offset = c.is_proper() ? T(0) : kHalfPi<T>;
+  return offset + kPi<T> * std::round((m - offset) / kPi<T>);
+}
+
+/// How far (radians) the undetermined combination may move for an input at distance r from the
+/// pole known to within the rotation angle `noise`: 2 asin(noise / r), the whole turn once
+/// noise >= r (see hold_split).
+template <class T>
+[[nodiscard]] inline T split_reach(T r, T noise) noexcept {
+  return noise >= r ? kTwoPi<T> : T(2) * std::asin(noise / r);
+}
+
+/// e with its split moved toward previous's as far as the noise allows.
+///
+/// Geometry. Near a pole, with s = lock_sign(e) and u = first - s third the undetermined
+/// combination, the rotations of one determined combination form to first order a plane in
+/// polar coordinates (r, u / 2), r the middle angle's distance to the pole: moving the split
+/// by d (first + d, third - s d, so u + 2 d) turns the matrix by theta with
+///   sin(theta / 4) = sin(r / 2) |sin(d / 2)|
+/// (exactly: the change is the rotation by r about the middle axis, conjugated by a rotation
+/// of d about the first axis, composed with its inverse; the product of their quaternions),
+/// i.e. theta is the chord 2 r sin(d / 2) of the circle of radius r. The input sits at
+/// (r, u_M / 2) to within a disc of radius `noise`. Kept: previous's u where its ray meets
+/// the disc (every ray once r <= noise), at the point of that ray nearest to the input,
+/// radius r cos(du / 2) (the middle angle pulled toward the pole, onto it when the cosine is
+/// negative); otherwise the ray at the disc's edge, |du| = split_reach(r, noise). The result is
+/// within `noise` of the input (to first order in r; the reach is zero to rounding beyond
+/// r ~ noise / eps) and the determined combination is the input's.
+template <class T>
+[[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e, const EulerAngles<T>& previous,
+                                               T r, T noise) noexcept {
+  const T s = lock_sign(e);
+  const T gap = (previous.first - s * previous.third) - (e.first - s * e.third);
+  const T reach = split_reach(r, noise);
+  const T du = std::clamp(gap, -reach, reach);
+  if (du == T(0)) return e;
+  const T pull = std::fmax(T(0), std::cos(du / T(2)));
+  const T pole = nearest_pole(e.convention, e.second);
+  const T middle = pull == T(1) ? e.second : pole + (e.second - pole) * pull;
+  return {e.convention, e.first + du / T(2), middle, e.third - s * du / T(2)};
+}
+
 }  // namespace detail
 
-/// Returns, among all angle triples of `previous.convention` that give R, the one nearest to
-/// `previous` (Euclidean distance of the three angles): the primary or alternate solution,
+/// Returns, among the angle triples of `previous.convention` that reproduce R, the one nearest
+/// to `previous` (Euclidean distance of the three angles): the primary or alternate solution,
 /// each angle moved by a multiple of 2*pi, and, at gimbal lock, the split of the determined
 /// sum or difference that moves first and third angle by equal amounts. The angles are not
 /// wrapped into the canonical ranges: a slowly turning series stays continuous across +-pi.
+///
+/// Near gimbal lock the outer angles of a noisy matrix are ill-determined: noise of angle n
+/// moves their undetermined combination by up to ~2 n / lock_distance, which on sensor data
+/// is radians. Within that reach (detail::hold_split, with n from options.noise or the
+/// matrix's own defect) the previous sample's value of the undetermined combination is kept
+/// and the determined combination is taken from R; within n of the pole, the middle angle is
+/// pulled toward it as far as the held split needs. The reach shrinks smoothly to 0 away from
+/// the pole, so there is no band edge to jump at. The result reproduces R to within the
+/// rotation angle n (plus to_euler's rounding); with exact input (defect under kNoiseFloor,
+/// or noise = 0) it is to_euler's exact solution.
+///
 /// Same preconditions as to_euler; `previous` must be finite. Same accuracy, plus the rounding
 /// of the unwrapped angles themselves (up to eps * |angle| / 2 each once they leave [-pi, pi]).
 template <class T>
 [[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R, const EulerAngles<T>& previous,
-                                                     const EulerOptions<T>& options = {}) noexcept {
+                                                     const ContinuityOptions<T>& options = {}) noexcept {
   const EulerSolution<T> s = to_euler(R, previous.convention, options);
   if (!s.gimbal_lock) {
-    const EulerAngles<T> a = detail::unwrap_all(s.angles, previous);
-    const EulerAngles<T> b = detail::unwrap_all(s.alternate, previous);
+    EulerAngles<T> a = detail::unwrap_all(s.angles, previous);
+    EulerAngles<T> b = detail::unwrap_all(s.alternate, previous);
+    const T noise = detail::input_noise(R, options.noise);
+    if (noise > 0) {
+      const T r = std::asin(std::fmin(s.lock_distance, T(1)));  // h = sin r
+      a = detail::hold_split(a, previous, r, noise);
+      b = detail::hold_split(b, previous, r, noise);
+    }
     return detail::squared_distance(b, previous) < detail::squared_distance(a, previous) ? b : a;
   }
   // first + third = S (or first - third = D) modulo 2 pi: move both by half the gap.
@@ -48,6 +168,15 @@ template <class T>
                      unwrap_near(s.angles.second, previous.second),
                      previous.third + sign * gap / T(2)};
   return out;
+}
+
+/// to_euler_nearest with to_euler's options; the noise level is estimated from R.
+template <class T>
+[[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R, const EulerAngles<T>& previous,
+                                                     const EulerOptions<T>& options) noexcept {
+  ContinuityOptions<T> o;
+  static_cast<EulerOptions<T>&>(o) = options;
+  return to_euler_nearest(R, previous, o);
 }
 
 }  // namespace gimbal
