@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rep.hpp"
+#include "table.hpp"
 
 namespace gimbal::cli {
 
@@ -16,9 +17,19 @@ inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed inp
 
 enum class Format { text, csv, json };
 
+/// What stream mode does with a row it cannot convert (--on-error).
+enum class OnError {
+  stop,  ///< report it and end with status 1 (rows before it are written)
+  skip,  ///< report it and write nothing for it
+  nan,   ///< report it and write a row of NaN in its place, so output line N is input line N
+};
+
+/// Per-row messages on stderr before the rest are only counted.
+inline constexpr std::size_t kMessageCap = 20;
+
 /// Significant digits of the text written for people: 15 hide the last-bit noise of a
 /// computed value (29.999999999999996 reads 30) and stay within 1e-15 relative of it; csv
-/// and json always write the shortest form that reads back as the same double.
+/// and json write the shortest form that reads back as the same double unless --digits.
 inline constexpr int kTextDigits = 15;
 
 struct ConvertArgs {
@@ -29,12 +40,17 @@ struct ConvertArgs {
   std::vector<std::string> values;  ///< empty: rows from standard input
   InputOptions input;
   EulerOutputOptions euler;
-  bool skip_errors = false;  ///< --on-error skip
-  int digits = kTextDigits;  ///< significant digits of text output for one rotation
+  OnError on_error = OnError::stop;
+  int digits = kTextDigits;  ///< significant digits of text output
+  bool digits_given = false;  ///< --digits also applies to csv and json (else shortest form)
+  TableOptions table;         ///< --header, --no-header, --columns, --keep, --keep-rest
+  bool continuous = false;    ///< --continuous: Euler angles nearest the previous row's, quaternion sign too
+  std::vector<double> previous;  ///< --previous A B C, in the output unit
+  double noise = -1;          ///< --noise: ContinuityOptions::noise (negative: estimated)
 };
 
 struct CheckArgs {
-  double tolerance = kRotationTolerance<double>;
+  double tolerance = kInputTolerance<double>;
   Format format = Format::text;
   std::vector<std::string> values;
   int digits = kTextDigits;

@@ -1,7 +1,10 @@
 // gimbal convert: one rotation from VALUES, or a stream of rows from standard input.
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string_view>
 #include <memory>
 #include <string>
 
@@ -48,18 +51,31 @@ const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
 
 // ---- JSON -------------------------------------------------------------------------------
 
-void json_number(std::string& s, double v) {
+/// Significant digits of csv and json numbers: --digits when given, else 0 (shortest form).
+int number_digits(const ConvertArgs& a) { return a.digits_given ? a.digits : 0; }
+
+void json_number(std::string& s, double v, int digits) {
   char buf[kMaxDoubleChars];
-  s.append(buf, append_double(buf, v));
+  s.append(buf, append_number(buf, v, digits));
 }
 
-void json_array(std::string& s, const double* v, std::size_t n) {
+void json_array(std::string& s, const double* v, std::size_t n, int digits) {
   s += '[';
   for (std::size_t i = 0; i < n; ++i) {
     if (i) s += ',';
-    json_number(s, v[i]);
+    json_number(s, v[i], digits);
   }
   s += ']';
+}
+
+void json_string(std::string& s, std::string_view text) {
+  s += '"';
+  for (char ch : text) {
+    if (ch == '"' || ch == '\\') s += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20) continue;
+    s += ch;
+  }
+  s += '"';
 }
 
 std::string combination_name(LockCombination c) {
@@ -89,28 +105,29 @@ EulerSolution<double> primary_euler(Rotation& rotation, const Convention& conv, 
   EulerSolution<double> sol;
   EulerOutputOptions eo = a.euler;
   eo.alternate = false;
-  output_values(Rep{RepKind::euler, conv, {}}, rotation, a.degrees, eo, v, &sol);
+  output_values(Rep{RepKind::euler, conv, {}, false}, rotation, a.degrees, eo, v, &sol);
   return sol;
 }
 
 void json_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a) {
+  const int nd = number_digits(a);
   double v[3];
   const EulerSolution<double> sol = primary_euler(rotation, conv, a, v);
   const auto deg = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
   const double alt[3] = {deg(sol.alternate.first), deg(sol.alternate.second), deg(sol.alternate.third)};
   s += "{\"convention\":\"" + conv.name() + "\",\"frame\":\"" +
        (conv.is_intrinsic() ? "intrinsic" : "extrinsic") + "\",\"angles\":";
-  json_array(s, v, 3);
+  json_array(s, v, 3, nd);
   s += ",\"alternate\":";
-  json_array(s, alt, 3);
+  json_array(s, alt, 3, nd);
   s += std::string(",\"gimbal_lock\":") + (sol.gimbal_lock ? "true" : "false");
   const bool near = !sol.gimbal_lock && sol.lock_distance < kNearLockDistance;
   s += std::string(",\"near_gimbal_lock\":") + (near ? "true" : "false") + ",\"lock_distance\":";
-  json_number(s, sol.lock_distance);
+  json_number(s, sol.lock_distance, nd);
   const LockCombination c = near_lock_combination(sol, rotation, conv);
   if (c != LockCombination::none) {
     s += ",\"determined\":\"" + combination_name(c) + "\",\"determined_angle\":";
-    json_number(s, deg(combination_value(sol, c)));
+    json_number(s, deg(combination_value(sol, c)), nd);
   }
   if (sol.gimbal_lock)
     s += std::string(",\"split\":\"") +
@@ -119,6 +136,7 @@ void json_euler(std::string& s, Rotation& rotation, const Convention& conv, cons
 }
 
 void json_member(std::string& s, const Rep& rep, Rotation& rotation, const ConvertArgs& a) {
+  const int nd = number_digits(a);
   double v[9];
   switch (rep.kind) {
     case RepKind::matrix: {
@@ -126,7 +144,7 @@ void json_member(std::string& s, const Rep& rep, Rotation& rotation, const Conve
       s += "\"matrix\":[";
       for (std::size_t i = 0; i < 3; ++i) {
         if (i) s += ',';
-        json_array(s, v + 3 * i, 3);
+        json_array(s, v + 3 * i, 3, nd);
       }
       s += ']';
       return;
@@ -138,19 +156,19 @@ void json_member(std::string& s, const Rep& rep, Rotation& rotation, const Conve
     case RepKind::quat_wxyz:
     case RepKind::quat_xyzw:
       s += rep.kind == RepKind::quat_wxyz ? "\"quat_wxyz\":" : "\"quat_xyzw\":";
-      json_array(s, v, output_values(rep, rotation, a.degrees, a.euler, v));
+      json_array(s, v, output_values(rep, rotation, a.degrees, a.euler, v), nd);
       return;
     case RepKind::axisangle:
       output_values(rep, rotation, a.degrees, a.euler, v);
       s += "\"axis_angle\":{\"axis\":";
-      json_array(s, v, 3);
+      json_array(s, v, 3, nd);
       s += ",\"angle\":";
-      json_number(s, v[3]);
+      json_number(s, v[3], nd);
       s += '}';
       return;
     case RepKind::rotvec:
       s += "\"rotvec\":";
-      json_array(s, v, output_values(rep, rotation, a.degrees, a.euler, v));
+      json_array(s, v, output_values(rep, rotation, a.degrees, a.euler, v), nd);
       return;
   }
 }
@@ -159,17 +177,39 @@ Convention shown_convention(const Context& ctx) {
   return ctx.from.kind == RepKind::euler ? ctx.from.convention : Convention::rpy();
 }
 
+/// Whether the json of this output holds angles (then "units" says which).
+bool has_angles(const std::optional<Rep>& to) {
+  return !to || to->kind == RepKind::euler || to->kind == RepKind::axisangle || to->kind == RepKind::rotvec;
+}
+
+/// "keep":{"t":"0.5",...}: the pass-through fields of a stream row, verbatim, as strings.
+void json_kept(std::string& s, const Table* table) {
+  if (!table) return;
+  const auto kept = table->kept_fields();
+  if (kept.empty()) return;
+  s += "\"keep\":{";
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    if (i) s += ',';
+    json_string(s, kept[i].first);
+    s += ':';
+    json_string(s, kept[i].second);
+  }
+  s += "},";
+}
+
 /// One JSON object for one rotation: the requested representation, or all of them.
-void json_object(std::string& s, const Context& ctx, Rotation& rotation, std::size_t row) {
+void json_object(std::string& s, const Context& ctx, Rotation& rotation, std::size_t row,
+                 const Table* table = nullptr) {
   s += '{';
   if (row) s += "\"row\":" + std::to_string(row) + ',';
-  s += std::string("\"units\":\"") + units(ctx.args.degrees) + "\",";
+  json_kept(s, table);
+  if (has_angles(ctx.to)) s += std::string("\"units\":\"") + units(ctx.args.degrees) + "\",";
   if (ctx.to) {
     json_member(s, *ctx.to, rotation, ctx.args);
   } else {
-    const Rep all[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}},
-                       Rep{RepKind::axisangle, {}, {}}, Rep{RepKind::rotvec, {}, {}},
-                       Rep{RepKind::euler, shown_convention(ctx), {}}};
+    const Rep all[] = {Rep{RepKind::matrix, {}, {}, false}, Rep{RepKind::quat_wxyz, {}, {}, false},
+                       Rep{RepKind::axisangle, {}, {}, false}, Rep{RepKind::rotvec, {}, {}, false},
+                       Rep{RepKind::euler, shown_convention(ctx), {}, false}};
     for (std::size_t i = 0; i < 5; ++i) {
       if (i) s += ',';
       json_member(s, all[i], rotation, ctx.args);
@@ -186,17 +226,21 @@ std::string list(const double* v, std::size_t n, int digits) {
   return s;
 }
 
-void text_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a) {
+void text_euler(std::string& s, Rotation& rotation, const Convention& conv, const ConvertArgs& a,
+                bool preset) {
   const int d = a.digits;
   double v[3];
   const EulerSolution<double> sol = primary_euler(rotation, conv, a, v);
   const auto deg = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
   const char* u = units(a.degrees);
+  // Presets (rpy, ypr, ...) name their angles roll, pitch, yaw; other conventions a1 a2 a3.
+  const bool named = preset;
   const auto triple = [&](const EulerAnglesd& e) {
     const double t[3] = {deg(e.first), deg(e.second), deg(e.third)};
     std::string r;
     for (std::size_t i = 0; i < 3; ++i)
-      r += std::string(i ? "  " : "") + "a" + std::to_string(i + 1) + " = " + format_double(t[i], d);
+      r += std::string(i ? "  " : "") + (named ? angle_name(conv, i) : "a" + std::to_string(i + 1)) +
+           " = " + format_double(t[i], d);
     return r;
   };
   s += "Euler angles " + describe_convention(conv) + ", " + (a.degrees ? "degrees" : "radians") + ":\n";
@@ -248,7 +292,7 @@ void text_section(std::string& s, const Rep& rep, Rotation& rotation, const Conv
       }
       return;
     }
-    case RepKind::euler: text_euler(s, rotation, rep.convention, a); return;
+    case RepKind::euler: text_euler(s, rotation, rep.convention, a, rep.preset); return;
     case RepKind::quat_wxyz:
       s += "Quaternion w x y z (Hamilton, w >= 0):  " + list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
       return;
@@ -268,9 +312,9 @@ void text_section(std::string& s, const Rep& rep, Rotation& rotation, const Conv
 }
 
 void text_all(std::string& s, const Context& ctx, Rotation& rotation) {
-  const Rep all[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}},
-                     Rep{RepKind::axisangle, {}, {}}, Rep{RepKind::rotvec, {}, {}},
-                     Rep{RepKind::euler, shown_convention(ctx), {}}};
+  const Rep all[] = {Rep{RepKind::matrix, {}, {}, false}, Rep{RepKind::quat_wxyz, {}, {}, false},
+                     Rep{RepKind::axisangle, {}, {}, false}, Rep{RepKind::rotvec, {}, {}, false},
+                     Rep{RepKind::euler, shown_convention(ctx), {}, ctx.from.kind != RepKind::euler || ctx.from.preset}};
   for (const Rep& r : all) text_section(s, r, rotation, ctx.args);
   if (ctx.from.kind != RepKind::euler)
     s += "(Euler angles shown for rpy; --to euler:SEQ gives any other convention.)\n";
@@ -278,11 +322,11 @@ void text_all(std::string& s, const Context& ctx, Rotation& rotation) {
 
 // ---- rows -------------------------------------------------------------------------------
 
-void row_numbers(Output& out, const double* v, std::size_t n, char sep) {
+void row_numbers(Output& out, const double* v, std::size_t n, char sep, int digits) {
   char* p = out.reserve(n * (kMaxDoubleChars + 1) + 1);
   for (std::size_t i = 0; i < n; ++i) {
     if (i) *p++ = sep;
-    p = append_double(p, v[i]);
+    p = append_number(p, v[i], digits);
   }
   *p++ = '\n';
   out.commit(p);
@@ -293,8 +337,8 @@ std::string count_hint(const Rep& rep) {
          value_names(rep) + ")";
 }
 
-std::string problem_hint(const RowResult& r, const Rep& rep) {
-  if (r.problem == "too few numbers" || r.problem == "too many numbers") return count_hint(rep);
+std::string problem_hint(std::string_view problem, const Rep& rep) {
+  if (problem == "too few numbers" || problem == "too many numbers") return count_hint(rep);
   return "";
 }
 
@@ -307,16 +351,51 @@ void report_replaced(const InputProblem& p, const Rep& from) {
                  format_double(p.replaced_by, 3).c_str());
 }
 
+/// Pasted arrays: '[', ']', ';' and NumPy's "array(" ... ", dtype=float32)" become blanks, in
+/// place, so that "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]", NumPy's repr and MATLAB's
+/// "[1 0 0; 0 1 0; 0 0 1]" read as their nine numbers and columns still point into the text.
+void blank_brackets(std::string& row) {
+  for (const char* word : {"array(", "dtype="}) {
+    for (std::size_t at = row.find(word); at != std::string::npos; at = row.find(word, at)) {
+      std::size_t end = at + std::char_traits<char>::length(word);
+      if (word[0] == 'd')  // the dtype name, and the comma before it
+        while (end < row.size() && (std::isalnum(static_cast<unsigned char>(row[end])) || row[end] == '_')) ++end;
+      for (std::size_t k = at; k < end; ++k) row[k] = ' ';
+      if (word[0] == 'd') {
+        std::size_t k = at;
+        while (k > 0 && (row[k - 1] == ' ' || row[k - 1] == '\n' || row[k - 1] == '\t')) --k;
+        if (k > 0 && row[k - 1] == ',') row[k - 1] = ' ';
+      }
+      at = end;
+    }
+  }
+  for (char& ch : row)
+    if (ch == '[' || ch == ']' || ch == ';' || ch == ')' || ch == '\n') ch = ' ';
+}
+
+/// One-off input in radians with an angle beyond 2 pi in magnitude: most likely degrees.
+void radians_hint(const ConvertArgs& a, const Rep& from, const double* v) {
+  if (a.degrees) return;
+  double biggest = 0;
+  if (from.kind == RepKind::euler) biggest = std::fmax(std::abs(v[0]), std::fmax(std::abs(v[1]), std::abs(v[2])));
+  else if (from.kind == RepKind::axisangle) biggest = std::abs(v[3]);
+  else if (from.kind == RepKind::rotvec) biggest = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (biggest > kTwoPi<double>)
+    std::fprintf(stderr, "gimbal: note: an angle of %s: angles are radians; did you mean --deg?\n",
+                 format_double(biggest, 6).c_str());
+}
+
 int convert_one(const Context& ctx) {
   const ConvertArgs& a = ctx.args;
-  const JoinedValues joined = join_values(a.values);
+  JoinedValues joined = join_values(a.values);
+  blank_brackets(joined.row);
   double v[9];
   const RowResult r = parse_row(joined.row, value_count(ctx.from.kind), v);
   if (r.status != RowStatus::values) {
     const std::string where = r.status == RowStatus::skip ? "" : joined.where(r.column, a.values);
     const std::string problem = r.status == RowStatus::skip ? "no numbers given" : std::string(r.problem);
     std::fprintf(stderr, "gimbal: %s%s%s%s\n", where.c_str(), where.empty() ? "" : ": ", problem.c_str(),
-                 r.status == RowStatus::skip ? count_hint(ctx.from).c_str() : problem_hint(r, ctx.from).c_str());
+                 r.status == RowStatus::skip ? count_hint(ctx.from).c_str() : problem_hint(r.problem, ctx.from).c_str());
     return kExitBadInput;
   }
   Rotation rotation;
@@ -326,17 +405,15 @@ int convert_one(const Context& ctx) {
     return kExitBadInput;
   }
   if (problem.replaced) report_replaced(problem, ctx.from);
+  radians_hint(a, ctx.from, v);
   std::string s;
   if (ctx.format == Format::json) {
     json_object(s, ctx, rotation, 0);
   } else if (ctx.format == Format::csv) {
     double w[9];
     const std::size_t n = output_values(*ctx.to, rotation, a.degrees, a.euler, w);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i) s += ',';
-      json_number(s, w[i]);  // the shortest round-trip form, -0 kept
-    }
-    s += '\n';
+    json_array(s, w, n, number_digits(a));
+    s = s.substr(1, s.size() - 2) + '\n';  // the numbers without the brackets
   } else if (ctx.to) {
     text_section(s, *ctx.to, rotation, a);
   } else {
@@ -346,32 +423,106 @@ int convert_one(const Context& ctx) {
   return kExitOk;
 }
 
+/// The state of --continuous across rows: the last output's Euler angles (radians) or
+/// quaternion, once there is one.
+struct Continuity {
+  bool have_euler = false, have_quat = false;
+  EulerAnglesd euler{};
+  Quatd quat = Quatd::identity();
+};
+
+/// The numbers of the output row for `rotation` (Euler angles and quaternions following the
+/// previous row under --continuous). Sets `at_lock` for Euler output at gimbal lock.
+std::size_t convert_row(const Context& ctx, Rotation& rotation, Continuity& cont, double* w, bool& at_lock) {
+  const ConvertArgs& a = ctx.args;
+  const Rep& to = *ctx.to;
+  at_lock = false;
+  if (a.continuous && to.kind == RepKind::euler) {
+    const EulerSolution<double> sol = euler_solution(rotation, to.convention, a.euler);
+    at_lock = sol.gimbal_lock;
+    EulerAnglesd e = a.euler.alternate ? sol.alternate : sol.angles;
+    if (cont.have_euler) {
+      ContinuityOptions<double> o;
+      o.split = a.euler.split;
+      o.noise = a.noise;
+      e = to_euler_nearest(rotation.matrix(), cont.euler, o);
+    }
+    cont.euler = e;
+    cont.have_euler = true;
+    const auto angle = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
+    w[0] = angle(e.first);
+    w[1] = angle(e.second);
+    w[2] = angle(e.third);
+    return 3;
+  }
+  if (a.continuous && (to.kind == RepKind::quat_wxyz || to.kind == RepKind::quat_xyzw)) {
+    // The sign nearest to the previous quaternion (q and -q are the same rotation), so that a
+    // series has no sign flips; the first row keeps the canonical w >= 0.
+    Quatd q = rotation.quaternion();
+    if (cont.have_quat) {
+      const auto p = cont.quat.to_wxyz(), c = q.to_wxyz();
+      if (p[0] * c[0] + p[1] * c[1] + p[2] * c[2] + p[3] * c[3] < 0)
+        q = Quatd::from_wxyz(-c[0], -c[1], -c[2], -c[3]);
+    }
+    cont.quat = q;
+    cont.have_quat = true;
+    const auto v = to.kind == RepKind::quat_wxyz ? q.to_wxyz() : q.to_xyzw();
+    for (std::size_t k = 0; k < 4; ++k) w[k] = v[k];
+    return 4;
+  }
+  EulerSolution<double> sol;
+  const std::size_t n = output_values(to, rotation, a.degrees, a.euler, w, &sol);
+  at_lock = to.kind == RepKind::euler && sol.gimbal_lock;
+  return n;
+}
+
 int convert_stream(const Context& ctx) {
   const ConvertArgs& a = ctx.args;
   const std::size_t n_in = value_count(ctx.from.kind);
+  const std::size_t n_out = ctx.to ? value_count(ctx.to->kind) : 0;
+  const int digits = number_digits(a);
   auto out = std::make_unique<Output>(1);
   auto reader = std::make_unique<LineReader>(0, *out);
+  Table table(a.table, n_in);
   const char sep = ctx.format == Format::csv ? ',' : ' ';
-  const bool euler_out = ctx.to && ctx.to->kind == RepKind::euler;
-  std::size_t row = 0, rows_read = 0, skipped = 0, replaced = 0, replaced_row = 0, at_lock = 0;
+  const bool json = ctx.format == Format::json;
+  std::size_t row = 0, rows_read = 0, converted = 0, rejected = 0, replaced = 0, replaced_row = 0, at_lock = 0;
   double replaced_max = 0;
   double v[9], w[9];
+  const double nan[9] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
   Rotation rotation;
   InputProblem problem;
-  EulerSolution<double> sol;
-  std::string json;
+  RowProblem row_problem;
+  Continuity cont;
+  if (!a.previous.empty()) {
+    const auto angle = [&](double x) { return a.degrees ? deg_to_rad(x) : x; };
+    cont.euler = EulerAnglesd{ctx.to->convention, angle(a.previous[0]), angle(a.previous[1]), angle(a.previous[2])};
+    cont.have_euler = true;
+  }
+  std::string text;
 
-  // Reports a bad row; returns true when the command must stop (--on-error stop).
-  const auto fail = [&](std::size_t column, const std::string& what) {
+  // Reports a bad row (the first kMessageCap of them); returns true when the command must stop.
+  const auto fail = [&](const std::string& where, const std::string& what) {
     out->flush();  // rows before this one are complete and valid
-    const std::string at = column ? ", column " + std::to_string(column) : "";
-    if (a.skip_errors) {
-      ++skipped;
-      std::fprintf(stderr, "gimbal: row %zu%s: %s (row skipped)\n", row, at.c_str(), what.c_str());
-      return false;
+    ++rejected;
+    const char* tail = a.on_error == OnError::skip ? " (row skipped)" : a.on_error == OnError::nan ? " (NaN written)" : "";
+    if (rejected <= kMessageCap || a.on_error == OnError::stop)
+      std::fprintf(stderr, "gimbal: row %zu%s%s: %s%s\n", row, where.empty() ? "" : ", ", where.c_str(), what.c_str(), tail);
+    if (a.on_error == OnError::stop) return true;
+    if (a.on_error == OnError::nan) {
+      if (json) {
+        text = "{\"row\":" + std::to_string(row) + ",";
+        json_kept(text, table.fielded() ? &table : nullptr);
+        text += "\"error\":";
+        json_string(text, what);
+        text += "}\n";
+        out->write(text);
+      } else {
+        table.write_kept(*out, sep);
+        row_numbers(*out, nan, n_out, sep, 0);
+      }
     }
-    std::fprintf(stderr, "gimbal: row %zu%s: %s\n", row, at.c_str(), what.c_str());
-    return true;
+    return false;
   };
 
   std::string_view line;
@@ -380,22 +531,44 @@ int convert_stream(const Context& ctx) {
     if (next == LineReader::Next::end) break;
     ++row;
     if (next == LineReader::Next::too_long) {
-      if (fail(0, "row longer than " + std::to_string(LineReader::kSize - 1) + " bytes")) return kExitBadInput;
+      ++rows_read;
+      if (fail("", "row longer than " + std::to_string(LineReader::kSize - 1) + " bytes")) return kExitBadInput;
       continue;
     }
-    const RowResult r = parse_row(line, n_in, v);
-    if (r.status == RowStatus::skip) continue;
+    if (Table::is_blank_or_comment(line)) {
+      if (a.on_error == OnError::nan && !json) {  // keep line N of the output = line N of the input
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        out->write(line.data(), line.size());
+        out->write("\n", 1);
+      }
+      continue;
+    }
+    if (!table.started()) {
+      std::string error;
+      const bool header = table.start(line, error);
+      if (!table.started()) {
+        out->flush();
+        std::fprintf(stderr, "gimbal: row %zu: %s\n", row, error.c_str());
+        return kExitUsage;
+      }
+      if (header) {
+        if (!json) out->write(table.header_row(output_names(*ctx.to, a.degrees), sep));
+        continue;
+      }
+    }
     ++rows_read;
-    if (r.status == RowStatus::error) {
-      if (fail(r.column, std::string(r.problem) + problem_hint(r, ctx.from)))
+    if (!table.read(line, v, row_problem)) {
+      const std::string where = row_problem.column ? table.column_label(row_problem.column) : "";
+      if (fail(where, row_problem.what + (table.fielded() ? "" : problem_hint(row_problem.what, ctx.from))))
         return kExitBadInput;
       continue;
     }
     problem.replaced = false;
     if (!read_rotation(ctx.from, v, a.input, rotation, problem)) {
-      if (fail(0, problem.message)) return kExitBadInput;
+      if (fail(table.value_columns(), problem.message)) return kExitBadInput;
       continue;
     }
+    ++converted;
     if (problem.replaced) {
       ++replaced;
       if (problem.replaced_by >= replaced_max) {
@@ -403,25 +576,39 @@ int convert_stream(const Context& ctx) {
         replaced_row = row;
       }
     }
-    if (ctx.format == Format::json) {
-      json.clear();
-      json_object(json, ctx, rotation, row);
-      out->write(json);
+    if (json) {
+      text.clear();
+      json_object(text, ctx, rotation, row, table.fielded() ? &table : nullptr);
+      out->write(text);
       continue;
     }
-    const std::size_t n_out = output_values(*ctx.to, rotation, a.degrees, a.euler, w, &sol);
-    if (euler_out && sol.gimbal_lock) ++at_lock;
-    row_numbers(*out, w, n_out, sep);
+    bool lock = false;
+    const std::size_t n = convert_row(ctx, rotation, cont, w, lock);
+    at_lock += lock;
+    table.write_kept(*out, sep);
+    row_numbers(*out, w, n, sep, digits);
   }
   out->flush();
+  if (rejected > kMessageCap && a.on_error != OnError::stop)
+    std::fprintf(stderr, "gimbal: ... and %zu more rejected rows not listed (the first %zu are above)\n",
+                 rejected - kMessageCap, kMessageCap);
   if (replaced)
     std::fprintf(stderr, "gimbal: --orthonormalize replaced %zu of %zu rows by the nearest rotation (largest change %s, row %zu)\n",
-                 replaced, rows_read, format_double(replaced_max, 3).c_str(), replaced_row);
-  if (at_lock)
-    std::fprintf(stderr, "gimbal: note: %zu of %zu rows at gimbal lock; there only first %s third is determined and the %s angle was set to 0\n",
-                 at_lock, rows_read, "+/-", a.euler.split == LockSplit::third_zero ? "third" : "first");
-  if (skipped)
-    std::fprintf(stderr, "gimbal: skipped %zu of %zu rows (listed above)\n", skipped, rows_read);
+                 replaced, converted, format_double(replaced_max, 3).c_str(), replaced_row);
+  if (at_lock) {
+    const char* split = a.continuous ? "the split followed the previous row"
+                        : a.euler.split == LockSplit::third_zero ? "the third angle was set to 0"
+                                                                 : "the first angle was set to 0";
+    std::fprintf(stderr, "gimbal: note: %zu of %zu converted rows at gimbal lock; there only first %s third is determined and %s\n",
+                 at_lock, converted, "+/-", split);
+  }
+  if (rejected)
+    std::fprintf(stderr, "gimbal: %s %zu of %zu rows (reported above)\n",
+                 a.on_error == OnError::nan ? "wrote NaN for" : "skipped", rejected, rows_read);
+  if (rows_read > 0 && converted == 0) {
+    std::fprintf(stderr, "gimbal: no row converted: all %zu rows were rejected\n", rows_read);
+    return kExitBadInput;
+  }
   return kExitOk;
 }
 
@@ -441,14 +628,14 @@ int run_convert(const ConvertArgs& args) {
   const auto from = parse_rep(args.from);
   if (!from) {
     report_unknown_rep("--from", args.from);
-    return kExitBadInput;
+    return kExitUsage;
   }
   ctx.from = *from;
   if (!args.to.empty()) {
     ctx.to = parse_rep(args.to);
     if (!ctx.to) {
       report_unknown_rep("--to", args.to);
-      return kExitBadInput;
+      return kExitUsage;
     }
   }
   const bool stream = args.values.empty();
@@ -458,6 +645,25 @@ int run_convert(const ConvertArgs& args) {
                  ctx.format == Format::csv ? "csv" : "text");
     return kExitUsage;
   }
+  const auto usage = [](const char* message) {
+    std::fprintf(stderr, "gimbal: %s\n", message);
+    return kExitUsage;
+  };
+  const bool euler_out = ctx.to && ctx.to->kind == RepKind::euler;
+  const bool quat_out = ctx.to && (ctx.to->kind == RepKind::quat_wxyz || ctx.to->kind == RepKind::quat_xyzw);
+  if (args.continuous) {
+    if (!stream) return usage("--continuous is for stream mode (rows on standard input, no VALUES)");
+    if (!euler_out && !quat_out) return usage("--continuous needs --to euler:SEQ or a quaternion (quat, quat:xyzw)");
+    if (ctx.format == Format::json) return usage("--continuous writes csv or text rows, not json");
+  }
+  if (!args.previous.empty() && (!args.continuous || !euler_out))
+    return usage("--previous A B C needs --continuous and --to euler:SEQ (the angles the series starts from)");
+  if (args.noise >= 0 && (!args.continuous || !euler_out)) return usage("--noise needs --continuous and --to euler:SEQ");
+  if (!stream && (!args.table.columns.empty() || !args.table.keep.empty() || args.table.keep_rest ||
+                  args.table.header != HeaderMode::detect))
+    return usage("--columns, --keep, --keep-rest, --header and --no-header are for stream mode (rows on standard input)");
+  if (stream && args.on_error != OnError::stop && !ctx.to && ctx.format != Format::json)
+    return usage("--on-error needs --to REP");
   return stream ? convert_stream(ctx) : convert_one(ctx);
 }
 

@@ -17,6 +17,15 @@ inline char* append_double(char* p, double v) noexcept {
   return std::to_chars(p, p + kMaxDoubleChars, v).ptr;
 }
 
+/// Writes `v` at `p` as csv and json write numbers: -0 as 0 (a signed zero is noise of the
+/// arithmetic, not information), NaN as "nan"; `digits` significant digits, or the shortest form
+/// that reads back as the same double when digits <= 0. Returns the end.
+inline char* append_number(char* p, double v, int digits) noexcept {
+  if (v == 0) v = 0;  // -0 -> +0
+  return digits > 0 ? std::to_chars(p, p + kMaxDoubleChars, v, std::chars_format::general, digits).ptr
+                    : std::to_chars(p, p + kMaxDoubleChars, v).ptr;
+}
+
 /// `v` with `digits` significant digits (general format), or shortest round-trip when digits <= 0.
 /// For text meant for people: -0 is written 0.
 [[nodiscard]] inline std::string format_double(double v, int digits = 0) {

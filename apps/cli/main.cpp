@@ -23,9 +23,12 @@ const char* const kConvertExamples =
     "  gimbal convert --from euler:rpy --to quat --format json --deg 10 20 30\n"
     "  gimbal convert --from matrix --to euler:ZYX < poses.txt > angles.csv   # one row per row\n"
     "  gimbal convert --from matrix --to rotvec --on-error skip --orthonormalize < noisy.csv\n"
-    "VALUES: the numbers of one rotation (spaces or commas). Without VALUES, rows are read\n"
-    "from standard input: numbers separated by spaces, tabs or commas; blank lines and\n"
-    "# comments skipped; one output row per input row (csv by default, --to needed unless json).\n"
+    "  gimbal convert --from quat:xyzw --to euler:rpy --deg --columns qx,qy,qz,qw --keep-rest \\\n"
+    "      --continuous < imu.csv        # a log with a header: t,qx,qy,qz,qw -> t,roll_deg,...\n"
+    "VALUES: the numbers of one rotation (spaces or commas; [[...]], NumPy and MATLAB arrays too).\n"
+    "Without VALUES, rows are read from standard input: numbers separated by spaces, tabs or\n"
+    "commas; blank lines and # comments skipped; a first line that is not numbers is a header;\n"
+    "one output row per input row: csv with --to, json (every representation) without.\n"
     "Exit status: 0 ok, 1 bad input (message names row, column and problem), 2 usage error.\n";
 
 /// Whether `a` is a number as the row parser reads it (NaN and infinity included, so that
@@ -44,7 +47,7 @@ bool is_number(const std::string& a) {
 /// everything as VALUES. Values keep their relative order; options their positions.
 std::vector<std::string> normalise_arguments(int argc, char** argv) {
   static const char* const kTakesValue[] = {"--from", "--to", "--format", "--on-error", "--tol",
-                                            "--lock-split", "--digits"};
+                                            "--lock-split", "--digits", "--columns", "--keep", "--noise"};
   std::vector<std::string> kept, values;
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -54,7 +57,10 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
       break;
     }
     const bool takes_value = std::find(std::begin(kTakesValue), std::end(kTakesValue), a) != std::end(kTakesValue);
-    if (takes_value && i + 1 < argc) {
+    if (a == "--previous") {  // three angles, which may be negative
+      kept.push_back(a);
+      for (int k = 0; k < 3 && i + 1 < argc; ++k) kept.push_back(argv[++i]);
+    } else if (takes_value && i + 1 < argc) {
       kept.push_back(a);
       kept.push_back(argv[++i]);
     } else if (is_number(a) || (have_command && !a.empty() && a[0] != '-')) {
@@ -71,13 +77,43 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
   return kept;
 }
 
+/// CLI11's message with the tool's prefix, and without the "--" that normalise_arguments
+/// inserted (the user never typed it).
+std::string failure_message(const CLI::App* app, const CLI::Error& e) {
+  std::string what = e.what();
+  for (std::size_t at; (at = what.find(" -- ")) != std::string::npos || (at = what.find(": --\n")) != std::string::npos;)
+    what.erase(at + 1, 3);
+  if (what.size() >= 3 && what.compare(what.size() - 3, 3, " --") == 0) what.erase(what.size() - 3);
+  // CLI11 was given the arguments reversed: list unexpected ones in the order typed.
+  const std::string unexpected = "were not expected: ";
+  if (const std::size_t at = what.find(unexpected); at != std::string::npos) {
+    std::vector<std::string> words;
+    std::string word;
+    for (std::size_t i = at + unexpected.size(); i <= what.size(); ++i) {
+      if (i == what.size() || what[i] == ' ') {
+        if (!word.empty()) words.insert(words.begin(), word);
+        word.clear();
+      } else {
+        word += what[i];
+      }
+    }
+    what.erase(at + unexpected.size());
+    for (std::size_t i = 0; i < words.size(); ++i) what += (i ? " " : "") + words[i];
+  }
+  std::string s = "gimbal: " + what + "\n";
+  s += "Run 'gimbal " + std::string(app->get_name() == "gimbal" ? "" : app->get_name() + " ") + "--help' for more information.\n";
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"gimbal: convert, inspect and stream 3D rotations (Euler angles in all 24 "
                "conventions, matrices, quaternions, axis-angle, rotation vectors)."};
   app.name("gimbal");
+  app.set_version_flag("--version", "gimbal " GIMBAL_VERSION);
   app.require_subcommand(1);
+  app.failure_message(failure_message);
   app.footer("\n" + rep_help() + "\n" + kConvertExamples +
              "  gimbal check 1 0 0 0 1 0 0 0 -1       # not a rotation: a reflection\n"
              "  gimbal conventions                    # the 24 conventions and the presets\n"
@@ -87,22 +123,26 @@ int main(int argc, char** argv) {
   std::string format = "text", check_format = "text", on_error = "stop", split = "third";
 
   ConvertArgs c;
+  bool header = false, no_header = false;
   auto* convert = app.add_subcommand("convert", "Convert one rotation (VALUES) or a stream of rows (stdin).");
   convert->add_option("--from", c.from, "Input representation REP (see below)")->required()->type_name("REP");
   convert->add_option("--to", c.to, "Output representation REP; without it, every representation")
       ->type_name("REP");
   convert->add_flag("--deg", c.degrees, "Every angle read and written is in degrees (default radians)");
   auto* fmt = convert->add_option("--format", format,
-                                  "text (default for one rotation), csv (default for a stream), json")
+                                  "text (default for one rotation), csv (default for a stream with --to),\n"
+                                  "json (default for a stream without --to: every representation)")
                   ->check(CLI::IsMember({"text", "csv", "json"}));
   convert->add_option("--on-error", on_error,
-                      "Stream mode: stop at the first bad row (default) or skip it, reported on stderr")
-      ->check(CLI::IsMember({"stop", "skip"}));
+                      "Stream mode, a bad row: stop (default), skip it, or write a row of NaN in its\n"
+                      "place (nan: output line N is input line N); each reported on stderr")
+      ->check(CLI::IsMember({"stop", "skip", "nan"}));
   convert->add_flag("--orthonormalize", c.input.orthonormalize,
-                    "Replace a matrix that is not a rotation by the nearest rotation (and a non-unit "
-                    "quaternion by its normalisation), saying so on stderr");
+                    "Replace an input beyond --tol (det > 0) by the nearest rotation, a non-unit\n"
+                    "quaternion by its normalisation, saying so on stderr; never a reflection");
   convert->add_option("--tol", c.input.tolerance,
-                      "Tolerance of the rotation test: max |M^T M - I|, |det M - 1|, | |q| - 1 |")
+                      "Input tolerance: max |M^T M - I| and |det M - 1| of a matrix, | |q| - 1 | of a\n"
+                      "quaternion; within it the input is used (a quaternion normalised)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   convert->add_option("--lock-split", split,
@@ -110,11 +150,35 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"third", "first"}));
   convert->add_flag("--alternate", c.euler.alternate,
                     "csv/text stream output of Euler angles: the second solution instead of the first");
-  convert->add_option("--digits", c.digits,
-                      "Significant digits of text output for one rotation (csv and json always write\n"
+  auto* digits = convert->add_option("--digits", c.digits,
+                      "Significant digits of the numbers written (text default 15; csv and json default:\n"
                       "the shortest form that reads back as the same double)")
       ->capture_default_str()
       ->check(CLI::Range(1, 17));
+  auto* header_flag = convert->add_flag("--header", header,
+                    "Stream mode: the first line is a header (default: detected, a line of no numbers);\n"
+                    "a leading '#' is dropped");
+  convert->add_flag("--no-header", no_header, "Stream mode: the first line is data")->excludes(header_flag);
+  convert->add_option("--columns", c.table.columns,
+                      "Stream mode: the input columns, by header name or 1-based index (qx,qy,qz,qw)")
+      ->delimiter(',')
+      ->type_name("COLS");
+  convert->add_option("--keep", c.table.keep,
+                      "Stream mode: columns written unchanged before the converted ones (t,frame)")
+      ->delimiter(',')
+      ->type_name("COLS");
+  convert->add_flag("--keep-rest", c.table.keep_rest, "Stream mode: keep every column not in --columns");
+  convert->add_flag("--continuous", c.continuous,
+                    "Stream mode: Euler angles nearest to the previous row's (no jumps at +-180 deg or\n"
+                    "through gimbal lock, also on noisy data), quaternions with the previous row's sign");
+  convert->add_option("--previous", c.previous, "With --continuous: the Euler angles the series starts from")
+      ->expected(3)
+      ->type_name("A B C");
+  convert->add_option("--noise", c.noise,
+                      "With --continuous: how far (rotation angle, radians) an input may be from the true\n"
+                      "orientation; near gimbal lock the split is held within it (default: estimated\n"
+                      "from each matrix's own defect)")
+      ->check(CLI::NonNegativeNumber);
   convert->add_option("VALUES", c.values, "Numbers of one rotation; none: read rows from stdin");
   convert->footer("\n" + rep_help() + "\n" + kConvertExamples);
 
@@ -135,6 +199,21 @@ int main(int argc, char** argv) {
   auto* conventions = app.add_subcommand("conventions", "List the 24 Euler conventions and the presets.");
   auto* demo = app.add_subcommand("demo", "A guided tour of the seed document's worked example.");
 
+  // An unknown command: say so and list the commands (CLI11 would call it an extra argument).
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known |= sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "gimbal: unknown command '%s'; the commands are: %s\nRun 'gimbal --help' for more information.\n",
+                   argv[1], names.c_str());
+      return kExitUsage;
+    }
+  }
+
   const std::vector<std::string> args = normalise_arguments(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {
@@ -144,9 +223,11 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitUsage;
   }
   c.format_given = fmt->count() > 0;
+  c.digits_given = digits->count() > 0;
   c.input.degrees = c.degrees;
   c.format = format == "csv" ? Format::csv : format == "json" ? Format::json : Format::text;
-  c.skip_errors = on_error == "skip";
+  c.on_error = on_error == "skip" ? OnError::skip : on_error == "nan" ? OnError::nan : OnError::stop;
+  c.table.header = header ? HeaderMode::yes : no_header ? HeaderMode::no : HeaderMode::detect;
   c.euler.split = split == "first" ? gimbal::LockSplit::first_zero : gimbal::LockSplit::third_zero;
   k.format = check_format == "json" ? Format::json : Format::text;
   if (*convert) return run_convert(c);

@@ -1,6 +1,7 @@
 #include "rep.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "format.hpp"
 
@@ -19,6 +20,8 @@ std::optional<Rep> parse_rep(std::string_view text) {
     if (!conv) return std::nullopt;
     rep.kind = RepKind::euler;
     rep.convention = *conv;
+    const std::string_view seq = text.substr(6);
+    rep.preset = seq == "rpy" || seq == "ypr" || seq == "seed_zyx" || seq == "seed_xyz";
   } else {
     return std::nullopt;
   }
@@ -49,6 +52,30 @@ std::string value_names(const Rep& rep) {
     case RepKind::axisangle: return "x y z angle";
     default: return "x y z";
   }
+}
+
+std::string angle_name(const Convention& conv, std::size_t i) {
+  if (conv.is_proper()) {
+    static const char* const greek[] = {"alpha", "beta", "gamma"};
+    return greek[i];
+  }
+  const char letter = lower_letter(conv.axes[i]);
+  return letter == 'x' ? "roll" : letter == 'y' ? "pitch" : "yaw";
+}
+
+std::vector<std::string> output_names(const Rep& rep, bool degrees) {
+  const std::string unit = degrees ? "_deg" : "_rad";
+  switch (rep.kind) {
+    case RepKind::matrix: return {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
+    case RepKind::euler:
+      return {angle_name(rep.convention, 0) + unit, angle_name(rep.convention, 1) + unit,
+              angle_name(rep.convention, 2) + unit};
+    case RepKind::quat_wxyz: return {"qw", "qx", "qy", "qz"};
+    case RepKind::quat_xyzw: return {"qx", "qy", "qz", "qw"};
+    case RepKind::axisangle: return {"axis_x", "axis_y", "axis_z", "angle" + unit};
+    case RepKind::rotvec: return {"rotvec_x" + unit, "rotvec_y" + unit, "rotvec_z" + unit};
+  }
+  return {};
 }
 
 std::string rep_help() {
@@ -87,6 +114,12 @@ namespace {
 
 std::string g(double v) { return format_double(v, 3); }
 
+/// A --tol value that accepts a deviation `d`: d rounded up to two significant digits.
+std::string accepting_tolerance(double d) {
+  const double scale = std::pow(10.0, std::floor(std::log10(d)) - 1);
+  return format_double(std::ceil(d / scale * (1 - 1e-12)) * scale, 2);
+}
+
 bool read_quaternion(const Quatd& raw, const InputOptions& options, Rotation& out,
                      InputProblem& problem) {
   const double n = raw.norm();
@@ -101,9 +134,9 @@ bool read_quaternion(const Quatd& raw, const InputOptions& options, Rotation& ou
   const double off = std::abs(n - 1);
   if (off > options.tolerance) {
     if (!options.orthonormalize) {
-      problem.message = "not a unit quaternion: norm " + format_double(n, 17) + " (| |q| - 1 | = " +
-                        g(off) + " > tolerance " + g(options.tolerance) +
-                        "); --orthonormalize normalises it";
+      problem.message = "not a unit quaternion: | |q| - 1 | = " + g(off) + " > tolerance " +
+                        g(options.tolerance) + " (norm " + format_double(n, 17) + "); --tol " +
+                        accepting_tolerance(off) + " accepts it (normalised), --orthonormalize normalises it";
       return false;
     }
     problem.replaced = true;
@@ -124,25 +157,34 @@ bool read_rotation(const Rep& rep, const double* v, const InputOptions& options,
   switch (rep.kind) {
     case RepKind::matrix: {
       const Mat3d M = Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
-      const auto check = is_rotation(M, options.tolerance);
-      if (check) {
-        out.R = M;
-      } else if (options.orthonormalize && check.defect != RotationDefect::non_finite) {
+      // The measures only: the policy (InputOptions) is applied here, not is_rotation's.
+      const auto check = is_rotation(M, std::numeric_limits<double>::infinity());
+      if (check.defect == RotationDefect::non_finite) {
+        problem.message = std::string("not a rotation: ") + check.reason();
+        return false;
+      }
+      if (!(check.determinant > 0)) {
+        problem.message = "not a rotation: det = " + format_double(check.determinant, 6) +
+                          " <= 0 (" + (check.determinant < 0 ? "a reflection" : "singular") +
+                          "; max |M^T M - I| = " + g(check.orthogonality_error) +
+                          "); neither --tol nor --orthonormalize accepts a matrix with det <= 0";
+        return false;
+      }
+      const double det_off = std::abs(check.determinant - 1);
+      const double off = std::fmax(check.orthogonality_error, det_off);
+      if (!(off <= options.tolerance)) {
+        if (!options.orthonormalize) {
+          problem.message = "not a rotation: max |M^T M - I| = " + g(check.orthogonality_error) +
+                            ", |det M - 1| = " + g(det_off) + " > tolerance " + g(options.tolerance) +
+                            "; --tol " + accepting_tolerance(off) +
+                            " accepts it as it is, --orthonormalize replaces it by the nearest rotation";
+          return false;
+        }
         out.R = nearest_rotation(M);
         problem.replaced = true;
         problem.replaced_by = frobenius_distance(M, out.R);
       } else {
-        const std::string hint = "; --orthonormalize replaces it by the nearest rotation";
-        if (check.defect == RotationDefect::not_orthogonal)
-          problem.message = "not a rotation: not orthogonal, max |M^T M - I| = " + g(check.orthogonality_error) +
-                            " > tolerance " + g(options.tolerance) + " (det = " +
-                            format_double(check.determinant, 6) + ")" + hint;
-        else if (check.defect == RotationDefect::reflection)
-          problem.message = "not a rotation: a reflection, det = " + format_double(check.determinant, 6) +
-                            " (orthogonal: max |M^T M - I| = " + g(check.orthogonality_error) + ")" + hint;
-        else
-          problem.message = std::string("not a rotation: ") + check.reason();
-        return false;
+        out.R = M;
       }
       out.has_matrix = true;
       return true;

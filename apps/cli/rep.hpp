@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gimbal/gimbal.hpp"
 
@@ -19,6 +20,7 @@ struct Rep {
   RepKind kind = RepKind::matrix;
   Convention convention{};  ///< euler only
   std::string spelling;     ///< as the user wrote it, for messages
+  bool preset = false;      ///< euler:rpy, ypr, seed_zyx, seed_xyz: angles named roll, pitch, yaw
 };
 
 /// Parses a REP; nothing for an unknown one (rep_help() lists the valid ones).
@@ -30,13 +32,27 @@ struct Rep {
 /// "r11 r12 r13 r21 r22 r23 r31 r32 r33", "w x y z", ...
 [[nodiscard]] std::string value_names(const Rep& rep);
 
+/// Names of the output columns for a csv header: Tait-Bryan Euler angles by their axis letter
+/// (x roll, y pitch, z yaw: "yaw_deg,pitch_deg,roll_deg" for ZYX), proper Euler angles
+/// alpha, beta, gamma; r11..r33; qw,qx,qy,qz (or qx,qy,qz,qw); axis_x,axis_y,axis_z,angle;
+/// rotvec_x,...; angles with their unit (_deg or _rad).
+[[nodiscard]] std::vector<std::string> output_names(const Rep& rep, bool degrees);
+
+/// The name of Euler angle i (0, 1, 2) of a convention: roll/pitch/yaw by axis letter
+/// (Tait-Bryan) or alpha/beta/gamma (proper).
+[[nodiscard]] std::string angle_name(const Convention& conv, std::size_t i);
+
 /// The REP list for --help and for the message about an unknown REP.
 [[nodiscard]] std::string rep_help();
 
-/// Options that affect how input rows become rotations.
+/// Options that affect how input rows become rotations (docs/guarantees.md, "Input
+/// tolerance"): a matrix with det <= 0 or a non-finite entry is always refused; one farther
+/// than `tolerance` from a rotation (max |M^T M - I| or |det M - 1|) is refused, or replaced by
+/// its nearest rotation with `orthonormalize`; within it, used as it is. A quaternion farther
+/// than `tolerance` from unit norm likewise (normalised when accepted).
 struct InputOptions {
   bool degrees = false;
-  double tolerance = kRotationTolerance<double>;  ///< is_rotation tolerance; also |  |q| - 1 |
+  double tolerance = kInputTolerance<double>;
   bool orthonormalize = false;
 };
 
@@ -65,10 +81,10 @@ struct InputProblem {
   double replaced_by = 0;
 };
 
-/// Turns `rep`'s numbers into a rotation. A matrix must pass is_rotation(M, tolerance) and a
-/// quaternion have | |q| - 1 | <= tolerance, unless options.orthonormalize (then the
-/// nearest rotation / the normalised quaternion is used and `replaced` set); an axis must not
-/// be zero. Returns false with problem.message set when the row is rejected.
+/// Turns `rep`'s numbers into a rotation under the input tolerance policy (InputOptions); an
+/// axis must not be zero. Returns false with problem.message set when the row is rejected: the
+/// message gives the measured deviation and the remedies (--tol with a value that accepts the
+/// input, --orthonormalize; neither for det <= 0).
 [[nodiscard]] bool read_rotation(const Rep& rep, const double* values, const InputOptions& options,
                                  Rotation& out, InputProblem& problem);
 

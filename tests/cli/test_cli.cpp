@@ -37,8 +37,8 @@ TEST(ConvertDegrees, SeedZyxClosedForm) {
 }
 
 // A value written by --format csv reads back as the same double: matrix -> matrix returns
-// the input bit for bit (including -0 and subnormal entries), and euler/quat outputs equal
-// the library's doubles exactly.
+// the input bit for bit (subnormal entries included; -0 is written 0, the one change), and
+// euler/quat outputs equal the library's doubles exactly.
 TEST(CsvRoundTrip, WrittenValuesReadBackExactly) {
   std::mt19937_64 rng(test_seed());
   std::string input;
@@ -57,7 +57,8 @@ TEST(CsvRoundTrip, WrittenValuesReadBackExactly) {
     const auto got = csv_numbers(out[i]);
     ASSERT_EQ(got.size(), 9u);
     for (std::size_t k = 0; k < 9; ++k) {
-      EXPECT_EQ(std::memcmp(&got[k], &rows[i][k], sizeof(double)), 0)
+      const double want = rows[i][k] == 0 ? 0.0 : rows[i][k];  // signed zero printed as 0
+      EXPECT_EQ(std::memcmp(&got[k], &want, sizeof(double)), 0)
           << "row " << i + 1 << " entry " << k << ": wrote " << out[i];
     }
   }
@@ -196,7 +197,7 @@ TEST(TextOutput, AllRepresentations) {
     EXPECT_TRUE(contains(r.out, section)) << section << "\n" << r.out;
   // 90 degrees about z: axis (0, 0, 1), angle 90, yaw a3 = 90 in rpy
   EXPECT_TRUE(contains(r.out, "axis 0  0  1  angle 90")) << r.out;
-  EXPECT_TRUE(contains(r.out, "solution 1:  a1 = 0  a2 = 0  a3 = 90")) << r.out;
+  EXPECT_TRUE(contains(r.out, "solution 1:  roll = 0  pitch = 0  yaw = 90")) << r.out;  // rpy names
   const CliResult e = run_cli({"convert", "--from", "euler:zxz", "0.1", "0.2", "0.3"});
   EXPECT_TRUE(contains(e.out, "Euler angles zxz (extrinsic, proper Euler")) << e.out;
 }

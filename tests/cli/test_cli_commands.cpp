@@ -85,14 +85,14 @@ TEST(Check, NotOrthogonalAndNonFinite) {
 }
 
 TEST(Check, ToleranceOption) {
-  const std::vector<std::string> m{"1.0000001", "0", "0", "0", "1", "0", "0", "0", "1"};
+  const std::vector<std::string> m{"1.0001", "0", "0", "0", "1", "0", "0", "0", "1"};
   std::vector<std::string> args{"check"};
   args.insert(args.end(), m.begin(), m.end());
-  EXPECT_EQ(run_cli(args).status, 3);  // 2e-7 > 1e-9
-  args.insert(args.begin() + 1, {"--tol", "1e-6"});
+  EXPECT_EQ(run_cli(args).status, 3);  // 2e-4 > 1e-5, the input tolerance convert uses too
+  args.insert(args.begin() + 1, {"--tol", "1e-3"});
   const CliResult r = run_cli(args);
   EXPECT_EQ(r.status, 0) << r.out;
-  EXPECT_TRUE(contains(r.out, "tolerance 1e-06")) << r.out;
+  EXPECT_TRUE(contains(r.out, "tolerance 0.001")) << r.out;
 }
 
 TEST(Check, StreamAndJson) {

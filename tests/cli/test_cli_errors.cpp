@@ -32,8 +32,8 @@ TEST(BadInput, StreamRowsNameRowColumnAndProblem) {
       {"1,0,0,,0,1,0,0,0,1", "row 3, column 7: empty field"},
       {",1,0,0,0,1,0,0,0,1", "row 3, column 1: empty field"},
       {"1,0,0,0,1,0,0,0,1,", "row 3, column 19: empty field"},
-      {"1 0 0 0 1 0 0 0 -1", "row 3: not a rotation: a reflection, det = -1"},
-      {"1 0 0 0 1 0 0 0 1.001", "row 3: not a rotation: not orthogonal, max |M^T M - I| = 0.002 > tolerance 1e-09"},
+      {"1 0 0 0 1 0 0 0 -1", "row 3, columns 1-9: not a rotation: det = -1 <= 0 (a reflection"},
+      {"1 0 0 0 1 0 0 0 1.001", "row 3, columns 1-9: not a rotation: max |M^T M - I| = 0.002, |det M - 1| = 0.001 > tolerance 1e-05; --tol 0.0021 accepts it as it is, --orthonormalize replaces it"},
   };
   for (const BadRow& c : cases) {
     const std::string in = kIdentity + "\n" + kIdentity + "\n" + c.row + "\n" + kIdentity + "\n";
@@ -49,7 +49,8 @@ TEST(BadInput, StreamRowsNameRowColumnAndProblem) {
 TEST(BadInput, QuaternionAndAxisProblems) {
   CliResult r = run_cli({"convert", "--from", "quat", "--to", "matrix"}, "0.5 0.5 0.5 0.6\n");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.err, "row 1: not a unit quaternion: norm 1.053565")) << r.err;
+  EXPECT_TRUE(contains(r.err, "row 1, columns 1-4: not a unit quaternion: | |q| - 1 | = 0.0536 > tolerance 1e-05 (norm 1.053565")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--tol 0.054 accepts it (normalised)")) << r.err;
   EXPECT_TRUE(contains(r.err, "--orthonormalize normalises it")) << r.err;
   r = run_cli({"convert", "--from", "quat:xyzw", "--to", "matrix", "0", "0", "0", "0"});
   EXPECT_EQ(r.status, 1);
@@ -85,14 +86,15 @@ TEST(BadInput, CommandLineValues) {
   EXPECT_NEAR(v.at(2), -0.1, 1e-15);
 }
 
-// Unknown REPs: status 1 with the list of valid ones.
+// Unknown REPs and conventions: usage errors (status 2, like every bad option) with the list of
+// valid ones.
 TEST(BadInput, UnknownRep) {
   CliResult r = run_cli({"convert", "--from", "matrx", "--to", "quat", "1"});
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "unknown REP for --from: \"matrx\"")) << r.err;
   EXPECT_TRUE(contains(r.err, "quat:xyzw")) << r.err;
   r = run_cli({"convert", "--from", "matrix", "--to", "euler:ZZY"}, kIdentity);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "unknown Euler convention for --to: \"ZZY\"")) << r.err;
   EXPECT_TRUE(contains(r.err, "XYZ XZY YXZ")) << r.err;
 }
@@ -160,7 +162,7 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
 
   const CliResult reject = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv", row});
   EXPECT_EQ(reject.status, 1);
-  EXPECT_TRUE(contains(reject.err, "not a rotation: not orthogonal")) << reject.err;
+  EXPECT_TRUE(contains(reject.err, "not a rotation: max |M^T M - I| = ")) << reject.err;
   EXPECT_TRUE(contains(reject.err, "--orthonormalize replaces it by the nearest rotation")) << reject.err;
 
   const CliResult fixed = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv", "--orthonormalize", row});
@@ -172,13 +174,25 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
   const Mat3d G = Mat3d::from_rows(got[0], got[1], got[2], got[3], got[4], got[5], got[6], got[7], got[8]);
   EXPECT_SAME_MATRIX(G.transpose() * G, Mat3d::identity(), 1e-15);
 
-  // stream mode: one summary line with the count and the largest change
+  // stream mode: one summary line with the count and the largest change; a reflection is
+  // refused even with --orthonormalize
+  std::string drifted_more = row;
+  {
+    Mat3d M2 = M;
+    for (double& x : M2.m) x *= 1.001;
+    drifted_more = exact_row(std::vector<double>(M2.m.begin(), M2.m.end()));
+  }
   const CliResult stream = run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
-                                   row + "\n" + kIdentity + "\n1 0 0 0 1 0 0 0 -1\n");
+                                   row + "\n" + kIdentity + "\n" + drifted_more + "\n");
   EXPECT_EQ(stream.status, 0) << stream.err;
   EXPECT_EQ(lines(stream.out).size(), 3u);
   EXPECT_TRUE(contains(stream.err, "--orthonormalize replaced 2 of 3 rows by the nearest rotation")) << stream.err;
-  EXPECT_TRUE(contains(stream.err, "row 3)")) << stream.err;  // the reflection moved most
+  EXPECT_TRUE(contains(stream.err, "row 3)")) << stream.err;  // the scaled one moved most
+  const CliResult reflection = run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
+                                       kIdentity + "\n1 0 0 0 1 0 0 0 -1\n");
+  EXPECT_EQ(reflection.status, 1);
+  EXPECT_TRUE(contains(reflection.err, "row 2, columns 1-9: not a rotation: det = -1 <= 0 (a reflection")) << reflection.err;
+  EXPECT_TRUE(contains(reflection.err, "neither --tol nor --orthonormalize accepts")) << reflection.err;
 
   // a non-unit quaternion is normalised
   const CliResult q = run_cli({"convert", "--from", "quat", "--to", "quat", "--format", "csv", "--orthonormalize", "2", "0", "0", "0"});
@@ -187,11 +201,15 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
   EXPECT_TRUE(contains(q.err, "normalised")) << q.err;
 }
 
-// --tol widens the rotation test: 1e-7 off is rejected by default, accepted with --tol 1e-6.
+// --tol moves the input tolerance: 1e-7 off is accepted by default (1e-5), rejected with
+// --tol 1e-8; 1e-4 off is rejected by default, accepted with --tol 1e-3.
 TEST(Orthonormalize, ToleranceOption) {
   const std::string row = "1.0000001 0 0 0 1 0 0 0 1";
-  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", row}).status, 1);
-  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-6", row}).status, 0);
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", row}).status, 0);
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-8", row}).status, 1);
+  const std::string far = "1.0001 0 0 0 1 0 0 0 1";
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", far}).status, 1);
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-3", far}).status, 0);
 }
 
 }  // namespace

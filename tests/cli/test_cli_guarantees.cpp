@@ -157,7 +157,8 @@ TEST(CliGuarantees, SkipDropsEveryRejectedRow) {
   }
   for (const char* m : {"row 2, column 17: NaN is not allowed (row skipped)",
                         "row 4, column 1: infinity is not allowed (row skipped)",
-                        "row 5: not a rotation: a reflection", "row 6: not a rotation: not orthogonal",
+                        "row 5, columns 1-9: not a rotation: det = -1 <= 0 (a reflection",
+                        "row 6, columns 1-9: not a rotation: max |M^T M - I| = ",
                         "row 7, column 12: too few numbers", "skipped 5 of 8 rows"})
     EXPECT_TRUE(contains(r.err, m)) << m << "\n" << r.err;
 
@@ -182,7 +183,8 @@ TEST(CliGuarantees, LongNumbersReadAsStrtodReadsThem) {
       "2.4703282292062327208828439643411068618252990130716238221279284125033775363510437593264991818081799618989828234772285886546332835517796989819938739800539093906315035659515570226392290858392449105184435931802849936536152500319370457678249219365623669863658480757001585769269903706311928279558551332927834338409351978015531246597263579574622766465272827220056374006485499977096599470454020828166226237857393450736339007967761930577506740176324673600968951340535537458516661134223766678604162159680461914467291840300530057530849048765391711386591646239524912623653881879636239373280423891018672348497668235089863388587925628302755995657524455507255189313690836254779186948667994968324049705821028513185451396213837722826145437693412532098591327667236328125000000001e-324",
   };
   for (const std::string& t : tiny) {
-    const double want = std::strtod(t.c_str(), nullptr);
+    double want = std::strtod(t.c_str(), nullptr);
+    if (want == 0) want = 0;  // csv prints a signed zero as 0
     const CliResult r = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv",
                                  "1 " + t + " 0 0 1 0 0 0 1"});
     ASSERT_EQ(r.status, 0) << t.substr(0, 40) << "...\n" << r.err;
