@@ -535,7 +535,7 @@ int convert_stream(const Context& ctx) {
       if (fail("", "row longer than " + std::to_string(LineReader::kSize - 1) + " bytes")) return kExitBadInput;
       continue;
     }
-    if (Table::is_blank_or_comment(line)) {
+    if (table.skips(line)) {
       if (a.on_error == OnError::nan && !json) {  // keep line N of the output = line N of the input
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         out->write(line.data(), line.size());

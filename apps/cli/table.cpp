@@ -45,6 +45,14 @@ bool Table::is_blank_or_comment(std::string_view line) noexcept {
   return true;
 }
 
+bool Table::skips(std::string_view line) const noexcept {
+  if (!is_blank_or_comment(line)) return false;
+  if (started_ || options_.header != HeaderMode::yes) return true;
+  for (char c : line)
+    if (!is_blank(c)) return false;  // the declared header, commented
+  return true;
+}
+
 void Table::split(std::string_view line) {
   fields_.clear();
   const std::size_t n = line.size();

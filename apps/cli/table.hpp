@@ -5,7 +5,7 @@
 //
 // The stream commands use it the same way:
 //   Table table(options, value_count);
-//   for each line:  if (Table::is_blank_or_comment(line)) continue;
+//   for each line:  if (table.skips(line)) continue;
 //                   if (!table.started()) { table.start(line, error) ...; if header: continue; }
 //                   table.read(line, values, problem) -> numbers of the picked columns
 //                   table.write_kept(out, sep); then the command's own numbers
@@ -47,6 +47,10 @@ class Table {
 
   /// A line with nothing but blanks, or whose first non-blank character is '#'.
   [[nodiscard]] static bool is_blank_or_comment(std::string_view line) noexcept;
+
+  /// Whether the stream skips `line`: blank lines always, comment lines except the first line
+  /// under --header (a commented header, as NumPy's savetxt writes it).
+  [[nodiscard]] bool skips(std::string_view line) const noexcept;
 
   [[nodiscard]] bool started() const noexcept { return started_; }
 

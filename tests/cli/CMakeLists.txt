@@ -6,7 +6,7 @@ if(TARGET gimbal_cli)
   set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="/usr/bin/python3")
 
   gimbal_add_test(test_cli SOURCES test_cli.cpp test_cli_convert_all.cpp test_cli_errors.cpp
-                  test_cli_commands.cpp test_cli_guarantees.cpp)
+                  test_cli_commands.cpp test_cli_guarantees.cpp test_cli_logs.cpp)
   target_compile_definitions(test_cli PRIVATE ${_cli_defs})
   add_dependencies(test_cli gimbal_cli)
 
