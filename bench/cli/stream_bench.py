@@ -4,7 +4,8 @@
 Generates N random rotations (uniform quaternions, numpy, fixed seed) written in full precision
 as csv in each input representation, then times `gimbal convert --from A --to B < in > out`
 (best of --repeat runs, wall clock, output to a file in a temporary directory) and prints
-rows/s for each conversion. The issue's bar: matrix -> euler:ZYX >= 1,000,000 rows/s.
+rows/s for each conversion. Bars: matrix -> euler:ZYX >= 1,000,000 rows/s, and the same for a
+log with a header and a timestamp column (t,qx,qy,qz,qw) read with --columns and --keep-rest.
 
 usage: stream_bench.py --gimbal build/apps/cli/gimbal [--rows 1000000] [--repeat 3]
 """
@@ -19,14 +20,18 @@ import numpy as np
 
 BAR = 1_000_000  # rows/s for matrix -> euler:ZYX (issue 4)
 
-CASES = [  # (from, to); the first is the issue's bar
-    ("matrix", "euler:ZYX"),
-    ("matrix", "quat"),
-    ("quat", "matrix"),
-    ("euler:ZYX", "matrix"),
-    ("euler:zxz", "quat:xyzw"),
-    ("quat", "rotvec"),
+LOG_ARGS = ["--columns", "qx,qy,qz,qw", "--keep-rest"]
+CASES = [  # (from, to, input file, extra arguments); those in BARS must reach BAR rows/s
+    ("matrix", "euler:ZYX", "matrix", []),
+    ("matrix", "quat", "matrix", []),
+    ("quat", "matrix", "quat", []),
+    ("euler:ZYX", "matrix", "euler:ZYX", []),
+    ("euler:zxz", "quat:xyzw", "euler:zxz", []),
+    ("quat", "rotvec", "quat", []),
+    ("quat:xyzw", "euler:ZYX", "log", LOG_ARGS),
+    ("quat:xyzw", "euler:ZYX", "log", LOG_ARGS + ["--continuous"]),
 ]
+BARS = {0, 6}
 
 
 def rotations(n, seed):
@@ -47,9 +52,21 @@ def zyx_angles(m):
     return np.stack([np.arctan2(m[:, 3], m[:, 0]), a2, np.arctan2(m[:, 7], m[:, 8])], axis=1)
 
 
-def write_csv(path, a):
+def write_csv(path, a, header=None):
     with open(path, "w") as f:
+        if header:
+            f.write(header + "\n")
         f.write("\n".join(",".join(map(repr, row)) for row in a.tolist()))
+        f.write("\n")
+
+
+def write_log(path, q):
+    """A ROS-style log: header, timestamp (100 Hz, 6 decimals), quaternion x y z w."""
+    t = np.arange(len(q)) * 0.01
+    with open(path, "w") as f:
+        f.write("t,qx,qy,qz,qw\n")
+        f.write("\n".join(f"{ti:.6f}," + ",".join(map(repr, row))
+                          for ti, row in zip(t.tolist(), q[:, [1, 2, 3, 0]].tolist())))
         f.write("\n")
 
 
@@ -68,31 +85,35 @@ def main():
         for rep, a in inputs.items():
             files[rep] = os.path.join(tmp, rep.replace(":", "_") + ".csv")
             write_csv(files[rep], a)
+        files["log"] = os.path.join(tmp, "log.csv")
+        write_log(files["log"], q)
         out_path = os.path.join(tmp, "out.csv")
         print(f"gimbal stream benchmark: {args.rows} rows, csv -> csv, best of {args.repeat}, one process")
-        print(f"{'conversion':28} {'rows/s':>12} {'MB/s in':>9} {'seconds':>8}")
-        bar_ok = True
-        for src, dst in CASES:
+        print(f"{'conversion':62} {'rows/s':>12} {'MB/s in':>9} {'seconds':>8}")
+        verdicts = []
+        for i, (src, dst, file, extra) in enumerate(CASES):
             best = float("inf")
             for _ in range(args.repeat):
-                with open(files[src], "rb") as fin, open(out_path, "wb") as fout:
+                with open(files[file], "rb") as fin, open(out_path, "wb") as fout:
                     t0 = time.perf_counter()
                     r = subprocess.run([args.gimbal, "convert", "--from", src, "--to", dst,
-                                        "--format", "csv"], stdin=fin, stdout=fout)
+                                        "--format", "csv"] + extra, stdin=fin, stdout=fout)
                     best = min(best, time.perf_counter() - t0)
                 if r.returncode != 0:
                     sys.exit(f"gimbal failed on {src} -> {dst}: status {r.returncode}")
             with open(out_path, "rb") as f:
                 n_out = sum(1 for _ in f)
-            if n_out != args.rows:
-                sys.exit(f"{src} -> {dst}: {n_out} output rows for {args.rows} input rows")
+            want = args.rows + (1 if file == "log" else 0)  # the header row
+            if n_out != want:
+                sys.exit(f"{src} -> {dst}: {n_out} output rows for {want} expected")
             rate = args.rows / best
-            mb = os.path.getsize(files[src]) / best / 1e6
-            print(f"{src + ' -> ' + dst:28} {rate:12,.0f} {mb:9.0f} {best:8.3f}")
-            if (src, dst) == CASES[0]:
-                bar_ok = rate >= BAR
-        verdict = "met" if bar_ok else "NOT met"
-        print(f"bar: matrix -> euler:ZYX >= {BAR:,} rows/s: {verdict}")
+            mb = os.path.getsize(files[file]) / best / 1e6
+            label = f"{src} -> {dst}" + (f" ({file}: {' '.join(extra)})" if file == "log" else "")
+            print(f"{label:62} {rate:12,.0f} {mb:9.0f} {best:8.3f}")
+            if i in BARS:
+                verdicts.append(f"{label} >= {BAR:,} rows/s: {'met' if rate >= BAR else 'NOT met'}")
+        for v in verdicts:
+            print("bar: " + v)
 
 
 if __name__ == "__main__":
