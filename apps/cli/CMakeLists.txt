@@ -8,10 +8,15 @@ target_compile_features(gimbal_cli_rows PUBLIC cxx_std_17)
 set_target_properties(gimbal_cli_rows PROPERTIES POSITION_INDEPENDENT_CODE ON)
 gimbal_set_warnings(gimbal_cli_rows)
 
-add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp rep.cpp format.cpp line_reader.cpp
-               table.cpp)
+# The log-reading unit (table.hpp), shared by the stream commands and tested on its own.
+add_library(gimbal_cli_table STATIC table.cpp format.cpp)
+target_include_directories(gimbal_cli_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gimbal_cli_table PUBLIC gimbal_cli_rows)
+gimbal_set_warnings(gimbal_cli_table)
+
+add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp rep.cpp line_reader.cpp)
 set_target_properties(gimbal_cli PROPERTIES OUTPUT_NAME gimbal)
-target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_rows CLI11::CLI11)
+target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_table gimbal_cli_rows CLI11::CLI11)
 gimbal_set_warnings(gimbal_cli)
 target_compile_definitions(gimbal_cli PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
 install(TARGETS gimbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,7 @@
 # Tests of the gimbal command-line tool. test_cli runs the real binary (path compiled in) and
 # compares what it prints with gimbal's scalar functions and with independent formulas;
 # test_cli_degrees repeats every REP-to-REP pair in degrees (label slow: the sanitizer pass
-# skips it); test_cli_rows tests the row parser on its own.
+# skips it); test_cli_rows tests the row parser on its own, test_cli_table the log reader.
 if(TARGET gimbal_cli)
   set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="/usr/bin/python3")
 
@@ -18,4 +18,5 @@ if(TARGET gimbal_cli)
   gtest_discover_tests(test_cli_degrees DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
   gimbal_add_test(test_cli_rows SOURCES test_row_parser.cpp LIBS gimbal_cli_rows)
+  gimbal_add_test(test_cli_table SOURCES test_table.cpp LIBS gimbal_cli_table)
 endif()
