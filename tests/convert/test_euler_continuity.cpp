@@ -291,7 +291,8 @@ TEST(ContinuityNoisy, HoldSplitStaysWithinTheNoise) {
         const Mat3<LD> P = A.transpose() * B;
         const LD tr = P(0, 0) + P(1, 1) + P(2, 2);
         const double theta = static_cast<double>(2 * std::asin(std::sqrt(3 - tr) / 2));
-        const double slack = 2 * r * r * noise + 1e-6 * noise;
+        // first order in r; the reach given up (kSplitSlack) turns the matrix by r * slack / 2 less
+        const double slack = 2 * r * r * noise + 1e-6 * noise + r * detail::kSplitSlack<double>;
         EXPECT_LE(theta, noise + slack) << c.name() << " r " << r;
         // At r = 2e-6 the reach, 2 asin(1/2) = 1.05 rad, covers the gap: the split is held, the
         // output inside the disc at r sin(1/2); beyond, it is on the disc's edge.
@@ -311,7 +312,7 @@ TEST(ContinuityNoisy, InsideTheNoiseTheSplitIsHeld) {
   const double s = detail::lock_sign(input);
   for (double turn : {0.3, 2.0, -3.0}) {
     const EulerAngles<double> previous{c, input.first + turn, input.second, input.third - s * turn};
-    const EulerAngles<double> out = detail::hold_split(input, previous, 1e-9, 2e-9);
+    const EulerAngles<double> out = detail::hold_split(input, previous, 1e-9, 2e-9);  // r <= noise
     EXPECT_NEAR(out.first - s * out.third, previous.first - s * previous.third, 1e-15);
     EXPECT_NEAR(out.first + s * out.third, input.first + s * input.third, 1e-15);
     EXPECT_LE(kHalfPi<double> - out.second, 1e-9 * std::fmax(0.0, std::cos(turn)) + 1e-16);

@@ -18,19 +18,31 @@ struct ContinuityOptions : EulerOptions<T> {
   /// measures. Near gimbal lock a rotation that small moves the undetermined combination of the
   /// outer angles by up to ~2 noise / lock_distance; within that reach the previous sample's
   /// split is kept (see to_euler_nearest). Negative (the default): estimated per matrix from
-  /// its own defect, 2 |M^T M - I|_F less kNoiseFloor<T> (detail::input_noise), so that exact
-  /// and merely rounded matrices (defect ~ eps) follow the matrix to the last bit. 0: the input is
+  /// its own defect, max(2 |M^T M - I|_F, kNoiseFloor<T>) (detail::input_noise); a matrix
+  /// computed from a quaternion or angles counts as noisy at the rounding floor. 0: the input is
   /// exact; the split follows the matrix down to lock_tolerance.
   T noise = T(-1);
 };
 
 namespace detail {
 
-/// Orthogonality defect that rounding alone reaches in a matrix computed from angles or a
-/// quaternion (a few eps); below it the input counts as exact. 16 eps: 3.6e-15 double,
-/// 1.9e-6 float.
+/// The least noise the estimate assumes: what rounding alone leaves in a matrix computed from
+/// angles or a quaternion (a few eps, also in the rotation its defect does not show). 4 eps:
+/// 8.9e-16 double, 4.8e-7 float. It makes a sample within ~4 eps of the pole keep the
+/// previous split, where the rounding of, say, to_matrix(q) would otherwise turn the
+/// undetermined combination arbitrarily.
 template <class T>
-inline constexpr T kNoiseFloor = 16 * std::numeric_limits<T>::epsilon();
+inline constexpr T kNoiseFloor = 4 * std::numeric_limits<T>::epsilon();
+
+/// Reach given up by hold_split: where the noise allows moving the split by less than this
+/// (2^-26 = 1.5e-8 rad double, about sqrt(eps); 2^-8 = 3.9e-3 float), the output is the exact
+/// solution of the matrix, so that away from the pole exact input gives exact output to the
+/// last bit (at the floor noise: farther than 1.2e-7 rad from the pole in double, 2.5e-4 in
+/// float); the
+/// reach beyond it is kept, so the hold fades in continuously and lets at most this much of
+/// the noise through.
+template <class T>
+inline constexpr T kSplitSlack = sizeof(T) >= 8 ? T(1.0 / 67108864.0) : T(1.0 / 256.0);
 
 template <class T>
 [[nodiscard]] inline EulerAngles<T> unwrap_all(const EulerAngles<T>& e, const EulerAngles<T>& prev) noexcept {
@@ -58,7 +70,7 @@ template <class T>
 }
 
 /// The noise level used for R: `noise` when >= 0, else estimated from R's own defect as
-/// 2 |M^T M - I|_F less the rounding floor. For M = R (I + P) with entry-wise noise P of
+/// max(2 |M^T M - I|_F, kNoiseFloor). For M = R (I + P) with entry-wise noise P of
 /// deviation sigma, M^T M - I ~ P + P^T has Frobenius norm ~ sqrt(24) sigma (4.9 sigma; 5th
 /// percentile 2.5 sigma: chi with 6 degrees of freedom), while the rotation the noise adds,
 /// the axial vector of (P - P^T) / 2, which no single matrix shows, has angle ~ 1.1 sigma
@@ -76,7 +88,7 @@ template <class T>
       const T d = g(i, j) - (i == j ? T(1) : T(0));
       sum += d * d;
     }
-  return std::fmax(T(0), T(2) * std::sqrt(sum) - kNoiseFloor<T>);
+  return std::fmax(kNoiseFloor<T>, T(2) * std::sqrt(sum));
 }
 
 /// The middle-angle pole nearest to the (possibly unwrapped) middle angle m: pi/2 + k pi
@@ -108,15 +120,17 @@ template <class T>
 /// (r, u_M / 2) to within a disc of radius `noise`. Kept: previous's u where its ray meets
 /// the disc (every ray once r <= noise), at the point of that ray nearest to the input,
 /// radius r cos(du / 2) (the middle angle pulled toward the pole, onto it when the cosine is
-/// negative); otherwise the ray at the disc's edge, |du| = split_reach(r, noise). The result is
-/// within `noise` of the input (to first order in r; the reach is zero to rounding beyond
-/// r ~ noise / eps) and the determined combination is the input's.
+/// negative); otherwise the ray at the disc's edge, |du| = split_reach(r, noise). The reach
+/// used is split_reach less kSplitSlack (none where that is negative: the exact solution). The
+/// result is within `noise` of the input (to first order in r) and the determined combination
+/// is the input's.
 template <class T>
 [[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e, const EulerAngles<T>& previous,
                                                T r, T noise) noexcept {
   const T s = lock_sign(e);
   const T gap = (previous.first - s * previous.third) - (e.first - s * e.third);
-  const T reach = split_reach(r, noise);
+  const T reach = split_reach(r, noise) - kSplitSlack<T>;
+  if (!(reach > 0)) return e;
   const T du = std::clamp(gap, -reach, reach);
   if (du == T(0)) return e;
   const T pull = std::fmax(T(0), std::cos(du / T(2)));
@@ -140,8 +154,9 @@ template <class T>
 /// and the determined combination is taken from R; within n of the pole, the middle angle is
 /// pulled toward it as far as the held split needs. The reach shrinks smoothly to 0 away from
 /// the pole, so there is no band edge to jump at. The result reproduces R to within the
-/// rotation angle n (plus to_euler's rounding); with exact input (defect under kNoiseFloor,
-/// or noise = 0) it is to_euler's exact solution.
+/// rotation angle n (plus to_euler's rounding); wherever the reach is under kSplitSlack (for
+/// exact input: farther than 1.2e-7 rad from the pole in double) and with noise = 0 it is
+/// to_euler's exact solution.
 ///
 /// Same preconditions as to_euler; `previous` must be finite. Same accuracy, plus the rounding
 /// of the unwrapped angles themselves (up to eps * |angle| / 2 each once they leave [-pi, pi]).
