@@ -662,8 +662,6 @@ int run_convert(const ConvertArgs& args) {
   if (!stream && (!args.table.columns.empty() || !args.table.keep.empty() || args.table.keep_rest ||
                   args.table.header != HeaderMode::detect))
     return usage("--columns, --keep, --keep-rest, --header and --no-header are for stream mode (rows on standard input)");
-  if (stream && args.on_error != OnError::stop && !ctx.to && ctx.format != Format::json)
-    return usage("--on-error needs --to REP");
   return stream ? convert_stream(ctx) : convert_one(ctx);
 }
 

@@ -229,6 +229,34 @@ TEST(Logs, ContinuousNoisyNearThePole) {
   EXPECT_GE(worst_step(csv_body(run_cli(exact_args, noisy).out, 0)), 0.1);
 }
 
+// A quaternion log through the pole: noise-free (rounded in double) it is smooth by default; with
+// 1e-9 noise on the components, which normalisation hides from the estimate, --noise 8e-9 holds
+// it within 10x the noise-free steps, and without --noise it jumps.
+TEST(Logs, ContinuousQuaternionLogNearThePole) {
+  const Convention c = Convention::zyx_intrinsic();
+  std::mt19937_64 rng(test_seed() + 11);
+  std::normal_distribution<double> noise(0.0, 1e-9);
+  const int n = 2001;
+  std::string clean, noisy;
+  for (int k = 0; k < n; ++k) {
+    const double t = 4.1887902047863905 * k / (n - 1);
+    const Quatd q = to_quaternion(EulerAnglesd{c, 2.7 + 0.4 * t, kHalfPi<double> + 1e-4 * std::sin(3 * t), -0.2 - 0.25 * t});
+    const auto v = q.to_wxyz();
+    clean += exact_row({v[0], v[1], v[2], v[3]}) + "\n";
+    noisy += exact_row({v[0] + noise(rng), v[1] + noise(rng), v[2] + noise(rng), v[3] + noise(rng)}) + "\n";
+  }
+  const std::vector<std::string> args{"convert", "--from", "quat", "--to", "euler:ZYX", "--continuous",
+                                      "--previous", "2.7", "1.5707963267948966", "-0.2"};
+  const double clean_step = worst_step(csv_body(run_cli(args, clean).out, 0));
+  EXPECT_LE(clean_step, 2e-3);
+  std::vector<std::string> with_noise = args;
+  with_noise.insert(with_noise.end(), {"--noise", "8e-9"});  // 4e-9 fails 2 seeds in 20
+  const auto held = csv_body(run_cli(with_noise, noisy).out, 0);
+  ASSERT_EQ(held.size(), static_cast<std::size_t>(n));
+  EXPECT_LE(worst_step(held), 10 * clean_step);
+  EXPECT_GE(worst_step(csv_body(run_cli(args, noisy).out, 0)), 0.1);
+}
+
 // Quaternion output under --continuous keeps the sign nearest the previous row's (no flips when
 // the rotation angle passes pi, where w >= 0 output flips), and is the same rotation.
 TEST(Logs, QuaternionSignContinuity) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gimbal/convert/euler_continuity.hpp"
+#include "gimbal/convert/euler_quaternion.hpp"
 #include "gimbal/convert/rotation_check.hpp"
 #include "gimbal_test/euler.hpp"
 
@@ -317,4 +318,29 @@ TEST(ContinuityNoisy, InsideTheNoiseTheSplitIsHeld) {
     EXPECT_NEAR(out.first + s * out.third, input.first + s * input.third, 1e-15);
     EXPECT_LE(kHalfPi<double> - out.second, 1e-9 * std::fmax(0.0, std::cos(turn)) + 1e-16);
   }
+}
+
+// The same pole series, noise-free but computed in double the way a user's pipeline would (angles
+// -> quaternion -> matrix, each rounded): the sample nearest the pole (t = pi, |cos| ~ 1e-16) has
+// an undetermined combination set by rounding alone. The noise floor holds the split there
+// (before it, that sample jumped 0.64 rad in the quaternion series through the CLI).
+TEST(ContinuityNoisy, RoundedQuaternionSeriesThroughThePole) {
+  const int n = 2001;
+  for (const auto& c : all_conventions())
+    for (LD pole : poles(c)) {
+      const PoleSeries series{c, pole, n};
+      EulerAngles<double> prev{c, 2.7, static_cast<double>(pole), -0.2};
+      double worst = 0;
+      for (int k = 1; k < n; ++k) {
+        const EulerAngles<LD> t = series(k);
+        const EulerAnglesd e{c, static_cast<double>(t.first), static_cast<double>(t.second), static_cast<double>(t.third)};
+        const Mat3d R = to_matrix(to_quaternion(e));
+        const EulerAnglesd got = to_euler_nearest(R, prev);
+        worst = std::max({worst, std::abs(got.first - prev.first), std::abs(got.second - prev.second),
+                          std::abs(got.third - prev.third)});
+        EXPECT_LE(roundtrip_error(R, got), 4e-15) << c.name() << " sample " << k;
+        prev = got;
+      }
+      EXPECT_LE(worst, 2e-3) << c.name() << " pole " << static_cast<double>(pole);
+    }
 }
