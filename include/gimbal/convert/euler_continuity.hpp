@@ -18,31 +18,38 @@ struct ContinuityOptions : EulerOptions<T> {
   /// measures. Near gimbal lock a rotation that small moves the undetermined combination of the
   /// outer angles by up to ~2 noise / lock_distance; within that reach the previous sample's
   /// split is kept (see to_euler_nearest). Negative (the default): estimated per matrix from
-  /// its own defect, max(2 |M^T M - I|_F, kNoiseFloor<T>) (detail::input_noise); a matrix
-  /// computed from a quaternion or angles counts as noisy at the rounding floor. 0: the input is
-  /// exact; the split follows the matrix down to lock_tolerance.
+  /// its own defect, 2 |M^T M - I|_F less kNoiseFloor<T> (detail::input_noise), so that exact
+  /// and merely rounded matrices (defect ~ eps) follow the matrix to the last bit; and within
+  /// kRoundingLockBand<T> of the pole the split is held whatever the estimate (the rounding of
+  /// a computed matrix decides it there). 0: the input is exact; the split follows the matrix
+  /// down to lock_tolerance.
   T noise = T(-1);
 };
 
 namespace detail {
 
-/// The least noise the estimate assumes: what rounding alone leaves in a matrix computed from
-/// angles or a quaternion (a few eps, also in the rotation its defect does not show). 4 eps:
-/// 8.9e-16 double, 4.8e-7 float. It makes a sample within ~4 eps of the pole keep the
-/// previous split, where the rounding of, say, to_matrix(q) would otherwise turn the
-/// undetermined combination arbitrarily.
+/// Orthogonality defect that rounding alone reaches in a matrix computed from angles or a
+/// quaternion (a few eps); the noise estimate subtracts it, so such input counts as exact.
+/// 16 eps: 3.6e-15 double, 1.9e-6 float. (Rounding is relative: the small entries near the
+/// pole keep their digits, so an exact-but-rounded matrix determines the split far better than
+/// its defect, an absolute measure, suggests.)
 template <class T>
-inline constexpr T kNoiseFloor = 4 * std::numeric_limits<T>::epsilon();
+inline constexpr T kNoiseFloor = 16 * std::numeric_limits<T>::epsilon();
+
+/// Lock distance under which the estimated-noise mode keeps the previous split in full: there
+/// the rounding of a computed matrix (a few eps, e.g. of to_matrix(q)) turns the undetermined
+/// combination arbitrarily. 4 eps: 8.9e-16 double, 4.8e-7 float.
+template <class T>
+inline constexpr T kRoundingLockBand = 4 * std::numeric_limits<T>::epsilon();
 
 /// Reach given up by hold_split: where the noise allows moving the split by less than this
-/// (2^-26 = 1.5e-8 rad double, about sqrt(eps); 2^-8 = 3.9e-3 float), the output is the exact
-/// solution of the matrix, so that away from the pole exact input gives exact output to the
-/// last bit (at the floor noise: farther than 1.2e-7 rad from the pole in double, 2.5e-4 in
-/// float); the
+/// (2^-26 = 1.5e-8 rad double, about sqrt(eps); 2^-6 = 1.6e-2 float, whose angles near the pole
+/// are that coarse anyway), the output is the exact solution of the matrix, so that away from
+/// the pole exact input gives exact output to the last bit; the
 /// reach beyond it is kept, so the hold fades in continuously and lets at most this much of
 /// the noise through.
 template <class T>
-inline constexpr T kSplitSlack = sizeof(T) >= 8 ? T(1.0 / 67108864.0) : T(1.0 / 256.0);
+inline constexpr T kSplitSlack = sizeof(T) >= 8 ? T(1.0 / 67108864.0) : T(1.0 / 64.0);
 
 template <class T>
 [[nodiscard]] inline EulerAngles<T> unwrap_all(const EulerAngles<T>& e, const EulerAngles<T>& prev) noexcept {
@@ -70,7 +77,7 @@ template <class T>
 }
 
 /// The noise level used for R: `noise` when >= 0, else estimated from R's own defect as
-/// max(2 |M^T M - I|_F, kNoiseFloor). For M = R (I + P) with entry-wise noise P of
+/// 2 |M^T M - I|_F less kNoiseFloor (never below 0). For M = R (I + P) with entry-wise noise P of
 /// deviation sigma, M^T M - I ~ P + P^T has Frobenius norm ~ sqrt(24) sigma (4.9 sigma; 5th
 /// percentile 2.5 sigma: chi with 6 degrees of freedom), while the rotation the noise adds,
 /// the axial vector of (P - P^T) / 2, which no single matrix shows, has angle ~ 1.1 sigma
@@ -88,7 +95,7 @@ template <class T>
       const T d = g(i, j) - (i == j ? T(1) : T(0));
       sum += d * d;
     }
-  return std::fmax(kNoiseFloor<T>, T(2) * std::sqrt(sum));
+  return std::fmax(T(0), T(2) * std::sqrt(sum) - kNoiseFloor<T>);
 }
 
 /// The middle-angle pole nearest to the (possibly unwrapped) middle angle m: pi/2 + k pi
@@ -129,7 +136,7 @@ template <class T>
                                                T r, T noise) noexcept {
   const T s = lock_sign(e);
   const T gap = (previous.first - s * previous.third) - (e.first - s * e.third);
-  const T reach = split_reach(r, noise) - kSplitSlack<T>;
+  const T reach = noise >= r ? kTwoPi<T> : split_reach(r, noise) - kSplitSlack<T>;
   if (!(reach > 0)) return e;
   const T du = std::clamp(gap, -reach, reach);
   if (du == T(0)) return e;
@@ -167,9 +174,10 @@ template <class T>
   if (!s.gimbal_lock) {
     EulerAngles<T> a = detail::unwrap_all(s.angles, previous);
     EulerAngles<T> b = detail::unwrap_all(s.alternate, previous);
-    const T noise = detail::input_noise(R, options.noise);
+    const T r = std::asin(std::fmin(s.lock_distance, T(1)));  // h = sin r
+    T noise = detail::input_noise(R, options.noise);
+    if (options.noise < 0 && r <= detail::kRoundingLockBand<T>) noise = detail::kRoundingLockBand<T>;  // hold in full
     if (noise > 0) {
-      const T r = std::asin(std::fmin(s.lock_distance, T(1)));  // h = sin r
       a = detail::hold_split(a, previous, r, noise);
       b = detail::hold_split(b, previous, r, noise);
     }
