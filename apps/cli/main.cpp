@@ -177,7 +177,8 @@ int main(int argc, char** argv) {
   convert->add_option("--noise", c.noise,
                       "With --continuous: how far (rotation angle, radians) an input may be from the true\n"
                       "orientation; near gimbal lock the split is held within it (default: estimated\n"
-                      "from each matrix's own defect)")
+                      "from each matrix's own defect; give it for quaternion logs, whose noise the\n"
+                      "normalisation hides: 6-10x the components' noise)")
       ->check(CLI::NonNegativeNumber);
   convert->add_option("VALUES", c.values, "Numbers of one rotation; none: read rows from stdin");
   convert->footer("\n" + rep_help() + "\n" + kConvertExamples);

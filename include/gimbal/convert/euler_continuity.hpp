@@ -1,7 +1,7 @@
 #pragma once
 // Matrix -> Euler angles nearest to a previous sample: smooth angle series from a sequence of
 // orientations, without the jumps of the canonical ranges, and without the jumps that noise
-// causes near gimbal lock (docs/conventions.md, "Continuity mode").
+// causes near gimbal lock (docs/conventions.md, "Continuity").
 
 #include <algorithm>
 #include <cmath>
@@ -45,9 +45,8 @@ inline constexpr T kRoundingLockBand = 4 * std::numeric_limits<T>::epsilon();
 /// Reach given up by hold_split: where the noise allows moving the split by less than this
 /// (2^-26 = 1.5e-8 rad double, about sqrt(eps); 2^-6 = 1.6e-2 float, whose angles near the pole
 /// are that coarse anyway), the output is the exact solution of the matrix, so that away from
-/// the pole exact input gives exact output to the last bit; the
-/// reach beyond it is kept, so the hold fades in continuously and lets at most this much of
-/// the noise through.
+/// the pole exact input gives exact output to the last bit; the reach beyond it is kept, so the
+/// hold fades in continuously and lets at most this much of the noise through.
 template <class T>
 inline constexpr T kSplitSlack = sizeof(T) >= 8 ? T(1.0 / 67108864.0) : T(1.0 / 64.0);
 
