@@ -4,13 +4,15 @@
 Generates N random rotations (uniform quaternions, numpy, fixed seed) written in full precision
 as csv in each input representation, then times `gimbal convert --from A --to B < in > out`
 (best of --repeat runs, wall clock, output to a file in a temporary directory) and prints
-rows/s for each conversion. Bars: matrix -> euler:ZYX >= 1,000,000 rows/s, and the same for a
+rows/s for each conversion, by wall clock and by the process's own CPU time (user + sys: on a
+machine shared with other work, the scheduler's share drops out of it; one process, one core). Bars: matrix -> euler:ZYX >= 1,000,000 rows/s, and the same for a
 log with a header and a timestamp column (t,qx,qy,qz,qw) read with --columns and --keep-rest.
 
 usage: stream_bench.py --gimbal build/apps/cli/gimbal [--rows 1000000] [--repeat 3]
 """
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -89,16 +91,19 @@ def main():
         write_log(files["log"], q)
         out_path = os.path.join(tmp, "out.csv")
         print(f"gimbal stream benchmark: {args.rows} rows, csv -> csv, best of {args.repeat}, one process")
-        print(f"{'conversion':62} {'rows/s':>12} {'MB/s in':>9} {'seconds':>8}")
+        print(f"{'conversion':62} {'rows/s':>12} {'cpu rows/s':>12} {'MB/s in':>9} {'seconds':>8}")
         verdicts = []
         for i, (src, dst, file, extra) in enumerate(CASES):
-            best = float("inf")
+            best = best_cpu = float("inf")
             for _ in range(args.repeat):
                 with open(files[file], "rb") as fin, open(out_path, "wb") as fout:
+                    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                     t0 = time.perf_counter()
                     r = subprocess.run([args.gimbal, "convert", "--from", src, "--to", dst,
                                         "--format", "csv"] + extra, stdin=fin, stdout=fout)
                     best = min(best, time.perf_counter() - t0)
+                    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                    best_cpu = min(best_cpu, (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime))
                 if r.returncode != 0:
                     sys.exit(f"gimbal failed on {src} -> {dst}: status {r.returncode}")
             with open(out_path, "rb") as f:
@@ -109,9 +114,11 @@ def main():
             rate = args.rows / best
             mb = os.path.getsize(files[file]) / best / 1e6
             label = f"{src} -> {dst}" + (f" ({file}: {' '.join(extra)})" if file == "log" else "")
-            print(f"{label:62} {rate:12,.0f} {mb:9.0f} {best:8.3f}")
+            cpu_rate = args.rows / best_cpu
+            print(f"{label:62} {rate:12,.0f} {cpu_rate:12,.0f} {mb:9.0f} {best:8.3f}")
             if i in BARS:
-                verdicts.append(f"{label} >= {BAR:,} rows/s: {'met' if rate >= BAR else 'NOT met'}")
+                verdicts.append(f"{label} >= {BAR:,} rows/s: wall {'met' if rate >= BAR else 'NOT met'}, "
+                                f"cpu {'met' if cpu_rate >= BAR else 'NOT met'}")
         for v in verdicts:
             print("bar: " + v)
 
