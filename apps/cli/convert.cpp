@@ -514,7 +514,7 @@ int convert_stream(const Context& ctx) {
         text = "{\"row\":" + std::to_string(row) + ",";
         json_kept(text, table.fielded() ? &table : nullptr);
         text += "\"error\":";
-        json_string(text, what);
+        json_string(text, where.empty() ? what : where + ": " + what);
         text += "}\n";
         out->write(text);
       } else {

@@ -133,6 +133,12 @@ TEST(Logs, SkippedRowsInBothModes) {
   EXPECT_EQ(n.out, "t,qw,qx,qy,qz\n0,1,0,0,0\n\n0.1,nan,nan,nan,nan\n# note\n0.2,nan,nan,nan,nan\n0.3,0,0,0,1\n");
   EXPECT_EQ(lines(n.out).size(), lines(log).size());
   EXPECT_TRUE(contains(n.err, "wrote NaN for 2 of 4 rows")) << n.err;
+  // json: the rejected row is an object with its row, kept fields and the error
+  std::vector<std::string> json = nan;
+  json.insert(json.end(), {"--format", "json"});
+  const CliResult j = run_cli(json, log);
+  EXPECT_TRUE(contains(j.out, "{\"row\":4,\"keep\":{\"t\":\"0.1\"},\"error\":\"column 4 (qz): not a number\"}\n")) << j.out;
+  EXPECT_TRUE(contains(j.out, "{\"row\":7,\"keep\":{\"t\":\"0.3\"},\"quat_wxyz\":[0,0,0,1]}\n")) << j.out;
 }
 
 // No row converted: status 1 with a summary; more than 20 bad rows: 20 messages and a count.
