@@ -135,8 +135,9 @@ bool read_quaternion(const Quatd& raw, const InputOptions& options, Rotation& ou
   if (off > options.tolerance) {
     if (!options.orthonormalize) {
       problem.message = "not a unit quaternion: | |q| - 1 | = " + g(off) + " > tolerance " +
-                        g(options.tolerance) + " (norm " + format_double(n, 17) + "); --tol " +
-                        accepting_tolerance(off) + " accepts it (normalised), --orthonormalize normalises it";
+                        g(options.tolerance) + " (norm " + format_double(n, 17) + "); " +
+                        (off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it (normalised), " : std::string()) +
+                        "--orthonormalize normalises it";
       return false;
     }
     problem.replaced = true;
@@ -174,10 +175,11 @@ bool read_rotation(const Rep& rep, const double* v, const InputOptions& options,
       const double off = std::fmax(check.orthogonality_error, det_off);
       if (!(off <= options.tolerance)) {
         if (!options.orthonormalize) {
+          // A --tol that accepts it only where that is still a rotation with noise (<= 1).
+          const std::string tol_hint = off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it as it is, " : "";
           problem.message = "not a rotation: max |M^T M - I| = " + g(check.orthogonality_error) +
                             ", |det M - 1| = " + g(det_off) + " > tolerance " + g(options.tolerance) +
-                            "; --tol " + accepting_tolerance(off) +
-                            " accepts it as it is, --orthonormalize replaces it by the nearest rotation";
+                            "; " + tol_hint + "--orthonormalize replaces it by the nearest rotation";
           return false;
         }
         out.R = nearest_rotation(M);

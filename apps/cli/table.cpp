@@ -75,7 +75,7 @@ void Table::split(std::string_view line) {
           ++i;
         }
       }
-      const char* comma = static_cast<const char*>(std::memchr(line.data() + i, ',', n - i));
+      const char* comma = i < n ? static_cast<const char*>(std::memchr(line.data() + i, ',', n - i)) : nullptr;
       const std::size_t end = comma ? static_cast<std::size_t>(comma - line.data()) : n;
       fields_.push_back(trim(line.substr(start, end - start)));
       if (!comma) break;
