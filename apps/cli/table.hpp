@@ -12,6 +12,7 @@
 // with `table.header_row(names, sep)` for the output header when `table.has_header()`.
 // Without a header, --columns or --keep, a row is the rotation's numbers alone, separated by
 // blanks or commas in any mix, read by parse_row (row_parser.hpp) exactly as before.
+// Library gimbal_cli_table (with format.cpp's Output); tests in tests/cli/test_table.cpp.
 
 #include <cstddef>
 #include <string>
