@@ -1,5 +1,8 @@
 """gimbal: Euler angles, rotation matrices and quaternions in all 24 conventions.
 
+Quaternions are (x, y, z, w) by default, as SciPy and ROS (scalar_first=True for w, x, y, z).
+Matrices and quaternions given as input are checked: det <= 0 and NaN always raise ValueError,
+a deviation from a rotation beyond tol (default 1e-5 for float64) too, with the remedies.
 Exact to rounding, explicit about gimbal lock, fast on NumPy batches (the C++ batch engine
 runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/python.md.
 
@@ -10,30 +13,74 @@ runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/pyt
 """
 
 from ._gimbal import (
+    LockInfo,
     __version__,
+    angular_velocity_to_euler_rates,
+    apply,
+    axis_angle_to_matrix,
+    axis_angle_to_quat,
     batch_target,
+    compose,
     conventions,
+    euler_jacobian,
+    euler_rate_matrix,
+    euler_rates_to_angular_velocity,
     euler_to_matrix,
     euler_to_quat,
+    geodesic_distance,
+    inverse,
     is_rotation,
+    matrix_to_axis_angle,
     matrix_to_euler,
     matrix_to_quat,
+    matrix_to_rotvec,
+    mean,
     nearest_rotation,
+    quat_to_axis_angle,
     quat_to_euler,
     quat_to_matrix,
+    quat_to_rotvec,
+    rotvec_to_matrix,
+    rotvec_to_quat,
+    slerp,
+    small_angle_error,
+    small_angle_error_bound,
+    small_angle_matrix,
     valid_convention_names,
 )
 
 __all__ = [
+    "LockInfo",
+    "angular_velocity_to_euler_rates",
+    "apply",
+    "axis_angle_to_matrix",
+    "axis_angle_to_quat",
     "batch_target",
+    "compose",
     "conventions",
+    "euler_jacobian",
+    "euler_rate_matrix",
+    "euler_rates_to_angular_velocity",
     "euler_to_matrix",
     "euler_to_quat",
+    "geodesic_distance",
+    "inverse",
     "is_rotation",
+    "matrix_to_axis_angle",
     "matrix_to_euler",
     "matrix_to_quat",
+    "matrix_to_rotvec",
+    "mean",
     "nearest_rotation",
+    "quat_to_axis_angle",
     "quat_to_euler",
     "quat_to_matrix",
+    "quat_to_rotvec",
+    "rotvec_to_matrix",
+    "rotvec_to_quat",
+    "slerp",
+    "small_angle_error",
+    "small_angle_error_bound",
+    "small_angle_matrix",
     "valid_convention_names",
 ]

@@ -26,8 +26,18 @@ namespace {
 
 #define GIMBAL_QUAT_DOC                                                                           \
   "scalar_first : bool\n"                                                                         \
-  "    True (default): quaternions are (w, x, y, z); False: (x, y, z, w), SciPy's as_quat()\n"    \
-  "    order. Hamilton product, v -> q v q*.\n"
+  "    False (default): quaternions are (x, y, z, w), as SciPy's as_quat() and ROS;\n"          \
+  "    True: (w, x, y, z). Hamilton product, v -> q v q*.\n"
+
+#define GIMBAL_POLICY_DOC                                                                         \
+  "tol, orthonormalize, check : the input tolerance policy (keyword-only)\n"                      \
+  "    A matrix with det <= 0 or a NaN/Inf entry, and the zero quaternion, always raise\n"        \
+  "    ValueError. A matrix with max |R^T R - I| or |det R - 1| above `tol`, or a quaternion\n"   \
+  "    with | |q| - 1 | above `tol`, raises ValueError naming the index, the deviation and\n"    \
+  "    the remedies; within `tol` it is accepted (a quaternion normalised). tol=None: 1e-5\n"   \
+  "    for float64, 1e-4 for float32. orthonormalize=True replaces a matrix beyond tol by its\n" \
+  "    nearest rotation (never a det <= 0 one) and normalises any quaternion. check=False\n"    \
+  "    skips the test (NaN/Inf still raise) for input known to be rotations.\n"
 
 #define GIMBAL_OUT_DOC                                                                            \
   "out : ndarray, optional\n"                                                                     \
@@ -65,8 +75,12 @@ namespace {
   "lock_tolerance : float, optional\n"                                                            \
   "    Lock threshold on |cos(middle)| / |sin(middle)|; default: machine epsilon of the dtype.\n" \
   "return_lock : bool\n"                                                                          \
-  "    Also return the gimbal-lock flags: (angles, lock), lock a bool array of shape (...)\n"     \
-  "    (a bool for a single rotation).\n"
+  "    Also return the gimbal-lock details: (angles, lock), lock a gimbal.LockInfo named\n"      \
+  "    tuple of arrays of shape (...) (Python scalars for a single rotation): locked (bool),\n"  \
+  "    combination (int8: +1 where first + third is determined, -1 where first - third is,\n"  \
+  "    0 away from lock), value (that combination's angle in (-pi, pi], degrees if\n"          \
+  "    degrees=True; 0 away from lock), distance (|cos(middle)| or |sin(middle)| read off\n"  \
+  "    the matrix: how far from lock).\n"
 
 constexpr const char* kModuleDoc =
     "gimbal: Euler angles, rotation matrices and quaternions in all 24 conventions,\n"
@@ -76,9 +90,17 @@ constexpr const char* kModuleDoc =
     "    >>> R = gimbal.euler_to_matrix([30, 20, 10], 'ZYX', degrees=True)\n"
     "    >>> gimbal.matrix_to_euler(R, 'ZYX', degrees=True)   # array([30., 20., 10.])\n"
     "\n"
-    "Functions: euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler,\n"
-    "matrix_to_quat, quat_to_matrix, is_rotation, nearest_rotation, conventions,\n"
-    "valid_convention_names, batch_target. docs/python.md has the details.\n";
+    "Quaternions are (x, y, z, w) by default, as SciPy and ROS (scalar_first=True for\n"
+    "w, x, y, z). Matrices and quaternions given as input are checked to tol=1e-5 (float64).\n"
+    "\n"
+    "Conversions: euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler,\n"
+    "matrix_to_quat, quat_to_matrix, rotvec_to_matrix, matrix_to_rotvec, rotvec_to_quat,\n"
+    "quat_to_rotvec, axis_angle_to_matrix, matrix_to_axis_angle, axis_angle_to_quat,\n"
+    "quat_to_axis_angle. Toolkit: compose, inverse, apply, slerp, geodesic_distance, mean,\n"
+    "euler_rate_matrix, euler_rates_to_angular_velocity, angular_velocity_to_euler_rates,\n"
+    "euler_jacobian, small_angle_matrix, small_angle_error, small_angle_error_bound.\n"
+    "Checks: is_rotation, nearest_rotation. Also conventions, valid_convention_names,\n"
+    "batch_target. docs/python.md has the details.\n";
 
 constexpr const char* kEulerToMatrixDoc =
     "euler_to_matrix(angles, seq, degrees=False, *, out=None) -> ndarray\n"
@@ -98,13 +120,18 @@ constexpr const char* kEulerToMatrixDoc =
     "the same as scipy Rotation.from_euler('ZYX', angles).as_matrix().\n";
 
 constexpr const char* kEulerToQuatDoc =
-    "euler_to_quat(angles, seq, degrees=False, scalar_first=True, *, out=None) -> ndarray\n"
+    "euler_to_quat(angles, seq, degrees=False, scalar_first=False, *, continuous=False,\n"
+    "              out=None) -> ndarray\n"
     "\n"
-    "Unit quaternions from Euler angles.\n"
+    "Unit quaternions from Euler angles, (x, y, z, w) unless scalar_first=True.\n"
     "\n"
     "angles : array_like, shape (3,) or (..., 3)\n"
     "    (a1, a2, a3) in the order of the letters of `seq`; radians unless degrees=True.\n"
     GIMBAL_SEQ_DOC GIMBAL_QUAT_DOC GIMBAL_OUT_DOC
+    "\n"
+    "continuous : bool\n"
+    "    Sign continuity for time series: each quaternion after the first (flattened C\n"
+    "    order) takes the sign nearest to its predecessor's instead of w >= 0.\n"
     "\n"
     "Returns: shape (4,) or (..., 4), canonical sign w >= 0 (SciPy 1.10's from_euler does\n"
     "not fix the sign: compare with it up to sign).\n"
@@ -113,59 +140,64 @@ constexpr const char* kEulerToQuatDoc =
 constexpr const char* kMatrixToEulerDoc =
     "matrix_to_euler(R, seq, degrees=False, *, alternate=False, continuous=False,\n"
     "                previous=None, lock_split='third', lock_tolerance=None,\n"
-    "                return_lock=False, check_rotation=False, out=None) -> ndarray | tuple\n"
+    "                return_lock=False, tol=None, orthonormalize=False, check=True,\n"
+    "                out=None) -> ndarray | tuple\n"
     "\n"
     "Euler angles of rotation matrices, the inverse of euler_to_matrix.\n"
     "\n"
     "R : array_like, shape (3, 3) or (..., 3, 3)\n"
-    "    Rotation matrices (orthogonal, det +1, to rounding). They are not projected: a\n"
-    "    non-rotation gives angles of some other rotation. Check with is_rotation(R),\n"
-    "    project with nearest_rotation(R), or pass check_rotation=True to raise ValueError\n"
-    "    on any R that is not a rotation within 1e-9 (float32: 1e-4).\n" GIMBAL_SEQ_DOC
+    "    Rotation matrices, checked under the tolerance policy below.\n" GIMBAL_SEQ_DOC
     "degrees : bool\n"
     "    Return degrees (x * 180/pi, as np.rad2deg).\n"
     "\n"
     "Returns: angles of shape (3,) or (..., 3) in the order of the letters of `seq`, the\n"
     "dtype of R; with return_lock=True the tuple (angles, lock).\n"
-    "\n" GIMBAL_EULER_OUT_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
+    "\n" GIMBAL_EULER_OUT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
 
 constexpr const char* kQuatToEulerDoc =
-    "quat_to_euler(q, seq, degrees=False, scalar_first=True, *, alternate=False,\n"
+    "quat_to_euler(q, seq, degrees=False, scalar_first=False, *, alternate=False,\n"
     "              continuous=False, previous=None, lock_split='third', lock_tolerance=None,\n"
-    "              return_lock=False, out=None) -> ndarray | tuple\n"
+    "              return_lock=False, tol=None, orthonormalize=False, check=True,\n"
+    "              out=None) -> ndarray | tuple\n"
     "\n"
     "Euler angles of quaternions (through the rotation matrix, so the same angles and lock\n"
     "decisions as matrix_to_euler(quat_to_matrix(q), ...)).\n"
     "\n"
     "q : array_like, shape (4,) or (..., 4)\n"
-    "    Quaternions; non-unit ones are normalised (as SciPy), zero ones raise ValueError.\n"
+    "    Quaternions, (x, y, z, w) unless scalar_first=True; within tol of unit norm they\n"
+    "    are normalised, beyond it refused (tolerance policy below).\n"
     GIMBAL_SEQ_DOC GIMBAL_QUAT_DOC
     "\n"
     "Returns: angles of shape (3,) or (..., 3), the dtype of q; with return_lock=True the\n"
     "tuple (angles, lock).\n"
-    "\n" GIMBAL_EULER_OUT_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
+    "\n" GIMBAL_EULER_OUT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
 
 constexpr const char* kMatrixToQuatDoc =
-    "matrix_to_quat(R, scalar_first=True, *, check_rotation=False, out=None) -> ndarray\n"
+    "matrix_to_quat(R, scalar_first=False, *, continuous=False, tol=None,\n"
+    "               orthonormalize=False, check=True, out=None) -> ndarray\n"
     "\n"
-    "Unit quaternions of rotation matrices (Shepperd's method, stable at 180 degrees).\n"
+    "Unit quaternions of rotation matrices, (x, y, z, w) unless scalar_first=True\n"
+    "(Shepperd's method, stable at 180 degrees).\n"
     "\n"
     "R : array_like, shape (3, 3) or (..., 3, 3)\n"
-    "    Rotation matrices; not projected (see matrix_to_euler). check_rotation=True raises\n"
-    "    ValueError on any R that is not a rotation.\n" GIMBAL_QUAT_DOC GIMBAL_OUT_DOC
+    "    Rotation matrices, checked under the tolerance policy.\n" GIMBAL_QUAT_DOC
+    "continuous : bool\n"
+    "    Sign continuity for time series (as euler_to_quat) instead of w >= 0.\n"
+    GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (4,) or (..., 4), normalised, canonical sign w >= 0 (SciPy 1.10's\n"
     "from_matrix does not fix the sign).\n"
     "\n" GIMBAL_ARRAY_DOC;
 
 constexpr const char* kQuatToMatrixDoc =
-    "quat_to_matrix(q, scalar_first=True, *, out=None) -> ndarray\n"
+    "quat_to_matrix(q, scalar_first=False, *, tol=None, orthonormalize=False, check=True,\n"
+    "               out=None) -> ndarray\n"
     "\n"
-    "Rotation matrices of quaternions.\n"
+    "Rotation matrices of quaternions, (x, y, z, w) unless scalar_first=True.\n"
     "\n"
     "q : array_like, shape (4,) or (..., 4)\n"
-    "    Quaternions; non-unit ones are normalised (as SciPy), zero ones raise ValueError.\n"
-    GIMBAL_QUAT_DOC GIMBAL_OUT_DOC
+    "    Quaternions; within tol of unit norm normalised, beyond it refused.\n"
+    GIMBAL_QUAT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (3, 3) or (..., 3, 3).\n"
     "\n" GIMBAL_ARRAY_DOC;
@@ -199,6 +231,7 @@ constexpr const char* kNearestRotationDoc =
 #undef GIMBAL_SEQ_DOC
 #undef GIMBAL_ARRAY_DOC
 #undef GIMBAL_QUAT_DOC
+#undef GIMBAL_POLICY_DOC
 #undef GIMBAL_OUT_DOC
 #undef GIMBAL_EULER_OUT_DOC
 

@@ -1,0 +1,817 @@
+// The toolkit in NumPy form: rotation vectors and axis-angle, composition, inverse, applying to
+// vectors, slerp, geodesic distance, the chordal mean, Euler-rate kinematics and small-angle
+// matrices. Each function is a loop over the scalar C++ core (gimbal/convert, gimbal/ops), run
+// with the GIL released; no mathematics is written here, only the walk over the arrays.
+//
+// Every function takes arrays with trailing axes that hold one item ((3,) vector or angles,
+// (4,) quaternion, (3, 3) matrix, () scalar) and any leading batch axes; the batch axes of the
+// arguments broadcast against each other as NumPy's do. A rotation argument is a matrix when its
+// last two axes are (3, 3), else a quaternion when its last axis is 4 (x, y, z, w unless
+// scalar_first=True), and results come back in the argument's form. Rotations given as input
+// go through the module's tolerance policy (rotation_input.hpp). docs/python.md, "Toolkit".
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arrays.hpp"
+#include "gimbal/convert/axis_angle.hpp"
+#include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/convert/rotation_check.hpp"
+#include "gimbal/ops/compose.hpp"
+#include "gimbal/ops/distance.hpp"
+#include "gimbal/ops/kinematics.hpp"
+#include "gimbal/ops/slerp.hpp"
+#include "gimbal/ops/small_angle.hpp"
+#include "rotation_input.hpp"
+#include "toolkit_docs.inc"
+
+namespace gimbal::python {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Broadcasting arguments
+
+enum class Rep : std::uint8_t { matrix, quat };
+
+/// One argument after broadcasting: its data, and the step from one element to the next (0 for
+/// an argument with a single element, used for all).
+struct Arg {
+  Input in;
+  const char* name = "";
+  std::size_t stride = 0;
+  std::vector<py::ssize_t> core;
+};
+
+/// Arguments broadcast to one batch shape, all in one dtype (float32 only if every one is).
+struct Plan {
+  std::vector<Arg> args;
+  std::vector<py::ssize_t> shape;  ///< the broadcast batch shape
+  std::size_t count = 1;
+  DType dtype = DType::f64;
+
+  template <class T>
+  [[nodiscard]] const T* at(std::size_t k, std::size_t i) const {
+    return static_cast<const T*>(args[k].in.array.data()) + i * args[k].stride;
+  }
+  /// `in` of argument k with the broadcast batch shape, for the index in an error message.
+  [[nodiscard]] Input view(std::size_t k) const {
+    Input v = args[k].in;
+    if (args[k].stride != 0) v.batch_shape = shape;
+    return v;
+  }
+  [[nodiscard]] std::vector<py::ssize_t> out_shape(std::vector<py::ssize_t> core) const {
+    return with_core(shape, std::move(core));
+  }
+};
+
+Plan make_plan(std::vector<Arg> args) {
+  Plan p;
+  bool all32 = true;
+  for (const auto& a : args) all32 = all32 && a.in.dtype == DType::f32;
+  p.dtype = all32 ? DType::f32 : DType::f64;
+  py::module_ np = py::module_::import("numpy");
+  py::tuple shapes(args.size());
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    Arg& a = args[k];
+    if (a.in.dtype != p.dtype) {
+      a.in.array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a.in.array);
+      a.in.dtype = DType::f64;
+    }
+    shapes[k] = py::tuple(py::cast(a.in.batch_shape));
+  }
+  try {
+    p.shape = np.attr("broadcast_shapes")(*shapes).cast<std::vector<py::ssize_t>>();
+  } catch (py::error_already_set&) {
+    std::string names, got;
+    for (std::size_t k = 0; k < args.size(); ++k) {
+      names += std::string(k ? " and " : "") + args[k].name;
+      got += std::string(k ? ", " : "") + shape_string(args[k].in.batch_shape);
+    }
+    throw py::value_error(names + ": batch shapes " + got + " do not broadcast together");
+  }
+  for (auto e : p.shape) p.count *= static_cast<std::size_t>(e);
+  for (auto& a : args) {
+    if (a.in.batch_shape == p.shape) {
+      a.stride = a.in.width;
+    } else if (a.in.count == 1) {
+      a.stride = 0;
+    } else {  // a real broadcast: one contiguous copy of the broadcast array
+      py::object b = np.attr("ascontiguousarray")(
+          np.attr("broadcast_to")(a.in.array, py::tuple(py::cast(with_core(p.shape, a.core)))));
+      a.in.array = b.cast<py::array>();
+      a.in.batch_shape = p.shape;
+      a.in.count = p.count;
+      a.stride = a.in.width;
+    }
+  }
+  p.args = std::move(args);
+  return p;
+}
+
+Arg vector_arg(const py::object& obj, const char* name) {
+  return {take_array(obj, name, {3}, "(3,) or (..., 3)"), name, 0, {3}};
+}
+Arg scalar_arg(const py::object& obj, const char* name) {
+  return {take_array(obj, name, {}, "() or (...)"), name, 0, {}};
+}
+
+/// A rotation argument: (..., 3, 3) matrices or (..., 4) quaternions.
+Arg rotation_arg(const py::object& obj, const char* name, Rep& rep) {
+  py::array a = py::array::ensure(obj);
+  if (!a) throw py::value_error(std::string(name) + ": cannot be read as a NumPy array");
+  const auto nd = a.ndim();
+  if (nd >= 2 && a.shape(nd - 1) == 3 && a.shape(nd - 2) == 3) {
+    rep = Rep::matrix;
+    return {take_array(a, name, {3, 3}, "(3, 3)"), name, 0, {3, 3}};
+  }
+  if (nd >= 1 && a.shape(nd - 1) == 4) {
+    rep = Rep::quat;
+    return {take_array(a, name, {4}, "(4,)"), name, 0, {4}};
+  }
+  std::vector<py::ssize_t> shape(a.shape(), a.shape() + nd);
+  throw py::value_error(std::string(name) + ": expected rotation matrices (..., 3, 3) or "
+                        "quaternions (..., 4), got shape " + shape_string(shape));
+}
+
+/// The rotation of one element as a matrix or a quaternion, under the tolerance policy.
+template <class T>
+struct RotationReader {
+  Rep rep;
+  batch::QuatOrder qo;
+  RotationPolicy pol;
+
+  bool matrix(const T* p, std::size_t i, Mat3<T>& out, Failure& f) const {
+    if (rep == Rep::matrix) return take_matrix(p, i, pol, out, f);
+    Quaternion<T> q;
+    if (!take_quat(p, i, qo, pol, q, f)) return false;
+    out = to_matrix(q);
+    return true;
+  }
+  bool quat(const T* p, std::size_t i, Quaternion<T>& out, Failure& f) const {
+    if (rep == Rep::quat) return take_quat(p, i, qo, pol, out, f);
+    Mat3<T> m;
+    if (!take_matrix(p, i, pol, m, f)) return false;
+    out = to_quaternion(m);
+    return true;
+  }
+};
+
+template <class T>
+void store(const Quaternion<T>& q, batch::QuatOrder qo, T* out) {
+  const auto c = qo == batch::QuatOrder::wxyz ? q.to_wxyz() : q.to_xyzw();
+  std::copy(c.begin(), c.end(), out);
+}
+template <class T>
+void store(const Mat3<T>& m, T* out) {
+  std::memcpy(out, m.m.data(), sizeof(T) * 9);
+}
+template <class T>
+void store(const Vec3<T>& v, T* out) {
+  std::copy(v.v.begin(), v.v.end(), out);
+}
+template <class T>
+Vec3<T> load3(const T* p) {
+  return Vec3<T>{{p[0], p[1], p[2]}};
+}
+
+/// Runs body(i, failed_arg) for every element without the GIL; stops at the first false and
+/// raises for the argument it names.
+template <class Body>
+void run(const Plan& plan, Body&& body) {
+  Failure f;
+  std::size_t failed = 0;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < plan.count; ++i)
+      if (!body(i, f, failed)) break;
+  }
+  if (f.problem != Problem::none) raise(f, plan.args[failed].name, plan.view(failed));
+}
+
+template <class T>
+bool finite_vector(const T* p, std::size_t i, Failure& f, std::size_t width = 3) {
+  for (std::size_t k = 0; k < width; ++k)
+    if (!std::isfinite(p[k])) {
+      f = {Problem::non_finite, i, k, static_cast<double>(p[k]), 0, 0};
+      return false;
+    }
+  return true;
+}
+
+template <class T>
+T angle_factor(bool degrees) {
+  return degrees ? kDegToRad<T> : T(1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rotation vectors and axis-angle
+
+template <class T>
+py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool degrees,
+                            bool continuous) {
+  py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
+                                                   : std::vector<py::ssize_t>{4}));
+  T* o = out.mutable_data();
+  const T k = angle_factor<T>(degrees);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    const T* r = p.at<T>(0, i);
+    failed = 0;
+    if (!finite_vector(r, i, f)) return false;
+    const Vec3<T> v{{r[0] * k, r[1] * k, r[2] * k}};
+    if (to == Rep::matrix)
+      store(rotvec_to_matrix(v), o + 9 * i);
+    else
+      store(rotvec_to_quaternion(v), qo, o + 4 * i);
+    return true;
+  });
+  if (continuous && to == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  return std::move(out);
+}
+
+py::object from_rotvec_py(const py::object& rotvec, Rep to, bool degrees, bool scalar_first,
+                          bool continuous) {
+  const Plan p = make_plan({vector_arg(rotvec, "rotvec")});
+  return p.dtype == DType::f64 ? from_rotvec_impl<double>(p, to, order(scalar_first), degrees, continuous)
+                               : from_rotvec_impl<float>(p, to, order(scalar_first), degrees, continuous);
+}
+
+template <class T>
+py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
+  py::array_t<T> out(p.out_shape({3}));
+  T* o = out.mutable_data();
+  const T k = degrees ? kRadToDeg<T> : T(1);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    Quaternion<T> q;
+    if (!rd.quat(p.at<T>(0, i), i, q, f)) return false;
+    const Vec3<T> r = to_rotvec(q);
+    for (int c = 0; c < 3; ++c) o[3 * i + static_cast<std::size_t>(c)] = r[c] * k;
+    return true;
+  });
+  return std::move(out);
+}
+
+py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool degrees,
+                        bool scalar_first, const RotationPolicy& pol) {
+  Rep rep{};
+  const Plan p = make_plan({rotation_arg(rot, name, rep)});
+  if (rep != want)
+    throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
+                                                                   : ": expected shape (4,) or (..., 4)"));
+  if (p.dtype == DType::f64)
+    return to_rotvec_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
+  return to_rotvec_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+}
+
+template <class T>
+py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool degrees,
+                                bool continuous) {
+  py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
+                                                   : std::vector<py::ssize_t>{4}));
+  T* o = out.mutable_data();
+  const T k = angle_factor<T>(degrees);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    const T* ax = p.at<T>(0, i);
+    const T* an = p.at<T>(1, i);
+    failed = 0;
+    if (!finite_vector(ax, i, f)) return false;
+    if (!(std::max({std::abs(ax[0]), std::abs(ax[1]), std::abs(ax[2])}) > 0)) {
+      f = {Problem::zero_norm, i, 0, 0, 0, 0};
+      return false;
+    }
+    failed = 1;
+    if (!finite_vector(an, i, f, 1)) return false;
+    const AxisAngle<T> aa{load3(ax), an[0] * k};
+    if (to == Rep::matrix)
+      store(to_matrix(aa), o + 9 * i);
+    else
+      store(to_quaternion(aa), qo, o + 4 * i);
+    return true;
+  });
+  if (continuous && to == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  return std::move(out);
+}
+
+py::object from_axis_angle_py(const py::object& axis, const py::object& angle, Rep to,
+                              bool degrees, bool scalar_first, bool continuous) {
+  const Plan p = make_plan({vector_arg(axis, "axis"), scalar_arg(angle, "angle")});
+  return p.dtype == DType::f64
+             ? from_axis_angle_impl<double>(p, to, order(scalar_first), degrees, continuous)
+             : from_axis_angle_impl<float>(p, to, order(scalar_first), degrees, continuous);
+}
+
+template <class T>
+py::object to_axis_angle_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
+  py::array_t<T> axis(p.out_shape({3}));
+  py::array_t<T> angle(p.shape);
+  T* ax = axis.mutable_data();
+  T* an = angle.mutable_data();
+  const T k = degrees ? kRadToDeg<T> : T(1);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    Quaternion<T> q;
+    if (!rd.quat(p.at<T>(0, i), i, q, f)) return false;
+    const AxisAngle<T> aa = to_axis_angle(q);
+    store(aa.axis, ax + 3 * i);
+    an[i] = aa.angle * k;
+    return true;
+  });
+  if (p.shape.empty()) return py::make_tuple(axis, py::float_(an[0]));
+  return py::make_tuple(axis, angle);
+}
+
+py::object to_axis_angle_py(const py::object& rot, const char* name, Rep want, bool degrees,
+                            bool scalar_first, const RotationPolicy& pol) {
+  Rep rep{};
+  const Plan p = make_plan({rotation_arg(rot, name, rep)});
+  if (rep != want)
+    throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
+                                                                   : ": expected shape (4,) or (..., 4)"));
+  if (p.dtype == DType::f64)
+    return to_axis_angle_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
+  return to_axis_angle_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+}
+
+// ---------------------------------------------------------------------------------------------
+// compose, inverse, apply, slerp, geodesic distance, mean
+
+std::vector<py::ssize_t> rep_core(Rep r) {
+  return r == Rep::matrix ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{4};
+}
+
+Plan two_rotations(const py::object& a, const char* na, const py::object& b, const char* nb,
+                   Rep& rep) {
+  Rep ra{}, rb{};
+  Arg A = rotation_arg(a, na, ra);
+  Arg B = rotation_arg(b, nb, rb);
+  if (ra != rb)
+    throw py::value_error(std::string(na) + " and " + nb +
+                          ": one is a matrix and the other a quaternion; convert one first");
+  rep = ra;
+  return make_plan({std::move(A), std::move(B)});
+}
+
+template <class T>
+py::object compose_impl(const Plan& p, const RotationReader<T>& rd, bool continuous) {
+  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    if (rd.rep == Rep::matrix) {
+      Mat3<T> a, b;
+      failed = 0;
+      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      failed = 1;
+      if (!rd.matrix(p.at<T>(1, i), i, b, f)) return false;
+      store(compose(a, b), o + 9 * i);
+    } else {
+      Quaternion<T> a, b;
+      failed = 0;
+      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      failed = 1;
+      if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+      // Canonical sign unless a continuous series is asked for (then the nearest sign below).
+      store(compose(a, b).canonical(), rd.qo, o + 4 * i);
+    }
+    return true;
+  });
+  if (continuous && rd.rep == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  return std::move(out);
+}
+
+py::object compose_py(const py::object& a, const py::object& b, bool scalar_first,
+                      bool continuous, const py::object& tol, bool orthonormalize, bool check) {
+  Rep rep{};
+  const Plan p = two_rotations(a, "a", b, "b", rep);
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return compose_impl<double>(p, {rep, order(scalar_first), pol}, continuous);
+  return compose_impl<float>(p, {rep, order(scalar_first), pol}, continuous);
+}
+
+template <class T>
+py::object inverse_impl(const Plan& p, const RotationReader<T>& rd) {
+  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    if (rd.rep == Rep::matrix) {
+      Mat3<T> a;
+      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      store(inverse(a), o + 9 * i);
+    } else {
+      Quaternion<T> a;
+      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      store(inverse(a).canonical(), rd.qo, o + 4 * i);
+    }
+    return true;
+  });
+  return std::move(out);
+}
+
+py::object inverse_py(const py::object& r, bool scalar_first, const py::object& tol,
+                      bool orthonormalize, bool check) {
+  Rep rep{};
+  const Plan p = make_plan({rotation_arg(r, "r", rep)});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return inverse_impl<double>(p, {rep, order(scalar_first), pol});
+  return inverse_impl<float>(p, {rep, order(scalar_first), pol});
+}
+
+template <class T>
+py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_rotation) {
+  py::array_t<T> out(p.out_shape({3}));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 1;
+    const T* v = p.at<T>(1, i);
+    if (!finite_vector(v, i, f)) return false;
+    failed = 0;
+    if (rd.rep == Rep::matrix) {
+      Mat3<T> a;
+      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      store(rotate(inverse_rotation ? inverse(a) : a, load3(v)), o + 3 * i);
+    } else {
+      Quaternion<T> a;
+      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      store(rotate(inverse_rotation ? inverse(a) : a, load3(v)), o + 3 * i);
+    }
+    return true;
+  });
+  return std::move(out);
+}
+
+py::object apply_py(const py::object& r, const py::object& vectors, bool scalar_first,
+                    bool inverse_rotation, const py::object& tol, bool orthonormalize,
+                    bool check) {
+  Rep rep{};
+  Arg R = rotation_arg(r, "r", rep);
+  const Plan p = make_plan({std::move(R), vector_arg(vectors, "vectors")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return apply_impl<double>(p, {rep, order(scalar_first), pol}, inverse_rotation);
+  return apply_impl<float>(p, {rep, order(scalar_first), pol}, inverse_rotation);
+}
+
+template <class T>
+py::object slerp_impl(const Plan& p, const RotationReader<T>& rd, bool continuous) {
+  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    Quaternion<T> a, b;
+    failed = 0;
+    if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+    failed = 1;
+    if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+    failed = 2;
+    const T* t = p.at<T>(2, i);
+    if (!finite_vector(t, i, f, 1)) return false;
+    const Quaternion<T> q = slerp(a, b, t[0]);
+    if (rd.rep == Rep::matrix)
+      store(to_matrix(q), o + 9 * i);
+    else
+      store(continuous ? q : q.canonical(), rd.qo, o + 4 * i);
+    return true;
+  });
+  if (continuous && rd.rep == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  return std::move(out);
+}
+
+py::object slerp_py(const py::object& r0, const py::object& r1, const py::object& t,
+                    bool scalar_first, bool continuous, const py::object& tol,
+                    bool orthonormalize, bool check) {
+  Rep ra{}, rb{};
+  Arg A = rotation_arg(r0, "r0", ra);
+  Arg B = rotation_arg(r1, "r1", rb);
+  if (ra != rb)
+    throw py::value_error("r0 and r1: one is a matrix and the other a quaternion; convert one first");
+  const Plan p = make_plan({std::move(A), std::move(B), scalar_arg(t, "t")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return slerp_impl<double>(p, {ra, order(scalar_first), pol}, continuous);
+  return slerp_impl<float>(p, {ra, order(scalar_first), pol}, continuous);
+}
+
+template <class T>
+py::object distance_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
+  py::array_t<T> out(p.shape);
+  T* o = out.mutable_data();
+  const T k = degrees ? kRadToDeg<T> : T(1);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    Quaternion<T> a, b;
+    failed = 0;
+    if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+    failed = 1;
+    if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+    o[i] = geodesic_distance(a, b) * k;
+    return true;
+  });
+  if (p.shape.empty()) return py::float_(o[0]);
+  return std::move(out);
+}
+
+py::object distance_py(const py::object& a, const py::object& b, bool scalar_first, bool degrees,
+                       const py::object& tol, bool orthonormalize, bool check) {
+  Rep rep{};
+  const Plan p = two_rotations(a, "a", b, "b", rep);
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return distance_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
+  return distance_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+}
+
+/// The chordal L2 mean: the rotation R minimising sum_i w_i |R - R_i|_F^2, which is the
+/// nearest rotation to M = sum_i w_i R_i (|R - R_i|^2 = 6 - 2 trace(R^T R_i)), computed by
+/// gimbal::nearest_rotation (Bar-Itzhack's eigenvector method, exact also when M is far from
+/// a rotation). This is SciPy's Rotation.mean (Markley et al., "Averaging quaternions", which
+/// maximises the same trace). M is accumulated in double (long double for double input).
+template <class T>
+py::object mean_impl(const Plan& p, const RotationReader<T>& rd, bool weighted) {
+  using Acc = std::conditional_t<std::is_same_v<T, double>, long double, double>;
+  std::array<Acc, 9> sum{};
+  Acc weight_sum = 0;
+  Failure f;
+  std::size_t failed = 0;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < p.count; ++i) {
+      Mat3<T> m;
+      failed = 0;
+      if (!rd.matrix(p.at<T>(0, i), i, m, f)) break;
+      Acc w = 1;
+      if (weighted) {
+        failed = 1;
+        const T wi = *p.at<T>(1, i);
+        if (!(wi >= 0) || !std::isfinite(wi)) {
+          f = {Problem::out_of_range, i, 0, static_cast<double>(wi), 0, 0};
+          break;
+        }
+        w = wi;
+      }
+      weight_sum += w;
+      for (std::size_t k = 0; k < 9; ++k) sum[k] += w * static_cast<Acc>(m.m[k]);
+    }
+  }
+  if (f.problem == Problem::out_of_range)
+    throw py::value_error("weights: must be finite and >= 0; got " + std::to_string(f.value) +
+                          " at index " + index_string(f.index, p.shape));
+  if (f.problem != Problem::none) raise(f, p.args[failed].name, p.view(failed));
+  if (p.count == 0) throw py::value_error("r: the mean of no rotations is undefined");
+  if (!(weight_sum > 0)) throw py::value_error("weights: sum to zero; the mean is undefined");
+  Mat3<T> M;
+  for (std::size_t k = 0; k < 9; ++k) M.m[k] = static_cast<T>(sum[k] / weight_sum);
+  const Mat3<T> R = nearest_rotation(M);
+  if (rd.rep == Rep::matrix) {
+    py::array_t<T> out(std::vector<py::ssize_t>{3, 3});
+    store(R, out.mutable_data());
+    return std::move(out);
+  }
+  py::array_t<T> out(std::vector<py::ssize_t>{4});
+  store(to_quaternion(R), rd.qo, out.mutable_data());
+  return std::move(out);
+}
+
+py::object mean_py(const py::object& r, const py::object& weights, bool scalar_first,
+                   const py::object& tol, bool orthonormalize, bool check) {
+  Rep rep{};
+  std::vector<Arg> args;
+  args.push_back(rotation_arg(r, "r", rep));
+  const bool weighted = !weights.is_none();
+  if (weighted) {
+    args.push_back(scalar_arg(weights, "weights"));
+    if (args[1].in.batch_shape != args[0].in.batch_shape)
+      throw py::value_error("weights: expected shape " + shape_string(args[0].in.batch_shape) +
+                            " (one per rotation), got " + shape_string(args[1].in.batch_shape));
+  }
+  const Plan p = make_plan(std::move(args));
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  if (p.dtype == DType::f64) return mean_impl<double>(p, {rep, order(scalar_first), pol}, weighted);
+  return mean_impl<float>(p, {rep, order(scalar_first), pol}, weighted);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Kinematics and small angles
+
+VelocityFrame take_frame(const std::string& frame) {
+  if (frame == "body") return VelocityFrame::body;
+  if (frame == "world" || frame == "fixed") return VelocityFrame::fixed;
+  throw py::value_error("frame: must be 'body' or 'world' (also 'fixed'), got '" + frame + "'");
+}
+
+template <class T>
+EulerAngles<T> load_angles(const T* a, const Convention& conv) {
+  return EulerAngles<T>{conv, a[0], a[1], a[2]};
+}
+
+enum class RateOp : std::uint8_t { matrix, inverse_matrix, to_omega, to_rates };
+
+template <class T>
+py::object rates_impl(const Plan& p, const Convention& conv, VelocityFrame frame, RateOp op,
+                      bool return_singular) {
+  const bool matrix_out = op == RateOp::matrix || op == RateOp::inverse_matrix;
+  py::array_t<T> out(p.out_shape(matrix_out ? std::vector<py::ssize_t>{3, 3}
+                                            : std::vector<py::ssize_t>{3}));
+  py::array_t<bool> singular(p.shape);
+  T* o = out.mutable_data();
+  bool* sg = singular.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    const T* a = p.at<T>(0, i);
+    if (!finite_vector(a, i, f)) return false;
+    const EulerAngles<T> e = load_angles(a, conv);
+    Vec3<T> v{};
+    if (p.args.size() > 1) {
+      failed = 1;
+      const T* x = p.at<T>(1, i);
+      if (!finite_vector(x, i, f)) return false;
+      v = load3(x);
+    }
+    switch (op) {
+      case RateOp::matrix: store(euler_rates_to_angular_velocity(e, frame), o + 9 * i); break;
+      case RateOp::to_omega: store(euler_rates_to_angular_velocity(e, frame) * v, o + 3 * i); break;
+      case RateOp::inverse_matrix:
+      case RateOp::to_rates: {
+        const auto inv = angular_velocity_to_euler_rates(e, frame);
+        sg[i] = inv.singular;
+        if (op == RateOp::inverse_matrix)
+          store(inv.matrix, o + 9 * i);
+        else
+          store(inv.matrix * v, o + 3 * i);
+        break;
+      }
+    }
+    return true;
+  });
+  if (!return_singular) return std::move(out);
+  if (p.shape.empty()) return py::make_tuple(out, py::bool_(sg[0]));
+  return py::make_tuple(out, singular);
+}
+
+py::object rates_py(const py::object& angles, const py::object* other, const char* other_name,
+                    const std::string& seq, const std::string& frame, RateOp op,
+                    bool return_singular) {
+  const Convention conv = take_seq(seq);
+  const VelocityFrame fr = take_frame(frame);
+  std::vector<Arg> args;
+  args.push_back(vector_arg(angles, "angles"));
+  if (other) args.push_back(vector_arg(*other, other_name));
+  const Plan p = make_plan(std::move(args));
+  return p.dtype == DType::f64 ? rates_impl<double>(p, conv, fr, op, return_singular)
+                               : rates_impl<float>(p, conv, fr, op, return_singular);
+}
+
+template <class T>
+py::object jacobian_impl(const Plan& p, const Convention& conv) {
+  py::array_t<T> out(p.out_shape({3, 3, 3}));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    const T* a = p.at<T>(0, i);
+    if (!finite_vector(a, i, f)) return false;
+    const auto J = rotation_jacobian(load_angles(a, conv));
+    for (std::size_t k = 0; k < 3; ++k) store(J[k], o + 27 * i + 9 * k);
+    return true;
+  });
+  return std::move(out);
+}
+
+py::object jacobian_py(const py::object& angles, const std::string& seq) {
+  const Convention conv = take_seq(seq);
+  const Plan p = make_plan({vector_arg(angles, "angles")});
+  return p.dtype == DType::f64 ? jacobian_impl<double>(p, conv) : jacobian_impl<float>(p, conv);
+}
+
+enum class SmallOp : std::uint8_t { matrix, bound, error };
+
+template <class T>
+py::object small_impl(const Plan& p, const Convention& conv, int order_, bool degrees, SmallOp op) {
+  py::array_t<T> out(op == SmallOp::matrix ? p.out_shape({3, 3}) : p.shape);
+  T* o = out.mutable_data();
+  const T k = angle_factor<T>(degrees);
+  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+    failed = 0;
+    const T* a = p.at<T>(0, i);
+    if (!finite_vector(a, i, f)) return false;
+    const EulerAngles<T> e{conv, a[0] * k, a[1] * k, a[2] * k};
+    if (op == SmallOp::matrix)
+      store(order_ == 1 ? small_angle_matrix_first_order(e) : small_angle_matrix_second_order(e),
+            o + 9 * i);
+    else
+      o[i] = op == SmallOp::bound ? small_angle_error_bound(e, order_) : small_angle_error(e, order_);
+    return true;
+  });
+  if (op != SmallOp::matrix && p.shape.empty()) return py::float_(o[0]);
+  return std::move(out);
+}
+
+py::object small_py(const py::object& angles, const std::string& seq, int order_, bool degrees,
+                    SmallOp op) {
+  const Convention conv = take_seq(seq);
+  if (order_ != 1 && order_ != 2) throw py::value_error("order: must be 1 or 2");
+  const Plan p = make_plan({vector_arg(angles, "angles")});
+  return p.dtype == DType::f64 ? small_impl<double>(p, conv, order_, degrees, op)
+                               : small_impl<float>(p, conv, order_, degrees, op);
+}
+
+}  // namespace
+}  // namespace gimbal::python
+
+void bind_toolkit(pybind11::module_& m) {
+  using namespace gimbal::python;
+  namespace py = pybind11;
+  auto policy = [](const py::object& tol, bool orth, bool check) { return take_policy(tol, orth, check); };
+
+  m.def("rotvec_to_matrix", [](const py::object& r, bool degrees) {
+          return from_rotvec_py(r, Rep::matrix, degrees, false, false);
+        }, kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false);
+  m.def("rotvec_to_quat", [](const py::object& r, bool degrees, bool scalar_first, bool continuous) {
+          return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous);
+        }, kRotvecToQuatDoc, py::arg("rotvec"), py::arg("degrees") = false,
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+  m.def("matrix_to_rotvec", [policy](const py::object& R, bool degrees, const py::object& tol,
+                                     bool orth, bool check) {
+          return to_rotvec_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
+        }, kMatrixToRotvecDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("quat_to_rotvec", [policy](const py::object& q, bool degrees, bool scalar_first,
+                                   const py::object& tol, bool orth, bool check) {
+          return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
+        }, kQuatToRotvecDoc, py::arg("q"), py::arg("degrees") = false,
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
+        py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("axis_angle_to_matrix", [](const py::object& axis, const py::object& angle, bool degrees) {
+          return from_axis_angle_py(axis, angle, Rep::matrix, degrees, false, false);
+        }, kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false);
+  m.def("axis_angle_to_quat", [](const py::object& axis, const py::object& angle, bool degrees,
+                                 bool scalar_first, bool continuous) {
+          return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous);
+        }, kAxisAngleToQuatDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+  m.def("matrix_to_axis_angle", [policy](const py::object& R, bool degrees, const py::object& tol,
+                                         bool orth, bool check) {
+          return to_axis_angle_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
+        }, kMatrixToAxisAngleDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("quat_to_axis_angle", [policy](const py::object& q, bool degrees, bool scalar_first,
+                                       const py::object& tol, bool orth, bool check) {
+          return to_axis_angle_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
+        }, kQuatToAxisAngleDoc, py::arg("q"), py::arg("degrees") = false,
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
+        py::arg("orthonormalize") = false, py::arg("check") = true);
+
+  m.def("compose", &compose_py, kComposeDoc, py::arg("a"), py::arg("b"),
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("inverse", &inverse_py, kInverseDoc, py::arg("r"), py::arg("scalar_first") = false,
+        py::kw_only(), py::arg("tol") = py::none(), py::arg("orthonormalize") = false,
+        py::arg("check") = true);
+  m.def("apply", &apply_py, kApplyDoc, py::arg("r"), py::arg("vectors"),
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("inverse") = false,
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("slerp", &slerp_py, kSlerpDoc, py::arg("r0"), py::arg("r1"), py::arg("t"),
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("geodesic_distance", &distance_py, kGeodesicDistanceDoc, py::arg("a"), py::arg("b"),
+        py::arg("scalar_first") = false, py::arg("degrees") = false, py::kw_only(),
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def("mean", &mean_py, kMeanDoc, py::arg("r"), py::arg("weights") = py::none(),
+        py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
+        py::arg("orthonormalize") = false, py::arg("check") = true);
+
+  m.def("euler_rate_matrix", [](const py::object& angles, const std::string& seq,
+                                const std::string& frame, bool inverse) {
+          return rates_py(angles, nullptr, "", seq, frame,
+                          inverse ? RateOp::inverse_matrix : RateOp::matrix, false);
+        }, kEulerRateMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("frame") = "body",
+        py::kw_only(), py::arg("inverse") = false);
+  m.def("euler_rates_to_angular_velocity", [](const py::object& angles, const py::object& rates,
+                                              const std::string& seq, const std::string& frame) {
+          return rates_py(angles, &rates, "rates", seq, frame, RateOp::to_omega, false);
+        }, kEulerRatesToAngularVelocityDoc, py::arg("angles"), py::arg("rates"), py::arg("seq"),
+        py::arg("frame") = "body");
+  m.def("angular_velocity_to_euler_rates", [](const py::object& angles, const py::object& omega,
+                                              const std::string& seq, const std::string& frame,
+                                              bool return_singular) {
+          return rates_py(angles, &omega, "omega", seq, frame, RateOp::to_rates, return_singular);
+        }, kAngularVelocityToEulerRatesDoc, py::arg("angles"), py::arg("omega"), py::arg("seq"),
+        py::arg("frame") = "body", py::kw_only(), py::arg("return_singular") = false);
+  m.def("euler_jacobian", &jacobian_py, kEulerJacobianDoc, py::arg("angles"), py::arg("seq"));
+  m.def("small_angle_matrix", [](const py::object& angles, const std::string& seq, int order_,
+                                 bool degrees) {
+          return small_py(angles, seq, order_, degrees, SmallOp::matrix);
+        }, kSmallAngleMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+        py::arg("degrees") = false);
+  m.def("small_angle_error_bound", [](const py::object& angles, const std::string& seq, int order_,
+                                      bool degrees) {
+          return small_py(angles, seq, order_, degrees, SmallOp::bound);
+        }, kSmallAngleErrorBoundDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+        py::arg("degrees") = false);
+  m.def("small_angle_error", [](const py::object& angles, const std::string& seq, int order_,
+                                bool degrees) {
+          return small_py(angles, seq, order_, degrees, SmallOp::error);
+        }, kSmallAngleErrorDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+        py::arg("degrees") = false);
+}
