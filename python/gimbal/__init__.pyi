@@ -1,6 +1,9 @@
-"""Type stubs for gimbal (the compiled module gimbal._gimbal). docs/python.md has the details."""
+"""Type stubs for gimbal (the compiled module gimbal._gimbal). docs/python.md has the details.
 
-from typing import Literal, Optional, Tuple, Union, overload
+Quaternions are (x, y, z, w) unless scalar_first=True. Matrices and quaternions given as input
+go through the tolerance policy (tol, orthonormalize, check)."""
+
+from typing import Literal, NamedTuple, Optional, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -11,6 +14,16 @@ _Float = Union[np.float64, np.float32]
 _FloatArray = npt.NDArray[_Float]
 _ArrayIn = npt.ArrayLike
 _LockSplit = Literal["third", "first"]
+_Frame = Literal["body", "world", "fixed"]
+_FloatOrArray = Union[float, _FloatArray]
+
+class LockInfo(NamedTuple):
+    """return_lock=True's second value: arrays of the batch shape (scalars for one rotation)."""
+
+    locked: Union[bool, npt.NDArray[np.bool_]]
+    combination: Union[int, npt.NDArray[np.int8]]  # +1 sum, -1 difference, 0 not locked
+    value: _FloatOrArray
+    distance: _FloatOrArray
 
 def euler_to_matrix(
     angles: _ArrayIn, seq: str, degrees: bool = False, *, out: Optional[_FloatArray] = None
@@ -19,8 +32,9 @@ def euler_to_quat(
     angles: _ArrayIn,
     seq: str,
     degrees: bool = False,
-    scalar_first: bool = True,
+    scalar_first: bool = False,
     *,
+    continuous: bool = False,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 @overload
@@ -35,7 +49,9 @@ def matrix_to_euler(
     lock_split: _LockSplit = "third",
     lock_tolerance: Optional[float] = None,
     return_lock: Literal[False] = False,
-    check_rotation: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 @overload
@@ -50,15 +66,17 @@ def matrix_to_euler(
     lock_split: _LockSplit = "third",
     lock_tolerance: Optional[float] = None,
     return_lock: Literal[True],
-    check_rotation: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
     out: Optional[_FloatArray] = None,
-) -> Tuple[_FloatArray, Union[bool, npt.NDArray[np.bool_]]]: ...
+) -> Tuple[_FloatArray, LockInfo]: ...
 @overload
 def quat_to_euler(
     q: _ArrayIn,
     seq: str,
     degrees: bool = False,
-    scalar_first: bool = True,
+    scalar_first: bool = False,
     *,
     alternate: bool = False,
     continuous: bool = False,
@@ -66,6 +84,9 @@ def quat_to_euler(
     lock_split: _LockSplit = "third",
     lock_tolerance: Optional[float] = None,
     return_lock: Literal[False] = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 @overload
@@ -73,7 +94,7 @@ def quat_to_euler(
     q: _ArrayIn,
     seq: str,
     degrees: bool = False,
-    scalar_first: bool = True,
+    scalar_first: bool = False,
     *,
     alternate: bool = False,
     continuous: bool = False,
@@ -81,18 +102,169 @@ def quat_to_euler(
     lock_split: _LockSplit = "third",
     lock_tolerance: Optional[float] = None,
     return_lock: Literal[True],
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
     out: Optional[_FloatArray] = None,
-) -> Tuple[_FloatArray, Union[bool, npt.NDArray[np.bool_]]]: ...
+) -> Tuple[_FloatArray, LockInfo]: ...
 def matrix_to_quat(
     R: _ArrayIn,
-    scalar_first: bool = True,
+    scalar_first: bool = False,
     *,
-    check_rotation: bool = False,
+    continuous: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def quat_to_matrix(
-    q: _ArrayIn, scalar_first: bool = True, *, out: Optional[_FloatArray] = None
+    q: _ArrayIn,
+    scalar_first: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
+def rotvec_to_matrix(rotvec: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
+def rotvec_to_quat(
+    rotvec: _ArrayIn, degrees: bool = False, scalar_first: bool = False, *, continuous: bool = False
+) -> _FloatArray: ...
+def matrix_to_rotvec(
+    R: _ArrayIn,
+    degrees: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def quat_to_rotvec(
+    q: _ArrayIn,
+    degrees: bool = False,
+    scalar_first: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def axis_angle_to_matrix(axis: _ArrayIn, angle: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
+def axis_angle_to_quat(
+    axis: _ArrayIn,
+    angle: _ArrayIn,
+    degrees: bool = False,
+    scalar_first: bool = False,
+    *,
+    continuous: bool = False,
+) -> _FloatArray: ...
+def matrix_to_axis_angle(
+    R: _ArrayIn,
+    degrees: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> Tuple[_FloatArray, _FloatOrArray]: ...
+def quat_to_axis_angle(
+    q: _ArrayIn,
+    degrees: bool = False,
+    scalar_first: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> Tuple[_FloatArray, _FloatOrArray]: ...
+def compose(
+    a: _ArrayIn,
+    b: _ArrayIn,
+    scalar_first: bool = False,
+    *,
+    continuous: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def inverse(
+    r: _ArrayIn,
+    scalar_first: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def apply(
+    r: _ArrayIn,
+    vectors: _ArrayIn,
+    scalar_first: bool = False,
+    *,
+    inverse: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def slerp(
+    r0: _ArrayIn,
+    r1: _ArrayIn,
+    t: _ArrayIn,
+    scalar_first: bool = False,
+    *,
+    continuous: bool = False,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def geodesic_distance(
+    a: _ArrayIn,
+    b: _ArrayIn,
+    scalar_first: bool = False,
+    degrees: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatOrArray: ...
+def mean(
+    r: _ArrayIn,
+    weights: Optional[_ArrayIn] = None,
+    scalar_first: bool = False,
+    *,
+    tol: Optional[float] = None,
+    orthonormalize: bool = False,
+    check: bool = True,
+) -> _FloatArray: ...
+def euler_rate_matrix(
+    angles: _ArrayIn, seq: str, frame: _Frame = "body", *, inverse: bool = False
+) -> _FloatArray: ...
+def euler_rates_to_angular_velocity(
+    angles: _ArrayIn, rates: _ArrayIn, seq: str, frame: _Frame = "body"
+) -> _FloatArray: ...
+@overload
+def angular_velocity_to_euler_rates(
+    angles: _ArrayIn,
+    omega: _ArrayIn,
+    seq: str,
+    frame: _Frame = "body",
+    *,
+    return_singular: Literal[False] = False,
+) -> _FloatArray: ...
+@overload
+def angular_velocity_to_euler_rates(
+    angles: _ArrayIn,
+    omega: _ArrayIn,
+    seq: str,
+    frame: _Frame = "body",
+    *,
+    return_singular: Literal[True],
+) -> Tuple[_FloatArray, Union[bool, npt.NDArray[np.bool_]]]: ...
+def euler_jacobian(angles: _ArrayIn, seq: str) -> _FloatArray: ...
+def small_angle_matrix(
+    angles: _ArrayIn, seq: str, order: Literal[1, 2] = 1, degrees: bool = False
+) -> _FloatArray: ...
+def small_angle_error_bound(
+    angles: _ArrayIn, seq: str, order: Literal[1, 2] = 1, degrees: bool = False
+) -> _FloatOrArray: ...
+def small_angle_error(
+    angles: _ArrayIn, seq: str, order: Literal[1, 2] = 1, degrees: bool = False
+) -> _FloatOrArray: ...
 def is_rotation(R: _ArrayIn, tol: Optional[float] = None) -> Union[bool, npt.NDArray[np.bool_]]: ...
 def nearest_rotation(R: _ArrayIn) -> _FloatArray: ...
 def conventions() -> list[str]: ...

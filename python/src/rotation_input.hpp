@@ -58,6 +58,10 @@ bool take_matrix(const T* p, std::size_t index, const RotationPolicy& pol, Mat3<
   if (!pol.check) return true;
   const T tol = pol.tolerance<T>();
   const auto c = is_rotation(out, tol);
+  if (!std::isfinite(c.determinant) || !std::isfinite(c.orthogonality_error)) {
+    f = {Problem::overflow_matrix, index, 0, 0, 0, 0};  // M^T M overflowed
+    return false;
+  }
   if (!(c.determinant > 0)) {
     f = {Problem::not_positive, index, 0, static_cast<double>(c.determinant), 0, 0};
     return false;

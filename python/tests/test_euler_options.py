@@ -24,8 +24,8 @@ def test_alternate_solution_maps_back_and_is_the_other_branch(seq, rng):
     assert angle_diff(a, expect).max() <= 1e-12
     assert (a > -np.pi).all() and (a <= np.pi).all()
     assert angle_diff(a, p).max(axis=-1).min() > 1e-3  # really a different triple
-    q = gimbal.matrix_to_quat(R)
-    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, alternate=True), a, atol=1e-13, rtol=0)
+    q = gimbal.matrix_to_quat(R, scalar_first=True)
+    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, alternate=True, scalar_first=True), a, atol=1e-13, rtol=0)
 
 
 @pytest.mark.parametrize("seq", ["ZYX", "XYZ", "zxy", "ZXZ", "yzy"])
@@ -39,7 +39,7 @@ def test_lock_flags_and_split(seq, rng):
     angles = np.array(rows, dtype=LD)
     at_pole = np.array(at_pole)
     R = reference_matrix(angles, seq)
-    e, lock = gimbal.matrix_to_euler(R, seq, return_lock=True)
+    e, (lock, *_) = gimbal.matrix_to_euler(R, seq, return_lock=True)
     assert lock.dtype == np.bool_
     # Locked exactly at the pole; 10^-15 away the matrix still determines all three angles.
     np.testing.assert_array_equal(lock, at_pole)
@@ -51,13 +51,13 @@ def test_lock_flags_and_split(seq, rng):
         assert frobenius(reference_matrix(sol, seq), R).max() <= ROTATION_TOL
     # A looser tolerance flags the near-pole matrices too: |cos b| = |sin b| = 10^-k.
     # (3e-6 sits between two offsets, so rounding cannot decide the outcome.)
-    _, lock6 = gimbal.matrix_to_euler(R, seq, return_lock=True, lock_tolerance=3e-6)
+    _, (lock6, *_) = gimbal.matrix_to_euler(R, seq, return_lock=True, lock_tolerance=3e-6)
     dist = np.array([abs(float(o)) for _ in poles(seq) for o in pole_offsets()])
     np.testing.assert_array_equal(lock6, dist < 3e-6)
     # Same decisions through quaternions, and single-rotation input gives a bool.
-    _, one = gimbal.matrix_to_euler(R[0], seq, return_lock=True)
+    _, (one, *_) = gimbal.matrix_to_euler(R[0], seq, return_lock=True)
     assert one is bool(at_pole[0])
-    _, lq = gimbal.quat_to_euler(gimbal.matrix_to_quat(R[~at_pole]), seq, return_lock=True)
+    _, (lq, *_) = gimbal.quat_to_euler(gimbal.matrix_to_quat(R[~at_pole], scalar_first=True), seq, return_lock=True, scalar_first=True)
     assert not lq.any()
 
 
@@ -95,8 +95,8 @@ def test_continuity_follows_a_smooth_path(seq):
     # Degrees, float32 and quaternions follow the same path.
     deg = gimbal.matrix_to_euler(R, seq, degrees=True, continuous=True, previous=np.rad2deg(path[0]))
     np.testing.assert_array_equal(deg, np.rad2deg(smooth))
-    q = gimbal.matrix_to_quat(R)
-    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, continuous=True, previous=path[0]),
+    q = gimbal.matrix_to_quat(R, scalar_first=True)
+    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, continuous=True, previous=path[0], scalar_first=True),
                                path, atol=1e-9, rtol=0)
     s32 = gimbal.matrix_to_euler(R.astype(np.float32), seq, continuous=True, previous=path[0])
     np.testing.assert_allclose(s32, path, atol=5e-4, rtol=0)
@@ -109,7 +109,7 @@ def test_continuity_through_gimbal_lock():
     path = np.stack([0.3 + 0.2 * t, np.pi / 2 + 0.1 * t, -0.4 + 0.2 * t], axis=-1)
     path[100, 1] = PI_LD / 2  # t = 0: exactly at the pole
     R = reference_matrix(path.astype(LD), seq)
-    smooth, lock = gimbal.matrix_to_euler(R, seq, continuous=True, previous=path[0], return_lock=True)
+    smooth, (lock, *_) = gimbal.matrix_to_euler(R, seq, continuous=True, previous=path[0], return_lock=True)
     assert lock.sum() == 1 and lock[100]
     assert np.abs(np.diff(smooth, axis=0)).max() < 0.01
     assert frobenius(reference_matrix(smooth, seq), R).max() <= ROTATION_TOL
@@ -120,7 +120,7 @@ def test_lock_flags_across_chunks():
     R = np.tile(reference_matrix(np.array([0.1, 0.2, 0.3]), "ZYX"), (20000, 1, 1))
     locked = [0, 3641, 5000, 19999]
     R[locked] = reference_matrix(np.array([0.1, PI_LD / 2, 0], dtype=LD), "ZYX")
-    _, lock = gimbal.matrix_to_euler(R, "ZYX", return_lock=True)
+    _, (lock, *_) = gimbal.matrix_to_euler(R, "ZYX", return_lock=True)
     assert np.flatnonzero(lock).tolist() == locked
-    _, lockq = gimbal.quat_to_euler(gimbal.matrix_to_quat(R), "ZYX", return_lock=True)
+    _, (lockq, *_) = gimbal.quat_to_euler(gimbal.matrix_to_quat(R, scalar_first=True), "ZYX", return_lock=True, scalar_first=True)
     assert np.flatnonzero(lockq).tolist() == locked

@@ -42,7 +42,7 @@ def test_huge_angles_give_a_rotation(dtype, huge, tol):
         ref = zyx_closed_form(a1, a2, a3)
         assert np.abs(R64[k] - ref.astype(np.float64)).max() <= tol, k
     # The quaternion path gives the same rotation.
-    q = gimbal.euler_to_quat(a, "ZYX")
+    q = gimbal.euler_to_quat(a, "ZYX", scalar_first=True)
     assert frobenius(quat_wxyz_to_matrix(q.astype(np.float64)), R64).max() <= 4 * tol
     # Back to angles: canonical ranges, reproducing the matrix.
     e = gimbal.matrix_to_euler(R, "ZYX").astype(np.float64)
@@ -57,15 +57,19 @@ def test_huge_angles_give_a_rotation(dtype, huge, tol):
 
 @pytest.mark.parametrize("scale", [1e-300, 1e-310, 1e300, 1e-3, 1e3, -2.0])
 def test_quaternions_of_any_finite_scale_are_normalised(scale, rng):
+    """Far from unit norm a quaternion is refused by default (tolerance policy) and normalised
+    with orthonormalize=True, at any finite scale."""
     q = random_quaternions(rng, 50) * scale
+    with pytest.raises(ValueError, match=r"^q: not a unit quaternion at index \(0,\)"):
+        gimbal.quat_to_matrix(q, scalar_first=True)
     # Reference: normalised in long double, whose exponent range holds the squares.
     ref = quat_wxyz_to_matrix(q)
-    got = gimbal.quat_to_matrix(q)
+    got = gimbal.quat_to_matrix(q, scalar_first=True, orthonormalize=True)
     assert np.isfinite(got).all()
     assert frobenius(got, ref).max() <= 1e-15
     # orthogonal within the C++ bound for quaternion -> matrix (16 eps, GuaranteesAccuracy)
     assert np.abs(got.transpose(0, 2, 1) @ got - np.eye(3)).max() <= 16 * np.finfo(np.float64).eps
-    e = gimbal.quat_to_euler(q, "ZYX")
+    e = gimbal.quat_to_euler(q, "ZYX", scalar_first=True, orthonormalize=True)
     assert frobenius(gimbal.euler_to_matrix(e, "ZYX"), ref).max() <= 1e-14
 
 
@@ -79,28 +83,28 @@ def test_non_finite_index_in_non_contiguous_and_float32_input(rng):
         gimbal.matrix_to_euler(view, "ZYX")
     f = np.asfortranarray(view.astype(np.float32))
     with pytest.raises(ValueError, match=r"^R: non-finite value nan at index \(3, 1, 2\)$"):
-        gimbal.matrix_to_quat(f)
+        gimbal.matrix_to_quat(f, scalar_first=True)
     q = np.tile(np.array([1, 0, 0, 0], dtype=np.float32), (6, 1))
     q[5, 0] = np.float32(np.inf)
     with pytest.raises(ValueError, match=r"^q: non-finite value inf at index \(5, 0\)$"):
-        gimbal.quat_to_euler(q[:, :], "XYZ")
+        gimbal.quat_to_euler(q[:, :], "XYZ", scalar_first=True)
     q[5] = 0
     with pytest.raises(ValueError, match=r"^q: zero quaternion \(no rotation\) at index \(5,\)$"):
-        gimbal.quat_to_matrix(q)
+        gimbal.quat_to_matrix(q, scalar_first=True)
     a = np.zeros((3, 5), dtype=np.float32).T  # (5, 3), transposed view
     a[2, 1] = -np.inf
     with pytest.raises(ValueError, match=r"^angles: non-finite value -inf at index \(2, 1\)$"):
-        gimbal.euler_to_quat(a, "zxz")
+        gimbal.euler_to_quat(a, "zxz", scalar_first=True)
     # The input arrays are not modified by the failed calls.
     assert np.isnan(view[3, 1, 2]) and q[5].tolist() == [0, 0, 0, 0]
 
 
-def test_check_rotation_float32_uses_the_float32_tolerance(rng):
+def test_float32_input_uses_the_float32_tolerance(rng):
     R = quat_wxyz_to_matrix(random_quaternions(rng, 10)).astype(np.float32)
-    gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)  # rounded rotations pass (1e-4)
+    gimbal.matrix_to_euler(R, "ZYX")  # rounded rotations pass (1e-4)
     R[6] = -R[6]
-    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(6,\): a reflection"):
-        gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)
+    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(6,\): det = -1 <= 0"):
+        gimbal.matrix_to_euler(R, "ZYX")
 
 
 @pytest.mark.parametrize("func, euler, huge_value", [
@@ -108,8 +112,8 @@ def test_check_rotation_float32_uses_the_float32_tolerance(rng):
     (lambda R: gimbal.matrix_to_euler(R, "zxz"), True, 1e300),
     (lambda R: gimbal.matrix_to_euler(R, "XYZ", out=np.empty(R.shape[:-1])), True, 1e300),
     (lambda R: gimbal.matrix_to_euler(R.astype(np.float32), "yxy"), True, 3e38),  # < float32 max
-    (lambda R: gimbal.matrix_to_quat(R), False, 1e300),
-    (lambda R: gimbal.matrix_to_quat(R, out=np.empty(R.shape[:-2] + (4,))), False, 1e300),
+    (lambda R: gimbal.matrix_to_quat(R, scalar_first=True), False, 1e300),
+    (lambda R: gimbal.matrix_to_quat(R, out=np.empty(R.shape[:-2] + (4,)), scalar_first=True), False, 1e300),
 ])
 def test_non_finite_matrix_found_from_the_batch_count(func, euler, huge_value, rng):
     """Matrix inputs are validated by the count of non-finite outputs the batch call returns
@@ -127,19 +131,15 @@ def test_non_finite_matrix_found_from_the_batch_count(func, euler, huge_value, r
             func(bad)
     huge = R.copy()
     huge[123] = huge_value
-    if euler:
-        with pytest.raises(ValueError, match=r"R: not a rotation matrix at index \(123,\)"):
-            func(huge)
-    else:
-        q = func(huge)
-        assert np.all(np.isfinite(q)) and abs(np.linalg.norm(q[123]) - 1) < 1e-15
+    with pytest.raises(ValueError, match=r"R: not a rotation matrix at index \(123,\): its entries are far too large"):
+        func(huge)
 
 
 @pytest.mark.parametrize("func, width, name", [
     (lambda a: gimbal.euler_to_matrix(a, "ZYX"), 3, "angles"),
     (lambda a: gimbal.euler_to_matrix(a, "xzx", out=np.empty(a.shape + (3,), a.dtype)), 3, "angles"),
-    (lambda a: gimbal.euler_to_quat(a.astype(np.float32), "YZX"), 3, "angles"),
-    (lambda q: gimbal.quat_to_euler(q, "ZYX"), 4, "q"),
+    (lambda a: gimbal.euler_to_quat(a.astype(np.float32), "YZX", scalar_first=True), 3, "angles"),
+    (lambda q: gimbal.quat_to_euler(q, "ZYX", scalar_first=True), 4, "q"),
     (lambda q: gimbal.quat_to_euler(q.astype(np.float32), "zyz", scalar_first=False), 4, "q"),
 ])
 def test_non_finite_angles_and_quaternions_found_from_the_batch_count(func, width, name, rng):
@@ -171,15 +171,17 @@ def test_non_unit_quaternions_anywhere_in_a_large_batch_are_normalised(dtype, rn
     q_t, scaled_t = q.astype(dtype), scaled.astype(dtype)
     tol = 16 * np.finfo(dtype).eps  # the C++ bound for quaternion -> matrix (16 eps)
     ref = quat_wxyz_to_matrix(q_t.astype(np.float64))
-    got = gimbal.quat_to_matrix(scaled_t)
+    with pytest.raises(ValueError, match=r"^q: not a unit quaternion at index \(0,\)"):
+        gimbal.quat_to_matrix(scaled_t, scalar_first=True)
+    got = gimbal.quat_to_matrix(scaled_t, scalar_first=True, orthonormalize=True)
     assert got.dtype == dtype
     assert frobenius(got.astype(np.float64), ref).max() <= tol
-    unit = gimbal.quat_to_matrix(q_t)
+    unit = gimbal.quat_to_matrix(q_t, scalar_first=True)
     mask = np.ones(n, bool)
     mask[picks] = False
     assert np.array_equal(got[mask], unit[mask])
-    e_scaled = gimbal.quat_to_euler(scaled_t, "XZY")
-    e_unit = gimbal.quat_to_euler(q_t, "XZY")
+    e_scaled = gimbal.quat_to_euler(scaled_t, "XZY", scalar_first=True, orthonormalize=True)
+    e_unit = gimbal.quat_to_euler(q_t, "XZY", scalar_first=True)
     assert np.array_equal(e_scaled[mask], e_unit[mask])
     d = np.abs(np.angle(np.exp(1j * (e_scaled[picks].astype(np.float64) - e_unit[picks]))))
     assert d.max() <= (1e-14 if dtype == np.float64 else 2e-6)

@@ -25,16 +25,16 @@ def test_any_leading_batch_shape(batch, rng):
     n = int(np.prod(batch, dtype=int))
     R_flat = random_rotations(rng, max(n, 1))[:n]
     R = R_flat.reshape(batch + (3, 3))
-    q = gimbal.matrix_to_quat(R)
+    q = gimbal.matrix_to_quat(R, scalar_first=True)
     e = gimbal.matrix_to_euler(R, "ZXZ")
     assert q.shape == batch + (4,) and e.shape == batch + (3,)
-    assert gimbal.quat_to_matrix(q).shape == batch + (3, 3)
+    assert gimbal.quat_to_matrix(q, scalar_first=True).shape == batch + (3, 3)
     assert gimbal.euler_to_matrix(e, "ZXZ").shape == batch + (3, 3)
-    assert gimbal.euler_to_quat(e, "ZXZ").shape == batch + (4,)
-    assert gimbal.quat_to_euler(q, "ZXZ").shape == batch + (3,)
+    assert gimbal.euler_to_quat(e, "ZXZ", scalar_first=True).shape == batch + (4,)
+    assert gimbal.quat_to_euler(q, "ZXZ", scalar_first=True).shape == batch + (3,)
     assert gimbal.nearest_rotation(R).shape == batch + (3, 3)
     ok = gimbal.is_rotation(R)
-    _, lock = gimbal.matrix_to_euler(R, "ZXZ", return_lock=True)
+    _, (lock, *_) = gimbal.matrix_to_euler(R, "ZXZ", return_lock=True)
     if batch == ():
         assert isinstance(ok, bool) and isinstance(lock, bool)
     else:
@@ -54,9 +54,9 @@ def test_python_lists_and_integers_become_float64():
     # A 90-degree turn about z as an integer matrix.
     Rz = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]], dtype=np.int64)
     np.testing.assert_allclose(gimbal.matrix_to_euler(Rz, "ZYX"), [np.pi / 2, 0, 0], atol=1e-15)
-    np.testing.assert_array_equal(gimbal.matrix_to_quat(Rz.astype(np.int8)),
-                                  gimbal.matrix_to_quat(Rz.astype(np.float64)))
-    np.testing.assert_array_equal(gimbal.matrix_to_quat(np.eye(3, dtype=np.uint16)), [1, 0, 0, 0])
+    np.testing.assert_array_equal(gimbal.matrix_to_quat(Rz.astype(np.int8), scalar_first=True),
+                                  gimbal.matrix_to_quat(Rz.astype(np.float64), scalar_first=True))
+    np.testing.assert_array_equal(gimbal.matrix_to_quat(np.eye(3, dtype=np.uint16), scalar_first=True), [1, 0, 0, 0])
 
 
 # --- float32 ---
@@ -78,9 +78,9 @@ def test_float32_computes_in_float32(seq, rng):
                     (gimbal.euler_to_matrix, (e32, seq)), (gimbal.euler_to_quat, (e32, seq))]:
         out = fn(*arg) if isinstance(arg, tuple) else fn(arg)
         assert out.dtype == np.float32
-    q32 = gimbal.matrix_to_quat(R32)
-    assert gimbal.quat_to_matrix(q32).dtype == np.float32
-    assert gimbal.quat_to_euler(q32, seq).dtype == np.float32
+    q32 = gimbal.matrix_to_quat(R32, scalar_first=True)
+    assert gimbal.quat_to_matrix(q32, scalar_first=True).dtype == np.float32
+    assert gimbal.quat_to_euler(q32, seq, scalar_first=True).dtype == np.float32
     assert frobenius(gimbal.euler_to_matrix(e32, seq), R64).max() <= FLOAT32_TOL
     assert bool(gimbal.is_rotation(R32).all())  # float32 default tolerance 1e-4
 
@@ -115,7 +115,7 @@ def test_out_argument(rng):
     assert got is out
     np.testing.assert_array_equal(out, gimbal.matrix_to_euler(R, "ZYX"))
     q = np.empty((50, 4))
-    assert gimbal.matrix_to_quat(R, out=q) is q
+    assert gimbal.matrix_to_quat(R, out=q, scalar_first=True) is q
     M = np.empty((50, 3, 3))
     assert gimbal.euler_to_matrix(out, "ZYX", out=M) is M
     assert frobenius(M, R).max() <= ROTATION_TOL
@@ -130,7 +130,7 @@ def test_out_argument(rng):
     with pytest.raises(ValueError, match="out: is read-only"):
         gimbal.matrix_to_euler(R, "ZYX", out=ro)
     with pytest.raises(ValueError, match="out: overlaps the input"):
-        gimbal.matrix_to_quat(R, out=R.reshape(-1)[: 50 * 4].reshape(50, 4))
+        gimbal.matrix_to_quat(R, out=R.reshape(-1)[: 50 * 4].reshape(50, 4), scalar_first=True)
 
 
 # --- degrees ---
@@ -141,14 +141,14 @@ def test_degrees_convert_at_the_edges(rng):
     for seq in ("ZYX", "zxz"):
         rad = gimbal.matrix_to_euler(R, seq)
         np.testing.assert_array_equal(gimbal.matrix_to_euler(R, seq, degrees=True), np.rad2deg(rad))
-        q = gimbal.matrix_to_quat(R)
-        np.testing.assert_array_equal(gimbal.quat_to_euler(q, seq, degrees=True),
-                                      np.rad2deg(gimbal.quat_to_euler(q, seq)))
+        q = gimbal.matrix_to_quat(R, scalar_first=True)
+        np.testing.assert_array_equal(gimbal.quat_to_euler(q, seq, degrees=True, scalar_first=True),
+                                      np.rad2deg(gimbal.quat_to_euler(q, seq, scalar_first=True)))
         deg = np.rad2deg(rad)
         np.testing.assert_array_equal(gimbal.euler_to_matrix(deg, seq, degrees=True),
                                       gimbal.euler_to_matrix(np.deg2rad(deg), seq))
-        np.testing.assert_array_equal(gimbal.euler_to_quat(deg, seq, degrees=True),
-                                      gimbal.euler_to_quat(np.deg2rad(deg), seq))
+        np.testing.assert_array_equal(gimbal.euler_to_quat(deg, seq, degrees=True, scalar_first=True),
+                                      gimbal.euler_to_quat(np.deg2rad(deg), seq, scalar_first=True))
     np.testing.assert_allclose(gimbal.euler_to_matrix([90, 0, 0], "ZYX", degrees=True),
                                [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-16)
     assert gimbal.euler_to_matrix(np.float32([90, 0, 0]), "ZYX", degrees=True).dtype == np.float32
@@ -219,7 +219,7 @@ def test_non_finite_values_name_argument_and_index(value, rng):
             fn(R)
     q = random_quaternions(rng, 5)
     q[4, 3] = value
-    for fn in (gimbal.quat_to_matrix, lambda x: gimbal.quat_to_euler(x, "XYZ")):
+    for fn in (gimbal.quat_to_matrix, lambda x: gimbal.quat_to_euler(x, "XYZ", scalar_first=True)):
         with pytest.raises(ValueError, match=rf"^q: non-finite value {text} at index \(4, 3\)$"):
             fn(q)
     a = np.zeros(3)
@@ -246,34 +246,35 @@ def test_bad_seq_lists_the_valid_names():
         with pytest.raises(ValueError, match="^seq: unknown"):
             fn(np.zeros(3), "ABC")
     with pytest.raises(ValueError, match="^seq: unknown"):
-        gimbal.quat_to_euler([1.0, 0, 0, 0], "XX")
+        gimbal.quat_to_euler([1.0, 0, 0, 0], "XX", scalar_first=True)
 
 
 def test_zero_quaternion_and_non_unit_quaternions(rng):
     q = random_quaternions(rng, 10)
-    R = gimbal.quat_to_matrix(q)
-    # Non-unit quaternions are normalised, as SciPy does.
+    R = gimbal.quat_to_matrix(q, scalar_first=True)
+    # Non-unit quaternions are normalised, as SciPy does, when asked (orthonormalize=True).
     scale = rng.uniform(1e-3, 1e3, size=(10, 1))
-    assert frobenius(gimbal.quat_to_matrix(q * scale), R).max() <= ROTATION_TOL
-    assert frobenius(gimbal.quat_to_matrix(q * scale), Rotation.from_quat((q * scale)[:, [1, 2, 3, 0]]).as_matrix()).max() <= ROTATION_TOL
-    assert angle_diff(gimbal.quat_to_euler(q * scale, "ZYX"), gimbal.quat_to_euler(q, "ZYX")).max() <= 1e-14
-    np.testing.assert_allclose(gimbal.quat_to_matrix([2, 0, 0, 0]), np.eye(3), atol=0)
+    kw = dict(scalar_first=True, orthonormalize=True)
+    assert frobenius(gimbal.quat_to_matrix(q * scale, **kw), R).max() <= ROTATION_TOL
+    assert frobenius(gimbal.quat_to_matrix(q * scale, **kw), Rotation.from_quat((q * scale)[:, [1, 2, 3, 0]]).as_matrix()).max() <= ROTATION_TOL
+    assert angle_diff(gimbal.quat_to_euler(q * scale, "ZYX", **kw), gimbal.quat_to_euler(q, "ZYX", scalar_first=True)).max() <= 1e-14
+    np.testing.assert_allclose(gimbal.quat_to_matrix([2, 0, 0, 0], **kw), np.eye(3), atol=0)
     q[7] = 0
     with pytest.raises(ValueError, match=r"^q: zero quaternion \(no rotation\) at index \(7,\)$"):
-        gimbal.quat_to_matrix(q)
+        gimbal.quat_to_matrix(q, scalar_first=True)
     with pytest.raises(ValueError, match=r"^q: zero quaternion"):
-        gimbal.quat_to_euler(np.zeros(4), "ZYX")
+        gimbal.quat_to_euler(np.zeros(4), "ZYX", scalar_first=True)
 
 
-def test_check_rotation_keyword(rng):
+def test_matrices_are_checked_by_default(rng):
     R = random_rotations(rng, 6)
     R[4] *= 1.01
-    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(4,\): not orthogonal"):
-        gimbal.matrix_to_euler(R, "ZYX", check_rotation=True)
+    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(4,\): max \|R\^T R - I\| = 0.0201"):
+        gimbal.matrix_to_euler(R, "ZYX")
+    gimbal.matrix_to_euler(R, "ZYX", check=False)  # the caller vouches for the input
     R[4] = -R[3]
-    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(4,\): a reflection"):
-        gimbal.matrix_to_quat(R, check_rotation=True)
-    gimbal.matrix_to_euler(R, "ZYX")  # unchecked by default, as SciPy's from_matrix
+    with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(4,\): det = -1 <= 0"):
+        gimbal.matrix_to_quat(R, scalar_first=True)
 
 
 def test_bad_keywords():
@@ -315,11 +316,14 @@ def test_stubs_match_the_module():
     assert pathlib.Path(gimbal.__file__).with_name("py.typed").exists()
     tree = ast.parse(stub.read_text())
     declared = {}
+    classes = {node.name for node in tree.body if isinstance(node, ast.ClassDef)}
+    assert classes == {"LockInfo"}
+    assert gimbal.LockInfo._fields == ("locked", "combination", "value", "distance")
     for node in tree.body:
         if isinstance(node, ast.FunctionDef):
             a = node.args
             declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
-    assert sorted(declared) == sorted(gimbal.__all__)
+    assert sorted(declared) == sorted(set(gimbal.__all__) - classes)
     for name, params in declared.items():
         first_line = inspect.getdoc(getattr(gimbal, name)).split(")")[0]
         in_doc = re.findall(r"(\w+)(?:=[^,]*)?(?:,|$)", first_line.split("(", 1)[1].replace("*,", ""))

@@ -93,7 +93,7 @@ def test_exact_gimbal_lock_splits_like_scipy(seq, rng):
         a[:, 0], a[:, 1], a[:, 2] = outer[:, 0], pole, outer[:, 1]
         rows.append(a)
     R = reference_matrix(np.concatenate(rows), seq)
-    ours, lock = gimbal.matrix_to_euler(R, seq, return_lock=True)
+    ours, (lock, *_) = gimbal.matrix_to_euler(R, seq, return_lock=True)
     theirs = scipy_euler(R, seq)
     assert lock.all()
     assert (ours[:, 2] == 0).all() and (theirs[:, 2] == 0).all()
@@ -148,7 +148,7 @@ def test_euler_to_matrix_and_quat_random(seq, rng):
     assert frobenius(gimbal.euler_to_matrix(angles, seq), reference_matrix(angles, seq)).max() <= ROTATION_TOL
     q = gimbal.euler_to_quat(angles, seq, scalar_first=False)
     assert quat_diff(q, rot.as_quat()).max() <= QUAT_TOL
-    wxyz = gimbal.euler_to_quat(angles, seq)
+    wxyz = gimbal.euler_to_quat(angles, seq, scalar_first=True)
     assert (wxyz[:, 0] >= 0).all()  # documented canonical sign
     np.testing.assert_array_equal(wxyz, q[:, [3, 0, 1, 2]])
 
@@ -169,7 +169,7 @@ def test_matrix_quaternion_random_and_half_turns(rng):
     theirs = Rotation.from_matrix(R).as_quat()  # xyzw
     ours = gimbal.matrix_to_quat(R, scalar_first=False)
     assert quat_diff(ours, theirs).max() <= QUAT_TOL
-    wxyz = gimbal.matrix_to_quat(R)
+    wxyz = gimbal.matrix_to_quat(R, scalar_first=True)
     np.testing.assert_array_equal(wxyz, ours[:, [3, 0, 1, 2]])
     assert (wxyz[:, 0] >= 0).all()
     back = gimbal.quat_to_matrix(theirs, scalar_first=False)
