@@ -20,15 +20,29 @@ if(NOT pybind11_FOUND)
   message(STATUS "gimbal python: skipped (pybind11 not found; Debian: pybind11-dev python3-pybind11)")
   return()
 endif()
-# pybind11's classic mode found the interpreter from PYTHON_EXECUTABLE; NumPy must be there.
-execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import numpy; print(numpy.__version__)"
-                RESULT_VARIABLE _gimbal_numpy_rc OUTPUT_VARIABLE _gimbal_numpy_version
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT _gimbal_numpy_rc EQUAL 0)
-  message(STATUS "gimbal python: skipped (NumPy not importable by ${PYTHON_EXECUTABLE}; Debian: python3-numpy)")
-  return()
+# The interpreter: pybind11's classic mode (Debian's pybind11 2.10, scripts/configure.sh) sets
+# PYTHON_EXECUTABLE; its FindPython mode (pybind11 >= 3, scikit-build-core) sets Python_*.
+if(Python_EXECUTABLE)
+  set(_gimbal_python ${Python_EXECUTABLE})
+  set(_gimbal_pyver ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR})
+else()
+  set(_gimbal_python ${PYTHON_EXECUTABLE})
+  set(_gimbal_pyver ${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR})
 endif()
-message(STATUS "gimbal python: building for ${PYTHON_EXECUTABLE} (Python ${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}, NumPy ${_gimbal_numpy_version})")
+if(SKBUILD)
+  # A wheel build: NumPy is a run-time dependency only (pybind11's NumPy support needs no
+  # NumPy headers), so the isolated build environment does not have it.
+  message(STATUS "gimbal python: building a wheel for ${_gimbal_python} (Python ${_gimbal_pyver})")
+else()
+  execute_process(COMMAND ${_gimbal_python} -c "import numpy; print(numpy.__version__)"
+                  RESULT_VARIABLE _gimbal_numpy_rc OUTPUT_VARIABLE _gimbal_numpy_version
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT _gimbal_numpy_rc EQUAL 0)
+    message(STATUS "gimbal python: skipped (NumPy not importable by ${_gimbal_python}; Debian: python3-numpy)")
+    return()
+  endif()
+  message(STATUS "gimbal python: building for ${_gimbal_python} (Python ${_gimbal_pyver}, NumPy ${_gimbal_numpy_version})")
+endif()
 
 set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 
@@ -48,23 +62,26 @@ foreach(f ${_gimbal_py_files})
 endforeach()
 
 # Install into the Debian python's layout: /usr -> lib/python3/dist-packages (Debian's own
-# packages), any other prefix -> lib/python3.X/dist-packages (on sys.path for /usr/local).
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+# packages), any other prefix -> lib/python3.X/dist-packages (on sys.path for /usr/local). A
+# wheel build (scikit-build-core) installs at the root of the wheel's platlib.
+if(SKBUILD)
+  set(_gimbal_py_default .)
+elseif(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
   set(_gimbal_py_default lib/python3/dist-packages)
 else()
-  set(_gimbal_py_default lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/dist-packages)
+  set(_gimbal_py_default lib/python${_gimbal_pyver}/dist-packages)
 endif()
 set(GIMBAL_PYTHON_INSTALL_DIR ${_gimbal_py_default} CACHE STRING
     "Where `cmake --install` puts the gimbal package, relative to CMAKE_INSTALL_PREFIX")
-install(TARGETS gimbal_python LIBRARY DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
+install(TARGETS gimbal_python LIBRARY DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal COMPONENT python)
 foreach(f ${_gimbal_py_files})
-  install(FILES gimbal/${f} DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
+  install(FILES gimbal/${f} DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal COMPONENT python)
 endforeach()
 
 if(GIMBAL_BUILD_TESTS)
   # pytest exits with 5 when it collects no test, so an empty or unimportable suite fails.
   add_test(NAME python_tests
-           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${_gimbal_python} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1"
     LABELS python)
