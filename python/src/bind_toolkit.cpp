@@ -48,6 +48,7 @@ struct Arg {
   const char* name = "";
   std::size_t stride = 0;
   std::vector<py::ssize_t> core;
+  DType source = DType::f64;  ///< the dtype it came in (before any conversion to float64)
 };
 
 /// Arguments broadcast to one batch shape, all in one dtype (float32 only if every one is).
@@ -81,6 +82,7 @@ Plan make_plan(std::vector<Arg> args) {
   py::tuple shapes(args.size());
   for (std::size_t k = 0; k < args.size(); ++k) {
     Arg& a = args[k];
+    a.source = a.in.dtype;
     if (a.in.dtype != p.dtype) {
       a.in.array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a.in.array);
       a.in.dtype = DType::f64;
@@ -141,24 +143,34 @@ Arg rotation_arg(const py::object& obj, const char* name, Rep& rep) {
                         "quaternions (..., 4), got shape " + shape_string(shape));
 }
 
-/// The rotation of one element as a matrix or a quaternion, under the tolerance policy.
+/// The rotation of one element of argument k as a matrix or a quaternion, under the
+/// tolerance policy. The default tolerance is that of the argument's own dtype: a float32
+/// rotation computed in float64 (another argument being float64) keeps float32's tolerance.
 template <class T>
 struct RotationReader {
   Rep rep;
   batch::QuatOrder qo;
   RotationPolicy pol;
 
-  bool matrix(const T* p, std::size_t i, Mat3<T>& out, Failure& f) const {
-    if (rep == Rep::matrix) return take_matrix(p, i, pol, out, f);
+  [[nodiscard]] RotationPolicy policy(const Plan& p, std::size_t k) const {
+    RotationPolicy q = pol;
+    if (q.tol < 0 && p.args[k].source == DType::f32)
+      q.tol = static_cast<double>(kInputTolerance<float>);
+    return q;
+  }
+  bool matrix(const Plan& p, std::size_t k, std::size_t i, Mat3<T>& out, Failure& f) const {
+    const T* x = p.at<T>(k, i);
+    if (rep == Rep::matrix) return take_matrix(x, i, policy(p, k), out, f);
     Quaternion<T> q;
-    if (!take_quat(p, i, qo, pol, q, f)) return false;
+    if (!take_quat(x, i, qo, policy(p, k), q, f)) return false;
     out = to_matrix(q);
     return true;
   }
-  bool quat(const T* p, std::size_t i, Quaternion<T>& out, Failure& f) const {
-    if (rep == Rep::quat) return take_quat(p, i, qo, pol, out, f);
+  bool quat(const Plan& p, std::size_t k, std::size_t i, Quaternion<T>& out, Failure& f) const {
+    const T* x = p.at<T>(k, i);
+    if (rep == Rep::quat) return take_quat(x, i, qo, policy(p, k), out, f);
     Mat3<T> m;
-    if (!take_matrix(p, i, pol, m, f)) return false;
+    if (!take_matrix(x, i, policy(p, k), m, f)) return false;
     out = to_quaternion(m);
     return true;
   }
@@ -251,7 +263,7 @@ py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degre
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 0;
     Quaternion<T> q;
-    if (!rd.quat(p.at<T>(0, i), i, q, f)) return false;
+    if (!rd.quat(p, 0, i, q, f)) return false;
     const Vec3<T> r = to_rotvec(q);
     for (int c = 0; c < 3; ++c) o[3 * i + static_cast<std::size_t>(c)] = r[c] * k;
     return true;
@@ -318,7 +330,7 @@ py::object to_axis_angle_impl(const Plan& p, const RotationReader<T>& rd, bool d
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 0;
     Quaternion<T> q;
-    if (!rd.quat(p.at<T>(0, i), i, q, f)) return false;
+    if (!rd.quat(p, 0, i, q, f)) return false;
     const AxisAngle<T> aa = to_axis_angle(q);
     store(aa.axis, ax + 3 * i);
     an[i] = aa.angle * k;
@@ -367,16 +379,16 @@ py::object compose_impl(const Plan& p, const RotationReader<T>& rd, bool continu
     if (rd.rep == Rep::matrix) {
       Mat3<T> a, b;
       failed = 0;
-      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.matrix(p, 0, i, a, f)) return false;
       failed = 1;
-      if (!rd.matrix(p.at<T>(1, i), i, b, f)) return false;
+      if (!rd.matrix(p, 1, i, b, f)) return false;
       store(compose(a, b), o + 9 * i);
     } else {
       Quaternion<T> a, b;
       failed = 0;
-      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.quat(p, 0, i, a, f)) return false;
       failed = 1;
-      if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+      if (!rd.quat(p, 1, i, b, f)) return false;
       // Canonical sign unless a continuous series is asked for (then the nearest sign below).
       store(compose(a, b).canonical(), rd.qo, o + 4 * i);
     }
@@ -403,11 +415,11 @@ py::object inverse_impl(const Plan& p, const RotationReader<T>& rd) {
     failed = 0;
     if (rd.rep == Rep::matrix) {
       Mat3<T> a;
-      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.matrix(p, 0, i, a, f)) return false;
       store(inverse(a), o + 9 * i);
     } else {
       Quaternion<T> a;
-      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.quat(p, 0, i, a, f)) return false;
       store(inverse(a).canonical(), rd.qo, o + 4 * i);
     }
     return true;
@@ -435,11 +447,11 @@ py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_r
     failed = 0;
     if (rd.rep == Rep::matrix) {
       Mat3<T> a;
-      if (!rd.matrix(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.matrix(p, 0, i, a, f)) return false;
       store(rotate(inverse_rotation ? inverse(a) : a, load3(v)), o + 3 * i);
     } else {
       Quaternion<T> a;
-      if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+      if (!rd.quat(p, 0, i, a, f)) return false;
       store(rotate(inverse_rotation ? inverse(a) : a, load3(v)), o + 3 * i);
     }
     return true;
@@ -465,9 +477,9 @@ py::object slerp_impl(const Plan& p, const RotationReader<T>& rd, bool continuou
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     Quaternion<T> a, b;
     failed = 0;
-    if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+    if (!rd.quat(p, 0, i, a, f)) return false;
     failed = 1;
-    if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+    if (!rd.quat(p, 1, i, b, f)) return false;
     failed = 2;
     const T* t = p.at<T>(2, i);
     if (!finite_vector(t, i, f, 1)) return false;
@@ -504,9 +516,9 @@ py::object distance_impl(const Plan& p, const RotationReader<T>& rd, bool degree
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     Quaternion<T> a, b;
     failed = 0;
-    if (!rd.quat(p.at<T>(0, i), i, a, f)) return false;
+    if (!rd.quat(p, 0, i, a, f)) return false;
     failed = 1;
-    if (!rd.quat(p.at<T>(1, i), i, b, f)) return false;
+    if (!rd.quat(p, 1, i, b, f)) return false;
     o[i] = geodesic_distance(a, b) * k;
     return true;
   });
@@ -540,7 +552,7 @@ py::object mean_impl(const Plan& p, const RotationReader<T>& rd, bool weighted) 
     for (std::size_t i = 0; i < p.count; ++i) {
       Mat3<T> m;
       failed = 0;
-      if (!rd.matrix(p.at<T>(0, i), i, m, f)) break;
+      if (!rd.matrix(p, 0, i, m, f)) break;
       Acc w = 1;
       if (weighted) {
         failed = 1;
