@@ -6,13 +6,14 @@
 //   ZYX -> matrix   batch | scalar to_matrix | Eigen AngleAxis product | EulerAnglesZYX::toRotationMatrix
 //   matrix -> quat  batch | scalar to_quaternion | Eigen Quaternion(Matrix3)
 //   quat -> matrix  batch | scalar to_matrix | Eigen Quaternion::toRotationMatrix
+// plus the batch with its input checks on (rotation_tolerance for matrix input, unit_tolerance
+// for quaternion input, at kInputTolerance), to price them against the batch without.
 // Run bench/run_batch.sh for the side-by-side table (docs/benchmarks.md).
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 #include <unsupported/Eigen/EulerAngles>
@@ -21,6 +22,7 @@
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/convert/rotation_check.hpp"
 
 namespace {
 
@@ -43,9 +45,8 @@ struct Data {
       const auto w = q.to_wxyz();
       for (int k = 0; k < 9; ++k) matrices[9 * i + k] = static_cast<T>(m.m[k]);
       for (int k = 0; k < 4; ++k) quats[4 * i + k] = static_cast<T>(w[k]);
-      angles[3 * i] = static_cast<T>(e.first);
-      angles[3 * i + 1] = static_cast<T>(e.second);
-      angles[3 * i + 2] = static_cast<T>(e.third);
+      const auto a = e.angles();
+      for (int k = 0; k < 3; ++k) angles[3 * i + k] = static_cast<T>(a[k]);
     }
   }
 };
@@ -63,6 +64,16 @@ void finish(benchmark::State& state, std::vector<T>& out) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kN));
 }
 
+/// The input checks the Python module and the CLI use: rotation_tolerance and unit_tolerance
+/// at kInputTolerance.
+template <class T>
+gimbal::batch::EulerBatchOptions checked_options() {
+  gimbal::batch::EulerBatchOptions o;
+  o.rotation_tolerance = static_cast<double>(gimbal::kInputTolerance<T>);
+  o.unit_tolerance = static_cast<double>(gimbal::kInputTolerance<T>);
+  return o;
+}
+
 template <class T>
 using EigenRowMajor = Eigen::Matrix<T, 3, 3, Eigen::RowMajor>;
 
@@ -74,8 +85,18 @@ void BM_MatrixToZYX_GimbalBatch(benchmark::State& state) {
   gimbal::batch::EulerBatchOptions o;
   o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    gimbal::batch::matrix_to_euler(d.matrices.data(), kN, gimbal::Convention::zyx_intrinsic(),
-                                   d.out3.data(), o);
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_euler(
+        d.matrices.data(), kN, gimbal::Convention::zyx_intrinsic(), d.out3.data(), o));
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZYX_GimbalChecked(benchmark::State& state) {
+  auto& d = data<T>();
+  const gimbal::batch::EulerBatchOptions o = checked_options<T>();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_euler(
+        d.matrices.data(), kN, gimbal::Convention::zyx_intrinsic(), d.out3.data(), o));
   finish(state, d.out3);
 }
 
@@ -85,12 +106,8 @@ void BM_MatrixToZYX_GimbalScalar(benchmark::State& state) {
   const auto conv = gimbal::Convention::zyx_intrinsic();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
-      gimbal::Mat3<T> m;
-      std::memcpy(m.m.data(), d.matrices.data() + 9 * i, sizeof(T) * 9);
-      const auto e = gimbal::to_euler(m, conv).angles;
-      d.out3[3 * i] = e.first;
-      d.out3[3 * i + 1] = e.second;
-      d.out3[3 * i + 2] = e.third;
+      const auto m = gimbal::Mat3<T>::from_row_major(d.matrices.data() + 9 * i);
+      gimbal::to_euler(m, conv).angles.store(d.out3.data() + 3 * i);
     }
   finish(state, d.out3);
 }
@@ -136,9 +153,11 @@ void store_matrix(const Eigen::Matrix<T, 3, 3>& m, T* p) {
 template <class T>
 void BM_ZYXToMatrix_GimbalBatch(benchmark::State& state) {
   auto& d = data<T>();
+  gimbal::batch::BatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    gimbal::batch::euler_to_matrix(d.angles.data(), kN, gimbal::Convention::zyx_intrinsic(),
-                                   d.out9.data(), static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(gimbal::batch::euler_to_matrix(
+        d.angles.data(), kN, gimbal::Convention::zyx_intrinsic(), d.out9.data(), o));
   finish(state, d.out9);
 }
 
@@ -148,9 +167,8 @@ void BM_ZYXToMatrix_GimbalScalar(benchmark::State& state) {
   const auto conv = gimbal::Convention::zyx_intrinsic();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
-      const T* a = d.angles.data() + 3 * i;
-      const auto m = gimbal::to_matrix(gimbal::EulerAngles<T>{conv, a[0], a[1], a[2]});
-      std::memcpy(d.out9.data() + 9 * i, m.m.data(), sizeof(T) * 9);
+      const auto e = gimbal::EulerAngles<T>::from(conv, d.angles.data() + 3 * i);
+      gimbal::to_matrix(e).to_row_major(d.out9.data() + 9 * i);
     }
   finish(state, d.out9);
 }
@@ -188,9 +206,21 @@ void BM_ZYXToMatrix_EigenModule(benchmark::State& state) {
 template <class T>
 void BM_MatrixToQuat_GimbalBatch(benchmark::State& state) {
   auto& d = data<T>();
+  gimbal::batch::BatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    gimbal::batch::matrix_to_quat(d.matrices.data(), kN, gimbal::batch::QuatOrder::wxyz,
-                                  d.out4.data(), static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quat(
+        d.matrices.data(), kN, gimbal::QuatOrder::wxyz, d.out4.data(), o));
+  finish(state, d.out4);
+}
+
+template <class T>
+void BM_MatrixToQuat_GimbalChecked(benchmark::State& state) {
+  auto& d = data<T>();
+  const gimbal::batch::BatchOptions o = checked_options<T>();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quat(
+        d.matrices.data(), kN, gimbal::QuatOrder::wxyz, d.out4.data(), o));
   finish(state, d.out4);
 }
 
@@ -199,10 +229,8 @@ void BM_MatrixToQuat_GimbalScalar(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
-      gimbal::Mat3<T> m;
-      std::memcpy(m.m.data(), d.matrices.data() + 9 * i, sizeof(T) * 9);
-      const auto q = gimbal::to_quaternion(m).to_wxyz();
-      std::memcpy(d.out4.data() + 4 * i, q.data(), sizeof(T) * 4);
+      const auto m = gimbal::Mat3<T>::from_row_major(d.matrices.data() + 9 * i);
+      gimbal::to_quaternion(m).store(gimbal::QuatOrder::wxyz, d.out4.data() + 4 * i);
     }
   finish(state, d.out4);
 }
@@ -229,9 +257,21 @@ void BM_MatrixToQuat_EigenQuaternion(benchmark::State& state) {
 template <class T>
 void BM_QuatToMatrix_GimbalBatch(benchmark::State& state) {
   auto& d = data<T>();
+  gimbal::batch::BatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    gimbal::batch::quat_to_matrix(d.quats.data(), kN, gimbal::batch::QuatOrder::wxyz,
-                                  d.out9.data(), static_cast<unsigned>(state.range(0)));
+    benchmark::DoNotOptimize(gimbal::batch::quat_to_matrix(
+        d.quats.data(), kN, gimbal::QuatOrder::wxyz, d.out9.data(), o));
+  finish(state, d.out9);
+}
+
+template <class T>
+void BM_QuatToMatrix_GimbalChecked(benchmark::State& state) {
+  auto& d = data<T>();
+  const gimbal::batch::BatchOptions o = checked_options<T>();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(gimbal::batch::quat_to_matrix(
+        d.quats.data(), kN, gimbal::QuatOrder::wxyz, d.out9.data(), o));
   finish(state, d.out9);
 }
 
@@ -240,9 +280,8 @@ void BM_QuatToMatrix_GimbalScalar(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
-      const T* p = d.quats.data() + 4 * i;
-      const auto m = gimbal::to_matrix(gimbal::Quaternion<T>::from_wxyz(p[0], p[1], p[2], p[3]));
-      std::memcpy(d.out9.data() + 9 * i, m.m.data(), sizeof(T) * 9);
+      const auto q = gimbal::Quaternion<T>::from(gimbal::QuatOrder::wxyz, d.quats.data() + 4 * i);
+      gimbal::to_matrix(q).to_row_major(d.out9.data() + 9 * i);
     }
   finish(state, d.out9);
 }
@@ -267,6 +306,7 @@ void BM_QuatToMatrix_EigenQuaternion(benchmark::State& state) {
   BENCHMARK_TEMPLATE(name, float)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 GIMBAL_BENCH_THREADS(BM_MatrixToZYX_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenEulerAngles)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenModule)
@@ -275,9 +315,11 @@ GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenAngleAxis)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenModule)
 GIMBAL_BENCH_THREADS(BM_MatrixToQuat_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToQuat_EigenQuaternion)
 GIMBAL_BENCH_THREADS(BM_QuatToMatrix_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_QuatToMatrix_EigenQuaternion)
 

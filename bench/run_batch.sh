@@ -60,6 +60,13 @@ for op in ["MatrixToZYX", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]:
         pe = {p: cpu[(op, p, dt, 1)] for p in peers[op]}
         pes = ", ".join(f"{p} {M(v).strip()}" for p, v in pe.items())
         print(f"| {op} | {dt} | {M(b1)} | {M(sc)} | {pes} | {b1 / max(pe.values()):5.1f}x |")
+print("\nInput checks on (rotation_tolerance for matrices, unit_tolerance for quaternions, at")
+print("kInputTolerance) / off, batch 1 thread, CPU time:")
+for op in ["MatrixToZYX", "MatrixToQuat", "QuatToMatrix"]:
+    for dt in ["double", "float"]:
+        on, off = cpu[(op, "GimbalChecked", dt, 1)], cpu[(op, "GimbalBatch", dt, 1)]
+        if on and off:
+            print(f"  {op} {dt}: {M(on).strip()} / {M(off).strip()} M/s = {on / off:4.2f}x")
 print("\nfloat / double, batch 1 thread (wall clock):")
 for op in ["MatrixToZYX", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]:
     print(f"  {op}: {best[(op, 'GimbalBatch', 'float', 1)] / best[(op, 'GimbalBatch', 'double', 1)]:4.2f}x")

@@ -288,9 +288,7 @@ const T* check_quats(const T* p, std::size_t first, std::size_t n, std::vector<T
 template <class T>
 bool check_rotations(const T* p, std::size_t first, std::size_t n, Failure& f) {
   for (std::size_t i = first; i < first + n; ++i) {
-    Mat3<T> m;
-    std::memcpy(m.m.data(), p + 9 * i, sizeof(T) * 9);
-    const auto c = is_rotation(m);
+    const auto c = is_rotation(Mat3<T>::from_row_major(p + 9 * i));
     if (!c) {
       f = {Problem::not_rotation, i, 0, 0, c.reason()};
       return false;
@@ -434,7 +432,7 @@ struct EulerKeywords {
   bool continuous = false;
   std::optional<std::array<double, 3>> previous;  ///< radians
   LockSplit split = LockSplit::third_zero;
-  double lock_tolerance = -1;
+  std::optional<double> lock_tolerance;  // unset: the library default
   bool return_lock = false;
   bool check_rotation = false;
 };
@@ -522,11 +520,12 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
         // quaternions, and normalisation of non-unit ones into `scratch` (as SciPy).
         o.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
         const std::size_t bad = batch::quat_to_euler(src + 4 * s, m, qo, conv, a, o);
-        o.unit_tolerance = -1;
+        o.unit_tolerance.reset();
         if (bad != 0) {
           const T* q = check_quats(src, s, m, scratch, f);
           if (!q) break;
-          batch::quat_to_euler(q, m, qo, conv, a, o);
+          // Finite unit quaternions now: every element converts, the count is 0.
+          static_cast<void>(batch::quat_to_euler(q, m, qo, conv, a, o));
         }
       }
       // The next chunk continues from this chunk's last angles (radians, before degrees).
@@ -609,12 +608,14 @@ py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const py::ob
       // As quat_to_euler: the engine marks and counts non-finite and non-unit elements, so a
       // count of 0 validates the chunk; otherwise the checked path (exact messages, or
       // normalisation into `scratch`) and the call again.
-      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, 1,
-                                                    static_cast<double>(kQuatUnitTolerance<T>));
+      batch::BatchOptions unit;
+      unit.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
+      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, unit);
       if (bad != 0) {
         const T* q = check_quats(src, s, m, scratch, f);
         if (!q) break;
-        batch::quat_to_matrix(q, m, qo, dst + 9 * s);
+        // Finite unit quaternions now: every element converts, the count is 0.
+        static_cast<void>(batch::quat_to_matrix(q, m, qo, dst + 9 * s));
       }
     }
   }
@@ -649,9 +650,7 @@ py::object is_rotation_impl(const Input& in, const py::object& tol_obj) {
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < in.count; ++i) {
-      Mat3<T> m;
-      std::memcpy(m.m.data(), src + 9 * i, sizeof(T) * 9);
-      dst[i] = static_cast<bool>(is_rotation(m, tol));
+      dst[i] = static_cast<bool>(is_rotation(Mat3<T>::from_row_major(src + 9 * i), tol));
     }
   }
   if (in.batch_shape.empty()) return py::bool_(dst[0]);
@@ -673,10 +672,7 @@ py::array nearest_rotation_impl(const Input& in) {
     py::gil_scoped_release release;
     if (check_finite(src, 0, in.count, 9, f))
       for (std::size_t i = 0; i < in.count; ++i) {
-        Mat3<T> m;
-        std::memcpy(m.m.data(), src + 9 * i, sizeof(T) * 9);
-        const Mat3<T> r = nearest_rotation(m);
-        std::memcpy(dst + 9 * i, r.m.data(), sizeof(T) * 9);
+        nearest_rotation(Mat3<T>::from_row_major(src + 9 * i)).to_row_major(dst + 9 * i);
       }
   }
   if (f.problem != Problem::none) raise(f, "R", in);
@@ -701,22 +697,22 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
   std::function<void(T*)> call;
   if (kind == "matrix_to_euler" && in.width == 9) {
     ow = 3;
-    call = [&](T* o) { batch::matrix_to_euler(src, n, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::matrix_to_euler(src, n, conv, o)); };
   } else if (kind == "quat_to_euler" && in.width == 4) {
     ow = 3;
-    call = [&](T* o) { batch::quat_to_euler(src, n, qo, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::quat_to_euler(src, n, qo, conv, o)); };
   } else if (kind == "euler_to_matrix" && in.width == 3) {
     ow = 9;
-    call = [&](T* o) { batch::euler_to_matrix(src, n, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::euler_to_matrix(src, n, conv, o)); };
   } else if (kind == "euler_to_quat" && in.width == 3) {
     ow = 4;
-    call = [&](T* o) { batch::euler_to_quat(src, n, conv, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::euler_to_quat(src, n, conv, qo, o)); };
   } else if (kind == "matrix_to_quat" && in.width == 9) {
     ow = 4;
-    call = [&](T* o) { batch::matrix_to_quat(src, n, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::matrix_to_quat(src, n, qo, o)); };
   } else if (kind == "quat_to_matrix" && in.width == 4) {
     ow = 9;
-    call = [&](T* o) { batch::quat_to_matrix(src, n, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::quat_to_matrix(src, n, qo, o)); };
   } else {
     throw py::value_error("kind: unknown kind '" + kind + "' for an input of this shape");
   }

@@ -97,7 +97,8 @@ detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::E
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
     // NaN (or Inf) in any of the 9 inputs -> NaN, also in the entries the solver never reads.
-    const auto bad = NonFinite(d, R);
+    auto bad = NonFinite(d, R);
+    if (p.checks.rotation) bad = hn::Or(bad, NotRotation(d, R, p.checks.rotation_tolerance));
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
     nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i,
@@ -126,7 +127,7 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw,
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     auto bad = NonFinite(d, w, x, y, z);
-    if (p.unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.unit_tolerance));
+    if (p.checks.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.checks.unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     V M[kNumCanonical];

@@ -21,6 +21,26 @@ enum CanonicalEntry : int { kM00, kM02, kM10, kM11, kM12, kM20, kM21, kM22, kNum
 inline constexpr int kCanonicalRow[kNumCanonical] = {0, 0, 1, 1, 1, 2, 2, 2};
 inline constexpr int kCanonicalCol[kNumCanonical] = {0, 2, 0, 1, 2, 0, 1, 2};
 
+/// The input checks of BatchOptions in the working type; a check is off when its optional is
+/// unset. Shared by the kernels and the scalar tail, so both refuse the same elements.
+template <class T>
+struct InputChecks {
+  bool unit = false;      ///< quaternion input: NaN where | |q|^2 - 1 | > unit_tolerance
+  T unit_tolerance = 0;
+  bool rotation = false;  ///< matrix input: NaN where is_rotation(M, rotation_tolerance) fails
+  T rotation_tolerance = 0;  ///< or det M <= 0
+};
+
+template <class T>
+[[nodiscard]] InputChecks<T> make_input_checks(const BatchOptions& o) {
+  InputChecks<T> c;
+  c.unit = o.unit_tolerance.has_value();
+  c.unit_tolerance = static_cast<T>(o.unit_tolerance.value_or(0));
+  c.rotation = o.rotation_tolerance.has_value();
+  c.rotation_tolerance = static_cast<T>(o.rotation_tolerance.value_or(0));
+  return c;
+}
+
 /// Everything about a convention and the options that is uniform across lanes: which entry of
 /// R (row-major index) and which sign each canonical entry takes, as in to_euler().
 template <class T>
@@ -31,7 +51,7 @@ struct EulerParams {
   bool reversed;             ///< extrinsic: output (c, b, a) instead of (a, b, c)
   bool first_zero;           ///< at lock, canonical a = 0 (else c = 0)
   bool alternate;            ///< write the alternate solution where not locked
-  T unit_tolerance;          ///< quaternion input: NaN where | |q|^2 - 1 | > this (if >= 0)
+  InputChecks<T> checks;     ///< the input checks of the options
   T middle_sign;             ///< sign applied to the canonical middle angle
   T tolerance;               ///< lock when h <= tolerance
 };
@@ -50,9 +70,9 @@ template <class T>
   out.reversed = f.reversed;
   out.first_zero = f.first_zero;
   out.alternate = o.alternate;
-  out.unit_tolerance = static_cast<T>(o.unit_tolerance);
+  out.checks = make_input_checks<T>(o);
   out.middle_sign = T(f.middle_sign);
-  out.tolerance = o.lock_tolerance >= 0 ? static_cast<T>(o.lock_tolerance) : kLockTolerance<T>;
+  out.tolerance = o.lock_tolerance ? static_cast<T>(*o.lock_tolerance) : kLockTolerance<T>;
   return out;
 }
 
@@ -86,8 +106,9 @@ struct TypedKernels {
                                  T* m) = nullptr;
   KernelCount (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
                                T* q) = nullptr;
-  KernelCount (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, T* q) = nullptr;
-  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, T unit_tolerance,
+  KernelCount (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                T* q) = nullptr;
+  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
                                 T* m) = nullptr;
 };
 

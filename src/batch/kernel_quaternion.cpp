@@ -20,7 +20,8 @@ namespace gimbal::batch::HWY_NAMESPACE {
 #if GIMBAL_BATCH_SIMD
 
 template <class T>
-detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
+detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
+                                 const detail::InputChecks<T>& checks, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -31,7 +32,8 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
-    const auto bad = NonFinite(d, R);
+    auto bad = NonFinite(d, R);
+    if (checks.rotation) bad = hn::Or(bad, NotRotation(d, R, checks.rotation_tolerance));
     const V r00 = R[0], r11 = R[4], r22 = R[8];
     const V t = hn::Add(hn::Add(r00, r11), r22);
     // Shepperd's case: the scalar's if / else if chain as disjoint masks.
@@ -77,8 +79,8 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw, T* q) {
 }
 
 template <class T>
-detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T unit_tolerance,
-                                       T* m) {
+detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw,
+                                       const detail::InputChecks<T>& checks, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -88,7 +90,7 @@ detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw, T u
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     auto bad = NonFinite(d, w, x, y, z);
-    if (unit_tolerance >= 0) bad = hn::Or(bad, NotUnit(d, w, x, y, z, unit_tolerance));
+    if (checks.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, checks.unit_tolerance));
     V r[9];
     QuatToMatrix(d, w, x, y, z, r);
     for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);

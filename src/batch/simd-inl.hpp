@@ -104,6 +104,33 @@ HWY_INLINE hn::Mask<D> NotUnit(D d, V w, V x, V y, V z, hn::TFromD<D> tolerance)
   return hn::Not(hn::Le(hn::Abs(hn::Sub(ss, hn::Set(d, T(1)))), hn::Set(d, tolerance)));
 }
 
+/// Lanes that fail the rotation_tolerance test of batch.hpp: is_rotation(M, tolerance) false
+/// or det M <= 0. The same operations in the same order as is_rotation (M^T M as Mat3's
+/// product of M.transpose() and M, the determinant by cofactors along the first row), so
+/// every lane takes the scalar's decision bit for bit. Overflow makes a diagonal entry of
+/// M^T M infinite, which fails too.
+template <class D, class V>
+HWY_INLINE hn::Mask<D> NotRotation(D d, const V (&r)[9], hn::TFromD<D> tolerance) {
+  using T = hn::TFromD<D>;
+  const V one = hn::Set(d, T(1)), tol = hn::Set(d, tolerance);
+  // g(i, j) = r(0, i) r(0, j) + r(1, i) r(1, j) + r(2, i) r(2, j), upper triangle (symmetric).
+  const auto g = [&](int i, int j) {
+    return hn::Add(hn::Add(hn::Mul(r[i], r[j]), hn::Mul(r[3 + i], r[3 + j])),
+                   hn::Mul(r[6 + i], r[6 + j]));
+  };
+  const auto within = [&](V v) { return hn::Le(hn::Abs(v), tol); };  // false for NaN
+  auto ok = hn::And(within(hn::Sub(g(0, 0), one)), within(hn::Sub(g(1, 1), one)));
+  ok = hn::And(ok, within(hn::Sub(g(2, 2), one)));
+  ok = hn::And(ok, hn::And(within(g(0, 1)), within(g(0, 2))));
+  ok = hn::And(ok, within(g(1, 2)));
+  const V det = hn::Add(
+      hn::Sub(hn::Mul(r[0], hn::Sub(hn::Mul(r[4], r[8]), hn::Mul(r[5], r[7]))),
+              hn::Mul(r[1], hn::Sub(hn::Mul(r[3], r[8]), hn::Mul(r[5], r[6])))),
+      hn::Mul(r[2], hn::Sub(hn::Mul(r[3], r[7]), hn::Mul(r[4], r[6]))));
+  ok = hn::And(ok, hn::And(within(hn::Sub(det, one)), hn::Gt(det, hn::Zero(d))));
+  return hn::Not(ok);
+}
+
 /// Writes one 0/1 byte per lane of `m` to flags[0 .. Lanes(d)).
 template <class D, class M>
 HWY_INLINE void StoreFlags(D d, M m, std::uint8_t* flags) {

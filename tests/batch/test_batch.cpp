@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gimbal/batch/batch.hpp"
@@ -18,6 +19,7 @@
 #include "gimbal/convert/euler_quaternion.hpp"
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/convert/rotation_check.hpp"
 #include "gimbal_test/batch.hpp"
 #include "gimbal_test/support.hpp"
 
@@ -27,26 +29,17 @@ namespace {
 using batch::kBatchUlpBudget;
 using batch::QuatOrder;
 
+// The batch header's name and the core name are one type: code written against either compiles.
+static_assert(std::is_same_v<batch::QuatOrder, gimbal::QuatOrder>);
+
 constexpr QuatOrder kOrders[2] = {QuatOrder::wxyz, QuatOrder::xyzw};
 
 const char* order_name(QuatOrder o) { return o == QuatOrder::wxyz ? "wxyz" : "xyzw"; }
 
+/// Element i of an n x 9 array.
 template <class T>
 Mat3<T> matrix_at(const std::vector<T>& m, std::size_t i) {
-  Mat3<T> r;
-  for (int k = 0; k < 9; ++k) r.m[k] = m[9 * i + k];
-  return r;
-}
-
-template <class T>
-Quaternion<T> quat_at(const T* q, QuatOrder o) {
-  return o == QuatOrder::wxyz ? Quaternion<T>::from_wxyz(q[0], q[1], q[2], q[3])
-                              : Quaternion<T>::from_xyzw(q[0], q[1], q[2], q[3]);
-}
-
-template <class T>
-std::array<T, 4> quat_out(const Quaternion<T>& q, QuatOrder o) {
-  return o == QuatOrder::wxyz ? q.to_wxyz() : q.to_xyzw();
+  return Mat3<T>::from_row_major(m.data() + 9 * i);
 }
 
 /// Re-orders an n x 4 w x y z array into `o`.
@@ -63,7 +56,7 @@ template <class T>
 EulerOptions<T> scalar_options(const batch::EulerBatchOptions& o) {
   EulerOptions<T> s;
   s.split = o.split;
-  if (o.lock_tolerance >= 0) s.lock_tolerance = static_cast<T>(o.lock_tolerance);
+  if (o.lock_tolerance) s.lock_tolerance = static_cast<T>(*o.lock_tolerance);
   return s;
 }
 
@@ -123,7 +116,7 @@ void check_matrix_to_euler(const std::vector<T>& m, std::size_t n, const Convent
   std::vector<T> out(3 * n + 1, T(7));
   std::vector<std::uint8_t> flags(n + 1, 9);
   o.lock_flags = flags.data();
-  batch::matrix_to_euler(m.data(), n, conv, out.data(), o);
+  EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, out.data(), o), 0u) << what;
   expect_euler_matches<T>([&](std::size_t i) { return matrix_at(m, i); }, n, conv, o, out.data(),
                           flags.data(), what + " matrix_to_euler");
   EXPECT_EQ(out[3 * n], T(7)) << what << ": wrote past the end";
@@ -137,8 +130,8 @@ void check_quat_to_euler(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder 
   std::vector<T> out(3 * n + 1, T(7));
   std::vector<std::uint8_t> flags(n + 1, 9);
   o.lock_flags = flags.data();
-  batch::quat_to_euler(q.data(), n, order, conv, out.data(), o);
-  expect_euler_matches<T>([&](std::size_t i) { return to_matrix(quat_at(q.data() + 4 * i, order)); },
+  EXPECT_EQ(batch::quat_to_euler(q.data(), n, order, conv, out.data(), o), 0u) << what;
+  expect_euler_matches<T>([&](std::size_t i) { return to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)); },
                           n, conv, o, out.data(), flags.data(),
                           what + " quat_to_euler " + order_name(order));
   EXPECT_EQ(out[3 * n], T(7)) << what;
@@ -148,11 +141,9 @@ template <class T>
 void check_euler_to_matrix(const std::vector<T>& a, std::size_t n, const Convention& conv,
                            const std::string& what) {
   std::vector<T> out(9 * n + 1, T(7)), ref(9 * n);
-  batch::euler_to_matrix(a.data(), n, conv, out.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Mat3<T> r = to_matrix(EulerAngles<T>{conv, a[3 * i], a[3 * i + 1], a[3 * i + 2]});
-    for (int k = 0; k < 9; ++k) ref[9 * i + k] = r.m[k];
-  }
+  EXPECT_EQ(batch::euler_to_matrix(a.data(), n, conv, out.data()), 0u) << what;
+  for (std::size_t i = 0; i < n; ++i)
+    to_matrix(EulerAngles<T>::from(conv, a.data() + 3 * i)).to_row_major(ref.data() + 9 * i);
   expect_entries_match(out.data(), ref.data(), 9 * n, what + " euler_to_matrix " + conv.name());
   EXPECT_EQ(out[9 * n], T(7)) << what;
 }
@@ -161,11 +152,9 @@ template <class T>
 void check_euler_to_quat(const std::vector<T>& a, std::size_t n, const Convention& conv,
                          QuatOrder order, const std::string& what) {
   std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
-  batch::euler_to_quat(a.data(), n, conv, order, out.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto q = quat_out(to_quaternion(EulerAngles<T>{conv, a[3 * i], a[3 * i + 1], a[3 * i + 2]}), order);
-    for (int k = 0; k < 4; ++k) ref[4 * i + k] = q[k];
-  }
+  EXPECT_EQ(batch::euler_to_quat(a.data(), n, conv, order, out.data()), 0u) << what;
+  for (std::size_t i = 0; i < n; ++i)
+    to_quaternion(EulerAngles<T>::from(conv, a.data() + 3 * i)).store(order, ref.data() + 4 * i);
   expect_entries_match(out.data(), ref.data(), 4 * n,
                        what + " euler_to_quat " + conv.name() + " " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
@@ -178,11 +167,8 @@ template <class T>
 void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder order,
                           const std::string& what) {
   std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
-  batch::matrix_to_quat(m.data(), n, order, out.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto q = quat_out(to_quaternion(matrix_at(m, i)), order);
-    for (int k = 0; k < 4; ++k) ref[4 * i + k] = q[k];
-  }
+  EXPECT_EQ(batch::matrix_to_quat(m.data(), n, order, out.data()), 0u) << what;
+  for (std::size_t i = 0; i < n; ++i) to_quaternion(matrix_at(m, i)).store(order, ref.data() + 4 * i);
   expect_entries_match(out.data(), ref.data(), 4 * n, what + " matrix_to_quat " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
@@ -192,11 +178,9 @@ void check_quat_to_matrix(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder
                           const std::string& what) {
   const std::vector<T> q = in_order(q_wxyz, order);
   std::vector<T> out(9 * n + 1, T(7)), ref(9 * n);
-  batch::quat_to_matrix(q.data(), n, order, out.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Mat3<T> r = to_matrix(quat_at(q.data() + 4 * i, order));
-    for (int k = 0; k < 9; ++k) ref[9 * i + k] = r.m[k];
-  }
+  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, order, out.data()), 0u) << what;
+  for (std::size_t i = 0; i < n; ++i)
+    to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)).to_row_major(ref.data() + 9 * i);
   expect_bits_equal(out.data(), ref.data(), 9 * n, what + " quat_to_matrix " + order_name(order));
   EXPECT_EQ(out[9 * n], T(7)) << what;
 }
@@ -302,35 +286,33 @@ void check_unaligned(std::mt19937_64& rng, const std::string& what) {
   const std::vector<T> m1(m.begin() + 1, m.begin() + 1 + 9 * n);
   std::vector<T> buf(9 * n + 16);
   T* out = buf.data() + 1;
-  batch::matrix_to_euler(m.data() + 1, n, conv, out);
+  EXPECT_EQ(batch::matrix_to_euler(m.data() + 1, n, conv, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
     const auto e = to_euler(matrix_at(m1, i), conv).angles;
     EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
     EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
     EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
   }
-  batch::quat_to_matrix(q.data() + 1, n, QuatOrder::wxyz, out);
+  EXPECT_EQ(batch::quat_to_matrix(q.data() + 1, n, QuatOrder::wxyz, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat3<T> r = to_matrix(quat_at(q.data() + 1 + 4 * i, QuatOrder::wxyz));
+    const Mat3<T> r = to_matrix(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 1 + 4 * i));
     for (int k = 0; k < 9; ++k) EXPECT_EQ(out[9 * i + k], r.m[k]) << what << " " << i;
   }
-  batch::matrix_to_quat(m.data() + 1, n, QuatOrder::xyzw, out);
+  EXPECT_EQ(batch::matrix_to_quat(m.data() + 1, n, QuatOrder::xyzw, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = to_quaternion(matrix_at(m1, i)).to_xyzw();
     for (int k = 0; k < 4; ++k)
       EXPECT_LE(unit_ulp_distance(out[4 * i + k], r[k]), kBatchUlpBudget) << what << " " << i;
   }
-  batch::euler_to_matrix(a.data() + 1, n, conv, out);
+  EXPECT_EQ(batch::euler_to_matrix(a.data() + 1, n, conv, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
-    const T* t = a.data() + 1 + 3 * i;
-    const Mat3<T> r = to_matrix(EulerAngles<T>{conv, t[0], t[1], t[2]});
+    const Mat3<T> r = to_matrix(EulerAngles<T>::from(conv, a.data() + 1 + 3 * i));
     for (int k = 0; k < 9; ++k)
       EXPECT_LE(unit_ulp_distance(out[9 * i + k], r.m[k]), kBatchUlpBudget) << what << " " << i;
   }
-  batch::euler_to_quat(a.data() + 1, n, conv, QuatOrder::wxyz, out);
+  EXPECT_EQ(batch::euler_to_quat(a.data() + 1, n, conv, QuatOrder::wxyz, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
-    const T* t = a.data() + 1 + 3 * i;
-    const auto r = to_quaternion(EulerAngles<T>{conv, t[0], t[1], t[2]}).to_wxyz();
+    const auto r = to_quaternion(EulerAngles<T>::from(conv, a.data() + 1 + 3 * i)).to_wxyz();
     for (int k = 0; k < 4; ++k)
       EXPECT_LE(unit_ulp_distance(out[4 * i + k], r[k]), kBatchUlpBudget) << what << " " << i;
   }
@@ -511,11 +493,10 @@ void check_nonfinite_count(std::mt19937_64& rng, const std::string& what) {
     // Each call first, then the scan (inside one EXPECT_EQ the order would be unspecified).
     const std::size_t ce = batch::matrix_to_euler(m.data(), n, conv, e.data(), o);
     const std::size_t cqe = batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, qe.data(), o);
-    const std::size_t cmm = batch::euler_to_matrix(a.data(), n, conv, mm.data(), threads);
-    const std::size_t cqq = batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, qq.data(), threads);
-    const std::size_t cqm = batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), threads);
-    const std::size_t ceq =
-        batch::euler_to_quat(a.data(), n, conv, QuatOrder::xyzw, eq.data(), threads);
+    const std::size_t cmm = batch::euler_to_matrix(a.data(), n, conv, mm.data(), o);
+    const std::size_t cqq = batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, qq.data(), o);
+    const std::size_t cqm = batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), o);
+    const std::size_t ceq = batch::euler_to_quat(a.data(), n, conv, QuatOrder::xyzw, eq.data(), o);
     EXPECT_EQ(ce, scan_nonfinite(e, 3)) << w << " matrix_to_euler";
     EXPECT_EQ(cqe, scan_nonfinite(qe, 3)) << w << " quat_to_euler";
     EXPECT_EQ(cmm, scan_nonfinite(mm, 9)) << w << " euler_to_matrix";
@@ -559,17 +540,17 @@ void check_thread_counts(std::mt19937_64& rng, const std::string& what) {
     batch::EulerBatchOptions o;
     o.threads = threads;
     o.lock_flags = flags.data();
-    batch::matrix_to_euler(m.data(), n, conv, e.data(), o);
-    batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, qe.data(), o);
-    batch::euler_to_matrix(a.data(), n, conv, mm.data(), threads);
-    batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, qq.data(), threads);
-    batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), threads);
-    batch::euler_to_quat(a.data(), n, conv, QuatOrder::wxyz, eq.data(), threads);
+    const std::string w = what + " threads=" + std::to_string(threads);
+    EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e.data(), o), 0u) << w;
+    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, qe.data(), o), 0u) << w;
+    EXPECT_EQ(batch::euler_to_matrix(a.data(), n, conv, mm.data(), o), 0u) << w;
+    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, qq.data(), o), 0u) << w;
+    EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), o), 0u) << w;
+    EXPECT_EQ(batch::euler_to_quat(a.data(), n, conv, QuatOrder::wxyz, eq.data(), o), 0u) << w;
     if (threads == 1) {
       ref_e = e; ref_m = mm; ref_q = qq; ref_qm = qm; ref_eq = eq; ref_qe = qe; ref_flags = flags;
       continue;
     }
-    const std::string w = what + " threads=" + std::to_string(threads);
     expect_bits_equal(e.data(), ref_e.data(), e.size(), w + " matrix_to_euler");
     expect_bits_equal(qe.data(), ref_qe.data(), qe.size(), w + " quat_to_euler");
     expect_bits_equal(mm.data(), ref_m.data(), mm.size(), w + " euler_to_matrix");
@@ -597,16 +578,17 @@ void check_in_place(std::mt19937_64& rng, const std::string& what) {
     batch::EulerBatchOptions o;
     o.threads = threads;
     std::vector<T> ref(3 * n), buf = m;
-    batch::matrix_to_euler(m.data(), n, conv, ref.data(), o);
-    batch::matrix_to_euler(buf.data(), n, conv, buf.data(), o);
+    EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, ref.data(), o), 0u) << what;
+    EXPECT_EQ(batch::matrix_to_euler(buf.data(), n, conv, buf.data(), o), 0u) << what;
     expect_bits_equal(buf.data(), ref.data(), ref.size(), what + " matrix_to_euler in place");
     std::vector<T> refq(4 * n), bufq = m;
-    batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, refq.data(), threads);
-    batch::matrix_to_quat(bufq.data(), n, QuatOrder::wxyz, bufq.data(), threads);
+    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, refq.data(), o), 0u) << what;
+    EXPECT_EQ(batch::matrix_to_quat(bufq.data(), n, QuatOrder::wxyz, bufq.data(), o), 0u) << what;
     expect_bits_equal(bufq.data(), refq.data(), refq.size(), what + " matrix_to_quat in place");
     std::vector<T> refe(3 * n), bufe = q;
-    batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, refe.data(), o);
-    batch::quat_to_euler(bufe.data(), n, QuatOrder::xyzw, conv, bufe.data(), o);
+    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, refe.data(), o), 0u) << what;
+    EXPECT_EQ(batch::quat_to_euler(bufe.data(), n, QuatOrder::xyzw, conv, bufe.data(), o), 0u)
+        << what;
     expect_bits_equal(bufe.data(), refe.data(), refe.size(), what + " quat_to_euler in place");
   }
 }
@@ -633,7 +615,7 @@ TEST_P(BatchOnTarget, ContinuityFollowsNearestChain) {
   o.continuous = true;
   o.previous = previous;
   std::vector<double> out(3 * n);
-  batch::matrix_to_euler(m.data(), n, conv, out.data(), o);
+  ASSERT_EQ(batch::matrix_to_euler(m.data(), n, conv, out.data(), o), 0u);
   EulerAnglesd prev{conv, previous[0], previous[1], previous[2]};
   for (std::size_t i = 0; i < n; ++i) {
     const EulerAnglesd e = to_euler_nearest(matrix_at(m, i), prev);
@@ -654,8 +636,8 @@ TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
   const auto m = random_matrices<double>(rng, n);
   for (const Convention& conv : all_conventions()) {
     std::vector<double> e(3 * n), back(9 * n);
-    batch::matrix_to_euler(m.data(), n, conv, e.data());
-    batch::euler_to_matrix(e.data(), n, conv, back.data());
+    EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e.data()), 0u) << conv.name();
+    EXPECT_EQ(batch::euler_to_matrix(e.data(), n, conv, back.data()), 0u) << conv.name();
     for (std::size_t i = 0; i < n; ++i)
       EXPECT_SAME_MATRIX(matrix_at(back, i), matrix_at(m, i), tol<double>::roundtrip)
           << conv.name() << " " << i;
@@ -691,7 +673,7 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(out[3 * i + k])) << what << " element " << i;
         continue;
       }
-      const EulerAngles<T> e = to_euler(quat_at(q.data() + 4 * i, QuatOrder::wxyz), conv).angles;
+      const EulerAngles<T> e = to_euler(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i), conv).angles;
       EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
@@ -700,13 +682,15 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
   // quat_to_matrix takes the same tolerance: the same elements NaN and counted, the others
   // bit for bit the scalar to_matrix(q) (the kernel repeats its operations exactly).
   std::vector<T> m(9 * n);
+  batch::BatchOptions o_unit;
+  o_unit.unit_tolerance = static_cast<double>(tol);
   EXPECT_EQ(
-      batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), 1, static_cast<double>(tol)),
+      batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), o_unit),
       std::size(bad))
       << what << " quat_to_matrix";
   for (std::size_t i = 0; i < n; ++i) {
     const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
-    const Mat3<T> ref = to_matrix(quat_at(q.data() + 4 * i, QuatOrder::wxyz));
+    const Mat3<T> ref = to_matrix(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i));
     for (int k = 0; k < 9; ++k) {
       if (is_bad)
         EXPECT_TRUE(std::isnan(m[9 * i + k])) << what << " quat_to_matrix element " << i;
@@ -717,6 +701,82 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
   // Off (the default): every finite quaternion is converted by the formula as it is (the zero
   // one included, to the identity): only the NaN element is non-finite.
   EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data()), 1u) << what;
+}
+
+/// rotation_tolerance: an element is refused (all NaN, counted) exactly when
+/// is_rotation(M, tol) fails or det M <= 0, on the SIMD lanes and the scalar tail alike; the
+/// others are bit for bit the output without the check. The set holds random rotations,
+/// perturbations whose orthogonality error sits just below and just above the tolerance (the
+/// kernels repeat is_rotation's operations, so even those must agree), reflections, a singular
+/// and a zero matrix, a NaN; with a tolerance >= 1 a reflection passes is_rotation but is
+/// still refused by det <= 0. In matrix_to_euler (also in continuity mode) and matrix_to_quat.
+template <class T>
+void check_rotation_tolerance(std::mt19937_64& rng, const std::string& what) {
+  const std::size_t n = 3 * 16 + 11;  // a tail on every target
+  std::vector<T> m = random_matrices<T>(rng, n);
+  const T tol = kInputTolerance<T>;
+  std::normal_distribution<double> g;
+  // Element i = 1 + 2k: perturbed so that its error is tol * factor[k], scaled from a first
+  // measurement (the error is close to linear in the perturbation's size).
+  const double factors[] = {0.5, 0.999, 0.99999, 1.00001, 1.001, 2.0, 1e3};
+  for (std::size_t k = 0; k < std::size(factors); ++k) {
+    const std::size_t i = 1 + 2 * k;
+    Mat3<T> e;
+    for (T& v : e.m) v = static_cast<T>(g(rng));
+    const Mat3<T> r = matrix_at(m, i);
+    const T err = is_rotation(r + tol * e, tol).orthogonality_error;
+    const T s = static_cast<T>(tol * factors[k] / static_cast<double>(err)) * tol;
+    (r + s * e).to_row_major(m.data() + 9 * i);
+  }
+  (T(-1) * matrix_at(m, 20)).to_row_major(m.data() + 9 * 20);  // reflection, det -1
+  Mat3<T> singular = matrix_at(m, 21);
+  for (int c = 0; c < 3; ++c) singular(c, 2) = singular(c, 1);
+  singular.to_row_major(m.data() + 9 * 21);
+  Mat3<T>{}.to_row_major(m.data() + 9 * 22);                       // zero
+  (T(-1) * matrix_at(m, n - 1)).to_row_major(m.data() + 9 * (n - 1));  // reflection in the tail
+  m[9 * (n - 3) + 4] = std::numeric_limits<T>::quiet_NaN();
+  const Convention conv = *Convention::parse("XYX");
+  for (const T t : {tol, T(2.5)}) {
+    const std::string w = what + " tol " + std::to_string(t);
+    std::vector<bool> refused(n);
+    std::size_t expected = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const RotationCheck<T> c = is_rotation(matrix_at(m, i), t);
+      refused[i] = !c || !(c.determinant > 0);
+      expected += refused[i] ? 1 : 0;
+    }
+    EXPECT_GE(expected, t == tol ? 8u : 3u) << w << ": the set lost its bad elements";
+    EXPECT_LE(expected, n - 40) << w;
+    batch::EulerBatchOptions checked;
+    checked.rotation_tolerance = static_cast<double>(t);
+    batch::EulerBatchOptions continuous = checked;
+    continuous.continuous = true;
+    std::vector<T> e_ref(3 * n), e(3 * n), e_cont(3 * n), q_ref(4 * n), q(4 * n);
+    static_cast<void>(batch::matrix_to_euler(m.data(), n, conv, e_ref.data()));
+    static_cast<void>(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, q_ref.data()));
+    EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e.data(), checked), expected) << w;
+    EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e_cont.data(), continuous), expected) << w;
+    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, q.data(), checked), expected)
+        << w;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string wi = w + " element " + std::to_string(i);
+      if (refused[i]) {
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(e[3 * i + k])) << wi;
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(e_cont[3 * i + k])) << wi;
+        for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isnan(q[4 * i + k])) << wi;
+      } else {
+        expect_bits_equal(e.data() + 3 * i, e_ref.data() + 3 * i, 3, wi + " matrix_to_euler");
+        expect_bits_equal(q.data() + 4 * i, q_ref.data() + 4 * i, 4, wi + " matrix_to_quat");
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(e_cont[3 * i + k])) << wi;
+      }
+    }
+  }
+}
+
+TEST_P(BatchOnTarget, RotationToleranceRefusesWhatIsRotationRefuses) {
+  std::mt19937_64 rng(test_seed() + 13);
+  check_rotation_tolerance<double>(rng, GetParam() + " double");
+  check_rotation_tolerance<float>(rng, GetParam() + " float");
 }
 
 TEST_P(BatchOnTarget, UnitToleranceMarksNonUnitQuaternionsNaN) {

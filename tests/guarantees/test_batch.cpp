@@ -75,22 +75,24 @@ void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, std:
   }
 }
 
+// The returned non-finite counts are ignored here: the values are the subject, and
+// tests/batch checks every count against a scan of the output.
 template <class T>
 void run_all(const std::string& target) {
   const auto mats = special_matrices<T>();
   const std::size_t n = mats.size();
   std::vector<T> flat(9 * n);
-  for (std::size_t i = 0; i < n; ++i) std::copy(mats[i].m.begin(), mats[i].m.end(), flat.begin() + 9 * i);
+  for (std::size_t i = 0; i < n; ++i) mats[i].to_row_major(flat.data() + 9 * i);
 
   for (const Convention& c : all_conventions()) {
     std::vector<T> got(3 * n), ref(3 * n);
     std::vector<std::uint8_t> flags(n);
     batch::EulerBatchOptions opt;
     opt.lock_flags = flags.data();
-    batch::matrix_to_euler(flat.data(), n, c, got.data(), opt);
+    static_cast<void>(batch::matrix_to_euler(flat.data(), n, c, got.data(), opt));
     for (std::size_t i = 0; i < n; ++i) {
       const EulerSolution<T> s = to_euler(mats[i], c);
-      ref[3 * i] = s.angles.first, ref[3 * i + 1] = s.angles.second, ref[3 * i + 2] = s.angles.third;
+      s.angles.store(ref.data() + 3 * i);
       EXPECT_EQ(flags[i], s.gimbal_lock ? 1 : 0) << target << " " << c.name() << " element " << i;
     }
     expect_same(got, ref, 3, target + " matrix_to_euler " + c.name());
@@ -101,22 +103,19 @@ void run_all(const std::string& target) {
     for (std::size_t i = 0; i < ang.size(); ++i) {
       std::copy(ang[i].begin(), ang[i].end(), a.begin() + 3 * i);
       const EulerAngles<T> e{c, ang[i][0], ang[i][1], ang[i][2]};
-      const Mat3<T> M = to_matrix(e);
-      std::copy(M.m.begin(), M.m.end(), mref.begin() + 9 * i);
-      const auto w = to_quaternion(e).to_wxyz();
-      std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
+      to_matrix(e).to_row_major(mref.data() + 9 * i);
+      to_quaternion(e).store(QuatOrder::wxyz, qref.data() + 4 * i);
     }
-    batch::euler_to_matrix(a.data(), ang.size(), c, m.data());
+    static_cast<void>(batch::euler_to_matrix(a.data(), ang.size(), c, m.data()));
     expect_same(m, mref, 9, target + " euler_to_matrix " + c.name());
-    batch::euler_to_quat(a.data(), ang.size(), c, batch::QuatOrder::wxyz, q.data());
+    static_cast<void>(batch::euler_to_quat(a.data(), ang.size(), c, QuatOrder::wxyz, q.data()));
     expect_same(q, qref, 4, target + " euler_to_quat " + c.name());
   }
 
   std::vector<T> q(4 * n), qref(4 * n);
-  batch::matrix_to_quat(flat.data(), n, batch::QuatOrder::wxyz, q.data());
+  static_cast<void>(batch::matrix_to_quat(flat.data(), n, QuatOrder::wxyz, q.data()));
   for (std::size_t i = 0; i < n; ++i) {
-    const auto w = to_quaternion(mats[i]).to_wxyz();
-    std::copy(w.begin(), w.end(), qref.begin() + 4 * i);
+    to_quaternion(mats[i]).store(QuatOrder::wxyz, qref.data() + 4 * i);
   }
   expect_same(q, qref, 4, target + " matrix_to_quat");
 
@@ -124,16 +123,14 @@ void run_all(const std::string& target) {
   std::vector<T> qin(4 * qs.size()), m(9 * qs.size()), mref(9 * qs.size());
   std::vector<T> e(3 * qs.size()), eref(3 * qs.size());
   for (std::size_t i = 0; i < qs.size(); ++i) {
-    const auto w = qs[i].to_wxyz();
-    std::copy(w.begin(), w.end(), qin.begin() + 4 * i);
-    const Mat3<T> M = to_matrix(qs[i]);
-    std::copy(M.m.begin(), M.m.end(), mref.begin() + 9 * i);
-    const EulerSolution<T> s = to_euler(qs[i], Convention::zyx_intrinsic());
-    eref[3 * i] = s.angles.first, eref[3 * i + 1] = s.angles.second, eref[3 * i + 2] = s.angles.third;
+    qs[i].store(QuatOrder::wxyz, qin.data() + 4 * i);
+    to_matrix(qs[i]).to_row_major(mref.data() + 9 * i);
+    to_euler(qs[i], Convention::zyx_intrinsic()).angles.store(eref.data() + 3 * i);
   }
-  batch::quat_to_matrix(qin.data(), qs.size(), batch::QuatOrder::wxyz, m.data());
+  static_cast<void>(batch::quat_to_matrix(qin.data(), qs.size(), QuatOrder::wxyz, m.data()));
   expect_same(m, mref, 9, target + " quat_to_matrix");
-  batch::quat_to_euler(qin.data(), qs.size(), batch::QuatOrder::wxyz, Convention::zyx_intrinsic(), e.data());
+  static_cast<void>(batch::quat_to_euler(qin.data(), qs.size(), QuatOrder::wxyz,
+                                         Convention::zyx_intrinsic(), e.data()));
   expect_same(e, eref, 3, target + " quat_to_euler");
 }
 

@@ -15,17 +15,19 @@
 // among their outputs: 0 means the whole output is finite, so a caller that must reject bad
 // input can test that instead of scanning either array. Non-finite input always counts; finite
 // input only when its entries are so large that the arithmetic overflows (no rotation's are),
-// or, with unit_tolerance, a quaternion that is not unit. Threads split the array on 64-element
-// boundaries, so results are bit-identical for every thread count. Continuity mode runs the scalar
-// chain on one thread.
+// or when it fails an input check of the options (unit_tolerance, rotation_tolerance).
+// Threads split the array on 64-element boundaries, so results are bit-identical for every
+// thread count. Continuity mode runs the scalar chain on one thread.
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/core/convention.hpp"
+#include "gimbal/core/quaternion.hpp"
 
 namespace gimbal::batch {
 
@@ -33,62 +35,84 @@ namespace gimbal::batch {
 /// angles compared with wrap-around at +-pi).
 inline constexpr int kBatchUlpBudget = 4;
 
-enum class QuatOrder : std::uint8_t { wxyz, xyzw };
+/// gimbal::QuatOrder (core/quaternion.hpp), under its old name here.
+using QuatOrder = gimbal::QuatOrder;
 
-struct EulerBatchOptions {
+/// Options of every batch function. An unset optional means the default it names. The input
+/// checks apply where the input has their kind and are ignored elsewhere: `unit_tolerance` for
+/// quaternion input, `rotation_tolerance` for matrix input.
+struct BatchOptions {
+  /// Worker threads over contiguous chunks (unset: 1); results do not depend on the count.
+  std::optional<unsigned> threads;
+  /// Quaternion input: an element with | |q|^2 - 1 | above this gives NaN and is counted
+  /// (unset: no check).
+  std::optional<double> unit_tolerance;
+  /// Matrix input: an element with max |M^T M - I| or |det M - 1| above this, or det M <= 0,
+  /// gives NaN and is counted, as is_rotation decides it (unset: no check).
+  std::optional<double> rotation_tolerance;
+};
+
+/// Options of the conversions to Euler angles: BatchOptions and the fields of to_euler.
+struct EulerBatchOptions : BatchOptions {
+  /// Which outer angle is 0 at gimbal lock (to_euler's EulerOptions::split).
   LockSplit split = LockSplit::third_zero;
-  /// Negative means the scalar default, kLockTolerance<T>.
-  double lock_tolerance = -1;
+  /// Gimbal lock when h <= this (unset: the scalar default, kLockTolerance<T>).
+  std::optional<double> lock_tolerance;
   /// Write the alternate solution instead of the primary one.
   bool alternate = false;
   /// Element i is the solution nearest to element i-1's output (to_euler_nearest); element 0
   /// is the primary solution, or nearest to `*previous` when given. Runs on one thread.
   bool continuous = false;
-  const double* previous = nullptr;  ///< 3 angles, optional seed for the continuity mode
+  /// 3 angles, optional seed of the continuity mode.
+  const double* previous = nullptr;
   /// Optional n flags: 1 where the element is at gimbal lock, else 0.
   std::uint8_t* lock_flags = nullptr;
-  /// Worker threads over contiguous chunks; results do not depend on the count.
-  unsigned threads = 1;
-  /// quat_to_euler only, when >= 0: an element whose | |q|^2 - 1 | exceeds this gives NaN,
-  /// like one with a non-finite component, and is counted in the returned number, so a caller
-  /// that must reject or normalise non-unit quaternions can validate a batch by that count
-  /// instead of a pass over the input. (quat_to_matrix takes the same as a parameter.)
-  double unit_tolerance = -1;
 };
 
-std::size_t matrix_to_euler(const double* matrices, std::size_t n, const Convention& conv,
-                            double* angles, const EulerBatchOptions& options = {});
-std::size_t matrix_to_euler(const float* matrices, std::size_t n, const Convention& conv,
-                            float* angles, const EulerBatchOptions& options = {});
+/// matrices (n x 9) -> angles (n x 3) in `conv`, as to_euler; returns the non-finite count.
+[[nodiscard]] std::size_t matrix_to_euler(const double* matrices, std::size_t n,
+                                          const Convention& conv, double* angles,
+                                          const EulerBatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_euler(const float* matrices, std::size_t n,
+                                          const Convention& conv, float* angles,
+                                          const EulerBatchOptions& options = {});
 
-std::size_t euler_to_matrix(const double* angles, std::size_t n, const Convention& conv,
-                            double* matrices, unsigned threads = 1);
-std::size_t euler_to_matrix(const float* angles, std::size_t n, const Convention& conv,
-                            float* matrices, unsigned threads = 1);
+/// quats (n x 4, `order`) -> angles (n x 3) in `conv`, as to_euler; returns the non-finite count.
+[[nodiscard]] std::size_t quat_to_euler(const double* quats, std::size_t n, QuatOrder order,
+                                        const Convention& conv, double* angles,
+                                        const EulerBatchOptions& options = {});
+[[nodiscard]] std::size_t quat_to_euler(const float* quats, std::size_t n, QuatOrder order,
+                                        const Convention& conv, float* angles,
+                                        const EulerBatchOptions& options = {});
 
-std::size_t matrix_to_quat(const double* matrices, std::size_t n, QuatOrder order, double* quats,
-                           unsigned threads = 1);
-std::size_t matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order, float* quats,
-                           unsigned threads = 1);
+/// angles (n x 3) in `conv` -> matrices (n x 9), as to_matrix; returns the non-finite count.
+[[nodiscard]] std::size_t euler_to_matrix(const double* angles, std::size_t n,
+                                          const Convention& conv, double* matrices,
+                                          const BatchOptions& options = {});
+[[nodiscard]] std::size_t euler_to_matrix(const float* angles, std::size_t n,
+                                          const Convention& conv, float* matrices,
+                                          const BatchOptions& options = {});
 
-/// `unit_tolerance`, when >= 0: as EulerBatchOptions::unit_tolerance, an element whose
-/// | |q|^2 - 1 | exceeds it gives NaN and is counted.
-std::size_t quat_to_matrix(const double* quats, std::size_t n, QuatOrder order, double* matrices,
-                           unsigned threads = 1, double unit_tolerance = -1);
-std::size_t quat_to_matrix(const float* quats, std::size_t n, QuatOrder order, float* matrices,
-                           unsigned threads = 1, double unit_tolerance = -1);
+/// angles (n x 3) in `conv` -> quats (n x 4, `order`), as to_quaternion; returns the
+/// non-finite count.
+[[nodiscard]] std::size_t euler_to_quat(const double* angles, std::size_t n,
+                                        const Convention& conv, QuatOrder order, double* quats,
+                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t euler_to_quat(const float* angles, std::size_t n,
+                                        const Convention& conv, QuatOrder order, float* quats,
+                                        const BatchOptions& options = {});
 
-std::size_t quat_to_euler(const double* quats, std::size_t n, QuatOrder order,
-                          const Convention& conv, double* angles,
-                          const EulerBatchOptions& options = {});
-std::size_t quat_to_euler(const float* quats, std::size_t n, QuatOrder order,
-                          const Convention& conv, float* angles,
-                          const EulerBatchOptions& options = {});
+/// matrices (n x 9) -> quats (n x 4, `order`), as to_quaternion; returns the non-finite count.
+[[nodiscard]] std::size_t matrix_to_quat(const double* matrices, std::size_t n, QuatOrder order,
+                                         double* quats, const BatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order,
+                                         float* quats, const BatchOptions& options = {});
 
-std::size_t euler_to_quat(const double* angles, std::size_t n, const Convention& conv,
-                          QuatOrder order, double* quats, unsigned threads = 1);
-std::size_t euler_to_quat(const float* angles, std::size_t n, const Convention& conv,
-                          QuatOrder order, float* quats, unsigned threads = 1);
+/// quats (n x 4, `order`) -> matrices (n x 9), as to_matrix; returns the non-finite count.
+[[nodiscard]] std::size_t quat_to_matrix(const double* quats, std::size_t n, QuatOrder order,
+                                         double* matrices, const BatchOptions& options = {});
+[[nodiscard]] std::size_t quat_to_matrix(const float* quats, std::size_t n, QuatOrder order,
+                                         float* matrices, const BatchOptions& options = {});
 
 /// The SIMD target the batch functions use now ("scalar", "SSE4", "AVX2", "AVX3", ...).
 [[nodiscard]] std::string active_target();

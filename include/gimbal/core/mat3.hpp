@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "gimbal/core/vec3.hpp"
 
@@ -22,6 +23,16 @@ struct Mat3 {
   [[nodiscard]] static constexpr Mat3 from_rows(T r11, T r12, T r13, T r21, T r22, T r23, T r31,
                                                 T r32, T r33) noexcept {
     return {{r11, r12, r13, r21, r22, r23, r31, r32, r33}};
+  }
+  /// Reads nine numbers in row-major order from p[0..9) (any alignment).
+  [[nodiscard]] static constexpr Mat3 from_row_major(const T* p) noexcept {
+    Mat3 r;
+    for (std::size_t k = 0; k < 9; ++k) r.m[k] = p[k];
+    return r;
+  }
+  /// Writes the nine entries in row-major order to p[0..9) (any alignment).
+  constexpr void to_row_major(T* p) const noexcept {
+    for (std::size_t k = 0; k < 9; ++k) p[k] = m[k];
   }
 
   [[nodiscard]] constexpr T& operator()(int i, int j) noexcept {

@@ -19,7 +19,8 @@ int main() {
     return 2;
 #ifdef GIMBAL_CONSUMER_BATCH
   double batch_angles[3];
-  gimbal::batch::matrix_to_euler(R.m.data(), 1, Convention::zyx_intrinsic(), batch_angles);
+  if (gimbal::batch::matrix_to_euler(R.m.data(), 1, Convention::zyx_intrinsic(), batch_angles) != 0)
+    return 4;
   if (std::abs(batch_angles[0] - 0.3) > 1e-15 || std::abs(batch_angles[1] + 0.2) > 1e-15 ||
       std::abs(batch_angles[2] - 0.1) > 1e-15)
     return 3;

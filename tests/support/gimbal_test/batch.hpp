@@ -44,8 +44,7 @@ template <class T>
 std::vector<T> random_matrices(std::mt19937_64& rng, std::size_t n) {
   std::vector<T> out(9 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat3<T> m = random_rotation<T>(rng);
-    for (int k = 0; k < 9; ++k) out[9 * i + k] = m.m[k];
+    random_rotation<T>(rng).to_row_major(out.data() + 9 * i);
   }
   return out;
 }
