@@ -178,12 +178,11 @@ struct RotationReader {
 
 template <class T>
 void store(const Quaternion<T>& q, batch::QuatOrder qo, T* out) {
-  const auto c = qo == batch::QuatOrder::wxyz ? q.to_wxyz() : q.to_xyzw();
-  std::copy(c.begin(), c.end(), out);
+  q.store(qo, out);
 }
 template <class T>
 void store(const Mat3<T>& m, T* out) {
-  std::memcpy(out, m.m.data(), sizeof(T) * 9);
+  m.to_row_major(out);
 }
 template <class T>
 void store(const Vec3<T>& v, T* out) {

@@ -112,7 +112,7 @@ struct EulerKeywords {
   bool continuous = false;
   std::optional<std::array<double, 3>> previous;  ///< radians
   LockSplit split = LockSplit::third_zero;
-  double lock_tolerance = -1;
+  std::optional<double> lock_tolerance;  ///< unset: the library default
   bool return_lock = false;
 };
 
@@ -169,16 +169,15 @@ void lock_details(const T* rotations, std::size_t width, batch::QuatOrder qo, st
                   const Convention& conv, const EulerKeywords& k, std::int8_t* combination,
                   T* value, T* distance) {
   EulerOptions<T> o;
-  if (k.lock_tolerance >= 0) o.lock_tolerance = static_cast<T>(k.lock_tolerance);
+  if (k.lock_tolerance) o.lock_tolerance = static_cast<T>(*k.lock_tolerance);
   o.split = k.split;
   for (std::size_t i = 0; i < n; ++i) {
     Mat3<T> R;
     if (width == 9) {
-      std::memcpy(R.m.data(), rotations + 9 * i, sizeof(T) * 9);
+      R = Mat3<T>::from_row_major(rotations + 9 * i);
     } else {
       const T* q = rotations + 4 * i;
-      R = to_matrix(qo == batch::QuatOrder::wxyz ? Quaternion<T>::from_wxyz(q[0], q[1], q[2], q[3])
-                                                 : Quaternion<T>::from_xyzw(q[0], q[1], q[2], q[3]));
+      R = to_matrix(Quaternion<T>::from(qo, q));
     }
     const auto s = to_euler(R, conv, o);
     combination[i] = s.determined == LockCombination::sum          ? 1
@@ -231,9 +230,19 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
       o.lock_flags = flags ? flags + s : nullptr;
       const T* used = nullptr;  // the rotations the angles were computed from
       if (source == EulerSource::matrix) {
-        used = prepare_matrices(src, s, m, pol, scratch, f);
-        if (!used) break;
-        const std::size_t bad = batch::matrix_to_euler(used, m, conv, a, o);
+        // The engine applies the policy's test itself (rotation_tolerance: a refused element
+        // gives NaN and is counted), so a count of 0 validates the chunk. Otherwise the checked
+        // path names the first refused element or orthonormalises into `scratch`, and the
+        // chunk is converted again.
+        used = src + 9 * s;
+        if (pol.check) o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
+        std::size_t bad = batch::matrix_to_euler(used, m, conv, a, o);
+        o.rotation_tolerance.reset();
+        if (bad != 0 && pol.check) {
+          used = prepare_matrices(src, s, m, pol, scratch, f);
+          if (!used) break;
+          bad = batch::matrix_to_euler(used, m, conv, a, o);
+        }
         if (!check_batch_result(bad, src, 9, dst, 3, s, m, f)) break;
       } else {
         // Fast path: the batch engine marks non-finite and non-unit elements NaN
@@ -244,11 +253,12 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
         used = src + 4 * s;
         o.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
         const std::size_t bad = batch::quat_to_euler(used, m, qo, conv, a, o);
-        o.unit_tolerance = -1;
+        o.unit_tolerance.reset();
         if (bad != 0) {
           used = prepare_quats(src, s, m, qo, pol, scratch, f);
           if (!used) break;
-          batch::quat_to_euler(used, m, qo, conv, a, o);
+          // Finite unit quaternions now: every element converts, the count is 0.
+          static_cast<void>(batch::quat_to_euler(used, m, qo, conv, a, o));
         }
       }
       if (k.return_lock)
@@ -320,9 +330,17 @@ py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, const Rotati
     py::gil_scoped_release release;
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      const T* used = prepare_matrices(src, s, m, pol, scratch, f);
-      if (!used) break;
-      const std::size_t bad = batch::matrix_to_quat(used, m, qo, dst + 4 * s);
+      // As matrix_to_euler: the policy's test in the engine, the checked path only for a
+      // chunk with a non-zero count.
+      batch::BatchOptions o;
+      if (pol.check) o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
+      const T* used = src + 9 * s;
+      std::size_t bad = batch::matrix_to_quat(used, m, qo, dst + 4 * s, o);
+      if (bad != 0 && pol.check) {
+        used = prepare_matrices(src, s, m, pol, scratch, f);
+        if (!used) break;
+        bad = batch::matrix_to_quat(used, m, qo, dst + 4 * s);
+      }
       if (!check_batch_result(bad, src, 9, dst, 4, s, m, f)) break;
       if (continuous) make_sign_continuous(dst + 4 * s, m, s ? dst + 4 * (s - 1) : nullptr);
     }
@@ -347,12 +365,14 @@ py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const Rotati
       // As quat_to_euler: the engine marks and counts non-finite and non-unit elements, so a
       // count of 0 validates the chunk; otherwise the checked path (exact messages, or
       // normalisation into `scratch`) and the call again.
-      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, 1,
-                                                    static_cast<double>(kQuatUnitTolerance<T>));
+      batch::BatchOptions unit;
+      unit.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
+      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, unit);
       if (bad != 0) {
         const T* q = prepare_quats(src, s, m, qo, pol, scratch, f);
         if (!q) break;
-        batch::quat_to_matrix(q, m, qo, dst + 9 * s);
+        // Finite unit quaternions now: every element converts, the count is 0.
+        static_cast<void>(batch::quat_to_matrix(q, m, qo, dst + 9 * s));
       }
     }
   }
@@ -391,9 +411,7 @@ py::object is_rotation_impl(const Input& in, const py::object& tol_obj) {
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < in.count; ++i) {
-      Mat3<T> m;
-      std::memcpy(m.m.data(), src + 9 * i, sizeof(T) * 9);
-      dst[i] = static_cast<bool>(is_rotation(m, tol));
+      dst[i] = static_cast<bool>(is_rotation(Mat3<T>::from_row_major(src + 9 * i), tol));
     }
   }
   if (in.batch_shape.empty()) return py::bool_(dst[0]);
@@ -415,10 +433,7 @@ py::array nearest_rotation_impl(const Input& in) {
     py::gil_scoped_release release;
     if (check_finite(src, 0, in.count, 9, f))
       for (std::size_t i = 0; i < in.count; ++i) {
-        Mat3<T> m;
-        std::memcpy(m.m.data(), src + 9 * i, sizeof(T) * 9);
-        const Mat3<T> r = nearest_rotation(m);
-        std::memcpy(dst + 9 * i, r.m.data(), sizeof(T) * 9);
+        nearest_rotation(Mat3<T>::from_row_major(src + 9 * i)).to_row_major(dst + 9 * i);
       }
   }
   if (f.problem != Problem::none) raise(f, "R", in);
@@ -436,29 +451,37 @@ py::array nearest_rotation_py(const py::object& R) {
 template <class T>
 std::vector<double> time_batch_impl(const std::string& kind, const Input& in, int repeats,
                                     const Convention& conv, batch::QuatOrder qo, bool fresh,
-                                    bool cpu_clock, const py::object& out_obj) {
+                                    bool cpu_clock, bool checked, const py::object& out_obj) {
   const std::size_t n = in.count;
   const T* src = static_cast<const T*>(in.array.data());
   std::size_t ow = 0;
   std::function<void(T*)> call;
+  // checked: the input checks the wrappers run in the engine with their defaults (matrices:
+  // rotation_tolerance = kInputTolerance; quaternions: unit_tolerance = 8 eps).
+  batch::EulerBatchOptions eo;
+  if (checked) {
+    eo.rotation_tolerance = static_cast<double>(kInputTolerance<T>);
+    eo.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
+  }
+  const batch::BatchOptions& bo = eo;
   if (kind == "matrix_to_euler" && in.width == 9) {
     ow = 3;
-    call = [&](T* o) { batch::matrix_to_euler(src, n, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::matrix_to_euler(src, n, conv, o, eo)); };
   } else if (kind == "quat_to_euler" && in.width == 4) {
     ow = 3;
-    call = [&](T* o) { batch::quat_to_euler(src, n, qo, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::quat_to_euler(src, n, qo, conv, o, eo)); };
   } else if (kind == "euler_to_matrix" && in.width == 3) {
     ow = 9;
-    call = [&](T* o) { batch::euler_to_matrix(src, n, conv, o); };
+    call = [&](T* o) { static_cast<void>(batch::euler_to_matrix(src, n, conv, o)); };
   } else if (kind == "euler_to_quat" && in.width == 3) {
     ow = 4;
-    call = [&](T* o) { batch::euler_to_quat(src, n, conv, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::euler_to_quat(src, n, conv, qo, o)); };
   } else if (kind == "matrix_to_quat" && in.width == 9) {
     ow = 4;
-    call = [&](T* o) { batch::matrix_to_quat(src, n, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::matrix_to_quat(src, n, qo, o, bo)); };
   } else if (kind == "quat_to_matrix" && in.width == 4) {
     ow = 9;
-    call = [&](T* o) { batch::quat_to_matrix(src, n, qo, o); };
+    call = [&](T* o) { static_cast<void>(batch::quat_to_matrix(src, n, qo, o, bo)); };
   } else {
     throw py::value_error("kind: unknown kind '" + kind + "' for an input of this shape");
   }
@@ -512,7 +535,7 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
 
 std::vector<double> time_batch_py(const std::string& kind, const py::object& array, int repeats,
                                   const std::string& seq, bool scalar_first, bool fresh_output,
-                                  const std::string& clock, const py::object& out) {
+                                  const std::string& clock, bool checked, const py::object& out) {
   const Convention conv = take_seq(seq);
   py::array a = py::array::ensure(array);
   if (!a) throw py::value_error("array: cannot be read as a NumPy array");
@@ -525,9 +548,9 @@ std::vector<double> time_batch_py(const std::string& kind, const py::object& arr
   const bool cpu = clock == "cpu";
   return in.dtype == DType::f64
              ? time_batch_impl<double>(kind, in, repeats, conv, order(scalar_first), fresh_output,
-                                       cpu, out)
+                                       cpu, checked, out)
              : time_batch_impl<float>(kind, in, repeats, conv, order(scalar_first), fresh_output,
-                                      cpu, out);
+                                      cpu, checked, out);
 }
 
 std::vector<std::string> convention_names() {
@@ -589,15 +612,17 @@ PYBIND11_MODULE(_gimbal, m) {
         "('scalar', 'AVX2', 'AVX3', ...).");
   m.def("_time_batch", &time_batch_py,
         "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=False, fresh_output=False, "
-        "clock='wall', out=None) -> list[float]\n\n"
+        "clock='wall', checked=True, out=None) -> list[float]\n\n"
         "Private: seconds per call of the raw C++ batch function `kind` on `array` (C-contiguous "
         "float64/float32), timed in C++. The output is `out` (an array of the output's size and "
         "dtype) or a buffer allocated once, written by one untimed warm-up call first; or, with "
         "fresh_output=True, a new NumPy array allocated and freed inside each timed call, as a "
         "function returning a new array does. clock='cpu' times this thread's CPU time "
-        "(CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs.",
+        "(CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs. checked=True runs the input "
+        "checks the wrappers run in the engine by default (rotation_tolerance 1e-5 / 1e-4 for "
+        "matrices, unit_tolerance 8 eps for quaternions).",
         py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
         py::arg("scalar_first") = false, py::arg("fresh_output") = false,
-        py::arg("clock") = "wall", py::arg("out") = py::none());
+        py::arg("clock") = "wall", py::arg("checked") = true, py::arg("out") = py::none());
   bind_toolkit(m);
 }

@@ -39,17 +39,12 @@ RotationPolicy take_policy(const py::object& tol, bool orthonormalize, bool chec
 template <class T>
 constexpr T kQuatUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
 
-/// How many of the n matrices at p fail the policy's test (non-finite, det <= 0, or max
-/// |M^T M - I| or |det M - 1| above tol). Branch-free, built for SSE2, AVX2 and AVX-512.
-std::size_t count_non_rotations(const double* p, std::size_t n, double tol);
-std::size_t count_non_rotations(const float* p, std::size_t n, float tol);
-
 /// One matrix (9 numbers at `p`, element `index`) under the policy: true with `out` the matrix
 /// to use (the input, or its nearest rotation under orthonormalize), else false with `f` set.
 template <class T>
 bool take_matrix(const T* p, std::size_t index, const RotationPolicy& pol, Mat3<T>& out,
                  Failure& f) {
-  std::memcpy(out.m.data(), p, sizeof(T) * 9);
+  out = Mat3<T>::from_row_major(p);
   for (int k = 0; k < 9; ++k)
     if (!std::isfinite(p[k])) {
       f = {Problem::non_finite, index, static_cast<std::size_t>(k), static_cast<double>(p[k]), 0, 0};
@@ -86,8 +81,7 @@ bool take_quat(const T* p, std::size_t index, batch::QuatOrder qo, const Rotatio
       f = {Problem::non_finite, index, static_cast<std::size_t>(k), static_cast<double>(p[k]), 0, 0};
       return false;
     }
-  out = qo == batch::QuatOrder::wxyz ? Quaternion<T>::from_wxyz(p[0], p[1], p[2], p[3])
-                                     : Quaternion<T>::from_xyzw(p[0], p[1], p[2], p[3]);
+  out = Quaternion<T>::from(qo, p);
   if (all_unit(p, 1, kQuatUnitTolerance<T>)) return true;
   // hypot-style scaling keeps tiny and huge quaternions from under/overflowing.
   const T m = std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2]), std::abs(p[3])});
@@ -105,21 +99,19 @@ bool take_quat(const T* p, std::size_t index, batch::QuatOrder qo, const Rotatio
     return false;
   }
   for (int k = 0; k < 4; ++k) s[k] /= norm_scaled;
-  out = qo == batch::QuatOrder::wxyz ? Quaternion<T>::from_wxyz(s[0], s[1], s[2], s[3])
-                                     : Quaternion<T>::from_xyzw(s[0], s[1], s[2], s[3]);
+  out = Quaternion<T>::from(qo, s);
   return true;
 }
 
-/// A chunk of n matrices (elements first .. first + n - 1 of `p`) under the policy. Returns
-/// the pointer to hand to the batch engine: p + 9 first itself when every matrix passes (the
-/// usual case: one branch-free counting pass, no copy), else `scratch` holding the chunk with
-/// the matrices beyond tol replaced by their nearest rotations (orthonormalize=True); nullptr
-/// with `f` set for the first refused one.
+/// The checked path for a chunk of n matrices (elements first .. first + n - 1 of `p`) in
+/// which the engine's test (rotation_tolerance) refused some: each one under the policy, in
+/// order. Returns the pointer to convert: p + 9 first itself when nothing needs replacing,
+/// else `scratch` holding the chunk with the matrices beyond tol replaced by their nearest
+/// rotations (orthonormalize=True); nullptr with `f` set for the first refused one.
 template <class T>
 const T* prepare_matrices(const T* p, std::size_t first, std::size_t n, const RotationPolicy& pol,
                           std::vector<T>& scratch, Failure& f) {
   const T* chunk = p + 9 * first;
-  if (!pol.check || count_non_rotations(chunk, n, pol.tolerance<T>()) == 0) return chunk;
   const T* use = chunk;
   for (std::size_t i = 0; i < n; ++i) {
     Mat3<T> m;
@@ -129,7 +121,7 @@ const T* prepare_matrices(const T* p, std::size_t first, std::size_t n, const Ro
         scratch.assign(chunk, chunk + 9 * n);
         use = scratch.data();
       }
-      std::memcpy(scratch.data() + 9 * i, m.m.data(), sizeof(T) * 9);
+      m.to_row_major(scratch.data() + 9 * i);
     }
   }
   return use;
@@ -150,8 +142,7 @@ const T* prepare_quats(const T* p, std::size_t first, std::size_t n, batch::Quat
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion<T> q;
     if (!take_quat(chunk + 4 * i, first + i, qo, pol, q, f)) return nullptr;
-    const auto c = qo == batch::QuatOrder::wxyz ? q.to_wxyz() : q.to_xyzw();
-    std::copy(c.begin(), c.end(), scratch.begin() + static_cast<std::ptrdiff_t>(4 * i));
+    q.store(qo, scratch.data() + 4 * i);
   }
   return scratch.data();
 }
