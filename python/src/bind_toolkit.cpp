@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <initializer_list>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -146,11 +147,14 @@ Arg rotation_arg(const py::object& obj, const char* name, Rep& rep) {
 /// The rotation of one element of argument k as a matrix or a quaternion, under the
 /// tolerance policy. The default tolerance is that of the argument's own dtype: a float32
 /// rotation computed in float64 (another argument being float64) keeps float32's tolerance.
+/// An argument whose every element passed the policy's test in one vectorised pass
+/// (`clean`, see make_reader) is read without a per-element check.
 template <class T>
 struct RotationReader {
   Rep rep;
   batch::QuatOrder qo;
   RotationPolicy pol;
+  std::array<bool, 3> clean{};
 
   [[nodiscard]] RotationPolicy policy(const Plan& p, std::size_t k) const {
     RotationPolicy q = pol;
@@ -160,21 +164,66 @@ struct RotationReader {
   }
   bool matrix(const Plan& p, std::size_t k, std::size_t i, Mat3<T>& out, Failure& f) const {
     const T* x = p.at<T>(k, i);
-    if (rep == Rep::matrix) return take_matrix(x, i, policy(p, k), out, f);
+    if (rep == Rep::matrix) {
+      if (clean[k]) {
+        out = Mat3<T>::from_row_major(x);
+        return true;
+      }
+      return take_matrix(x, i, policy(p, k), out, f);
+    }
     Quaternion<T> q;
-    if (!take_quat(x, i, qo, policy(p, k), q, f)) return false;
+    if (!quat(p, k, i, q, f)) return false;
     out = to_matrix(q);
     return true;
   }
   bool quat(const Plan& p, std::size_t k, std::size_t i, Quaternion<T>& out, Failure& f) const {
     const T* x = p.at<T>(k, i);
-    if (rep == Rep::quat) return take_quat(x, i, qo, policy(p, k), out, f);
+    if (rep == Rep::quat) {
+      if (clean[k]) {
+        out = Quaternion<T>::from(qo, x);
+        return true;
+      }
+      return take_quat(x, i, qo, policy(p, k), out, f);
+    }
     Mat3<T> m;
-    if (!take_matrix(x, i, policy(p, k), m, f)) return false;
+    if (!matrix(p, k, i, m, f)) return false;
     out = to_quaternion(m);
     return true;
   }
 };
+
+/// A reader for the rotation arguments `ks` of `p`, each tested first in one pass over its
+/// data: matrices with the batch engine's own check (rotation_tolerance, the same decisions as
+/// is_rotation), quaternions for unit norm to rounding. A clean argument (the usual case) then
+/// costs nothing per element; otherwise every element goes through the policy (messages,
+/// normalisation, orthonormalisation).
+template <class T>
+RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo, const RotationPolicy& pol,
+                              std::initializer_list<std::size_t> ks) {
+  RotationReader<T> rd{rep, qo, pol, {}};
+  py::gil_scoped_release release;
+  for (std::size_t k : ks) {
+    const auto& a = p.args[k];
+    const T* x = static_cast<const T*>(a.in.array.data());
+    const std::size_t n = a.in.count;
+    if (rep == Rep::quat) {
+      rd.clean[k] = all_unit(x, n, kQuatUnitTolerance<T>);
+    } else if (pol.check) {
+      batch::BatchOptions o;
+      o.rotation_tolerance = static_cast<double>(rd.policy(p, k).template tolerance<T>());
+      std::vector<T> sink(4 * std::min<std::size_t>(n, 4096));
+      bool ok = true;
+      for (std::size_t s = 0; ok && s < n; s += 4096) {
+        const std::size_t m = std::min<std::size_t>(4096, n - s);
+        ok = batch::matrix_to_quat(x + 9 * s, m, qo, sink.data(), o) == 0;
+      }
+      rd.clean[k] = ok;
+    } else {
+      rd.clean[k] = all_finite(x, 9 * n);
+    }
+  }
+  return rd;
+}
 
 template <class T>
 void store(const Quaternion<T>& q, batch::QuatOrder qo, T* out) {
@@ -278,8 +327,8 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
     throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
                                                                    : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_rotvec_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
-  return to_rotvec_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+    return to_rotvec_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), degrees);
+  return to_rotvec_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), degrees);
 }
 
 template <class T>
@@ -347,8 +396,8 @@ py::object to_axis_angle_py(const py::object& rot, const char* name, Rep want, b
     throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
                                                                    : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_axis_angle_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
-  return to_axis_angle_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+    return to_axis_angle_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), degrees);
+  return to_axis_angle_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), degrees);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -402,8 +451,8 @@ py::object compose_py(const py::object& a, const py::object& b, bool scalar_firs
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return compose_impl<double>(p, {rep, order(scalar_first), pol}, continuous);
-  return compose_impl<float>(p, {rep, order(scalar_first), pol}, continuous);
+  if (p.dtype == DType::f64) return compose_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}), continuous);
+  return compose_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}), continuous);
 }
 
 template <class T>
@@ -431,8 +480,8 @@ py::object inverse_py(const py::object& r, bool scalar_first, const py::object& 
   Rep rep{};
   const Plan p = make_plan({rotation_arg(r, "r", rep)});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return inverse_impl<double>(p, {rep, order(scalar_first), pol});
-  return inverse_impl<float>(p, {rep, order(scalar_first), pol});
+  if (p.dtype == DType::f64) return inverse_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}));
+  return inverse_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}));
 }
 
 template <class T>
@@ -465,8 +514,8 @@ py::object apply_py(const py::object& r, const py::object& vectors, bool scalar_
   Arg R = rotation_arg(r, "r", rep);
   const Plan p = make_plan({std::move(R), vector_arg(vectors, "vectors")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return apply_impl<double>(p, {rep, order(scalar_first), pol}, inverse_rotation);
-  return apply_impl<float>(p, {rep, order(scalar_first), pol}, inverse_rotation);
+  if (p.dtype == DType::f64) return apply_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), inverse_rotation);
+  return apply_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), inverse_rotation);
 }
 
 template <class T>
@@ -503,8 +552,8 @@ py::object slerp_py(const py::object& r0, const py::object& r1, const py::object
     throw py::value_error("r0 and r1: one is a matrix and the other a quaternion; convert one first");
   const Plan p = make_plan({std::move(A), std::move(B), scalar_arg(t, "t")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return slerp_impl<double>(p, {ra, order(scalar_first), pol}, continuous);
-  return slerp_impl<float>(p, {ra, order(scalar_first), pol}, continuous);
+  if (p.dtype == DType::f64) return slerp_impl<double>(p, make_reader<double>(p, ra, order(scalar_first), pol, {0, 1}), continuous);
+  return slerp_impl<float>(p, make_reader<float>(p, ra, order(scalar_first), pol, {0, 1}), continuous);
 }
 
 template <class T>
@@ -530,8 +579,8 @@ py::object distance_py(const py::object& a, const py::object& b, bool scalar_fir
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return distance_impl<double>(p, {rep, order(scalar_first), pol}, degrees);
-  return distance_impl<float>(p, {rep, order(scalar_first), pol}, degrees);
+  if (p.dtype == DType::f64) return distance_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}), degrees);
+  return distance_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}), degrees);
 }
 
 /// The chordal L2 mean: the rotation R minimising sum_i w_i |R - R_i|_F^2, which is the
@@ -599,8 +648,8 @@ py::object mean_py(const py::object& r, const py::object& weights, bool scalar_f
   }
   const Plan p = make_plan(std::move(args));
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return mean_impl<double>(p, {rep, order(scalar_first), pol}, weighted);
-  return mean_impl<float>(p, {rep, order(scalar_first), pol}, weighted);
+  if (p.dtype == DType::f64) return mean_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), weighted);
+  return mean_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), weighted);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -2,7 +2,13 @@
 """gimbal vs scipy.spatial.transform.Rotation, one run, the same arrays, N rotations (default
 10^6), and the Python wrapper's cost over the raw C++ batch call.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/bench_vs_scipy.py [--n 1000000] [--repeats 5]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_vs_scipy.py [--n 1000000] [--repeats 5]
+    bash bench/python/run.sh      # the same with Debian's SciPy and with the PyPI one, one after the other
+
+Every gimbal call runs with its default input check on (matrices and quaternions tested
+against the tolerance policy inside the batch engine), and "raw" times the C++ batch call with
+the same check (_time_batch(checked=True)). The toolkit rows (apply, compose, ...) have no raw
+batch call to compare with: they are loops over the scalar C++ core.
 
 Each figure is the best of --repeats calls (SciPy: --scipy-repeats). SciPy times the whole user
 operation (Rotation.from_matrix(R).as_euler(seq) etc.), as a SciPy user must write it.
@@ -22,8 +28,8 @@ import platform
 import sys
 import time
 
-# Python puts this script's folder (python/, holding the uncompiled package sources) first on
-# sys.path; drop it so `import gimbal` finds the built package on PYTHONPATH.
+# Python puts this script's folder first on sys.path; drop it so `import gimbal` finds the
+# built or installed package.
 _here = os.path.dirname(os.path.abspath(__file__))
 sys.path = [p for p in sys.path if os.path.abspath(p or ".") != _here]
 
@@ -72,6 +78,38 @@ def main():
     dt = np.dtype(args.dtype)
     Rg, qg, ag = R.astype(dt), q_xyzw.astype(dt), angles.astype(dt)
 
+    v = rng.standard_normal((n, 3))
+    q2 = rng.standard_normal((n, 4))
+    q2 /= np.linalg.norm(q2, axis=1, keepdims=True)
+    R2 = Rotation.from_quat(q2).as_matrix()
+    rv = Rotation.from_quat(q_xyzw).as_rotvec()
+    vg, q2g, R2g, rvg = v.astype(dt), q2.astype(dt), R2.astype(dt), rv.astype(dt)
+    toolkit = [
+        # name, gimbal call, scipy call (the whole user operation)
+        ("euler ZYX -> quat", lambda: gimbal.euler_to_quat(ag, "ZYX"),
+         lambda: Rotation.from_euler("ZYX", angles).as_quat()),
+        ("quat -> matrix", lambda: gimbal.quat_to_matrix(qg),
+         lambda: Rotation.from_quat(q_xyzw).as_matrix()),
+        ("apply quat", lambda: gimbal.apply(qg, vg), lambda: Rotation.from_quat(q_xyzw).apply(v)),
+        ("apply matrix", lambda: gimbal.apply(Rg, vg), lambda: Rotation.from_matrix(R).apply(v)),
+        ("compose quat", lambda: gimbal.compose(qg, q2g),
+         lambda: (Rotation.from_quat(q_xyzw) * Rotation.from_quat(q2)).as_quat()),
+        ("compose matrix", lambda: gimbal.compose(Rg, R2g),
+         lambda: (Rotation.from_matrix(R) * Rotation.from_matrix(R2)).as_matrix()),
+        ("inverse quat", lambda: gimbal.inverse(qg), lambda: Rotation.from_quat(q_xyzw).inv().as_quat()),
+        ("rotvec -> matrix", lambda: gimbal.rotvec_to_matrix(rvg),
+         lambda: Rotation.from_rotvec(rv).as_matrix()),
+        ("matrix -> rotvec", lambda: gimbal.matrix_to_rotvec(Rg),
+         lambda: Rotation.from_matrix(R).as_rotvec()),
+        ("quat -> rotvec", lambda: gimbal.quat_to_rotvec(qg),
+         lambda: Rotation.from_quat(q_xyzw).as_rotvec()),
+        ("geodesic distance", lambda: gimbal.geodesic_distance(qg, q2g),
+         lambda: (Rotation.from_quat(q_xyzw).inv() * Rotation.from_quat(q2)).magnitude()),
+        ("slerp t=0.3", lambda: gimbal.slerp(qg, q2g, 0.3), None),
+        ("mean quat", lambda: gimbal.mean(qg), lambda: Rotation.from_quat(q_xyzw).mean().as_quat()),
+        ("euler rates -> omega", lambda: gimbal.euler_rates_to_angular_velocity(ag, vg, "ZYX"), None),
+    ]
+
     cases = [
         # name, kind, gimbal call, scipy call, input, output shape, _time_batch extra args
         ("matrix -> euler ZYX", "matrix_to_euler",
@@ -81,10 +119,10 @@ def main():
          lambda out=None: gimbal.euler_to_matrix(ag, "ZYX", out=out),
          lambda: Rotation.from_euler("ZYX", angles).as_matrix(), ag, (n, 3, 3), {}),
         ("matrix -> quat", "matrix_to_quat",
-         lambda out=None: gimbal.matrix_to_quat(Rg, scalar_first=False, out=out),
+         lambda out=None: gimbal.matrix_to_quat(Rg, out=out),
          lambda: Rotation.from_matrix(R).as_quat(), Rg, (n, 4), {"scalar_first": False}),
         ("quat -> euler ZYX", "quat_to_euler",
-         lambda out=None: gimbal.quat_to_euler(qg, "ZYX", scalar_first=False, out=out),
+         lambda out=None: gimbal.quat_to_euler(qg, "ZYX", out=out),
          lambda: Rotation.from_quat(q_xyzw).as_euler("ZYX"), qg, (n, 3), {"scalar_first": False}),
     ]
 
@@ -109,16 +147,26 @@ def main():
         t_g = t_out = t_raw = t_new = float("inf")
         for _ in range(rep):
             t_g = min(t_g, best(g, 1))
-            t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True,
+            t_new = min(t_new, _gimbal._time_batch(kind, arr, 1, "ZYX", fresh_output=True, checked=True,
                                                         clock=args.clock, **extra)[0])
         for _ in range(rep):
             t_out = min(t_out, best(lambda: g(out), 1))
-            t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", clock=args.clock,
+            t_raw = min(t_raw, _gimbal._time_batch(kind, arr, 1, "ZYX", checked=True, clock=args.clock,
                                                         out=out, **extra)[0])
         t_s = best(s, args.scipy_repeats)
         print(f"{name:<22}{t_s * 1e3:>10.1f}{t_g * 1e3:>11.2f}{t_s / t_g:>8.1f}x"
               f"{t_new * 1e3:>12.2f}{t_g / t_new - 1:>+10.1%}"
               f"{t_out * 1e3:>9.2f}{t_raw * 1e3:>9.2f}{t_out / t_raw - 1:>+10.1%}")
+    print(f"\n{'toolkit':<22}{'SciPy ms':>10}{'gimbal ms':>11}{'speedup':>9}")
+    print("-" * 52)
+    for name, g, s in toolkit:
+        g()
+        t_g = best(g, rep)
+        if s is None:  # no one-call SciPy equivalent (Slerp is per interval; no Euler rates)
+            print(f"{name:<22}{'-':>10}{t_g * 1e3:>11.2f}{'-':>9}")
+            continue
+        t_s = best(s, args.scipy_repeats)
+        print(f"{name:<22}{t_s * 1e3:>10.1f}{t_g * 1e3:>11.2f}{t_s / t_g:>8.1f}x")
     print("\nper rotation: divide ms by N/1000 (e.g. 2.4 s for 10^6 = 2.4 us each)")
 
 
