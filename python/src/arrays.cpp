@@ -62,6 +62,17 @@ GIMBAL_PY_CLONES bool all_unit(const float* q, std::size_t n, float tol) {
   return all_unit_impl(q, n, tol);
 }
 
+namespace {
+
+/// A tolerance that accepts a deviation d: d rounded up to two significant digits.
+double accepting_tol(double d) {
+  if (!(d > 0) || !std::isfinite(d)) return d;
+  const double scale = std::pow(10.0, std::floor(std::log10(d)) - 1);
+  return std::ceil(d / scale * (1 + 1e-12)) * scale;
+}
+
+}  // namespace
+
 void raise(const Failure& f, const char* name, const Input& in) {
   std::ostringstream s;
   s.precision(17);
@@ -99,17 +110,18 @@ void raise(const Failure& f, const char* name, const Input& in) {
       break;
     case Problem::beyond_tol:
       dev << "max |R^T R - I| = " << f.value << ", |det R - 1| = " << f.value2
-          << ", beyond tol = " << f.tol;
+          << ", beyond tol = " << f.tol << "; pass tol=" << accepting_tol(std::max(f.value, f.value2));
       s << name << ": not a rotation matrix" << where << ": " << dev.str()
-        << "; pass tol= to accept it as it is, orthonormalize=True to replace it by the nearest "
-           "rotation, or check=False to skip the check (gimbal.is_rotation and "
-           "gimbal.nearest_rotation test and project explicitly)";
+        << " to accept it as it is, orthonormalize=True to replace it by the nearest rotation, "
+           "or check=False to skip the check (gimbal.is_rotation and gimbal.nearest_rotation "
+           "test and project explicitly)";
       break;
     case Problem::not_unit:
-      dev << "| |q| - 1 | = " << f.value << ", beyond tol = " << f.tol;
+      dev << "| |q| - 1 | = " << f.value << ", beyond tol = " << f.tol
+          << "; pass tol=" << accepting_tol(f.value);
       s << name << ": not a unit quaternion" << where << ": " << dev.str()
-        << "; pass tol= to accept it (it is then normalised), orthonormalize=True to normalise "
-           "it, or check=False to skip the check";
+        << " to accept it (it is then normalised), orthonormalize=True to normalise it, or "
+           "check=False to skip the check";
       break;
     case Problem::none: s << name << ": internal error"; break;
   }
