@@ -192,9 +192,9 @@ struct RotationReader {
   }
 };
 
-/// A reader for the rotation arguments `ks` of `p`, each tested first in one pass over its
-/// data: matrices with the batch engine's own check (rotation_tolerance, the same decisions as
-/// is_rotation), quaternions for unit norm to rounding. A clean argument (the usual case) then
+/// A reader for the rotation arguments `ks` of `p`, each tested first in one vectorised pass
+/// over its data: matrices by count_non_rotations (is_rotation's arithmetic), quaternions for
+/// unit norm to rounding. A clean argument (the usual case) then
 /// costs nothing per element; otherwise every element goes through the policy (messages,
 /// normalisation, orthonormalisation).
 template <class T>
@@ -209,15 +209,7 @@ RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo, const
     if (rep == Rep::quat) {
       rd.clean[k] = all_unit(x, n, kQuatUnitTolerance<T>);
     } else if (pol.check) {
-      batch::BatchOptions o;
-      o.rotation_tolerance = static_cast<double>(rd.policy(p, k).template tolerance<T>());
-      std::vector<T> sink(4 * std::min<std::size_t>(n, 4096));
-      bool ok = true;
-      for (std::size_t s = 0; ok && s < n; s += 4096) {
-        const std::size_t m = std::min<std::size_t>(4096, n - s);
-        ok = batch::matrix_to_quat(x + 9 * s, m, qo, sink.data(), o) == 0;
-      }
-      rd.clean[k] = ok;
+      rd.clean[k] = count_non_rotations(x, n, rd.policy(p, k).template tolerance<T>()) == 0;
     } else {
       rd.clean[k] = all_finite(x, 9 * n);
     }
@@ -488,6 +480,34 @@ template <class T>
 py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_rotation) {
   py::array_t<T> out(p.out_shape({3}));
   T* o = out.mutable_data();
+  if (rd.clean[0]) {
+    // The usual case, the rotations tested already: a plain loop (no per-element checks, the
+    // form and direction chosen outside it). A NaN or Inf vector component makes its output
+    // non-finite, which `bad` (0 * output, summed: NaN then) catches without a pass of its
+    // own; only then are the vectors searched for the message, below.
+    T bad = 0;
+    auto loop = [&](auto rotate_one) {
+      py::gil_scoped_release release;
+      for (std::size_t i = 0; i < p.count; ++i) {
+        const Vec3<T> r = rotate_one(p.at<T>(0, i), load3(p.at<T>(1, i)));
+        store(r, o + 3 * i);
+        bad += T(0) * (r[0] + r[1] + r[2]);
+      }
+    };
+    if (rd.rep == Rep::matrix) {
+      if (inverse_rotation)
+        loop([](const T* r, const Vec3<T>& v) { return rotate(inverse(Mat3<T>::from_row_major(r)), v); });
+      else
+        loop([](const T* r, const Vec3<T>& v) { return rotate(Mat3<T>::from_row_major(r), v); });
+    } else {
+      const auto qo = rd.qo;
+      if (inverse_rotation)
+        loop([qo](const T* r, const Vec3<T>& v) { return rotate(inverse(Quaternion<T>::from(qo, r)), v); });
+      else
+        loop([qo](const T* r, const Vec3<T>& v) { return rotate(Quaternion<T>::from(qo, r), v); });
+    }
+    if (bad == 0) return std::move(out);
+  }
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 1;
     const T* v = p.at<T>(1, i);

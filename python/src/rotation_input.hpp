@@ -39,6 +39,13 @@ RotationPolicy take_policy(const py::object& tol, bool orthonormalize, bool chec
 template <class T>
 constexpr T kQuatUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
 
+/// How many of the n matrices at p fail the policy's test (non-finite, det <= 0, or max
+/// |M^T M - I| or |det M - 1| above tol), without branches, built for SSE2, AVX2 and AVX-512.
+/// The same arithmetic as is_rotation (M^T M, then det), so the decisions agree but for
+/// rounding at the edge; a matrix it counts is judged again by take_matrix (is_rotation).
+std::size_t count_non_rotations(const double* p, std::size_t n, double tol);
+std::size_t count_non_rotations(const float* p, std::size_t n, float tol);
+
 /// One matrix (9 numbers at `p`, element `index`) under the policy: true with `out` the matrix
 /// to use (the input, or its nearest rotation under orthonormalize), else false with `f` set.
 template <class T>
