@@ -607,32 +607,42 @@ py::object distance_py(const py::object& a, const py::object& b, bool scalar_fir
 /// nearest rotation to M = sum_i w_i R_i (|R - R_i|^2 = 6 - 2 trace(R^T R_i)), computed by
 /// gimbal::nearest_rotation (Bar-Itzhack's eigenvector method, exact also when M is far from
 /// a rotation). This is SciPy's Rotation.mean (Markley et al., "Averaging quaternions", which
-/// maximises the same trace). M is accumulated in double (long double for double input).
+/// maximises the same trace).
 template <class T>
 py::object mean_impl(const Plan& p, const RotationReader<T>& rd, bool weighted) {
+  // Blocks of 1024 rotations are summed in double (T for float: double), the block sums in
+  // long double: the rounding of the sum stays ~1024 eps relative per block instead of N eps,
+  // at the speed of a double loop.
   using Acc = std::conditional_t<std::is_same_v<T, double>, long double, double>;
+  constexpr std::size_t kBlock = 1024;
   std::array<Acc, 9> sum{};
   Acc weight_sum = 0;
   Failure f;
   std::size_t failed = 0;
   {
     py::gil_scoped_release release;
-    for (std::size_t i = 0; i < p.count; ++i) {
-      Mat3<T> m;
-      failed = 0;
-      if (!rd.matrix(p, 0, i, m, f)) break;
-      Acc w = 1;
-      if (weighted) {
-        failed = 1;
-        const T wi = *p.at<T>(1, i);
-        if (!(wi >= 0) || !std::isfinite(wi)) {
-          f = {Problem::out_of_range, i, 0, static_cast<double>(wi), 0, 0};
-          break;
+    for (std::size_t s = 0; s < p.count && f.problem == Problem::none; s += kBlock) {
+      std::array<double, 9> block{};
+      double block_weight = 0;
+      for (std::size_t i = s; i < std::min(p.count, s + kBlock); ++i) {
+        Mat3<T> m;
+        failed = 0;
+        if (!rd.matrix(p, 0, i, m, f)) break;
+        double w = 1;
+        if (weighted) {
+          failed = 1;
+          const T wi = *p.at<T>(1, i);
+          if (!(wi >= 0) || !std::isfinite(wi)) {
+            f = {Problem::out_of_range, i, 0, static_cast<double>(wi), 0, 0};
+            break;
+          }
+          w = static_cast<double>(wi);
         }
-        w = wi;
+        block_weight += w;
+        for (std::size_t k = 0; k < 9; ++k) block[k] += w * static_cast<double>(m.m[k]);
       }
-      weight_sum += w;
-      for (std::size_t k = 0; k < 9; ++k) sum[k] += w * static_cast<Acc>(m.m[k]);
+      weight_sum += block_weight;
+      for (std::size_t k = 0; k < 9; ++k) sum[k] += block[k];
     }
   }
   if (f.problem == Problem::out_of_range)
