@@ -4,13 +4,16 @@
 // or (3, 3)) and any number of leading batch axes. The flow is the same everywhere:
 //   1. with the GIL held: dtype and shape checks (float64 and float32 pass through, integers
 //      become float64, a non-C-contiguous array is copied once), output allocation;
-//   2. GIL released: the batch is walked in cache-sized chunks handed to gimbal::batch. The
-//      batch functions return how many elements got non-finite output (which every NaN/Inf
-//      input does), so a valid chunk is validated by that count alone, with no scan; only a
-//      bad chunk is searched, while it is in cache, for the message. Checks the engine cannot
-//      do (is it a rotation, a unit quaternion to normalise) run on the chunk in cache;
+//   2. GIL released: the batch is walked in cache-sized chunks handed to gimbal::batch, with
+//      the tolerance policy's test in the engine (rotation_tolerance for matrices,
+//      unit_tolerance for quaternions; rotation_input.hpp). The batch functions return how many
+//      elements got non-finite output (which every NaN/Inf input and every refused element
+//      does), so a valid chunk is validated by that count alone, with no scan; only a chunk
+//      with a non-zero count goes down the checked path (messages, normalisation,
+//      orthonormalisation), while it is in cache;
 //   3. with the GIL held again: a ValueError naming the argument, the problem and the index,
 //      or the result.
+// The toolkit functions are in bind_toolkit.cpp, the shared argument code in arrays.hpp.
 // No Python code runs per element. docs/python.md documents every choice made here.
 
 #include <pybind11/numpy.h>
