@@ -1,0 +1,81 @@
+#pragma once
+// Angular velocity from a timed series of orientations (what MATLAB's angvel estimates), by
+// finite differences on SO(3). docs/series.md, "Angular velocity from a series".
+//
+// Write R(t_i + s) = R_i exp([phi(s)]x) (R maps body to world). Then phi(0) = 0,
+// phi'(0) = omega_body(t_i) and phi''(0) = d omega_body / dt (the correction term
+// [phi]x phi' / 2 of the inverse right Jacobian vanishes at s = 0 to that order), so the
+// tangent-space samples
+//   phi_+ = log(R_i^T R_{i+1}) = phi(h_+),   phi_- = log(R_i^T R_{i-1}) = phi(-h_-)
+// give the three-point central difference of a function with phi(0) = 0 (the non-uniform
+// formula numpy.gradient uses):
+//   omega_body,i = (h_-^2 phi_+ - h_+^2 phi_-) / (h_+ h_- (h_+ + h_-)),   error O(h^2),
+// and one-sided differences at the ends, omega_0 = phi_+ / h_+, omega_{n-1} = -phi_- / h_-,
+// error O(h). omega_world = R_i omega_body. Both are exact (to rounding) for a rotation at
+// constant rate about a fixed axis. log(R_i^T R_{i-1}) = -log(R_{i-1}^T R_i), so each
+// interval's log is taken once. The log is to_rotvec of the relative quaternion in canonical
+// sign, so q and -q give the same rate (sign-robust); it returns the rotation of angle <= pi,
+// so the samples must be dense enough that the body turns less than pi between two of them.
+
+#include <cstddef>
+#include <vector>
+
+#include "gimbal/convert/axis_angle.hpp"
+#include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/core/mat3.hpp"
+#include "gimbal/core/quaternion.hpp"
+#include "gimbal/core/vec3.hpp"
+#include "gimbal/ops/kinematics.hpp"
+#include "gimbal/ops/series_status.hpp"
+
+namespace gimbal {
+
+/// Angular velocity at every sample of the series (times[i], world_from_body[i]), i < n, in
+/// `frame` (VelocityFrame::body: what a body-mounted gyro measures; fixed: in world axes), in
+/// radians per unit of `times`. Writes omega[0..n). Needs n >= 2, finite strictly increasing
+/// times and finite quaternions; otherwise returns the status (index of the first offender)
+/// and writes nothing. Precondition: unit quaternions (either sign).
+template <class T>
+[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Quaternion<T>* world_from_body,
+                                                   std::size_t n, VelocityFrame frame, Vec3<T>* omega) noexcept {
+  if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Quaternion<T>& q = world_from_body[i];
+    if (!(std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z())))
+      return {SeriesError::non_finite_value, i, 0};
+  }
+  // d = log(R_i^T R_{i+1}) of the interval after sample i, carried to the next sample.
+  Vec3<T> d_prev = to_rotvec(world_from_body[0].conjugate() * world_from_body[1]);
+  T h_prev = times[1] - times[0];
+  omega[0] = (T(1) / h_prev) * d_prev;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec3<T> d = to_rotvec(world_from_body[i].conjugate() * world_from_body[i + 1]);
+    const T h = times[i + 1] - times[i];
+    // phi_+ = d, phi_- = -d_prev: (h_-^2 d + h_+^2 d_prev) / (h_+ h_- (h_+ + h_-)).
+    const T scale = T(1) / (h * h_prev * (h + h_prev));
+    omega[i] = (scale * h_prev * h_prev) * d + (scale * h * h) * d_prev;
+    d_prev = d;
+    h_prev = h;
+  }
+  omega[n - 1] = (T(1) / h_prev) * d_prev;
+  if (frame == VelocityFrame::fixed)
+    for (std::size_t i = 0; i < n; ++i) omega[i] = rotate(world_from_body[i], omega[i]);
+  return {};
+}
+
+/// The same from rotation matrices (through the stable matrix -> quaternion; the matrices are
+/// expected to be rotations, checked by the caller).
+template <class T>
+[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Mat3<T>* world_from_body, std::size_t n,
+                                                   VelocityFrame frame, Vec3<T>* omega) {
+  if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
+  std::vector<Quaternion<T>> q(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (T v : world_from_body[i].m)
+      if (!std::isfinite(v)) return {SeriesError::non_finite_value, i, 0};
+    q[i] = to_quaternion(world_from_body[i]);
+  }
+  return angular_velocity(times, q.data(), n, frame, omega);
+}
+
+}  // namespace gimbal

@@ -1,0 +1,325 @@
+#pragma once
+// Interpolating a timed series of rotations: the cubic rotation spline with continuous angular
+// velocity and acceleration (the construction of SciPy's RotationSpline) and piecewise slerp
+// (SciPy's Slerp). docs/series.md, "Rotation splines".
+//
+// Spline (N. Kulikov / SciPy, "Smooth attitude interpolation", the note cited by SciPy's
+// RotationSpline). On segment k, R(t) = R_k exp([r(t)]x) with r a cubic in s = t - t_k,
+// r(0) = 0, r(dt_k) = r_k = log(R_k^T R_{k+1}). With the body rate omega = J(r) r', where
+//   J(r) = I - (1 - cos t)/t^2 [r]x + (t - sin t)/t^3 [r]x^2         (t = |r|; right Jacobian)
+//   J(r)^-1 = I + [r]x / 2 + (1 - (t/2) cot(t/2))/t^2 [r]x^2,
+// r'(0) = omega_k and r'(dt_k) = J(r_k)^-1 omega_{k+1} fix the cubic (Hermite form), and
+// continuity of the angular acceleration at the interior knots gives, for the unknown knot
+// rates, a block-tridiagonal system with a term non-linear in the rates (the derivative of J):
+//   alpha = J(r) r'' + (r . r') (k1 (r x r') + k2 r x (r x r')) + k3 r' x (r x r'),
+//   k1 = (2 (1 - cos t) - t sin t)/t^4, k2 = (3 sin t - t cos t - 2 t)/t^5, k3 = (t - sin t)/t^3.
+// SciPy solves it by fixed-point iteration from omega_k = r_k / dt_k, with the end rates
+// fixed at r_0 / dt_0 and r_{n-1} / dt_{n-1}, at most 10 iterations, stopping when every
+// component moved by less than 1e-9 (1 + |new value|). This header does the same iteration
+// with the same start, ends and stop rule (so both give the same spline to rounding), solving
+// each linear system by block Gaussian elimination (block Thomas; the diagonal blocks
+// 4 (1/dt_{k-1} + 1/dt_k) I dominate the off-diagonal ones for rotations of up to about pi
+// per segment).
+//
+// Slerp: R(t) = R_k exp([alpha r_k]x), alpha = (t - t_k) / dt_k, with segment k the one with
+// t_k < t <= t_{k+1} (t_0 itself in segment 0), as SciPy's Slerp.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "gimbal/convert/axis_angle.hpp"
+#include "gimbal/core/mat3.hpp"
+#include "gimbal/core/quaternion.hpp"
+#include "gimbal/core/vec3.hpp"
+#include "gimbal/ops/kinematics.hpp"
+#include "gimbal/ops/series_status.hpp"
+#include "gimbal/ops/skew.hpp"
+
+namespace gimbal {
+
+namespace detail {
+
+// Below this |r| the coefficient functions of the spline use their Taylor series: the closed
+// forms cancel like eps / t^2 (k of J^-1, k2 of J), eps / t^4 (k1) and eps / t^5 (k2 of alpha),
+// and the series truncated after the terms written keeps its error below t^6 / 10^5, which is
+// under 1e-16 relative for t < kSplineSeriesCutoff (0.02 double, 0.2 float). SciPy switches at
+// 1e-4 and its acceleration loses up to about eps / 1e-4 = 2e-12 (times |r'|^2) just above.
+template <class T>
+inline constexpr T kSplineSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
+
+/// J(r) v: rotation-vector derivative -> body angular rate (header comment).
+template <class T>
+[[nodiscard]] inline Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r, const Vec3<T>& v) noexcept {
+  const T t2 = dot(r, r), t = std::sqrt(t2);
+  T c1, c2;
+  if (t < kSplineSeriesCutoff<T>) {  // (1 - cos t)/t^2, (t - sin t)/t^3
+    c1 = T(0.5) - t2 / T(24) + t2 * t2 / T(720) - t2 * t2 * t2 / T(40320);
+    c2 = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040) - t2 * t2 * t2 / T(362880);
+  } else {
+    const T h = std::sin(t / T(2)) / t;
+    c1 = T(2) * h * h;
+    c2 = (t - std::sin(t)) / (t2 * t);
+  }
+  const Vec3<T> rv = cross(r, v);
+  return v - c1 * rv + c2 * cross(r, rv);
+}
+
+/// J(r)^-1 w: body angular rate -> rotation-vector derivative.
+template <class T>
+[[nodiscard]] inline Vec3<T> rotvec_dot_from_rate(const Vec3<T>& r, const Vec3<T>& w) noexcept {
+  const T t2 = dot(r, r), t = std::sqrt(t2);
+  T k;
+  if (t < kSplineSeriesCutoff<T>)  // (1 - (t/2) cot(t/2))/t^2
+    k = T(1) / T(12) + t2 / T(720) + t2 * t2 / T(30240) + t2 * t2 * t2 / T(1209600);
+  else
+    k = (T(1) - T(0.5) * t / std::tan(T(0.5) * t)) / t2;
+  const Vec3<T> rw = cross(r, w);
+  return w + T(0.5) * rw + k * cross(r, rw);
+}
+
+/// The matrices of the two maps above (for the linear system).
+template <class T>
+[[nodiscard]] inline Mat3<T> map_matrix(const Vec3<T>& r, bool inverse) noexcept {
+  Mat3<T> m{};
+  for (int c = 0; c < 3; ++c) {
+    Vec3<T> e{};
+    e[c] = T(1);
+    const Vec3<T> col = inverse ? rotvec_dot_from_rate(r, e) : rate_from_rotvec_dot(r, e);
+    for (int i = 0; i < 3; ++i) m(i, c) = col[i];
+  }
+  return m;
+}
+
+/// The part of the angular acceleration non-linear in r' (header comment).
+template <class T>
+[[nodiscard]] inline Vec3<T> acceleration_nonlinear(const Vec3<T>& r, const Vec3<T>& rd) noexcept {
+  const T t2 = dot(r, r), t = std::sqrt(t2);
+  T k1, k2, k3;
+  if (t < kSplineSeriesCutoff<T>) {
+    // k2 = sum_{m>=2} (-1)^m (2 - 2m) / (2m + 1)! t^(2m - 4)
+    k1 = T(1) / T(12) - t2 / T(180) + t2 * t2 / T(6720) - t2 * t2 * t2 / T(453600);
+    k2 = -T(1) / T(60) + t2 / T(1260) - t2 * t2 / T(60480) + t2 * t2 * t2 / T(4989600);
+    k3 = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040) - t2 * t2 * t2 / T(362880);
+  } else {
+    const T s = std::sin(t), c = std::cos(t);
+    const T h = std::sin(t / T(2));
+    k1 = (T(4) * h * h - t * s) / (t2 * t2);
+    k2 = (T(3) * s - t * c - T(2) * t) / (t2 * t2 * t);
+    k3 = (t - s) / (t2 * t);
+  }
+  const Vec3<T> cp = cross(r, rd);
+  const T dp = dot(r, rd);
+  return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
+}
+
+template <class T>
+[[nodiscard]] constexpr bool finite_quaternion(const Quaternion<T>& q) noexcept {
+  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z());
+}
+
+/// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
+/// (so t = knots[n-1] is in the last segment). `hint` is tried first (sorted queries walk).
+template <class T>
+[[nodiscard]] inline std::size_t segment_right(const std::vector<T>& knots, T t, std::size_t hint) noexcept {
+  const std::size_t last = knots.size() - 2;
+  if (hint <= last && knots[hint] <= t && (t < knots[hint + 1] || hint == last)) return hint;
+  if (hint < last && knots[hint + 1] <= t && (hint + 1 == last || t < knots[hint + 2])) return hint + 1;
+  const auto it = std::upper_bound(knots.begin(), knots.end(), t);
+  const std::size_t k = it == knots.begin() ? 0 : static_cast<std::size_t>(it - knots.begin()) - 1;
+  return std::min(k, last);
+}
+
+/// Checks the n query times against [knots.front(), knots.back()].
+template <class T>
+[[nodiscard]] inline SeriesStatus check_query_times(const std::vector<T>& knots, const T* t, std::size_t m) noexcept {
+  for (std::size_t i = 0; i < m; ++i)
+    if (!(t[i] >= knots.front() && t[i] <= knots.back()))
+      return {std::isfinite(t[i]) ? SeriesError::out_of_range : SeriesError::non_finite_time, i, 0};
+  return {};
+}
+
+}  // namespace detail
+
+/// A cubic rotation spline through timed rotations (header comment). Build with fit(); a
+/// default-constructed or failed spline is empty (`size() == 0`) and must not be evaluated.
+template <class T>
+class RotationSpline {
+ public:
+  /// SciPy's fixed-point iteration limits (RotationSpline.MAX_ITER and TOL).
+  static constexpr int kMaxIterations = 10;
+  static constexpr T kIterationTolerance = T(1e-9);
+
+  /// Fits the spline through (times[i], world_from_body[i]), i < n. Needs n >= 2, finite
+  /// strictly increasing times, finite quaternions (either sign; unit is a precondition).
+  /// Returns the status of the first offender; on failure the spline is left empty.
+  [[nodiscard]] SeriesStatus fit(const T* times, const Quaternion<T>* world_from_body, std::size_t n) {
+    *this = RotationSpline{};
+    if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!detail::finite_quaternion(world_from_body[i])) return {SeriesError::non_finite_value, i, 0};
+    const std::size_t segs = n - 1;
+    std::vector<T> dt(segs);
+    std::vector<Vec3<T>> rv(segs), rates(segs), rvdot(segs);
+    for (std::size_t k = 0; k < segs; ++k) {
+      dt[k] = times[k + 1] - times[k];
+      rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
+      rates[k] = (T(1) / dt[k]) * rv[k];
+    }
+    const Vec3<T> rate_first = rates[0];
+    if (segs == 1) {
+      rvdot[0] = rates[0];
+    } else {
+      solve_rates(dt, rv, rates, rvdot);  // rates[k] <- omega_{k+1}, k < segs - 1
+    }
+    knots_.assign(times, times + n);
+    rotations_.assign(world_from_body, world_from_body + n);
+    c3_.resize(segs);
+    c2_.resize(segs);
+    c1_.resize(segs);
+    for (std::size_t k = 0; k < segs; ++k) {
+      const Vec3<T> w0 = k == 0 ? rate_first : rates[k - 1];
+      const T h = dt[k];
+      c3_[k] = (T(1) / (h * h * h)) * (T(-2) * rv[k] + h * w0 + h * rvdot[k]);
+      c2_[k] = (T(1) / (h * h)) * (T(3) * rv[k] - T(2) * h * w0 - h * rvdot[k]);
+      c1_[k] = w0;
+    }
+    return {};
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return knots_.size(); }
+  [[nodiscard]] const std::vector<T>& times() const noexcept { return knots_; }
+  [[nodiscard]] T start() const noexcept { return knots_.front(); }
+  [[nodiscard]] T end() const noexcept { return knots_.back(); }
+
+  /// The rotation at t, start() <= t <= end() (precondition; the batch calls check it).
+  [[nodiscard]] Quaternion<T> at(T t) const noexcept {
+    std::size_t hint = 0;
+    return rotation_at(t, hint);
+  }
+
+  /// Rotations at t[0..m) into out; out-of-range or NaN times return out_of_range /
+  /// non_finite_time with the index and write nothing.
+  [[nodiscard]] SeriesStatus evaluate(const T* t, std::size_t m, Quaternion<T>* out) const noexcept {
+    if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
+    std::size_t hint = 0;
+    for (std::size_t i = 0; i < m; ++i) out[i] = rotation_at(t[i], hint);
+    return {};
+  }
+
+  /// Angular velocity (order 1) or acceleration (order 2) at t[0..m) in `frame`, in radians
+  /// per unit time (squared). Body frame is what SciPy's RotationSpline returns.
+  [[nodiscard]] SeriesStatus derivative(const T* t, std::size_t m, int order, VelocityFrame frame,
+                                        Vec3<T>* out) const noexcept {
+    if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
+    std::size_t hint = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t k = hint = detail::segment_right(knots_, t[i], hint);
+      const T s = t[i] - knots_[k];
+      const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+      const Vec3<T> rd = s * (T(3) * s * c3_[k] + T(2) * c2_[k]) + c1_[k];
+      Vec3<T> v;
+      if (order == 1) {
+        v = detail::rate_from_rotvec_dot(r, rd);
+      } else {
+        const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
+        v = detail::rate_from_rotvec_dot(r, rdd) + detail::acceleration_nonlinear(r, rd);
+      }
+      // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
+      out[i] = frame == VelocityFrame::body ? v : rotate(rotations_[k] * rotvec_to_quaternion(r), v);
+    }
+    return {};
+  }
+
+ private:
+  [[nodiscard]] Quaternion<T> rotation_at(T t, std::size_t& hint) const noexcept {
+    const std::size_t k = hint = detail::segment_right(knots_, t, hint);
+    const T s = t - knots_[k];
+    const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+    return (rotations_[k] * rotvec_to_quaternion(r)).canonical();
+  }
+
+  /// SciPy's _solve_for_angular_rates (header comment). In: rates = r_k / dt_k. Out: rates[k]
+  /// = omega_{k+1} for k < segs - 1 (rates[segs - 1] keeps the end rate), and rvdot[k] =
+  /// J(r_k)^-1 rates[k], the rotation-vector derivative at each segment's end.
+  static void solve_rates(const std::vector<T>& dt, const std::vector<Vec3<T>>& rv, std::vector<Vec3<T>>& rates,
+                          std::vector<Vec3<T>>& rvdot) {
+    const std::size_t segs = dt.size(), m = segs - 1;  // m unknown knot rates
+    std::vector<Mat3<T>> A(segs), Ainv(segs);
+    for (std::size_t k = 0; k < segs; ++k) {
+      A[k] = detail::map_matrix(rv[k], true);      // omega -> r'
+      Ainv[k] = detail::map_matrix(rv[k], false);  // r' -> omega
+    }
+    std::vector<Vec3<T>> b0(m), b(m), x(m), g(m);
+    for (std::size_t k = 0; k < m; ++k)
+      b0[k] = T(6) * ((T(1) / (dt[k] * dt[k])) * rv[k] + (T(1) / (dt[k + 1] * dt[k + 1])) * rv[k + 1]);
+    b0[0] = b0[0] - (T(2) / dt[0]) * (Ainv[0] * rates[0]);
+    b0[m - 1] = b0[m - 1] - (T(2) / dt[segs - 1]) * (A[segs - 1] * rates[segs - 1]);
+    // Block Thomas factorisation of the (constant) matrix: row k has sub-block
+    // 2 Ainv[k] / dt[k] (k >= 1), diagonal 4 (1/dt[k] + 1/dt[k+1]) I, super-block
+    // 2 A[k+1] / dt[k+1] (k <= m - 2).
+    std::vector<Mat3<T>> Cp(m), Minv(m), sub(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      Mat3<T> diag = (T(4) * (T(1) / dt[k] + T(1) / dt[k + 1])) * Mat3<T>::identity();
+      if (k > 0) {
+        sub[k] = (T(2) / dt[k]) * Ainv[k];
+        diag = diag - sub[k] * Cp[k - 1];
+      }
+      Minv[k] = detail::inverse3(diag);
+      if (k + 1 < m) Cp[k] = Minv[k] * ((T(2) / dt[k + 1]) * A[k + 1]);
+    }
+    for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+      for (std::size_t k = 0; k < m; ++k) {
+        const Vec3<T> rd = A[k] * rates[k];
+        b[k] = b0[k] - detail::acceleration_nonlinear(rv[k], rd);
+      }
+      for (std::size_t k = 0; k < m; ++k) g[k] = Minv[k] * (k > 0 ? b[k] - sub[k] * g[k - 1] : b[k]);
+      x[m - 1] = g[m - 1];
+      for (std::size_t k = m - 1; k-- > 0;) x[k] = g[k] - Cp[k] * x[k + 1];
+      bool converged = true;
+      for (std::size_t k = 0; k < m; ++k) {
+        for (int c = 0; c < 3; ++c)
+          if (!(std::abs(x[k][c] - rates[k][c]) < kIterationTolerance * (T(1) + std::abs(x[k][c])))) converged = false;
+        rates[k] = x[k];
+      }
+      if (converged) break;
+    }
+    for (std::size_t k = 0; k < segs; ++k) rvdot[k] = A[k] * rates[k];
+  }
+
+  std::vector<T> knots_;
+  std::vector<Quaternion<T>> rotations_;
+  std::vector<Vec3<T>> c3_, c2_, c1_;  // r(s) = ((c3 s + c2) s + c1) s on each segment
+};
+
+/// Piecewise slerp through (times[i], world_from_body[i]), i < n, evaluated at query[0..m)
+/// into out (canonical sign). Needs n >= 2, finite strictly increasing times, finite
+/// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
+/// first offender (query offenders: out_of_range / non_finite_time with the query index).
+template <class T>
+[[nodiscard]] inline SeriesStatus slerp_series(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
+                                               const T* query, std::size_t m, Quaternion<T>* out) {
+  if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!detail::finite_quaternion(world_from_body[i])) return {SeriesError::non_finite_value, i, 0};
+  const std::vector<T> knots(times, times + n);
+  if (const SeriesStatus st = detail::check_query_times(knots, query, m); !st) return st;
+  std::vector<Vec3<T>> rv(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const T t = query[i];
+    // SciPy's rule: t_k < t <= t_{k+1}, t_0 in segment 0.
+    if (!(k < n - 1 && t > knots[k] && t <= knots[k + 1])) {
+      const auto it = std::lower_bound(knots.begin(), knots.end(), t);
+      const std::size_t j = static_cast<std::size_t>(it - knots.begin());
+      k = j == 0 ? 0 : j - 1;
+    }
+    const T alpha = (t - knots[k]) / (knots[k + 1] - knots[k]);
+    out[i] = (world_from_body[k] * rotvec_to_quaternion(alpha * rv[k])).canonical();
+  }
+  return {};
+}
+
+}  // namespace gimbal
