@@ -32,7 +32,7 @@ message(STATUS "gimbal python: building for ${PYTHON_EXECUTABLE} (Python ${PYTHO
 
 set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 
-pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp)
+pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/bind_series.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)
 target_compile_definitions(gimbal_python PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(gimbal_python PROPERTIES

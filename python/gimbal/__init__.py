@@ -11,6 +11,10 @@ runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/pyt
 
 from ._gimbal import (
     __version__,
+    RotationSpline,
+    align_vectors,
+    angular_velocity,
+    slerp_series,
     batch_target,
     conventions,
     euler_to_matrix,
@@ -25,6 +29,10 @@ from ._gimbal import (
 )
 
 __all__ = [
+    "RotationSpline",
+    "align_vectors",
+    "angular_velocity",
+    "slerp_series",
     "batch_target",
     "conventions",
     "euler_to_matrix",

@@ -799,6 +799,10 @@ std::vector<std::string> convention_names() {
 
 #include "docstrings.inc"
 
+namespace gimbal::python {
+void bind_series(py::module_& m);  // bind_series.cpp
+}  // namespace gimbal::python
+
 PYBIND11_MODULE(_gimbal, m) {
   using namespace gimbal::python;
   namespace gb = gimbal::batch;
@@ -806,6 +810,7 @@ PYBIND11_MODULE(_gimbal, m) {
   options.disable_function_signatures();  // each docstring starts with its own signature line
   m.doc() = kModuleDoc;
   m.attr("__version__") = GIMBAL_VERSION;
+  bind_series(m);
   m.def("euler_to_matrix", &euler_to_matrix_py, kEulerToMatrixDoc, py::arg("angles"),
         py::arg("seq"), py::arg("degrees") = false, py::kw_only(), py::arg("out") = py::none());
   m.def("euler_to_quat", &euler_to_quat_py, kEulerToQuatDoc, py::arg("angles"), py::arg("seq"),
