@@ -17,6 +17,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
@@ -50,12 +51,24 @@ Array as_array(const py::handle& obj, const char* name) {
   return arr;
 }
 
-/// A 1-D array of times (a scalar gives one time; `scalar` says so).
-std::vector<double> take_times(const py::handle& obj, const char* name, bool* scalar = nullptr) {
-  const Array a = as_array(obj, name);
-  if (a.ndim() > 1) fail(std::string(name) + ": expected a 1-D array of times, got " + std::to_string(a.ndim()) + " dimensions");
-  if (scalar) *scalar = a.ndim() == 0;
-  return std::vector<double>(a.data(), a.data() + a.size());
+/// A 1-D array of float64 numbers, held (no copy when the input already is one); a scalar
+/// gives one number and `scalar` says so.
+struct Times {
+  Array array;
+  const double* data = nullptr;
+  std::size_t size = 0;
+  bool scalar = false;
+};
+
+Times take_times(const py::handle& obj, const char* name) {
+  Times t;
+  t.array = as_array(obj, name);
+  if (t.array.ndim() > 1)
+    fail(std::string(name) + ": expected a 1-D array, got " + std::to_string(t.array.ndim()) + " dimensions");
+  t.scalar = t.array.ndim() == 0;
+  t.data = t.array.data();
+  t.size = static_cast<std::size_t>(t.array.size());
+  return t;
 }
 
 /// Unit quaternions (w, x, y, z order inside) from (N, 4) quaternions or (N, 3, 3) matrices.
@@ -107,35 +120,42 @@ Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_fi
   return r;
 }
 
-/// Writes quaternions back in the input's representation: (m, 4) or (m, 3, 3).
-py::array give_rotations(const std::vector<Quatd>& q, const Rotations& like, bool scalar) {
-  const auto m = static_cast<py::ssize_t>(q.size());
-  if (like.matrices) {
-    Array out(std::vector<py::ssize_t>{m, 3, 3});
-    double* o = out.mutable_data();
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const Mat3d M = to_matrix(q[i]);
-      std::memcpy(o + 9 * i, M.m.data(), sizeof(M.m));
-    }
-    if (scalar) return out.attr("reshape")(py::make_tuple(3, 3)).cast<py::array>();
-    return out;
-  }
-  Array out(std::vector<py::ssize_t>{m, 4});
-  double* o = out.mutable_data();
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const auto c = like.scalar_first ? q[i].to_wxyz() : q[i].to_xyzw();
-    std::memcpy(o + 4 * i, c.data(), sizeof(c));
-  }
-  if (scalar) return out.attr("reshape")(py::make_tuple(4)).cast<py::array>();
-  return out;
-}
+/// A new array for m rotations in the input's representation, (m, 4) or (m, 3, 3) (without
+/// the leading axis for a scalar time), and the writer for it.
+struct RotationOut {
+  Array array;
+  double* data;
+  bool matrices, scalar_first;
 
-py::array give_vectors(const std::vector<Vec3d>& v, bool scalar) {
-  Array out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(v.size()), 3});
-  if (!v.empty()) std::memcpy(out.mutable_data(), v.data(), 3 * sizeof(double) * v.size());
-  if (scalar) return out.attr("reshape")(py::make_tuple(3)).cast<py::array>();
-  return out;
-}
+  RotationOut(std::size_t m, const Rotations& like, bool scalar)
+      : array(like.matrices ? (scalar ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3, 3})
+                            : (scalar ? std::vector<py::ssize_t>{4} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 4})),
+        data(array.mutable_data()),
+        matrices(like.matrices),
+        scalar_first(like.scalar_first) {}
+
+  void operator()(std::size_t i, const Quatd& q) const noexcept {
+    if (matrices) {
+      const Mat3d M = to_matrix(q);
+      std::memcpy(data + 9 * i, M.m.data(), sizeof(M.m));
+    } else {
+      const auto c = scalar_first ? q.to_wxyz() : q.to_xyzw();
+      std::memcpy(data + 4 * i, c.data(), sizeof(c));
+    }
+  }
+};
+
+/// A new (m, 3) array (or (3,) for a scalar time) and its writer.
+struct VectorOut {
+  Array array;
+  double* data;
+
+  VectorOut(std::size_t m, bool scalar)
+      : array(scalar ? std::vector<py::ssize_t>{3} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3}),
+        data(array.mutable_data()) {}
+
+  void operator()(std::size_t i, const Vec3d& v) const noexcept { std::memcpy(data + 3 * i, v.v.data(), sizeof(v.v)); }
+};
 
 VelocityFrame take_frame(const std::string& frame) {
   if (frame == "body") return VelocityFrame::body;
@@ -173,7 +193,8 @@ std::vector<Vec3d> take_vectors(const py::handle& obj, const char* name) {
   if (!((a.ndim() == 2 && a.shape(1) == 3) || (a.ndim() == 1 && a.shape(0) == 3)))
     fail(std::string(name) + ": expected an (N, 3) array of vectors");
   std::vector<Vec3d> v(static_cast<std::size_t>(a.size() / 3));
-  if (!v.empty()) std::memcpy(v.data(), a.data(), sizeof(double) * 3 * v.size());
+  const double* d = a.data();
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = {{d[3 * i], d[3 * i + 1], d[3 * i + 2]}};
   return v;
 }
 
@@ -182,16 +203,16 @@ py::tuple align_vectors_py(const py::object& a_obj, const py::object& b_obj, con
   const std::vector<Vec3d> a = take_vectors(a_obj, "a"), b = take_vectors(b_obj, "b");
   if (a.size() != b.size())
     fail("a and b: expected the same number of vectors, got " + std::to_string(a.size()) + " and " + std::to_string(b.size()));
-  std::vector<double> w;
+  Times w;
   if (!weights_obj.is_none()) {
     w = take_times(weights_obj, "weights");
-    if (w.size() != a.size())
-      fail("weights: expected one weight per pair (" + std::to_string(a.size()) + "), got " + std::to_string(w.size()));
+    if (w.size != a.size())
+      fail("weights: expected one weight per pair (" + std::to_string(a.size()) + "), got " + std::to_string(w.size));
   }
   AlignResult<double> r;
   {
     py::gil_scoped_release release;
-    r = align_vectors(a.data(), b.data(), w.empty() ? nullptr : w.data(), a.size());
+    r = align_vectors(a.data(), b.data(), w.data, a.size());
   }
   if (!r.status) {
     const std::string i = std::to_string(r.status.index);
@@ -225,81 +246,81 @@ struct PySpline {
   py::array call(const py::object& t_obj, int order, const std::string& frame) const {
     if (order < 0 || order > 2) fail("order: expected 0, 1 or 2, got " + std::to_string(order));
     const VelocityFrame f = take_frame(frame);
-    bool scalar = false;
-    const std::vector<double> t = take_times(t_obj, "times", &scalar);
+    const Times t = take_times(t_obj, "times");
     SeriesStatus st;
     if (order == 0) {
-      std::vector<Quatd> out(t.size());
+      const RotationOut out(t.size, like, t.scalar);
       {
         py::gil_scoped_release release;
-        st = spline.evaluate(t.data(), t.size(), out.data());
+        st = spline.evaluate_each(t.data, t.size, out);
       }
       if (!st) fail_status(st, "times", "rotations", "times", spline.start(), spline.end());
-      return give_rotations(out, like, scalar);
+      return out.array;
     }
-    std::vector<Vec3d> out(t.size());
+    const VectorOut out(t.size, t.scalar);
     {
       py::gil_scoped_release release;
-      st = spline.derivative(t.data(), t.size(), order, f, out.data());
+      st = spline.derivative_each(t.data, t.size, order, f, out);
     }
     if (!st) fail_status(st, "times", "rotations", "times", spline.start(), spline.end());
-    return give_vectors(out, scalar);
+    return out.array;
   }
 };
 
 PySpline make_spline(const py::object& times, const py::object& rotations, bool scalar_first, const py::object& tol) {
-  const std::vector<double> t = take_times(times, "times");
+  const Times t = take_times(times, "times");
   PySpline s;
   s.like = take_rotations(rotations, "rotations", scalar_first, tol);
-  if (t.size() != s.like.q.size())
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size()) + " times and " +
+  if (t.size != s.like.q.size())
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
          std::to_string(s.like.q.size()) + " rotations");
-  const SeriesStatus st = s.spline.fit(t.data(), s.like.q.data(), t.size());
+  const SeriesStatus st = s.spline.fit(t.data, s.like.q.data(), t.size);
   if (!st) fail_status(st, "times", "rotations");
   return s;
 }
 
+void check_lengths(const Times& t, const Rotations& r) {
+  if (t.size != r.q.size())
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
+         std::to_string(r.q.size()) + " rotations");
+}
+
 py::array slerp_series_py(const py::object& times, const py::object& rotations, const py::object& new_times,
                           bool scalar_first, const py::object& tol) {
-  const std::vector<double> t = take_times(times, "times");
+  const Times t = take_times(times, "times");
   const Rotations r = take_rotations(rotations, "rotations", scalar_first, tol);
-  if (t.size() != r.q.size())
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size()) + " times and " +
-         std::to_string(r.q.size()) + " rotations");
-  bool scalar = false;
-  const std::vector<double> nt = take_times(new_times, "new_times", &scalar);
-  std::vector<Quatd> out(nt.size());
+  check_lengths(t, r);
+  const Times nt = take_times(new_times, "new_times");
+  const RotationOut out(nt.size, r, nt.scalar);
   SeriesStatus st;
   {
     py::gil_scoped_release release;
-    st = slerp_series(t.data(), r.q.data(), t.size(), nt.data(), nt.size(), out.data());
+    st = slerp_series_each(t.data, r.q.data(), t.size, nt.data, nt.size, out);
   }
   if (!st) {
     // Query errors come after the knot checks have passed.
     const bool query = st.error == SeriesError::out_of_range ||
-                       (st.error == SeriesError::non_finite_time && check_series_times(t.data(), t.size(), 2));
-    fail_status(st, "times", "rotations", query ? "new_times" : nullptr, t.empty() ? 0 : t.front(),
-                t.empty() ? 0 : t.back());
+                       (st.error == SeriesError::non_finite_time && check_series_times(t.data, t.size, 2));
+    fail_status(st, "times", "rotations", query ? "new_times" : nullptr, t.size ? t.data[0] : 0,
+                t.size ? t.data[t.size - 1] : 0);
   }
-  return give_rotations(out, r, scalar);
+  return out.array;
 }
 
 py::array angular_velocity_py(const py::object& times, const py::object& rotations, const std::string& frame,
                               bool scalar_first, const py::object& tol) {
   const VelocityFrame f = take_frame(frame);
-  const std::vector<double> t = take_times(times, "times");
+  const Times t = take_times(times, "times");
   const Rotations r = take_rotations(rotations, "rotations", scalar_first, tol);
-  if (t.size() != r.q.size())
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size()) + " times and " +
-         std::to_string(r.q.size()) + " rotations");
-  std::vector<Vec3d> out(t.size());
+  check_lengths(t, r);
+  const VectorOut out(t.size, false);
   SeriesStatus st;
   {
     py::gil_scoped_release release;
-    st = angular_velocity(t.data(), r.q.data(), t.size(), f, out.data());
+    st = angular_velocity_each(t.data, r.q.data(), t.size, f, out);
   }
   if (!st) fail_status(st, "times", "rotations");
-  return give_vectors(out, false);
+  return out.array;
 }
 
 }  // namespace

@@ -123,3 +123,31 @@ TEST(AngularVelocity, BadInputNamesTheIndex) {
 
 }  // namespace
 }  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// The series log used for small relative rotations agrees with to_rotvec (atan2) on both sides
+// of its range, at the identity, for either sign and for non-unit scale.
+TEST(AngularVelocity, SeriesLogMatchesAtan2Log) {
+  std::mt19937_64 rng(test::test_seed() + 12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0;
+  for (double angle : {0.0, 1e-300, 1e-12, 1e-6, 1e-3, 0.1, 0.5, 0.78, 0.79, 0.8, 1.5, 3.0, 3.14159}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      Vec3d axis{{u(rng), u(rng), u(rng)}};
+      axis = (1 / norm(axis)) * axis;
+      Quatd q = rotvec_to_quaternion(angle * axis);
+      const double scale = trial % 3 == 0 ? 1.0 + 1e-12 : 1.0;
+      if (trial % 2) q = Quatd::from_wxyz(-q.w(), -q.x(), -q.y(), -q.z());
+      q = Quatd::from_wxyz(scale * q.w(), scale * q.x(), scale * q.y(), scale * q.z());
+      const Vec3d a = detail::log_relative(q), b = to_rotvec(q);
+      worst = std::fmax(worst, norm(a - b) / std::fmax(angle, 1e-300));
+    }
+  }
+  std::printf("series log vs atan2 log: worst relative %.2e\n", worst);
+  EXPECT_LE(worst, 4e-16);
+}
+
+}  // namespace
+}  // namespace gimbal

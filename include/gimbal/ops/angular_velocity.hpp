@@ -30,37 +30,72 @@
 
 namespace gimbal {
 
+namespace detail {
+
+/// Relative rotations up to kLogSeriesRange take a series instead of atan2: with z = tan(beta/2)
+/// = n / (|q| + w) for the half angle beta = atan2(n, w), log q = 4 atan(z) / n v =
+/// 4 P(z^2) / (|q| + w) v, P(s) = atan(sqrt s)/sqrt s = sum_k (-1)^k s^k / (2k + 1). For
+/// z^2 <= 0.04 (a rotation of up to 45 degrees between samples) the first omitted term of the
+/// 13 written is below 0.04^13 / 27 = 2.5e-20: exact to rounding, scale-invariant in q (as
+/// to_rotvec), and no division by n, so the identity needs no special case.
+template <class T>
+inline constexpr T kLogSeriesRange = T(0.04);
+
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> log_relative(const Quaternion<T>& q) noexcept {
+  const T sign = q.w() < T(0) ? T(-1) : T(1);
+  const T w = sign * q.w();
+  const Vec3<T> v = sign * q.vec();
+  const T n2 = dot(v, v);
+  const T d = std::sqrt(n2 + w * w) + w;
+  const T z2 = n2 / (d * d);
+  if (!(z2 <= kLogSeriesRange<T>)) return to_rotvec(q);
+  T p = T(1) / T(25);
+  for (int k = 11; k >= 0; --k) p = p * -z2 + T(1) / T(2 * k + 1);
+  return (T(4) * p / d) * v;
+}
+
+}  // namespace detail
+
 /// Angular velocity at every sample of the series (times[i], world_from_body[i]), i < n, in
 /// `frame` (VelocityFrame::body: what a body-mounted gyro measures; fixed: in world axes), in
-/// radians per unit of `times`. Writes omega[0..n). Needs n >= 2, finite strictly increasing
-/// times and finite quaternions; otherwise returns the status (index of the first offender)
-/// and writes nothing. Precondition: unit quaternions (either sign).
-template <class T>
-[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Quaternion<T>* world_from_body,
-                                                   std::size_t n, VelocityFrame frame, Vec3<T>* omega) noexcept {
+/// radians per unit of `times`, handed to sink(i, omega) in order of i. Needs n >= 2, finite
+/// strictly increasing times and finite quaternions; otherwise returns the status (index of
+/// the first offender) and calls nothing. Precondition: unit quaternions (either sign).
+template <class T, class Sink>
+[[nodiscard]] inline SeriesStatus angular_velocity_each(const T* times, const Quaternion<T>* world_from_body,
+                                                        std::size_t n, VelocityFrame frame, Sink&& sink) noexcept {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   for (std::size_t i = 0; i < n; ++i) {
     const Quaternion<T>& q = world_from_body[i];
     if (!(std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z())))
       return {SeriesError::non_finite_value, i, 0};
   }
+  const auto emit = [&](std::size_t i, const Vec3<T>& body) {
+    sink(i, frame == VelocityFrame::fixed ? rotate(world_from_body[i], body) : body);
+  };
   // d = log(R_i^T R_{i+1}) of the interval after sample i, carried to the next sample.
-  Vec3<T> d_prev = to_rotvec(world_from_body[0].conjugate() * world_from_body[1]);
+  Vec3<T> d_prev = detail::log_relative(world_from_body[0].conjugate() * world_from_body[1]);
   T h_prev = times[1] - times[0];
-  omega[0] = (T(1) / h_prev) * d_prev;
+  emit(0, (T(1) / h_prev) * d_prev);
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vec3<T> d = to_rotvec(world_from_body[i].conjugate() * world_from_body[i + 1]);
+    const Vec3<T> d = detail::log_relative(world_from_body[i].conjugate() * world_from_body[i + 1]);
     const T h = times[i + 1] - times[i];
     // phi_+ = d, phi_- = -d_prev: (h_-^2 d + h_+^2 d_prev) / (h_+ h_- (h_+ + h_-)).
     const T scale = T(1) / (h * h_prev * (h + h_prev));
-    omega[i] = (scale * h_prev * h_prev) * d + (scale * h * h) * d_prev;
+    emit(i, (scale * h_prev * h_prev) * d + (scale * h * h) * d_prev);
     d_prev = d;
     h_prev = h;
   }
-  omega[n - 1] = (T(1) / h_prev) * d_prev;
-  if (frame == VelocityFrame::fixed)
-    for (std::size_t i = 0; i < n; ++i) omega[i] = rotate(world_from_body[i], omega[i]);
+  emit(n - 1, (T(1) / h_prev) * d_prev);
   return {};
+}
+
+/// angular_velocity_each writing omega[0..n).
+template <class T>
+[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Quaternion<T>* world_from_body,
+                                                   std::size_t n, VelocityFrame frame, Vec3<T>* omega) noexcept {
+  return angular_velocity_each(times, world_from_body, n, frame, [omega](std::size_t i, const Vec3<T>& w) { omega[i] = w; });
 }
 
 /// The same from rotation matrices (through the stable matrix -> quaternion; the matrices are

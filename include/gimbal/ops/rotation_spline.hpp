@@ -25,6 +25,7 @@
 // t_k < t <= t_{k+1} (t_0 itself in segment 0), as SciPy's Slerp.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -41,24 +42,99 @@ namespace gimbal {
 
 namespace detail {
 
-// Below this |r| the coefficient functions of the spline use their Taylor series: the closed
-// forms cancel like eps / t^2 (k of J^-1, k2 of J), eps / t^4 (k1) and eps / t^5 (k2 of alpha),
-// and the series truncated after the terms written keeps its error below t^6 / 10^5, which is
-// under 1e-16 relative for t < kSplineSeriesCutoff (0.02 double, 0.2 float). SciPy switches at
-// 1e-4 and its acceleration loses up to about eps / 1e-4 = 2e-12 (times |r'|^2) just above.
+// The coefficient functions of J, its derivative and exp are even functions of t = |r|:
+// Taylor series in v = t^2 evaluated by Horner, for v <= kSplineSeriesRange (t <= 3.46 rad,
+// which covers every rotation between neighbouring knots up to 198 degrees); beyond it the
+// closed forms, which no longer cancel there. The series have no cancellation at any t (the
+// closed forms lose eps / t^2 .. eps / t^5 near 0, which is why SciPy switches to two-term
+// series below 1e-4 and its acceleration loses up to about eps / 1e-4 = 2e-12 |r'|^2 just
+// above). With 15 terms the first omitted term is below 12^15 / 30! = 6e-17 of the leading
+// one for every series here (its factorials grow faster), so each is exact to rounding; and
+// no trigonometric call is made on the common path.
 template <class T>
-inline constexpr T kSplineSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
+inline constexpr T kSplineSeriesRange = T(12);
+inline constexpr int kSplineSeriesTerms = 15;
+
+using SplineSeries = std::array<long double, kSplineSeriesTerms>;
+
+/// Coefficient k of a series sum_k sign_k num_k / d_k! v^k, built in long double.
+template <class F>
+constexpr SplineSeries make_series(F coefficient) {
+  SplineSeries c{};
+  for (int k = 0; k < kSplineSeriesTerms; ++k) c[static_cast<std::size_t>(k)] = coefficient(k);
+  return c;
+}
+
+constexpr long double inverse_factorial(int n) {
+  long double f = 1;
+  for (int i = 2; i <= n; ++i) f /= static_cast<long double>(i);
+  return f;
+}
+
+constexpr long double alternating(int k) { return k % 2 ? -1.0L : 1.0L; }
+
+// exp: cos(x) and sin(x)/x with x = t/2, in u = x^2 (u <= 3 on the series range).
+inline constexpr SplineSeries kCosSeries = make_series([](int k) { return alternating(k) * inverse_factorial(2 * k); });
+inline constexpr SplineSeries kSincSeries =
+    make_series([](int k) { return alternating(k) * inverse_factorial(2 * k + 1); });
+// J: (1 - cos t)/t^2 and (t - sin t)/t^3 (also k3 of the acceleration).
+inline constexpr SplineSeries kC1Series =
+    make_series([](int k) { return alternating(k) * inverse_factorial(2 * k + 2); });
+inline constexpr SplineSeries kC2Series =
+    make_series([](int k) { return alternating(k) * inverse_factorial(2 * k + 3); });
+// k1 = (2 (1 - cos t) - t sin t)/t^4 = sum_{m>=2} (-1)^(m+1) (2 - 2m)/(2m)! v^(m-2),
+// k2 = (3 sin t - t cos t - 2t)/t^5 = sum_{m>=2} (-1)^m (2 - 2m)/(2m + 1)! v^(m-2).
+inline constexpr SplineSeries kK1Series = make_series([](int k) {
+  const int m = k + 2;
+  return -alternating(m) * static_cast<long double>(2 - 2 * m) * inverse_factorial(2 * m);
+});
+inline constexpr SplineSeries kK2Series = make_series([](int k) {
+  const int m = k + 2;
+  return alternating(m) * static_cast<long double>(2 - 2 * m) * inverse_factorial(2 * m + 1);
+});
+
+/// sum_k c[k] v^k by Estrin's scheme (pairs, then pairs of pairs in v^2, v^4, v^8): the same
+/// terms as Horner's rule with a dependency chain of 4 multiply-adds instead of 14; the
+/// coefficients fall so fast that both round alike (a few eps on the leading term).
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE T horner(const SplineSeries& c, T v) noexcept {
+  static_assert(kSplineSeriesTerms == 15, "Estrin's tree below is written for 15 terms");
+  const auto k = [&c](int i) { return static_cast<T>(c[static_cast<std::size_t>(i)]); };
+  const T v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
+  const T e0 = k(0) + k(1) * v, e1 = k(2) + k(3) * v, e2 = k(4) + k(5) * v, e3 = k(6) + k(7) * v;
+  const T e4 = k(8) + k(9) * v, e5 = k(10) + k(11) * v, e6 = k(12) + k(13) * v, e7 = k(14);
+  const T f0 = e0 + e1 * v2, f1 = e2 + e3 * v2, f2 = e4 + e5 * v2, f3 = e6 + e7 * v2;
+  return (f0 + f1 * v4) + (f2 + f3 * v4) * v8;
+}
+
+/// exp([r]x) as a unit quaternion (not put in canonical sign): (cos(t/2), sin(t/2)/t r).
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> exp_quaternion(const Vec3<T>& r) noexcept {
+  const T v = dot(r, r);
+  if (v <= kSplineSeriesRange<T>) {
+    const T u = T(0.25) * v;
+    const T k = T(0.5) * horner(kSincSeries, u);
+    return Quaternion<T>::from_wxyz(horner(kCosSeries, u), k * r[0], k * r[1], k * r[2]);
+  }
+  const T t = std::sqrt(v), k = std::sin(T(0.5) * t) / t;
+  return Quaternion<T>::from_wxyz(std::cos(T(0.5) * t), k * r[0], k * r[1], k * r[2]);
+}
+
+// Only the fit (once per knot) uses J^-1, whose series in t has radius 2 pi: its Taylor form
+// below kInverseSeriesCutoff (error below t^8 / 10^6 < 1e-19 there), the closed form above.
+template <class T>
+inline constexpr T kInverseSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
 
 /// J(r) v: rotation-vector derivative -> body angular rate (header comment).
 template <class T>
-[[nodiscard]] inline Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r, const Vec3<T>& v) noexcept {
-  const T t2 = dot(r, r), t = std::sqrt(t2);
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r, const Vec3<T>& v) noexcept {
+  const T t2 = dot(r, r);
   T c1, c2;
-  if (t < kSplineSeriesCutoff<T>) {  // (1 - cos t)/t^2, (t - sin t)/t^3
-    c1 = T(0.5) - t2 / T(24) + t2 * t2 / T(720) - t2 * t2 * t2 / T(40320);
-    c2 = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040) - t2 * t2 * t2 / T(362880);
+  if (t2 <= kSplineSeriesRange<T>) {
+    c1 = horner(kC1Series, t2);
+    c2 = horner(kC2Series, t2);
   } else {
-    const T h = std::sin(t / T(2)) / t;
+    const T t = std::sqrt(t2), h = std::sin(t / T(2)) / t;
     c1 = T(2) * h * h;
     c2 = (t - std::sin(t)) / (t2 * t);
   }
@@ -71,7 +147,7 @@ template <class T>
 [[nodiscard]] inline Vec3<T> rotvec_dot_from_rate(const Vec3<T>& r, const Vec3<T>& w) noexcept {
   const T t2 = dot(r, r), t = std::sqrt(t2);
   T k;
-  if (t < kSplineSeriesCutoff<T>)  // (1 - (t/2) cot(t/2))/t^2
+  if (t < kInverseSeriesCutoff<T>)  // (1 - (t/2) cot(t/2))/t^2
     k = T(1) / T(12) + t2 / T(720) + t2 * t2 / T(30240) + t2 * t2 * t2 / T(1209600);
   else
     k = (T(1) - T(0.5) * t / std::tan(T(0.5) * t)) / t2;
@@ -94,16 +170,15 @@ template <class T>
 
 /// The part of the angular acceleration non-linear in r' (header comment).
 template <class T>
-[[nodiscard]] inline Vec3<T> acceleration_nonlinear(const Vec3<T>& r, const Vec3<T>& rd) noexcept {
-  const T t2 = dot(r, r), t = std::sqrt(t2);
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(const Vec3<T>& r, const Vec3<T>& rd) noexcept {
+  const T t2 = dot(r, r);
   T k1, k2, k3;
-  if (t < kSplineSeriesCutoff<T>) {
-    // k2 = sum_{m>=2} (-1)^m (2 - 2m) / (2m + 1)! t^(2m - 4)
-    k1 = T(1) / T(12) - t2 / T(180) + t2 * t2 / T(6720) - t2 * t2 * t2 / T(453600);
-    k2 = -T(1) / T(60) + t2 / T(1260) - t2 * t2 / T(60480) + t2 * t2 * t2 / T(4989600);
-    k3 = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040) - t2 * t2 * t2 / T(362880);
+  if (t2 <= kSplineSeriesRange<T>) {
+    k1 = horner(kK1Series, t2);
+    k2 = horner(kK2Series, t2);
+    k3 = horner(kC2Series, t2);
   } else {
-    const T s = std::sin(t), c = std::cos(t);
+    const T t = std::sqrt(t2), s = std::sin(t), c = std::cos(t);
     const T h = std::sin(t / T(2));
     k1 = (T(4) * h * h - t * s) / (t2 * t2);
     k2 = (T(3) * s - t * c - T(2) * t) / (t2 * t2 * t);
@@ -122,7 +197,7 @@ template <class T>
 /// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
 /// (so t = knots[n-1] is in the last segment). `hint` is tried first (sorted queries walk).
 template <class T>
-[[nodiscard]] inline std::size_t segment_right(const std::vector<T>& knots, T t, std::size_t hint) noexcept {
+[[nodiscard]] GIMBAL_SERIES_INLINE std::size_t segment_right(const std::vector<T>& knots, T t, std::size_t hint) noexcept {
   const std::size_t last = knots.size() - 2;
   if (hint <= last && knots[hint] <= t && (t < knots[hint + 1] || hint == last)) return hint;
   if (hint < last && knots[hint + 1] <= t && (hint + 1 == last || t < knots[hint + 2])) return hint + 1;
@@ -202,9 +277,15 @@ class RotationSpline {
   /// Rotations at t[0..m) into out; out-of-range or NaN times return out_of_range /
   /// non_finite_time with the index and write nothing.
   [[nodiscard]] SeriesStatus evaluate(const T* t, std::size_t m, Quaternion<T>* out) const noexcept {
+    return evaluate_each(t, m, [out](std::size_t i, const Quaternion<T>& q) { out[i] = q; });
+  }
+
+  /// The same, handing each rotation to sink(i, q) (to write it in any layout).
+  template <class Sink>
+  [[nodiscard]] SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     std::size_t hint = 0;
-    for (std::size_t i = 0; i < m; ++i) out[i] = rotation_at(t[i], hint);
+    for (std::size_t i = 0; i < m; ++i) sink(i, rotation_at(t[i], hint));
     return {};
   }
 
@@ -212,6 +293,13 @@ class RotationSpline {
   /// per unit time (squared). Body frame is what SciPy's RotationSpline returns.
   [[nodiscard]] SeriesStatus derivative(const T* t, std::size_t m, int order, VelocityFrame frame,
                                         Vec3<T>* out) const noexcept {
+    return derivative_each(t, m, order, frame, [out](std::size_t i, const Vec3<T>& v) { out[i] = v; });
+  }
+
+  /// The same, handing each vector to sink(i, v).
+  template <class Sink>
+  [[nodiscard]] SeriesStatus derivative_each(const T* t, std::size_t m, int order, VelocityFrame frame,
+                                             Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     std::size_t hint = 0;
     for (std::size_t i = 0; i < m; ++i) {
@@ -227,17 +315,17 @@ class RotationSpline {
         v = detail::rate_from_rotvec_dot(r, rdd) + detail::acceleration_nonlinear(r, rd);
       }
       // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
-      out[i] = frame == VelocityFrame::body ? v : rotate(rotations_[k] * rotvec_to_quaternion(r), v);
+      sink(i, frame == VelocityFrame::body ? v : rotate(rotations_[k] * detail::exp_quaternion(r), v));
     }
     return {};
   }
 
  private:
-  [[nodiscard]] Quaternion<T> rotation_at(T t, std::size_t& hint) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> rotation_at(T t, std::size_t& hint) const noexcept {
     const std::size_t k = hint = detail::segment_right(knots_, t, hint);
     const T s = t - knots_[k];
     const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
-    return (rotations_[k] * rotvec_to_quaternion(r)).canonical();
+    return (rotations_[k] * detail::exp_quaternion(r)).canonical();
   }
 
   /// SciPy's _solve_for_angular_rates (header comment). In: rates = r_k / dt_k. Out: rates[k]
@@ -297,9 +385,9 @@ class RotationSpline {
 /// into out (canonical sign). Needs n >= 2, finite strictly increasing times, finite
 /// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
-template <class T>
-[[nodiscard]] inline SeriesStatus slerp_series(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
-                                               const T* query, std::size_t m, Quaternion<T>* out) {
+template <class T, class Sink>
+[[nodiscard]] inline SeriesStatus slerp_series_each(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
+                                                    const T* query, std::size_t m, Sink&& sink) {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   for (std::size_t i = 0; i < n; ++i)
     if (!detail::finite_quaternion(world_from_body[i])) return {SeriesError::non_finite_value, i, 0};
@@ -317,9 +405,20 @@ template <class T>
       k = j == 0 ? 0 : j - 1;
     }
     const T alpha = (t - knots[k]) / (knots[k + 1] - knots[k]);
-    out[i] = (world_from_body[k] * rotvec_to_quaternion(alpha * rv[k])).canonical();
+    sink(i, (world_from_body[k] * detail::exp_quaternion(alpha * rv[k])).canonical());
   }
   return {};
+}
+
+/// Piecewise slerp through (times[i], world_from_body[i]), i < n, evaluated at query[0..m)
+/// into out (canonical sign). Needs n >= 2, finite strictly increasing times, finite
+/// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
+/// first offender (query offenders: out_of_range / non_finite_time with the query index).
+/// slerp_series_each hands each rotation to sink(i, q) instead.
+template <class T>
+[[nodiscard]] inline SeriesStatus slerp_series(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
+                                               const T* query, std::size_t m, Quaternion<T>* out) {
+  return slerp_series_each(times, world_from_body, n, query, m, [out](std::size_t i, const Quaternion<T>& q) { out[i] = q; });
 }
 
 }  // namespace gimbal

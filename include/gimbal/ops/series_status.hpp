@@ -8,6 +8,15 @@
 
 #include "gimbal/core/mat3.hpp"
 
+// The per-element helpers of the series loops are small but their polynomials make them look
+// big to the inliner (which then calls them, spilling every vector: 2x slower under LTO);
+// this keeps them inlined into the loop.
+#if defined(__GNUC__)
+#define GIMBAL_SERIES_INLINE inline __attribute__((always_inline))
+#else
+#define GIMBAL_SERIES_INLINE inline
+#endif
+
 namespace gimbal {
 
 enum class SeriesError : std::uint8_t {

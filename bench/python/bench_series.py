@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""gimbal's orientation-series functions vs SciPy 1.10, one run, the same arrays, printed as
+ratios (SciPy time / gimbal time; > 1: gimbal faster).
+
+    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5]
+
+Each figure is the best of --repeats calls, wall clock. The cases and the bars they answer:
+  spline eval   RotationSpline through 1000 knots, evaluated at M sorted random times, orders
+                0, 1, 2 (SciPy: spline(t, order); gimbal: the same call, quaternions out)  >= 20x
+  slerp         Slerp / slerp_series through the same knots at the same M times
+  angvel        angular velocity of M samples (body frame); SciPy has no such function, so its
+                side is the same estimator written with Rotation (logs of the relative
+                rotations, the three-point weights): what a SciPy user must write          >= 20x
+  align         align_vectors on 1000 pairs with weights and sensitivity                   >= 5x
+"""
+
+import argparse
+import os
+import platform
+import sys
+import time
+
+_here = os.path.dirname(os.path.abspath(__file__))
+sys.path = [p for p in sys.path if os.path.abspath(p or ".") != _here]
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation, RotationSpline, Slerp
+
+import gimbal
+
+
+def best(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def scipy_angular_velocity(t, R):
+    d = (R[:-1].inv() * R[1:]).as_rotvec()
+    h = np.diff(t)
+    w = np.empty((len(t), 3))
+    w[0] = d[0] / h[0]
+    w[-1] = d[-1] / h[-1]
+    hm, hp = h[:-1, None], h[1:, None]
+    w[1:-1] = (hm**2 * d[1:] + hp**2 * d[:-1]) / (hp * hm * (hp + hm))
+    return w
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--m", type=int, default=10**6, help="query times / samples (default 10^6)")
+    ap.add_argument("--knots", type=int, default=1000)
+    ap.add_argument("--pairs", type=int, default=1000)
+    ap.add_argument("--repeats", type=int, default=5)
+    args = ap.parse_args()
+    rng = np.random.default_rng(20261215)
+    print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
+          f"gimbal {gimbal.__version__}; {platform.machine()}, best of {args.repeats}")
+
+    t = np.cumsum(rng.uniform(0.5, 1.5, args.knots))
+    R = Rotation.random(args.knots, random_state=2)
+    q = R.as_quat()
+    tq = np.sort(rng.uniform(t[0], t[-1], args.m))
+    spline_ref = RotationSpline(t, R)
+    spline = gimbal.RotationSpline(t, q)
+    rows = []
+    for order in (0, 1, 2):
+        s = best(lambda: spline_ref(tq, order), args.repeats)
+        g = best(lambda: spline(tq, order), args.repeats)
+        rows.append((f"spline eval order {order}, {args.m} times", s, g, 20))
+    s = best(lambda: RotationSpline(t, R), args.repeats)
+    g = best(lambda: gimbal.RotationSpline(t, q), args.repeats)
+    rows.append((f"spline build, {args.knots} knots", s, g, None))
+    slerp_ref = Slerp(t, R)
+    s = best(lambda: slerp_ref(tq), args.repeats)
+    g = best(lambda: gimbal.slerp_series(t, q, tq), args.repeats)
+    rows.append((f"slerp, {args.m} times", s, g, None))
+
+    ts = np.cumsum(rng.uniform(0.005, 0.015, args.m))
+    Rs = Rotation.random(args.m, random_state=3)
+    # a smooth series: small steps between samples
+    steps = Rotation.from_rotvec(rng.uniform(-0.05, 0.05, (args.m, 3)))
+    qs = np.empty((args.m, 4))
+    acc = Rs[0]
+    # build by cumulative products in chunks (vectorised enough for setup)
+    rv = np.cumsum(steps.as_rotvec(), axis=0)
+    Rs = acc * Rotation.from_rotvec(rv)
+    qs = Rs.as_quat()
+    s = best(lambda: scipy_angular_velocity(ts, Rs), args.repeats)
+    g = best(lambda: gimbal.angular_velocity(ts, qs), args.repeats)
+    rows.append((f"angular_velocity, {args.m} samples", s, g, 20))
+
+    Ra = Rotation.random(random_state=4)
+    b = rng.normal(size=(args.pairs, 3))
+    a = Ra.apply(b) + 0.1 * rng.normal(size=(args.pairs, 3))
+    w = rng.uniform(0.5, 2, args.pairs)
+    reps = max(args.repeats, 200)
+    s = best(lambda: Rotation.align_vectors(a, b, w, return_sensitivity=True), reps)
+    g = best(lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
+    rows.append((f"align_vectors, {args.pairs} pairs", s, g, 5))
+
+    print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  bar")
+    ok = True
+    for name, s, g, bar in rows:
+        ratio = s / g
+        verdict = "" if bar is None else (f">= {bar}x met" if ratio >= bar else f">= {bar}x MISSED")
+        ok &= bar is None or ratio >= bar
+        print(f"{name:40s} {1e3 * s:10.3f} {1e3 * g:10.3f} {ratio:7.1f}x  {verdict}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
