@@ -4,13 +4,17 @@ ratios (SciPy time / gimbal time; > 1: gimbal faster).
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5]
 
-Each figure is the best of --repeats calls, wall clock. The cases and the bars they answer:
-  spline eval   RotationSpline through 1000 knots, evaluated at M sorted random times, orders
-                0, 1, 2 (SciPy: spline(t, order); gimbal: the same call, quaternions out)  >= 20x
+Each figure is the best of --repeats calls, in process CPU time (time.process_time: both sides
+run single-threaded, and on a shared machine CPU time counts the work, not the wait for a
+core; --clock wall for wall-clock time). The cases and the bars they answer:
+  spline eval   RotationSpline through 1000 random rotations, evaluated at M sorted random
+                times, orders 0, 1, 2 (SciPy: spline(t, order), .as_quat() for order 0;
+                gimbal: the same call, quaternions out)                                   >= 20x
   slerp         Slerp / slerp_series through the same knots at the same M times
   angvel        angular velocity of M samples (body frame); SciPy has no such function, so its
                 side is the same estimator written with Rotation (logs of the relative
-                rotations, the three-point weights): what a SciPy user must write          >= 20x
+                rotations, the three-point weights) from Rotation.from_quat of the same
+                quaternions: what a SciPy user must write                                  >= 20x
   align         align_vectors on 1000 pairs with weights and sensitivity                   >= 5x
 """
 
@@ -30,12 +34,16 @@ from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 import gimbal
 
 
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+clock = time.process_time
+
+
 def best(fn, repeats):
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return min(times)
 
 
@@ -56,10 +64,13 @@ def main():
     ap.add_argument("--knots", type=int, default=1000)
     ap.add_argument("--pairs", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--clock", choices=sorted(CLOCKS), default="cpu")
     args = ap.parse_args()
+    global clock
+    clock = CLOCKS[args.clock]
     rng = np.random.default_rng(20261215)
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-          f"gimbal {gimbal.__version__}; {platform.machine()}, best of {args.repeats}")
+          f"gimbal {gimbal.__version__}; {platform.machine()}, best of {args.repeats}, {args.clock} clock")
 
     t = np.cumsum(rng.uniform(0.5, 1.5, args.knots))
     R = Rotation.random(args.knots, random_state=2)
@@ -68,29 +79,30 @@ def main():
     spline_ref = RotationSpline(t, R)
     spline = gimbal.RotationSpline(t, q)
     rows = []
-    for order in (0, 1, 2):
+    # Both sides produce the same arrays from the same arrays, as bench_vs_scipy.py: SciPy's
+    # order 0 returns a Rotation, so its side includes .as_quat(); its inputs are built from
+    # the quaternion array inside the timed call where a SciPy user has to (from_quat).
+    s = best(lambda: spline_ref(tq).as_quat(), args.repeats)
+    g = best(lambda: spline(tq), args.repeats)
+    rows.append((f"spline eval order 0, {args.m} times", s, g, 20))
+    for order in (1, 2):
         s = best(lambda: spline_ref(tq, order), args.repeats)
         g = best(lambda: spline(tq, order), args.repeats)
         rows.append((f"spline eval order {order}, {args.m} times", s, g, 20))
-    s = best(lambda: RotationSpline(t, R), args.repeats)
+    s = best(lambda: RotationSpline(t, Rotation.from_quat(q)), args.repeats)
     g = best(lambda: gimbal.RotationSpline(t, q), args.repeats)
     rows.append((f"spline build, {args.knots} knots", s, g, None))
     slerp_ref = Slerp(t, R)
-    s = best(lambda: slerp_ref(tq), args.repeats)
+    s = best(lambda: slerp_ref(tq).as_quat(), args.repeats)
     g = best(lambda: gimbal.slerp_series(t, q, tq), args.repeats)
     rows.append((f"slerp, {args.m} times", s, g, None))
 
+    # A smooth series (a 100 Hz log): a random start turned by a random-walk rotation vector.
     ts = np.cumsum(rng.uniform(0.005, 0.015, args.m))
-    Rs = Rotation.random(args.m, random_state=3)
-    # a smooth series: small steps between samples
-    steps = Rotation.from_rotvec(rng.uniform(-0.05, 0.05, (args.m, 3)))
-    qs = np.empty((args.m, 4))
-    acc = Rs[0]
-    # build by cumulative products in chunks (vectorised enough for setup)
-    rv = np.cumsum(steps.as_rotvec(), axis=0)
-    Rs = acc * Rotation.from_rotvec(rv)
+    rv = np.cumsum(rng.uniform(-0.05, 0.05, (args.m, 3)), axis=0)
+    Rs = Rotation.random(random_state=3) * Rotation.from_rotvec(rv)
     qs = Rs.as_quat()
-    s = best(lambda: scipy_angular_velocity(ts, Rs), args.repeats)
+    s = best(lambda: scipy_angular_velocity(ts, Rotation.from_quat(qs)), args.repeats)
     g = best(lambda: gimbal.angular_velocity(ts, qs), args.repeats)
     rows.append((f"angular_velocity, {args.m} samples", s, g, 20))
 

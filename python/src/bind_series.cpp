@@ -105,12 +105,16 @@ Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_fi
     for (std::size_t i = 0; i < n; ++i) {
       const double* c = d + 4 * i;
       const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3]) : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
-      const double norm = q.norm();
-      if (!std::isfinite(norm)) fail(std::string(name) + "[" + std::to_string(i) + "]: quaternion has a NaN or infinite component");
-      if (!(std::abs(norm - 1) <= tol))
+      // A quaternion within tol of unit length has no overflow or underflow in |q|^2.
+      const double norm = std::sqrt(q.squared_norm());
+      if (!(std::abs(norm - 1) <= tol)) {
+        if (!std::isfinite(c[0] + c[1] + c[2] + c[3]))
+          fail(std::string(name) + "[" + std::to_string(i) + "]: quaternion has a NaN or infinite component");
         fail(std::string(name) + "[" + std::to_string(i) + "]: not a unit quaternion (| |q| - 1 | = " +
              num(std::abs(norm - 1)) + ", tol = " + num(tol) + "); normalise it first or pass a larger tol=");
-      r.q[i] = q.normalized();
+      }
+      const double inv = 1 / norm;
+      r.q[i] = Quatd::from_wxyz(inv * q.w(), inv * q.x(), inv * q.y(), inv * q.z());
     }
   } else {
     std::string shape = "(";
@@ -118,6 +122,68 @@ Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_fi
     fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " + shape + ")");
   }
   return r;
+}
+
+/// The rotations of a long series read straight from the NumPy array, one per call in
+/// increasing order, checked and normalised on the way (the same policy as take_rotations,
+/// in the same pass as the estimate). A bad rotation is recorded (first one only) and the
+/// identity returned in its place; the caller raises after the pass.
+struct RotationSource {
+  const double* data = nullptr;
+  std::size_t count = 0;
+  bool matrices = false, scalar_first = false;
+  double tol = 0;
+  mutable std::size_t bad = static_cast<std::size_t>(-1);
+  mutable std::string problem;
+
+  GIMBAL_SERIES_INLINE Quatd operator()(std::size_t i) const {
+    if (matrices) {
+      Mat3d M;
+      std::memcpy(M.m.data(), data + 9 * i, sizeof(M.m));
+      const auto check = is_rotation(M, tol);
+      if (!check) return record(i, std::string(check.reason()) + " (max |M^T M - I| = " + num(check.orthogonality_error) +
+                                       ", det = " + num(check.determinant) + ", tol = " + num(tol) +
+                                       "); pass gimbal.nearest_rotation(M) to repair a drifted matrix, or a larger tol=");
+      return to_quaternion(M);
+    }
+    const double* c = data + 4 * i;
+    const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3]) : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
+    const double norm = std::sqrt(q.squared_norm());
+    if (!(std::abs(norm - 1) <= tol)) {
+      if (!std::isfinite(c[0] + c[1] + c[2] + c[3])) return record(i, "quaternion has a NaN or infinite component");
+      return record(i, "not a unit quaternion (| |q| - 1 | = " + num(std::abs(norm - 1)) + ", tol = " + num(tol) +
+                           "); normalise it first or pass a larger tol=");
+    }
+    const double inv = 1 / norm;
+    return Quatd::from_wxyz(inv * q.w(), inv * q.x(), inv * q.y(), inv * q.z());
+  }
+
+ private:
+  __attribute__((noinline, cold)) Quatd record(std::size_t i, std::string what) const {
+    if (bad == static_cast<std::size_t>(-1)) {
+      bad = i;
+      problem = std::move(what);
+    }
+    return Quatd::identity();
+  }
+};
+
+/// Checks the shape of a rotation array and sets up its streaming source.
+RotationSource rotation_source(const Array& a, const char* name, bool scalar_first, const py::object& tol_obj) {
+  RotationSource src;
+  src.tol = tol_obj.is_none() ? kInputTolerance<double> : tol_obj.cast<double>();
+  if (!(src.tol >= 0)) fail("tol: must be a number >= 0");
+  src.scalar_first = scalar_first;
+  src.data = a.data();
+  if (a.ndim() == 3 && a.shape(1) == 3 && a.shape(2) == 3) {
+    src.matrices = true;
+  } else if (!(a.ndim() == 2 && a.shape(1) == 4)) {
+    std::string shape = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " + shape + ")");
+  }
+  src.count = static_cast<std::size_t>(a.shape(0));
+  return src;
 }
 
 /// A new array for m rotations in the input's representation, (m, 4) or (m, 3, 3) (without
@@ -156,6 +222,34 @@ struct VectorOut {
 
   void operator()(std::size_t i, const Vec3d& v) const noexcept { std::memcpy(data + 3 * i, v.v.data(), sizeof(v.v)); }
 };
+
+// The loops themselves, built for x86-64-v3 (AVX2 + FMA: the series' multiply-adds fuse) and
+// the baseline, the loader picking one (GCC function multiversioning, as gimbal_module.cpp).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define GIMBAL_SERIES_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define GIMBAL_SERIES_CLONES
+#endif
+
+GIMBAL_SERIES_CLONES SeriesStatus spline_rotations(const RotationSpline<double>& s, const double* t, std::size_t m,
+                                                   const RotationOut& out) {
+  return s.evaluate_each(t, m, out);
+}
+
+GIMBAL_SERIES_CLONES SeriesStatus spline_derivatives(const RotationSpline<double>& s, const double* t, std::size_t m,
+                                                     int order, VelocityFrame f, const VectorOut& out) {
+  return s.derivative_each(t, m, order, f, out);
+}
+
+GIMBAL_SERIES_CLONES SeriesStatus slerp_rotations(const double* t, const Quatd* q, std::size_t n, const double* nt,
+                                                  std::size_t m, const RotationOut& out) {
+  return slerp_series_each(t, q, n, nt, m, out);
+}
+
+GIMBAL_SERIES_CLONES SeriesStatus series_rates(const double* t, const RotationSource& q, std::size_t n, VelocityFrame f,
+                                               const VectorOut& out) {
+  return angular_velocity_from(t, n, f, q, out);
+}
 
 VelocityFrame take_frame(const std::string& frame) {
   if (frame == "body") return VelocityFrame::body;
@@ -252,7 +346,7 @@ struct PySpline {
       const RotationOut out(t.size, like, t.scalar);
       {
         py::gil_scoped_release release;
-        st = spline.evaluate_each(t.data, t.size, out);
+        st = spline_rotations(spline, t.data, t.size, out);
       }
       if (!st) fail_status(st, "times", "rotations", "times", spline.start(), spline.end());
       return out.array;
@@ -260,7 +354,7 @@ struct PySpline {
     const VectorOut out(t.size, t.scalar);
     {
       py::gil_scoped_release release;
-      st = spline.derivative_each(t.data, t.size, order, f, out);
+      st = spline_derivatives(spline, t.data, t.size, order, f, out);
     }
     if (!st) fail_status(st, "times", "rotations", "times", spline.start(), spline.end());
     return out.array;
@@ -295,7 +389,7 @@ py::array slerp_series_py(const py::object& times, const py::object& rotations, 
   SeriesStatus st;
   {
     py::gil_scoped_release release;
-    st = slerp_series_each(t.data, r.q.data(), t.size, nt.data, nt.size, out);
+    st = slerp_rotations(t.data, r.q.data(), t.size, nt.data, nt.size, out);
   }
   if (!st) {
     // Query errors come after the knot checks have passed.
@@ -311,14 +405,18 @@ py::array angular_velocity_py(const py::object& times, const py::object& rotatio
                               bool scalar_first, const py::object& tol) {
   const VelocityFrame f = take_frame(frame);
   const Times t = take_times(times, "times");
-  const Rotations r = take_rotations(rotations, "rotations", scalar_first, tol);
-  check_lengths(t, r);
+  const Array a = as_array(rotations, "rotations");
+  const RotationSource src = rotation_source(a, "rotations", scalar_first, tol);
+  if (t.size != src.count)
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
+         std::to_string(src.count) + " rotations");
   const VectorOut out(t.size, false);
   SeriesStatus st;
   {
     py::gil_scoped_release release;
-    st = angular_velocity_each(t.data, r.q.data(), t.size, f, out);
+    st = series_rates(t.data, src, t.size, f, out);
   }
+  if (src.bad != static_cast<std::size_t>(-1)) fail("rotations[" + std::to_string(src.bad) + "]: " + src.problem);
   if (!st) fail_status(st, "times", "rotations");
   return out.array;
 }

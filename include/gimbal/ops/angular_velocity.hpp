@@ -50,48 +50,71 @@ template <class T>
   const T d = std::sqrt(n2 + w * w) + w;
   const T z2 = n2 / (d * d);
   if (!(z2 <= kLogSeriesRange<T>)) return to_rotvec(q);
-  T p = T(1) / T(25);
-  for (int k = 11; k >= 0; --k) p = p * -z2 + T(1) / T(2 * k + 1);
+  // P(z2) = sum_{k<13} c_k (-z2)^k, c_k = 1/(2k + 1), by Estrin's scheme (short dependency chain).
+  const T x = -z2, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+  const T e0 = T(1) + x / T(3), e1 = T(1) / T(5) + x / T(7), e2 = T(1) / T(9) + x / T(11);
+  const T e3 = T(1) / T(13) + x / T(15), e4 = T(1) / T(17) + x / T(19), e5 = T(1) / T(21) + x / T(23);
+  const T p = (e0 + e1 * x2) + (e2 + e3 * x2) * x4 + ((e4 + e5 * x2) + x4 / T(25)) * x8;
   return (T(4) * p / d) * v;
 }
 
 }  // namespace detail
 
-/// Angular velocity at every sample of the series (times[i], world_from_body[i]), i < n, in
-/// `frame` (VelocityFrame::body: what a body-mounted gyro measures; fixed: in world axes), in
-/// radians per unit of `times`, handed to sink(i, omega) in order of i. Needs n >= 2, finite
-/// strictly increasing times and finite quaternions; otherwise returns the status (index of
-/// the first offender) and calls nothing. Precondition: unit quaternions (either sign).
-template <class T, class Sink>
-[[nodiscard]] inline SeriesStatus angular_velocity_each(const T* times, const Quaternion<T>* world_from_body,
-                                                        std::size_t n, VelocityFrame frame, Sink&& sink) noexcept {
-  if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Quaternion<T>& q = world_from_body[i];
-    if (!(std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z())))
-      return {SeriesError::non_finite_value, i, 0};
-  }
-  const auto emit = [&](std::size_t i, const Vec3<T>& body) {
-    sink(i, frame == VelocityFrame::fixed ? rotate(world_from_body[i], body) : body);
+/// Angular velocity at every sample of the series (times[i], R_i), i < n, in `frame`
+/// (VelocityFrame::body: what a body-mounted gyro measures; fixed: in world axes), in radians
+/// per unit of `times`, handed to sink(i, omega) in order of i. The rotations come from
+/// world_from_body(i), called once per i in increasing order (so a front end can read and
+/// check its own layout in the same pass). Needs n >= 2, finite strictly increasing times and
+/// finite quaternions; otherwise returns the status (index of the first offender), having
+/// handed over the samples before it (the checks run in the same single pass over the data
+/// as the estimate). Precondition: unit quaternions (either sign).
+template <class T, class Source, class Sink>
+[[nodiscard]] inline SeriesStatus angular_velocity_from(const T* times, std::size_t n, VelocityFrame frame,
+                                                        Source&& world_from_body, Sink&& sink) noexcept {
+  if (n < 2) return {SeriesError::too_few, n, 0};
+  if (!std::isfinite(times[0])) return {SeriesError::non_finite_time, 0, 0};
+  Quaternion<T> q_prev = world_from_body(std::size_t{0});
+  if (!detail::finite_quaternion(q_prev)) return {SeriesError::non_finite_value, 0, 0};
+  Quaternion<T> q_emit = q_prev;  // R_i of the sample whose rate is emitted next
+  const auto emit = [&](std::size_t i, const Quaternion<T>& q, const Vec3<T>& body) {
+    sink(i, frame == VelocityFrame::fixed ? rotate(q, body) : body);
   };
   // d = log(R_i^T R_{i+1}) of the interval after sample i, carried to the next sample.
-  Vec3<T> d_prev = detail::log_relative(world_from_body[0].conjugate() * world_from_body[1]);
-  T h_prev = times[1] - times[0];
-  emit(0, (T(1) / h_prev) * d_prev);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const Vec3<T> d = detail::log_relative(world_from_body[i].conjugate() * world_from_body[i + 1]);
-    const T h = times[i + 1] - times[i];
-    // phi_+ = d, phi_- = -d_prev: (h_-^2 d + h_+^2 d_prev) / (h_+ h_- (h_+ + h_-)).
-    const T scale = T(1) / (h * h_prev * (h + h_prev));
-    emit(i, (scale * h_prev * h_prev) * d + (scale * h * h) * d_prev);
+  Vec3<T> d_prev{};
+  T h_prev = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const T t1 = times[i + 1];
+    if (!std::isfinite(t1)) return {SeriesError::non_finite_time, i + 1, 0};
+    if (!(t1 > times[i])) return {SeriesError::non_increasing_time, i + 1, 0};
+    const Quaternion<T> q = world_from_body(i + 1);
+    if (!detail::finite_quaternion(q)) return {SeriesError::non_finite_value, i + 1, 0};
+    const Vec3<T> d = detail::log_relative(q_prev.conjugate() * q);
+    const T h = t1 - times[i];
+    if (i == 0) {
+      emit(0, q_emit, (T(1) / h) * d);
+    } else {
+      // phi_+ = d, phi_- = -d_prev: (h_-^2 d + h_+^2 d_prev) / (h_+ h_- (h_+ + h_-)).
+      const T scale = T(1) / (h * h_prev * (h + h_prev));
+      emit(i, q_emit, (scale * h_prev * h_prev) * d + (scale * h * h) * d_prev);
+    }
+    q_emit = q;
+    q_prev = q;
     d_prev = d;
     h_prev = h;
   }
-  emit(n - 1, (T(1) / h_prev) * d_prev);
+  emit(n - 1, q_emit, (T(1) / h_prev) * d_prev);
   return {};
 }
 
-/// angular_velocity_each writing omega[0..n).
+/// The same from an array of quaternions, handing each rate to sink(i, omega).
+template <class T, class Sink>
+[[nodiscard]] inline SeriesStatus angular_velocity_each(const T* times, const Quaternion<T>* world_from_body,
+                                                        std::size_t n, VelocityFrame frame, Sink&& sink) noexcept {
+  return angular_velocity_from(
+      times, n, frame, [world_from_body](std::size_t i) { return world_from_body[i]; }, sink);
+}
+
+/// angular_velocity_each writing omega[0..n) (on failure, the entries before the offender).
 template <class T>
 [[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Quaternion<T>* world_from_body,
                                                    std::size_t n, VelocityFrame frame, Vec3<T>* omega) noexcept {

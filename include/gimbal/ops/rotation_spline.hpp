@@ -107,6 +107,15 @@ template <class T>
   return (f0 + f1 * v4) + (f2 + f3 * v4) * v8;
 }
 
+/// q.canonical() without the unpredictable branch on the sign of w (a random series has
+/// w < 0 half the time): a multiply by +-1; w = 0 takes canonical()'s full rule.
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> canonical_fast(const Quaternion<T>& q) noexcept {
+  if (q.w() == T(0)) return q.canonical();
+  const T s = q.w() < T(0) ? T(-1) : T(1);
+  return Quaternion<T>::from_wxyz(s * q.w(), s * q.x(), s * q.y(), s * q.z());
+}
+
 /// exp([r]x) as a unit quaternion (not put in canonical sign): (cos(t/2), sin(t/2)/t r).
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> exp_quaternion(const Vec3<T>& r) noexcept {
@@ -189,10 +198,6 @@ template <class T>
   return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
 }
 
-template <class T>
-[[nodiscard]] constexpr bool finite_quaternion(const Quaternion<T>& q) noexcept {
-  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z());
-}
 
 /// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
 /// (so t = knots[n-1] is in the last segment). `hint` is tried first (sorted queries walk).
@@ -325,7 +330,7 @@ class RotationSpline {
     const std::size_t k = hint = detail::segment_right(knots_, t, hint);
     const T s = t - knots_[k];
     const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
-    return (rotations_[k] * detail::exp_quaternion(r)).canonical();
+    return detail::canonical_fast(rotations_[k] * detail::exp_quaternion(r));
   }
 
   /// SciPy's _solve_for_angular_rates (header comment). In: rates = r_k / dt_k. Out: rates[k]
@@ -405,7 +410,7 @@ template <class T, class Sink>
       k = j == 0 ? 0 : j - 1;
     }
     const T alpha = (t - knots[k]) / (knots[k + 1] - knots[k]);
-    sink(i, (world_from_body[k] * detail::exp_quaternion(alpha * rv[k])).canonical());
+    sink(i, detail::canonical_fast(world_from_body[k] * detail::exp_quaternion(alpha * rv[k])));
   }
   return {};
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "gimbal/core/mat3.hpp"
+#include "gimbal/core/quaternion.hpp"
 
 // The per-element helpers of the series loops are small but their polynomials make them look
 // big to the inliner (which then calls them, spilling every vector: 2x slower under LTO);
@@ -71,6 +72,11 @@ template <class T>
 }
 
 namespace detail {
+
+template <class T>
+[[nodiscard]] constexpr bool finite_quaternion(const Quaternion<T>& q) noexcept {
+  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z());
+}
 
 /// The inverse of a 3x3 matrix by its adjugate (the small systems of the series functions;
 /// callers make sure the matrix is well conditioned).
