@@ -56,6 +56,13 @@ struct CheckArgs {
   int digits = kTextDigits;
 };
 
+/// `gimbal resample` and `gimbal rates` (resample.cpp, rates.cpp, series_log.hpp).
+struct SeriesLogArgs;
+struct ResampleArgs;
+struct RatesArgs;
+int run_resample(const ResampleArgs& args);
+int run_rates(const RatesArgs& args);
+
 int run_convert(const ConvertArgs& args);
 int run_check(const CheckArgs& args);
 int run_conventions();

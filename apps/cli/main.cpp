@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "series_log.hpp"
 
 namespace {
 
@@ -47,7 +48,8 @@ bool is_number(const std::string& a) {
 /// everything as VALUES. Values keep their relative order; options their positions.
 std::vector<std::string> normalise_arguments(int argc, char** argv) {
   static const char* const kTakesValue[] = {"--from", "--to", "--format", "--on-error", "--tol",
-                                            "--lock-split", "--digits", "--columns", "--keep", "--noise"};
+                                            "--lock-split", "--digits", "--columns", "--keep", "--noise",
+                                            "--time", "--at", "--rate", "--method", "--frame"};
   std::vector<std::string> kept, values;
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -196,6 +198,46 @@ int main(int argc, char** argv) {
       "Exit status: 0 every matrix is a rotation, 3 some matrix is not, 1 bad input, 2 usage error.\n"
       "NaN and infinite entries are read here and reported as the defect.\n");
 
+  // The series commands (resample.cpp, rates.cpp): a log with a time column.
+  ResampleArgs rs;
+  RatesArgs rt;
+  std::string series_format[2] = {"csv", "csv"};
+  bool series_header[2] = {false, false}, series_no_header[2] = {false, false};
+  const auto series_options = [&](CLI::App* sub, SeriesLogArgs& l, int i) {
+    sub->add_option("--from", l.from, "Representation REP of the rotation columns")->required()->type_name("REP");
+    sub->add_option("--time", l.time, "The time column, by header name or 1-based index (default 1)")->type_name("COL");
+    sub->add_option("--columns", l.table.columns, "The rotation's columns, by name or index (default: the columns after the time)")
+        ->delimiter(',')
+        ->type_name("COLS");
+    sub->add_flag("--deg", l.degrees, "Angles read and written in degrees (rates in deg/s)");
+    sub->add_option("--tol", l.input.tolerance, "Input tolerance (as convert)")->capture_default_str()->check(CLI::PositiveNumber);
+    sub->add_flag("--orthonormalize", l.input.orthonormalize, "Repair inputs beyond --tol (as convert)");
+    auto* h = sub->add_flag("--header", series_header[i], "The first line is a header (default: detected)");
+    sub->add_flag("--no-header", series_no_header[i], "The first line is data")->excludes(h);
+    sub->add_option("--format", series_format[i], "csv (default) or text (blank separated)")
+        ->check(CLI::IsMember({"csv", "text"}));
+    sub->add_option("--digits", l.digits, "Significant digits (default: shortest round trip)")->check(CLI::Range(1, 17));
+  };
+  auto* resample = app.add_subcommand("resample", "Resample a timed log of rotations at new times (spline or slerp).");
+  series_options(resample, rs.log, 0);
+  resample->add_option("--to", rs.to, "Output REP (default: the input's)")->type_name("REP");
+  auto* at = resample->add_option("--at", rs.at, "File of new times, one per line")->type_name("FILE");
+  resample->add_option("--rate", rs.rate, "New sample rate in Hz, from the first time")->check(CLI::PositiveNumber)->excludes(at);
+  resample->add_option("--method", rs.method, "spline (default: continuous rate and acceleration) or slerp")
+      ->check(CLI::IsMember({"spline", "slerp"}));
+  resample->footer("\nExamples:\n  gimbal resample --from quat:xyzw --rate 200 < log50hz.csv   # t,qx,qy,qz,qw\n"
+                   "  gimbal resample --from euler:rpy --deg --time t --columns roll,pitch,yaw --at times.txt < log.csv\n"
+                   "Exit status: 0 ok, 1 bad input (row and column named), 2 usage error.\n");
+  auto* rates = app.add_subcommand("rates", "Angular velocity per row of a timed log of rotations.");
+  series_options(rates, rt.log, 1);
+  rates->add_option("--frame", rt.frame, "body (default: what a gyro measures) or world")
+      ->check(CLI::IsMember({"body", "world"}));
+  rates->add_option("--keep", rt.log.table.keep, "Columns written unchanged before the rates")->delimiter(',')->type_name("COLS");
+  rates->add_flag("--keep-rest", rt.log.table.keep_rest, "Keep every column not read");
+  rates->footer("\nExamples:\n  gimbal rates --from quat:xyzw --keep t < pose.csv      # t,qx,qy,qz,qw -> t,wx_rad_s,...\n"
+                "  gimbal rates --from matrix --frame world --deg < log.txt\n"
+                "Exit status: 0 ok, 1 bad input (row and column named), 2 usage error.\n");
+
   auto* conventions = app.add_subcommand("conventions", "List the 24 Euler conventions and the presets.");
   auto* demo = app.add_subcommand("demo", "A guided tour of the seed document's worked example.");
 
@@ -230,6 +272,19 @@ int main(int argc, char** argv) {
   c.table.header = header ? HeaderMode::yes : no_header ? HeaderMode::no : HeaderMode::detect;
   c.euler.split = split == "first" ? gimbal::LockSplit::first_zero : gimbal::LockSplit::third_zero;
   k.format = check_format == "json" ? Format::json : Format::text;
+  for (int i = 0; i < 2; ++i) {
+    SeriesLogArgs& l = i == 0 ? rs.log : rt.log;
+    l.format = series_format[i] == "text" ? Format::text : Format::csv;
+    l.table.header = series_header[i] ? HeaderMode::yes : series_no_header[i] ? HeaderMode::no : HeaderMode::detect;
+  }
+  if (*resample) {
+    if (rs.at.empty() && !(rs.rate > 0)) {
+      std::fprintf(stderr, "gimbal: resample needs --at FILE or --rate HZ\n");
+      return kExitUsage;
+    }
+    return run_resample(rs);
+  }
+  if (*rates) return run_rates(rt);
   if (*convert) return run_convert(c);
   if (*check) return run_check(k);
   if (*conventions) return run_conventions();

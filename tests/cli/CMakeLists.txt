@@ -17,6 +17,10 @@ if(TARGET gimbal_cli)
   add_dependencies(test_cli_degrees gimbal_cli)
   gtest_discover_tests(test_cli_degrees DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
+  gimbal_add_test(test_cli_series SOURCES test_cli_series.cpp)
+  target_compile_definitions(test_cli_series PRIVATE ${_cli_defs})
+  add_dependencies(test_cli_series gimbal_cli)
+
   gimbal_add_test(test_cli_rows SOURCES test_row_parser.cpp LIBS gimbal_cli_rows)
   gimbal_add_test(test_cli_table SOURCES test_table.cpp LIBS gimbal_cli_table)
 endif()
