@@ -319,6 +319,11 @@ def test_stubs_match_the_module():
         if isinstance(node, ast.FunctionDef):
             a = node.args
             declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
+        elif isinstance(node, ast.ClassDef):  # a class: the keywords of its constructor
+            for item in node.body:
+                if isinstance(item, ast.FunctionDef) and item.name == "__init__":
+                    a = item.args
+                    declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs][1:]
     assert sorted(declared) == sorted(gimbal.__all__)
     for name, params in declared.items():
         first_line = inspect.getdoc(getattr(gimbal, name)).split(")")[0]
