@@ -93,19 +93,45 @@ inline constexpr SplineSeries kK2Series = make_series([](int k) {
   return alternating(m) * static_cast<long double>(2 - 2 * m) * inverse_factorial(2 * m + 1);
 });
 
+/// The coefficients rounded to T once, at compile time (so loops see plain constants).
+template <class T>
+struct SeriesT {
+  std::array<T, kSplineSeriesTerms> c;
+};
+
+template <class T>
+constexpr SeriesT<T> to_type(const SplineSeries& s) {
+  SeriesT<T> out{};
+  for (std::size_t k = 0; k < s.size(); ++k) out.c[k] = static_cast<T>(s[k]);
+  return out;
+}
+
 /// sum_k c[k] v^k by Estrin's scheme (pairs, then pairs of pairs in v^2, v^4, v^8): the same
 /// terms as Horner's rule with a dependency chain of 4 multiply-adds instead of 14; the
 /// coefficients fall so fast that both round alike (a few eps on the leading term).
 template <class T>
-[[nodiscard]] GIMBAL_SERIES_INLINE T horner(const SplineSeries& c, T v) noexcept {
+[[nodiscard]] GIMBAL_SERIES_INLINE T estrin(const SeriesT<T>& s, T v) noexcept {
   static_assert(kSplineSeriesTerms == 15, "Estrin's tree below is written for 15 terms");
-  const auto k = [&c](int i) { return static_cast<T>(c[static_cast<std::size_t>(i)]); };
+  const auto& k = s.c;
   const T v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
-  const T e0 = k(0) + k(1) * v, e1 = k(2) + k(3) * v, e2 = k(4) + k(5) * v, e3 = k(6) + k(7) * v;
-  const T e4 = k(8) + k(9) * v, e5 = k(10) + k(11) * v, e6 = k(12) + k(13) * v, e7 = k(14);
+  const T e0 = k[0] + k[1] * v, e1 = k[2] + k[3] * v, e2 = k[4] + k[5] * v, e3 = k[6] + k[7] * v;
+  const T e4 = k[8] + k[9] * v, e5 = k[10] + k[11] * v, e6 = k[12] + k[13] * v, e7 = k[14];
   const T f0 = e0 + e1 * v2, f1 = e2 + e3 * v2, f2 = e4 + e5 * v2, f3 = e6 + e7 * v2;
   return (f0 + f1 * v4) + (f2 + f3 * v4) * v8;
 }
+
+template <class T>
+inline constexpr SeriesT<T> kCosT = to_type<T>(kCosSeries);
+template <class T>
+inline constexpr SeriesT<T> kSincT = to_type<T>(kSincSeries);
+template <class T>
+inline constexpr SeriesT<T> kC1T = to_type<T>(kC1Series);
+template <class T>
+inline constexpr SeriesT<T> kC2T = to_type<T>(kC2Series);
+template <class T>
+inline constexpr SeriesT<T> kK1T = to_type<T>(kK1Series);
+template <class T>
+inline constexpr SeriesT<T> kK2T = to_type<T>(kK2Series);
 
 /// q.canonical() without the unpredictable branch on the sign of w (a random series has
 /// w < 0 half the time): a multiply by +-1; w = 0 takes canonical()'s full rule.
@@ -122,8 +148,8 @@ template <class T>
   const T v = dot(r, r);
   if (v <= kSplineSeriesRange<T>) {
     const T u = T(0.25) * v;
-    const T k = T(0.5) * horner(kSincSeries, u);
-    return Quaternion<T>::from_wxyz(horner(kCosSeries, u), k * r[0], k * r[1], k * r[2]);
+    const T k = T(0.5) * estrin(kSincT<T>, u);
+    return Quaternion<T>::from_wxyz(estrin(kCosT<T>, u), k * r[0], k * r[1], k * r[2]);
   }
   const T t = std::sqrt(v), k = std::sin(T(0.5) * t) / t;
   return Quaternion<T>::from_wxyz(std::cos(T(0.5) * t), k * r[0], k * r[1], k * r[2]);
@@ -140,8 +166,8 @@ template <class T>
   const T t2 = dot(r, r);
   T c1, c2;
   if (t2 <= kSplineSeriesRange<T>) {
-    c1 = horner(kC1Series, t2);
-    c2 = horner(kC2Series, t2);
+    c1 = estrin(kC1T<T>, t2);
+    c2 = estrin(kC2T<T>, t2);
   } else {
     const T t = std::sqrt(t2), h = std::sin(t / T(2)) / t;
     c1 = T(2) * h * h;
@@ -183,9 +209,9 @@ template <class T>
   const T t2 = dot(r, r);
   T k1, k2, k3;
   if (t2 <= kSplineSeriesRange<T>) {
-    k1 = horner(kK1Series, t2);
-    k2 = horner(kK2Series, t2);
-    k3 = horner(kC2Series, t2);
+    k1 = estrin(kK1T<T>, t2);
+    k2 = estrin(kK2T<T>, t2);
+    k3 = estrin(kC2T<T>, t2);
   } else {
     const T t = std::sqrt(t2), s = std::sin(t), c = std::cos(t);
     const T h = std::sin(t / T(2));
@@ -289,8 +315,36 @@ class RotationSpline {
   template <class Sink>
   [[nodiscard]] SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
+    // In chunks, so that exp's two series run as one loop over plain arrays, which the
+    // compiler vectorises; segment search and the product with R_k stay scalar.
+    constexpr std::size_t kChunk = 256;
+    std::size_t seg[kChunk];
+    T rx[kChunk], ry[kChunk], rz[kChunk], cw[kChunk], ck[kChunk];
     std::size_t hint = 0;
-    for (std::size_t i = 0; i < m; ++i) sink(i, rotation_at(t[i], hint));
+    for (std::size_t base = 0; base < m; base += kChunk) {
+      const std::size_t n = std::min(kChunk, m - base);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
+        const T s = t[base + j] - knots_[k];
+        const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+        seg[j] = k;
+        rx[j] = r[0];
+        ry[j] = r[1];
+        rz[j] = r[2];
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const T u = T(0.25) * (rx[j] * rx[j] + ry[j] * ry[j] + rz[j] * rz[j]);
+        cw[j] = detail::estrin(detail::kCosT<T>, u);
+        ck[j] = T(0.5) * detail::estrin(detail::kSincT<T>, u);
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const Vec3<T> r{{rx[j], ry[j], rz[j]}};
+        const Quaternion<T> e = dot(r, r) <= detail::kSplineSeriesRange<T>
+                                    ? Quaternion<T>::from_wxyz(cw[j], ck[j] * r[0], ck[j] * r[1], ck[j] * r[2])
+                                    : detail::exp_quaternion(r);
+        sink(base + j, detail::canonical_fast(rotations_[seg[j]] * e));
+      }
+    }
     return {};
   }
 
