@@ -6,7 +6,7 @@ ratios (SciPy time / gimbal time; > 1: gimbal faster).
 
 Each figure is the best of --repeats calls, in process CPU time (time.process_time: both sides
 run single-threaded, and on a shared machine CPU time counts the work, not the wait for a
-core; --clock wall for wall-clock time). The cases and the bars they answer:
+core; --clock wall for wall-clock time). The cases and their targets:
   spline eval   RotationSpline through 1000 random rotations, evaluated at M sorted random
                 times, orders 0, 1, 2 (SciPy: spline(t, order), .as_quat() for order 0;
                 gimbal: the same call, quaternions out)                                   >= 20x
@@ -115,7 +115,7 @@ def main():
     g = best(lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
     rows.append((f"align_vectors, {args.pairs} pairs", s, g, 5))
 
-    print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  bar")
+    print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  target")
     ok = True
     for name, s, g, bar in rows:
         ratio = s / g

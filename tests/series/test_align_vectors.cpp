@@ -119,9 +119,9 @@ TEST(AlignVectors, MatchesSvdOnNoisySets) {
 
 // Noise-free pairs a = R b: a is rounded to double, which moves the optimum by up to about
 // eps/2 per entry, so the floor of the Frobenius error is about sqrt(9) eps/2 = 3.3e-16 times
-// a few: the bar is 1.5e-15 (1.23e-15 measured over 1000 sets) when the pairs fix the
+// a few: the test requires 1.5e-15 (1.23e-15 measured over 1000 sets) when the pairs fix the
 // rotation well (relative gap >= 0.5); below that the problem's own condition number 1/gap
-// amplifies the same rounding, and the bar is 4 eps/gap. With exactly representable a
+// amplifies the same rounding, and it requires 4 eps/gap. With exactly representable a
 // (AlignVectors.HardRotations*) the floor is the rounding of to_matrix alone.
 TEST(AlignVectors, ExactRecoveryFromNoiseFreePairs) {
   std::mt19937_64 rng(test::test_seed() + 1);
