@@ -15,6 +15,9 @@ runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/pyt
 from ._gimbal import (
     LockInfo,
     __version__,
+    RotationSpline,
+    align_vectors,
+    angular_velocity,
     angular_velocity_to_euler_rates,
     apply,
     axis_angle_to_matrix,
@@ -43,6 +46,7 @@ from ._gimbal import (
     rotvec_to_matrix,
     rotvec_to_quat,
     slerp,
+    slerp_series,
     small_angle_error,
     small_angle_error_bound,
     small_angle_matrix,
@@ -51,6 +55,9 @@ from ._gimbal import (
 
 __all__ = [
     "LockInfo",
+    "RotationSpline",
+    "align_vectors",
+    "angular_velocity",
     "angular_velocity_to_euler_rates",
     "apply",
     "axis_angle_to_matrix",
@@ -79,6 +86,7 @@ __all__ = [
     "rotvec_to_matrix",
     "rotvec_to_quat",
     "slerp",
+    "slerp_series",
     "small_angle_error",
     "small_angle_error_bound",
     "small_angle_matrix",

@@ -569,6 +569,9 @@ std::vector<std::string> convention_names() {
 
 void bind_toolkit(pybind11::module_& m);  // bind_toolkit.cpp
 void bind_identify(pybind11::module_& m);  // bind_identify.cpp
+namespace gimbal::python {
+void bind_series(py::module_& m);  // bind_series.cpp
+}  // namespace gimbal::python
 
 PYBIND11_MODULE(_gimbal, m) {
   using namespace gimbal::python;
@@ -579,6 +582,7 @@ PYBIND11_MODULE(_gimbal, m) {
   m.attr("LockInfo") = lock_info_type();
   lock_info_type().attr("__module__") = "gimbal";
   m.attr("__version__") = GIMBAL_VERSION;
+  bind_series(m);
   m.def("euler_to_matrix", &euler_to_matrix_py, kEulerToMatrixDoc, py::arg("angles"),
         py::arg("seq"), py::arg("degrees") = false, py::kw_only(), py::arg("out") = py::none());
   m.def("euler_to_quat", &euler_to_quat_py, kEulerToQuatDoc, py::arg("angles"), py::arg("seq"),

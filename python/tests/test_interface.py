@@ -317,13 +317,20 @@ def test_stubs_match_the_module():
     tree = ast.parse(stub.read_text())
     declared = {}
     classes = {node.name for node in tree.body if isinstance(node, ast.ClassDef)}
-    assert classes == {"LockInfo"}
+    assert {"LockInfo", "RotationSpline", "IdentifyResult"} <= classes
     assert gimbal.LockInfo._fields == ("locked", "combination", "value", "distance")
     for node in tree.body:
         if isinstance(node, ast.FunctionDef):
             a = node.args
             declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs]
-    assert sorted(declared) == sorted(set(gimbal.__all__) - classes)
+        elif isinstance(node, ast.ClassDef):  # a class: the keywords of its constructor
+            for item in node.body:
+                if isinstance(item, ast.FunctionDef) and item.name == "__init__":
+                    a = item.args
+                    declared[node.name] = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs][1:]
+    # Classes the stub gives no constructor (LockInfo, the identify result types) are returned,
+    # not called: only functions and constructors are compared with the docstrings.
+    assert sorted(declared) == sorted(set(gimbal.__all__) - (classes - set(declared)))
     for name, params in declared.items():
         first_line = inspect.getdoc(getattr(gimbal, name)).split(")")[0]
         in_doc = re.findall(r"(\w+)(?:=[^,]*)?(?:,|$)", first_line.split("(", 1)[1].replace("*,", ""))
