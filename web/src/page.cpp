@@ -1,0 +1,535 @@
+#include "page.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <optional>
+
+#include "format.hpp"  // apps/cli: format_double, the CLI's text numbers
+#include "json.hpp"
+#include "paste.hpp"
+#include "rep.hpp"  // apps/cli: parse_rep, read_rotation, output_values
+#include "snippets.hpp"
+
+namespace gimbal::web {
+
+namespace {
+
+using cli::Rep;
+using cli::RepKind;
+
+using Fields = std::map<std::string, std::string, std::less<>>;
+
+Fields split_fields(std::string_view request) {
+  Fields f;
+  while (!request.empty()) {
+    const std::size_t end = request.find('\x1f');
+    const std::string_view field = request.substr(0, end);
+    const std::size_t eq = field.find('=');
+    if (eq != std::string_view::npos) f[std::string(field.substr(0, eq))] = std::string(field.substr(eq + 1));
+    if (end == std::string_view::npos) break;
+    request.remove_prefix(end + 1);
+  }
+  return f;
+}
+
+std::string get(const Fields& f, std::string_view key, std::string fallback = {}) {
+  const auto it = f.find(key);
+  return it == f.end() ? fallback : it->second;
+}
+
+/// A number field of the request that the page itself writes (not user text); a fallback when
+/// missing or unreadable.
+double number(const Fields& f, std::string_view key, double fallback) {
+  const std::string s = get(f, key);
+  if (s.empty()) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(v) ? v : fallback;
+}
+
+/// The page state read from the request.
+struct State {
+  Rep from;
+  std::optional<Rep> to;
+  bool degrees = false;
+  cli::InputOptions input;
+  cli::EulerOutputOptions euler;
+  int digits = 0;
+  std::string values;
+};
+
+const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
+
+double shown_angle(const State& st, double radians) { return st.degrees ? rad_to_deg(radians) : radians; }
+
+std::string cell(const State& st, double v) { return cli::format_double(v, st.digits); }
+
+void cells(Json& j, const State& st, const double* v, std::size_t n) {
+  j.open('[');
+  for (std::size_t i = 0; i < n; ++i) j.v(cell(st, v[i]));
+  j.close(']');
+}
+
+void matrix_member(Json& j, std::string_view name, const State& st, const Mat3d& M) {
+  j.key(name).open('{');
+  j.key("values").nums(M.m.data(), 9);
+  j.key("cells");
+  cells(j, st, M.m.data(), 9);
+  j.close('}');
+}
+
+Convention shown_convention(const State& st) {
+  if (st.to && st.to->kind == RepKind::euler) return st.to->convention;
+  return st.from.kind == RepKind::euler ? st.from.convention : Convention::rpy();
+}
+
+std::string rep_name(const Rep& r) {
+  switch (r.kind) {
+    case RepKind::matrix: return "matrix";
+    case RepKind::euler: return "euler:" + r.convention.name();
+    case RepKind::quat_wxyz: return "quat";
+    case RepKind::quat_xyzw: return "quat:xyzw";
+    case RepKind::axisangle: return "axisangle";
+    case RepKind::rotvec: return "rotvec";
+  }
+  return "";
+}
+
+/// The CLI's text label of each section (apps/cli/convert.cpp, text_section).
+std::string label(const Rep& r, const State& st) {
+  const std::string unit_word = st.degrees ? "degrees" : "radians";
+  switch (r.kind) {
+    case RepKind::matrix: return "Rotation matrix (rows r11 r12 r13 / r21 r22 r23 / r31 r32 r33)";
+    case RepKind::euler: return "Euler angles " + cli::describe_convention(r.convention) + ", " + unit_word;
+    case RepKind::quat_wxyz: return "Quaternion w x y z (Hamilton, w >= 0)";
+    case RepKind::quat_xyzw: return "Quaternion x y z w (Hamilton, w >= 0)";
+    case RepKind::axisangle:
+      return "Axis-angle (unit axis x y z, angle in " + unit_word + (st.degrees ? ", in [0, 180])" : ", in [0, pi])");
+    case RepKind::rotvec: return "Rotation vector (axis * angle, " + unit_word + ")";
+  }
+  return "";
+}
+
+/// At or near gimbal lock: the combination that is (well) determined (apps/cli/convert.cpp).
+LockCombination near_lock_combination(const EulerSolution<double>& s, const Mat3d& R, const Convention& conv) {
+  if (s.gimbal_lock) return s.determined;
+  if (!(s.lock_distance < cli::kNearLockDistance)) return LockCombination::none;
+  EulerOptions<double> wide;
+  wide.lock_tolerance = cli::kNearLockDistance;
+  return to_euler(R, conv, wide).determined;
+}
+
+/// The Euler output: both solutions, the lock state and the CLI's note, in words.
+void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Convention& conv) {
+  const Rep rep{RepKind::euler, conv, {}};
+  double v[3];
+  EulerSolution<double> sol;
+  cli::EulerOutputOptions eo = st.euler;
+  eo.alternate = false;
+  cli::output_values(rep, rotation, st.degrees, eo, v, &sol);
+  const double alt[3] = {shown_angle(st, sol.alternate.first), shown_angle(st, sol.alternate.second),
+                         shown_angle(st, sol.alternate.third)};
+  const Mat3d& R = rotation.matrix();
+  const LockCombination c = near_lock_combination(sol, R, conv);
+  const std::string comb = c == LockCombination::sum ? "a1 + a3" : "a1 - a3";
+  const std::string dist = conv.is_proper() ? "|sin a2|" : "|cos a2|";
+  const std::string u = units(st.degrees);
+  std::string note;
+  if (sol.gimbal_lock) {
+    const bool third = st.euler.split == LockSplit::third_zero;
+    const std::string value = cell(st, shown_angle(st, sol.determined_angle)) + " " + u;
+    note = "Gimbal lock: a2 = " + cell(st, v[1]) + " " + u + " (lock distance " + dist + " = " +
+           cli::format_double(sol.lock_distance, 3) + " <= " + cli::format_double(kLockTolerance<double>, 3) +
+           "). The matrix fixes only " + comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
+           " third angle) = " + value + ". Split: " + (third ? "a3 (third) set to 0" : "a1 (first) set to 0") +
+           "; every a1, a3 with " + comb + " = " + value + " gives this matrix.";
+  } else if (c != LockCombination::none) {
+    const double combined = wrap_angle(c == LockCombination::sum ? sol.angles.first + sol.angles.third
+                                                                  : sol.angles.first - sol.angles.third);
+    note = "Near gimbal lock: lock distance " + dist + " = " + cli::format_double(sol.lock_distance, 3) + " < " +
+           cli::format_double(cli::kNearLockDistance, 3) +
+           ", so a1 and a3 are ill-conditioned (a change of 1e-16 in the matrix can move them by about " +
+           cli::format_double(1.1e-16 / sol.lock_distance, 2) + " rad); " + comb + " = " +
+           cell(st, shown_angle(st, combined)) + " " + u + " is determined to rounding.";
+  }
+  j.key("rep").v("euler:" + conv.name());
+  j.key("label").v(label(rep, st));
+  j.key("values").nums(v, 3);
+  j.key("cells");
+  cells(j, st, v, 3);
+  j.key("alternate").nums(alt, 3);
+  j.key("alt_cells");
+  cells(j, st, alt, 3);
+  j.key("gimbal_lock").v(sol.gimbal_lock);
+  j.key("lock").v(!sol.gimbal_lock ? "none" : sol.determined == LockCombination::sum ? "sum" : "difference");
+  j.key("near_lock").v(!sol.gimbal_lock && c != LockCombination::none);
+  j.key("lock_distance").v(sol.lock_distance);
+  j.key("note").v(note);
+}
+
+/// is_rotation's verdict on a matrix input, with the nearest rotation.
+void check_member(Json& j, const State& st, const Mat3d& M) {
+  const auto check = is_rotation(M, st.input.tolerance);
+  j.key("check").open('{');
+  j.key("rotation").v(static_cast<bool>(check));
+  j.key("reason").v(check.reason());
+  j.key("orthogonality_error").v(check.orthogonality_error);
+  j.key("determinant").v(check.determinant);
+  j.key("tolerance").v(st.input.tolerance);
+  if (check.defect != RotationDefect::non_finite) {
+    const Mat3d N = nearest_rotation(M);
+    matrix_member(j, "nearest", st, N);
+    j.key("distance").v(frobenius_distance(M, N));
+  }
+  j.close('}');
+}
+
+Quatd elementary(Axis a, double radians) {
+  Vec3d axis{};
+  axis[index(a)] = 1;
+  return to_quaternion(AxisAngled{axis, radians});
+}
+
+void quat_xyzw(Json& j, const Quatd& q) {
+  const auto a = q.to_xyzw();
+  j.nums(a.data(), 4);
+}
+
+/// The body frame part way through the three elementary rotations, s in [0, 3]: intrinsic
+/// conventions turn about the moving axes (Q = R1(t1) R2(t2 f) ...), extrinsic ones about the
+/// fixed axes (Q = ... R2(t2 f) R1(t1)). Also the axis of the step in progress, in the
+/// reference frame.
+Quatd partial(const EulerAnglesd& e, double s, Vec3d& step_axis) {
+  const double t[3] = {e.first, e.second, e.third};
+  Quatd q = Quatd::identity();
+  step_axis = Vec3d{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double f = s >= double(k + 1) ? 1.0 : s <= double(k) ? 0.0 : s - double(k);
+    const Axis a = e.convention.axes[k];
+    if (s >= double(k) && (s < double(k + 1) || k == 2)) {
+      Vec3d unit{};
+      unit[index(a)] = 1;
+      step_axis = e.convention.is_intrinsic() ? rotate(q, unit) : unit;
+    }
+    if (f == 0) break;
+    q = e.convention.is_intrinsic() ? q * elementary(a, t[k] * f) : elementary(a, t[k] * f) * q;
+  }
+  return q;
+}
+
+/// The 3D view: the body, the frames after each elementary rotation, and the gimbal's three
+/// rings (nested in the intrinsic form's order, ring k turned by the first k rotations; ring
+/// k's plane holds its pivot axis b_k and the next pivot b_{k+1}, so at lock two rings lie in
+/// one plane).
+void scene_member(Json& j, const State& st, cli::Rotation& rotation, const Convention& conv) {
+  EulerOptions<double> o;
+  o.split = st.euler.split;
+  const EulerAnglesd e = to_euler(rotation.matrix(), conv, o).angles;
+  j.key("scene").open('{');
+  j.key("body");
+  quat_xyzw(j, rotation.quaternion());
+  j.key("angles_rad").open('[').v(e.first).v(e.second).v(e.third).close(']');
+  j.key("axes").open('[');
+  for (Axis a : conv.axes) j.v(std::string(1, lower_letter(a)));
+  j.close(']');
+  j.key("intrinsic").v(conv.is_intrinsic());
+  j.key("frames").open('[');
+  for (int k = 1; k <= 3; ++k) {
+    Vec3d unused;
+    quat_xyzw(j, partial(e, k, unused));
+  }
+  j.close(']');
+  // Rings: the intrinsic form b1 b2 b3 with angles u1 u2 u3.
+  const Convention in = conv.as_intrinsic();
+  const double u[3] = {conv.is_intrinsic() ? e.first : e.third, e.second, conv.is_intrinsic() ? e.third : e.first};
+  j.key("rings").open('[');
+  Quatd q = Quatd::identity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    q = q * elementary(in.axes[k], u[k]);
+    const std::size_t other = k < 2 ? 3 - index(in.axes[k]) - index(in.axes[k + 1]) : index(in.axes[1]);
+    j.open('{').key("pivot").v(std::string(1, lower_letter(in.axes[k])));
+    j.key("normal").v(std::string(1, "xyz"[other]));
+    j.key("q");
+    quat_xyzw(j, q);
+    j.close('}');
+  }
+  j.close(']');
+  j.close('}');
+}
+
+void step_answer(Json& j, const State& st, cli::Rotation& rotation, double s) {
+  EulerOptions<double> o;
+  o.split = st.euler.split;
+  const EulerAnglesd e = to_euler(rotation.matrix(), shown_convention(st), o).angles;
+  Vec3d axis;
+  const double clamped = s < 0 ? 0 : s > 3 ? 3 : s;
+  const Quatd q = partial(e, clamped, axis);
+  j.key("q");
+  quat_xyzw(j, q);
+  j.key("axis").nums(axis.v.data(), 3);
+}
+
+/// Arcball drag: dragging by (dx, dy) pixels turns the body about the screen axis
+/// perpendicular to the drag, (dy, dx, 0) in camera coordinates (screen y points down), by
+/// 0.01 rad per pixel; the turn is applied in the reference frame, after the current rotation.
+/// Answers the new rotation written in the input REP and units, at full precision.
+void drag_answer(Json& j, const State& st, cli::Rotation& rotation, const Fields& f) {
+  const double dx = number(f, "dx", 0), dy = number(f, "dy", 0);
+  double cam[4] = {0, 0, 0, 1};
+  {
+    std::string s = get(f, "cam");
+    std::size_t k = 0, p = 0;
+    while (k < 4 && p <= s.size()) {
+      const std::size_t e = s.find(',', p);
+      const std::string part = s.substr(p, e == std::string::npos ? std::string::npos : e - p);
+      char* end = nullptr;
+      const double v = std::strtod(part.c_str(), &end);
+      if (end != part.c_str() && std::isfinite(v)) cam[k] = v;
+      ++k;
+      if (e == std::string::npos) break;
+      p = e + 1;
+    }
+  }
+  const Quatd world_from_camera = Quatd::from_xyzw(cam[0], cam[1], cam[2], cam[3]).normalized();
+  const double length = std::hypot(dx, dy);
+  Quatd world_from_body = rotation.quaternion();
+  if (length > 0) {
+    const Vec3d axis_camera{{dy / length, dx / length, 0}};
+    const Vec3d axis_world = rotate(world_from_camera, axis_camera);
+    world_from_body = (to_quaternion(AxisAngled{axis_world, 0.01 * length}) * world_from_body).normalized().canonical();
+  }
+  cli::Rotation turned;
+  turned.source = RepKind::quat_wxyz;
+  turned.q = world_from_body;
+  turned.has_quaternion = true;
+  double v[9];
+  const std::size_t n = cli::output_values(st.from, turned, st.degrees, st.euler, v);
+  std::string text;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i) text += (st.from.kind == RepKind::matrix && i % 3 == 0) ? "\n" : ", ";
+    char buf[40];
+    text.append(buf, std::to_chars(buf, buf + sizeof buf, v[i]).ptr);
+  }
+  j.key("values").v(text);
+}
+
+// ---- guided panels (the seed's content; docs/seed-errata.md for the corrected forms) ----
+
+void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Convention& conv) {
+  const Mat3d& R = rotation.matrix();
+  EulerOptions<double> o;
+  o.split = st.euler.split;
+  const EulerSolution<double> sol = to_euler(R, conv, o);
+  const EulerAnglesd& e = sol.angles;
+  const double t[3] = {e.first, e.second, e.third};
+  const std::string u = units(st.degrees);
+  j.key("panels").open('{');
+
+  // Elementary rotations, in product order, and their product.
+  j.key("elementary").open('{');
+  j.key("factors").open('[');
+  Mat3d product = Mat3d::identity();
+  for (std::size_t n = 0; n < 3; ++n) {
+    const std::size_t k = conv.is_intrinsic() ? n : 2 - n;
+    const Mat3d F = rotation_about(conv.axes[k], t[k]);
+    product = product * F;
+    j.open('{');
+    j.key("name").v(std::string("R") + lower_letter(conv.axes[k]) + "(a" + std::to_string(k + 1) + " = " +
+                    cell(st, shown_angle(st, t[k])) + " " + u + ")");
+    matrix_member(j, "matrix", st, F);
+    j.close('}');
+  }
+  j.close(']');
+  matrix_member(j, "product", st, product);
+  j.key("distance").v(frobenius_distance(product, R));
+  j.close('}');
+
+  // Order matters: the seed's ZYX and XYZ with the same yaw psi, pitch theta, roll phi.
+  {
+    const EulerAnglesd zyx = to_euler(R, Convention::zyx_intrinsic(), o).angles;  // (psi, theta, phi)
+    const EulerAnglesd xyz{Convention::xyz_intrinsic(), zyx.third, zyx.second, zyx.first};  // (phi, theta, psi)
+    const Mat3d Rxyz = to_matrix(xyz);
+    j.key("order").open('{');
+    const double angles[3] = {shown_angle(st, zyx.first), shown_angle(st, zyx.second), shown_angle(st, zyx.third)};
+    j.key("psi_theta_phi");
+    cells(j, st, angles, 3);
+    matrix_member(j, "zyx", st, R);
+    matrix_member(j, "xyz", st, Rxyz);
+    j.key("distance").v(frobenius_distance(R, Rxyz));
+    j.close('}');
+  }
+
+  // The two inverse solutions, each mapped back to a matrix.
+  {
+    j.key("inverse").open('{');
+    j.key("convention").v(conv.name());
+    const EulerAnglesd* both[2] = {&sol.angles, &sol.alternate};
+    j.key("solutions").open('[');
+    for (const EulerAnglesd* s : both) {
+      const double a[3] = {shown_angle(st, s->first), shown_angle(st, s->second), shown_angle(st, s->third)};
+      j.open('{').key("cells");
+      cells(j, st, a, 3);
+      j.key("round_trip").v(frobenius_distance(to_matrix(*s), R));
+      j.close('}');
+    }
+    j.close(']');
+    j.key("gimbal_lock").v(sol.gimbal_lock);
+    j.close('}');
+  }
+
+  // Gimbal lock: the current outer angles with the middle one at the pole.
+  {
+    const double pole = conv.is_proper() ? 0.0 : kPi<double> / 2;
+    const EulerAnglesd locked{conv, e.first, pole, e.third};
+    const Mat3d L = to_matrix(locked);
+    const EulerSolution<double> ls = to_euler(L, conv, o);
+    const bool sum = ls.determined == LockCombination::sum;
+    const EulerAnglesd other{conv, e.first + 0.5, pole, e.third + (sum ? -0.5 : 0.5)};
+    j.key("lock").open('{');
+    j.key("middle").v(cell(st, shown_angle(st, pole)));
+    j.key("flag").v(ls.gimbal_lock);
+    j.key("determined").v(sum ? "a1 + a3" : "a1 - a3");
+    j.key("determined_angle").v(cell(st, shown_angle(st, ls.determined_angle)));
+    const double split[3] = {shown_angle(st, ls.angles.first), shown_angle(st, ls.angles.second),
+                             shown_angle(st, ls.angles.third)};
+    j.key("split");
+    cells(j, st, split, 3);
+    const double moved[3] = {shown_angle(st, other.first), shown_angle(st, other.second), shown_angle(st, other.third)};
+    j.key("other");
+    cells(j, st, moved, 3);
+    j.key("other_distance").v(frobenius_distance(to_matrix(other), L));
+    matrix_member(j, "matrix", st, L);
+    j.close('}');
+  }
+
+  // Small angles (seed section 4, corrected by erratum E2).
+  {
+    j.key("small").open('{');
+    const double rad[3] = {e.first, e.second, e.third};
+    j.key("angles_rad");
+    cells(j, st, rad, 3);
+    matrix_member(j, "exact", st, R);
+    matrix_member(j, "first", st, small_angle_matrix_first_order(e));
+    matrix_member(j, "second", st, small_angle_matrix_second_order(e));
+    j.key("first_error").v(small_angle_error(e, 1));
+    j.key("second_error").v(small_angle_error(e, 2));
+    j.key("first_bound").v(small_angle_error_bound(e, 1));
+    j.key("second_bound").v(small_angle_error_bound(e, 2));
+    j.close('}');
+  }
+  j.close('}');
+}
+
+void error_answer(Json& j, std::string_view field, const std::string& message) {
+  j.key("ok").v(false);
+  j.key("error").open('{').key("field").v(field).key("message").v(message).close('}');
+}
+
+}  // namespace
+
+std::string handle_request(std::string_view request) {
+  const Fields f = split_fields(request);
+  Json j;
+  j.open('{');
+  State st;
+  const std::string from = get(f, "from", "euler:ZYX");
+  const auto rep = cli::parse_rep(from);
+  if (!rep) {
+    error_answer(j, "from",
+                 from.rfind("euler:", 0) == 0 ? "unknown Euler convention \"" + from.substr(6) + "\"; valid: " + valid_convention_names()
+                                              : "unknown REP \"" + from + "\"; valid: matrix, euler:SEQ, quat, quat:xyzw, axisangle, rotvec");
+    return j.close('}').text();
+  }
+  st.from = *rep;
+  const std::string to = get(f, "to");
+  if (!to.empty()) {
+    st.to = cli::parse_rep(to);
+    if (!st.to) {
+      error_answer(j, "to", "unknown REP for to: \"" + to + "\"");
+      return j.close('}').text();
+    }
+  }
+  st.degrees = get(f, "deg") == "1";
+  st.input.degrees = st.degrees;
+  st.input.tolerance = number(f, "tol", kRotationTolerance<double>);
+  st.input.orthonormalize = get(f, "ortho") == "1";
+  st.euler.split = get(f, "split") == "first" ? LockSplit::first_zero : LockSplit::third_zero;
+  st.digits = static_cast<int>(number(f, "digits", 0));
+  if (st.digits < 0 || st.digits > 17) st.digits = 0;
+  st.values = get(f, "values");
+
+  double v[9];
+  const std::size_t count = cli::value_count(st.from.kind);
+  const PasteResult pasted = parse_pasted(st.values, count, cli::value_names(st.from), v);
+  if (!pasted.ok) {
+    error_answer(j, "values", pasted.message);
+    j.key("offset").v(static_cast<double>(pasted.offset));
+    return j.close('}').text();
+  }
+  cli::Rotation rotation;
+  cli::InputProblem problem;
+  const bool read = cli::read_rotation(st.from, v, st.input, rotation, problem);
+  if (st.from.kind == RepKind::matrix) {
+    const Mat3d M = Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
+    check_member(j, st, M);
+  }
+  if (!read) {
+    // The CLI's remedy is an option; on the page it is the checkbox.
+    std::string message = problem.message;
+    const std::string option = "--orthonormalize";
+    if (const auto at = message.find(option); at != std::string::npos)
+      message.replace(at, option.size(), "\"use the nearest rotation\"");
+    error_answer(j, "values", message);
+    return j.close('}').text();
+  }
+  const std::string op = get(f, "op", "convert");
+  if (op == "step") {
+    step_answer(j, st, rotation, number(f, "s", 0));
+    j.key("ok").v(true);
+    return j.close('}').text();
+  }
+  if (op == "drag") {
+    drag_answer(j, st, rotation, f);
+    j.key("ok").v(true);
+    return j.close('}').text();
+  }
+
+  j.key("ok").v(true);
+  j.key("from").v(rep_name(st.from));
+  j.key("units").v(units(st.degrees));
+  j.key("input").nums(v, count);
+  if (problem.replaced)
+    j.key("replaced").v(st.from.kind == RepKind::matrix
+                            ? "The input matrix is not a rotation; using the nearest rotation (Frobenius distance " +
+                                  cli::format_double(problem.replaced_by, 3) + ")."
+                            : "The input quaternion is not unit (| |q| - 1 | = " + cli::format_double(problem.replaced_by, 3) +
+                                  "); using it normalised.");
+  const Convention conv = shown_convention(st);
+  const Rep plain[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}}, Rep{RepKind::quat_xyzw, {}, {}},
+                       Rep{RepKind::axisangle, {}, {}}, Rep{RepKind::rotvec, {}, {}}};
+  j.key("outputs").open('[');
+  for (const Rep& r : plain) {
+    double w[9];
+    const std::size_t n = cli::output_values(r, rotation, st.degrees, st.euler, w);
+    j.open('{');
+    j.key("rep").v(rep_name(r));
+    j.key("label").v(label(r, st));
+    j.key("values").nums(w, n);
+    j.key("cells");
+    cells(j, st, w, n);
+    j.close('}');
+  }
+  j.open('{');
+  euler_member(j, st, rotation, conv);
+  j.close('}');
+  j.close(']');
+  j.key("emphasis").v(st.to ? rep_name(*st.to) : std::string());
+  scene_member(j, st, rotation, conv);
+  panels_member(j, st, rotation, conv);
+  j.key("snippets");
+  write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(), st.to ? rep_name(*st.to) : "");
+  return j.close('}').text();
+}
+
+}  // namespace gimbal::web

@@ -1,0 +1,26 @@
+#pragma once
+// The page's whole model: one request (the state of the page, in the words of the URL
+// fragment) in, one JSON answer out. Every number the page shows is computed here, by
+// gimbal's core and the CLI's own REP code (apps/cli/rep.cpp); the JavaScript only lays it out.
+
+#include <string>
+#include <string_view>
+
+namespace gimbal::web {
+
+/// `request` is `key=value` fields separated by '\x1f' (the unit separator, never typed):
+///   op      convert (default) | step | drag
+///   from    a REP (docs/cli.md): matrix, euler:SEQ, quat, quat:xyzw, axisangle, rotvec
+///   deg     1: angles in degrees, else radians
+///   values  the input text (any paste format, see paste.hpp)
+///   to      optional REP to emphasise; euler:SEQ also picks the Euler output's convention
+///   split   third (default) | first: which angle is set to 0 at gimbal lock
+///   digits  0 (default): shortest round-trip; 1..17 significant digits
+///   tol     is_rotation / unit-quaternion tolerance (default 1e-9, the CLI's)
+///   ortho   1: replace a non-rotation by the nearest rotation (the CLI's --orthonormalize)
+///   s       (op=step) animation parameter in [0, 3]
+///   dx, dy, cam (op=drag) drag in pixels and the camera's world_from_camera quaternion x,y,z,w
+/// Returns the JSON answer (docs/web.md, "The WebAssembly module").
+[[nodiscard]] std::string handle_request(std::string_view request);
+
+}  // namespace gimbal::web
