@@ -107,7 +107,17 @@ export function createView(canvas, { onDrag }) {
   scene.add(gimbal);
 
   let pending = null;
-  const render = () => renderer.render(scene, camera);
+  // Drawing waits for the next frame (SwiftShader draws on the CPU), so an input change
+  // updates the numbers at once and the picture once per frame.
+  let frameRequested = false;
+  const render = () => {
+    if (frameRequested) return;
+    frameRequested = true;
+    requestAnimationFrame(() => {
+      frameRequested = false;
+      renderer.render(scene, camera);
+    });
+  };
 
   function setQuaternion(object, xyzw) { object.quaternion.set(xyzw[0], xyzw[1], xyzw[2], xyzw[3]); }
 

@@ -34,7 +34,7 @@ export function serve(dir = webDir) {
 
 /// `gimbal convert ARGS` with rows on standard input; returns stdout.
 export function cli(args, input = "") {
-  return execFileSync(cliPath, ["convert", ...args], { input, encoding: "utf8", maxBuffer: 1 << 26 });
+  return execFileSync(cliPath, ["convert", ...args], { input, encoding: "utf8", maxBuffer: 1 << 26, stdio: ["pipe", "pipe", "pipe"] });
 }
 
 export const CHROMIUM_ARGS = ["--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",

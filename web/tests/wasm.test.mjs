@@ -1,0 +1,221 @@
+// The WebAssembly module under Node's test runner, against the native CLI (the same C++ core
+// compiled by g++ for x86-64 with glibc's libm) on a golden set: every convention, random
+// angles (fixed seed), exactly at and near gimbal lock, +-180 degrees, the identity, 180-degree
+// rotations, and matrix, quaternion, axis-angle and rotation-vector input.
+//
+// "Same" means within 4 ulp: |wasm - native| <= 4 ulp(max(|wasm|, |native|, 1)) (entries and
+// angles are O(1), and a result near 0 carries an absolute error of that size), times
+// 1 / lock_distance for the outer Euler angles, whose condition number that is
+// (docs/conventions.md): the two libms may round sin or cos of the same input differently by
+// one ulp. Round trips in the module are held to the native bars (1e-15 Frobenius).
+
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { instantiateGimbal } from "../src/gimbal_wasm.mjs";
+import { cli, webDir, CONVENTIONS } from "./support.mjs";
+
+const gimbal = await instantiateGimbal(readFileSync(join(webDir, "gimbal.wasm")));
+const EPS = 2 ** -52;
+
+function mulberry32(seed) {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/// ulp of |x| (the spacing of doubles at x), at least that of 1.
+function ulp(x) {
+  const a = Math.max(Math.abs(x), 1);
+  return 2 ** (Math.floor(Math.log2(a)) - 52);
+}
+
+let worst = { ulps: 0, where: "" };
+function same(wasm, native, scale, where) {
+  assert.equal(wasm.length, native.length, where);
+  for (let i = 0; i < wasm.length; ++i) {
+    const d = Math.abs(wasm[i] - native[i]);
+    const unit = ulp(Math.max(Math.abs(wasm[i]), Math.abs(native[i]))) * (scale ? scale[i] : 1);
+    const ulps = d / unit;
+    if (ulps > worst.ulps) worst = { ulps, where: `${where}[${i}]: wasm ${wasm[i]} native ${native[i]}` };
+    assert.ok(ulps <= 4, `${where}[${i}]: wasm ${wasm[i]} vs native ${native[i]} (${ulps.toFixed(1)} ulp)`);
+  }
+}
+
+function frobenius(a, b) {
+  return Math.sqrt(a.reduce((s, v, i) => s + (v - b[i]) ** 2, 0));
+}
+
+const byRep = (answer) => Object.fromEntries(answer.outputs.map((o) => [o.rep.startsWith("euler:") ? "euler" : o.rep, o]));
+
+/// The golden angle triples of one convention, radians.
+function goldenAngles(conv, random) {
+  const proper = conv[0].toLowerCase() === conv[2].toLowerCase();
+  const poles = proper ? [0, Math.PI] : [Math.PI / 2, -Math.PI / 2];
+  const rows = [[0, 0, 0], [Math.PI, 0, 0], [0, 0, Math.PI], [-Math.PI, 0.3, Math.PI], [Math.PI, proper ? 1 : 0.5, -Math.PI]];
+  for (const pole of poles) {
+    rows.push([0.7, pole, -0.4], [-2.5, pole, 3], [0.7, pole, 0]);
+    for (const k of [1, 4, 7, 10, 13]) {
+      const off = 10 ** -k * (pole > 0 || (proper && pole === 0) ? -1 : 1);
+      rows.push([0.7, pole + (proper && pole === 0 ? -off : off), -0.4]);
+    }
+  }
+  for (let i = 0; i < 40; ++i) {
+    const middle = proper ? random() * Math.PI : (random() - 0.5) * Math.PI;
+    rows.push([(2 * random() - 1) * Math.PI, middle, (2 * random() - 1) * Math.PI]);
+  }
+  return rows;
+}
+
+function compareAnswer(a, row, where) {
+  const out = byRep(a);
+  same(out.matrix.values, row.matrix.flat(), null, `${where} matrix`);
+  same(out.quat.values, row.quat_wxyz, null, `${where} quat`);
+  same(out.axisangle.values, [...row.axis_angle.axis, row.axis_angle.angle], null, `${where} axisangle`);
+  same(out.rotvec.values, row.rotvec, null, `${where} rotvec`);
+  compareEuler(out.euler, row.euler, where);
+}
+
+function compareEuler(e, native, where) {
+  assert.equal(e.gimbal_lock, native.gimbal_lock, `${where} lock flag`);
+  const k = 1 / Math.max(Math.min(e.lock_distance, native.lock_distance), EPS);
+  const scale = [k, 1, k];
+  same(e.values, native.angles, scale, `${where} euler`);
+  same(e.alternate, native.alternate, scale, `${where} euler alternate`);
+  if (native.gimbal_lock) assert.equal(e.lock, native.determined === "first+third" ? "sum" : "difference", `${where} determined`);
+}
+
+test("Euler input, all 24 conventions: every output equals the native CLI's within 4 ulp", () => {
+  const random = mulberry32(15);
+  let cases = 0;
+  for (const conv of CONVENTIONS) {
+    const rows = goldenAngles(conv, random);
+    const native = cli(["--from", `euler:${conv}`, "--format", "json"], rows.map((r) => r.join(" ")).join("\n") + "\n")
+      .trim().split("\n").map((l) => JSON.parse(l));
+    assert.equal(native.length, rows.length);
+    rows.forEach((r, i) => {
+      const a = gimbal.request({ from: `euler:${conv}`, values: r.join(" ") });
+      assert.ok(a.ok, JSON.stringify(a.error));
+      compareAnswer(a, native[i], `euler:${conv} ${r.join(",")}`);
+      cases++;
+    });
+  }
+  console.log(`# ${cases} Euler inputs; worst difference ${worst.ulps.toFixed(2)} ulp (scaled) at ${worst.where}`);
+});
+
+test("matrix input to every convention (the CLI's matrices, 17 digits): same angles within 4 ulp", () => {
+  const random = mulberry32(16);
+  let cases = 0;
+  for (const conv of CONVENTIONS) {
+    const rows = goldenAngles(conv, random);
+    const matrices = cli(["--from", `euler:${conv}`, "--to", "matrix", "--format", "csv"], rows.map((r) => r.join(" ")).join("\n") + "\n")
+      .trim().split("\n");
+    const native = cli(["--from", "matrix", "--to", `euler:${conv}`, "--format", "json"], matrices.join("\n") + "\n")
+      .trim().split("\n").map((l) => JSON.parse(l));
+    matrices.forEach((m, i) => {
+      const a = gimbal.request({ from: "matrix", to: `euler:${conv}`, values: m });
+      assert.ok(a.ok, `${m}: ${JSON.stringify(a.error)}`);
+      compareEuler(byRep(a).euler, native[i].euler, `matrix ${m} -> ${conv}`);
+      cases++;
+    });
+  }
+  console.log(`# ${cases} matrix inputs; worst so far ${worst.ulps.toFixed(2)} ulp`);
+});
+
+test("quaternion, axis-angle and rotation-vector input, with 180-degree rotations: same as the CLI", () => {
+  const random = mulberry32(17);
+  const inputs = {
+    quat: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 0], [0, 0.6, 0.8, 0], [-0.5, 0.5, 0.5, 0.5], [Math.SQRT1_2, 0, 0, Math.SQRT1_2]],
+    "quat:xyzw": [[0, 0, 0, 1], [1, 0, 0, 0], [0.5, -0.5, 0.5, -0.5]],
+    axisangle: [[1, 0, 0, Math.PI], [0, 0, 2, 0], [1, 1, 1, Math.PI], [0.3, -0.2, 0.9, 2.5], [0, 1, 0, -Math.PI]],
+    rotvec: [[0, 0, 0], [Math.PI, 0, 0], [0, 0, -Math.PI], [1e-9, 2e-9, -1e-9], [1, 2, 3]],
+  };
+  for (let i = 0; i < 30; ++i) {
+    const q = [random() - 0.5, random() - 0.5, random() - 0.5, random() - 0.5];
+    const n = Math.hypot(...q);
+    inputs.quat.push(q.map((x) => x / n));
+    inputs.rotvec.push([4 * random() - 2, 4 * random() - 2, 4 * random() - 2]);
+  }
+  for (const [rep, rows] of Object.entries(inputs)) {
+    const native = cli(["--from", rep, "--format", "json"], rows.map((r) => r.join(" ")).join("\n") + "\n")
+      .trim().split("\n").map((l) => JSON.parse(l));
+    rows.forEach((r, i) => {
+      const a = gimbal.request({ from: rep, values: r.join(" ") });
+      assert.ok(a.ok, JSON.stringify(a.error));
+      compareAnswer(a, native[i], `${rep} ${r.join(",")}`);
+    });
+  }
+  for (const deg of ["0", "1"]) {
+    const v = "10 -20 95";
+    const native = JSON.parse(cli(["--from", "euler:zxy", "--format", "json", ...(deg === "1" ? ["--deg"] : []), ...v.split(" ")]));
+    compareAnswer(gimbal.request({ from: "euler:zxy", deg, values: v }), native, `degrees=${deg}`);
+  }
+  console.log(`# worst difference over the golden set: ${worst.ulps.toFixed(2)} ulp (scaled) at ${worst.where}`);
+});
+
+test("round trips in the module: matrix -> both Euler solutions -> matrix within 1e-15 (Frobenius)", () => {
+  const random = mulberry32(18);
+  let max = 0;
+  for (const conv of CONVENTIONS) {
+    for (const r of goldenAngles(conv, random)) {
+      const R = byRep(gimbal.request({ from: `euler:${conv}`, values: r.join(" ") })).matrix.values;
+      const e = byRep(gimbal.request({ from: "matrix", to: `euler:${conv}`, values: R.join(" ") })).euler;
+      for (const angles of [e.values, e.alternate]) {
+        const back = byRep(gimbal.request({ from: `euler:${conv}`, values: angles.join(" ") })).matrix.values;
+        const d = frobenius(back, R);
+        max = Math.max(max, d);
+        assert.ok(d <= 1e-15, `${conv} ${r}: round trip ${d}`);
+      }
+    }
+  }
+  console.log(`# worst round trip ${max.toExponential(2)} (bar 1e-15)`);
+});
+
+test("bad input is an error with what and where, and the CLI rejects the same rows", () => {
+  const cases = [
+    ["matrix", "1 0 0 0 1 0 0 0", /too few numbers, found 8/],
+    ["matrix", "1 0 0 0 1 0 0 0 -1", /reflection/],
+    ["matrix", "1 0 0 0 1 0 0 0 1.01", /not orthogonal/],
+    ["quat", "1 0 0 0.1", /not a unit quaternion: norm 1.004987562112089/],
+    ["quat", "0 0 0 0", /zero quaternion/],
+    ["axisangle", "0 0 0 1", /zero vector/],
+    ["euler:ZYX", "1 nan 2", /value 2 \("nan"\), column 3: NaN is not allowed/],
+    ["euler:ZYX", "1 2 1e999", /number too large/],
+    ["euler:ZYX", "1,,2,3", /empty field/],
+    ["euler:ZYX", "1 2 3 4", /too many numbers/],
+  ];
+  for (const [rep, values, message] of cases) {
+    const a = gimbal.request({ from: rep, values });
+    assert.equal(a.ok, false, `${rep} ${values}`);
+    assert.match(a.error.message, message);
+    assert.throws(() => cli(["--from", rep, "--format", "json", values], ""),
+      undefined, `the CLI also rejects ${rep} ${values}`);
+  }
+  assert.match(gimbal.request({ from: "euler:ZZY", values: "1 2 3" }).error.message, /unknown Euler convention "ZZY"/);
+});
+
+test("paste formats: plain, commas, NumPy repr, MATLAB, JSON all read the same nine numbers", () => {
+  const R = [0, -1, 0, 1, 0, 0, 0, 0, 1];
+  const texts = [
+    "0 -1 0 1 0 0 0 0 1",
+    "0, -1, 0\n1, 0, 0\n0, 0, 1\n",
+    "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])",
+    "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])",
+    "[0 -1 0; 1 0 0; 0 0 1]",
+    "[[0,-1,0],[1,0,0],[0,0,1]]",
+    "  [ [0, -1, 0],\r\n [1, 0, 0], [0, 0, 1] ]  ",
+  ];
+  for (const t of texts) {
+    const a = gimbal.request({ from: "matrix", values: t });
+    assert.ok(a.ok, `${JSON.stringify(t)}: ${JSON.stringify(a.error)}`);
+    assert.deepEqual(a.input, R, JSON.stringify(t));
+  }
+  for (const [t, message] of [["[[0,-1,0],[1,0,0],[0,0,1]", /'\[' is never closed/], ["0 -1 0] 1 0 0 0 0 1", /']' without/],
+    ["[0 -1 0; 1 0 0;\n 0 0 x]", /value 9 \("x"\), line 2, column 6: not a number/], ["0x1p0 0 0 0 1 0 0 0 1", /not a number/]]) {
+    assert.match(gimbal.request({ from: "matrix", values: t }).error.message, message, t);
+  }
+});
