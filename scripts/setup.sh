@@ -10,7 +10,12 @@ packages=(
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-transforms3d
   python3-dev
   clang libclang-rt-14-dev
+  # web page (scripts/web.sh, scripts/test_web.sh): clang's wasm32-wasi target, headless Chromium
+  lld-14 wasi-libc libc++-14-dev-wasm32 libc++abi-14-dev-wasm32 libclang-rt-14-dev-wasm32
+  chromium fonts-dejavu-core
 )
+# Node.js and npm for the web page's tests, from Debian unless a node is already installed.
+command -v node >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

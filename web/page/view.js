@@ -55,7 +55,7 @@ export function createView(canvas, { onDrag }) {
   const scene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(38, canvas.width / canvas.height, 0.1, 50);
   camera.up.set(0, 0, 1); // z up, as in robotics
-  camera.position.set(4.2, 2.6, 2.3);
+  camera.position.set(5.0, 3.1, 2.8);
   camera.lookAt(0, 0, 0);
   scene.add(new THREE.AmbientLight(0xffffff, 1.6));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);

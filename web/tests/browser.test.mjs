@@ -295,10 +295,15 @@ test("copy as: the buttons show each peer's snippet for the page's rotation", as
 
 test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {
   await open("#from=euler:ZYX&deg=1&values=30,20,10");
-  const shot = await page.locator("#canvas").screenshot();
+  // The canvas's own pixels (560 x 440, whatever the layout), after the next frame is drawn.
+  const dataUrl = await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() =>
+    done(document.getElementById("canvas").toDataURL("image/png"))))));
+  const shot = Buffer.from(dataUrl.slice(dataUrl.indexOf(",") + 1), "base64");
   writeFileSync(join(outDir, "view.png"), shot);
   const goldenPath = join(repo, "web/tests/golden/view.png");
-  if (process.env.GIMBAL_WEB_UPDATE_GOLDEN === "1" || !existsSync(goldenPath)) {
+  assert.ok(existsSync(goldenPath) || process.env.GIMBAL_WEB_UPDATE_GOLDEN === "1",
+    `${goldenPath} is missing: GIMBAL_WEB_UPDATE_GOLDEN=1 writes it from this run (look at it first)`);
+  if (process.env.GIMBAL_WEB_UPDATE_GOLDEN === "1") {
     mkdirSync(join(repo, "web/tests/golden"), { recursive: true });
     writeFileSync(goldenPath, shot);
     console.log(`# wrote the golden screenshot ${goldenPath}`);

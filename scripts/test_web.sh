@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# test_web.sh: the web page's tests. Installs what is missing (scripts/setup.sh, npm ci),
+# builds the native CLI (build/, target gimbal_cli) and the page (scripts/web.sh --build-only,
+# once), then runs the WebAssembly module against the CLI under Node's test runner, the page
+# in headless Chromium (playwright-core, one browser session) and the pytest file that executes
+# the SciPy and transforms3d "copy as" snippets. Screenshots go to build/web-test/.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+start=$(date +%s)
+
+bash scripts/setup.sh
+if [ ! -f build/CMakeCache.txt ]; then
+  bash scripts/configure.sh build -DGIMBAL_WERROR=ON >/dev/null
+fi
+cmake --build build -j"$(nproc)" --target gimbal_cli
+bash scripts/web.sh --build-only
+
+size=$(stat -c %s build/web/gimbal.wasm)
+if ((size >= 300 * 1000)); then
+  echo "test_web: build/web/gimbal.wasm is $size bytes, over the 300 KB bar" >&2
+  exit 1
+fi
+echo "test_web: gimbal.wasm $size bytes (bar 300 KB)"
+
+(cd web && node --test --test-concurrency=1 tests/wasm.test.mjs tests/browser.test.mjs)
+GIMBAL_WEB_DIR="$here/build/web" /usr/bin/python3 -m pytest -q python/tests/test_web_snippets.py
+echo "test_web: passed in $(($(date +%s) - start)) s"
