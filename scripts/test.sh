@@ -13,6 +13,7 @@ echo "== build and test (Release)"
 bash scripts/configure.sh build -DGIMBAL_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+bash scripts/test_web.sh
 
 if [ "${GIMBAL_SKIP_SANITIZERS:-0}" != 1 ]; then
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"

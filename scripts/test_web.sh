@@ -8,6 +8,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 start=$(date +%s)
+echo "== web page (WebAssembly module, Chromium, copy-as snippets)"
 
 bash scripts/setup.sh
 if [ ! -f build/CMakeCache.txt ]; then

@@ -55,7 +55,7 @@ export function createView(canvas, { onDrag }) {
   const scene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(38, canvas.width / canvas.height, 0.1, 50);
   camera.up.set(0, 0, 1); // z up, as in robotics
-  camera.position.set(5.0, 3.1, 2.8);
+  camera.position.set(4.6, 2.85, 2.55);
   camera.lookAt(0, 0, 0);
   scene.add(new THREE.AmbientLight(0xffffff, 1.6));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -75,8 +75,8 @@ export function createView(canvas, { onDrag }) {
 
   // The body: its axes are the matrix columns n, o, a.
   const body = new THREE.Group();
-  body.add(frame({ x: "n", y: "o", z: "a" }, 1.0, 1, 1.4));
-  const slab = new THREE.Mesh(new THREE.BoxGeometry(0.7, 0.42, 0.12),
+  body.add(frame({ x: "n", y: "o", z: "a" }, 1.15, 1, 1.5));
+  const slab = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.55, 0.14),
     new THREE.MeshStandardMaterial({ color: 0xc9a25a, metalness: 0.1, roughness: 0.6, transparent: true, opacity: 0.85 }));
   body.add(slab);
   scene.add(body);
