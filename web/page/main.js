@@ -172,6 +172,9 @@ function showPanels(p, units) {
     }
     return tr;
   }));
+  text("p-inverse-note", p.inverse.gimbal_lock
+    ? "This matrix is at gimbal lock: the two solutions coincide, and every pair of outer angles with the determined combination is a solution (panel 4)."
+    : "");
   text("p-lock-middle", `a2 = ${p.lock.middle} ${units}`);
   text("p-lock-combination", `${p.lock.determined} = ${p.lock.determined_angle} ${units}`);
   matrixInto($("p-lock-matrix"), p.lock.matrix);
@@ -200,13 +203,13 @@ function update() {
   const t0 = performance.now();
   const state = controls();
   text("value-names", state.from.startsWith("euler:") ? "a1 a2 a3" : VALUE_NAMES[state.from] || "");
-  writeFragment(state);
   const a = gimbal.request(state);
   showCheck(a.check);
   if (!a.ok) {
     // Nothing else changes: the outputs keep the last valid rotation.
     showError(a.error.message);
     timings.push(performance.now() - t0);
+    writeFragment(state);
     return a;
   }
   showError("");
@@ -218,6 +221,9 @@ function update() {
   showStep();
   timings.push(performance.now() - t0);
   window.gimbalPage.lastUpdateMs = timings[timings.length - 1];
+  // The fragment is rewritten on every change too, after the outputs (history.replaceState
+  // can take long when the browser throttles it).
+  writeFragment(state);
   return a;
 }
 
