@@ -262,6 +262,15 @@ test("3D view: the body's orientation is the core's quaternion; the step animati
   close(await bodyQ(), after, "body after the drag");
   const values = await page.inputValue("#values");
   assert.notEqual(values, "30,20,10");
+  // The keyboard does the same: an arrow key on the focused view is a 10-pixel drag.
+  const beforeKey = await quat();
+  const byKey = await page.evaluate((c) => window.gimbalPage.request({ from: "quat:xyzw", values: c.q.join(" "), op: "drag", dx: 0, dy: 10, cam: c.cam.join(",") }), { q: beforeKey, cam });
+  await page.focus("#canvas");
+  await page.keyboard.press("ArrowDown");
+  const afterKey = await quat();
+  const wantKey = byKey.values.split(",").map(Number);
+  const s2 = Math.sign(afterKey[3] * wantKey[3] + afterKey[0] * wantKey[0]) || 1;
+  afterKey.forEach((v, i) => assert.ok(Math.abs(v - s2 * wantKey[i]) < 1e-9, `arrow key: ${afterKey} vs ${wantKey}`));
   await page.screenshot({ path: join(outDir, "after-drag.png") });
 });
 
