@@ -1,0 +1,156 @@
+// The web page's model, natively: what the WebAssembly module computes, checked against
+// independent formulas (the tutorial's closed-form ZYX matrix) and identities.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "page.hpp"
+#include "paste.hpp"
+
+namespace {
+
+using gimbal::web::handle_request;
+using gimbal::web::parse_pasted;
+
+std::string request(std::initializer_list<std::pair<const char*, std::string>> fields) {
+  std::string r;
+  for (const auto& [k, v] : fields) r += std::string(r.empty() ? "" : "\x1f") + k + "=" + v;
+  return handle_request(r);
+}
+
+/// The numbers of the first `"values":[...]` after `anchor` in a JSON answer.
+std::vector<double> values_after(const std::string& json, const std::string& anchor) {
+  const std::size_t at = json.find(anchor);
+  EXPECT_NE(at, std::string::npos) << anchor << " in " << json;
+  std::size_t p = json.find("\"values\":[", at);
+  EXPECT_NE(p, std::string::npos);
+  p += 10;
+  std::vector<double> out;
+  while (json[p] != ']') {
+    char* end = nullptr;
+    out.push_back(std::strtod(json.c_str() + p, &end));
+    p = static_cast<std::size_t>(end - json.c_str());
+    if (json[p] == ',') ++p;
+  }
+  return out;
+}
+
+TEST(WebPaste, EveryFormatReadsTheSameNumbers) {
+  const double want[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};
+  for (const char* text : {"0 -1 0 1 0 0 0 0 1", "0, -1, 0\n1, 0, 0\n0, 0, 1\n",
+                           "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])",
+                           "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "[0 -1 0; 1 0 0; 0 0 1]",
+                           "[[0,-1,0],[1,0,0],[0,0,1]]", "+0 -1 0 1 0 0 0 0 1e0"}) {
+    double v[9];
+    const auto r = parse_pasted(text, 9, "r11 ... r33", v);
+    ASSERT_TRUE(r.ok) << text << ": " << r.message;
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(v[i], want[i]) << text;
+  }
+}
+
+TEST(WebPaste, ErrorsSayWhatAndWhere) {
+  double v[9];
+  const auto expect = [&](const char* text, std::size_t n, const std::string& message, std::size_t offset) {
+    const auto r = parse_pasted(text, n, "names", v);
+    EXPECT_FALSE(r.ok) << text;
+    EXPECT_EQ(r.message, message) << text;
+    EXPECT_EQ(r.offset, offset) << text;
+  };
+  expect("1 x 3", 3, "value 2 (\"x\"), column 3: not a number", 2);
+  expect("1 2\n3 nan", 4, "value 4 (\"nan\"), line 2, column 3: NaN is not allowed", 6);
+  expect("1 -inf 3", 3, "value 2 (\"-inf\"), column 3: infinity is not allowed", 2);
+  expect("1 1e400 3", 3, "value 2 (\"1e400\"), column 3: number too large for a double", 2);
+  expect("0x10 1 2", 3, "value 1 (\"0x10\"), column 1: not a number", 0);
+  expect("1,,2", 3, "column 2: empty field (nothing between this comma and the next separator)", 1);
+  expect("1 2", 3, "column 4: too few numbers, found 2 (3 numbers: names)", 3);
+  expect("1 2 3 4", 3, "column 7: too many numbers (3 numbers: names)", 6);
+  expect("[1 2 3", 3, "column 1: '[' is never closed", 0);
+  expect("1 2 3]", 3, "column 6: ']' without a matching '['", 5);
+  expect("  ", 3, "no numbers given (3 numbers: names)", 2);
+  // A subnormal is a number, as strtod reads it.
+  const auto r = parse_pasted("1e-310 0 0", 3, "names", v);
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(v[0], 1e-310);
+}
+
+TEST(WebModel, ZyxMatrixIsTheTutorialsClosedForm) {
+  const std::string a = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "30, 20, 10"}});
+  ASSERT_NE(a.find("\"ok\":true"), std::string::npos) << a;
+  const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
+  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta), cph = std::cos(phi),
+               sph = std::sin(phi);
+  // The tutorial's ZYX = Rz(psi) Ry(theta) Rx(phi), entry by entry.
+  const double want[9] = {cps * ct, cps * st * sph - sps * cph, cps * st * cph + sps * sph,
+                          sps * ct, sps * st * sph + cps * cph, sps * st * cph - cps * sph,
+                          -st,      ct * sph,                   ct * cph};
+  const auto m = values_after(a, "\"rep\":\"matrix\"");
+  ASSERT_EQ(m.size(), 9u);
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(m[i], want[i], 4e-16) << i;
+  const auto e = values_after(a, "\"rep\":\"euler:ZYX\"");
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_NEAR(e[0], 30, 1e-13);
+  EXPECT_NEAR(e[1], 20, 1e-13);
+  EXPECT_NEAR(e[2], 10, 1e-13);
+}
+
+TEST(WebModel, LockIsReportedWithTheDeterminedCombination) {
+  const std::string a = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "40 90 15"}});
+  EXPECT_NE(a.find("\"gimbal_lock\":true,\"lock\":\"difference\""), std::string::npos) << a;
+  const std::string b = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "40 -90 15"}});
+  EXPECT_NE(b.find("\"lock\":\"sum\""), std::string::npos) << b;
+  const auto e = values_after(b, "\"rep\":\"euler:ZYX\"");
+  EXPECT_NEAR(e[0], 55, 1e-12);  // yaw + roll, third angle set to 0
+  EXPECT_EQ(e[2], 0);
+}
+
+TEST(WebModel, UserTextStaysData) {
+  for (const char* hostile : {"<img src=x onerror=alert(1)>", "\"};alert(1);//", "</script><script>x</script>"}) {
+    const std::string a = request({{"from", "euler:ZYX"}, {"values", hostile}});
+    EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
+    EXPECT_EQ(a.find('<'), std::string::npos) << a;
+    EXPECT_EQ(a.find('>'), std::string::npos) << a;
+  }
+  const std::string bad_rep = request({{"from", "<b>"}, {"values", "1 2 3"}});
+  EXPECT_NE(bad_rep.find("unknown REP \\\"\\u003cb\\u003e\\\""), std::string::npos) << bad_rep;
+}
+
+TEST(WebModel, NotARotationGivesTheVerdictAndTheNearestRotation) {
+  const std::string a = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}});
+  EXPECT_NE(a.find("\"ok\":false"), std::string::npos);
+  EXPECT_NE(a.find("\"rotation\":false,\"reason\":\"a reflection"), std::string::npos) << a;
+  EXPECT_EQ(values_after(a, "\"nearest\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  const std::string b = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}, {"ortho", "1"}});
+  EXPECT_NE(b.find("\"ok\":true"), std::string::npos) << b;
+  EXPECT_NE(b.find("using the nearest rotation (Frobenius distance 2)"), std::string::npos) << b;
+}
+
+TEST(WebModel, StepAnimationEndsAtTheBodyAndStartsAtTheIdentity) {
+  const auto step = [](const char* s) {
+    return request({{"op", "step"}, {"from", "euler:zxy"}, {"values", "0.3 -1.2 2.5"}, {"s", s}});
+  };
+  const auto numbers = [](const std::string& json, const std::string& key) {
+    std::vector<double> out;
+    std::size_t p = json.find(key);
+    EXPECT_NE(p, std::string::npos) << key << " in " << json;
+    for (p += key.size(); json[p] != ']';) {
+      char* end = nullptr;
+      out.push_back(std::strtod(json.c_str() + p, &end));
+      p = static_cast<std::size_t>(end - json.c_str());
+      if (json[p] == ',') ++p;
+    }
+    return out;
+  };
+  // The product of the three elementary rotations (from the angles read back off the matrix)
+  // is the body's quaternion to rounding; at s = 0 nothing has turned yet.
+  const auto body = numbers(request({{"from", "euler:zxy"}, {"values", "0.3 -1.2 2.5"}}), "\"body\":[");
+  const auto end = numbers(step("3"), "\"q\":[");
+  ASSERT_EQ(end.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(end[i], body[i], 1e-15) << i;
+  EXPECT_EQ(numbers(step("0"), "\"q\":["), (std::vector<double>{0, 0, 0, 1}));
+}
+
+}  // namespace
