@@ -188,6 +188,7 @@ function showPanels(p, units) {
   matrixInto($("p-small-second"), p.small.second);
   text("p-small-first-error", `error ${p.small.first_error} <= bound ${p.small.first_bound}`);
   text("p-small-second-error", `error ${p.small.second_error} <= bound ${p.small.second_bound}`);
+  text("p-small-note", p.small.not_small ? "These angles are not small (some is over 0.1 rad): the dropped terms are large, so both forms are far from the exact matrix." : "");
 }
 
 function showSnippet() {

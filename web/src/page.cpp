@@ -416,6 +416,8 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     j.key("second_error").v(small_angle_error(e, 2));
     j.key("first_bound").v(small_angle_error_bound(e, 1));
     j.key("second_bound").v(small_angle_error_bound(e, 2));
+    // Above 0.1 rad the O(angle^2) terms the forms drop are over 1e-2: not small any more.
+    j.key("not_small").v(std::abs(e.first) > 0.1 || std::abs(e.second) > 0.1 || std::abs(e.third) > 0.1);
     j.close('}');
   }
   j.close('}');

@@ -199,6 +199,21 @@ test("bad input: a message that says what and where, and nothing else on the pag
   await page.setChecked("#ortho", false);
 });
 
+test("display precision: the outputs show the chosen digits and agree with the CLI to them", async () => {
+  await setInput({ from: "euler:yxz", deg: true, values: "12.5 -33.25 101" });
+  await page.selectOption("#digits", "6");
+  const out = await pageOutputs();
+  const native = nativeOutputs({ from: "euler:yxz", deg: true, plain: "12.5 -33.25 101" });
+  for (const rep of ["matrix", "quat", "axisangle", "rotvec"]) {
+    const cells = await page.evaluate((r) => [...document.querySelector(`[data-output="${r}"]`).querySelectorAll("span")].map((x) => x.textContent), rep);
+    for (const c of cells) assert.ok(c.replace(/^-/, "").replace(/e.*$/, "").replace(".", "").replace(/^0+/, "").length <= 6, `${rep}: ${c}`);
+    out[rep].numbers.forEach((v, i) => assert.ok(Math.abs(v - native[rep][i]) <= 5e-6 * Math.max(Math.abs(native[rep][i]), 1e-300) + 1e-300,
+      `${rep}[${i}]: ${v} vs ${native[rep][i]} to 6 digits`));
+  }
+  assert.match(await page.evaluate(() => location.hash), /&digits=6/);
+  await page.selectOption("#digits", "0");
+});
+
 test("URL fragment: set on every change, and a link reproduces the view", async () => {
   await setInput({ from: "euler:zxz", deg: true, values: "10, 120, -35", to: "euler:XYZ" });
   const hash = await page.evaluate(() => location.hash);
