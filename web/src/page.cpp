@@ -481,7 +481,7 @@ std::string handle_request(std::string_view request) {
     std::string message = problem.message;
     const std::string option = "--orthonormalize";
     if (const auto at = message.find(option); at != std::string::npos)
-      message.replace(at, option.size(), "\"use the nearest rotation\"");
+      message.replace(at, option.size(), "\"Use the nearest rotation\"");
     error_answer(j, "values", message);
     return j.close('}').text();
   }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace gimbal::web {
 
@@ -73,6 +74,7 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
   std::size_t count = 0, depth = 0, open_at = 0;
   bool after_comma = false, any = false;
   std::size_t comma_at = 0;
+  std::vector<std::string> tokens;
   const std::string names = " (" + std::to_string(expected) + " numbers: " + what + ")";
   for (std::size_t i = 0; i < n;) {
     const char c = text[i];
@@ -125,6 +127,7 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
     if (std::isinf(v) || (errno == ERANGE && std::abs(v) > 1)) return fail(full, base + i, count, "number too large for a double", value_name);
     if (count == expected) return fail(full, base + i, count, "too many numbers" + names);
     out[count++] = v;
+    tokens.push_back(token);
     any = true;
     after_comma = false;
     i = j;
@@ -139,6 +142,7 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
   PasteResult r;
   r.ok = true;
   r.count = count;
+  r.tokens = std::move(tokens);
   return r;
 }
 

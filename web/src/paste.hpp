@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gimbal::web {
 
@@ -16,6 +17,7 @@ struct PasteResult {
   std::size_t count = 0;  ///< numbers read (also on error, up to the problem)
   std::string message;    ///< what and where, e.g. `value 3 ("x"), line 1, column 7: not a number`
   std::size_t offset = 0; ///< 0-based byte offset of the problem in the text
+  std::vector<std::string> tokens;  ///< each number as written (for its printed precision)
 };
 
 /// Reads exactly `expected` numbers from `text` into out[0 .. expected). `what` names the

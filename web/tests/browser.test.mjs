@@ -15,6 +15,7 @@ import { serve, cli, outDir, repo, CHROMIUM_ARGS, CONVENTIONS } from "./support.
 let server, base, context, page;
 const dialogs = [];
 const pageErrors = [];
+const consoleErrors = [];
 const loadTimes = [];
 
 before(async () => {
@@ -27,6 +28,7 @@ before(async () => {
   page = await context.newPage();
   page.on("dialog", (d) => { dialogs.push(d.message()); d.dismiss().catch(() => {}); });
   page.on("pageerror", (e) => pageErrors.push(e.message));
+  page.on("console", (m) => { if (m.type() === "error") consoleErrors.push(m.text()); });
   await open("#from=euler:ZYX&deg=1&values=30,20,10");
 });
 
@@ -340,6 +342,9 @@ test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {
   const share = differing / (a.width * a.height);
   console.log(`# golden screenshot: ${differing} of ${a.width * a.height} pixels differ (${(100 * share).toFixed(3)} %, bar 1 %)`);
   assert.ok(share < 0.01);
+  // No script error and no Content-Security-Policy violation in any case above.
+  assert.deepEqual(pageErrors, []);
+  assert.deepEqual(consoleErrors, []);
   loadTimes.sort((x, y) => x - y);
   console.log(`# page load to ready: median ${loadTimes[loadTimes.length >> 1]} ms, max ${loadTimes[loadTimes.length - 1]} ms over ${loadTimes.length} loads`);
 });
