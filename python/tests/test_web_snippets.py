@@ -69,3 +69,56 @@ def test_every_snippet_names_the_input_convention(cases):
         assert "from_euler(" in s["scipy"]
         assert "axes=\"" in s["transforms3d"]
         assert rep in s["cli"]
+
+
+_CPP_MAIN = r"""
+#include <cmath>
+#include <cstdio>
+#include <Eigen/Geometry>
+#include "gimbal/gimbal.hpp"
+
+static void print(const gimbal::Mat3d& m) {
+  for (double v : m.m) std::printf("%.17g ", v);
+  std::printf("\n");
+}
+static void print(const gimbal::Quatd& q) { print(gimbal::to_matrix(q)); }
+static void print(const Eigen::Matrix3d& m) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) std::printf("%.17g ", m(i, j));
+  std::printf("\n");
+}
+static void print(const Eigen::Quaterniond& q) { print(Eigen::Matrix3d(q.toRotationMatrix())); }
+static void print(const Eigen::AngleAxisd& a) { print(Eigen::Matrix3d(a.toRotationMatrix())); }
+
+int main() {
+"""
+
+
+def _body(snippet: str) -> str:
+    return "\n".join(line for line in snippet.splitlines() if not line.startswith("#include"))
+
+
+def test_cpp_and_eigen_snippets_compile_and_give_the_page_rotation(cases, tmp_path):
+    # One program: every gimbal C++ and Eigen snippet in its own block, printing its matrix.
+    compiler = shutil.which("g++") or shutil.which("c++")
+    if compiler is None:
+        pytest.skip("no C++ compiler")
+    chosen = [c for c in cases if c["input"]["from"] in ("euler:ZYX", "euler:zxz", "euler:rpy", "matrix", "quat",
+                                                          "quat:xyzw", "axisangle", "rotvec")]
+    assert len(chosen) >= 12
+    source = _CPP_MAIN
+    for case in chosen:
+        for key in ("cpp", "eigen"):
+            source += "{\n" + _body(case["snippets"][key]) + "\nprint(world_from_body);\n}\n"
+    source += "}\n"
+    (tmp_path / "snippets.cpp").write_text(source)
+    subprocess.run([compiler, "-std=c++17", "-O1", f"-I{REPO / 'include'}", "-I/usr/include/eigen3",
+                    str(tmp_path / "snippets.cpp"), "-o", str(tmp_path / "snippets")], check=True)
+    rows = subprocess.run([str(tmp_path / "snippets")], check=True, capture_output=True, text=True).stdout.split("\n")
+    k = 0
+    for case in chosen:
+        want = np.array(case["matrix"])
+        for key in ("cpp", "eigen"):
+            got = np.array([float(x) for x in rows[k].split()])
+            k += 1
+            assert np.max(np.abs(got - want)) <= 1e-12, (case["input"], key, case["snippets"][key], got, want)
