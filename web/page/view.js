@@ -121,6 +121,17 @@ export function createView(canvas, { onDrag }) {
 
   function setQuaternion(object, xyzw) { object.quaternion.set(xyzw[0], xyzw[1], xyzw[2], xyzw[3]); }
 
+  function placeRings(list) {
+    list.forEach((r, k) => {
+      const ring = rings[k];
+      setQuaternion(ring.group, r.q);
+      // TorusGeometry lies in its xy plane: turn it so its normal is the ring's normal axis.
+      ring.torus.rotation.set(r.normal === "y" ? Math.PI / 2 : 0, r.normal === "x" ? Math.PI / 2 : 0, 0);
+      ring.knobs.forEach((knob, i) => knob.position.copy(UNIT[r.pivot]).multiplyScalar(i ? -ring.radius : ring.radius));
+      ring.material.color.setHex(AXIS_COLORS[r.pivot]);
+    });
+  }
+
   let current = null;
   const view = {
     body, camera, renderer, scene, rings,
@@ -128,22 +139,19 @@ export function createView(canvas, { onDrag }) {
       current = s;
       setQuaternion(body, s.body);
       intermediate.forEach((f, k) => setQuaternion(f, s.frames[k]));
-      s.rings.forEach((r, k) => {
-        const ring = rings[k];
-        setQuaternion(ring.group, r.q);
-        // TorusGeometry lies in its xy plane: turn it so its normal is the ring's normal axis.
-        ring.torus.rotation.set(r.normal === "y" ? Math.PI / 2 : 0, r.normal === "x" ? Math.PI / 2 : 0, 0);
-        ring.knobs.forEach((knob, i) => knob.position.copy(UNIT[r.pivot]).multiplyScalar(i ? -ring.radius : ring.radius));
-        ring.material.color.setHex(AXIS_COLORS[r.pivot]);
-      });
+      placeRings(s.rings);
       render();
     },
     setStep(step) {
       if (!step) {
         stepAxis.visible = false;
-        if (current) setQuaternion(body, current.body);
+        if (current) {
+          setQuaternion(body, current.body);
+          placeRings(current.rings);
+        }
       } else {
         setQuaternion(body, step.q);
+        placeRings(step.rings);
         stepAxis.visible = true;
         stepAxis.setDirection(new THREE.Vector3(step.axis[0], step.axis[1], step.axis[2]));
       }

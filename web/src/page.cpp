@@ -218,6 +218,34 @@ Quatd partial(const EulerAnglesd& e, double s, Vec3d& step_axis) {
   return q;
 }
 
+/// The gimbal's rings at animation parameter s in [0, 3]: the convention's intrinsic form
+/// b1 b2 b3 (outer ring first) with angles u1 u2 u3, ring k turned by the first k rotations.
+/// Each angle is scaled by how far its elementary rotation has got: intrinsic steps turn the
+/// outer ring first, extrinsic steps (R = R_a3(t3) R_a2(t2) R_a1(t1): a1 is the inner ring's
+/// pivot) the inner ring first, so the product of the rings is the body part way through too.
+void rings_member(Json& j, const EulerAnglesd& e, double s) {
+  const Convention& conv = e.convention;
+  const Convention in = conv.as_intrinsic();
+  const auto fraction = [&](std::size_t step) {  // step 0, 1, 2 in the user's letter order
+    return s >= double(step + 1) ? 1.0 : s <= double(step) ? 0.0 : s - double(step);
+  };
+  const bool intrinsic = conv.is_intrinsic();
+  const double u[3] = {intrinsic ? e.first * fraction(0) : e.third * fraction(2), e.second * fraction(1),
+                       intrinsic ? e.third * fraction(2) : e.first * fraction(0)};
+  j.key("rings").open('[');
+  Quatd q = Quatd::identity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    q = q * elementary(in.axes[k], u[k]);
+    const std::size_t other = k < 2 ? 3 - index(in.axes[k]) - index(in.axes[k + 1]) : index(in.axes[1]);
+    j.open('{').key("pivot").v(std::string(1, lower_letter(in.axes[k])));
+    j.key("normal").v(std::string(1, "xyz"[other]));
+    j.key("q");
+    quat_xyzw(j, q);
+    j.close('}');
+  }
+  j.close(']');
+}
+
 /// The 3D view: the body, the frames after each elementary rotation, and the gimbal's three
 /// rings (nested in the intrinsic form's order, ring k turned by the first k rotations; ring
 /// k's plane holds its pivot axis b_k and the next pivot b_{k+1}, so at lock two rings lie in
@@ -240,21 +268,7 @@ void scene_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
     quat_xyzw(j, partial(e, k, unused));
   }
   j.close(']');
-  // Rings: the intrinsic form b1 b2 b3 with angles u1 u2 u3.
-  const Convention in = conv.as_intrinsic();
-  const double u[3] = {conv.is_intrinsic() ? e.first : e.third, e.second, conv.is_intrinsic() ? e.third : e.first};
-  j.key("rings").open('[');
-  Quatd q = Quatd::identity();
-  for (std::size_t k = 0; k < 3; ++k) {
-    q = q * elementary(in.axes[k], u[k]);
-    const std::size_t other = k < 2 ? 3 - index(in.axes[k]) - index(in.axes[k + 1]) : index(in.axes[1]);
-    j.open('{').key("pivot").v(std::string(1, lower_letter(in.axes[k])));
-    j.key("normal").v(std::string(1, "xyz"[other]));
-    j.key("q");
-    quat_xyzw(j, q);
-    j.close('}');
-  }
-  j.close(']');
+  rings_member(j, e, 3);
   j.close('}');
 }
 
@@ -268,6 +282,7 @@ void step_answer(Json& j, const State& st, cli::Rotation& rotation, double s) {
   j.key("q");
   quat_xyzw(j, q);
   j.key("axis").nums(axis.v.data(), 3);
+  rings_member(j, e, clamped);
 }
 
 /// Arcball drag: dragging by (dx, dy) pixels turns the body about the screen axis

@@ -256,6 +256,9 @@ test("3D view: the body's orientation is the core's quaternion; the step animati
   await page.dispatchEvent("#step", "input");
   const step = await page.evaluate(() => window.gimbalPage.request({ from: "euler:ZYX", deg: "1", values: "30,20,10", op: "step", s: 1.5 }));
   close(await bodyQ(), step.q, "body at step 1.5");
+  // The gimbal animates with the steps: the innermost ring carries the body.
+  const inner = await page.evaluate(() => window.gimbalPage.view.rings[2].group.quaternion.toArray());
+  inner.forEach((v, i) => assert.ok(Math.abs(v - step.q[i]) < 1e-15, `inner ring ${inner} vs body ${step.q}`));
   await page.fill("#step", "3");
   await page.dispatchEvent("#step", "input");
   close(await bodyQ(), await quat(), "body at the end of the steps");
