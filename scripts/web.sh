@@ -31,7 +31,8 @@ mkdir -p "$out/vendor"
 clang++-14 --target=wasm32-wasi -std=c++17 -Oz -flto -fno-exceptions -fno-rtti -mexec-model=reactor \
   -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Werror \
   -Iinclude -Iapps/cli -Iweb/src \
-  web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/exports.cpp apps/cli/rep.cpp \
+  web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/identify_panel.cpp web/src/exports.cpp \
+  apps/cli/rep.cpp \
   -Wl,--strip-all -Wl,--gc-sections -o "$out/gimbal.wasm"
 cp web/page/index.html web/page/style.css web/page/main.js web/page/view.js web/src/gimbal_wasm.mjs "$out/"
 cp web/node_modules/three/build/three.module.js web/node_modules/three/build/three.core.js "$out/vendor/"

@@ -37,3 +37,15 @@ __all__ = [
     "quat_to_matrix",
     "valid_convention_names",
 ]
+
+# Which convention is this? (docs/identify.md)
+from ._gimbal import (  # noqa: E402
+    IdentifyGroup,
+    IdentifyHypothesis,
+    IdentifyResult,
+    IdentifySampleReport,
+    identify,
+)
+
+# The result classes are importable from gimbal; __all__ lists the functions.
+__all__ += ["identify"]

@@ -4,5 +4,6 @@
 set(_gimbal_web_src ${CMAKE_SOURCE_DIR}/web/src)
 gimbal_add_test(test_web_model
   SOURCES test_web_model.cpp ${_gimbal_web_src}/page.cpp ${_gimbal_web_src}/paste.cpp
-          ${_gimbal_web_src}/snippets.cpp ${CMAKE_SOURCE_DIR}/apps/cli/rep.cpp)
+          ${_gimbal_web_src}/snippets.cpp ${_gimbal_web_src}/identify_panel.cpp
+          ${CMAKE_SOURCE_DIR}/apps/cli/rep.cpp)
 target_include_directories(test_web_model PRIVATE ${_gimbal_web_src} ${CMAKE_SOURCE_DIR}/apps/cli)

@@ -20,7 +20,7 @@ const REP_GROUPS = [
 ];
 const VALUE_NAMES = { matrix: "r11 r12 r13 r21 r22 r23 r31 r32 r33", quat: "w x y z", "quat:xyzw": "x y z w", axisangle: "x y z angle", rotvec: "x y z" };
 const SNIPPETS = [["cpp", "gimbal C++"], ["python", "gimbal Python"], ["cli", "CLI"], ["scipy", "SciPy"], ["eigen", "Eigen"], ["transforms3d", "transforms3d"], ["tf2", "ROS tf2"]];
-const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "0", tol: "1e-9", ortho: "0" };
+const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "0", tol: "1e-9", ortho: "0", ida: "" };
 
 let gimbal = null;
 let view = null;
@@ -49,6 +49,7 @@ function controls() {
   return {
     from: $("from").value, deg: $("deg").checked ? "1" : "0", values: $("values").value, to: $("to").value,
     split: $("split").value, digits: $("digits").value, tol: $("tol").value.trim() || "1e-9", ortho: $("ortho").checked ? "1" : "0",
+    ida: $("identify-angles").value,
   };
 }
 
@@ -61,6 +62,7 @@ function applyState(state) {
   $("digits").value = [...$("digits").options].some((o) => o.value === state.digits) ? state.digits : "0";
   $("tol").value = state.tol;
   $("ortho").checked = state.ortho === "1";
+  $("identify-angles").value = state.ida;
 }
 
 function stateFromFragment() {
@@ -77,7 +79,7 @@ function writeFragment(state) {
   params.set("from", state.from);
   params.set("deg", state.deg);
   params.set("values", state.values);
-  for (const key of ["to", "split", "digits", "tol", "ortho"]) if (state[key] !== DEFAULTS[key]) params.set(key, state[key]);
+  for (const key of ["to", "split", "digits", "tol", "ortho", "ida"]) if (state[key] !== DEFAULTS[key]) params.set(key, state[key]);
   const hash = "#" + params.toString().replace(/%2C/g, ",").replace(/%3A/g, ":");
   if (location.hash !== hash) history.replaceState(null, "", hash);
 }
@@ -191,6 +193,70 @@ function showPanels(p, units) {
   text("p-small-note", p.small.not_small ? "These angles are not small (some is over 0.1 rad): the dropped terms are large, so both forms are far from the exact matrix." : "");
 }
 
+/// The "Which convention is this?" panel: gimbal's identify on the input rotation and the
+/// three printed angles.
+function showIdentify(state) {
+  const summary = $("identify-summary");
+  const list = $("identify-result");
+  const advice = $("identify-advice");
+  if (!state.ida.trim()) {
+    summary.textContent = "";
+    summary.setAttribute("data-identify", "");
+    list.replaceChildren();
+    advice.replaceChildren();
+    return;
+  }
+  const a = gimbal.request({ ...state, op: "identify" });
+  const r = a.identify;
+  if (!a.ok || !r) {
+    summary.textContent = "The rotation above is not valid input: " + (a.error ? a.error.message : "");
+    summary.setAttribute("data-identify", "error");
+    list.replaceChildren();
+    advice.replaceChildren();
+    return;
+  }
+  if (!r.ok) {
+    summary.textContent = r.message;
+    summary.setAttribute("data-identify", "error");
+    list.replaceChildren();
+    advice.replaceChildren();
+    return;
+  }
+  const shown = r.groups.length ? r.groups : r.nearest;
+  summary.textContent = r.groups.length
+    ? `${r.groups.length} reading${r.groups.length > 1 ? "s" : ""} reproduce${r.groups.length > 1 ? "" : "s"} these angles:`
+    : "No convention reproduces these angles within their printed precision. The nearest:";
+  summary.setAttribute("data-identify", r.groups.length ? "match" : "none");
+  list.replaceChildren(...shown.map((g) => {
+    const li = document.createElement("li");
+    li.setAttribute("data-convention", g.text);
+    const head = document.createElement("b");
+    head.textContent = g.text;
+    li.append(head, document.createTextNode(` (residual ${g.residual} rad)`));
+    for (const m of g.members) {
+      const d = document.createElement("div");
+      d.textContent = "= " + m;
+      li.append(d);
+    }
+    if (g.software.length) {
+      const d = document.createElement("div");
+      d.textContent = "Printed by: " + g.software.join("; ");
+      li.append(d);
+    }
+    if (g.calls.length) {
+      const details = document.createElement("details");
+      const sum = document.createElement("summary");
+      sum.textContent = "Calls that give these numbers";
+      const pre = document.createElement("pre");
+      pre.textContent = g.calls.map((c) => `${c.library}:\n  ${c.code}`).join("\n");
+      details.append(sum, pre);
+      li.append(details);
+    }
+    return li;
+  }));
+  advice.replaceChildren(...r.advice.map((line) => { const li = document.createElement("li"); li.textContent = line; return li; }));
+}
+
 function showSnippet() {
   if (!answer) return;
   text("snippet", answer.snippets[snippet]);
@@ -210,6 +276,9 @@ function update() {
     // Nothing else changes: the outputs keep the last valid rotation.
     showError(a.error.message);
     timings.push(performance.now() - t0);
+    // A matrix or quaternion printed with few digits is not a rotation to the converter's
+    // tolerance, but identify judges it against its printed precision.
+    showIdentify(state);
     writeFragment(state);
     return a;
   }
@@ -218,6 +287,7 @@ function update() {
   showOutputs(a);
   showPanels(a.panels, a.units);
   showSnippet();
+  showIdentify(state);
   view.setScene(a.scene);
   showStep();
   timings.push(performance.now() - t0);
@@ -285,8 +355,8 @@ async function main() {
   view = createView($("canvas"), { onDrag: drag });
   window.gimbalPage = { request: (f) => gimbal.request(f), update, timings, lastUpdateMs: 0, view };
   applyState(stateFromFragment());
-  for (const id of ["from", "deg", "values", "to", "split", "digits", "tol", "ortho"]) {
-    $(id).addEventListener(id === "values" || id === "tol" ? "input" : "change", update);
+  for (const id of ["from", "deg", "values", "to", "split", "digits", "tol", "ortho", "identify-angles"]) {
+    $(id).addEventListener(["values", "tol", "identify-angles"].includes(id) ? "input" : "change", update);
   }
   $("step").addEventListener("input", showStep);
   $("play").addEventListener("click", play);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "format.hpp"  // apps/cli: format_double, the CLI's text numbers
+#include "identify_panel.hpp"
 #include "json.hpp"
 #include "paste.hpp"
 #include "rep.hpp"  // apps/cli: parse_rep, read_rotation, output_values
@@ -486,6 +487,15 @@ std::string handle_request(std::string_view request) {
   }
   cli::Rotation rotation;
   cli::InputProblem problem;
+  const std::string op = get(f, "op", "convert");
+  if (op == "identify" && (st.from.kind == RepKind::matrix || st.from.kind == RepKind::quat_wxyz ||
+                           st.from.kind == RepKind::quat_xyzw)) {
+    // A matrix or quaternion as another program printed it: identify judges it against its
+    // printed precision, not the converter's tolerance.
+    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"));
+    j.key("ok").v(true);
+    return j.close('}').text();
+  }
   const bool read = cli::read_rotation(st.from, v, st.input, rotation, problem);
   if (st.from.kind == RepKind::matrix) {
     const Mat3d M = Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
@@ -500,7 +510,11 @@ std::string handle_request(std::string_view request) {
     error_answer(j, "values", message);
     return j.close('}').text();
   }
-  const std::string op = get(f, "op", "convert");
+  if (op == "identify") {
+    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"));
+    j.key("ok").v(true);
+    return j.close('}').text();
+  }
   if (op == "step") {
     step_answer(j, st, rotation, number(f, "s", 0));
     j.key("ok").v(true);

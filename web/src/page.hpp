@@ -9,7 +9,7 @@
 namespace gimbal::web {
 
 /// `request` is `key=value` fields separated by '\x1f' (the unit separator, never typed):
-///   op      convert (default) | step | drag
+///   op      convert (default) | step | drag | identify
 ///   from    a REP (docs/cli.md): matrix, euler:SEQ, quat, quat:xyzw, axisangle, rotvec
 ///   deg     1: angles in degrees, else radians
 ///   values  the input text (any paste format, see paste.hpp)
@@ -20,6 +20,7 @@ namespace gimbal::web {
 ///   ortho   1: replace a non-rotation by the nearest rotation (the CLI's --orthonormalize)
 ///   s       (op=step) animation parameter in [0, 3]
 ///   dx, dy, cam (op=drag) drag in pixels and the camera's world_from_camera quaternion x,y,z,w
+///   ida     (op=identify) the three angles another program printed for the input rotation
 /// Returns the JSON answer (docs/web.md, "The WebAssembly module").
 [[nodiscard]] std::string handle_request(std::string_view request);
 

@@ -312,6 +312,22 @@ test("guided panels: a screenshot of each, and their numbers", async () => {
   await page.screenshot({ path: join(outDir, "page.png"), fullPage: true });
 });
 
+test("which convention is this: typed angles list the matching conventions, and the fragment keeps them", async () => {
+  // SciPy's as_euler("ZYX", degrees=True) of this rotation, printed with 4 decimals.
+  const m = "0.813798 -0.440970 0.378522 0.469846 0.882564 0.018028 -0.342020 0.163176 0.925417";
+  await open(`#from=matrix&values=${m.replace(/ /g, ",")}`);
+  await page.evaluate(() => { document.querySelector('details[data-panel="identify"]').open = true; });
+  await page.fill("#identify-angles", "30.0000 20.0000 10.0000");
+  assert.equal(await page.getAttribute("#identify-summary", "data-identify"), "match");
+  const items = await page.evaluate(() => [...document.querySelectorAll("#identify-result > li")].map((li) => li.textContent));
+  assert.ok(items.some((t) => t.includes("intrinsic ZYX, printed (t1, t2, t3), degrees, angles of the rotation as given")), items.join("\n"));
+  assert.match(await page.evaluate(() => location.hash), /&ida=30.0000\+20.0000\+10.0000/);
+  await page.locator('details[data-panel="identify"]').screenshot({ path: join(outDir, "panel-identify.png") });
+  await page.fill("#identify-angles", "1 2");
+  assert.equal(await page.getAttribute("#identify-summary", "data-identify"), "error");
+  assert.match(await page.textContent("#identify-summary"), /too few numbers/);
+});
+
 test("copy as: the buttons show each peer's snippet for the page's rotation", async () => {
   await open("#from=euler:xyz&deg=1&values=10,20,30");
   for (const [button, pattern] of [["SciPy", /Rotation\.from_euler\("xyz", \[10\.0, 20\.0, 30\.0\], degrees=True\)/],

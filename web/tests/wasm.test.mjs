@@ -12,9 +12,10 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
+import { execFileSync } from "node:child_process";
 import { join } from "node:path";
 import { instantiateGimbal } from "../src/gimbal_wasm.mjs";
-import { cli, webDir, CONVENTIONS } from "./support.mjs";
+import { cli, cliPath, webDir, CONVENTIONS } from "./support.mjs";
 
 const gimbal = await instantiateGimbal(readFileSync(join(webDir, "gimbal.wasm")));
 const EPS = 2 ** -52;
@@ -218,4 +219,31 @@ test("paste formats: plain, commas, NumPy repr, MATLAB, JSON all read the same n
     ["[0 -1 0; 1 0 0;\n 0 0 x]", /value 9 \("x"\), line 2, column 6: not a number/], ["0x1p0 0 0 0 1 0 0 0 1", /not a number/]]) {
     assert.match(gimbal.request({ from: "matrix", values: t }).error.message, message, t);
   }
+});
+
+test("which convention is this: the module's identify answers as the CLI's gimbal identify, and finds the convention that printed the angles", () => {
+  const random = mulberry32(19);
+  const descriptions = (groups) => groups.map((g) => [g.text, ...g.members].sort().join(" | ")).sort();
+  let checked = 0;
+  for (const conv of ["ZYX", "xyz", "ZXZ", "yzx", "XZX", "zyz"]) {
+    const angles = [random() * 300 - 150, conv[0].toLowerCase() === conv[2].toLowerCase() ? random() * 150 + 15 : random() * 150 - 75, random() * 300 - 150];
+    // Another program prints the matrix with 6 decimals and the angles with 3, in degrees.
+    const m = cli(["--from", `euler:${conv}`, "--to", "matrix", "--format", "csv", "--deg", angles.join(" ")]).trim().split(",").map((x) => Number(x).toFixed(6));
+    const printed = angles.map((a) => a.toFixed(3));
+    const a = gimbal.request({ from: "matrix", values: m.join(" "), op: "identify", ida: printed.join(", ") });
+    assert.ok(a.identify && a.identify.ok, JSON.stringify(a));
+    const native = JSON.parse(execFileSync(cliPath, ["identify", "--rotation", "matrix", ...m, "--angles", ...printed, "--format", "json"], { encoding: "utf8" }));
+    assert.deepEqual(descriptions(a.identify.groups), native.groups.map((g) => g.members.map((x) => x.description).sort().join(" | ")).sort(), conv);
+    const frame = conv === conv.toUpperCase() ? "intrinsic" : "extrinsic";
+    const want = `${frame} ${conv}, printed (t1, t2, t3), degrees, angles of the rotation as given`;
+    assert.ok(a.identify.groups.some((g) => g.text === want || g.members.includes(want)), `${conv}: ${want} not in ${JSON.stringify(descriptions(a.identify.groups))}`);
+    checked++;
+  }
+  // A quaternion in the page's scalar-last REP, and angles that fit nothing.
+  const q = gimbal.request({ from: "quat:xyzw", values: "0.0381 0.1893 0.2393 0.9515", op: "identify", ida: "0.1745 0.3491 0.5236" }).identify;
+  assert.ok(q.ok && q.groups.length > 0 && q.groups.every((g) => g.text.includes("quaternion x y z w")), JSON.stringify(q).slice(0, 400));
+  const none = gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", op: "identify", ida: "1.5, 2.5, -0.5" }).identify;
+  assert.ok(none.ok && none.groups.length === 0 && none.nearest.length > 0);
+  assert.match(gimbal.request({ from: "euler:ZYX", values: "1 2 3", op: "identify", ida: "1 2" }).identify.message, /too few numbers/);
+  assert.equal(checked, 6);
 });
