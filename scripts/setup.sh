@@ -11,7 +11,7 @@ packages=(
   python3-dev
   clang libclang-rt-14-dev
   # web page (scripts/web.sh, scripts/test_web.sh): clang's wasm32-wasi target, headless Chromium
-  lld-14 wasi-libc libc++-14-dev-wasm32 libc++abi-14-dev-wasm32 libclang-rt-14-dev-wasm32
+  lld-14 wasi-libc libc++-14-dev-wasm32 libc++abi-14-dev-wasm32 libclang-rt-14-dev-wasm32 binaryen
   chromium fonts-dejavu-core
 )
 # Node.js and npm for the web page's tests, from Debian unless a node is already installed.

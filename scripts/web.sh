@@ -19,7 +19,8 @@ while (($#)); do
   esac
 done
 
-if ! command -v clang++-14 >/dev/null || [ ! -f /usr/lib/wasm32-wasi/libc++.a ] || ! command -v wasm-ld-14 >/dev/null; then
+if ! command -v clang++-14 >/dev/null || [ ! -f /usr/lib/wasm32-wasi/libc++.a ] || ! command -v wasm-ld-14 >/dev/null ||
+  ! command -v wasm-opt >/dev/null; then
   bash scripts/setup.sh
 fi
 if [ ! -d web/node_modules/three ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
@@ -34,6 +35,9 @@ clang++-14 --target=wasm32-wasi -std=c++17 -Oz -flto -fno-exceptions -fno-rtti -
   web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/identify_panel.cpp web/src/exports.cpp \
   apps/cli/rep.cpp \
   -Wl,--strip-all -Wl,--gc-sections -o "$out/gimbal.wasm"
+# Binaryen's size optimiser (IEEE semantics kept: it does no fast-math) takes off about 13 %.
+wasm-opt -Oz --enable-bulk-memory --enable-sign-ext --enable-mutable-globals --enable-nontrapping-float-to-int \
+  "$out/gimbal.wasm" -o "$out/gimbal.wasm"
 cp web/page/index.html web/page/style.css web/page/main.js web/page/view.js web/src/gimbal_wasm.mjs "$out/"
 cp web/node_modules/three/build/three.module.js web/node_modules/three/build/three.core.js "$out/vendor/"
 cp web/node_modules/three/LICENSE "$out/vendor/three.LICENSE"
