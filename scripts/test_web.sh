@@ -19,10 +19,10 @@ bash scripts/web.sh --build-only
 
 size=$(stat -c %s build/web/gimbal.wasm)
 if ((size >= 300 * 1000)); then
-  echo "test_web: build/web/gimbal.wasm is $size bytes, over the 300 KB bar" >&2
+  echo "test_web: build/web/gimbal.wasm is $size bytes, over the 300 KB limit" >&2
   exit 1
 fi
-echo "test_web: gimbal.wasm $size bytes (bar 300 KB)"
+echo "test_web: gimbal.wasm $size bytes (limit 300 KB)"
 
 (cd web && node --test --test-concurrency=1 tests/wasm.test.mjs tests/browser.test.mjs)
 GIMBAL_WEB_DIR="$here/build/web" /usr/bin/python3 -m pytest -q python/tests/test_web_snippets.py

@@ -167,7 +167,7 @@ test("typed input, all 24 conventions, at and near lock, 180 degrees, every past
   const p95 = t[Math.floor(0.95 * (t.length - 1))];
   console.log(`# ${list.length} inputs; input change to all outputs: median ${t[t.length >> 1].toFixed(2)} ms, ` +
     `95th percentile ${p95.toFixed(2)} ms, max ${t[t.length - 1].toFixed(2)} ms, ${t.filter((x) => x >= 16).length} of ` +
-    `${t.length} updates at 16 ms or more (bar 16 ms; measured in the page, not asserted)`);
+    `${t.length} updates at 16 ms or more (target under 16 ms; measured in the page, not asserted)`);
 });
 
 test("bad input: a message that says what and where, and nothing else on the page changes", async () => {
@@ -359,7 +359,7 @@ test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {
   const differing = pixelmatch(a.data, b.data, diff.data, a.width, a.height, { threshold: 0.15 });
   writeFileSync(join(outDir, "view-diff.png"), PNG.sync.write(diff));
   const share = differing / (a.width * a.height);
-  console.log(`# golden screenshot: ${differing} of ${a.width * a.height} pixels differ (${(100 * share).toFixed(3)} %, bar 1 %)`);
+  console.log(`# golden screenshot: ${differing} of ${a.width * a.height} pixels differ (${(100 * share).toFixed(3)} %, at most 1 % allowed)`);
   assert.ok(share < 0.01);
   // No script error and no Content-Security-Policy violation in any case above.
   assert.deepEqual(pageErrors, []);

@@ -7,7 +7,7 @@
 // angles are O(1), and a result near 0 carries an absolute error of that size), times
 // 1 / lock_distance for the outer Euler angles, whose condition number that is
 // (docs/conventions.md): the two libms may round sin or cos of the same input differently by
-// one ulp. Round trips in the module are held to the native bars (1e-15 Frobenius).
+// one ulp. Round trips in the module are held to the native limit (1e-15 Frobenius).
 
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -173,7 +173,7 @@ test("round trips in the module: matrix -> both Euler solutions -> matrix within
       }
     }
   }
-  console.log(`# worst round trip ${max.toExponential(2)} (bar 1e-15)`);
+  console.log(`# worst round trip ${max.toExponential(2)} (limit 1e-15)`);
 });
 
 test("bad input is an error with what and where, and the CLI rejects the same rows", () => {
