@@ -118,6 +118,14 @@ TEST(WebModel, UserTextStaysData) {
   EXPECT_NE(bad_rep.find("unknown REP \\\"\\u003cb\\u003e\\\""), std::string::npos) << bad_rep;
 }
 
+TEST(WebModel, ABadToleranceIsAnError) {
+  for (const char* tol : {"abc", "-1", "nan", "1e999"}) {
+    const std::string a = request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", tol}});
+    EXPECT_NE(a.find("\"field\":\"tol\""), std::string::npos) << tol << ": " << a;
+  }
+  EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "1e-6"}}).find("\"ok\":true"), std::string::npos);
+}
+
 TEST(WebModel, NotARotationGivesTheVerdictAndTheNearestRotation) {
   const std::string a = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}});
   EXPECT_NE(a.find("\"ok\":false"), std::string::npos);

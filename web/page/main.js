@@ -100,10 +100,12 @@ function matrixInto(target, member) { numbers(target, member.cells, 3); }
 
 function text(id, value) { $(id).textContent = value; }
 
-function showError(message) {
+/// The message goes next to the input; the field it is about is marked invalid.
+function showError(message, field = "values") {
   $("error").textContent = message;
   $("error").setAttribute("data-error", message);
-  $("values").setAttribute("aria-invalid", message ? "true" : "false");
+  const ids = { values: "values", tol: "tol", from: "from", to: "to" };
+  for (const id of Object.values(ids)) $(id).setAttribute("aria-invalid", message && ids[field] === id ? "true" : "false");
 }
 
 function showCheck(check) {
@@ -274,7 +276,7 @@ function update() {
   showCheck(a.check);
   if (!a.ok) {
     // Nothing else changes: the outputs keep the last valid rotation.
-    showError(a.error.message);
+    showError(a.error.message, a.error.field);
     timings.push(performance.now() - t0);
     // A matrix or quaternion printed with few digits is not a rotation to the converter's
     // tolerance, but identify judges it against its printed precision.

@@ -470,7 +470,12 @@ std::string handle_request(std::string_view request) {
   }
   st.degrees = get(f, "deg") == "1";
   st.input.degrees = st.degrees;
-  st.input.tolerance = number(f, "tol", kRotationTolerance<double>);
+  st.input.tolerance = number(f, "tol", -1);
+  if (get(f, "tol").empty()) st.input.tolerance = kRotationTolerance<double>;
+  if (!(st.input.tolerance >= 0)) {
+    error_answer(j, "tol", "rotation tolerance \"" + get(f, "tol") + "\": not a number >= 0 (the default is 1e-9)");
+    return j.close('}').text();
+  }
   st.input.orthonormalize = get(f, "ortho") == "1";
   st.euler.split = get(f, "split") == "first" ? LockSplit::first_zero : LockSplit::third_zero;
   st.digits = static_cast<int>(number(f, "digits", 0));
