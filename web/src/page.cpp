@@ -478,8 +478,8 @@ std::string handle_request(std::string_view request) {
   }
   st.input.orthonormalize = get(f, "ortho") == "1";
   st.euler.split = get(f, "split") == "first" ? LockSplit::first_zero : LockSplit::third_zero;
-  st.digits = static_cast<int>(number(f, "digits", 0));
-  if (st.digits < 0 || st.digits > 17) st.digits = 0;
+  const double digits = number(f, "digits", 0);
+  st.digits = digits >= 1 && digits <= 17 ? static_cast<int>(digits) : 0;  // else shortest round-trip
   st.values = get(f, "values");
 
   double v[9];
