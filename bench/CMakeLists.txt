@@ -1,10 +1,19 @@
 # Benchmarks (GIMBAL_BUILD_BENCH): Google Benchmark suites that run gimbal's batch and scalar
-# paths beside Eigen 3.4 on the same arrays; run_batch.sh prints them side by side as ratios.
+# paths beside Eigen 3.4 on the same arrays, and the limits they are measured against
+# (floors.cpp: streaming the same bytes; SLEEF's fastest atan2 / sincos alone); run_batch.sh
+# prints them side by side as ratios.
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_executable(bench_batch bench_batch.cpp)
-target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eigen3::Eigen)
+add_executable(bench_batch bench_batch.cpp floors.cpp)
+target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eigen3::Eigen
+                      ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${CMAKE_THREAD_LIBS_INIT})
+target_include_directories(bench_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GIMBAL_HWY_INCLUDE_DIR}
+                           ${PROJECT_SOURCE_DIR}/src/batch)
+# floors.cpp: the engine's Highway set-up (shared libhwy, no SSSE3 target).
+set_source_files_properties(floors.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "HWY_SHARED_DEFINE;HWY_DISABLED_TARGETS=HWY_SSSE3"
+                            COMPILE_OPTIONS -ffp-contract=off)
 gimbal_set_warnings(bench_batch)
 # The Eigen peers are compiled as their users would: -O3 (Release), no -march, no fast-math.
 

@@ -6,6 +6,10 @@
 //   ZYX -> matrix   batch | scalar to_matrix | Eigen AngleAxis product | EulerAnglesZYX::toRotationMatrix
 //   matrix -> quat  batch | scalar to_quaternion | Eigen Quaternion(Matrix3)
 //   quat -> matrix  batch | scalar to_matrix | Eigen Quaternion::toRotationMatrix
+//   matrix -> ZXZ   batch | scalar | Eigen eulerAngles(2, 0, 2) | EulerAnglesZXZ (proper Euler)
+// and, per operation, its two floors (floors.hpp): StreamFloor (the same bytes in and out,
+// nothing computed; 1 and 2 threads) and ComputeFloor (its atan2 / sincos calls alone, SLEEF
+// u35, L1-resident data).
 // Run bench/run_batch.sh for the side-by-side table (docs/benchmarks.md).
 
 #include <benchmark/benchmark.h>
@@ -21,6 +25,7 @@
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "floors.hpp"
 
 namespace {
 
@@ -259,6 +264,139 @@ void BM_QuatToMatrix_EigenQuaternion(benchmark::State& state) {
   finish(state, d.out9);
 }
 
+// ---- floors (floors.hpp): the same bytes streamed, and the transcendental calls alone ----
+
+template <class T>
+void stream(benchmark::State& state, const std::vector<T>& in, std::size_t in_per,
+            std::vector<T>& out, std::size_t out_per) {
+  const unsigned threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state)
+    gimbal_bench::stream_floor(in.data(), in_per, out.data(), out_per, kN, threads);
+  finish(state, out);
+}
+
+template <class T>
+void BM_MatrixToZYX_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().matrices, 9, data<T>().out3, 3);
+}
+template <class T>
+void BM_MatrixToZXZ_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().matrices, 9, data<T>().out3, 3);
+}
+template <class T>
+void BM_ZYXToMatrix_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().angles, 3, data<T>().out9, 9);
+}
+template <class T>
+void BM_MatrixToQuat_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().matrices, 9, data<T>().out4, 4);
+}
+template <class T>
+void BM_QuatToMatrix_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().quats, 4, data<T>().out9, 9);
+}
+
+// matrix -> Euler: 3 atan2 per rotation; Euler -> matrix: 3 sincos.
+template <class T>
+void atan2_floor(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(gimbal_bench::atan2_floor(3 * kN, T()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kN));
+  state.SetLabel(gimbal_bench::floor_target());
+}
+template <class T>
+void BM_MatrixToZYX_ComputeFloor(benchmark::State& state) {
+  atan2_floor<T>(state);
+}
+template <class T>
+void BM_MatrixToZXZ_ComputeFloor(benchmark::State& state) {
+  atan2_floor<T>(state);
+}
+template <class T>
+void BM_ZYXToMatrix_ComputeFloor(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(gimbal_bench::sincos_floor(3 * kN, T()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kN));
+  state.SetLabel(gimbal_bench::floor_target());
+}
+
+// atan2 alone, L1-resident (10^6 calls per iteration; items are calls): SLEEF u35, SLEEF u10
+// (what the engine used before) and the engine's own.
+template <class T>
+void atan2_alone(benchmark::State& state, int which) {
+  for (auto _ : state) benchmark::DoNotOptimize(gimbal_bench::atan2_alone(kN, which, T()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kN));
+  state.SetLabel(gimbal_bench::floor_target());
+}
+template <class T>
+void BM_Atan2Alone_SleefU35(benchmark::State& state) {
+  atan2_alone<T>(state, 0);
+}
+template <class T>
+void BM_Atan2Alone_SleefU10(benchmark::State& state) {
+  atan2_alone<T>(state, 1);
+}
+template <class T>
+void BM_Atan2Alone_Gimbal(benchmark::State& state) {
+  atan2_alone<T>(state, 2);
+}
+
+// ---- matrix -> ZXZ (proper Euler) ----
+
+template <class T>
+void BM_MatrixToZXZ_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  gimbal::batch::EulerBatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  const auto zxz = gimbal::Convention::parse("ZXZ").value();
+  for (auto _ : state) gimbal::batch::matrix_to_euler(d.matrices.data(), kN, zxz, d.out3.data(), o);
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZXZ_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  const auto conv = gimbal::Convention::parse("ZXZ").value();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      gimbal::Mat3<T> m;
+      std::memcpy(m.m.data(), d.matrices.data() + 9 * i, sizeof(T) * 9);
+      const auto e = gimbal::to_euler(m, conv).angles;
+      d.out3[3 * i] = e.first;
+      d.out3[3 * i + 1] = e.second;
+      d.out3[3 * i + 2] = e.third;
+    }
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZXZ_EigenEulerAngles(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const Eigen::Map<const EigenRowMajor<T>> r(d.matrices.data() + 9 * i);
+      const Eigen::Matrix<T, 3, 3> m = r;
+      const Eigen::Matrix<T, 3, 1> e = m.eulerAngles(2, 0, 2);
+      d.out3[3 * i] = e[0];
+      d.out3[3 * i + 1] = e[1];
+      d.out3[3 * i + 2] = e[2];
+    }
+  finish(state, d.out3);
+}
+
+template <class T>
+void BM_MatrixToZXZ_EigenModule(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const Eigen::Map<const EigenRowMajor<T>> r(d.matrices.data() + 9 * i);
+      const Eigen::Matrix<T, 3, 3> m = r;
+      const Eigen::EulerAngles<T, Eigen::EulerSystemZXZ> e(m);
+      d.out3[3 * i] = e.alpha();
+      d.out3[3 * i + 1] = e.beta();
+      d.out3[3 * i + 2] = e.gamma();
+    }
+  finish(state, d.out3);
+}
+
 #define GIMBAL_BENCH_BOTH(name)                                                   \
   BENCHMARK_TEMPLATE(name, double)->Unit(benchmark::kMillisecond)->UseRealTime(); \
   BENCHMARK_TEMPLATE(name, float)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -280,6 +418,21 @@ GIMBAL_BENCH_BOTH(BM_MatrixToQuat_EigenQuaternion)
 GIMBAL_BENCH_THREADS(BM_QuatToMatrix_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_QuatToMatrix_EigenQuaternion)
+GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_EigenEulerAngles)
+GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_EigenModule)
+GIMBAL_BENCH_THREADS(BM_MatrixToZYX_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_MatrixToQuat_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_QuatToMatrix_StreamFloor)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_ComputeFloor)
+GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_ComputeFloor)
+GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_ComputeFloor)
+GIMBAL_BENCH_BOTH(BM_Atan2Alone_SleefU35)
+GIMBAL_BENCH_BOTH(BM_Atan2Alone_SleefU10)
+GIMBAL_BENCH_BOTH(BM_Atan2Alone_Gimbal)
 
 }  // namespace
 

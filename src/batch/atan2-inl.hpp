@@ -31,6 +31,7 @@
 #define GIMBAL_BATCH_ATAN2_INL_HPP_
 #endif
 
+#include <cstddef>
 #include <limits>
 
 #include "hwy/highway.h"
@@ -46,6 +47,18 @@ namespace hn = hwy::HWY_NAMESPACE;
 #else
 #define GIMBAL_BATCH_HAVE_FMA 1
 #endif
+
+/// Horner's rule for c[Off] + c[Off+1] x + ... + c[Off+K-1] x^(K-1), unrolled at compile time
+/// (as a loop, GCC kept it rolled, one FMA per iteration). Estrin's scheme measured no faster
+/// inside the kernels (which have three independent atan2 to overlap) and rounds worse.
+template <std::size_t K, std::size_t Off, class D, class V, class T>
+HWY_INLINE V Horner(D d, V x, const T* c) {
+  if constexpr (K == 1) {
+    return hn::Set(d, c[Off]);
+  } else {
+    return hn::MulAdd(Horner<K - 1, Off + 1>(d, x, c), x, hn::Set(d, c[Off]));
+  }
+}
 
 template <class T>
 struct Atan2Constants;
@@ -149,41 +162,25 @@ HWY_INLINE V RemainderOfQuotient(D d, V n, V t, V den) {
 #endif
 }
 
-/// atan2(y, x) per lane, radians in [-pi, pi], within 1 ulp of the correctly rounded value for
-/// every input (special values as C11 F.10.1.4).
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE V Atan2(D d, V y, V x) {
+/// The core of Atan2 for ratios n / den in [0, 1] (n = min, den = max of |y|, |x|) that need
+/// no special handling: den finite, and n >= kTiny or n == 0 < kTiny <= den. Returns atan2
+/// without y's sign, in [0, pi].
+template <class D, class V>
+HWY_INLINE V Atan2Core(D d, V x, V n, V den, hn::Mask<D> swap) {
   using T = hn::TFromD<D>;
   using K = Atan2Constants<T>;
   const hn::RebindToSigned<D> di;
   const V one = hn::Set(d, T(1));
-  const V inf = hn::Set(d, std::numeric_limits<T>::infinity());
-  const V ay = hn::Abs(y), ax = hn::Abs(x);
-  const auto swap = hn::Gt(ay, ax);  // |y| > |x|: the angle is pi/2 -+ atan(|x| / |y|)
-  V n = hn::Min(ay, ax), den = hn::Max(ay, ax);
-  // den = inf: the ratio is 0, or 1 when both are infinite (atan2(inf, inf) = pi/4).
-  const auto den_inf = hn::Eq(den, inf);
-  n = hn::IfThenElse(den_inf, hn::IfThenElseZero(hn::Eq(n, inf), one), n);
-  den = hn::IfThenElse(den_inf, one, den);
-  // Keep the remainder below normal, 1/den finite and 0/0 away: see kTiny.
-  V scale = hn::IfThenElse(hn::Lt(n, hn::Set(d, K::kTiny)), hn::Set(d, K::kScaleUp), one);
-#if !GIMBAL_BATCH_HAVE_FMA
-  scale = hn::IfThenElse(hn::Gt(den, hn::Set(d, K::kHuge)), hn::Set(d, K::kScaleDown), scale);
-#endif
-  n = hn::Mul(n, scale);
-  den = hn::Min(hn::Max(hn::Mul(den, scale), hn::Set(d, K::kTiny)), hn::Set(d, K::kClamp));
   // t + t_lo = n / den, t in [0, 1].
   const V inv = hn::Div(one, den);
   const V t = hn::Mul(n, inv);
   const V t_lo = hn::Mul(RemainderOfQuotient(d, n, t, den), inv);
-  // t^3 = t3 + t3_lo exactly (to the working precision squared): its rounding, times P ~ -1/3,
+  // t^3 = t3 + t3_lo to about the working precision squared: its rounding, times P ~ -1/3,
   // would otherwise cost up to 0.45 ulp.
   const V u = hn::Mul(t, t), t3 = hn::Mul(t, u);
   const V t3_lo = hn::MulAdd(t, ProductError(d, t, t, u), ProductError(d, t, u, t3));
-  V p = hn::Set(d, K::kP[K::kTerms - 1]);
-  for (int k = K::kTerms - 2; k >= 0; --k) p = hn::MulAdd(p, u, hn::Set(d, K::kP[k]));
-  V rcp = hn::Set(d, K::kRcp[3]);
-  for (int k = 2; k >= 0; --k) rcp = hn::MulAdd(rcp, u, hn::Set(d, K::kRcp[k]));
+  const V p = Horner<K::kTerms, 0>(d, u, K::kP);
+  const V rcp = Horner<4, 0>(d, u, K::kRcp);
   // atan(t + t_lo) - t.
   const V lo = hn::MulAdd(t3, p, hn::MulAdd(t3_lo, p, hn::Mul(t_lo, rcp)));
   // Quadrant: C = pi/2 where swapped, else pi where x is negative (sign bit: -0 counts), else
@@ -198,9 +195,43 @@ HWY_INLINE V Atan2(D d, V y, V x) {
   const V st = hn::Xor(t, s_bits), slo = hn::Xor(lo, s_bits);
   const V sum = hn::Add(c_hi, st);
   const V sum_err = hn::Sub(st, hn::Sub(sum, c_hi));  // Fast2Sum: c_hi + st = sum + sum_err
-  V r = hn::Add(sum, hn::Add(sum_err, hn::Add(c_lo, slo)));
+  return hn::Add(sum, hn::Add(sum_err, hn::Add(c_lo, slo)));
+}
+
+/// atan2(y, x) per lane, radians in [-pi, pi], within 1 ulp of the correctly rounded value for
+/// every input (special values as C11 F.10.1.4). Vectors whose lanes are all ordinary (the
+/// case Atan2Core takes, which is every rotation matrix's) skip the special-value handling.
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Atan2(D d, V y, V x) {
+  using T = hn::TFromD<D>;
+  using K = Atan2Constants<T>;
+  const V one = hn::Set(d, T(1)), tiny = hn::Set(d, K::kTiny);
+  const V inf = hn::Set(d, std::numeric_limits<T>::infinity());
+  const V ay = hn::Abs(y), ax = hn::Abs(x);
+  const auto swap = hn::Gt(ay, ax);  // |y| > |x|: the angle is pi/2 -+ atan(|x| / |y|)
+  V n = hn::Min(ay, ax), den = hn::Max(ay, ax);
+  const V sign_y = hn::And(y, hn::SignBit(d));
+  // Ordinary: no NaN or Inf (the sum compares false then; a finite sum that overflows only
+  // takes the slower path), den below kHuge without FMA, and n >= kTiny, or n == 0 with
+  // den >= kTiny. (Min and Max do not propagate a NaN in y on every target.)
+  const V limit = GIMBAL_BATCH_HAVE_FMA ? inf : hn::Set(d, K::kHuge);
+  const auto ordinary = hn::And(hn::Lt(hn::Add(ax, ay), limit),
+                                hn::Or(hn::Ge(n, tiny), hn::And(hn::Eq(n, hn::Zero(d)),
+                                                                hn::Ge(den, tiny))));
+  if (HWY_LIKELY(hn::AllTrue(d, ordinary))) return hn::Xor(Atan2Core(d, x, n, den, swap), sign_y);
+  // den = inf: the ratio is 0, or 1 when both are infinite (atan2(inf, inf) = pi/4).
+  const auto den_inf = hn::Eq(den, inf);
+  n = hn::IfThenElse(den_inf, hn::IfThenElseZero(hn::Eq(n, inf), one), n);
+  den = hn::IfThenElse(den_inf, one, den);
+  // Keep the remainder normal, 1/den finite and 0/0 away: see kTiny.
+  V scale = hn::IfThenElse(hn::Lt(n, tiny), hn::Set(d, K::kScaleUp), one);
+#if !GIMBAL_BATCH_HAVE_FMA
+  scale = hn::IfThenElse(hn::Gt(den, hn::Set(d, K::kHuge)), hn::Set(d, K::kScaleDown), scale);
+#endif
+  n = hn::Mul(n, scale);
+  den = hn::Min(hn::Max(hn::Mul(den, scale), tiny), hn::Set(d, K::kClamp));
   // r >= 0; the sign is y's (+-0 included).
-  r = hn::Xor(r, hn::And(y, sign_bit));
+  const V r = hn::Xor(Atan2Core(d, x, n, den, swap), sign_y);
   return hn::IfThenElse(hn::IsNaN(hn::Add(ax, ay)), hn::Add(x, y), r);
 }
 

@@ -1,5 +1,5 @@
-// Per-target SIMD helpers shared by the kernel files: SLEEF's 1.0-ulp atan2 and sincos for the
-// target's full vectors, strided loads and stores of the batch layouts, and the small pieces
+// Per-target SIMD helpers shared by the kernel files: atan2 (atan2-inl.hpp) and SLEEF's
+// 1.0-ulp sincos for the target's full vectors, strided loads and stores of the batch layouts, and the small pieces
 // of the scalar reference (no_minus_pi, canonical quaternion sign) written lane-wise.
 // Included once per Highway target (foreach_target.h), hence the toggle guard.
 
@@ -13,7 +13,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "atan2-inl.hpp"
 #include "gimbal/core/scalar.hpp"
+#include "hwy/cache_control.h"
 #include "hwy/highway.h"
 #include "kernel_params.hpp"
 #include "sleef_x86.hpp"
@@ -48,9 +50,9 @@ using VF = hn::Vec<hn::ScalableTag<float>>;
 #define GIMBAL_SLEEF_F(name) Sleef_##name##f4_u10sse4
 #endif
 
-/// atan2(y, x) per lane, SLEEF 1.0 ulp.
-HWY_INLINE VD Atan2(VD y, VD x) { return VD{GIMBAL_SLEEF_D(atan2)(y.raw, x.raw)}; }
-HWY_INLINE VF Atan2(VF y, VF x) { return VF{GIMBAL_SLEEF_F(atan2)(y.raw, x.raw)}; }
+/// atan2(y, x) per lane, within 1 ulp of the correctly rounded value (atan2-inl.hpp).
+HWY_INLINE VD Atan2(VD y, VD x) { return Atan2(hn::ScalableTag<double>(), y, x); }
+HWY_INLINE VF Atan2(VF y, VF x) { return Atan2(hn::ScalableTag<float>(), y, x); }
 
 /// sin and cos per lane, SLEEF 1.0 ulp, any finite argument.
 HWY_INLINE void SinCos(VD a, VD& s, VD& c) {
@@ -129,9 +131,24 @@ HWY_INLINE void Canonicalize(D d, V& w, V& x, V& y, V& z) {
   z = hn::IfThenElse(flip, hn::Neg(z), z);
 }
 
+// Software prefetch of the input this far ahead of the block being loaded: the hardware
+// prefetcher alone left the matrix -> Euler kernel at about compute time + streaming time
+// (18.5 ns/rot against 11 on L1-resident data and 8.3 for streaming alone, Xeon VM);
+// 2 KiB ahead (3-4 AVX-512 blocks of matrices) measured 13-14 ns/rot, 1 KiB and 4 KiB
+// slower. Prefetching past the end of the array is harmless (a hint, never a fault).
+inline constexpr std::size_t kPrefetchBytes = 2048;
+
+/// Prefetches the `bytes` bytes that start kPrefetchBytes after p, one hint per cache line.
+template <class T>
+HWY_INLINE void PrefetchAhead(const T* p, std::size_t bytes) {
+  const char* q = reinterpret_cast<const char*>(p) + kPrefetchBytes;
+  for (std::size_t k = 0; k < bytes; k += 64) hwy::Prefetch(q + k);
+}
+
 /// Loads a block of Lanes(d) quaternions (n x 4) as w, x, y, z.
 template <class D, class V>
 HWY_INLINE void LoadQuats(D d, const hn::TFromD<D>* p, bool xyzw, V& w, V& x, V& y, V& z) {
+  PrefetchAhead(p, 4 * hn::Lanes(d) * sizeof(hn::TFromD<D>));
   V a, b, c, e;
   hn::LoadInterleaved4(d, p, a, b, c, e);
   if (xyzw) {
@@ -180,6 +197,7 @@ template <class D, class V>
 HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
   using T = hn::TFromD<D>;
   const std::size_t N = hn::Lanes(d);
+  PrefetchAhead(p, 9 * N * sizeof(T));
   V x[3][3];  // x[block][c]
   for (std::size_t b = 0; b < 3; ++b) hn::LoadInterleaved3(d, p + 3 * N * b, x[b][0], x[b][1], x[b][2]);
   HWY_ALIGN T buf[3 * kMaxVectorBytes / sizeof(T)];
