@@ -82,4 +82,11 @@ print("\nfloat / double, batch 1 thread (CPU time | wall clock):")
 for op in ops:
     print(f"  {op}: {R(cpu[(op, 'GimbalBatch', 'float', 1)], cpu[(op, 'GimbalBatch', 'double', 1)])} | "
           f"{R(wall[(op, 'GimbalBatch', 'float', 1)], wall[(op, 'GimbalBatch', 'double', 1)])}")
+print("\nInput checks on (rotation_tolerance for matrices, unit_tolerance for quaternions, at")
+print("kInputTolerance) / off, batch 1 thread, CPU time:")
+for op in ["MatrixToZYX", "MatrixToQuat", "QuatToMatrix"]:
+    for dt in ["double", "float"]:
+        on, off = cpu[(op, "GimbalChecked", dt, 1)], cpu[(op, "GimbalBatch", dt, 1)]
+        if on and off:
+            print(f"  {op} {dt}: {M(on).strip()} / {M(off).strip()} M/s = {on / off:4.2f}x")
 PY
