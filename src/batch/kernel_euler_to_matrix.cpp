@@ -53,15 +53,13 @@ detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::
     V t[3];
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
     const auto bad = NonFinite(d, t);
-    V r[3][9];
-    for (int k = 0; k < 3; ++k) {
-      V s, c;
-      // Non-finite lanes get 0 instead: SLEEF's sincos takes a slower, differently rounded
-      // path for the whole vector when any lane is huge, NaN or Inf, and a bad element must
-      // not change its neighbours (its own output is NaN anyway).
-      SinCos(hn::IfThenElse(bad, zero, t[k]), s, c);
-      Elementary(d, p.axis[k], s, c, r[k]);
-    }
+    V r[3][9], s[3], c[3];
+    // Non-finite lanes get 0 instead: they would send the vector to SinCos's slower path (and
+    // SLEEF's sincos rounds the whole vector differently when any lane is huge, NaN or Inf);
+    // their own output is NaN anyway.
+    for (int k = 0; k < 3; ++k) t[k] = hn::IfThenElse(bad, zero, t[k]);
+    SinCos3(t, s, c);
+    for (int k = 0; k < 3; ++k) Elementary(d, p.axis[k], s[k], c[k], r[k]);
     V inner[9], out[9];
     if (p.intrinsic) {
       MatMul(r[1], r[2], inner);

@@ -49,13 +49,14 @@ detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::Ax
     hn::LoadInterleaved3(d, angles + 3 * i, t[0], t[1], t[2]);
     const auto bad = NonFinite(d, t);
     QuatV<V> e[3];
-    for (int k = 0; k < 3; ++k) {
-      V s, c;
-      // radians / 2: the same (exact) halving. Non-finite lanes get 0 so that they do not
-      // send the whole vector down SLEEF's slow path (see kernel_euler_to_matrix.cpp).
-      SinCos(hn::IfThenElse(bad, zero, hn::Mul(t[k], half)), s, c);
-      e[k] = {c, p.axis[k] == 0 ? s : zero, p.axis[k] == 1 ? s : zero, p.axis[k] == 2 ? s : zero};
-    }
+    V s[3], c[3];
+    // radians / 2: the same (exact) halving. Non-finite lanes get 0 so that they do not
+    // send the whole vector down the slower path (see kernel_euler_to_matrix.cpp).
+    for (int k = 0; k < 3; ++k) t[k] = hn::IfThenElse(bad, zero, hn::Mul(t[k], half));
+    SinCos3(t, s, c);
+    for (int k = 0; k < 3; ++k)
+      e[k] = {c[k], p.axis[k] == 0 ? s[k] : zero, p.axis[k] == 1 ? s[k] : zero,
+              p.axis[k] == 2 ? s[k] : zero};
     QuatV<V> r = p.intrinsic ? Hamilton(e[0], Hamilton(e[1], e[2]))
                              : Hamilton(e[2], Hamilton(e[1], e[0]));
     Canonicalize(d, r.w, r.x, r.y, r.z);

@@ -1,5 +1,5 @@
-// Per-target SIMD helpers shared by the kernel files: atan2 (atan2-inl.hpp) and SLEEF's
-// 1.0-ulp sincos for the target's full vectors, strided loads and stores of the batch layouts, and the small pieces
+// Per-target SIMD helpers shared by the kernel files: atan2 (atan2-inl.hpp) and sincos
+// (sincos-inl.hpp, SLEEF's 1.0-ulp sincos beyond its range) for the target's full vectors, strided loads and stores of the batch layouts, and the small pieces
 // of the scalar reference (no_minus_pi, canonical quaternion sign) written lane-wise.
 // Included once per Highway target (foreach_target.h), hence the toggle guard.
 
@@ -15,6 +15,7 @@
 
 #include "atan2-inl.hpp"
 #include "gimbal/core/scalar.hpp"
+#include "sincos-inl.hpp"
 #include "hwy/cache_control.h"
 #include "hwy/highway.h"
 #include "kernel_params.hpp"
@@ -54,16 +55,51 @@ using VF = hn::Vec<hn::ScalableTag<float>>;
 HWY_INLINE VD Atan2(VD y, VD x) { return Atan2(hn::ScalableTag<double>(), y, x); }
 HWY_INLINE VF Atan2(VF y, VF x) { return Atan2(hn::ScalableTag<float>(), y, x); }
 
-/// sin and cos per lane, SLEEF 1.0 ulp, any finite argument.
-HWY_INLINE void SinCos(VD a, VD& s, VD& c) {
+/// sin and cos per lane, SLEEF 1.0 ulp, any argument.
+HWY_INLINE void SleefSinCos(VD a, VD& s, VD& c) {
   const auto r = GIMBAL_SLEEF_D(sincos)(a.raw);
   s = VD{r.x};
   c = VD{r.y};
 }
-HWY_INLINE void SinCos(VF a, VF& s, VF& c) {
+HWY_INLINE void SleefSinCos(VF a, VF& s, VF& c) {
   const auto r = GIMBAL_SLEEF_F(sincos)(a.raw);
   s = VF{r.x};
   c = VF{r.y};
+}
+
+/// sin and cos per lane within 1 ulp of the correctly rounded values, any argument: the
+/// engine's own (sincos-inl.hpp) for lanes within its range on targets with FMA, SLEEF's
+/// 1-ulp sincos for the other lanes and targets. Chosen lane by lane, so a lane's result does
+/// not depend on its neighbours.
+template <class V>
+HWY_INLINE void SinCos(V a, V& s, V& c) {
+#if GIMBAL_BATCH_HAVE_FMA
+  const hn::DFromV<V> d;
+  const auto in_range = SinCosInRange(d, a);
+  SinCosReduced(d, a, s, c);
+  if (HWY_LIKELY(hn::AllTrue(d, in_range))) return;
+  V s2, c2;
+  SleefSinCos(a, s2, c2);
+  s = hn::IfThenElse(in_range, s, s2);
+  c = hn::IfThenElse(in_range, c, c2);
+#else
+  SleefSinCos(a, s, c);
+#endif
+}
+
+/// SinCos of the three angles of a block at once: one range test for all three (the common
+/// case), then the three reductions and polynomials side by side.
+template <class V>
+HWY_INLINE void SinCos3(const V (&a)[3], V (&s)[3], V (&c)[3]) {
+#if GIMBAL_BATCH_HAVE_FMA
+  const hn::DFromV<V> d;
+  const V m = hn::Max(hn::Max(hn::Abs(a[0]), hn::Abs(a[1])), hn::Abs(a[2]));
+  if (HWY_LIKELY(hn::AllTrue(d, SinCosInRange(d, m)))) {  // NaN anywhere fails the test
+    for (int k = 0; k < 3; ++k) SinCosReduced(d, a[k], s[k], c[k]);
+    return;
+  }
+#endif
+  for (int k = 0; k < 3; ++k) SinCos(a[k], s[k], c[k]);
 }
 
 #undef GIMBAL_SLEEF_D

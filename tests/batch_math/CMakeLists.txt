@@ -11,8 +11,8 @@ if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
   message(FATAL_ERROR "tests/batch_math needs MPFR (Debian: libmpfr-dev; scripts/setup.sh "
                       "installs it)")
 endif()
-gimbal_add_test(test_batch_math SOURCES test_atan2.cpp
-                LIBS ${GIMBAL_HWY_LIBRARY} ${GIMBAL_MPFR_LIBRARY})
+gimbal_add_test(test_batch_math SOURCES test_atan2.cpp test_sincos.cpp
+                LIBS ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${GIMBAL_MPFR_LIBRARY})
 target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_HWY_INCLUDE_DIR}
                            ${GIMBAL_MPFR_INCLUDE_DIR})
