@@ -164,75 +164,118 @@ HWY_INLINE V RemainderOfQuotient(D d, V n, V t, V den) {
 
 /// The core of Atan2 for ratios n / den in [0, 1] (n = min, den = max of |y|, |x|) that need
 /// no special handling: den finite, and n >= kTiny or n == 0 < kTiny <= den. Returns atan2
-/// without y's sign, in [0, pi].
-template <class D, class V>
-HWY_INLINE V Atan2Core(D d, V x, V n, V den, hn::Mask<D> swap) {
+/// without y's sign, in [0, pi]. Works on M independent vectors in lockstep, so that their
+/// long dependency chains (division, Horner's rule) overlap: one vector's chain alone left the
+/// matrix -> Euler kernel waiting on the polynomial's FMAs.
+template <std::size_t M, class D, class V>
+HWY_INLINE void Atan2Core(D d, const V (&x)[M], const V (&n)[M], const V (&den)[M],
+                          const hn::Mask<D> (&swap)[M], V (&out)[M]) {
   using T = hn::TFromD<D>;
   using K = Atan2Constants<T>;
   const hn::RebindToSigned<D> di;
   const V one = hn::Set(d, T(1));
-  // t + t_lo = n / den, t in [0, 1].
-  const V inv = hn::Div(one, den);
-  const V t = hn::Mul(n, inv);
-  const V t_lo = hn::Mul(RemainderOfQuotient(d, n, t, den), inv);
-  // t^3 = t3 + t3_lo to about the working precision squared: its rounding, times P ~ -1/3,
-  // would otherwise cost up to 0.45 ulp.
-  const V u = hn::Mul(t, t), t3 = hn::Mul(t, u);
-  const V t3_lo = hn::MulAdd(t, ProductError(d, t, t, u), ProductError(d, t, u, t3));
-  const V p = Horner<K::kTerms, 0>(d, u, K::kP);
-  const V rcp = Horner<4, 0>(d, u, K::kRcp);
-  // atan(t + t_lo) - t.
-  const V lo = hn::MulAdd(t3, p, hn::MulAdd(t3_lo, p, hn::Mul(t_lo, rcp)));
-  // Quadrant: C = pi/2 where swapped, else pi where x is negative (sign bit: -0 counts), else
-  // 0; s = -1 where exactly one of "swapped" and "x negative" holds.
+  V t[M], t_lo[M], u[M], t3[M], t3_lo[M], p[M], rcp[M];
+  for (std::size_t k = 0; k < M; ++k) {
+    // t + t_lo = n / den, t in [0, 1].
+    const V inv = hn::Div(one, den[k]);
+    t[k] = hn::Mul(n[k], inv);
+    t_lo[k] = hn::Mul(RemainderOfQuotient(d, n[k], t[k], den[k]), inv);
+  }
+  for (std::size_t k = 0; k < M; ++k) {
+    // t^3 = t3 + t3_lo to about the working precision squared: its rounding, times P ~ -1/3,
+    // would otherwise cost up to 0.45 ulp.
+    u[k] = hn::Mul(t[k], t[k]);
+    t3[k] = hn::Mul(t[k], u[k]);
+    t3_lo[k] = hn::MulAdd(t[k], ProductError(d, t[k], t[k], u[k]),
+                          ProductError(d, t[k], u[k], t3[k]));
+    p[k] = hn::Set(d, K::kP[K::kTerms - 1]);
+    rcp[k] = hn::Set(d, K::kRcp[3]);
+  }
+  // Horner's rule, the M polynomials side by side.
+  for (int j = K::kTerms - 2; j >= 0; --j)
+    for (std::size_t k = 0; k < M; ++k) p[k] = hn::MulAdd(p[k], u[k], hn::Set(d, K::kP[j]));
+  for (int j = 2; j >= 0; --j)
+    for (std::size_t k = 0; k < M; ++k) rcp[k] = hn::MulAdd(rcp[k], u[k], hn::Set(d, K::kRcp[j]));
   const V sign_bit = hn::SignBit(d);
-  const auto x_neg = hn::RebindMask(d, hn::Lt(hn::BitCast(di, x), hn::Zero(di)));
-  const V s_bits = hn::Xor(hn::And(x, sign_bit), hn::IfThenElseZero(swap, sign_bit));
-  const V c_hi = hn::IfThenElse(swap, hn::Set(d, K::kHalfPiHi),
-                                hn::IfThenElseZero(x_neg, hn::Set(d, K::kPiHi)));
-  const V c_lo = hn::IfThenElse(swap, hn::Set(d, K::kHalfPiLo),
-                                hn::IfThenElseZero(x_neg, hn::Set(d, K::kPiLo)));
-  const V st = hn::Xor(t, s_bits), slo = hn::Xor(lo, s_bits);
-  const V sum = hn::Add(c_hi, st);
-  const V sum_err = hn::Sub(st, hn::Sub(sum, c_hi));  // Fast2Sum: c_hi + st = sum + sum_err
-  return hn::Add(sum, hn::Add(sum_err, hn::Add(c_lo, slo)));
+  for (std::size_t k = 0; k < M; ++k) {
+    // atan(t + t_lo) - t.
+    const V lo = hn::MulAdd(t3[k], p[k], hn::MulAdd(t3_lo[k], p[k], hn::Mul(t_lo[k], rcp[k])));
+    // Quadrant: C = pi/2 where swapped, else pi where x is negative (sign bit: -0 counts),
+    // else 0; s = -1 where exactly one of "swapped" and "x negative" holds.
+    const auto x_neg = hn::RebindMask(d, hn::Lt(hn::BitCast(di, x[k]), hn::Zero(di)));
+    const V s_bits = hn::Xor(hn::And(x[k], sign_bit), hn::IfThenElseZero(swap[k], sign_bit));
+    const V c_hi = hn::IfThenElse(swap[k], hn::Set(d, K::kHalfPiHi),
+                                  hn::IfThenElseZero(x_neg, hn::Set(d, K::kPiHi)));
+    const V c_lo = hn::IfThenElse(swap[k], hn::Set(d, K::kHalfPiLo),
+                                  hn::IfThenElseZero(x_neg, hn::Set(d, K::kPiLo)));
+    const V st = hn::Xor(t[k], s_bits), slo = hn::Xor(lo, s_bits);
+    const V sum = hn::Add(c_hi, st);
+    const V sum_err = hn::Sub(st, hn::Sub(sum, c_hi));  // Fast2Sum: c_hi + st = sum + sum_err
+    out[k] = hn::Add(sum, hn::Add(sum_err, hn::Add(c_lo, slo)));
+  }
 }
 
-/// atan2(y, x) per lane, radians in [-pi, pi], within 1 ulp of the correctly rounded value for
-/// every input (special values as C11 F.10.1.4). Vectors whose lanes are all ordinary (the
-/// case Atan2Core takes, which is every rotation matrix's) skip the special-value handling.
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE V Atan2(D d, V y, V x) {
+/// atan2(y[k], x[k]) per lane for k < M, radians in [-pi, pi], within 1 ulp of the correctly
+/// rounded value for every input (special values as C11 F.10.1.4). When every lane of the M
+/// vectors is ordinary (the case Atan2Core takes, which is every rotation matrix's), they skip
+/// the special-value handling and run in lockstep.
+template <std::size_t M, class D, class V>
+HWY_INLINE void Atan2(D d, const V (&y)[M], const V (&x)[M], V (&out)[M]) {
   using T = hn::TFromD<D>;
   using K = Atan2Constants<T>;
   const V one = hn::Set(d, T(1)), tiny = hn::Set(d, K::kTiny);
   const V inf = hn::Set(d, std::numeric_limits<T>::infinity());
-  const V ay = hn::Abs(y), ax = hn::Abs(x);
-  const auto swap = hn::Gt(ay, ax);  // |y| > |x|: the angle is pi/2 -+ atan(|x| / |y|)
-  V n = hn::Min(ay, ax), den = hn::Max(ay, ax);
-  const V sign_y = hn::And(y, hn::SignBit(d));
   // Ordinary: no NaN or Inf (the sum compares false then; a finite sum that overflows only
   // takes the slower path), den below kHuge without FMA, and n >= kTiny, or n == 0 with
   // den >= kTiny. (Min and Max do not propagate a NaN in y on every target.)
   const V limit = GIMBAL_BATCH_HAVE_FMA ? inf : hn::Set(d, K::kHuge);
-  const auto ordinary = hn::And(hn::Lt(hn::Add(ax, ay), limit),
-                                hn::Or(hn::Ge(n, tiny), hn::And(hn::Eq(n, hn::Zero(d)),
-                                                                hn::Ge(den, tiny))));
-  if (HWY_LIKELY(hn::AllTrue(d, ordinary))) return hn::Xor(Atan2Core(d, x, n, den, swap), sign_y);
-  // den = inf: the ratio is 0, or 1 when both are infinite (atan2(inf, inf) = pi/4).
-  const auto den_inf = hn::Eq(den, inf);
-  n = hn::IfThenElse(den_inf, hn::IfThenElseZero(hn::Eq(n, inf), one), n);
-  den = hn::IfThenElse(den_inf, one, den);
-  // Keep the remainder normal, 1/den finite and 0/0 away: see kTiny.
-  V scale = hn::IfThenElse(hn::Lt(n, tiny), hn::Set(d, K::kScaleUp), one);
+  V ax[M], ay[M], n[M], den[M], sign_y[M];
+  hn::Mask<D> swap[M];
+  auto ordinary = hn::Eq(one, one);
+  for (std::size_t k = 0; k < M; ++k) {
+    ay[k] = hn::Abs(y[k]);
+    ax[k] = hn::Abs(x[k]);
+    swap[k] = hn::Gt(ay[k], ax[k]);  // |y| > |x|: the angle is pi/2 -+ atan(|x| / |y|)
+    n[k] = hn::Min(ay[k], ax[k]);
+    den[k] = hn::Max(ay[k], ax[k]);
+    sign_y[k] = hn::And(y[k], hn::SignBit(d));
+    ordinary = hn::And(ordinary, hn::Lt(hn::Add(ax[k], ay[k]), limit));
+    ordinary = hn::And(ordinary, hn::Or(hn::Ge(n[k], tiny), hn::And(hn::Eq(n[k], hn::Zero(d)),
+                                                                   hn::Ge(den[k], tiny))));
+  }
+  if (HWY_LIKELY(hn::AllTrue(d, ordinary))) {
+    Atan2Core(d, x, n, den, swap, out);
+    for (std::size_t k = 0; k < M; ++k) out[k] = hn::Xor(out[k], sign_y[k]);
+    return;
+  }
+  for (std::size_t k = 0; k < M; ++k) {
+    // den = inf: the ratio is 0, or 1 when both are infinite (atan2(inf, inf) = pi/4).
+    const auto den_inf = hn::Eq(den[k], inf);
+    n[k] = hn::IfThenElse(den_inf, hn::IfThenElseZero(hn::Eq(n[k], inf), one), n[k]);
+    den[k] = hn::IfThenElse(den_inf, one, den[k]);
+    // Keep the remainder normal, 1/den finite and 0/0 away: see kTiny.
+    V scale = hn::IfThenElse(hn::Lt(n[k], tiny), hn::Set(d, K::kScaleUp), one);
 #if !GIMBAL_BATCH_HAVE_FMA
-  scale = hn::IfThenElse(hn::Gt(den, hn::Set(d, K::kHuge)), hn::Set(d, K::kScaleDown), scale);
+    scale = hn::IfThenElse(hn::Gt(den[k], hn::Set(d, K::kHuge)), hn::Set(d, K::kScaleDown), scale);
 #endif
-  n = hn::Mul(n, scale);
-  den = hn::Min(hn::Max(hn::Mul(den, scale), tiny), hn::Set(d, K::kClamp));
-  // r >= 0; the sign is y's (+-0 included).
-  const V r = hn::Xor(Atan2Core(d, x, n, den, swap), sign_y);
-  return hn::IfThenElse(hn::IsNaN(hn::Add(ax, ay)), hn::Add(x, y), r);
+    n[k] = hn::Mul(n[k], scale);
+    den[k] = hn::Min(hn::Max(hn::Mul(den[k], scale), tiny), hn::Set(d, K::kClamp));
+  }
+  Atan2Core(d, x, n, den, swap, out);
+  for (std::size_t k = 0; k < M; ++k) {
+    // The core's result is >= 0; the sign is y's (+-0 included).
+    const V r = hn::Xor(out[k], sign_y[k]);
+    out[k] = hn::IfThenElse(hn::IsNaN(hn::Add(ax[k], ay[k])), hn::Add(x[k], y[k]), r);
+  }
+}
+
+/// atan2(y, x) per lane: Atan2 above for one vector.
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V Atan2(D d, V y, V x) {
+  const V ys[1] = {y}, xs[1] = {x};
+  V out[1];
+  Atan2(d, ys, xs, out);
+  return out[0];
 }
 
 }  // namespace gimbal::batch::HWY_NAMESPACE

@@ -41,33 +41,38 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
   // primary one as the alternate, so those lanes keep branch +1.
   const V branch = p.alternate ? hn::IfThenElse(lock, one, hn::Neg(one)) : one;
   const V bh = hn::Mul(branch, h);
-  const V b = kProper ? Atan2(bh, M[kM00]) : Atan2(M[kM02], bh);
   const V bya = hn::Mul(branch, ya), bxa = hn::Mul(branch, xa);
-  V a = Atan2(bya, bxa);
   V ca = bxa;  // h (cos a, sin a): atan2 below ignores the factor h, as in the scalar
   V sa = bya;
+  if (any_lock && p.first_zero) {  // a = 0 at lock
+    ca = hn::IfThenElse(lock, one, ca);
+    sa = hn::IfThenElse(lock, zero, sa);
+  }
+  // Rows 1 and 2 of h N, N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
+  V cy, cx;
+  if (kProper) {
+    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));                  // n11
+    cy = hn::Neg(hn::Add(hn::Mul(ca, M[kM12]), hn::Mul(sa, M[kM22])));         // -n12
+  } else {
+    cy = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));                  // n10
+    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));                  // n11
+  }
+  // The three angles' atan2 side by side: b, a, c.
+  const V ys[3] = {kProper ? bh : M[kM02], bya, cy};
+  const V xs[3] = {kProper ? M[kM00] : bh, bxa, cx};
+  V angles[3];
+  Atan2(d, ys, xs, angles);
+  const V b = angles[0];
+  V a = angles[1], c = angles[2];
   if (any_lock) {
     if (p.first_zero) {
       a = hn::IfThenElse(lock, zero, a);
-      ca = hn::IfThenElse(lock, one, ca);
-      sa = hn::IfThenElse(lock, zero, sa);
     } else {
       // c = 0: M = Rx(a) Ry(b) in both cases, so m21 = sin a and m11 = cos a.
-      a = hn::IfThenElse(lock, Atan2(M[kM21], M[kM11]), a);
+      a = hn::IfThenElse(lock, Atan2(d, M[kM21], M[kM11]), a);
+      c = hn::IfThenElse(lock, zero, c);
     }
   }
-  // Rows 1 and 2 of h N, N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
-  V c;
-  if (kProper) {
-    const V n11 = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));
-    const V n12 = hn::Add(hn::Mul(ca, M[kM12]), hn::Mul(sa, M[kM22]));
-    c = Atan2(hn::Neg(n12), n11);
-  } else {
-    const V n10 = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));
-    const V n11 = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));
-    c = Atan2(n10, n11);
-  }
-  if (any_lock && !p.first_zero) c = hn::IfThenElse(lock, zero, c);
 
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   const V A = hn::IfThenElse(bad, nan, NoMinusPi(d, a));
