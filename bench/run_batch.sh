@@ -82,6 +82,12 @@ print("\nfloat / double, batch 1 thread (CPU time | wall clock):")
 for op in ops:
     print(f"  {op}: {R(cpu[(op, 'GimbalBatch', 'float', 1)], cpu[(op, 'GimbalBatch', 'double', 1)])} | "
           f"{R(wall[(op, 'GimbalBatch', 'float', 1)], wall[(op, 'GimbalBatch', 'double', 1)])}")
+print("\natan2 alone, L1-resident, ns per call on CPU time (SLEEF 3.5-ulp, SLEEF 1-ulp, the engine's own):")
+for dt in ["double", "float"]:
+    v = [cpu[("Atan2Alone", impl, dt, 1)] for impl in ["SleefU35", "SleefU10", "Gimbal"]]
+    if all(v):
+        print(f"  {dt}: u35 {1e9 / v[0]:.2f}, u10 {1e9 / v[1]:.2f}, own {1e9 / v[2]:.2f} "
+              f"(own speed / u10 {v[2] / v[1]:.2f}x, own speed / u35 {v[2] / v[0]:.2f}x)")
 print("\nInput checks on (rotation_tolerance for matrices, unit_tolerance for quaternions, at")
 print("kInputTolerance) / off, batch 1 thread, CPU time:")
 for op in ["MatrixToZYX", "MatrixToQuat", "QuatToMatrix"]:
