@@ -42,7 +42,10 @@ def test_any_leading_batch_shape(batch, rng):
     # Batched results are the flat results, element by element.
     np.testing.assert_array_equal(e.reshape(-1, 3), gimbal.matrix_to_euler(R_flat, "ZXZ"))
     if n:
-        np.testing.assert_array_equal(e.reshape(-1, 3)[0], gimbal.matrix_to_euler(R_flat[0], "ZXZ"))
+        # A lone matrix takes the scalar path, element 0 of 8 or more the SIMD kernel: the same
+        # within the batch engine's 4-ulp budget (docs/batch.md), not always to the bit.
+        np.testing.assert_array_max_ulp(e.reshape(-1, 3)[0],
+                                        gimbal.matrix_to_euler(R_flat[0], "ZXZ"), maxulp=4)
 
 
 def test_python_lists_and_integers_become_float64():

@@ -1,5 +1,6 @@
 # gimbal::batch: the compiled batch engine. SIMD kernels for SSE4, AVX2 and AVX-512 (Highway
-# targets, runtime dispatch) with SLEEF's 1.0-ulp vector atan2 / sincos; see docs/batch.md.
+# targets, runtime dispatch) with their own 1-ulp vector atan2 / sin / cos (SLEEF beyond their
+# range); see docs/batch.md.
 find_package(Threads REQUIRED)
 find_path(GIMBAL_HWY_INCLUDE_DIR hwy/highway.h)
 find_library(GIMBAL_HWY_LIBRARY NAMES hwy)

@@ -1,8 +1,8 @@
 // Vector atan2(y, x) for the batch kernels, within 1 ulp of the correctly rounded result over
 // the whole input range (tests/batch_math/test_atan2.cpp checks it against MPFR on every
-// target), at about half the operations of SLEEF's 1-ulp atan2, which evaluates its
-// polynomial in double-double arithmetic. Here only the two places where the working type
-// loses the last bit carry a second word:
+// target), at 1.5x (double) to 2x (float) the speed of SLEEF's 1-ulp atan2, which evaluates
+// its polynomial in double-double arithmetic (docs/benchmarks.md). Here only the places where
+// the working type loses the last bit carry a second word:
 //
 //   1. The ratio. t = n * (1/d) with n = min(|x|, |y|), d = max(|x|, |y|); its exact remainder
 //      r = n - t d (one FMA) gives t_lo = r / d ~ r * (1/d), so that t + t_lo is n / d to about
@@ -16,8 +16,10 @@
 // fpminimax with working-type coefficients, absolute error of u P(u) against
 // atan(sqrt(u))/sqrt(u) - 1 on [0, 1]: 4.1e-18 double with 20 terms, 2.3e-9 float with 9). The
 // error budget, in ulps of the result: the final rounding 0.5, the polynomial 0.05, the
-// roundings inside t u P(u) about 0.2 (it is at most 0.22 t), the t_lo term under 0.01; below
-// 1 ulp against the exact value, hence within 1 ulp of the correctly rounded one.
+// roundings inside t u P(u) about 0.2-0.4 (it is at most 0.22 t; t^3 itself is made
+// error-free), the t_lo term under 0.01. Measured against MPFR: at most 0.94 ulp from the exact
+// value with FMA, 1.06 on SSE4 (Horner without fusing); below 1.5 is what guarantees 1 ulp from
+// the correctly rounded value (which is within 0.5 of the exact one).
 // The reference for the quadrant rules and the special values is IEEE 754-2019 9.2.1 / C11
 // F.10.1.4 (what glibc's atan2 does): atan2(+-0, +0) = +-0, atan2(+-0, -0) = +-pi,
 // atan2(+-inf, +-inf) = +-pi/4 or +-3pi/4, NaN in -> NaN out.

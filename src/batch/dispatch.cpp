@@ -1,6 +1,7 @@
 // Runtime CPU dispatch: Highway picks the best compiled target for this CPU
 // (HWY_DYNAMIC_DISPATCH); force_target() can pin any other one the CPU runs, or "scalar".
-// Targets: SSE4, AVX2, AVX3 (AVX-512 F/VL/DQ/BW), each with SLEEF's code for that ISA.
+// Targets: SSE4, AVX2, AVX3 (AVX-512 F/VL/DQ/BW), each with SLEEF's code for that ISA (the
+// fallback of the engine's own sin / cos) and the engine's atan2 / sin / cos compiled for it.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dispatch.cpp"

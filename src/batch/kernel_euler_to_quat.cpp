@@ -2,7 +2,8 @@
 // gimbal::to_quaternion(EulerAngles) (convert/euler_quaternion.hpp): the three elementary
 // quaternions (cos t/2, sin t/2 on the axis, exact zeros elsewhere), the two Hamilton products
 // of Quaternion::operator* in full and in the same order, then canonical(); it differs from the
-// scalar result only through SLEEF's sincos against glibc's sin and cos (each within 1 ulp).
+// scalar result only through the vector sin and cos (SinCos3, simd-inl.hpp) against glibc's
+// sin and cos (each within 1 ulp of the correctly rounded value).
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_euler_to_quat.cpp"

@@ -5,7 +5,8 @@
 // canonical case (Tait-Bryan, proper) serves every convention. h and the lock test are the
 // same IEEE operations as the scalar code (this file is compiled with -ffp-contract=off), so
 // every lane takes the scalar's gimbal-lock decision bit for bit; the angles differ from the
-// scalar ones only through SLEEF's atan2 against glibc's (each within 1 ulp).
+// scalar ones only through the vector atan2 (atan2-inl.hpp) against glibc's (each within 1 ulp
+// of the correctly rounded value).
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_matrix_to_euler.cpp"

@@ -19,15 +19,18 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
 
-/// n / s from 1/s: n (1/s) plus the exact remainder (FMA) times 1/s.
+/// n / s from 1/s: n (1/s) plus the exact remainder (FMA) times 1/s. Without FMA (SSE4) the
+/// remainder would not be exact: a plain division there.
 template <class V>
 HWY_INLINE V QuotientByReciprocal(V n, V s, V inv_s) {
+#if GIMBAL_BATCH_HAVE_FMA
   const V x = hn::Mul(n, inv_s);
   return hn::MulAdd(hn::NegMulAdd(x, s, n), inv_s, x);
+#else
+  (void)inv_s;
+  return hn::Div(n, s);
+#endif
 }
-
-/// |n^2 - 1| up to which normalized() uses the series (1e-6: 5/16 e^3 < 1e-18 there).
-inline constexpr double kSeriesLimit = 1e-6;
 
 template <class T>
 detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
@@ -66,36 +69,25 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
     const V zn = hn::IfThenElse(c0, d10, hn::IfThenElse(c1, s02, hn::IfThenElse(c2, s12, zero)));
     const V s4 = hn::Mul(s, quarter);
     // numerator / s for the four components with one division: x = n (1/s), corrected by
-    // the exact remainder n - x s (FMA), is the quotient to about 2^-100 relative, i.e. the
-    // correctly rounded one but for halfway cases (the AVX-512 divider takes 16 cycles per
-    // vector; four of them held this kernel to twice its streaming time).
+    // the exact remainder n - x s (FMA), is the quotient to about 2^-104 relative, i.e. the
+    // correctly rounded one but for the rarest near-halfway cases (the AVX-512 divider takes
+    // 16 cycles per vector; the eight divisions of this kernel held it to twice its streaming
+    // time).
     const V inv_s = hn::Div(one, s);
     V w = hn::IfThenElse(c0, s4, QuotientByReciprocal(wn, s, inv_s));
     V x = hn::IfThenElse(c1, s4, QuotientByReciprocal(xn, s, inv_s));
     V y = hn::IfThenElse(c2, s4, QuotientByReciprocal(yn, s, inv_s));
     V z = hn::IfThenElse(c3, s4, QuotientByReciprocal(zn, s, inv_s));
-    // normalized(): each component / n, n = sqrt(w w + x x + y y + z z). For a rotation matrix
-    // n^2 = 1 + e with |e| of a few ulps: there 1/n = 1 - e/2 + 3e^2/8 (error 5/16 e^3, below
-    // 1e-19 for |e| <= kSeriesLimit) replaces the square root and four divisions.
-    const V ss = hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)),
-                         hn::Mul(z, z));
-    const V e = hn::Sub(ss, one);  // exact (Sterbenz) where it matters
-    const auto near_unit = hn::Le(hn::Abs(e), hn::Set(d, T(kSeriesLimit)));
-    V f = hn::MulAdd(e, hn::MulAdd(e, hn::Set(d, T(0.375)), hn::Set(d, T(-0.5))), one);
-    // Other lanes (not rotations, or NaN) divide by the norm; chosen lane by lane, so that an
-    // element's result does not depend on its neighbours.
-    if (HWY_UNLIKELY(!hn::AllTrue(d, near_unit))) {
-      const V nrm = hn::Sqrt(ss);
-      w = hn::IfThenElse(near_unit, hn::Mul(w, f), hn::Div(w, nrm));
-      x = hn::IfThenElse(near_unit, hn::Mul(x, f), hn::Div(x, nrm));
-      y = hn::IfThenElse(near_unit, hn::Mul(y, f), hn::Div(y, nrm));
-      z = hn::IfThenElse(near_unit, hn::Mul(z, f), hn::Div(z, nrm));
-    } else {
-      w = hn::Mul(w, f);
-      x = hn::Mul(x, f);
-      y = hn::Mul(y, f);
-      z = hn::Mul(z, f);
-    }
+    // normalized(): each component / n, n = sqrt(w w + x x + y y + z z), through one
+    // reciprocal as above. (A series for 1/n near 1 would save the square root too, but rounds
+    // differently from the scalar's division where sqrt(n^2) rounds to 1.)
+    const V nrm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)),
+                                   hn::Mul(z, z)));
+    const V inv_n = hn::Div(one, nrm);
+    w = QuotientByReciprocal(w, nrm, inv_n);
+    x = QuotientByReciprocal(x, nrm, inv_n);
+    y = QuotientByReciprocal(y, nrm, inv_n);
+    z = QuotientByReciprocal(z, nrm, inv_n);
     Canonicalize(d, w, x, y, z);
     w = hn::IfThenElse(bad, nan, w);
     x = hn::IfThenElse(bad, nan, x);

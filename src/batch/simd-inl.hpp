@@ -1,5 +1,6 @@
 // Per-target SIMD helpers shared by the kernel files: atan2 (atan2-inl.hpp) and sincos
-// (sincos-inl.hpp, SLEEF's 1.0-ulp sincos beyond its range) for the target's full vectors, strided loads and stores of the batch layouts, and the small pieces
+// (sincos-inl.hpp, SLEEF's 1.0-ulp sincos beyond its range) for the target's full vectors,
+// strided loads and stores of the batch layouts, and the small pieces
 // of the scalar reference (no_minus_pi, canonical quaternion sign) written lane-wise.
 // Included once per Highway target (foreach_target.h), hence the toggle guard.
 
