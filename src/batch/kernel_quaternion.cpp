@@ -19,6 +19,19 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
 
+/// n / s from 1/s: n (1/s) plus the exact remainder (FMA) times 1/s. Without FMA (SSE4) the
+/// remainder would not be exact: a plain division there.
+template <class V>
+HWY_INLINE V QuotientByReciprocal(V n, V s, V inv_s) {
+#if GIMBAL_BATCH_HAVE_FMA
+  const V x = hn::Mul(n, inv_s);
+  return hn::MulAdd(hn::NegMulAdd(x, s, n), inv_s, x);
+#else
+  (void)inv_s;
+  return hn::Div(n, s);
+#endif
+}
+
 template <class T>
 detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
                                  const detail::InputChecks<T>& checks, T* q) {
@@ -55,17 +68,26 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
     const V yn = hn::IfThenElse(c0, d02, hn::IfThenElse(c1, s01, hn::IfThenElse(c2, zero, s12)));
     const V zn = hn::IfThenElse(c0, d10, hn::IfThenElse(c1, s02, hn::IfThenElse(c2, s12, zero)));
     const V s4 = hn::Mul(s, quarter);
-    V w = hn::IfThenElse(c0, s4, hn::Div(wn, s));
-    V x = hn::IfThenElse(c1, s4, hn::Div(xn, s));
-    V y = hn::IfThenElse(c2, s4, hn::Div(yn, s));
-    V z = hn::IfThenElse(c3, s4, hn::Div(zn, s));
-    // normalized(): n = sqrt(w w + x x + y y + z z), each component / n.
+    // numerator / s for the four components with one division: x = n (1/s), corrected by
+    // the exact remainder n - x s (FMA), is the quotient to about 2^-104 relative, i.e. the
+    // correctly rounded one but for the rarest near-halfway cases (the AVX-512 divider takes
+    // 16 cycles per vector; the eight divisions of this kernel held it to twice its streaming
+    // time).
+    const V inv_s = hn::Div(one, s);
+    V w = hn::IfThenElse(c0, s4, QuotientByReciprocal(wn, s, inv_s));
+    V x = hn::IfThenElse(c1, s4, QuotientByReciprocal(xn, s, inv_s));
+    V y = hn::IfThenElse(c2, s4, QuotientByReciprocal(yn, s, inv_s));
+    V z = hn::IfThenElse(c3, s4, QuotientByReciprocal(zn, s, inv_s));
+    // normalized(): each component / n, n = sqrt(w w + x x + y y + z z), through one
+    // reciprocal as above. (A series for 1/n near 1 would save the square root too, but rounds
+    // differently from the scalar's division where sqrt(n^2) rounds to 1.)
     const V nrm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)),
                                    hn::Mul(z, z)));
-    w = hn::Div(w, nrm);
-    x = hn::Div(x, nrm);
-    y = hn::Div(y, nrm);
-    z = hn::Div(z, nrm);
+    const V inv_n = hn::Div(one, nrm);
+    w = QuotientByReciprocal(w, nrm, inv_n);
+    x = QuotientByReciprocal(x, nrm, inv_n);
+    y = QuotientByReciprocal(y, nrm, inv_n);
+    z = QuotientByReciprocal(z, nrm, inv_n);
     Canonicalize(d, w, x, y, z);
     w = hn::IfThenElse(bad, nan, w);
     x = hn::IfThenElse(bad, nan, x);
