@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "gimbal/gimbal.hpp"
 #include "page.hpp"
 #include "paste.hpp"
 
@@ -126,14 +128,141 @@ TEST(WebModel, ABadToleranceIsAnError) {
   EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "1e-6"}}).find("\"ok\":true"), std::string::npos);
 }
 
-TEST(WebModel, NotARotationGivesTheVerdictAndTheNearestRotation) {
-  const std::string a = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}});
-  EXPECT_NE(a.find("\"ok\":false"), std::string::npos);
-  EXPECT_NE(a.find("\"rotation\":false,\"reason\":\"a reflection"), std::string::npos) << a;
-  EXPECT_EQ(values_after(a, "\"nearest\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
-  const std::string b = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}, {"ortho", "1"}});
-  EXPECT_NE(b.find("\"ok\":true"), std::string::npos) << b;
-  EXPECT_NE(b.find("using the nearest rotation (Frobenius distance 2)"), std::string::npos) << b;
+/// The JSON string after `"key":"` in a JSON answer (the first one), unescaped (\" \\ and the
+/// \u00XX the writer uses for < > &).
+std::string string_after(const std::string& json, const std::string& key) {
+  const std::string anchor = "\"" + key + "\":\"";
+  std::size_t p = json.find(anchor);
+  EXPECT_NE(p, std::string::npos) << key << " in " << json;
+  if (p == std::string::npos) return {};
+  std::string out;
+  for (p += anchor.size(); p < json.size() && json[p] != '"'; ++p) {
+    if (json[p] == '\\' && json[p + 1] == 'u') {
+      out += static_cast<char>(std::strtol(json.substr(p + 2, 4).c_str(), nullptr, 16));
+      p += 5;
+      continue;
+    }
+    if (json[p] == '\\') ++p;
+    out += json[p];
+  }
+  return out;
+}
+
+/// The number after `"key":` in a JSON answer (the first one).
+double number_after(const std::string& json, const std::string& key) {
+  const std::size_t p = json.find("\"" + key + "\":");
+  EXPECT_NE(p, std::string::npos) << key << " in " << json;
+  return p == std::string::npos ? std::nan("") : std::strtod(json.c_str() + p + key.size() + 3, nullptr);
+}
+
+// The input tolerance policy (docs/guarantees.md, "Input tolerance"), as the CLI applies it.
+
+TEST(WebModel, DefaultToleranceIsTheInputTolerance) {
+  const std::string a = request({{"op", "defaults"}});
+  EXPECT_EQ(number_after(a, "tolerance"), gimbal::kInputTolerance<double>) << a;
+  EXPECT_EQ(number_after(a, "tolerance"), 1e-5) << a;  // the documented value
+  const std::string m = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 1"}});
+  EXPECT_EQ(number_after(m, "tolerance"), 1e-5) << m;  // the verdict's, with no tol field
+  EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "x"}}).find("the default is 1e-05"),
+            std::string::npos);
+}
+
+TEST(WebModel, RotationPrintedToSixDecimalsIsAccepted) {
+  // ZYX (30, 20, 10) degrees from the tutorial's closed form, printed with 6 decimals: off by
+  // up to 5e-7 per entry, so max |M^T M - I| is about 1e-6, inside 1e-5 and outside 1e-9.
+  const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
+  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta), cph = std::cos(phi),
+               sph = std::sin(phi);
+  const double exact[9] = {cps * ct, cps * st * sph - sps * cph, cps * st * cph + sps * sph,
+                           sps * ct, sps * st * sph + cps * cph, sps * st * cph - cps * sph,
+                           -st,      ct * sph,                   ct * cph};
+  std::string printed;
+  for (double x : exact) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6f ", x);
+    printed += buf;
+  }
+  const std::string a = request({{"from", "matrix"}, {"values", printed}, {"to", "euler:ZYX"}});
+  ASSERT_NE(a.find("\"ok\":true"), std::string::npos) << a;
+  EXPECT_NE(a.find("\"rotation\":true"), std::string::npos) << a;
+  EXPECT_EQ(a.find("\"replaced\""), std::string::npos) << a;  // used as it is
+  const auto e = values_after(a, "\"rep\":\"euler:ZYX\"");
+  ASSERT_EQ(e.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(e[i] / d, 30.0 - 10 * i, 1e-4) << i;  // 6 decimals: ~1e-6 rad
+  // The same text with the old 1e-9 tolerance is refused, with the measured deviation.
+  const std::string b = request({{"from", "matrix"}, {"values", printed}, {"tol", "1e-9"}});
+  EXPECT_NE(b.find("\"ok\":false"), std::string::npos) << b;
+  EXPECT_NE(string_after(b, "message").find("> tolerance 1e-09"), std::string::npos) << b;
+}
+
+TEST(WebModel, ReflectionIsRefusedWithAndWithoutTheNearestRotation) {
+  for (const char* ortho : {"0", "1"})
+    for (const char* tol : {"", "0.5", "3"}) {
+      const std::string a = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}, {"ortho", ortho}, {"tol", tol}});
+      const std::string where = std::string("ortho=") + ortho + " tol=" + tol + ": " + a;
+      EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << where;
+      EXPECT_EQ(string_after(a, "message"),
+                "not a rotation: det = -1 <= 0 (a reflection; max |M^T M - I| = 0); neither \"Rotation tolerance\" nor "
+                "\"Use the nearest rotation\" accepts a matrix with det <= 0")
+          << where;
+      // The verdict and the nearest rotation are shown as information, marked as not usable.
+      EXPECT_NE(a.find("\"rotation\":false,\"reason\":\"a reflection"), std::string::npos) << where;
+      EXPECT_EQ(number_after(a, "determinant"), -1) << where;
+      EXPECT_EQ(values_after(a, "\"nearest\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1})) << where;
+      EXPECT_EQ(number_after(a, "distance"), 2) << where;  // |diag(0, 0, -2)|_F
+      EXPECT_NE(a.find("\"nearest_usable\":false"), std::string::npos) << where;
+    }
+  // Singular (det = 0) likewise, also with a huge tolerance.
+  const std::string z = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 0"}, {"ortho", "1"}, {"tol", "10"}});
+  EXPECT_NE(string_after(z, "message").find("det = 0 <= 0 (singular"), std::string::npos) << z;
+  EXPECT_NE(z.find("\"rotation\":false,\"reason\":\"singular"), std::string::npos) << z;
+}
+
+TEST(WebModel, MatrixOffByTwoHundredthsIsRefusedWithTheMeasuredDeviation) {
+  // diag(1, 1, 1.01): M^T M - I = diag(0, 0, 1.01^2 - 1) = 0.0201, det - 1 = 0.01.
+  const std::string values = "1 0 0 0 1 0 0 0 1.01";
+  const std::string a = request({{"from", "matrix"}, {"values", values}});
+  EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
+  EXPECT_EQ(string_after(a, "message"),
+            "not a rotation: max |M^T M - I| = 0.0201, |det M - 1| = 0.01 > tolerance 1e-05; \"Rotation tolerance\" "
+            "0.021 accepts it as it is, \"Use the nearest rotation\" replaces it by the nearest rotation");
+  EXPECT_NEAR(number_after(a, "orthogonality_error"), 1.01 * 1.01 - 1, 1e-15);
+  EXPECT_NEAR(number_after(a, "determinant"), 1.01, 1e-15);
+  // The tolerance the message offers accepts it as it is (the matrix output is the input).
+  const std::string b = request({{"from", "matrix"}, {"values", values}, {"tol", "0.021"}});
+  ASSERT_NE(b.find("\"ok\":true"), std::string::npos) << b;
+  EXPECT_EQ(values_after(b, "\"rep\":\"matrix\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1.01}));
+  EXPECT_EQ(b.find("\"replaced\""), std::string::npos) << b;
+  // Just below the deviation it is still refused.
+  EXPECT_NE(request({{"from", "matrix"}, {"values", values}, {"tol", "0.02"}}).find("\"ok\":false"), std::string::npos);
+  // "Use the nearest rotation": the identity, 0.01 away (Frobenius), said in the answer.
+  const std::string c = request({{"from", "matrix"}, {"values", values}, {"ortho", "1"}});
+  ASSERT_NE(c.find("\"ok\":true"), std::string::npos) << c;
+  EXPECT_EQ(values_after(c, "\"rep\":\"matrix\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_NE(c.find("using the nearest rotation (Frobenius distance 0.01)"), std::string::npos) << c;
+  EXPECT_NE(c.find("\"nearest_usable\":true"), std::string::npos) << c;
+  // The CLI snippet carries the options, so it accepts what the page accepted.
+  EXPECT_NE(string_after(b, "cli").find("gimbal convert --from matrix --tol 0.021 1.0 0.0"), std::string::npos) << b;
+  EXPECT_NE(string_after(c, "cli").find("--orthonormalize"), std::string::npos) << c;
+}
+
+TEST(WebModel, NonUnitQuaternionFollowsThePolicy) {
+  // |(1, 0, 0, 0.1)| = sqrt(1.01): | |q| - 1 | = 0.00499 > 1e-5.
+  const std::string a = request({{"from", "quat"}, {"values", "1 0 0 0.1"}});
+  EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
+  EXPECT_NE(string_after(a, "message").find("not a unit quaternion: | |q| - 1 | = 0.00499 > tolerance 1e-05"),
+            std::string::npos)
+      << a;
+  EXPECT_NE(string_after(a, "message").find("\"Rotation tolerance\" 0.005 accepts it (normalised)"), std::string::npos) << a;
+  for (const auto& extra : {std::pair<const char*, const char*>{"tol", "0.005"}, {"ortho", "1"}}) {
+    const std::string b = request({{"from", "quat"}, {"values", "1 0 0 0.1"}, {extra.first, extra.second}});
+    ASSERT_NE(b.find("\"ok\":true"), std::string::npos) << b;
+    const auto q = values_after(b, "\"rep\":\"quat\"");
+    ASSERT_EQ(q.size(), 4u);
+    const double n = std::sqrt(1.01);  // normalised
+    EXPECT_NEAR(q[0], 1 / n, 1e-16);
+    EXPECT_NEAR(q[3], 0.1 / n, 1e-16);
+  }
 }
 
 TEST(WebModel, StepAnimationEndsAtTheBodyAndStartsAtTheIdentity) {

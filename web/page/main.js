@@ -20,7 +20,8 @@ const REP_GROUPS = [
 ];
 const VALUE_NAMES = { matrix: "r11 r12 r13 r21 r22 r23 r31 r32 r33", quat: "w x y z", "quat:xyzw": "x y z w", axisangle: "x y z angle", rotvec: "x y z" };
 const SNIPPETS = [["cpp", "gimbal C++"], ["python", "gimbal Python"], ["cli", "CLI"], ["scipy", "SciPy"], ["eigen", "Eigen"], ["transforms3d", "transforms3d"], ["tf2", "ROS tf2"]];
-const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "0", tol: "1e-9", ortho: "0", ida: "" };
+// tol is replaced at start by the core's default (kInputTolerance, the CLI's --tol default).
+const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "0", tol: "1e-5", ortho: "0", ida: "" };
 
 let gimbal = null;
 let view = null;
@@ -48,7 +49,7 @@ function selectValue(select, value) {
 function controls() {
   return {
     from: $("from").value, deg: $("deg").checked ? "1" : "0", values: $("values").value, to: $("to").value,
-    split: $("split").value, digits: $("digits").value, tol: $("tol").value.trim() || "1e-9", ortho: $("ortho").checked ? "1" : "0",
+    split: $("split").value, digits: $("digits").value, tol: $("tol").value.trim() || DEFAULTS.tol, ortho: $("ortho").checked ? "1" : "0",
     ida: $("identify-angles").value,
   };
 }
@@ -119,7 +120,8 @@ function showCheck(check) {
     : `Not a rotation: ${check.reason}; max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance}).`);
   if (check.nearest) {
     matrixInto($("check-nearest"), check.nearest);
-    text("check-distance", String(check.distance));
+    text("check-distance", String(check.distance) + (check.nearest_usable ? ""
+      : "; for information only: a matrix with det <= 0 is never replaced by it"));
   } else {
     $("check-nearest").replaceChildren();
     text("check-distance", "none: a NaN or infinite entry");
@@ -354,6 +356,7 @@ async function main() {
   $("copy-buttons").replaceChildren(...buttons);
   const bytes = await (await fetch("gimbal.wasm")).arrayBuffer();
   gimbal = await instantiateGimbal(bytes);
+  DEFAULTS.tol = gimbal.request({ op: "defaults" }).tolerance.toExponential();  // "1e-5"
   view = createView($("canvas"), { onDrag: drag });
   window.gimbalPage = { request: (f) => gimbal.request(f), update, timings, lastUpdateMs: 0, view };
   applyState(stateFromFragment());

@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "format.hpp"  // apps/cli: format_double, the CLI's text numbers
 #include "identify_panel.hpp"
@@ -169,12 +172,18 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
   j.key("note").v(note);
 }
 
-/// is_rotation's verdict on a matrix input, with the nearest rotation.
+/// is_rotation's verdict on a matrix input, with the nearest rotation: information shown
+/// whether or not the input is accepted. The verdict follows the input tolerance policy
+/// (docs/guarantees.md, "Input tolerance"): with a tolerance of 1 or more is_rotation would
+/// let a reflection through, the policy never does.
 void check_member(Json& j, const State& st, const Mat3d& M) {
   const auto check = is_rotation(M, st.input.tolerance);
+  const bool refused_det = check && !(check.determinant > 0);
   j.key("check").open('{');
-  j.key("rotation").v(static_cast<bool>(check));
-  j.key("reason").v(check.reason());
+  j.key("rotation").v(check && !refused_det);
+  j.key("reason").v(!refused_det                ? check.reason()
+                    : check.determinant < 0 ? "a reflection (determinant < 0), not a rotation"
+                                            : "singular (determinant 0), not a rotation");
   j.key("orthogonality_error").v(check.orthogonality_error);
   j.key("determinant").v(check.determinant);
   j.key("tolerance").v(st.input.tolerance);
@@ -182,6 +191,8 @@ void check_member(Json& j, const State& st, const Mat3d& M) {
     const Mat3d N = nearest_rotation(M);
     matrix_member(j, "nearest", st, N);
     j.key("distance").v(frobenius_distance(M, N));
+    // "Use the nearest rotation" never replaces a matrix with det <= 0: N is information only.
+    j.key("nearest_usable").v(check.determinant > 0);
   }
   j.close('}');
 }
@@ -439,6 +450,17 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
   j.close('}');
 }
 
+/// The CLI's message in the page's words: its remedies are options there (`--tol 0.021`,
+/// `--orthonormalize`), controls here ("Rotation tolerance" 0.021, "Use the nearest rotation").
+std::string page_words(std::string message) {
+  const std::pair<std::string_view, std::string_view> words[] = {{"--tol", "\"Rotation tolerance\""},
+                                                                 {"--orthonormalize", "\"Use the nearest rotation\""}};
+  for (const auto& [option, control] : words)
+    for (std::size_t at = message.find(option); at != std::string::npos; at = message.find(option, at + control.size()))
+      message.replace(at, option.size(), control);
+  return message;
+}
+
 void error_answer(Json& j, std::string_view field, const std::string& message) {
   j.key("ok").v(false);
   j.key("error").open('{').key("field").v(field).key("message").v(message).close('}');
@@ -451,6 +473,11 @@ std::string handle_request(std::string_view request) {
   Json j;
   j.open('{');
   State st;
+  if (get(f, "op") == "defaults") {  // what the page's controls start with
+    j.key("ok").v(true);
+    j.key("tolerance").v(kInputTolerance<double>);
+    return j.close('}').text();
+  }
   const std::string from = get(f, "from", "euler:ZYX");
   const auto rep = cli::parse_rep(from);
   if (!rep) {
@@ -470,10 +497,12 @@ std::string handle_request(std::string_view request) {
   }
   st.degrees = get(f, "deg") == "1";
   st.input.degrees = st.degrees;
-  st.input.tolerance = number(f, "tol", -1);
-  if (get(f, "tol").empty()) st.input.tolerance = kRotationTolerance<double>;
+  // The CLI's and the Python module's default (kInputTolerance: a rotation printed to six
+  // decimals passes).
+  st.input.tolerance = get(f, "tol").empty() ? kInputTolerance<double> : number(f, "tol", -1);
   if (!(st.input.tolerance >= 0)) {
-    error_answer(j, "tol", "rotation tolerance \"" + get(f, "tol") + "\": not a number >= 0 (the default is 1e-9)");
+    error_answer(j, "tol", "rotation tolerance \"" + get(f, "tol") + "\": not a number >= 0 (the default is " +
+                               cli::format_double(kInputTolerance<double>, 3) + ")");
     return j.close('}').text();
   }
   st.input.orthonormalize = get(f, "ortho") == "1";
@@ -507,12 +536,7 @@ std::string handle_request(std::string_view request) {
     check_member(j, st, M);
   }
   if (!read) {
-    // The CLI's remedy is an option; on the page it is the checkbox.
-    std::string message = problem.message;
-    const std::string option = "--orthonormalize";
-    if (const auto at = message.find(option); at != std::string::npos)
-      message.replace(at, option.size(), "\"Use the nearest rotation\"");
-    error_answer(j, "values", message);
+    error_answer(j, "values", page_words(problem.message));
     return j.close('}').text();
   }
   if (op == "identify") {
@@ -564,7 +588,8 @@ std::string handle_request(std::string_view request) {
   scene_member(j, st, rotation, conv);
   panels_member(j, st, rotation, conv);
   j.key("snippets");
-  write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(), st.to ? rep_name(*st.to) : "");
+  write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(), st.to ? rep_name(*st.to) : "",
+                 st.input);
   return j.close('}').text();
 }
 

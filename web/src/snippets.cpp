@@ -59,31 +59,43 @@ std::string cpp(const cli::Rep& from, const double* v, bool deg) {
   return s;
 }
 
-std::string python(const cli::Rep& from, const double* v, bool deg, const Quatd& q) {
+std::string python(const cli::Rep& from, const double* v, bool deg, const cli::InputOptions& input) {
   std::string s = "import numpy as np\nimport gimbal\n";
-  const auto w = q.to_wxyz();
+  std::string policy;  // the page's input options, where they are not the module's defaults
+  if (input.tolerance != kInputTolerance<double>) policy += ", tol=" + n(input.tolerance);
+  if (input.orthonormalize) policy += ", orthonormalize=True";
   switch (from.kind) {
     case RepKind::euler:
       return s + "world_from_body = gimbal.euler_to_matrix([[" + list(v, 3) + "]], \"" + from.convention.name() + "\"" +
              (deg ? ", degrees=True" : "") + ")[0]\n";
     case RepKind::matrix:
       return s + "world_from_body = np.array([" + rows(v, "[", "]", ",\n                            ") + "])\n";
+    // The module's quaternions are x y z w, as SciPy's, unless scalar_first=True.
     case RepKind::quat_wxyz:
-      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) + "]])[0]  # w x y z\n";
+      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) + "]], scalar_first=True" + policy + ")[0]  # w x y z\n";
     case RepKind::quat_xyzw:
-      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) + "]], scalar_first=False)[0]  # x y z w\n";
-    default:
-      return s + "# the " + std::string(from.kind == RepKind::axisangle ? "axis-angle" : "rotation vector") +
-             " input as gimbal's quaternion (w x y z)\nworld_from_body = gimbal.quat_to_matrix([[" +
-             list(w.data(), 4) + "]])[0]\n";
+      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) + "]]" + policy + ")[0]  # x y z w (the default)\n";
+    case RepKind::axisangle:
+      return s + "world_from_body = gimbal.axis_angle_to_matrix([" + list(v, 3) + "], " + n(v[3]) +
+             (deg ? ", degrees=True" : "") + ")\n";
+    case RepKind::rotvec:
+      return s + "world_from_body = gimbal.rotvec_to_matrix([" + list(v, 3) + "]" + (deg ? ", degrees=True" : "") + ")\n";
   }
+  return s;
 }
 
 /// A value as a command-line word: the CLI reads negative numbers as values.
-std::string cli_command(const cli::Rep& from, const double* v, bool deg, const std::string& to) {
+std::string cli_command(const cli::Rep& from, const double* v, bool deg, const std::string& to,
+                        const cli::InputOptions& input) {
   std::string s = "gimbal convert --from " + from.spelling;
   if (!to.empty()) s += " --to " + to;
   if (deg) s += " --deg";
+  const bool checked = from.kind == RepKind::matrix || from.kind == RepKind::quat_wxyz || from.kind == RepKind::quat_xyzw;
+  if (checked && input.tolerance != kInputTolerance<double>) {
+    char buf[40];
+    s += " --tol " + std::string(buf, std::to_chars(buf, buf + sizeof buf, input.tolerance).ptr);
+  }
+  if (checked && input.orthonormalize) s += " --orthonormalize";
   return s + " " + list(v, cli::value_count(from.kind), " ") + "\n";
 }
 
@@ -187,11 +199,11 @@ std::string tf2(const cli::Rep& from, const double* v, bool deg, const Quatd& q,
 }  // namespace
 
 void write_snippets(Json& j, const cli::Rep& from, const double* values, bool degrees, const Quatd& q, const Mat3d& R,
-                    const std::string& to) {
+                    const std::string& to, const cli::InputOptions& input) {
   j.open('{');
   j.key("cpp").v(cpp(from, values, degrees));
-  j.key("python").v(python(from, values, degrees, q));
-  j.key("cli").v(cli_command(from, values, degrees, to));
+  j.key("python").v(python(from, values, degrees, input));
+  j.key("cli").v(cli_command(from, values, degrees, to, input));
   j.key("scipy").v(scipy(from, values, degrees));
   j.key("eigen").v(eigen(from, values, degrees));
   j.key("transforms3d").v(transforms3d(from, values, degrees));

@@ -13,10 +13,13 @@
 namespace gimbal::web {
 
 /// Writes a JSON object {cpp, python, cli, scipy, eigen, transforms3d, tf2}. `values` are the
-/// input numbers as read (angles in degrees when `degrees`); q and R the input's rotation.
+/// input numbers as read (angles in degrees when `degrees`); q and R the input's rotation;
+/// `input` the page's tolerance and "Use the nearest rotation", which the CLI snippet (`--tol`,
+/// `--orthonormalize`) and the gimbal Python quaternion snippet (`tol=`, `orthonormalize=True`)
+/// carry when they are not the defaults, so those accept what the page accepted.
 /// The SciPy snippet leaves a `Rotation` in `rotation`, the transforms3d one a 3x3 array in
 /// `world_from_body` (the pytest suite runs both).
 void write_snippets(Json& j, const cli::Rep& from, const double* values, bool degrees, const Quatd& q,
-                    const Mat3d& R, const std::string& to);
+                    const Mat3d& R, const std::string& to, const cli::InputOptions& input);
 
 }  // namespace gimbal::web
