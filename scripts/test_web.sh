@@ -25,5 +25,8 @@ fi
 echo "test_web: gimbal.wasm $size bytes (limit 300 KB)"
 
 (cd web && node --test --test-concurrency=1 tests/wasm.test.mjs tests/browser.test.mjs)
-GIMBAL_WEB_DIR="$here/build/web" /usr/bin/python3 -m pytest -q python/tests/test_web_snippets.py
+# The gimbal Python snippets run where the module is built (scripts/test.sh builds it first).
+python_path=""
+if compgen -G "build/python/gimbal/_gimbal*.so" >/dev/null; then python_path="$here/build/python"; fi
+GIMBAL_WEB_DIR="$here/build/web" PYTHONPATH="$python_path" /usr/bin/python3 -m pytest -q -rs python/tests/test_web_snippets.py
 echo "test_web: passed in $(($(date +%s) - start)) s"

@@ -1,5 +1,6 @@
-"""The web page's "copy as" snippets for SciPy and transforms3d, executed: each must give the
-rotation the page shows (its matrix, from gimbal's core compiled to WebAssembly) to 1e-12.
+"""The web page's "copy as" snippets for SciPy, transforms3d and gimbal Python, executed (gimbal
+C++ and Eigen compiled and run): each must give the rotation the page shows (its matrix, from
+gimbal's core compiled to WebAssembly) to 1e-12.
 
 The snippets come from the WebAssembly module itself (web/tests/dump_snippets.mjs under Node),
 so the test needs the built page (bash scripts/web.sh --build-only, or scripts/test_web.sh) and
@@ -57,6 +58,20 @@ def test_transforms3d_snippets_give_the_page_rotation(cases):
         got = np.asarray(ns["world_from_body"], dtype=float)
         want = np.array(case["matrix"]).reshape(3, 3)
         assert np.max(np.abs(got - want)) <= 1e-12, (case["input"], case["snippets"]["transforms3d"], got, want)
+
+
+def test_gimbal_python_snippets_give_the_page_rotation(cases):
+    # Needs the built module (PYTHONPATH=build/python: ctest python_tests, scripts/test_web.sh
+    # once the module is built). Quaternions are x y z w unless the snippet says scalar_first=True.
+    pytest.importorskip("gimbal", reason="the gimbal module is not built (cmake --build build --target gimbal_python)")
+    for case in cases:
+        code = case["snippets"]["python"]
+        if case["input"]["from"] == "quat":
+            assert "scalar_first=True" in code, code
+        ns = _run(code)
+        got = np.asarray(ns["world_from_body"], dtype=float)
+        want = np.array(case["matrix"]).reshape(3, 3)
+        assert np.max(np.abs(got - want)) <= 1e-12, (case["input"], code, got, want)
 
 
 def test_every_snippet_names_the_input_convention(cases):

@@ -116,8 +116,8 @@ function showCheck(check) {
   box.classList.toggle("ok", check.rotation);
   const fmt = (x) => (x === null ? "not finite" : String(x));
   text("check-verdict", check.rotation
-    ? `A rotation: max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance}).`
-    : `Not a rotation: ${check.reason}; max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance}).`);
+    ? `A rotation: max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance_text}).`
+    : `Not a rotation: ${check.reason.replace(/, not a rotation$/, "")}; max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance_text}).`);
   if (check.nearest) {
     matrixInto($("check-nearest"), check.nearest);
     text("check-distance", String(check.distance) + (check.nearest_usable ? ""

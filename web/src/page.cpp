@@ -187,6 +187,7 @@ void check_member(Json& j, const State& st, const Mat3d& M) {
   j.key("orthogonality_error").v(check.orthogonality_error);
   j.key("determinant").v(check.determinant);
   j.key("tolerance").v(st.input.tolerance);
+  j.key("tolerance_text").v(cli::format_double(st.input.tolerance, 3));  // as in the CLI's messages
   if (check.defect != RotationDefect::non_finite) {
     const Mat3d N = nearest_rotation(M);
     matrix_member(j, "nearest", st, N);

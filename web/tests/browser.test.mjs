@@ -188,17 +188,60 @@ test("bad input: a message that says what and where, and nothing else on the pag
     assert.equal(await page.getAttribute("#values", "aria-invalid"), "true");
     for (const key of Object.keys(good)) if (key !== "error") assert.deepEqual(now[key], good[key], `${values}: ${key} changed`);
   }
-  // A matrix that is not a rotation: the verdict, its reason and the nearest rotation.
-  await setInput({ from: "matrix", values: "1 0 0 0 1 0 0 0 -1" });
-  assert.match((await pageOutputs()).error, /a reflection, det = -1/);
-  assert.equal(await page.isVisible("#check"), true);
-  assert.match(await page.textContent("#check-verdict"), /Not a rotation: a reflection/);
-  assert.deepEqual((await page.textContent("#check-nearest")).trim().split(/\s+/).map(Number), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  // The input tolerance policy (docs/guarantees.md, "Input tolerance"): the field shows the
+  // core's default, the CLI's --tol default.
+  assert.equal(await page.inputValue("#tol"), "1e-5");
+  assert.equal(await page.evaluate(() => window.gimbalPage.request({ op: "defaults" }).tolerance), 1e-5);
+  // A rotation printed with 6 decimals is accepted as it is.
+  const six = "0.813798 -0.440970 0.378522\n0.469846 0.882564 0.018028\n-0.342020 0.163176 0.925417";
+  await setInput({ from: "matrix", values: six, to: "euler:ZYX" });
+  const sixOut = await pageOutputs();
+  assert.equal(sixOut.error, "");
+  assert.deepEqual(sixOut.matrix.numbers, six.split(/\s+/).map(Number));
+  assert.match(await page.textContent("#check-verdict"), /^A rotation: .*tolerance 1e-05/);
+  assert.equal(await page.textContent("#replaced"), "");
+  // A reflection: refused with and without "Use the nearest rotation", at any tolerance; the
+  // verdict, its reason and the nearest rotation are shown as information only.
+  for (const [ortho, tol] of [[false, "1e-5"], [true, "1e-5"], [true, "5"]]) {
+    await page.setChecked("#ortho", false);
+    await page.fill("#tol", "1e-5");
+    await setInput({ from: "matrix", values: "1 0 0 0 1 0 0 0 -1", to: "euler:ZYX" });
+    await page.setChecked("#ortho", ortho);
+    await page.fill("#tol", tol);
+    const out = await pageOutputs();
+    const where = `reflection, ortho ${ortho}, tol ${tol}`;
+    assert.match(out.error, /^not a rotation: det = -1 <= 0 \(a reflection; max \|M\^T M - I\| = 0\); neither "Rotation tolerance" nor "Use the nearest rotation" accepts a matrix with det <= 0$/, where);
+    assert.equal(await page.getAttribute("#values", "aria-invalid"), "true", where);
+    for (const key of Object.keys(sixOut)) if (key !== "error") assert.deepEqual(out[key], sixOut[key], `${where}: ${key} changed`);
+    assert.equal(await page.isVisible("#check"), true);
+    assert.match(await page.textContent("#check-verdict"), /Not a rotation: a reflection/);
+    assert.deepEqual((await page.textContent("#check-nearest")).trim().split(/\s+/).map(Number), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    assert.match(await page.textContent("#check-distance"), /^2; for information only: a matrix with det <= 0 is never replaced by it$/);
+  }
+  await page.locator("section.input").screenshot({ path: join(outDir, "input-reflection.png") });
+  await page.setChecked("#ortho", false);
+  await page.fill("#tol", "1e-5");
+  // 0.02 off (diag(1, 1, 1.01)): refused with the measured deviation 1.01^2 - 1 = 0.0201 and the
+  // tolerance that accepts it; accepted as it is with that tolerance; replaced with the nearest rotation.
+  await page.fill("#values", "1 0 0 0 1 0 0 0 1.01");
+  assert.match((await pageOutputs()).error, /max \|M\^T M - I\| = 0\.0201, \|det M - 1\| = 0\.01 > tolerance 1e-05; "Rotation tolerance" 0\.021 accepts it as it is, "Use the nearest rotation" replaces it/);
+  await page.locator("section.input").screenshot({ path: join(outDir, "input-refused.png") });
+  await page.fill("#tol", "0.02");
+  assert.match((await pageOutputs()).error, /> tolerance 0\.02;/);
+  await page.fill("#tol", "0.021");
+  const accepted = await pageOutputs();
+  assert.equal(accepted.error, "");
+  assert.deepEqual(accepted.matrix.numbers, [1, 0, 0, 0, 1, 0, 0, 0, 1.01]);
+  assert.match(await page.evaluate(() => location.hash), /&tol=0\.021/);
+  await page.fill("#tol", "1e-5");
   await page.setChecked("#ortho", true);
   const replaced = await pageOutputs();
   assert.equal(replaced.error, "");
   assert.deepEqual(replaced.matrix.numbers, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  assert.match(await page.textContent("#replaced"), /using the nearest rotation \(Frobenius distance 0\.01\)/);
+  await page.locator("section.input").screenshot({ path: join(outDir, "input-nearest.png") });
   await page.setChecked("#ortho", false);
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /tol=|ortho=/);
 });
 
 test("display precision: the outputs show the chosen digits and agree with the CLI to them", async () => {
@@ -336,6 +379,13 @@ test("copy as: the buttons show each peer's snippet for the page's rotation", as
     await page.click(`#copy-buttons button:text-is("${button}")`);
     assert.match(await page.textContent("#snippet"), pattern, button);
   }
+  // gimbal Python's quaternions are x y z w unless scalar_first=True (as SciPy's).
+  await open("#from=quat&values=0,1,0,0");
+  await page.click('#copy-buttons button:text-is("gimbal Python")');
+  assert.match(await page.textContent("#snippet"), /gimbal\.quat_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\], scalar_first=True\)/);
+  await open("#from=quat:xyzw&values=0,1,0,0");
+  await page.click('#copy-buttons button:text-is("gimbal Python")');
+  assert.match(await page.textContent("#snippet"), /gimbal\.quat_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\]\)\[0\]/);
 });
 
 test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {

@@ -1,6 +1,6 @@
 // Prints, as one JSON array, the "copy as" snippets the WebAssembly module writes for a set of
 // inputs (every convention, both units, every REP, gimbal lock), with the matrix the page shows
-// for each: python/tests/test_web_snippets.py runs the SciPy and transforms3d ones.
+// for each: python/tests/test_web_snippets.py runs the SciPy, transforms3d and gimbal Python ones.
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { instantiateGimbal } from "../src/gimbal_wasm.mjs";
@@ -22,6 +22,10 @@ inputs.push(
   { from: "axisangle", deg: "0", values: "0 0 -2 3.141592653589793" },
   { from: "rotvec", deg: "1", values: "10 -20 30" },
   { from: "rotvec", deg: "0", values: "0.1 0.2 -0.3" },
+  // Quaternions accepted only with the page's tolerance or "Use the nearest rotation" (the
+  // gimbal Python and CLI snippets carry them).
+  { from: "quat", deg: "0", values: "1 0 0 0.1", ortho: "1" },
+  { from: "quat:xyzw", deg: "0", values: "0 0 0.1 1", tol: "0.005" },
 );
 const out = inputs.map((input) => {
   const a = gimbal.request(input);

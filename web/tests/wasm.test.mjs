@@ -179,9 +179,9 @@ test("round trips in the module: matrix -> both Euler solutions -> matrix within
 test("bad input is an error with what and where, and the CLI rejects the same rows", () => {
   const cases = [
     ["matrix", "1 0 0 0 1 0 0 0", /too few numbers, found 8/],
-    ["matrix", "1 0 0 0 1 0 0 0 -1", /reflection/],
-    ["matrix", "1 0 0 0 1 0 0 0 1.01", /not orthogonal/],
-    ["quat", "1 0 0 0.1", /not a unit quaternion: norm 1.004987562112089/],
+    ["matrix", "1 0 0 0 1 0 0 0 -1", /det = -1 <= 0 \(a reflection/],
+    ["matrix", "1 0 0 0 1 0 0 0 1.01", /max \|M\^T M - I\| = 0\.0201, \|det M - 1\| = 0\.01 > tolerance 1e-05/],
+    ["quat", "1 0 0 0.1", /not a unit quaternion: \| \|q\| - 1 \| = 0\.00499 > tolerance 1e-05 \(norm 1\.004987562112089\)/],
     ["quat", "0 0 0 0", /zero quaternion/],
     ["axisangle", "0 0 0 1", /zero vector/],
     ["euler:ZYX", "1 nan 2", /value 2 \("nan"\), column 3: NaN is not allowed/],
@@ -197,6 +197,82 @@ test("bad input is an error with what and where, and the CLI rejects the same ro
       undefined, `the CLI also rejects ${rep} ${values}`);
   }
   assert.match(gimbal.request({ from: "euler:ZZY", values: "1 2 3" }).error.message, /unknown Euler convention "ZZY"/);
+});
+
+/// The CLI's message for VALUES on the command line (stderr without "gimbal: "), or null when it accepts them.
+function cliMessage(args) {
+  try {
+    cli(["--format", "json", ...args]);
+    return null;
+  } catch (e) {
+    return e.stderr.trim().replace(/^gimbal: /, "");
+  }
+}
+/// The CLI's remedies are options, the page's are its controls.
+const pageWords = (m) => m.replaceAll("--tol", '"Rotation tolerance"').replaceAll("--orthonormalize", '"Use the nearest rotation"');
+
+test("input tolerance policy: the module's default is the CLI's, and it accepts and refuses what the CLI does, in the CLI's words", () => {
+  // The default tolerance is kInputTolerance = 1e-5: the CLI's message for a 0.02-off matrix names it.
+  const tolerance = gimbal.request({ op: "defaults" }).tolerance;
+  assert.equal(tolerance, 1e-5);
+  assert.match(cliMessage(["--from", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "1.01"]), /> tolerance 1e-05;/);
+  // A rotation printed with 6 decimals (the CLI's own 17-digit matrix rounded): accepted by both,
+  // used as it is, with the same outputs; refused by both at the old 1e-9.
+  const random = mulberry32(20);
+  let worstDefect = 0, strictRefused = 0;
+  for (let i = 0; i < 20; ++i) {
+    const angles = [random() * 360 - 180, random() * 170 - 85, random() * 360 - 180];
+    const m = cli(["--from", "euler:ZYX", "--to", "matrix", "--format", "csv", "--deg", ...angles.map(String)]).trim().split(",").map((x) => Number(x).toFixed(6));
+    const a = gimbal.request({ from: "matrix", values: m.join(" ") });
+    assert.ok(a.ok && a.check.rotation && !a.replaced, `${m}: ${JSON.stringify(a.error)}`);
+    worstDefect = Math.max(worstDefect, a.check.orthogonality_error, Math.abs(a.check.determinant - 1));
+    compareAnswer(a, JSON.parse(cli(["--from", "matrix", "--format", "json", ...m])), `6 decimals ${m}`);
+    const strict = gimbal.request({ from: "matrix", values: m.join(" "), tol: "1e-9" });
+    if (a.check.orthogonality_error > 1e-9) {
+      assert.equal(strict.ok, false);
+      assert.equal(strict.error.message, pageWords(cliMessage(["--from", "matrix", "--tol", "1e-9", ...m])));
+      strictRefused++;
+    }
+  }
+  assert.ok(strictRefused >= 15, `only ${strictRefused} of 20 six-decimal matrices are beyond 1e-9`);
+  console.log(`# 20 matrices printed with 6 decimals accepted; worst max(|M^T M - I|, |det M - 1|) ${worstDefect.toExponential(2)} (tolerance 1e-5)`);
+  const cases = [
+    // [values, options]: the module and the CLI give the same verdict and the same message.
+    ["1 0 0 0 1 0 0 0 -1", {}], ["1 0 0 0 1 0 0 0 -1", { ortho: "1" }], ["1 0 0 0 1 0 0 0 -1", { tol: "3", ortho: "1" }],
+    ["-1 0 0 0 -1 0 0 0 -1", { ortho: "1" }], ["2 0 0 0 2 0 0 0 0", { tol: "10" }],
+    ["1 0 0 0 1 0 0 0 1.01", {}], ["1 0 0 0 1 0 0 0 1.01", { tol: "0.02" }], ["1 0 0 0 1 0 0 0 1.01", { tol: "0.021" }],
+    ["1 0 0 0 1 0 0 0 1.01", { ortho: "1" }], ["0 -1 0 1 0 0 0 0 1.000001", {}],
+  ];
+  for (const [values, options] of cases) {
+    const args = [...(options.tol ? ["--tol", options.tol] : []), ...(options.ortho ? ["--orthonormalize"] : [])];
+    const a = gimbal.request({ from: "matrix", values, ...options });
+    const native = cliMessage(["--from", "matrix", ...args, ...values.split(" ")]);
+    const where = `${values} ${JSON.stringify(options)}`;
+    assert.equal(a.ok, native === null, `${where}: module ${JSON.stringify(a.error)}, CLI ${native}`);
+    if (!a.ok) assert.equal(a.error.message, pageWords(native), where);
+    else compareAnswer(a, JSON.parse(cli(["--from", "matrix", "--format", "json", ...args, ...values.split(" ")])), where);
+  }
+  // A reflection is refused with and without the nearest rotation, at any tolerance, and says so.
+  for (const ortho of ["0", "1"]) {
+    const a = gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 -1", ortho, tol: "100" });
+    assert.match(a.error.message, /neither "Rotation tolerance" nor "Use the nearest rotation" accepts a matrix with det <= 0/);
+    assert.equal(a.check.rotation, false);
+    assert.deepEqual(a.check.nearest.values, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  }
+  // 0.02 off: refused with the measured deviation (1.01^2 - 1 = 0.0201) and the tolerance that accepts it.
+  const off = gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01" });
+  assert.ok(Math.abs(off.check.orthogonality_error - (1.01 ** 2 - 1)) < 1e-15);
+  assert.match(off.error.message, /"Rotation tolerance" 0\.021 accepts it as it is/);
+  assert.deepEqual(byRep(gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01", tol: "0.021" })).matrix.values, [1, 0, 0, 0, 1, 0, 0, 0, 1.01]);
+  // Quaternions: the same policy on | |q| - 1 |.
+  for (const [values, options] of [["1 0 0 0.1", {}], ["1 0 0 0.1", { tol: "0.005" }], ["1 0 0 0.1", { ortho: "1" }], ["0.5 0.5 0.5 0.500001", {}]]) {
+    const args = [...(options.tol ? ["--tol", options.tol] : []), ...(options.ortho ? ["--orthonormalize"] : [])];
+    const a = gimbal.request({ from: "quat", values, ...options });
+    const native = cliMessage(["--from", "quat", ...args, ...values.split(" ")]);
+    assert.equal(a.ok, native === null, `quat ${values} ${JSON.stringify(options)}`);
+    if (!a.ok) assert.equal(a.error.message, pageWords(native));
+    else compareAnswer(a, JSON.parse(cli(["--from", "quat", "--format", "json", ...args, ...values.split(" ")])), `quat ${values}`);
+  }
 });
 
 test("paste formats: plain, commas, NumPy repr, MATLAB, JSON all read the same nine numbers", () => {
