@@ -195,7 +195,7 @@ template <class T>
 std::size_t quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const Convention& conv,
                                T* angles, const EulerBatchOptions& o) {
   const auto load = [q, order](std::size_t i) {
-    return to_matrix(Quaternion<T>::from(order, q + 4 * i));
+    return gimbal::detail::unchecked_to_matrix(Quaternion<T>::from(order, q + 4 * i));
   };
   // With unit_tolerance, a non-unit element counts as bad too, on the scalar tail as in the
   // kernels (batch.hpp).
@@ -311,7 +311,7 @@ std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m
       [&](std::size_t i) {
         const Quaternion<T> qi = Quaternion<T>::from(order, q + 4 * i);
         if (!passes(checks, qi)) return false;
-        to_matrix(qi).to_row_major(m + 9 * i);
+        gimbal::detail::unchecked_to_matrix(qi).to_row_major(m + 9 * i);
         return true;
       });
 }

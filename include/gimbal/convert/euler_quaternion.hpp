@@ -5,6 +5,7 @@
 
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/euler_angles.hpp"
 
 namespace gimbal {
@@ -24,6 +25,8 @@ template <class T>
 /// the three elementary quaternions, in the same order as to_matrix(e)), canonical sign.
 template <class T>
 [[nodiscard]] inline Quaternion<T> to_quaternion(const EulerAngles<T>& e) noexcept {
+  GIMBAL_ASSERT(e.convention.is_valid(),
+                "to_quaternion: a valid convention (Convention::is_valid)");
   const auto& a = e.convention.axes;
   const Quaternion<T> q1 = quaternion_about(a[0], e.first);
   const Quaternion<T> q2 = quaternion_about(a[1], e.second);
@@ -33,11 +36,12 @@ template <class T>
 
 /// Quaternion -> Euler angles through the rotation matrix, which keeps every guarantee of
 /// the matrix path (exact round trip, both solutions, gimbal-lock report).
-/// Precondition: |q| = 1 to rounding.
+/// Precondition: |q| = 1 to rounding (GIMBAL_ASSERT).
 template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Quaternion<T>& q, const Convention& conv,
                                                const EulerOptions<T>& options = {}) noexcept {
-  return to_euler(to_matrix(q), conv, options);
+  GIMBAL_ASSERT(detail::unit_or_non_finite(q), "to_euler: a unit quaternion");
+  return to_euler(detail::unchecked_to_matrix(q), conv, options);
 }
 
 }  // namespace gimbal

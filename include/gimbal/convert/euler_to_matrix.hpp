@@ -2,6 +2,7 @@
 // Euler angles -> rotation matrix, for all 24 conventions.
 
 #include "gimbal/convert/elementary.hpp"
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/euler_angles.hpp"
 
 namespace gimbal {
@@ -13,6 +14,7 @@ namespace gimbal {
 /// Each entry is within a few ulp of the exact product (two 3x3 products of rounded sin/cos).
 template <class T>
 [[nodiscard]] inline Mat3<T> to_matrix(const EulerAngles<T>& e) noexcept {
+  GIMBAL_ASSERT(e.convention.is_valid(), "to_matrix: a valid convention (Convention::is_valid)");
   const auto& a = e.convention.axes;
   const Mat3<T> r1 = rotation_about(a[0], e.first);
   const Mat3<T> r2 = rotation_about(a[1], e.second);

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/euler_angles.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/scalar.hpp"
@@ -161,7 +162,7 @@ struct CanonicalFrame {
 /// Decomposes the rotation matrix `R` into Euler angles of convention `conv`.
 ///
 /// Precondition: R is a rotation (orthogonal, det +1) to within rounding; check user input
-/// with is_rotation() first. For such R this never fails, never returns NaN, and both
+/// with is_rotation() first. `conv` is valid (GIMBAL_ASSERT). For such R this never fails, never returns NaN, and both
 /// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). A NaN or
 /// infinite entry, wherever it is, gives NaN for all angles of both solutions (gimbal_lock
 /// false). At gimbal lock the third angle is 0 by default (see LockSplit)
@@ -169,6 +170,7 @@ struct CanonicalFrame {
 template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
                                                const EulerOptions<T>& options = {}) noexcept {
+  GIMBAL_ASSERT(conv.is_valid(), "to_euler: a valid convention (Convention::is_valid)");
   // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish.
   for (const T v : R.m)
     if (!std::isfinite(v)) {

@@ -6,22 +6,36 @@
 #include <limits>
 #include <type_traits>
 
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/quaternion.hpp"
 
 namespace gimbal {
 
-/// The rotation matrix of the unit quaternion q (Hamilton; v -> q v q*).
-/// Precondition: |q| = 1 to rounding. A non-unit q = s u gives (1 - s^2) I + s^2 R(u), not a
-/// rotation; the zero quaternion gives exactly the identity (docs/guarantees.md).
+namespace detail {
+
+/// to_matrix(q) without its precondition check: the formula for any q, for callers whose
+/// contract admits non-unit input (the batch engine).
 template <class T>
-[[nodiscard]] constexpr Mat3<T> to_matrix(const Quaternion<T>& q) noexcept {
+[[nodiscard]] constexpr Mat3<T> unchecked_to_matrix(const Quaternion<T>& q) noexcept {
   const T w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const T xx = x * x, yy = y * y, zz = z * z;
   const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
   return Mat3<T>::from_rows(T(1) - T(2) * (yy + zz), T(2) * (xy - wz), T(2) * (xz + wy),
                             T(2) * (xy + wz), T(1) - T(2) * (xx + zz), T(2) * (yz - wx),
                             T(2) * (xz - wy), T(2) * (yz + wx), T(1) - T(2) * (xx + yy));
+}
+
+}  // namespace detail
+
+/// The rotation matrix of the unit quaternion q (Hamilton; v -> q v q*).
+/// Precondition: |q| = 1 to rounding (GIMBAL_ASSERT). A non-unit q = s u gives
+/// (1 - s^2) I + s^2 R(u), not a rotation; the zero quaternion gives exactly the identity
+/// (docs/guarantees.md).
+template <class T>
+[[nodiscard]] constexpr Mat3<T> to_matrix(const Quaternion<T>& q) noexcept {
+  GIMBAL_ASSERT(detail::unit_or_non_finite(q), "to_matrix: a unit quaternion");
+  return detail::unchecked_to_matrix(q);
 }
 
 namespace detail {

@@ -48,6 +48,15 @@ struct Convention {
     return extrinsic(Axis::x, Axis::y, Axis::z);
   }
 
+  /// True for the 24 conventions: each axis x, y or z, no axis twice in a row, a known frame.
+  /// Every function taking a Convention requires this (GIMBAL_ASSERT); parse() returns only
+  /// valid ones.
+  [[nodiscard]] constexpr bool is_valid() const noexcept {
+    for (const Axis a : axes)
+      if (a != Axis::x && a != Axis::y && a != Axis::z) return false;
+    return axes[0] != axes[1] && axes[1] != axes[2] &&
+           (frame == Frame::intrinsic || frame == Frame::extrinsic);
+  }
   /// Tait-Bryan (three different axes) or proper Euler (first axis repeated).
   [[nodiscard]] constexpr bool is_proper() const noexcept { return axes[0] == axes[2]; }
   [[nodiscard]] constexpr bool is_intrinsic() const noexcept { return frame == Frame::intrinsic; }

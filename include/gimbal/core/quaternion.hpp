@@ -93,6 +93,25 @@ class Quaternion {
 using Quatf = Quaternion<float>;
 using Quatd = Quaternion<double>;
 
+namespace detail {
+
+/// How far | |q|^2 - 1 | may stray before GIMBAL_ASSERT calls a quaternion non-unit: far
+/// beyond rounding (and the drift of long products), within what a front end would accept as
+/// input (kInputTolerance).
+template <class T>
+inline constexpr T kUnitAssertTolerance = sizeof(T) >= 8 ? T(1e-5) : T(1e-4);
+
+/// The unit-quaternion precondition as GIMBAL_ASSERT tests it: false only for a finite q
+/// whose | |q|^2 - 1 | exceeds kUnitAssertTolerance. NaN and Inf pass: the functions document
+/// NaN output for them, so they are input to report, not a misuse.
+template <class T>
+[[nodiscard]] constexpr bool unit_or_non_finite(const Quaternion<T>& q) noexcept {
+  const T d = q.squared_norm() - T(1);
+  return (d <= kUnitAssertTolerance<T> && d >= -kUnitAssertTolerance<T>) || !(d - d == T(0));
+}
+
+}  // namespace detail
+
 /// Rotates v by the unit quaternion q: q v q*, via v + 2w (u x v) + 2 u x (u x v), u = q.vec().
 template <class T>
 [[nodiscard]] constexpr Vec3<T> rotate(const Quaternion<T>& q, const Vec3<T>& v) noexcept {

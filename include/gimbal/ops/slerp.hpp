@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/quaternion.hpp"
 
@@ -18,9 +19,11 @@ namespace gimbal {
 /// hemisphere near t = 0 and is not put into canonical sign. For q1 = -q0 (the same
 /// rotation) the path is constant; for rotations exactly 180 degrees apart both arcs are
 /// shortest and the one given by the sign of q0^-1 q1 (its first non-zero of w, x, y, z
-/// positive) is taken. Precondition: |q0| = |q1| = 1 to rounding.
+/// positive) is taken. Precondition: |q0| = |q1| = 1 to rounding (GIMBAL_ASSERT).
 template <class T>
 [[nodiscard]] inline Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, T t) noexcept {
+  GIMBAL_ASSERT(detail::unit_or_non_finite(q0) && detail::unit_or_non_finite(q1),
+                "slerp: unit quaternions");
   const Quaternion<T> r = (q0.conjugate() * q1).canonical();
   const Vec3<T> v = r.vec();
   const T n = norm(v);
