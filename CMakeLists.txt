@@ -15,21 +15,20 @@ option(GIMBAL_BUILD_PYTHON "Build the Python module when pybind11 and NumPy are 
 option(GIMBAL_BUILD_BENCH "Build the benchmarks" OFF)
 option(GIMBAL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GIMBAL_WERROR "Treat warnings in gimbal's own code as errors" ${GIMBAL_IS_TOP})
-set(GIMBAL_SANITIZE "" CACHE STRING "Sanitizers for every gimbal target, e.g. address,undefined")
+option(GIMBAL_INSTALL "Generate gimbal's install rules (headers, targets, package files)" ${GIMBAL_IS_TOP})
+set(GIMBAL_SANITIZE "" CACHE STRING "Sanitizers for gimbal's own targets, e.g. address,undefined")
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Defaults that are the top-level project's to choose: a subproject leaves them to its parent.
+if(GIMBAL_IS_TOP)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GimbalWarnings)
 include(GNUInstallDirs)
-
-if(GIMBAL_SANITIZE)
-  add_compile_options(-fsanitize=${GIMBAL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=${GIMBAL_SANITIZE})
-endif()
 
 # gimbal::gimbal: the header-only core (types and scalar conversions), standard library only.
 add_library(gimbal INTERFACE)
@@ -45,7 +44,7 @@ if(GIMBAL_BUILD_BATCH)
   add_subdirectory(src/batch)
 endif()
 
-if(GIMBAL_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli/CMakeLists.txt)
+if(GIMBAL_BUILD_CLI)
   add_subdirectory(apps/cli)
 endif()
 
@@ -54,20 +53,20 @@ if(GIMBAL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(GIMBAL_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+if(GIMBAL_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
-if(GIMBAL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(GIMBAL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(GIMBAL_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(GIMBAL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
-  add_subdirectory(examples)
+if(NOT GIMBAL_INSTALL)
+  return()
 endif()
 
 # Install: headers, targets, package config for find_package(gimbal), pkg-config file.
@@ -84,6 +83,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/gimbalConfigVersion.cmake
+              cmake/FindSLEEF.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gimbal)
 # Relocatable: the .pc file finds the prefix from its own place (pkg-config's ${pcfiledir}).
 file(RELATIVE_PATH GIMBAL_PC_TO_PREFIX /x/${CMAKE_INSTALL_LIBDIR}/pkgconfig /x)

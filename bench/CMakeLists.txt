@@ -8,6 +8,4 @@ target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eig
 gimbal_set_warnings(bench_batch)
 # The Eigen peers are compiled as their users would: -O3 (Release), no -march, no fast-math.
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
+add_subdirectory(cli)

@@ -24,15 +24,8 @@ endfunction()
 gimbal_add_fuzzer(fuzz_convention SOURCES fuzz_convention.cpp)
 gimbal_add_fuzzer(fuzz_matrix SOURCES fuzz_matrix.cpp)
 
-# The CLI's row parser (apps/cli/row_parser.hpp, and row_parser.cpp if it is not header-only).
-# Built only once the CLI has landed, so this tree configures before and after.
-set(_rows ${PROJECT_SOURCE_DIR}/apps/cli/row_parser)
-if(EXISTS ${_rows}.hpp)
-  set(_row_sources fuzz_row_parser.cpp)
-  if(EXISTS ${_rows}.cpp)
-    list(APPEND _row_sources ${_rows}.cpp)
-  endif()
-  gimbal_add_fuzzer(fuzz_row_parser SOURCES ${_row_sources} INCLUDES ${PROJECT_SOURCE_DIR}/apps/cli)
-else()
-  message(STATUS "fuzz: apps/cli/row_parser.hpp not present, fuzz_row_parser skipped")
-endif()
+# The CLI's row parser (apps/cli/row_parser.hpp / .cpp), compiled into the fuzzer itself so it
+# carries the fuzzer's instrumentation.
+gimbal_add_fuzzer(fuzz_row_parser
+  SOURCES fuzz_row_parser.cpp ${PROJECT_SOURCE_DIR}/apps/cli/row_parser.cpp
+  INCLUDES ${PROJECT_SOURCE_DIR}/apps/cli)

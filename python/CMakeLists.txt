@@ -55,10 +55,12 @@ else()
 endif()
 set(GIMBAL_PYTHON_INSTALL_DIR ${_gimbal_py_default} CACHE STRING
     "Where `cmake --install` puts the gimbal package, relative to CMAKE_INSTALL_PREFIX")
-install(TARGETS gimbal_python LIBRARY DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
-foreach(f ${_gimbal_py_files})
-  install(FILES gimbal/${f} DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
-endforeach()
+if(GIMBAL_INSTALL)
+  install(TARGETS gimbal_python LIBRARY DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
+  foreach(f ${_gimbal_py_files})
+    install(FILES gimbal/${f} DESTINATION ${GIMBAL_PYTHON_INSTALL_DIR}/gimbal)
+  endforeach()
+endif()
 
 if(GIMBAL_BUILD_TESTS)
   # pytest exits with 5 when it collects no test, so an empty or unimportable suite fails.

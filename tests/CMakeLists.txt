@@ -15,9 +15,57 @@ function(gimbal_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
-file(GLOB _gimbal_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+# The test folders, one per line. A folder that needs the batch engine checks for
+# `TARGET gimbal::batch` itself, so -DGIMBAL_BUILD_BATCH=OFF configures and skips it.
+set(_gimbal_test_dirs
+  core
+  convert
+  toolkit
+  guarantees
+  cli
+  install
+  batch
+)
+# Folders that other branches are adding: listed so that a merge needs no edit here, guarded
+# until they exist. Move a name up to the list above once its folder is in the tree.
+set(_gimbal_test_dirs_pending
+  identify
+  series
+  batch_math
+)
 foreach(dir ${_gimbal_test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  add_subdirectory(${dir})
+endforeach()
+foreach(dir ${_gimbal_test_dirs_pending})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every public header compiles on its own (includes what it uses): one translation unit per
+# header, built with the tests, and a ctest that fails when that target does not build.
+file(GLOB_RECURSE _gimbal_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+     CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/gimbal/*.hpp)
+set(_gimbal_header_units)
+foreach(h ${_gimbal_public_headers})
+  if(h STREQUAL "gimbal/eigen.hpp")
+    continue()  # needs Eigen: added below when it is found
+  endif()
+  string(MAKE_C_IDENTIFIER ${h} _unit)
+  set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/${_unit}.cpp)
+  file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"${h}\"  // and nothing before it\n")
+  list(APPEND _gimbal_header_units ${_file})
+endforeach()
+add_library(gimbal_header_check OBJECT ${_gimbal_header_units})
+target_link_libraries(gimbal_header_check PRIVATE gimbal::gimbal)
+find_package(Eigen3 3.4 NO_MODULE QUIET)
+if(TARGET Eigen3::Eigen)
+  set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/gimbal_eigen_hpp.cpp)
+  file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"gimbal/eigen.hpp\"  // and nothing before it\n")
+  target_sources(gimbal_header_check PRIVATE ${_file})
+  target_link_libraries(gimbal_header_check PRIVATE Eigen3::Eigen)
+endif()
+gimbal_set_warnings(gimbal_header_check)
+add_test(NAME public_headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target gimbal_header_check)
+set_tests_properties(public_headers_compile_alone PROPERTIES LABELS headers)

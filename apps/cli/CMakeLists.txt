@@ -12,4 +12,6 @@ add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp rep.cpp format
 set_target_properties(gimbal_cli PROPERTIES OUTPUT_NAME gimbal)
 target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_rows CLI11::CLI11)
 gimbal_set_warnings(gimbal_cli)
-install(TARGETS gimbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GIMBAL_INSTALL)
+  install(TARGETS gimbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,10 +1,9 @@
 # gimbal::batch: the compiled batch engine. SIMD kernels for SSE4, AVX2 and AVX-512 (Highway
 # targets, runtime dispatch) with SLEEF's 1.0-ulp vector atan2 / sincos; see docs/batch.md.
 find_package(Threads REQUIRED)
-find_path(GIMBAL_HWY_INCLUDE_DIR hwy/highway.h)
-find_library(GIMBAL_HWY_LIBRARY NAMES hwy)
-find_library(GIMBAL_SLEEF_LIBRARY NAMES sleef)
-if(NOT GIMBAL_HWY_INCLUDE_DIR OR NOT GIMBAL_HWY_LIBRARY OR NOT GIMBAL_SLEEF_LIBRARY)
+find_package(hwy CONFIG QUIET)
+find_package(SLEEF QUIET)  # cmake/FindSLEEF.cmake
+if(NOT hwy_FOUND OR NOT SLEEF_FOUND)
   message(FATAL_ERROR "gimbal::batch needs Google Highway and SLEEF (Debian: libhwy-dev "
                       "libsleef-dev; scripts/setup.sh installs them), or -DGIMBAL_BUILD_BATCH=OFF")
 endif()
@@ -18,14 +17,13 @@ add_library(gimbal_batch STATIC
   kernel_quaternion.cpp)
 add_library(gimbal::batch ALIAS gimbal_batch)
 target_link_libraries(gimbal_batch PUBLIC gimbal::gimbal)
-# Libraries by full path: they land in the exported link interface as plain files, so an
-# installed gimbal::batch needs no find_package(hwy) in its users.
-target_link_libraries(gimbal_batch PRIVATE ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY}
-                      ${CMAKE_THREAD_LIBS_INIT})
-target_include_directories(gimbal_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GIMBAL_HWY_INCLUDE_DIR})
-# HWY_SHARED_DEFINE: we link Debian's shared libhwy. SSSE3 is left out (no SLEEF code for it;
-# such CPUs take the scalar path); Highway's EMU128 baseline has no kernels either.
-target_compile_definitions(gimbal_batch PRIVATE HWY_SHARED_DEFINE HWY_DISABLED_TARGETS=HWY_SSSE3)
+# Private, but a static library's private links reach its users: gimbalConfig.cmake finds
+# hwy, SLEEF and Threads again for them (find_dependency).
+target_link_libraries(gimbal_batch PRIVATE hwy::hwy SLEEF::sleef Threads::Threads)
+target_include_directories(gimbal_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# hwy::hwy brings HWY_SHARED_DEFINE (Debian's shared libhwy). SSSE3 is left out (no SLEEF
+# code for it; such CPUs take the scalar path); Highway's EMU128 baseline has no kernels either.
+target_compile_definitions(gimbal_batch PRIVATE HWY_DISABLED_TARGETS=HWY_SSSE3)
 # No FMA contraction: the kernels repeat the scalar reference operation by operation, so that
 # h (and with it every gimbal-lock decision) and the quaternion paths agree bit for bit.
 target_compile_options(gimbal_batch PRIVATE -ffp-contract=off)

@@ -3,7 +3,9 @@
 # test_cli_degrees repeats every REP-to-REP pair in degrees (label slow: the sanitizer pass
 # skips it); test_cli_rows tests the row parser on its own.
 if(TARGET gimbal_cli)
-  set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="/usr/bin/python3")
+  # The interpreter the tests run (scripts/configure.sh pins Debian's through Python3_EXECUTABLE).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="${Python3_EXECUTABLE}")
 
   gimbal_add_test(test_cli SOURCES test_cli.cpp test_cli_convert_all.cpp test_cli_errors.cpp
                   test_cli_commands.cpp test_cli_guarantees.cpp)

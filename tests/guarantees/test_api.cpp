@@ -10,7 +10,9 @@
 #include <type_traits>
 #include <vector>
 
+#if GIMBAL_TEST_BATCH
 #include "gimbal/batch/batch.hpp"
+#endif
 #include "guarantees_common.hpp"
 
 namespace gimbal::test {
@@ -58,8 +60,10 @@ static_assert(noexcept(Convention::parse(std::string_view())), "Convention::pars
 static_assert(!noexcept(std::declval<Convention>().name()));
 static_assert(!noexcept(all_conventions()));
 static_assert(!noexcept(valid_convention_names()));
+#if GIMBAL_TEST_BATCH
 static_assert(!noexcept(batch::matrix_to_euler(static_cast<const double*>(nullptr), 0, Convention{},
                                                static_cast<double*>(nullptr))));
+#endif
 
 // RotationCheck: explicit bool, so `bool ok = is_rotation(M);` does not compile while
 // `if (!is_rotation(M))` does; the check cannot be mistaken for a number or a matrix.

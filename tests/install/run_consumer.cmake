@@ -25,3 +25,23 @@ separate_arguments(cflags UNIX_COMMAND "${cflags}")
 run(${CXX} ${cflags} ${CONSUMER_SRC}/consumer.cpp -o ${SCRATCH}/consumer_pc)
 run(${SCRATCH}/consumer_pc)
 message(STATUS "pkg-config consumer: ${LAST_OUT}")
+
+# add_subdirectory: gimbal::batch from the source tree, in a parent with no build type.
+if(HAS_BATCH)
+  run(${CMAKE_COMMAND} -S ${SUBPROJECT_SRC} -B ${SCRATCH}/subproject -DCMAKE_CXX_COMPILER=${CXX}
+      -DGIMBAL_SOURCE_DIR=${GIMBAL_SOURCE_DIR})
+  run(${CMAKE_COMMAND} --build ${SCRATCH}/subproject --target consumer)
+  run(${SCRATCH}/subproject/consumer)
+  message(STATUS "subproject consumer: ${LAST_OUT}")
+  if(NOT LAST_OUT MATCHES "batch\\(")
+    message(FATAL_ERROR "subproject consumer did not run the batch engine: ${LAST_OUT}")
+  endif()
+endif()
+
+# Without the batch engine the tree still configures (its tests are skipped).
+run(${CMAKE_COMMAND} -S ${GIMBAL_SOURCE_DIR} -B ${SCRATCH}/nobatch -DCMAKE_CXX_COMPILER=${CXX}
+    -DGIMBAL_BUILD_BATCH=OFF -DGIMBAL_BUILD_PYTHON=OFF)
+if(EXISTS ${SCRATCH}/nobatch/tests/batch/CMakeFiles/test_batch.dir)
+  message(FATAL_ERROR "GIMBAL_BUILD_BATCH=OFF still registered the batch tests")
+endif()
+message(STATUS "GIMBAL_BUILD_BATCH=OFF configures")

@@ -1,0 +1,16 @@
+# gimbal as a subproject (add_subdirectory): gimbal::batch links with nothing else, and gimbal
+# leaves the parent's choices alone (no build type forced, no tests, CLI or install rules).
+cmake_minimum_required(VERSION 3.20)
+project(gimbal_subproject_consumer LANGUAGES CXX)
+add_subdirectory(${GIMBAL_SOURCE_DIR} gimbal)
+foreach(t gimbal_cli test_core gimbal_python)
+  if(TARGET ${t})
+    message(FATAL_ERROR "gimbal as a subproject defined ${t}: its defaults must follow the parent")
+  endif()
+endforeach()
+if(CMAKE_BUILD_TYPE)
+  message(FATAL_ERROR "gimbal as a subproject set CMAKE_BUILD_TYPE to ${CMAKE_BUILD_TYPE}")
+endif()
+add_executable(consumer ${GIMBAL_SOURCE_DIR}/tests/install/consumer/consumer.cpp)
+target_link_libraries(consumer PRIVATE gimbal::gimbal gimbal::batch)
+target_compile_definitions(consumer PRIVATE GIMBAL_CONSUMER_BATCH)
