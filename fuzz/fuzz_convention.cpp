@@ -4,7 +4,7 @@
 // - parse accepts exactly the spellings of the specification below, written out independently
 //   of convention.hpp: 12 axis sequences (no axis twice in a row) x {upper case = intrinsic,
 //   lower case = extrinsic, "r" + lower = intrinsic, "s" + lower = extrinsic}, plus the presets
-//   rpy (= xyz), ypr and seed_zyx (= ZYX), seed_xyz (= XYZ); and returns the specified value;
+//   rpy (= xyz) and ypr (= ZYX); and returns the specified value;
 // - an accepted convention is one of all_conventions(); its name() is three letters, upper
 //   case exactly when intrinsic, no axis twice in a row, proper exactly when the first and
 //   last letters agree; name() parses back to the same convention and appears in
@@ -48,8 +48,6 @@ const std::map<std::string, Convention>& specification() {
         }
     m["rpy"] = Convention{{Axis::x, Axis::y, Axis::z}, Frame::extrinsic};
     m["ypr"] = Convention{{Axis::z, Axis::y, Axis::x}, Frame::intrinsic};
-    m["seed_zyx"] = Convention{{Axis::z, Axis::y, Axis::x}, Frame::intrinsic};
-    m["seed_xyz"] = Convention{{Axis::x, Axis::y, Axis::z}, Frame::intrinsic};
     return m;
   }();
   return spec;

@@ -26,10 +26,11 @@ for s in seqs:
     write("fuzz_convention", "ok-" + s + "-ext", s.encode())
     write("fuzz_convention", "ok-r" + s, ("r" + s).encode())
     write("fuzz_convention", "ok-s" + s, ("s" + s).encode())
-for p in ["rpy", "ypr", "seed_zyx", "seed_xyz"]:
+for p in ["rpy", "ypr"]:
     write("fuzz_convention", "ok-" + p, p.encode())
 for i, bad in enumerate(["", "ZZX", "XyZ", "zyxx", "rZYX", "qzyx", "sxx", "RPY", "ZYX\0",
-                         " ZYX", "zyx ", "seed_", "seed_yzx", "xyz\n", "\xff\xfe\xfd"]):
+                         " ZYX", "zyx ", "seed_", "seed_yzx", "xyz\n", "\xff\xfe\xfd",
+                         "seed_zyx", "seed_xyz"]):
     write("fuzz_convention", "bad-%02d" % i, bad.encode("latin-1"))
 
 

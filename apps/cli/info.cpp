@@ -31,8 +31,6 @@ int run_conventions() {
   s += "\nPresets (names for common conventions):\n"
        "  rpy       = xyz  roll a1 (x), pitch a2 (y), yaw a3 (z): R = Rz(yaw) Ry(pitch) Rx(roll)\n"
        "  ypr       = ZYX  yaw a1 (z), pitch a2 (y), roll a3 (x): the same matrix, angles yaw first\n"
-       "  seed_zyx  = ZYX  the seed's ZYX: R = Rz(psi) Ry(theta) Rx(phi), angles psi theta phi\n"
-       "  seed_xyz  = XYZ  the seed's XYZ: R = Rx(phi) Ry(theta) Rz(psi), angles phi theta psi\n"
        "\nAt gimbal lock (middle angle +-90 deg for Tait-Bryan, 0 or 180 deg for proper Euler) only\n"
        "a1 + a3 or a1 - a3 is determined; gimbal sets a3 = 0 (--lock-split first: a1 = 0).\n";
   std::fwrite(s.data(), 1, s.size(), stdout);

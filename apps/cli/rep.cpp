@@ -58,7 +58,7 @@ std::string rep_help() {
          "              ZYX, XYZ, ZXZ, ... intrinsic (upper case, rotating axes, as SciPy)\n"
          "              zyx, xyz, zxz, ... extrinsic (lower case, fixed axes, as SciPy)\n"
          "              rzyx, sxyz, ...    transforms3d (r = rotating/intrinsic, s = static/extrinsic)\n"
-         "              rpy (= xyz: roll pitch yaw), ypr (= ZYX), seed_zyx (= ZYX), seed_xyz (= XYZ)\n"
+         "              rpy (= xyz: roll pitch yaw), ypr (= ZYX)\n"
          "              `gimbal conventions` lists all 24\n"
          "  quat        4 numbers w x y z (Hamilton, scalar first; also quat:wxyz)\n"
          "  quat:xyzw   4 numbers x y z w (scalar last, as SciPy and ROS)\n"

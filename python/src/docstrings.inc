@@ -13,7 +13,7 @@ namespace {
   "    a1, a2, a3 always come in the order of the letters. All 24 sequences are accepted\n"      \
   "    (Tait-Bryan 'XYZ'... and proper Euler 'ZXZ'...), plus transforms3d's 'rzyx'\n"           \
   "    (r = rotating = intrinsic) / 'sxyz' (s = static = extrinsic) and the presets 'rpy'\n"     \
-  "    (= 'xyz': roll, pitch, yaw), 'ypr' and 'seed_zyx' (= 'ZYX'), 'seed_xyz' (= 'XYZ').\n"    \
+  "    (= 'xyz': roll, pitch, yaw) and 'ypr' (= 'ZYX').\n"    \
   "    Anything else raises ValueError listing the valid names.\n"
 
 #define GIMBAL_ARRAY_DOC                                                                          \

@@ -159,7 +159,7 @@ def test_degrees_convert_at_the_edges(rng):
 
 def test_every_convention_spelling(rng):
     R = random_rotations(rng, 20)
-    same = {"ZYX": ["ypr", "seed_zyx", "rzyx"], "XYZ": ["seed_xyz", "rxyz"], "xyz": ["rpy", "sxyz"],
+    same = {"ZYX": ["ypr", "rzyx"], "XYZ": ["rxyz"], "xyz": ["rpy", "sxyz"],
             "zxz": ["szxz"], "YZY": ["ryzy"]}
     for base, aliases in same.items():
         for a in aliases:

@@ -178,7 +178,7 @@ TEST(Conventions, ListsAll24AndThePresets) {
   std::set<std::string> library;
   for (const auto& c : all_conventions()) library.insert(c.name());
   EXPECT_EQ(names, library);
-  for (const char* preset : {"rpy       = xyz", "ypr       = ZYX", "seed_zyx  = ZYX", "seed_xyz  = XYZ"})
+  for (const char* preset : {"rpy       = xyz", "ypr       = ZYX"})
     EXPECT_TRUE(contains(r.out, preset)) << preset;
   EXPECT_EQ(*Convention::parse("rpy"), *Convention::parse("xyz"));
   EXPECT_EQ(*Convention::parse("ypr"), *Convention::parse("ZYX"));

@@ -1,4 +1,4 @@
-# Euler angles <-> matrix (issue 2): forward, inverse, near-singular set, peers, continuity,
+# Euler angles <-> matrix: forward, inverse, near-singular set, peers, continuity,
 # seed errata, and the measurement behind docs/conventions.md's choice of inverse method.
 # Eigen is the independent implementation the tests compare against (never used by gimbal).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -12,7 +12,7 @@ gimbal_add_test(test_euler
   LIBS Eigen3::Eigen)
 target_compile_definitions(test_euler PRIVATE GIMBAL_TEST_DATA_DIR="${_gimbal_euler_data_dir}")
 
-# The issue's full bar: 10^6 uniform rotations x 24 conventions, double and float. Labeled
+# The full accuracy check: 10^6 uniform rotations x 24 conventions, double and float. Labeled
 # `slow` (the sanitizer pass runs `ctest -LE slow`); test_euler always runs a 2*10^4 variant.
 # Registered with add_test, not gimbal_add_test, so that it carries the `slow` label.
 add_executable(test_euler_slow test_euler_slow.cpp)

@@ -60,7 +60,7 @@ TYPED_TEST(Forward, SeedZyxClosedFormEntryByEntry) {
   using T = TypeParam;
   std::mt19937_64 rng(test_seed());
   for (const auto& a : hard_and_random_angles<T>(rng, 2000)) {
-    const Mat3<T> R = to_matrix(EulerAngles<T>{Convention::parse("seed_zyx").value(), a[0], a[1], a[2]});
+    const Mat3<T> R = to_matrix(EulerAngles<T>{Convention::zyx_intrinsic(), a[0], a[1], a[2]});
     const Mat3<LD> S = seed_zyx(a[0], a[1], a[2]);  // angles (psi, theta, phi)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
@@ -73,7 +73,7 @@ TYPED_TEST(Forward, SeedXyzClosedFormEntryByEntry) {
   using T = TypeParam;
   std::mt19937_64 rng(test_seed() + 1);
   for (const auto& a : hard_and_random_angles<T>(rng, 2000)) {
-    const Mat3<T> R = to_matrix(EulerAngles<T>{Convention::parse("seed_xyz").value(), a[0], a[1], a[2]});
+    const Mat3<T> R = to_matrix(EulerAngles<T>{Convention::xyz_intrinsic(), a[0], a[1], a[2]});
     const Mat3<LD> S = seed_xyz(a[0], a[1], a[2]);  // angles (phi, theta, psi)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)

@@ -17,7 +17,7 @@ class Inverse : public ::testing::Test {};
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(Inverse, Scalars);
 
-// The always-run variant of the bar: 2*10^4 uniform rotations per convention.
+// The always-run variant of the full accuracy check: 2*10^4 uniform rotations per convention.
 TYPED_TEST(Inverse, RandomRotationsRoundTripInAll24BothSolutions) {
   using T = TypeParam;
   std::mt19937_64 rng(test_seed());

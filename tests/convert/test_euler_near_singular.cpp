@@ -1,4 +1,4 @@
-// The near-singular set of issue 2: middle angle at each pole +- 10^-k (k = 1..15) and exactly
+// The near-singular set of docs/guarantees.md: middle angle at each pole +- 10^-k (k = 1..15) and exactly
 // at it, all 24 conventions, double and float, in two builds:
 //  (a) exact_matrix: the matrix of the angles in long double, correctly rounded;
 //  (b) "as real pipelines": the quaternion product to_quaternion(EulerAngles<T>) computed in T,

@@ -1,4 +1,4 @@
-// Issue 2's full accuracy bar: 10^6 uniform rotations (fixed seed) in each of the 24
+// The full accuracy check of docs/guarantees.md: 10^6 uniform rotations (fixed seed) in each of the 24
 // conventions, matrix -> angles -> matrix within tol<double>::roundtrip = 1e-15 Frobenius for
 // for the primary and the alternate solution (float: 1e-6; kAlternateRoundTrip is the same
 // bar, see its comment), all primary solutions in range. Labeled `slow` in CMake: the

@@ -64,8 +64,6 @@ TEST(ConventionParse, Transforms3dRotatingAndStaticPrefixes) {
 TEST(ConventionParse, Presets) {
   EXPECT_EQ(*Convention::parse("rpy"), Convention::parse("xyz").value());
   EXPECT_EQ(*Convention::parse("ypr"), Convention::parse("ZYX").value());
-  EXPECT_EQ(*Convention::parse("seed_zyx"), Convention::parse("ZYX").value());
-  EXPECT_EQ(*Convention::parse("seed_xyz"), Convention::parse("XYZ").value());
   EXPECT_EQ(Convention::rpy(), Convention::parse("xyz").value());
   EXPECT_EQ(Convention::zyx_intrinsic(), Convention::parse("ZYX").value());
   EXPECT_EQ(Convention::xyz_intrinsic(), Convention::parse("XYZ").value());
@@ -75,6 +73,7 @@ TEST(ConventionParse, RejectsEverythingElse) {
   const char* const bad[] = {"",     "XYz",  "xYZ",  "XXY",  "XYY",   "xxy",  "abc",  "XY",
                              "XYZX", "rxyz ", " rxyz", "RXYZ", "Sxyz", "rXYZ", "sXYZ", "txyz",
                              "rxxy", "sxyy", "RPY",  "rpy ", "Ypr",  "seed", "seed_yxz", "XYW",
+                             "seed_zyx", "seed_xyz",  // names of a document, not conventions
                              "x y", "123",  "r",    "s",    "zyx\n"};
   for (const char* s : bad) EXPECT_FALSE(Convention::parse(s).has_value()) << "'" << s << "'";
   // A string_view with an embedded NUL is not "ZYX".
@@ -85,7 +84,7 @@ TEST(ConventionParse, ValidNamesListEveryConvention) {
   const std::string names = valid_convention_names();
   for (const auto& c : all_conventions())
     EXPECT_NE(names.find(c.name()), std::string::npos) << c.name();
-  for (const char* p : {"rpy", "ypr", "seed_zyx", "seed_xyz", "rzyx", "sxyz"})
+  for (const char* p : {"rpy", "ypr", "rzyx", "sxyz"})
     EXPECT_NE(names.find(p), std::string::npos) << p;
 }
 

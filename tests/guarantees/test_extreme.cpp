@@ -379,8 +379,8 @@ TEST(GuaranteesParse, AcceptsDocumentedSpellings) {
   }
   EXPECT_EQ(Convention::parse("rpy"), Convention::extrinsic(Axis::x, Axis::y, Axis::z));
   EXPECT_EQ(Convention::parse("ypr"), Convention::intrinsic(Axis::z, Axis::y, Axis::x));
-  EXPECT_EQ(Convention::parse("seed_zyx"), Convention::intrinsic(Axis::z, Axis::y, Axis::x));
-  EXPECT_EQ(Convention::parse("seed_xyz"), Convention::intrinsic(Axis::x, Axis::y, Axis::z));
+  EXPECT_FALSE(Convention::parse("seed_zyx").has_value());  // no document names among them
+  EXPECT_FALSE(Convention::parse("seed_xyz").has_value());
 }
 
 // Anything else is rejected (empty optional, no exception): no trimming, no case folding of

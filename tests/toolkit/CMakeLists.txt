@@ -5,7 +5,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 gimbal_add_test(test_toolkit_small_angle SOURCES test_small_angle.cpp)
 gimbal_add_test(test_toolkit_kinematics SOURCES test_kinematics.cpp)
 
-# Quaternion <-> matrix round trips: 10^5 random rotations always; the issue's 10^6 in a
+# Quaternion <-> matrix round trips: 10^5 random rotations always; 10^6 in a
 # separate binary labelled `slow` (skipped by the sanitizer pass: ctest -LE slow).
 gimbal_add_test(test_toolkit_roundtrip SOURCES test_roundtrip.cpp)
 add_executable(test_toolkit_roundtrip_million test_roundtrip.cpp)

@@ -94,7 +94,7 @@ TYPED_TEST(MatrixOps, IsRotationAcceptsRotationsAndSaysWhyNot) {
 
 TYPED_TEST(MatrixOps, NearestRotationAgreesWithSvdOnPerturbedRotations) {
   using T = TypeParam;
-  // double: the 1e-14. float: both sides round at eps_f ~ 1.2e-7 times the
+  // double: the documented 1e-14. float: both sides round at eps_f ~ 1.2e-7 times the
   // conditioning (1 here); 2e-6 leaves room for ~16 ulp.
   const double tol = sizeof(T) == 8 ? 1e-14 : 2e-6;
   std::mt19937_64 rng(test::test_seed() + 1);

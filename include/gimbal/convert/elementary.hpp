@@ -1,5 +1,5 @@
 #pragma once
-// Elementary rotations Rx, Ry, Rz: right-handed, active, acting on column vectors (seed, sec. 2).
+// Elementary rotations Rx, Ry, Rz: right-handed, active, acting on column vectors ([1], sec. 2).
 
 #include <cmath>
 

@@ -14,10 +14,10 @@
 // and c is read from N = Rx(-a) M, which equals Ry(b) Rz(c) or Ry(b) Rx(c) exactly (taken as
 // h N, from h (cos a, sin a) = (xa, ya), since atan2 ignores the positive factor):
 //   c = atan2(n10, n11)                or  atan2(-n12, n11).
-// No asin appears (seed erratum E7), and because c is taken after removing the first rotation
+// No asin appears (erratum E7 of [1]), and because c is taken after removing the first rotation
 // (the approach of Eigen's Matrix::eulerAngles), the three angles reproduce the matrix to
 // rounding even when a is ill-determined near gimbal lock: whatever a the noisy entries give,
-// c absorbs it. The alternate solution uses the other sign of h (seed's second branch,
+// c absorbs it. The alternate solution uses the other sign of h ([1]'s second branch,
 // erratum E3). At gimbal lock (h <= tolerance) only a + c or a - c is defined (errata E4, E6);
 // it is split by policy.
 
@@ -60,7 +60,7 @@ struct EulerSolution {
   /// Primary solution. Tait-Bryan: middle angle in [-pi/2, pi/2]; proper Euler: middle angle
   /// in [0, pi]; outer angles in (-pi, pi].
   EulerAngles<T> angles;
-  /// The other solution (seed's second branch): Tait-Bryan middle angle pi - b, proper -b,
+  /// The other solution ([1]'s second branch): Tait-Bryan middle angle pi - b, proper -b,
   /// each outer angle moved by pi, all written back into (-pi, pi]. Equal to `angles` at lock.
   EulerAngles<T> alternate;
   /// True when the matrix is within `lock_tolerance` of gimbal lock; the split policy chose

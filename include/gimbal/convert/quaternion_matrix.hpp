@@ -63,7 +63,7 @@ struct ShepperdPrecision<double> {
 }  // namespace detail
 
 /// The unit quaternion of the rotation matrix R, canonical sign (w >= 0; see
-/// Quaternion::canonical). Shepperd's method (J. Guidance & Control 1(3), 1978): the largest
+/// Quaternion::canonical). Shepperd's method [2]: the largest
 /// of 1 + trace, 1 + 2 r_ii - trace fixes one component from a sum far from cancellation, and
 /// the other three come from off-diagonal sums and differences divided by it, so it is stable
 /// for every rotation, 180 degrees included. Computed in a wider type where one is cheap

@@ -75,7 +75,7 @@ template <class T>
 namespace detail {
 
 /// Eigenvector of the largest eigenvalue of the symmetric 4x4 matrix `a` (cyclic Jacobi
-/// rotations; Golub & Van Loan, Matrix Computations, sec. 8.5). `a` is overwritten.
+/// rotations; [7], sec. 8.5). `a` is overwritten.
 template <class T>
 [[nodiscard]] inline std::array<T, 4> dominant_eigenvector(T a[4][4]) noexcept {
   T v[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
@@ -119,8 +119,7 @@ template <class T>
 }  // namespace detail
 
 /// The rotation nearest to M in Frobenius norm, for any finite M (also det < 0, where the
-/// answer is not the polar factor). Method of Bar-Itzhack (J. Guidance, Control, and Dynamics
-/// 23(6), 2000): argmax over unit q of trace(M^T R(q)) = q^T K q, the eigenvector of the
+/// answer is not the polar factor). Method of Bar-Itzhack [3]: argmax over unit q of trace(M^T R(q)) = q^T K q, the eigenvector of the
 /// largest eigenvalue of the symmetric 4x4 K below (q ordered w, x, y, z). For M a rotation
 /// the eigenvalues are 3, -1, -1, -1, so the eigenvector is well separated and exact to
 /// rounding. Precondition: M finite (NaN entries give NaN).

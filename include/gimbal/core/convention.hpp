@@ -34,16 +34,16 @@ struct Convention {
   [[nodiscard]] static constexpr Convention extrinsic(Axis a1, Axis a2, Axis a3) noexcept {
     return {{a1, a2, a3}, Frame::extrinsic};
   }
-  /// The seed's ZYX: R = Rz(psi) Ry(theta) Rx(phi), angles (psi, theta, phi).
+  /// ZYX: R = Rz(psi) Ry(theta) Rx(phi), angles (psi, theta, phi) (references [1], sec. 3).
   [[nodiscard]] static constexpr Convention zyx_intrinsic() noexcept {
     return intrinsic(Axis::z, Axis::y, Axis::x);
   }
-  /// The seed's XYZ: R = Rx(phi) Ry(theta) Rz(psi), angles (phi, theta, psi).
+  /// XYZ: R = Rx(phi) Ry(theta) Rz(psi), angles (phi, theta, psi) (references [1], sec. 3).
   [[nodiscard]] static constexpr Convention xyz_intrinsic() noexcept {
     return intrinsic(Axis::x, Axis::y, Axis::z);
   }
   /// Roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll), angles (roll, pitch, yaw).
-  /// The seed's ZYX matrix, with the angles listed roll first; the same as extrinsic "xyz".
+  /// The ZYX matrix, with the angles listed roll first; the same as extrinsic "xyz".
   [[nodiscard]] static constexpr Convention rpy() noexcept {
     return extrinsic(Axis::x, Axis::y, Axis::z);
   }
@@ -79,8 +79,7 @@ struct Convention {
   /// - "ZYX", "XYZ", "ZXZ", ...: intrinsic (upper case, as SciPy);
   /// - "zyx", "xyz", "zxz", ...: extrinsic (lower case, as SciPy);
   /// - "rzyx", "sxyz", ...: transforms3d's rotating (intrinsic) / static (extrinsic) axes;
-  /// - presets "rpy" (= "xyz": roll, pitch, yaw), "ypr" (= "ZYX": yaw, pitch, roll),
-  ///   "seed_zyx" (= "ZYX") and "seed_xyz" (= "XYZ").
+  /// - presets "rpy" (= "xyz": roll, pitch, yaw) and "ypr" (= "ZYX": yaw, pitch, roll).
   /// Returns nothing for anything else; valid_convention_names() lists what is accepted.
   [[nodiscard]] static std::optional<Convention> parse(std::string_view text) noexcept;
 
@@ -125,8 +124,7 @@ namespace detail {
 
 inline std::optional<Convention> Convention::parse(std::string_view text) noexcept {
   if (text == "rpy") return rpy();
-  if (text == "ypr" || text == "seed_zyx") return zyx_intrinsic();
-  if (text == "seed_xyz") return xyz_intrinsic();
+  if (text == "ypr") return zyx_intrinsic();
   if (text.size() == 3) {
     if (auto a = detail::parse_axes(text, true)) return Convention{*a, Frame::intrinsic};
     if (auto a = detail::parse_axes(text, false)) return Convention{*a, Frame::extrinsic};
@@ -162,8 +160,7 @@ inline std::optional<Convention> Convention::parse(std::string_view text) noexce
   s += "; extrinsic (lower case): ";
   for (std::size_t i = 12; i < 24; ++i) s += all[i].name() + (i + 1 < 24 ? " " : "");
   s += "; transforms3d style: r<seq> (rotating = intrinsic) or s<seq> (static = extrinsic), "
-       "e.g. rzyx sxyz; presets: rpy (= xyz: roll, pitch, yaw), ypr (= ZYX), seed_zyx (= ZYX), "
-       "seed_xyz (= XYZ)";
+       "e.g. rzyx sxyz; presets: rpy (= xyz: roll, pitch, yaw), ypr (= ZYX)";
   return s;
 }
 

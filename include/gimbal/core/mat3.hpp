@@ -10,8 +10,8 @@
 namespace gimbal {
 
 /// A 3x3 matrix stored row-major: m[3*i + j] is row i, column j (both 0-based), so the
-/// seed's r13 is r(0, 2). As a rotation it acts on column vectors: v_to = R * v_from, and
-/// its columns are the rotated frame's axes written in the reference frame (seed, section 1).
+/// r13 of [1] is r(0, 2). As a rotation it acts on column vectors: v_to = R * v_from, and
+/// its columns are the rotated frame's axes written in the reference frame ([1], sec. 1).
 template <class T>
 struct Mat3 {
   std::array<T, 9> m{};
@@ -47,7 +47,7 @@ struct Mat3 {
   [[nodiscard]] constexpr Vec3<T> col(int j) const noexcept {
     return {{(*this)(0, j), (*this)(1, j), (*this)(2, j)}};
   }
-  /// R^T; for a rotation this is its inverse (seed, section 1: R^T R = I).
+  /// R^T; for a rotation this is its inverse ([1], sec. 1: R^T R = I).
   [[nodiscard]] constexpr Mat3 transpose() const noexcept {
     return {{m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]}};
   }

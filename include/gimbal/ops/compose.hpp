@@ -8,7 +8,7 @@
 
 namespace gimbal {
 
-/// The inverse of the rotation R: its transpose (seed, section 1: R^T R = I). Exact (no
+/// The inverse of the rotation R: its transpose ([1], sec. 1: R^T R = I). Exact (no
 /// rounding). Precondition: R is a rotation; for any other matrix this is just R^T.
 template <class T>
 [[nodiscard]] constexpr Mat3<T> inverse(const Mat3<T>& R) noexcept {

@@ -1,5 +1,5 @@
 #pragma once
-// Small-angle approximations of Euler-angle rotation matrices (seed, section 4), for every
+// Small-angle approximations of Euler-angle rotation matrices ([1], sec. 4), for every
 // convention, with an error function and an a-priori error bound (docs/toolkit.md,
 // "Small angles").
 //
@@ -10,11 +10,12 @@
 // Rodrigues: exp(s K) = I + sin(s) K + (1 - cos(s)) K^2.
 //
 //   second order  A2 = (I + s_1 K_1)(I + s_2 K_2)(I + s_3 K_3)   (cos ~ 1, sin ~ s, every
-//                 product of angles kept: the seed's form, e.g. its 1 + phi theta psi entry);
+//                 product of angles kept: the form of [1], e.g. its 1 + phi theta psi entry);
 //   first order   A1 = I + [s_1 e_1 + s_2 e_2 + s_3 e_3]x         (products dropped too).
 //
 // A1 depends only on the sum of angle * axis, so it is the same matrix for every convention
-// that pairs the same angle with the same axis (seed erratum E2: ZYX and XYZ agree).
+// that pairs the same angle with the same axis (erratum E2 of [1], docs/seed-errata.md: ZYX
+// and XYZ agree).
 //
 // Accuracy. Both forms are off by O(s^2): cos ~ 1 drops (1 - cos s) K^2 ~ s^2/2 K^2 in every
 // factor, so halving all angles divides the error of *both* forms by about 4. The name
@@ -69,7 +70,7 @@ template <class T>
 
 }  // namespace detail
 
-/// First-order small-angle matrix I + [sum_i angle_i e_{axis_i}]x (seed, section 4, corrected
+/// First-order small-angle matrix I + [sum_i angle_i e_{axis_i}]x ([1], sec. 4, corrected
 /// by erratum E2). The same for every convention and frame; angles in radians. Error O(|angles|^2):
 /// see small_angle_error_bound.
 template <class T>
@@ -82,9 +83,9 @@ template <class T>
   return Mat3<T>::identity() + skew(w);
 }
 
-/// The seed's "second-order" small-angle matrix: the product of (I + angle K_axis) in the
+/// The "second-order" small-angle matrix of [1]: the product of (I + angle K_axis) in the
 /// order of to_matrix(e) (intrinsic a1 a2 a3: factor 1 first; extrinsic: factor 3 first),
-/// i.e. cos ~ 1 and sin ~ angle with every product of angles kept. For the seed's ZYX,
+/// i.e. cos ~ 1 and sin ~ angle with every product of angles kept. For the ZYX of [1],
 /// R = Rz(psi) Ry(theta) Rx(phi) becomes
 /// [[1, phi theta - psi, theta + phi psi], [psi, 1 + phi theta psi, theta psi - phi],
 ///  [-theta, phi, 1]] (erratum E2). Error still O(|angles|^2) (cos ~ 1 drops s^2/2).

@@ -41,7 +41,7 @@ template <class T>
 struct tol;
 template <>
 struct tol<double> {
-  /// Frobenius round trip matrix -> angles -> matrix: the bar (about 4 ulp of 1).
+  /// Frobenius round trip matrix -> angles -> matrix: the documented bound (about 4 ulp of 1).
   static constexpr double roundtrip = 1e-15;
   /// Angles compared where the solution is unique and well conditioned: a few ulp of pi.
   static constexpr double angle = 4e-15;
