@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# lint.sh [BUILD_DIR]: the tool checks of gimbal's own sources (.clang-format, .clang-tidy).
+#  - clang-format-14 --dry-run -Werror on the files in the house layout (the list below);
+#  - clang-tidy-14 (bugprone-*, modernize-use-nodiscard, the naming rules) on every public
+#    header, through the one-header translation units the test build generates
+#    (tests/CMakeLists.txt, target gimbal_header_check), and on the files listed below.
+# BUILD_DIR (default build) must be configured with tests (it provides compile_commands.json).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build}
+cd "$here"
+
+# The files in the house layout so far; the rest join once `clang-format-14 -i` has run over
+# them (one commit touching only whitespace, so that no other change hides in it).
+format_checked=(
+  include/gimbal/core/assert.hpp include/gimbal/core/axis.hpp include/gimbal/core/literals.hpp
+  include/gimbal/convert/euler_to_matrix.hpp include/gimbal/eigen.hpp include/gimbal/ops.hpp
+  include/gimbal/ops/compose.hpp include/gimbal/ops/distance.hpp include/gimbal/ops/skew.hpp
+  tests/core/test_assert.cpp tests/core/test_flat_arrays.cpp
+  tests/core/test_quaternion_convention.cpp tests/batch/test_batch_targets.cpp
+  tests/install/consumer/consumer.cpp tests/support/gimbal_test/asserts.hpp
+  tests/support/gimbal_test/batch.hpp tests/support/gimbal_test/support.hpp
+)
+echo "lint: clang-format on ${#format_checked[@]} files"
+clang-format-14 --dry-run -Werror "${format_checked[@]}"
+
+units=("$build"/tests/header_units/*.cpp)
+if [ ! -e "${units[0]}" ]; then
+  echo "lint: no header units in $build (configure it with GIMBAL_BUILD_TESTS=ON)" >&2
+  exit 1
+fi
+tidy_sources=("${units[@]}" tests/core/test_assert.cpp tests/core/test_flat_arrays.cpp)
+echo "lint: clang-tidy on ${#tidy_sources[@]} translation units"
+# GCC 12 defaults to C++17, so the compile commands carry no -std flag; clang-tidy's does not.
+status=0
+for f in "${tidy_sources[@]}"; do
+  clang-tidy-14 -p "$build" --quiet --extra-arg=-std=c++17 --extra-arg=-Wno-gnu-zero-variadic-macro-arguments "$f" 2>/dev/null || {
+    clang-tidy-14 -p "$build" --quiet --extra-arg=-std=c++17 --extra-arg=-Wno-gnu-zero-variadic-macro-arguments "$f" 2>&1 | grep -E "error:|warning:"
+    status=1
+  }
+done
+[ "$status" -eq 0 ] && echo "lint: clean"
+exit "$status"
