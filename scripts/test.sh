@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh Debian 12 machine: install what is missing, build with
-# warnings as errors, run every ctest test (C++, CLI, Python), then the sanitizer build and the
-# short fuzz runs. Exit status is non-zero if anything fails.
+# warnings as errors, run every ctest test (C++, CLI, Python), then the Debug sanitizer
+# build, the lint checks and the short fuzz runs. Exit status is non-zero if anything fails.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -15,12 +15,20 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 if [ "${GIMBAL_SKIP_SANITIZERS:-0}" != 1 ]; then
-  echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
-  bash scripts/configure.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # The Debug checks and the sanitizers in one build: no NDEBUG (GIMBAL_ASSERT on; -O1 keeps
+  # it fast), AddressSanitizer + UndefinedBehaviorSanitizer.
+  echo "== Debug (GIMBAL_ASSERT on) + AddressSanitizer + UndefinedBehaviorSanitizer"
+  bash scripts/configure.sh build-debug-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" \
+    -DGIMBAL_WERROR=ON \
     -DGIMBAL_SANITIZE=address,undefined -DGIMBAL_BUILD_PYTHON=OFF >/dev/null
-  cmake --build build-asan -j"$jobs"
+  cmake --build build-debug-asan -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE slow
+    ctest --test-dir build-debug-asan --output-on-failure -j"$jobs" -LE slow
+fi
+
+if [ "${GIMBAL_SKIP_LINT:-0}" != 1 ]; then
+  echo "== clang-format + clang-tidy"
+  bash scripts/lint.sh build
 fi
 
 if [ -f fuzz/run.sh ] && [ "${GIMBAL_SKIP_FUZZ:-0}" != 1 ]; then

@@ -98,7 +98,9 @@ TEST_F(Asserts, ValidInputAndNonFiniteInputReachNothing) {
 TEST_F(Asserts, InvalidConventionReachesTheHandler) {
   const Convention bad{{Axis::x, Axis::x, Axis::y}, Frame::intrinsic};  // x twice in a row
   ASSERT_FALSE(bad.is_valid());
-  static_cast<void>(to_euler(Mat3d::identity(), bad));
+  // The handler returns: to_euler then answers NaN (no out-of-range axis read).
+  const EulerSolution<double> s = to_euler(Mat3d::identity(), bad);
+  EXPECT_TRUE(std::isnan(s.angles.first) && std::isnan(s.alternate.third));
   static_cast<void>(to_matrix(EulerAnglesd{bad, 0.1, 0.2, 0.3}));
   static_cast<void>(to_quaternion(EulerAnglesd{bad, 0.1, 0.2, 0.3}));
   ASSERT_EQ(g_reports.size(), 3u);

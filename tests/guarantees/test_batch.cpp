@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gimbal/batch/batch.hpp"
+#include "gimbal_test/asserts.hpp"
 #include "guarantees_common.hpp"
 
 namespace gimbal::test {
@@ -79,6 +80,9 @@ void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, std:
 // tests/batch checks every count against a scan of the output.
 template <class T>
 void run_all(const std::string& target) {
+  // The scalar reference is called with the same zero and non-unit quaternions the batch
+  // takes; GIMBAL_ASSERT reports them there, and what the scalar returns is the subject.
+  const AllowPreconditionViolations on_purpose;
   const auto mats = special_matrices<T>();
   const std::size_t n = mats.size();
   std::vector<T> flat(9 * n);

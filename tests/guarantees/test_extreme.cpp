@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "gimbal_test/asserts.hpp"
 #include "guarantees_common.hpp"
 
 namespace gimbal::test {
@@ -245,6 +246,7 @@ TYPED_TEST(GuaranteesWrap, HugeAnglesAreConsistent) {
 // CLI and Python do). normalized() of zero is NaN.
 TYPED_TEST(GuaranteesQuaternion, ZeroGivesIdentityMatrix) {
   using T = TypeParam;
+  const AllowPreconditionViolations on_purpose;  // what Release returns for a zero quaternion
   const auto zero = Quaternion<T>::from_wxyz(0, 0, 0, 0);
   EXPECT_EQ(to_matrix(zero), Mat3<T>::identity());
   EXPECT_EQ(nan_count(zero.normalized()), 4);
@@ -275,6 +277,7 @@ TYPED_TEST(GuaranteesQuaternion, NormalizedAtEveryScale) {
 // rejects it. to_euler(q) decomposes that matrix, so it is meaningless too.
 TYPED_TEST(GuaranteesQuaternion, NonUnitGivesAffineBlend) {
   using T = TypeParam;
+  const AllowPreconditionViolations on_purpose;  // what Release returns for non-unit input
   std::mt19937_64 rng(test_seed());
   for (int i = 0; i < 100; ++i) {
     const Quaternion<T> u = random_quaternion<T>(rng);

@@ -171,15 +171,18 @@ template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
                                                const EulerOptions<T>& options = {}) noexcept {
   GIMBAL_ASSERT(conv.is_valid(), "to_euler: a valid convention (Convention::is_valid)");
-  // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish.
-  for (const T v : R.m)
-    if (!std::isfinite(v)) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
-      EulerSolution<T> bad;
-      bad.angles = bad.alternate = EulerAngles<T>{conv, nan, nan, nan};
-      bad.lock_distance = nan;
-      return bad;
-    }
+  // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish. An
+  // invalid convention (a violated precondition) gets the same all-NaN answer rather than an
+  // out-of-range axis index.
+  bool bad_input = !conv.is_valid();
+  for (const T v : R.m) bad_input = bad_input || !std::isfinite(v);
+  if (bad_input) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    EulerSolution<T> bad;
+    bad.angles = bad.alternate = EulerAngles<T>{conv, nan, nan, nan};
+    bad.lock_distance = nan;
+    return bad;
+  }
   const detail::CanonicalFrame f = detail::canonical_frame(conv, options.split);
   const bool proper = f.proper, reversed = f.reversed, first_zero = f.first_zero;
   const T middle_sign = T(f.middle_sign);
