@@ -20,6 +20,7 @@
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/convert/rotation_check.hpp"
+#include "gimbal_test/asserts.hpp"
 #include "gimbal_test/batch.hpp"
 #include "gimbal_test/support.hpp"
 
@@ -277,6 +278,9 @@ TEST_P(BatchOnTarget, LargeAnglesMatchScalar) {
 /// Input and output one element (8 or 4 bytes) off any vector alignment.
 template <class T>
 void check_unaligned(std::mt19937_64& rng, const std::string& what) {
+  // Shifted by one value, the quaternions mix neighbours' components and are not unit: the
+  // batch takes any input, and the scalar reference is called with the same numbers.
+  const AllowPreconditionViolations on_purpose;
   const std::size_t n = 77;
   const Convention conv = *Convention::parse("YXZ");
   const auto m = random_matrices<T>(rng, n + 1);
@@ -650,6 +654,7 @@ TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
 /// leaves a tail on every target); in quat_to_euler and in quat_to_matrix.
 template <class T>
 void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
+  const AllowPreconditionViolations on_purpose;  // zero and non-unit quaternions, on purpose
   const std::size_t n = 37;
   std::vector<T> q = random_quats<T>(rng, n);
   const T tol = 8 * std::numeric_limits<T>::epsilon();
