@@ -22,6 +22,4 @@ add_executable(bench_identify bench_identify.cpp)
 target_link_libraries(bench_identify PRIVATE gimbal::gimbal benchmark::benchmark Eigen3::Eigen)
 gimbal_set_warnings(bench_identify)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
+add_subdirectory(cli)

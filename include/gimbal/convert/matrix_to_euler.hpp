@@ -14,16 +14,17 @@
 // and c is read from N = Rx(-a) M, which equals Ry(b) Rz(c) or Ry(b) Rx(c) exactly (taken as
 // h N, from h (cos a, sin a) = (xa, ya), since atan2 ignores the positive factor):
 //   c = atan2(n10, n11)                or  atan2(-n12, n11).
-// No asin appears (seed erratum E7), and because c is taken after removing the first rotation
+// No asin appears (erratum E7 of [1]), and because c is taken after removing the first rotation
 // (the approach of Eigen's Matrix::eulerAngles), the three angles reproduce the matrix to
 // rounding even when a is ill-determined near gimbal lock: whatever a the noisy entries give,
-// c absorbs it. The alternate solution uses the other sign of h (seed's second branch,
+// c absorbs it. The alternate solution uses the other sign of h ([1]'s second branch,
 // erratum E3). At gimbal lock (h <= tolerance) only a + c or a - c is defined (errata E4, E6);
 // it is split by policy.
 
 #include <cmath>
 #include <limits>
 
+#include "gimbal/core/assert.hpp"
 #include "gimbal/core/euler_angles.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/scalar.hpp"
@@ -59,7 +60,7 @@ struct EulerSolution {
   /// Primary solution. Tait-Bryan: middle angle in [-pi/2, pi/2]; proper Euler: middle angle
   /// in [0, pi]; outer angles in (-pi, pi].
   EulerAngles<T> angles;
-  /// The other solution (seed's second branch): Tait-Bryan middle angle pi - b, proper -b,
+  /// The other solution ([1]'s second branch): Tait-Bryan middle angle pi - b, proper -b,
   /// each outer angle moved by pi, all written back into (-pi, pi]. Equal to `angles` at lock.
   EulerAngles<T> alternate;
   /// True when the matrix is within `lock_tolerance` of gimbal lock; the split policy chose
@@ -161,7 +162,7 @@ struct CanonicalFrame {
 /// Decomposes the rotation matrix `R` into Euler angles of convention `conv`.
 ///
 /// Precondition: R is a rotation (orthogonal, det +1) to within rounding; check user input
-/// with is_rotation() first. For such R this never fails, never returns NaN, and both
+/// with is_rotation() first. `conv` is valid (GIMBAL_ASSERT). For such R this never fails, never returns NaN, and both
 /// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). A NaN or
 /// infinite entry, wherever it is, gives NaN for all angles of both solutions (gimbal_lock
 /// false). At gimbal lock the third angle is 0 by default (see LockSplit)
@@ -169,15 +170,19 @@ struct CanonicalFrame {
 template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
                                                const EulerOptions<T>& options = {}) noexcept {
-  // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish.
-  for (const T v : R.m)
-    if (!std::isfinite(v)) {
-      const T nan = std::numeric_limits<T>::quiet_NaN();
-      EulerSolution<T> bad;
-      bad.angles = bad.alternate = EulerAngles<T>{conv, nan, nan, nan};
-      bad.lock_distance = nan;
-      return bad;
-    }
+  GIMBAL_ASSERT(conv.is_valid(), "to_euler: a valid convention (Convention::is_valid)");
+  // Each convention reads only some entries; a NaN/Inf in one it skips must not vanish. An
+  // invalid convention (a violated precondition) gets the same all-NaN answer rather than an
+  // out-of-range axis index.
+  bool bad_input = !conv.is_valid();
+  for (const T v : R.m) bad_input = bad_input || !std::isfinite(v);
+  if (bad_input) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    EulerSolution<T> bad;
+    bad.angles = bad.alternate = EulerAngles<T>{conv, nan, nan, nan};
+    bad.lock_distance = nan;
+    return bad;
+  }
   const detail::CanonicalFrame f = detail::canonical_frame(conv, options.split);
   const bool proper = f.proper, reversed = f.reversed, first_zero = f.first_zero;
   const T middle_sign = T(f.middle_sign);
