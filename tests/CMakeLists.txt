@@ -25,21 +25,13 @@ set(_gimbal_test_dirs
   cli
   install
   batch
-)
-# Folders that other branches are adding: listed so that a merge needs no edit here, guarded
-# until they exist. Move a name up to the list above once its folder is in the tree.
-set(_gimbal_test_dirs_pending
+  batch_math
   identify
   series
-  batch_math
+  web
 )
 foreach(dir ${_gimbal_test_dirs})
   add_subdirectory(${dir})
-endforeach()
-foreach(dir ${_gimbal_test_dirs_pending})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
 endforeach()
 
 # Every public header compiles on its own (includes what it uses): one translation unit per
