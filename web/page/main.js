@@ -14,8 +14,7 @@ const REP_GROUPS = [
     ["axisangle", "axisangle (x y z angle)"], ["rotvec", "rotvec (axis * angle)"]]],
   ["Euler, intrinsic (about the moving axes)", SEQUENCES.map((s) => [`euler:${s}`, `euler:${s}`])],
   ["Euler, extrinsic (about the fixed axes)", SEQUENCES.map((s) => [`euler:${s.toLowerCase()}`, `euler:${s.toLowerCase()}`])],
-  ["Euler presets", [["euler:rpy", "euler:rpy (= xyz: roll pitch yaw)"], ["euler:ypr", "euler:ypr (= ZYX)"],
-    ["euler:seed_zyx", "euler:seed_zyx (= ZYX)"], ["euler:seed_xyz", "euler:seed_xyz (= XYZ)"]]],
+  ["Euler presets", [["euler:rpy", "euler:rpy (= xyz: roll pitch yaw)"], ["euler:ypr", "euler:ypr (= ZYX)"]]],
   ["Euler, transforms3d names", SEQUENCES.flatMap((s) => [`r${s.toLowerCase()}`, `s${s.toLowerCase()}`]).map((n) => [`euler:${n}`, `euler:${n}`])],
 ];
 const VALUE_NAMES = { matrix: "r11 r12 r13 r21 r22 r23 r31 r32 r33", quat: "w x y z", "quat:xyzw": "x y z w", axisangle: "x y z angle", rotvec: "x y z" };

@@ -8,7 +8,7 @@ import { webDir, CONVENTIONS } from "./support.mjs";
 
 const gimbal = await instantiateGimbal(readFileSync(join(webDir, "gimbal.wasm")));
 const inputs = [];
-for (const conv of [...CONVENTIONS, "rpy", "ypr", "seed_xyz", "rzxz", "sxyz"]) {
+for (const conv of [...CONVENTIONS, "rpy", "ypr", "rzxz", "sxyz"]) {
   inputs.push({ from: `euler:${conv}`, deg: "1", values: "30, -20, 100" }, { from: `euler:${conv}`, deg: "0", values: "-2.5 1.25 0.125" });
 }
 inputs.push(
