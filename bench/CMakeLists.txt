@@ -4,15 +4,19 @@
 # prints them side by side as ratios.
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# The engine's own dependencies, for floors.cpp (imported targets are local to their folder).
+find_package(hwy CONFIG REQUIRED)
+find_package(SLEEF REQUIRED)
+find_package(Threads REQUIRED)
 
 add_executable(bench_batch bench_batch.cpp floors.cpp)
 target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eigen3::Eigen
-                      ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${CMAKE_THREAD_LIBS_INIT})
-target_include_directories(bench_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GIMBAL_HWY_INCLUDE_DIR}
+                      hwy::hwy SLEEF::sleef Threads::Threads)
+target_include_directories(bench_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/batch)
-# floors.cpp: the engine's Highway set-up (shared libhwy, no SSSE3 target).
+# floors.cpp: the engine's Highway set-up (hwy::hwy's shared libhwy, no SSSE3 target).
 set_source_files_properties(floors.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "HWY_SHARED_DEFINE;HWY_DISABLED_TARGETS=HWY_SSSE3"
+                            "HWY_DISABLED_TARGETS=HWY_SSSE3"
                             COMPILE_OPTIONS -ffp-contract=off)
 gimbal_set_warnings(bench_batch)
 # The Eigen peers are compiled as their users would: -O3 (Release), no -march, no fast-math.

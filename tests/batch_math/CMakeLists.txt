@@ -5,6 +5,9 @@
 if(NOT GIMBAL_BUILD_BATCH)
   return()
 endif()
+# Imported targets are local to the folder that finds them: find the engine's again here.
+find_package(hwy CONFIG REQUIRED)
+find_package(SLEEF REQUIRED)
 find_path(GIMBAL_MPFR_INCLUDE_DIR mpfr.h)
 find_library(GIMBAL_MPFR_LIBRARY NAMES mpfr)
 if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
@@ -12,10 +15,9 @@ if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
                       "installs it)")
 endif()
 gimbal_add_test(test_batch_math SOURCES test_atan2.cpp test_sincos.cpp
-                LIBS ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${GIMBAL_MPFR_LIBRARY})
+                LIBS hwy::hwy SLEEF::sleef ${GIMBAL_MPFR_LIBRARY})
 target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_HWY_INCLUDE_DIR}
-                           ${GIMBAL_MPFR_INCLUDE_DIR})
-target_compile_definitions(test_batch_math PRIVATE HWY_SHARED_DEFINE
-                           HWY_DISABLED_TARGETS=HWY_SSSE3)
+                           ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_MPFR_INCLUDE_DIR})
+# hwy::hwy brings HWY_SHARED_DEFINE; SSSE3 is left out as in the library (src/batch).
+target_compile_definitions(test_batch_math PRIVATE HWY_DISABLED_TARGETS=HWY_SSSE3)
 target_compile_options(test_batch_math PRIVATE -ffp-contract=off)
