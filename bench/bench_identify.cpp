@@ -1,4 +1,4 @@
-// identify(): one sample against the whole hypothesis space (the bar: under 1 ms), beside a
+// identify(): one sample against the whole hypothesis space (target: under 1 ms), beside a
 // plain brute force written with Eigen (each hypothesis built as a product of AngleAxis
 // rotations and compared with angularDistance), the same space and samples in the same run.
 

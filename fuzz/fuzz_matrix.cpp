@@ -42,7 +42,7 @@ namespace {
 using namespace gimbal;
 using LD = long double;
 
-/// Round-trip budget of a rotation to rounding: the project's bar (docs/guarantees.md).
+/// Round-trip budget of a rotation to rounding: the library's tolerance (docs/guarantees.md).
 template <class T>
 constexpr LD kRoundtrip = sizeof(T) >= 8 ? 1e-15L : 1e-6L;
 

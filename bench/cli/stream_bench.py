@@ -5,7 +5,7 @@ Generates N random rotations (uniform quaternions, numpy, fixed seed) written in
 as csv in each input representation, then times `gimbal convert --from A --to B < in > out`
 (best of --repeat runs, wall clock, output to a file in a temporary directory) and prints
 rows/s for each conversion, by wall clock and by the process's own CPU time (user + sys: on a
-machine shared with other work, the scheduler's share drops out of it; one process, one core). Bars: matrix -> euler:ZYX >= 1,000,000 rows/s, and the same for a
+machine shared with other work, the scheduler's share drops out of it; one process, one core). Targets: matrix -> euler:ZYX >= 1,000,000 rows/s, and the same for a
 log with a header and a timestamp column (t,qx,qy,qz,qw) read with --columns and --keep-rest.
 
 usage: stream_bench.py --gimbal build/apps/cli/gimbal [--rows 1000000] [--repeat 3]
@@ -20,10 +20,10 @@ import time
 
 import numpy as np
 
-BAR = 1_000_000  # rows/s for matrix -> euler:ZYX (issue 4)
+TARGET = 1_000_000  # rows/s required of matrix -> euler:ZYX
 
 LOG_ARGS = ["--columns", "qx,qy,qz,qw", "--keep-rest"]
-CASES = [  # (from, to, input file, extra arguments); those in BARS must reach BAR rows/s
+CASES = [  # (from, to, input file, extra arguments); those in TARGETED must reach TARGET rows/s
     ("matrix", "euler:ZYX", "matrix", []),
     ("matrix", "quat", "matrix", []),
     ("quat", "matrix", "quat", []),
@@ -33,7 +33,7 @@ CASES = [  # (from, to, input file, extra arguments); those in BARS must reach B
     ("quat:xyzw", "euler:ZYX", "log", LOG_ARGS),
     ("quat:xyzw", "euler:ZYX", "log", LOG_ARGS + ["--continuous"]),
 ]
-BARS = {0, 6}
+TARGETED = {0, 6}
 
 
 def rotations(n, seed):
@@ -116,11 +116,11 @@ def main():
             label = f"{src} -> {dst}" + (f" ({file}: {' '.join(extra)})" if file == "log" else "")
             cpu_rate = args.rows / best_cpu
             print(f"{label:62} {rate:12,.0f} {cpu_rate:12,.0f} {mb:9.0f} {best:8.3f}")
-            if i in BARS:
-                verdicts.append(f"{label} >= {BAR:,} rows/s: wall {'met' if rate >= BAR else 'NOT met'}, "
-                                f"cpu {'met' if cpu_rate >= BAR else 'NOT met'}")
+            if i in TARGETED:
+                verdicts.append(f"{label} >= {TARGET:,} rows/s: wall {'met' if rate >= TARGET else 'NOT met'}, "
+                                f"cpu {'met' if cpu_rate >= TARGET else 'NOT met'}")
         for v in verdicts:
-            print("bar: " + v)
+            print("target: " + v)
 
 
 if __name__ == "__main__":

@@ -117,10 +117,10 @@ def main():
 
     print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  target")
     ok = True
-    for name, s, g, bar in rows:
+    for name, s, g, target in rows:
         ratio = s / g
-        verdict = "" if bar is None else (f">= {bar}x met" if ratio >= bar else f">= {bar}x MISSED")
-        ok &= bar is None or ratio >= bar
+        verdict = "" if target is None else (f">= {target}x met" if ratio >= target else f">= {target}x MISSED")
+        ok &= target is None or ratio >= target
         print(f"{name:40s} {1e3 * s:10.3f} {1e3 * g:10.3f} {ratio:7.1f}x  {verdict}")
     return 0 if ok else 1
 

@@ -19,7 +19,7 @@ NumPy array allocated and freed per call ("raw new": the allocation and first-to
 any function returning a new array pays).
 The wrapper's overhead (argument checks, the NaN/Inf scan, chunking, the Python call) is
   new array:  gimbal / (raw new) - 1        out=:  (out=) / raw - 1
-and the bar is < 10 %.
+and the target is < 10 %.
 """
 
 import argparse

@@ -9,7 +9,7 @@ import pytest
 
 SEED = int(os.environ.get("GIMBAL_TEST_SEED", "20240611"))
 
-# float64 bars from the issue: angles equal to 1e-12 where the decomposition is unique (SciPy
+# float64 tolerances: angles equal to 1e-12 where the decomposition is unique (SciPy
 # 1.10's as_euler takes the middle angle from arccos, good to ~eps/|sin| only, so "unique"
 # below means far enough from gimbal lock for SciPy too), the same rotation to 1e-14.
 ANGLE_TOL = 1e-12

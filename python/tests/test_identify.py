@@ -14,7 +14,7 @@ import gimbal
 SEQUENCES = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
 CONVENTIONS = SEQUENCES + [s.lower() for s in SEQUENCES]
 POSITIONS = list(itertools.permutations(range(3)))
-FULL_PRECISION_RESIDUAL = 1e-12  # the bar for full-precision numbers
+FULL_PRECISION_RESIDUAL = 1e-12  # the accuracy required for full-precision numbers
 
 
 def generic_angles(rng, seq, n):

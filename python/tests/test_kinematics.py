@@ -158,7 +158,7 @@ def test_quaternion_sign_continuity(func, rng):
 
 
 def test_noisy_series_near_the_pole_stays_smooth(rng):
-    """The continuity mode on sensor-like data near gimbal lock (the CLI's bar, same core code):
+    """The continuity mode on sensor-like data near gimbal lock (the CLI's tolerance, same core code):
     pitch = pi/2 + 1e-4 sin 3t, 1e-9 Gaussian noise on the matrix entries; every step of every
     angle within 10x the largest step of the noise-free series, in both matrix and quaternion
     input, and every output reproducing its input within the input tolerance."""

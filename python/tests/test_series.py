@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 import gimbal
 from conftest import SEED
 
-# The bars: SciPy agreement 1e-12 (align_vectors, spline values and derivatives), 1e-14 (Slerp).
+# Tolerances: SciPy agreement 1e-12 (align_vectors, spline values and derivatives), 1e-14 (Slerp).
 SCIPY_TOL = 1e-12
 SLERP_TOL = 1e-14
 

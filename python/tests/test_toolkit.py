@@ -49,7 +49,7 @@ def test_matrix_and_quat_to_rotvec_match_scipy(rng):
     got = gimbal.matrix_to_rotvec(R)
     theirs = Rotation.from_matrix(R).as_rotvec()
     # Below 180 degrees the vector is unique; its condition grows toward pi (both libraries
-    # round the axis there), so the bar is 1e-13 rather than a few eps.
+    # round the axis there), so the tolerance is 1e-13 rather than a few eps.
     regular = np.linalg.norm(r, axis=-1) < np.pi - 1e-6
     assert np.abs(got[regular] - theirs[regular]).max() <= 1e-13
     # At (and next to) 180 degrees r and -r are the same rotation: compare rotations and norms.

@@ -22,7 +22,7 @@ def scipy_euler(R, seq):
 
 
 def check_against_scipy(R, seq, what):
-    """The bar: angles to 1e-12 where unique, otherwise the same rotation to 1e-14.
+    """Tolerances: angles to 1e-12 where unique, otherwise the same rotation to 1e-14.
     Returns the masks so callers can add checks."""
     ours = gimbal.matrix_to_euler(R, seq)
     theirs = scipy_euler(R, seq)

@@ -632,7 +632,7 @@ TEST_P(BatchOnTarget, ContinuityFollowsNearestChain) {
   for (std::size_t i = 1; i < n; ++i) EXPECT_LT(std::fabs(out[3 * i] - out[3 * i - 3]), 0.5) << i;
 }
 
-/// Batch round trip matrix -> angles -> matrix holds the scalar bar (a property of the
+/// Batch round trip matrix -> angles -> matrix holds the scalar tolerance (a property of the
 /// composition, not a comparison with the scalar path).
 TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
   std::mt19937_64 rng(test_seed() + 8);

@@ -41,7 +41,7 @@ Track<T> follow(const Convention& c, int n, F angles) {
                               static_cast<double>(std::abs(got.third - prev.third))});
     // Unwrapped angles leave (-pi, pi] and carry their own rounding, up to eps*|angle|/2 each
     // (unwrap_near adds 2*pi*k; the alternate's pi - middle rounds too), which moves the matrix
-    // by at most that per angle: the bar is the round-trip bar plus eps * sum |angle|.
+    // by at most that per angle: the tolerance is the round-trip tolerance plus eps * sum |angle|.
     const double bound = static_cast<double>(tol<T>::roundtrip) +
         static_cast<double>(std::numeric_limits<T>::epsilon()) *
             static_cast<double>(std::abs(got.first) + std::abs(got.second) + std::abs(got.third));
@@ -130,7 +130,7 @@ TYPED_TEST(Continuity, KeepsTheTurnCount) {
   EXPECT_NEAR(got.first, T(20.01), T(1e-4));
   EXPECT_NEAR(got.second, T(0.21), T(1e-5));
   EXPECT_NEAR(got.third, T(-13.02), T(1e-4));
-  // Angles of 20 and 13 rad carry eps*|angle|/2 of rounding each (see the bar above).
+  // Angles of 20 and 13 rad carry eps*|angle|/2 of rounding each (see the tolerance above).
   EXPECT_LE(roundtrip_error(R, got), tol<T>::roundtrip + std::numeric_limits<T>::epsilon() * T(33.2));
 }
 
@@ -168,8 +168,8 @@ NoisyRun follow_noisy(const Convention& c, int n, double sigma, std::uint64_t se
                                std::abs(got.second - prev.second), std::abs(got.third - prev.third)});
     // The stated bound: R(out) is within the rotation angle `noise` of R(exact solution of M),
     // i.e. within 2 sqrt(2) sin(noise / 2) in Frobenius norm, and that solution reproduces the
-    // nearest rotation to M, itself within |M - exact| of M (exact is a rotation): the bar is
-    // |M - exact|_F * 2 + 2 sqrt(2) sin(noise / 2) + the round-trip bar with its unwrap term.
+    // nearest rotation to M, itself within |M - exact| of M (exact is a rotation): the tolerance is
+    // |M - exact|_F * 2 + 2 sqrt(2) sin(noise / 2) + the round-trip tolerance with its unwrap term.
     const double used_noise = options.noise >= 0 ? options.noise : detail::input_noise(M, -1.0);
     const double bound = 2 * frobenius_ld(M, exact) + 2 * std::sqrt(2.0) * std::sin(used_noise / 2) +
         tol<double>::roundtrip +
@@ -188,7 +188,7 @@ NoisyRun follow_noisy(const Convention& c, int n, double sigma, std::uint64_t se
   return run;
 }
 
-/// The series of the continuity bar: the middle angle oscillates about a pole by 1e-4 rad,
+/// The series of the continuity tolerance: the middle angle oscillates about a pole by 1e-4 rad,
 /// middle = pole + 1e-4 sin 3t, crossing it 12 times over t in [0, 4 pi / 3] (pitch =
 /// pi/2 + 1e-4 sin 3t for ZYX), while the outer angles turn steadily, the first across +pi.
 struct PoleSeries {
@@ -205,7 +205,7 @@ struct PoleSeries {
 
 // On noisy matrices (entry-wise Gaussian noise, sigma = 1e-9) the outer angles near the pole
 // are ill-determined: before the split was held, this series jumped 1.07 rad in yaw and roll.
-// Bar: every step of every angle within 10x the largest step of the noise-free series, and
+// Tolerance: every step of every angle within 10x the largest step of the noise-free series, and
 // every output reproducing its input within the stated bound (the noise level) and within
 // kInputTolerance.
 TEST(ContinuityNoisy, NearThePoleEveryStepStaysSmall) {

@@ -1,7 +1,7 @@
 // Matrix -> Euler angles, away from gimbal lock: round trips of random rotations in all 24
 // conventions (both solutions), ranges, angles -> matrix -> angles, golden values from SciPy
 // and transforms3d, special rotations. The near-singular set is in test_euler_near_singular.cpp,
-// the 10^6 bar in test_euler_slow.cpp.
+// the 10^6-rotation check in test_euler_slow.cpp.
 #include <cmath>
 #include <random>
 

@@ -197,7 +197,7 @@ TYPED_TEST(NearSingular, PipelineBuildMatrixFromQuaternionInLongDouble) {
 }
 
 // Build (ii): to_matrix(q) in T is not exactly orthogonal; no rotation is closer to it than
-// about defect/2, and the angles' matrix is a rotation, so the bar is 1e-15 plus the input's
+// about defect/2, and the angles' matrix is a rotation, so the tolerance is 1e-15 plus the input's
 // own defect ||R^T R - I||_F (measured: the excess over tol is at most ~0.6 * defect).
 TYPED_TEST(NearSingular, PipelineBuildMatrixFromQuaternionInWorkingPrecision) {
   using T = TypeParam;

@@ -3,7 +3,7 @@
 //    others in [-pi, pi]: equal to whichever of gimbal's two solutions has its first angle there;
 //  - unsupported/Eigen/EulerAngles (EulerSystem, positive axes): gimbal's primary ranges.
 // At the pole with noisy input (double quaternion product -> matrix) gimbal's round trip stays
-// at the bar; the peers' errors there are measured and printed for docs/conventions.md, never
+// within the tolerance; the peers' errors there are measured and printed for docs/conventions.md, never
 // asserted.
 #include <unsupported/Eigen/EulerAngles>
 
@@ -107,7 +107,7 @@ TEST(PeersEigenEulerSystem, PrimarySolutionMatchesInItsRanges) {
 }
 
 // At the pole, with the noisy matrices of real pipelines (double quaternion product ->
-// to_matrix), gimbal's round trip stays at the bar (1e-15 + the input's orthogonality defect);
+// to_matrix), gimbal's round trip stays within the tolerance (1e-15 + the input's orthogonality defect);
 // the peers' worst errors on the same inputs are printed, not asserted.
 TEST(PeersAtThePole, GimbalStaysExactOnNoisyInput) {
   struct Worst { double gimbal = 0, eigen_core = 0, eigen_system = 0; } w;

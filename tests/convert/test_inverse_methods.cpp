@@ -5,7 +5,7 @@
 //               fed by gimbal's Shepperd quaternion of the matrix, lock test at eps;
 //   hypot       atan2 + hypot, third angle from the matrix entries directly (no de-rotation);
 //   asin        the seed's: middle = asin(entry) (acos for proper), outer from entries;
-// on 2*10^5 uniform rotations and on the near-singular set (both builds). Only gimbal's bar is
+// on 2*10^5 uniform rotations and on the near-singular set (both builds). Only gimbal's tolerance is
 // asserted; the others are printed.
 #include <cmath>
 #include <random>

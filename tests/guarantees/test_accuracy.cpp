@@ -48,7 +48,7 @@ TYPED_TEST(GuaranteesAccuracy, EulerToMatrixEntries) {
 }
 
 // Matrix -> Euler -> matrix (both solutions, all 24 conventions, generic and pole +- 10^-k):
-// Frobenius error within the project bar, 1e-15 double (4.5 eps) / 1e-6 float (8.4 eps).
+// Frobenius error within the library's tolerance, 1e-15 double (4.5 eps) / 1e-6 float (8.4 eps).
 TYPED_TEST(GuaranteesAccuracy, MatrixToEulerRoundTrip) {
   using T = TypeParam;
   std::mt19937_64 rng(test_seed() + 1);

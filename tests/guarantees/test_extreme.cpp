@@ -74,7 +74,7 @@ TYPED_TEST(GuaranteesSubnormal, MatrixToEulerAndQuaternion) {
 
 // Rotation vector -> quaternion with a subnormal norm: the series keeps it exact, (1, r/2).
 // Quaternion -> rotation vector: within 2 sqrt(min) even where |v|^2 underflows (below
-// sqrt(min), 1.5e-154 double, 1.1e-19 float); exact since fix F3 (ToRotvecIsExact).
+// sqrt(min), 1.5e-154 double, 1.1e-19 float); exact by guarantee F3 (ToRotvecIsExact).
 TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
   using T = TypeParam;
   const T floor = T(2) * std::sqrt(std::numeric_limits<T>::min());
@@ -171,7 +171,7 @@ TYPED_TEST(GuaranteesHugeAngle, ToEulerIsCanonical) {
 
 // Rotation vectors: |r| up to sqrt(max)/4 (1e153 double, 4e18 float) works, the quaternion
 // equals the one of the same angle about the same axis. Beyond, NaN or the right rotation,
-// never a wrong one (written before fix F3; RotvecAnyFiniteNorm is the exact statement now).
+// never a wrong one (the weaker property, kept; RotvecAnyFiniteNorm is the exact statement, guarantee F3).
 TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
   using T = TypeParam;
   const T big = std::sqrt(std::numeric_limits<T>::max()) / T(4);
@@ -228,7 +228,7 @@ TYPED_TEST(GuaranteesWrap, ModerateAnglesAreConsistent) {
   }
 }
 
-// Fix F4: wrap_angle(x) is the same angle as x to a few eps for every finite x.
+// Guarantee F4 (docs/guarantees.md): wrap_angle(x) is the same angle as x to a few eps for every finite x.
 TYPED_TEST(GuaranteesWrap, HugeAnglesAreConsistent) {
   using T = TypeParam;
   for (T x : huge_angles<T>()) {
@@ -338,8 +338,8 @@ TYPED_TEST(GuaranteesAxis, AxisIsNormalised) {
   }
 }
 
-// Fix F3: axes of any non-zero finite norm (subnormal, near max) are normalised (before it, a
-// subnormal axis gave inf/NaN and a norm above sqrt(max) a finite non-unit quaternion).
+// Guarantee F3: axes of any non-zero finite norm (subnormal, near max) are normalised (with a naive norm a
+// subnormal axis gives inf/NaN and a norm above sqrt(max) a finite non-unit quaternion).
 TYPED_TEST(GuaranteesAxis, AnyFiniteAxisIsNormalised) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;

@@ -47,7 +47,7 @@ TYPED_TEST(GuaranteesNaN, IsRotationReportsNonFinite) {
 }
 
 // The documented contract of to_euler ("NaN entries give NaN angles"), also for an entry the
-// method never reads (a NaN r11 in XYZ once gave 0, 0, 0; fix F1 in docs/guarantees.md): every
+// method never reads (a NaN r11 in XYZ must not give 0, 0, 0; guarantee F1 in docs/guarantees.md): every
 // angle NaN for a NaN in any entry, all 24 conventions, both solutions, no lock report.
 TYPED_TEST(GuaranteesNaN, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
@@ -144,21 +144,21 @@ TYPED_TEST(GuaranteesInf, IsRotationReportsNonFinite) {
 }
 
 // Matrix -> quaternion with an infinite entry: at least one component is NaN, so the result
-// never passes for a rotation (the weaker property, kept; MatrixToQuaternionAllNaN is fix F2's).
+// never passes for a rotation (the weaker property, kept; MatrixToQuaternionAllNaN is guarantee F2).
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionHasNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (T v : {kInf<T>, -kInf<T>}) EXPECT_GE(nan_count(to_quaternion(identity_with(k, v))), 1) << k;
 }
 
-// Fix F2: every component NaN for any non-finite entry.
+// Guarantee F2: every component NaN for any non-finite entry.
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionAllNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
     for (T v : {kInf<T>, -kInf<T>}) EXPECT_EQ(nan_count(to_quaternion(identity_with(k, v))), 4) << k;
 }
 
-// Fix F1: an infinite entry gives NaN angles (before it, most conventions returned finite
+// Guarantee F1: an infinite entry gives NaN angles (a method that ignores it returns finite
 // angles for an infinite entry, e.g. atan2(inf, inf) = pi/4).
 TYPED_TEST(GuaranteesInf, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;

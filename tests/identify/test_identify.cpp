@@ -23,7 +23,7 @@ namespace {
 using namespace gimbal;
 
 constexpr double kPiD = 3.14159265358979323846;
-/// The bar for full-precision numbers: the true hypothesis rebuilds the rotation to
+/// The accuracy required for full-precision numbers: the true hypothesis rebuilds the rotation to
 /// 1e-12 rad (measured: a few 1e-16).
 constexpr double kFullPrecisionResidual = 1e-12;
 

@@ -88,8 +88,8 @@ function nativeOutputs({ from, deg = false, plain, to = "", split = "third" }) {
 function close(got, want, where, scale = () => 1) {
   assert.equal(got.length, want.length, `${where}: ${got} vs ${want}`);
   got.forEach((g, i) => {
-    const bar = 1e-12 * Math.max(Math.abs(g), Math.abs(want[i]), 1) * scale(i);
-    assert.ok(Math.abs(g - want[i]) <= bar, `${where}[${i}]: page ${g} vs CLI ${want[i]}`);
+    const tol = 1e-12 * Math.max(Math.abs(g), Math.abs(want[i]), 1) * scale(i);
+    assert.ok(Math.abs(g - want[i]) <= tol, `${where}[${i}]: page ${g} vs CLI ${want[i]}`);
   });
 }
 
@@ -270,7 +270,7 @@ test("URL fragment: set on every change, and a link reproduces the view", async 
   assert.equal(await other.inputValue("#from"), "euler:zxz");
   assert.equal(await other.inputValue("#values"), "10, 120, -35");
   await other.close();
-  // The issue's own example.
+  // The tutorial's worked example (yaw 30, pitch 20, roll 10 degrees).
   await open("#from=euler:ZYX&deg=1&values=30,20,10");
   compare(await pageOutputs(), nativeOutputs({ from: "euler:ZYX", deg: true, plain: "30 20 10" }), "fragment example");
 });

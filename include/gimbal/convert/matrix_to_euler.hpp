@@ -49,7 +49,7 @@ template <class T>
 struct EulerOptions {
   /// Gimbal lock when |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper) <= this.
   /// The default, kLockTolerance<T> = machine epsilon, is the largest value that keeps the
-  /// forced split within the round-trip bar; see scalar.hpp.
+  /// forced split within the round-trip tolerance; see scalar.hpp.
   T lock_tolerance = kLockTolerance<T>;
   LockSplit split = LockSplit::third_zero;
 };

@@ -94,7 +94,7 @@ template <class T>
          a(0, 2) * (a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0));
 }
 
-/// Frobenius norm of a - b: the distance every round-trip bar in docs/guarantees.md uses.
+/// Frobenius norm of a - b: the distance every round-trip tolerance in docs/guarantees.md uses.
 template <class T>
 [[nodiscard]] inline T frobenius_distance(const Mat3<T>& a, const Mat3<T>& b) noexcept {
   T s = 0;

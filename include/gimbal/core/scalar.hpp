@@ -58,7 +58,7 @@ template <class T>
 /// on a matrix whose distance from the pole is c moves it by at most 2*sqrt(2)*c in
 /// Frobenius norm (measured: the worst ratio over all 24 conventions, both splits, is
 /// 2.8284), so a tolerance of one machine epsilon keeps the forced split within 6.3e-16
-/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip bars. Matrices further
+/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip tolerances. Matrices further
 /// from the pole are decomposed exactly, however ill-conditioned, so no larger tolerance is
 /// needed; EulerSolution::lock_distance lets callers warn earlier.
 template <class T>
