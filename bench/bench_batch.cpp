@@ -3,10 +3,11 @@
 // float. Items are rotations, so items_per_second is rotations per second.
 //   matrix -> ZYX   gimbal batch (1, 2 threads) | gimbal scalar to_euler loop |
 //                   Eigen Matrix3::eulerAngles(2, 1, 0) loop | Eigen EulerAnglesZYX(R) loop
-//   ZYX -> matrix   batch | scalar to_matrix | Eigen AngleAxis product | EulerAnglesZYX::toRotationMatrix
-//   matrix -> quat  batch | scalar to_quaternion | Eigen Quaternion(Matrix3)
-//   quat -> matrix  batch | scalar to_matrix | Eigen Quaternion::toRotationMatrix
-//   matrix -> ZXZ   batch | scalar | Eigen eulerAngles(2, 0, 2) | EulerAnglesZXZ (proper Euler)
+//   ZYX -> matrix   batch | scalar to_matrix | Eigen AngleAxis product |
+//   EulerAnglesZYX::toRotationMatrix matrix -> quat  batch | scalar to_quaternion | Eigen
+//   Quaternion(Matrix3) quat -> matrix  batch | scalar to_matrix | Eigen
+//   Quaternion::toRotationMatrix matrix -> ZXZ   batch | scalar | Eigen eulerAngles(2, 0, 2) |
+//   EulerAnglesZXZ (proper Euler)
 // plus the batch with its input checks on (rotation_tolerance for matrix input, unit_tolerance
 // for quaternion input, at kInputTolerance), to price them against the batch without,
 // and, per operation, its two floors (floors.hpp): StreamFloor (the same bytes in and out,
@@ -14,20 +15,20 @@
 // u35, L1-resident data).
 // Run bench/run_batch.sh for the side-by-side table (docs/benchmarks.md).
 
-#include <benchmark/benchmark.h>
-
 #include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
+#include <unsupported/Eigen/EulerAngles>
+
 #include <cmath>
 #include <random>
 #include <vector>
-#include <unsupported/Eigen/EulerAngles>
 
+#include "floors.hpp"
 #include "gimbal/batch/batch.hpp"
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/convert/rotation_check.hpp"
-#include "floors.hpp"
 
 namespace {
 
@@ -35,9 +36,10 @@ constexpr std::size_t kN = 1000000;
 
 template <class T>
 struct Data {
-  std::vector<T> matrices, angles, quats;   // inputs
-  std::vector<T> out9, out4, out3;          // outputs
-  Data() : matrices(9 * kN), angles(3 * kN), quats(4 * kN), out9(9 * kN), out4(4 * kN), out3(3 * kN) {
+  std::vector<T> matrices, angles, quats;  // inputs
+  std::vector<T> out9, out4, out3;         // outputs
+  Data()
+      : matrices(9 * kN), angles(3 * kN), quats(4 * kN), out9(9 * kN), out4(4 * kN), out3(3 * kN) {
     std::mt19937_64 rng(12345);
     std::normal_distribution<double> g;
     const auto zyx = gimbal::Convention::zyx_intrinsic();
@@ -185,10 +187,10 @@ void BM_ZYXToMatrix_EigenAngleAxis(benchmark::State& state) {
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
       const T* a = d.angles.data() + 3 * i;
-      const Eigen::Matrix<T, 3, 3> m = (Eigen::AngleAxis<T>(a[0], V3::UnitZ()) *
-                                        Eigen::AngleAxis<T>(a[1], V3::UnitY()) *
-                                        Eigen::AngleAxis<T>(a[2], V3::UnitX()))
-                                           .toRotationMatrix();
+      const Eigen::Matrix<T, 3, 3> m =
+          (Eigen::AngleAxis<T>(a[0], V3::UnitZ()) * Eigen::AngleAxis<T>(a[1], V3::UnitY()) *
+           Eigen::AngleAxis<T>(a[2], V3::UnitX()))
+              .toRotationMatrix();
       store_matrix<T>(m, d.out9.data() + 9 * i);
     }
   finish(state, d.out9);
@@ -441,7 +443,7 @@ void BM_MatrixToZXZ_EigenModule(benchmark::State& state) {
 #define GIMBAL_BENCH_BOTH(name)                                                   \
   BENCHMARK_TEMPLATE(name, double)->Unit(benchmark::kMillisecond)->UseRealTime(); \
   BENCHMARK_TEMPLATE(name, float)->Unit(benchmark::kMillisecond)->UseRealTime();
-#define GIMBAL_BENCH_THREADS(name)                                                            \
+#define GIMBAL_BENCH_THREADS(name)                                                                \
   BENCHMARK_TEMPLATE(name, double)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime(); \
   BENCHMARK_TEMPLATE(name, float)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

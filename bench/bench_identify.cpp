@@ -2,9 +2,8 @@
 // plain brute force written with Eigen (each hypothesis built as a product of AngleAxis
 // rotations and compared with angularDistance), the same space and samples in the same run.
 
-#include <benchmark/benchmark.h>
-
 #include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
 
 #include <array>
 #include <cmath>
@@ -21,7 +20,8 @@ using namespace gimbal;
 const std::array<double, 3> kAngles{0.7, -0.4, 2.1};
 
 IdentifySample matrix_sample() {
-  return IdentifySample::from_matrix(to_matrix(EulerAnglesd{Convention::rpy(), 0.7, -0.4, 2.1}), kAngles);
+  return IdentifySample::from_matrix(to_matrix(EulerAnglesd{Convention::rpy(), 0.7, -0.4, 2.1}),
+                                     kAngles);
 }
 
 IdentifySample quaternion_sample() {
@@ -69,7 +69,8 @@ void BM_eigen_brute_force_matrix_one_sample(benchmark::State& state) {
     for (int j = 0; j < 3; ++j) M(i, j) = s.matrix(i, j);
   const Eigen::Quaterniond given(M);
   const auto conventions = all_conventions();
-  static constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  static constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                      {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   for (auto _ : state) {
     double best = 10;
     for (const Convention& c : conventions)

@@ -1,14 +1,17 @@
 // The streaming and compute floors of floors.hpp, per Highway target (SSE4, AVX2, AVX3 as in
 // the engine), chosen at run time like the engine's kernels.
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "floors.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
-
-#include <immintrin.h>
+// clang-format on
 
 #include <cstddef>
 #include <cstdint>
+
+#include <immintrin.h>
 
 #include "atan2-inl.hpp"  // the engine's own atan2 (src/batch)
 #include "hwy/highway.h"
@@ -17,12 +20,24 @@
 #define GIMBAL_BENCH_SLEEF_U35_DECLARED
 // SLEEF 3.5.1's u35 variants (declared here for the reason src/batch/sleef_x86.hpp gives).
 extern "C" {
-struct GimbalBenchM128d2 { __m128d x, y; };
-struct GimbalBenchM128f2 { __m128 x, y; };
-struct GimbalBenchM256d2 { __m256d x, y; };
-struct GimbalBenchM256f2 { __m256 x, y; };
-struct GimbalBenchM512d2 { __m512d x, y; };
-struct GimbalBenchM512f2 { __m512 x, y; };
+struct GimbalBenchM128d2 {
+  __m128d x, y;
+};
+struct GimbalBenchM128f2 {
+  __m128 x, y;
+};
+struct GimbalBenchM256d2 {
+  __m256d x, y;
+};
+struct GimbalBenchM256f2 {
+  __m256 x, y;
+};
+struct GimbalBenchM512d2 {
+  __m512d x, y;
+};
+struct GimbalBenchM512f2 {
+  __m512 x, y;
+};
 __m128d Sleef_atan2d2_u35sse4(__m128d, __m128d);
 __m128 Sleef_atan2f4_u35sse4(__m128, __m128);
 GimbalBenchM128d2 Sleef_sincosd2_u35sse4(__m128d);
@@ -113,13 +128,26 @@ template <class T>
 void Stream(const T* in, std::size_t in_per, T* out, std::size_t out_per, std::size_t n) {
   const unsigned key = static_cast<unsigned>(10 * in_per + out_per);
   switch (key) {
-    case 93: StreamBlock<T, 9, 3>(in, out, n); break;
-    case 39: StreamBlock<T, 3, 9>(in, out, n); break;
-    case 94: StreamBlock<T, 9, 4>(in, out, n); break;
-    case 49: StreamBlock<T, 4, 9>(in, out, n); break;
-    case 34: StreamBlock<T, 3, 4>(in, out, n); break;
-    case 43: StreamBlock<T, 4, 3>(in, out, n); break;
-    default: break;
+    case 93:
+      StreamBlock<T, 9, 3>(in, out, n);
+      break;
+    case 39:
+      StreamBlock<T, 3, 9>(in, out, n);
+      break;
+    case 94:
+      StreamBlock<T, 9, 4>(in, out, n);
+      break;
+    case 49:
+      StreamBlock<T, 4, 9>(in, out, n);
+      break;
+    case 34:
+      StreamBlock<T, 3, 4>(in, out, n);
+      break;
+    case 43:
+      StreamBlock<T, 4, 3>(in, out, n);
+      break;
+    default:
+      break;
   }
 }
 void StreamD(const double* in, std::size_t a, double* out, std::size_t b, std::size_t n) {
@@ -149,8 +177,8 @@ T Atan2Floor(std::size_t calls, int which = 0) {
     for (std::size_t i = 0; i < kL1Elements && done < calls; i += N, done += N)
       acc = hn::Add(acc, which == 0   ? U35Atan2(hn::Load(d, y + i), hn::Load(d, x + i))
                          : which == 1 ? U10Atan2(hn::Load(d, y + i), hn::Load(d, x + i))
-                                      : gimbal::batch::HWY_NAMESPACE::Atan2(
-                                            d, hn::Load(d, y + i), hn::Load(d, x + i)));
+                                      : gimbal::batch::HWY_NAMESPACE::Atan2(d, hn::Load(d, y + i),
+                                                                            hn::Load(d, x + i)));
   return hn::GetLane(hn::SumOfLanes(d, acc));
 }
 
@@ -231,9 +259,7 @@ void stream_floor(const float* in, std::size_t a, float* out, std::size_t b, std
 }
 double atan2_floor(std::size_t calls, double) { return HWY_DYNAMIC_DISPATCH(Atan2FloorD)(calls); }
 float atan2_floor(std::size_t calls, float) { return HWY_DYNAMIC_DISPATCH(Atan2FloorF)(calls); }
-double sincos_floor(std::size_t calls, double) {
-  return HWY_DYNAMIC_DISPATCH(SinCosFloorD)(calls);
-}
+double sincos_floor(std::size_t calls, double) { return HWY_DYNAMIC_DISPATCH(SinCosFloorD)(calls); }
 float sincos_floor(std::size_t calls, float) { return HWY_DYNAMIC_DISPATCH(SinCosFloorF)(calls); }
 double atan2_alone(std::size_t calls, int which, double) {
   return HWY_DYNAMIC_DISPATCH(Atan2AloneD)(calls, which);

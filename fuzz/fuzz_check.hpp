@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define GIMBAL_FUZZ_CHECK(cond, ...)                                                  \
-  do {                                                                                \
-    if (!(cond)) {                                                                    \
+#define GIMBAL_FUZZ_CHECK(cond, ...)                                                       \
+  do {                                                                                     \
+    if (!(cond)) {                                                                         \
       std::fprintf(stderr, "%s:%d: property violated: %s\n  ", __FILE__, __LINE__, #cond); \
-      std::fprintf(stderr, __VA_ARGS__);                                              \
-      std::fprintf(stderr, "\n");                                                     \
-      std::abort();                                                                   \
-    }                                                                                 \
+      std::fprintf(stderr, __VA_ARGS__);                                                   \
+      std::fprintf(stderr, "\n");                                                          \
+      std::abort();                                                                        \
+    }                                                                                      \
   } while (0)

@@ -37,7 +37,8 @@ const std::map<std::string, Convention>& specification() {
         for (char c : letters) {
           if (a == b || b == c) continue;
           const std::string lower{a, b, c};
-          const std::string upper{static_cast<char>(a - 'a' + 'A'), static_cast<char>(b - 'a' + 'A'),
+          const std::string upper{static_cast<char>(a - 'a' + 'A'),
+                                  static_cast<char>(b - 'a' + 'A'),
                                   static_cast<char>(c - 'a' + 'A')};
           const Convention in{{axis_of(a), axis_of(b), axis_of(c)}, Frame::intrinsic};
           const Convention ex{{axis_of(a), axis_of(b), axis_of(c)}, Frame::extrinsic};

@@ -92,10 +92,26 @@ void perturb(Mat3<T>& m, Reader& in) {
 template <class T>
 Mat3<T> special_matrix(Reader& in) {
   using L = std::numeric_limits<T>;
-  const T table[] = {T(0), -T(0), T(1), T(-1), L::quiet_NaN(), L::infinity(), -L::infinity(),
-                     L::min(), L::denorm_min(), -L::denorm_min(), L::max(), -L::max(),
-                     L::epsilon(), T(0.5), T(0.70710678118654752440L), T(-0.70710678118654752440L),
-                     T(1) + L::epsilon(), T(1) - L::epsilon() / 2, T(2), T(1e-30L)};
+  const T table[] = {T(0),
+                     -T(0),
+                     T(1),
+                     T(-1),
+                     L::quiet_NaN(),
+                     L::infinity(),
+                     -L::infinity(),
+                     L::min(),
+                     L::denorm_min(),
+                     -L::denorm_min(),
+                     L::max(),
+                     -L::max(),
+                     L::epsilon(),
+                     T(0.5),
+                     T(0.70710678118654752440L),
+                     T(-0.70710678118654752440L),
+                     T(1) + L::epsilon(),
+                     T(1) - L::epsilon() / 2,
+                     T(2),
+                     T(1e-30L)};
   Mat3<T> m;
   for (T& v : m.m) v = table[in.take<std::uint8_t>() % (sizeof(table) / sizeof(table[0]))];
   return m;
@@ -133,7 +149,8 @@ Mat3<T> build(int mode, const std::uint8_t* data, std::size_t size) {
                                        : (in.take<std::uint8_t>() & 1 ? kHalfPi<LD> : -kHalfPi<LD>);
       const auto k = in.take<std::uint8_t>();
       const LD offset = k % 17 == 0 ? 0.0L : (k & 0x80 ? -1 : 1) * std::pow(10.0L, -LD(k % 17));
-      const LD a = in.take<std::int16_t>() * (kPi<LD> / 32768), c = in.take<std::int16_t>() * (kPi<LD> / 32768);
+      const LD a = in.take<std::int16_t>() * (kPi<LD> / 32768),
+               c = in.take<std::int16_t>() * (kPi<LD> / 32768);
       Mat3<T> m = round_to<T>(to_matrix(EulerAngles<LD>{conv, a, pole + offset, c}));
       if (in.take<std::uint8_t>() & 1) perturb(m, in);
       return m;
@@ -186,7 +203,8 @@ Exact exact_check(const Mat3<LD>& m) {
   const Mat3<LD> g = m.transpose() * m;
   for (int i = 0; i < 3; ++i) {
     out.max_col2 = std::fmax(out.max_col2, g(i, i));
-    for (int j = 0; j < 3; ++j) out.orthogonality = std::fmax(out.orthogonality, std::abs(g(i, j) - (i == j)));
+    for (int j = 0; j < 3; ++j)
+      out.orthogonality = std::fmax(out.orthogonality, std::abs(g(i, j) - (i == j)));
   }
   return out;
 }
@@ -203,7 +221,7 @@ void check_euler(const Mat3<T>& M, const Convention& conv, LockSplit split, LD t
   const EulerSolution<T> s = to_euler(M, conv, opt);
   const char* name = type_name<T>();
   const std::string cname = conv.name();
-  const T angles[6] = {s.angles.first, s.angles.second, s.angles.third,
+  const T angles[6] = {s.angles.first,    s.angles.second,    s.angles.third,
                        s.alternate.first, s.alternate.second, s.alternate.third};
   for (T a : angles) {
     if (!(std::isfinite(a) && in_canonical_outer(a))) print_matrix(M);
@@ -226,8 +244,9 @@ void check_euler(const Mat3<T>& M, const Convention& conv, LockSplit split, LD t
                       "%s %s: alternate middle %.17g inside (-pi/2, pi/2)", name, cname.c_str(),
                       static_cast<double>(alt_mid));
   }
-  GIMBAL_FUZZ_CHECK(std::isfinite(s.lock_distance) && s.lock_distance >= 0, "%s %s: lock_distance %g",
-                    name, cname.c_str(), static_cast<double>(s.lock_distance));
+  GIMBAL_FUZZ_CHECK(std::isfinite(s.lock_distance) && s.lock_distance >= 0,
+                    "%s %s: lock_distance %g", name, cname.c_str(),
+                    static_cast<double>(s.lock_distance));
   GIMBAL_FUZZ_CHECK(s.gimbal_lock == (s.lock_distance <= opt.lock_tolerance),
                     "%s %s: gimbal_lock %d but lock_distance %g", name, cname.c_str(),
                     int(s.gimbal_lock), static_cast<double>(s.lock_distance));
@@ -255,8 +274,8 @@ void check_euler(const Mat3<T>& M, const Convention& conv, LockSplit split, LD t
   const LD e2 = frobenius(to_matrix(widen(s.alternate)), M);
   if (!(e1 <= tol_rt && e2 <= tol_rt)) print_matrix(M);
   GIMBAL_FUZZ_CHECK(e1 <= tol_rt && e2 <= tol_rt,
-                    "%s %s split %d: round trip %.3Lg / %.3Lg > %.3Lg (lock %d)", name, cname.c_str(),
-                    int(split), e1, e2, tol_rt, int(s.gimbal_lock));
+                    "%s %s split %d: round trip %.3Lg / %.3Lg > %.3Lg (lock %d)", name,
+                    cname.c_str(), int(split), e1, e2, tol_rt, int(s.gimbal_lock));
 }
 
 template <class T>
@@ -268,7 +287,8 @@ void check_nearest(const Mat3<T>& M) {
   const Mat3<T> N = nearest_rotation(M);
   const Exact x = exact_check(widen(N));
   const LD eps = std::numeric_limits<T>::epsilon();
-  if (!(x.orthogonality <= kMatrixOfUnitQuaternion * eps && std::abs(x.det - 1) <= kMatrixOfUnitQuaternion * eps))
+  if (!(x.orthogonality <= kMatrixOfUnitQuaternion * eps &&
+        std::abs(x.det - 1) <= kMatrixOfUnitQuaternion * eps))
     print_matrix(M);
   GIMBAL_FUZZ_CHECK(x.orthogonality <= kMatrixOfUnitQuaternion * eps &&
                         std::abs(x.det - 1) <= kMatrixOfUnitQuaternion * eps,
@@ -301,7 +321,8 @@ void check(const Mat3<T>& M) {
 
   const RotationCheck<T> chk = is_rotation(M);
   GIMBAL_FUZZ_CHECK(chk.reason() != nullptr && chk.reason()[0] != '\0', "%s: empty reason", name);
-  GIMBAL_FUZZ_CHECK(static_cast<bool>(chk) == (chk.defect == RotationDefect::none), "%s: bool", name);
+  GIMBAL_FUZZ_CHECK(static_cast<bool>(chk) == (chk.defect == RotationDefect::none), "%s: bool",
+                    name);
   GIMBAL_FUZZ_CHECK((chk.defect == RotationDefect::non_finite) == !finite,
                     "%s: defect %d but finite = %d", name, int(chk.defect), int(finite));
   if (!finite) return;
@@ -349,10 +370,12 @@ void check(const Mat3<T>& M) {
 
   const Quaternion<T> q = to_quaternion(M);
   const auto w = q.to_wxyz();
-  for (T v : w) GIMBAL_FUZZ_CHECK(std::isfinite(v), "%s to_quaternion: component %g", name, double(v));
+  for (T v : w)
+    GIMBAL_FUZZ_CHECK(std::isfinite(v), "%s to_quaternion: component %g", name, double(v));
   const LD n2 = static_cast<LD>(w[0]) * w[0] + static_cast<LD>(w[1]) * w[1] +
                 static_cast<LD>(w[2]) * w[2] + static_cast<LD>(w[3]) * w[3];
-  GIMBAL_FUZZ_CHECK(std::abs(n2 - 1) <= 8 * eps, "%s to_quaternion: |q|^2 - 1 = %.3Lg", name, n2 - 1);
+  GIMBAL_FUZZ_CHECK(std::abs(n2 - 1) <= 8 * eps, "%s to_quaternion: |q|^2 - 1 = %.3Lg", name,
+                    n2 - 1);
   GIMBAL_FUZZ_CHECK(w[0] >= 0, "%s to_quaternion: w = %g < 0", name, double(w[0]));
   const auto ql = Quaternion<LD>::from_wxyz(w[0], w[1], w[2], w[3]);
   const LD eq = frobenius(to_matrix(ql), M);

@@ -54,11 +54,13 @@ bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c
 
 // Same value: identical bits, or both NaN with the same sign (a NaN's payload is not data).
 bool same_value(double a, double b) {
-  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) && std::signbit(a) == std::signbit(b);
+  if (std::isnan(a) || std::isnan(b))
+    return std::isnan(a) && std::isnan(b) && std::signbit(a) == std::signbit(b);
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-RowResult parse_guarded(Parser parse, std::string_view line, std::size_t n, std::vector<double>& values) {
+RowResult parse_guarded(Parser parse, std::string_view line, std::size_t n,
+                        std::vector<double>& values) {
   // Exactly n doubles on the heap: ASan catches a write or read past the end.
   std::unique_ptr<double[]> exact(new double[n]);
   std::vector<std::uint64_t> guarded(n + kGuard, kSentinel);
@@ -101,13 +103,14 @@ void check_values(Parser parse, bool allow_nonfinite, std::string_view line, std
   std::string again;
   const char sep = line.find(',') != std::string_view::npos ? ',' : ' ';
   for (std::size_t k = 0; k < n; ++k) {
-    if (!allow_nonfinite) GIMBAL_FUZZ_CHECK(std::isfinite(values[k]), "value %zu is %g", k, values[k]);
+    if (!allow_nonfinite)
+      GIMBAL_FUZZ_CHECK(std::isfinite(values[k]), "value %zu is %g", k, values[k]);
     char* end = nullptr;
     const double ref = std::strtod(t[k].c_str(), &end);
-    GIMBAL_FUZZ_CHECK(end == t[k].c_str() + t[k].size(), "token %zu \"%s\" accepted but not all a number for strtod",
-                      k, t[k].c_str());
-    GIMBAL_FUZZ_CHECK(same_value(ref, values[k]), "token %zu \"%s\": parser %a, strtod %a", k, t[k].c_str(),
-                      values[k], ref);
+    GIMBAL_FUZZ_CHECK(end == t[k].c_str() + t[k].size(),
+                      "token %zu \"%s\" accepted but not all a number for strtod", k, t[k].c_str());
+    GIMBAL_FUZZ_CHECK(same_value(ref, values[k]), "token %zu \"%s\": parser %a, strtod %a", k,
+                      t[k].c_str(), values[k], ref);
     char buf[64];
     const auto res = std::to_chars(buf, buf + sizeof(buf), values[k]);
     GIMBAL_FUZZ_CHECK(res.ec == std::errc(), "to_chars failed");
@@ -116,28 +119,31 @@ void check_values(Parser parse, bool allow_nonfinite, std::string_view line, std
   }
   std::vector<double> values2;
   const RowResult r2 = parse_guarded(parse, again, n, values2);
-  GIMBAL_FUZZ_CHECK(r2.status == RowStatus::values, "re-formatted line \"%s\" not accepted", again.c_str());
+  GIMBAL_FUZZ_CHECK(r2.status == RowStatus::values, "re-formatted line \"%s\" not accepted",
+                    again.c_str());
   for (std::size_t k = 0; k < n; ++k)
-    GIMBAL_FUZZ_CHECK(same_value(values[k], values2[k]), "re-formatted line \"%s\" parses to other bits",
-                      again.c_str());
+    GIMBAL_FUZZ_CHECK(same_value(values[k], values2[k]),
+                      "re-formatted line \"%s\" parses to other bits", again.c_str());
 }
 
 void check_error(std::string_view line, const RowResult& r) {
   const std::string_view p = r.problem;
-  const bool number_problem = p == "not a number" || p == "NaN is not allowed" || p == "infinity is not allowed" ||
+  const bool number_problem = p == "not a number" || p == "NaN is not allowed" ||
+                              p == "infinity is not allowed" ||
                               p == "number too large for a double" || p == "too many numbers";
-  GIMBAL_FUZZ_CHECK(number_problem || p == "empty field" || p == "too few numbers", "undocumented problem \"%.*s\"",
-                    static_cast<int>(p.size()), p.data());
-  GIMBAL_FUZZ_CHECK(r.column >= 1 && r.column <= line.size() + 1, "error column %zu in a line of %zu bytes",
-                    r.column, line.size());
+  GIMBAL_FUZZ_CHECK(number_problem || p == "empty field" || p == "too few numbers",
+                    "undocumented problem \"%.*s\"", static_cast<int>(p.size()), p.data());
+  GIMBAL_FUZZ_CHECK(r.column >= 1 && r.column <= line.size() + 1,
+                    "error column %zu in a line of %zu bytes", r.column, line.size());
   const std::size_t i = r.column - 1;
   const bool at_end = i == line.size();
   if (number_problem) {
     GIMBAL_FUZZ_CHECK(!at_end && !blank(line[i]) && line[i] != ',' && line[i] != '#',
-                      "\"%.*s\" at column %zu, not the start of a token", static_cast<int>(p.size()), p.data(),
-                      r.column);
+                      "\"%.*s\" at column %zu, not the start of a token",
+                      static_cast<int>(p.size()), p.data(), r.column);
     GIMBAL_FUZZ_CHECK(i == 0 || blank(line[i - 1]) || line[i - 1] == ',',
-                      "\"%.*s\" at column %zu, inside a token", static_cast<int>(p.size()), p.data(), r.column);
+                      "\"%.*s\" at column %zu, inside a token", static_cast<int>(p.size()),
+                      p.data(), r.column);
     // What the number is, read independently by strtod on the token (up to the next blank,
     // comma or '#'): NaN, an infinity, or (too large) a finite spelling that overflows.
     std::size_t j = i;
@@ -150,7 +156,8 @@ void check_error(std::string_view line, const RowResult& r) {
       GIMBAL_FUZZ_CHECK(std::isinf(ref), "\"%s\": %.*s, strtod reads %a", token.c_str(),
                         static_cast<int>(p.size()), p.data(), ref);
   } else if (p == "empty field") {
-    GIMBAL_FUZZ_CHECK(at_end || line[i] == ',' || line[i] == '#', "empty field at column %zu", r.column);
+    GIMBAL_FUZZ_CHECK(at_end || line[i] == ',' || line[i] == '#', "empty field at column %zu",
+                      r.column);
   } else {
     GIMBAL_FUZZ_CHECK(at_end || line[i] == '#', "too few numbers at column %zu", r.column);
   }
@@ -169,7 +176,8 @@ void check_one(bool allow_nonfinite, std::string_view line, std::size_t n, RowRe
       break;
     case RowStatus::skip:
       for (char c : line.substr(0, line.find('#')))
-        GIMBAL_FUZZ_CHECK(blank(c), "row skipped but holds byte 0x%02x", static_cast<unsigned>(c) & 0xffu);
+        GIMBAL_FUZZ_CHECK(blank(c), "row skipped but holds byte 0x%02x",
+                          static_cast<unsigned>(c) & 0xffu);
       break;
     default:
       GIMBAL_FUZZ_CHECK(false, "status %d is not a RowStatus", static_cast<int>(r.status));
@@ -192,13 +200,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<double>& vs = allow_first ? v2 : v1;
   const std::vector<double>& vl = allow_first ? v1 : v2;
   if (strict.status == RowStatus::values) {
-    GIMBAL_FUZZ_CHECK(lenient.status == RowStatus::values, "parse_row accepts, parse_row_allow_nonfinite does not");
-    for (std::size_t k = 0; k < n; ++k) GIMBAL_FUZZ_CHECK(same_value(vs[k], vl[k]), "variants differ at %zu", k);
+    GIMBAL_FUZZ_CHECK(lenient.status == RowStatus::values,
+                      "parse_row accepts, parse_row_allow_nonfinite does not");
+    for (std::size_t k = 0; k < n; ++k)
+      GIMBAL_FUZZ_CHECK(same_value(vs[k], vl[k]), "variants differ at %zu", k);
   }
   if (lenient.status == RowStatus::values) {
     bool finite = true;
     for (double x : vl) finite &= std::isfinite(x);
-    if (finite) GIMBAL_FUZZ_CHECK(strict.status == RowStatus::values, "finite row refused by parse_row only");
+    if (finite)
+      GIMBAL_FUZZ_CHECK(strict.status == RowStatus::values, "finite row refused by parse_row only");
   }
   if (strict.status == RowStatus::skip || lenient.status == RowStatus::skip)
     GIMBAL_FUZZ_CHECK(strict.status == lenient.status, "only one variant skips the row");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # lint.sh [BUILD_DIR]: the tool checks of gimbal's own sources (.clang-format, .clang-tidy).
-#  - clang-format-14 --dry-run -Werror on the files in the house layout (the list below);
+#  - clang-format-14 --dry-run -Werror on every C++ source, header and .inc file of the project;
 #  - clang-tidy-14 (bugprone-*, modernize-use-nodiscard, the naming rules) on every public
 #    header, through the one-header translation units the test build generates
 #    (tests/CMakeLists.txt, target gimbal_header_check), and on the files listed below.
@@ -10,17 +10,13 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 cd "$here"
 
-# The files in the house layout so far; the rest join once `clang-format-14 -i` has run over
-# them (one commit touching only whitespace, so that no other change hides in it).
-format_checked=(
-  include/gimbal/core/assert.hpp include/gimbal/core/axis.hpp include/gimbal/core/literals.hpp
-  include/gimbal/convert/euler_to_matrix.hpp include/gimbal/eigen.hpp include/gimbal/ops.hpp
-  include/gimbal/ops/compose.hpp include/gimbal/ops/distance.hpp include/gimbal/ops/skew.hpp
-  tests/core/test_assert.cpp tests/core/test_flat_arrays.cpp
-  tests/core/test_quaternion_convention.cpp tests/batch/test_batch_targets.cpp
-  tests/install/consumer/consumer.cpp tests/support/gimbal_test/asserts.hpp
-  tests/support/gimbal_test/batch.hpp tests/support/gimbal_test/support.hpp
-)
+# Every C++ file of the project's own (tracked, so build trees and node_modules stay out). The
+# Highway translation units keep `#include "hwy/foreach_target.h"` first inside a
+# `// clang-format off` / `// clang-format on` pair: include sorting must not move it.
+mapfile -t format_checked < <(git ls-files -- \
+  'include/*.hpp' 'src/*.cpp' 'src/*.hpp' 'apps/*.cpp' 'apps/*.hpp' 'tests/*.cpp' 'tests/*.hpp' \
+  'bench/*.cpp' 'bench/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp' 'python/src/*.cpp' 'python/src/*.hpp' \
+  'python/src/*.inc' 'web/src/*.cpp' 'web/src/*.hpp')
 echo "lint: clang-format on ${#format_checked[@]} files"
 clang-format-14 --dry-run -Werror "${format_checked[@]}"
 

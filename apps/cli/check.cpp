@@ -16,10 +16,14 @@ namespace {
 
 const char* defect_name(RotationDefect d) {
   switch (d) {
-    case RotationDefect::none: return "none";
-    case RotationDefect::non_finite: return "non_finite";
-    case RotationDefect::not_orthogonal: return "not_orthogonal";
-    default: return "reflection";
+    case RotationDefect::none:
+      return "none";
+    case RotationDefect::non_finite:
+      return "non_finite";
+    case RotationDefect::not_orthogonal:
+      return "not_orthogonal";
+    default:
+      return "reflection";
   }
 }
 
@@ -53,8 +57,9 @@ bool report(std::string& s, const double* v, const CheckArgs& a, std::size_t row
   const int d = a.digits;
   if (row) s += "row " + std::to_string(row) + ": ";
   s += check ? std::string("a rotation")
-             : std::string("NOT a rotation: ") +
-                   (check.defect == RotationDefect::reflection ? "a reflection (determinant -1)" : check.reason());
+             : std::string("NOT a rotation: ") + (check.defect == RotationDefect::reflection
+                                                      ? "a reflection (determinant -1)"
+                                                      : check.reason());
   if (!finite) {
     s += "\n";
     return false;
@@ -79,9 +84,10 @@ int run_check(const CheckArgs& a) {
     const RowResult r = parse_row_allow_nonfinite(joined.row, 9, v);
     if (r.status != RowStatus::values) {
       const std::string where = r.status == RowStatus::skip ? "" : joined.where(r.column, a.values);
-      std::fprintf(stderr, "gimbal: %s%s%s (check takes 9 numbers: r11 r12 r13 r21 r22 r23 r31 r32 r33)\n",
-                   where.c_str(), where.empty() ? "" : ": ",
-                   r.status == RowStatus::skip ? "no numbers given" : std::string(r.problem).c_str());
+      std::fprintf(
+          stderr, "gimbal: %s%s%s (check takes 9 numbers: r11 r12 r13 r21 r22 r23 r31 r32 r33)\n",
+          where.c_str(), where.empty() ? "" : ": ",
+          r.status == RowStatus::skip ? "no numbers given" : std::string(r.problem).c_str());
       return kExitBadInput;
     }
     std::string s;
@@ -104,8 +110,8 @@ int run_check(const CheckArgs& a) {
     if (r.status == RowStatus::skip) continue;
     if (r.status == RowStatus::error) {
       out->flush();
-      std::fprintf(stderr, "gimbal: row %zu, column %zu: %s (check takes 9 numbers: r11 ... r33)\n", row,
-                   r.column, std::string(r.problem).c_str());
+      std::fprintf(stderr, "gimbal: row %zu, column %zu: %s (check takes 9 numbers: r11 ... r33)\n",
+                   row, r.column, std::string(r.problem).c_str());
       return kExitBadInput;
     }
     s.clear();

@@ -11,8 +11,8 @@ namespace gimbal::cli {
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitBadInput = 1;   ///< unreadable or rejected input, unknown REP
-inline constexpr int kExitUsage = 2;      ///< malformed command line
+inline constexpr int kExitBadInput = 1;     ///< unreadable or rejected input, unknown REP
+inline constexpr int kExitUsage = 2;        ///< malformed command line
 inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed input, not a rotation
 inline constexpr int kExitNoMatch = 4;      ///< `gimbal identify`: no hypothesis fits
 
@@ -42,12 +42,13 @@ struct ConvertArgs {
   InputOptions input;
   EulerOutputOptions euler;
   OnError on_error = OnError::stop;
-  int digits = kTextDigits;  ///< significant digits of text output
+  int digits = kTextDigits;   ///< significant digits of text output
   bool digits_given = false;  ///< --digits also applies to csv and json (else shortest form)
   TableOptions table;         ///< --header, --no-header, --columns, --keep, --keep-rest
-  bool continuous = false;    ///< --continuous: Euler angles nearest the previous row's, quaternion sign too
+  bool continuous =
+      false;  ///< --continuous: Euler angles nearest the previous row's, quaternion sign too
   std::vector<double> previous;  ///< --previous A B C, in the output unit
-  double noise = -1;          ///< --noise: ContinuityOptions::noise (negative: estimated)
+  double noise = -1;             ///< --noise: ContinuityOptions::noise (negative: estimated)
 };
 
 struct CheckArgs {

@@ -3,10 +3,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <optional>
-#include <string_view>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "commands.hpp"
 #include "format.hpp"
@@ -100,8 +100,8 @@ double combination_value(const EulerSolution<double>& s, LockCombination c) {
 
 /// The primary solution as the output row shows it (v, in the output unit) and the whole
 /// solution behind it, for the text and json writers that also show the alternate and lock.
-EulerSolution<double> primary_euler(Rotation& rotation, const Convention& conv, const ConvertArgs& a,
-                                    double (&v)[3]) {
+EulerSolution<double> primary_euler(Rotation& rotation, const Convention& conv,
+                                    const ConvertArgs& a, double (&v)[3]) {
   EulerSolution<double> sol;
   EulerOutputOptions eo = a.euler;
   eo.alternate = false;
@@ -114,7 +114,8 @@ void json_euler(std::string& s, Rotation& rotation, const Convention& conv, cons
   double v[3];
   const EulerSolution<double> sol = primary_euler(rotation, conv, a, v);
   const auto deg = [&](double x) { return a.degrees ? rad_to_deg(x) : x; };
-  const double alt[3] = {deg(sol.alternate.first), deg(sol.alternate.second), deg(sol.alternate.third)};
+  const double alt[3] = {deg(sol.alternate.first), deg(sol.alternate.second),
+                         deg(sol.alternate.third)};
   s += "{\"convention\":\"" + conv.name() + "\",\"frame\":\"" +
        (conv.is_intrinsic() ? "intrinsic" : "extrinsic") + "\",\"angles\":";
   json_array(s, v, 3, nd);
@@ -179,7 +180,8 @@ Convention shown_convention(const Context& ctx) {
 
 /// Whether the json of this output holds angles (then "units" says which).
 bool has_angles(const std::optional<Rep>& to) {
-  return !to || to->kind == RepKind::euler || to->kind == RepKind::axisangle || to->kind == RepKind::rotvec;
+  return !to || to->kind == RepKind::euler || to->kind == RepKind::axisangle ||
+         to->kind == RepKind::rotvec;
 }
 
 /// "keep":{"t":"0.5",...}: the pass-through fields of a stream row, verbatim, as strings.
@@ -239,11 +241,13 @@ void text_euler(std::string& s, Rotation& rotation, const Convention& conv, cons
     const double t[3] = {deg(e.first), deg(e.second), deg(e.third)};
     std::string r;
     for (std::size_t i = 0; i < 3; ++i)
-      r += std::string(i ? "  " : "") + (named ? angle_name(conv, i) : "a" + std::to_string(i + 1)) +
-           " = " + format_double(t[i], d);
+      r += std::string(i ? "  " : "") +
+           (named ? angle_name(conv, i) : "a" + std::to_string(i + 1)) + " = " +
+           format_double(t[i], d);
     return r;
   };
-  s += "Euler angles " + describe_convention(conv) + ", " + (a.degrees ? "degrees" : "radians") + ":\n";
+  s += "Euler angles " + describe_convention(conv) + ", " + (a.degrees ? "degrees" : "radians") +
+       ":\n";
   s += "  solution 1:  " + triple(sol.angles) + "\n";
   const std::string dist = conv.is_proper() ? "|sin a2|" : "|cos a2|";
   const LockCombination c = near_lock_combination(sol, rotation, conv);
@@ -251,11 +255,13 @@ void text_euler(std::string& s, Rotation& rotation, const Convention& conv, cons
   if (sol.gimbal_lock) {
     const bool third = a.euler.split == LockSplit::third_zero;
     const std::string value = format_double(deg(sol.determined_angle), d) + " " + u;
-    s += "  gimbal lock: a2 = " + format_double(deg(sol.angles.second), d) + " " + u + " (lock distance " +
-         dist + " = " + format_double(sol.lock_distance, 3) + " <= " + format_double(kLockTolerance<double>, 3) +
-         "). The matrix fixes only\n    " + comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
-         " third angle) = " + value + ". Split: " + (third ? "a3 (third) set to 0" : "a1 (first) set to 0") +
-         " (--lock-split " + (third ? "first" : "third") + "\n    sets " + (third ? "a1" : "a3") +
+    s += "  gimbal lock: a2 = " + format_double(deg(sol.angles.second), d) + " " + u +
+         " (lock distance " + dist + " = " + format_double(sol.lock_distance, 3) +
+         " <= " + format_double(kLockTolerance<double>, 3) + "). The matrix fixes only\n    " +
+         comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
+         " third angle) = " + value +
+         ". Split: " + (third ? "a3 (third) set to 0" : "a1 (first) set to 0") + " (--lock-split " +
+         (third ? "first" : "third") + "\n    sets " + (third ? "a1" : "a3") +
          " = 0 instead); every a1, a3 with " + comb + " = " + value + " gives this matrix.\n";
     return;
   }
@@ -264,9 +270,11 @@ void text_euler(std::string& s, Rotation& rotation, const Convention& conv, cons
     const double k = 1.1e-16 / sol.lock_distance;
     s += "  near gimbal lock: lock distance " + dist + " = " + format_double(sol.lock_distance, 3) +
          " < " + format_double(kNearLockDistance, 3) +
-         ", so a1 and a3 are ill-conditioned\n    (a change of 1e-16 in the matrix can move them by about " +
-         format_double(k, 2) + " rad);\n    " + comb + " = " + format_double(deg(combination_value(sol, c)), d) +
-         " " + u + " is determined to rounding.\n";
+         ", so a1 and a3 are ill-conditioned\n    (a change of 1e-16 in the matrix can move them "
+         "by about " +
+         format_double(k, 2) + " rad);\n    " + comb + " = " +
+         format_double(deg(combination_value(sol, c)), d) + " " + u +
+         " is determined to rounding.\n";
   }
 }
 
@@ -292,21 +300,26 @@ void text_section(std::string& s, const Rep& rep, Rotation& rotation, const Conv
       }
       return;
     }
-    case RepKind::euler: text_euler(s, rotation, rep.convention, a, rep.preset); return;
+    case RepKind::euler:
+      text_euler(s, rotation, rep.convention, a, rep.preset);
+      return;
     case RepKind::quat_wxyz:
-      s += "Quaternion w x y z (Hamilton, w >= 0):  " + list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
+      s += "Quaternion w x y z (Hamilton, w >= 0):  " +
+           list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
       return;
     case RepKind::quat_xyzw:
-      s += "Quaternion x y z w (Hamilton, w >= 0):  " + list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
+      s += "Quaternion x y z w (Hamilton, w >= 0):  " +
+           list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
       return;
     case RepKind::axisangle:
       output_values(rep, rotation, a.degrees, a.euler, v);
-      s += "Axis-angle (unit axis x y z, angle in " + std::string(unit_word) + (a.degrees ? ", in [0, 180]" : ", in [0, pi]") + "):  axis " +
-           list(v, 3, d) + "  angle " + format_double(v[3], d) + "\n";
+      s += "Axis-angle (unit axis x y z, angle in " + std::string(unit_word) +
+           (a.degrees ? ", in [0, 180]" : ", in [0, pi]") + "):  axis " + list(v, 3, d) +
+           "  angle " + format_double(v[3], d) + "\n";
       return;
     case RepKind::rotvec:
-      s += "Rotation vector (axis * angle, " + std::string(unit_word) + "):  " +
-           list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
+      s += "Rotation vector (axis * angle, " + std::string(unit_word) +
+           "):  " + list(v, output_values(rep, rotation, a.degrees, a.euler, v), d) + "\n";
       return;
   }
 }
@@ -314,7 +327,10 @@ void text_section(std::string& s, const Rep& rep, Rotation& rotation, const Conv
 void text_all(std::string& s, const Context& ctx, Rotation& rotation) {
   const Rep all[] = {Rep{RepKind::matrix, {}, {}, false}, Rep{RepKind::quat_wxyz, {}, {}, false},
                      Rep{RepKind::axisangle, {}, {}, false}, Rep{RepKind::rotvec, {}, {}, false},
-                     Rep{RepKind::euler, shown_convention(ctx), {}, ctx.from.kind != RepKind::euler || ctx.from.preset}};
+                     Rep{RepKind::euler,
+                         shown_convention(ctx),
+                         {},
+                         ctx.from.kind != RepKind::euler || ctx.from.preset}};
   for (const Rep& r : all) text_section(s, r, rotation, ctx.args);
   if (ctx.from.kind != RepKind::euler)
     s += "(Euler angles shown for rpy; --to euler:SEQ gives any other convention.)\n";
@@ -344,10 +360,14 @@ std::string problem_hint(std::string_view problem, const Rep& rep) {
 
 void report_replaced(const InputProblem& p, const Rep& from) {
   if (from.kind == RepKind::matrix)
-    std::fprintf(stderr, "gimbal: --orthonormalize: the input matrix is not a rotation; using the nearest rotation (Frobenius distance %s)\n",
+    std::fprintf(stderr,
+                 "gimbal: --orthonormalize: the input matrix is not a rotation; using the nearest "
+                 "rotation (Frobenius distance %s)\n",
                  format_double(p.replaced_by, 3).c_str());
   else
-    std::fprintf(stderr, "gimbal: --orthonormalize: the input quaternion is not unit (| |q| - 1 | = %s); using it normalised\n",
+    std::fprintf(stderr,
+                 "gimbal: --orthonormalize: the input quaternion is not unit (| |q| - 1 | = %s); "
+                 "using it normalised\n",
                  format_double(p.replaced_by, 3).c_str());
 }
 
@@ -359,7 +379,9 @@ void blank_brackets(std::string& row) {
     for (std::size_t at = row.find(word); at != std::string::npos; at = row.find(word, at)) {
       std::size_t end = at + std::char_traits<char>::length(word);
       if (word[0] == 'd')  // the dtype name, and the comma before it
-        while (end < row.size() && (std::isalnum(static_cast<unsigned char>(row[end])) || row[end] == '_')) ++end;
+        while (end < row.size() &&
+               (std::isalnum(static_cast<unsigned char>(row[end])) || row[end] == '_'))
+          ++end;
       for (std::size_t k = at; k < end; ++k) row[k] = ' ';
       if (word[0] == 'd') {
         std::size_t k = at;
@@ -377,9 +399,12 @@ void blank_brackets(std::string& row) {
 void radians_hint(const ConvertArgs& a, const Rep& from, const double* v) {
   if (a.degrees) return;
   double biggest = 0;
-  if (from.kind == RepKind::euler) biggest = std::fmax(std::abs(v[0]), std::fmax(std::abs(v[1]), std::abs(v[2])));
-  else if (from.kind == RepKind::axisangle) biggest = std::abs(v[3]);
-  else if (from.kind == RepKind::rotvec) biggest = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (from.kind == RepKind::euler)
+    biggest = std::fmax(std::abs(v[0]), std::fmax(std::abs(v[1]), std::abs(v[2])));
+  else if (from.kind == RepKind::axisangle)
+    biggest = std::abs(v[3]);
+  else if (from.kind == RepKind::rotvec)
+    biggest = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (biggest > kTwoPi<double>)
     std::fprintf(stderr, "gimbal: note: an angle of %s: angles are radians; did you mean --deg?\n",
                  format_double(biggest, 6).c_str());
@@ -393,9 +418,12 @@ int convert_one(const Context& ctx) {
   const RowResult r = parse_row(joined.row, value_count(ctx.from.kind), v);
   if (r.status != RowStatus::values) {
     const std::string where = r.status == RowStatus::skip ? "" : joined.where(r.column, a.values);
-    const std::string problem = r.status == RowStatus::skip ? "no numbers given" : std::string(r.problem);
-    std::fprintf(stderr, "gimbal: %s%s%s%s\n", where.c_str(), where.empty() ? "" : ": ", problem.c_str(),
-                 r.status == RowStatus::skip ? count_hint(ctx.from).c_str() : problem_hint(r.problem, ctx.from).c_str());
+    const std::string problem =
+        r.status == RowStatus::skip ? "no numbers given" : std::string(r.problem);
+    std::fprintf(stderr, "gimbal: %s%s%s%s\n", where.c_str(), where.empty() ? "" : ": ",
+                 problem.c_str(),
+                 r.status == RowStatus::skip ? count_hint(ctx.from).c_str()
+                                             : problem_hint(r.problem, ctx.from).c_str());
     return kExitBadInput;
   }
   Rotation rotation;
@@ -433,7 +461,8 @@ struct Continuity {
 
 /// The numbers of the output row for `rotation` (Euler angles and quaternions following the
 /// previous row under --continuous). Sets `at_lock` for Euler output at gimbal lock.
-std::size_t convert_row(const Context& ctx, Rotation& rotation, Continuity& cont, double* w, bool& at_lock) {
+std::size_t convert_row(const Context& ctx, Rotation& rotation, Continuity& cont, double* w,
+                        bool& at_lock) {
   const ConvertArgs& a = ctx.args;
   const Rep& to = *ctx.to;
   at_lock = false;
@@ -486,7 +515,8 @@ int convert_stream(const Context& ctx) {
   Table table(a.table, n_in);
   const char sep = ctx.format == Format::csv ? ',' : ' ';
   const bool json = ctx.format == Format::json;
-  std::size_t row = 0, rows_read = 0, converted = 0, rejected = 0, replaced = 0, replaced_row = 0, at_lock = 0;
+  std::size_t row = 0, rows_read = 0, converted = 0, rejected = 0, replaced = 0, replaced_row = 0,
+              at_lock = 0;
   double replaced_max = 0;
   double v[9], w[9];
   const double nan[9] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
@@ -496,7 +526,8 @@ int convert_stream(const Context& ctx) {
   Continuity cont;
   if (!a.previous.empty()) {
     const auto angle = [&](double x) { return a.degrees ? deg_to_rad(x) : x; };
-    cont.euler = EulerAnglesd{ctx.to->convention, angle(a.previous[0]), angle(a.previous[1]), angle(a.previous[2])};
+    cont.euler = EulerAnglesd{ctx.to->convention, angle(a.previous[0]), angle(a.previous[1]),
+                              angle(a.previous[2])};
     cont.have_euler = true;
   }
   std::string text;
@@ -505,9 +536,12 @@ int convert_stream(const Context& ctx) {
   const auto fail = [&](const std::string& where, const std::string& what) {
     out->flush();  // rows before this one are complete and valid
     ++rejected;
-    const char* tail = a.on_error == OnError::skip ? " (row skipped)" : a.on_error == OnError::nan ? " (NaN written)" : "";
+    const char* tail = a.on_error == OnError::skip  ? " (row skipped)"
+                       : a.on_error == OnError::nan ? " (NaN written)"
+                                                    : "";
     if (rejected <= kMessageCap || a.on_error == OnError::stop)
-      std::fprintf(stderr, "gimbal: row %zu%s%s: %s%s\n", row, where.empty() ? "" : ", ", where.c_str(), what.c_str(), tail);
+      std::fprintf(stderr, "gimbal: row %zu%s%s: %s%s\n", row, where.empty() ? "" : ", ",
+                   where.c_str(), what.c_str(), tail);
     if (a.on_error == OnError::stop) return true;
     if (a.on_error == OnError::nan) {
       if (json) {
@@ -532,7 +566,8 @@ int convert_stream(const Context& ctx) {
     ++row;
     if (next == LineReader::Next::too_long) {
       ++rows_read;
-      if (fail("", "row longer than " + std::to_string(LineReader::kSize - 1) + " bytes")) return kExitBadInput;
+      if (fail("", "row longer than " + std::to_string(LineReader::kSize - 1) + " bytes"))
+        return kExitBadInput;
       continue;
     }
     if (table.skips(line)) {
@@ -559,7 +594,8 @@ int convert_stream(const Context& ctx) {
     ++rows_read;
     if (!table.read(line, v, row_problem)) {
       const std::string where = row_problem.column ? table.column_label(row_problem.column) : "";
-      if (fail(where, row_problem.what + (table.fielded() ? "" : problem_hint(row_problem.what, ctx.from))))
+      if (fail(where, row_problem.what +
+                          (table.fielded() ? "" : problem_hint(row_problem.what, ctx.from))))
         return kExitBadInput;
       continue;
     }
@@ -590,16 +626,21 @@ int convert_stream(const Context& ctx) {
   }
   out->flush();
   if (rejected > kMessageCap && a.on_error != OnError::stop)
-    std::fprintf(stderr, "gimbal: ... and %zu more rejected rows not listed (the first %zu are above)\n",
+    std::fprintf(stderr,
+                 "gimbal: ... and %zu more rejected rows not listed (the first %zu are above)\n",
                  rejected - kMessageCap, kMessageCap);
   if (replaced)
-    std::fprintf(stderr, "gimbal: --orthonormalize replaced %zu of %zu rows by the nearest rotation (largest change %s, row %zu)\n",
+    std::fprintf(stderr,
+                 "gimbal: --orthonormalize replaced %zu of %zu rows by the nearest rotation "
+                 "(largest change %s, row %zu)\n",
                  replaced, converted, format_double(replaced_max, 3).c_str(), replaced_row);
   if (at_lock) {
     const char* split = a.continuous ? "the split followed the previous row"
                         : a.euler.split == LockSplit::third_zero ? "the third angle was set to 0"
                                                                  : "the first angle was set to 0";
-    std::fprintf(stderr, "gimbal: note: %zu of %zu converted rows at gimbal lock; there only first %s third is determined and %s\n",
+    std::fprintf(stderr,
+                 "gimbal: note: %zu of %zu converted rows at gimbal lock; there only first %s "
+                 "third is determined and %s\n",
                  at_lock, converted, "+/-", split);
   }
   if (rejected)
@@ -617,7 +658,8 @@ bool report_unknown_rep(const char* option, const std::string& text) {
     std::fprintf(stderr, "gimbal: unknown Euler convention for %s: \"%s\"\nValid: %s\n", option,
                  text.substr(6).c_str(), valid_convention_names().c_str());
   else
-    std::fprintf(stderr, "gimbal: unknown REP for %s: \"%s\"\n%s", option, text.c_str(), rep_help().c_str());
+    std::fprintf(stderr, "gimbal: unknown REP for %s: \"%s\"\n%s", option, text.c_str(),
+                 rep_help().c_str());
   return false;
 }
 
@@ -641,8 +683,10 @@ int run_convert(const ConvertArgs& args) {
   const bool stream = args.values.empty();
   if (stream && !args.format_given) ctx.format = ctx.to ? Format::csv : Format::json;
   if (!ctx.to && ctx.format != Format::json && (ctx.format == Format::csv || stream)) {
-    std::fprintf(stderr, "gimbal: --format %s needs --to REP (without --to, use text for one rotation or json)\n",
-                 ctx.format == Format::csv ? "csv" : "text");
+    std::fprintf(
+        stderr,
+        "gimbal: --format %s needs --to REP (without --to, use text for one rotation or json)\n",
+        ctx.format == Format::csv ? "csv" : "text");
     return kExitUsage;
   }
   const auto usage = [](const char* message) {
@@ -650,18 +694,26 @@ int run_convert(const ConvertArgs& args) {
     return kExitUsage;
   };
   const bool euler_out = ctx.to && ctx.to->kind == RepKind::euler;
-  const bool quat_out = ctx.to && (ctx.to->kind == RepKind::quat_wxyz || ctx.to->kind == RepKind::quat_xyzw);
+  const bool quat_out =
+      ctx.to && (ctx.to->kind == RepKind::quat_wxyz || ctx.to->kind == RepKind::quat_xyzw);
   if (args.continuous) {
-    if (!stream) return usage("--continuous is for stream mode (rows on standard input, no VALUES)");
-    if (!euler_out && !quat_out) return usage("--continuous needs --to euler:SEQ or a quaternion (quat, quat:xyzw)");
+    if (!stream)
+      return usage("--continuous is for stream mode (rows on standard input, no VALUES)");
+    if (!euler_out && !quat_out)
+      return usage("--continuous needs --to euler:SEQ or a quaternion (quat, quat:xyzw)");
     if (ctx.format == Format::json) return usage("--continuous writes csv or text rows, not json");
   }
   if (!args.previous.empty() && (!args.continuous || !euler_out))
-    return usage("--previous A B C needs --continuous and --to euler:SEQ (the angles the series starts from)");
-  if (args.noise >= 0 && (!args.continuous || !euler_out)) return usage("--noise needs --continuous and --to euler:SEQ");
+    return usage(
+        "--previous A B C needs --continuous and --to euler:SEQ (the angles the series starts "
+        "from)");
+  if (args.noise >= 0 && (!args.continuous || !euler_out))
+    return usage("--noise needs --continuous and --to euler:SEQ");
   if (!stream && (!args.table.columns.empty() || !args.table.keep.empty() || args.table.keep_rest ||
                   args.table.header != HeaderMode::detect))
-    return usage("--columns, --keep, --keep-rest, --header and --no-header are for stream mode (rows on standard input)");
+    return usage(
+        "--columns, --keep, --keep-rest, --header and --no-header are for stream mode (rows on "
+        "standard input)");
   return stream ? convert_stream(ctx) : convert_one(ctx);
 }
 

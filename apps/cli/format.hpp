@@ -22,8 +22,9 @@ inline char* append_double(char* p, double v) noexcept {
 /// that reads back as the same double when digits <= 0. Returns the end.
 inline char* append_number(char* p, double v, int digits) noexcept {
   if (v == 0) v = 0;  // -0 -> +0
-  return digits > 0 ? std::to_chars(p, p + kMaxDoubleChars, v, std::chars_format::general, digits).ptr
-                    : std::to_chars(p, p + kMaxDoubleChars, v).ptr;
+  return digits > 0
+             ? std::to_chars(p, p + kMaxDoubleChars, v, std::chars_format::general, digits).ptr
+             : std::to_chars(p, p + kMaxDoubleChars, v).ptr;
 }
 
 /// `v` with `digits` significant digits (general format), or shortest round-trip when digits <= 0.
@@ -31,8 +32,9 @@ inline char* append_number(char* p, double v, int digits) noexcept {
 [[nodiscard]] inline std::string format_double(double v, int digits = 0) {
   if (v == 0) v = 0;  // -0 -> +0
   char buf[kMaxDoubleChars + 8];
-  const auto r = digits > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits)
-                            : std::to_chars(buf, buf + sizeof buf, v);
+  const auto r = digits > 0
+                     ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits)
+                     : std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 

@@ -2,9 +2,9 @@
 // (--rotation REP VALUES... --angles A B C) or many from standard input, one per row (the
 // rotation's numbers, then the three printed angles). docs/identify.md.
 
-#include <CLI/CLI.hpp>
+#include "gimbal/ops/identify.hpp"
 
-#include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -14,9 +14,10 @@
 #include <string_view>
 #include <vector>
 
+#include <unistd.h>
+
 #include "commands.hpp"
 #include "format.hpp"
-#include "gimbal/ops/identify.hpp"
 #include "gimbal/ops/identify_calls.hpp"
 #include "row_parser.hpp"
 
@@ -46,7 +47,9 @@ std::vector<std::string_view> tokens(std::string_view row) {
       continue;
     }
     const std::size_t start = i;
-    while (i < row.size() && row[i] != ' ' && row[i] != '\t' && row[i] != ',' && row[i] != '\r' && row[i] != '#') ++i;
+    while (i < row.size() && row[i] != ' ' && row[i] != '\t' && row[i] != ',' && row[i] != '\r' &&
+           row[i] != '#')
+      ++i;
     out.push_back(row.substr(start, i - start));
   }
   return out;
@@ -77,13 +80,14 @@ std::string read_sample(std::string_view row, const Rep& rep, const IdentifyArgs
   column = r.column;
   if (r.status == RowStatus::skip) return "skip";
   if (r.status == RowStatus::error)
-    return std::string(r.problem) + " (a row is the " + std::to_string(nr) + " numbers of " + rep.spelling +
-           " (" + value_names(rep) + ") and then the 3 printed angles)";
+    return std::string(r.problem) + " (a row is the " + std::to_string(nr) + " numbers of " +
+           rep.spelling + " (" + value_names(rep) + ") and then the 3 printed angles)";
   const auto t = tokens(row);
   const double rot_h = max_half_ulp(t, 0, nr), ang_h = max_half_ulp(t, nr, nr + 3);
   const std::array<double, 3> angles{v[nr], v[nr + 1], v[nr + 2]};
   if (rep.kind == RepKind::matrix) {
-    out = IdentifySample::from_matrix(Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]), angles);
+    out = IdentifySample::from_matrix(
+        Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]), angles);
   } else if (rep.kind == RepKind::quat_wxyz || rep.kind == RepKind::quat_xyzw) {
     // As printed; the order is a hypothesis (fixed by quat:wxyz / quat:xyzw through the options).
     out = IdentifySample::from_quaternion({v[0], v[1], v[2], v[3]}, angles);
@@ -158,22 +162,27 @@ std::string members_json(const IdentifyGroup& g, SampleKind kind) {
   for (std::size_t k = 0; k < g.members.size(); ++k) {
     const IdentifyHypothesis& h = g.members[k];
     const auto inv = detail::printed_from(h);
-    s += std::string(k ? "," : "") + "{\"convention\":" + json_string(h.convention.name()) + ",\"frame\":\"" +
-         (h.convention.is_intrinsic() ? "intrinsic" : "extrinsic") + "\",\"printed\":[" + std::to_string(inv[0] + 1) +
-         "," + std::to_string(inv[1] + 1) + "," + std::to_string(inv[2] + 1) + "],\"units\":\"" +
-         (h.unit == AngleUnit::degrees ? "deg" : "rad") + "\",\"transposed\":" + (h.transposed ? "true" : "false");
+    s += std::string(k ? "," : "") + "{\"convention\":" + json_string(h.convention.name()) +
+         ",\"frame\":\"" + (h.convention.is_intrinsic() ? "intrinsic" : "extrinsic") +
+         "\",\"printed\":[" + std::to_string(inv[0] + 1) + "," + std::to_string(inv[1] + 1) + "," +
+         std::to_string(inv[2] + 1) + "],\"units\":\"" +
+         (h.unit == AngleUnit::degrees ? "deg" : "rad") +
+         "\",\"transposed\":" + (h.transposed ? "true" : "false");
     if (kind == SampleKind::quaternion)
-      s += std::string(",\"quaternion_order\":\"") + (h.quaternion_order == QuaternionOrder::wxyz ? "wxyz" : "xyzw") +
-           "\",\"product\":\"" + (h.jpl ? "jpl" : "hamilton") + "\"";
+      s += std::string(",\"quaternion_order\":\"") +
+           (h.quaternion_order == QuaternionOrder::wxyz ? "wxyz" : "xyzw") + "\",\"product\":\"" +
+           (h.jpl ? "jpl" : "hamilton") + "\"";
     s += ",\"description\":" + json_string(describe(h, kind)) + "}";
   }
   return s + "]";
 }
 
 std::string group_json(const IdentifyGroup& g, SampleKind kind, bool details) {
-  std::string s = "{\"residual\":" + json_number(g.residual) + ",\"worst_ratio\":" + json_number(g.worst_ratio) +
+  std::string s = "{\"residual\":" + json_number(g.residual) +
+                  ",\"worst_ratio\":" + json_number(g.worst_ratio) +
                   ",\"fits\":" + (g.fits ? "true" : "false") + ",\"residuals\":[";
-  for (std::size_t i = 0; i < g.residuals.size(); ++i) s += (i ? "," : "") + json_number(g.residuals[i]);
+  for (std::size_t i = 0; i < g.residuals.size(); ++i)
+    s += (i ? "," : "") + json_number(g.residuals[i]);
   s += "],\"members\":" + members_json(g, kind);
   if (details) {
     s += ",\"named_software\":[";
@@ -190,18 +199,22 @@ std::string group_json(const IdentifyGroup& g, SampleKind kind, bool details) {
 }
 
 std::string result_json(const IdentifyResult& r) {
-  std::string s = std::string("{\"kind\":\"") + (r.kind == SampleKind::matrix ? "matrix" : "quaternion") +
-                  "\",\"samples\":" + std::to_string(r.samples.size()) + ",\"matched\":" +
-                  (r.matched() ? "true" : "false") + ",\"best_residual\":" + json_number(r.best_residual()) +
-                  ",\"groups\":[";
-  for (std::size_t i = 0; i < r.groups.size(); ++i) s += (i ? "," : "") + group_json(r.groups[i], r.kind, true);
+  std::string s = std::string("{\"kind\":\"") +
+                  (r.kind == SampleKind::matrix ? "matrix" : "quaternion") +
+                  "\",\"samples\":" + std::to_string(r.samples.size()) +
+                  ",\"matched\":" + (r.matched() ? "true" : "false") +
+                  ",\"best_residual\":" + json_number(r.best_residual()) + ",\"groups\":[";
+  for (std::size_t i = 0; i < r.groups.size(); ++i)
+    s += (i ? "," : "") + group_json(r.groups[i], r.kind, true);
   s += "],\"nearest\":[";
-  for (std::size_t i = 0; i < r.nearest.size(); ++i) s += (i ? "," : "") + group_json(r.nearest[i], r.kind, false);
+  for (std::size_t i = 0; i < r.nearest.size(); ++i)
+    s += (i ? "," : "") + group_json(r.nearest[i], r.kind, false);
   s += "],\"sample_reports\":[";
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
     const auto& p = r.samples[i];
     s += std::string(i ? "," : "") + "{\"sample\":" + std::to_string(i + 1) +
-         ",\"rotation_angle\":" + json_number(p.rotation_angle) + ",\"tolerance\":" + json_number(p.tolerance) +
+         ",\"rotation_angle\":" + json_number(p.rotation_angle) +
+         ",\"tolerance\":" + json_number(p.tolerance) +
          ",\"fitting_alone\":" + std::to_string(p.fitting_alone) + ",\"degenerate\":[";
     const auto f = flag_names(p.flags);
     for (std::size_t k = 0; k < f.size(); ++k) s += (k ? "," : "") + json_string(f[k]);
@@ -218,17 +231,21 @@ std::string result_text(const IdentifyResult& r) {
   const std::size_t n = r.samples.size();
   s += std::to_string(n) + (n == 1 ? " sample" : " samples") + " (" +
        (kind == SampleKind::matrix ? "matrix" : "quaternion") + "), " +
-       (kind == SampleKind::matrix ? "576 hypotheses in 288 groups" : "2304 hypotheses in 576 groups") + "\n";
+       (kind == SampleKind::matrix ? "576 hypotheses in 288 groups"
+                                   : "2304 hypotheses in 576 groups") +
+       "\n";
   if (!r.matched()) {
     s += "no match: no hypothesis reproduces the sample" + std::string(n == 1 ? "" : "s") +
          " within the tolerance (best residual " + format_double(r.best_residual(), 3) + " rad";
     if (!r.nearest.empty())
       s += ", " + format_double(r.nearest.front().worst_ratio, 3) + " x the tolerance, by " +
            describe(r.nearest.front().members.front(), kind);
-    s += ").\n  Check that the angles and the rotation belong together, or give --tol if the numbers "
+    s += ").\n  Check that the angles and the rotation belong together, or give --tol if the "
+         "numbers "
          "were rounded more than they show.\n";
   } else {
-    s += "fits: " + std::to_string(r.groups.size()) + (r.groups.size() == 1 ? " group" : " groups") +
+    s += "fits: " + std::to_string(r.groups.size()) +
+         (r.groups.size() == 1 ? " group" : " groups") +
          " (each group: readings that no data can tell apart), best first\n";
     for (std::size_t i = 0; i < r.groups.size() && i < kTextGroups; ++i) {
       const IdentifyGroup& g = r.groups[i];
@@ -246,13 +263,15 @@ std::string result_text(const IdentifyResult& r) {
       }
     }
     if (r.groups.size() > kTextGroups)
-      s += "\n... and " + std::to_string(r.groups.size() - kTextGroups) + " more groups (--format json lists all)\n";
+      s += "\n... and " + std::to_string(r.groups.size() - kTextGroups) +
+           " more groups (--format json lists all)\n";
   }
   s += "\nsamples:\n";
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = r.samples[i];
-    s += "  " + std::to_string(i + 1) + ": rotation angle " + format_double(p.rotation_angle * 180 / kPi<double>, 6) +
-         " deg, tolerance " + format_double(p.tolerance, 3) + " rad, fits " + std::to_string(p.fitting_alone) +
+    s += "  " + std::to_string(i + 1) + ": rotation angle " +
+         format_double(p.rotation_angle * 180 / kPi<double>, 6) + " deg, tolerance " +
+         format_double(p.tolerance, 3) + " rad, fits " + std::to_string(p.fitting_alone) +
          (p.fitting_alone == 1 ? " group" : " groups") + " alone";
     if (p.degenerate()) s += "; degenerate: " + flag_text(p.flags);
     s += "\n";
@@ -276,44 +295,60 @@ int run_identify(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--rotation" && i + 1 < argc) {
       a.rotation = argv[++i];
-      while (i + 1 < argc && (is_number(argv[i + 1]) || std::string_view(argv[i + 1]).find(',') != std::string_view::npos))
+      while (i + 1 < argc && (is_number(argv[i + 1]) ||
+                              std::string_view(argv[i + 1]).find(',') != std::string_view::npos))
         a.rotation_values.push_back(argv[++i]);
     } else if (arg == "--angles") {
       a.have_angles = true;
-      while (i + 1 < argc && (is_number(argv[i + 1]) || std::string_view(argv[i + 1]).find(',') != std::string_view::npos))
+      while (i + 1 < argc && (is_number(argv[i + 1]) ||
+                              std::string_view(argv[i + 1]).find(',') != std::string_view::npos))
         a.angle_values.push_back(argv[++i]);
     } else {
       rest.push_back(arg);
     }
   }
-  CLI::App app{"Which convention is this? Finds the Euler convention, angle order, unit, transpose (and "
-               "quaternion layout) under which the printed angles reproduce the rotation."};
+  CLI::App app{
+      "Which convention is this? Finds the Euler convention, angle order, unit, transpose (and "
+      "quaternion layout) under which the printed angles reproduce the rotation."};
   app.name("gimbal identify");
   std::string format = "text", unit = "any", frame = "any", transposed = "any", product = "any";
-  app.add_option("--rotation", a.rotation,
-                 "REP of the given rotation, followed by its numbers (none: rows from stdin). matrix, "
-                 "quat (component order unknown: both tried), quat:wxyz, quat:xyzw, euler:SEQ, axisangle, rotvec")
+  app.add_option(
+         "--rotation", a.rotation,
+         "REP of the given rotation, followed by its numbers (none: rows from stdin). matrix, "
+         "quat (component order unknown: both tried), quat:wxyz, quat:xyzw, euler:SEQ, axisangle, "
+         "rotvec")
       ->type_name("REP VALUES...");
   app.add_flag("--angles", a.have_angles, "followed by the three numbers the other program printed")
       ->type_name("A B C");
-  app.add_flag("--rotation-deg", a.rotation_deg, "the angles inside --rotation (euler:SEQ, axisangle, rotvec) are degrees");
-  app.add_option("--format", format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
-  app.add_option("--unit", unit, "what is known of the printed angles' unit")->check(CLI::IsMember({"any", "rad", "deg"}));
-  app.add_option("--frame", frame, "known frame")->check(CLI::IsMember({"any", "intrinsic", "extrinsic"}));
-  app.add_option("--transposed", transposed, "known: the angles describe the rotation (no) or its transpose (yes)")
+  app.add_flag("--rotation-deg", a.rotation_deg,
+               "the angles inside --rotation (euler:SEQ, axisangle, rotvec) are degrees");
+  app.add_option("--format", format, "text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  app.add_option("--unit", unit, "what is known of the printed angles' unit")
+      ->check(CLI::IsMember({"any", "rad", "deg"}));
+  app.add_option("--frame", frame, "known frame")
+      ->check(CLI::IsMember({"any", "intrinsic", "extrinsic"}));
+  app.add_option("--transposed", transposed,
+                 "known: the angles describe the rotation (no) or its transpose (yes)")
       ->check(CLI::IsMember({"any", "no", "yes"}));
-  app.add_option("--product", product, "quaternion product, if known")->check(CLI::IsMember({"any", "hamilton", "jpl"}));
-  app.add_flag("--letter-order", a.letter_order, "the angles are printed in the order of the convention's letters");
+  app.add_option("--product", product, "quaternion product, if known")
+      ->check(CLI::IsMember({"any", "hamilton", "jpl"}));
+  app.add_flag("--letter-order", a.letter_order,
+               "the angles are printed in the order of the convention's letters");
   app.add_option("--tol", a.tolerance,
                  "tolerance in radians (default: from the digits printed, at least 1e-9)")
       ->check(CLI::NonNegativeNumber);
   app.footer(
       "\nExamples:\n"
-      "  gimbal identify --rotation quat:xyzw 0.0381 0.1893 0.2393 0.9515 --angles 0.1745 0.3491 0.5236\n"
-      "  gimbal identify --rotation matrix 0.8138 -0.4410 0.3785 0.4698 0.8826 0.0180 -0.3420 0.1632 0.9254 "
+      "  gimbal identify --rotation quat:xyzw 0.0381 0.1893 0.2393 0.9515 --angles 0.1745 0.3491 "
+      "0.5236\n"
+      "  gimbal identify --rotation matrix 0.8138 -0.4410 0.3785 0.4698 0.8826 0.0180 -0.3420 "
+      "0.1632 0.9254 "
       "--angles 30 20 10\n"
-      "  gimbal identify --rotation quat --format json < samples.csv   # rows: 4 numbers, then 3 angles\n"
-      "Exit status: 0 some hypothesis fits, 4 none fits, 1 bad input, 2 usage error. docs/identify.md.\n");
+      "  gimbal identify --rotation quat --format json < samples.csv   # rows: 4 numbers, then 3 "
+      "angles\n"
+      "Exit status: 0 some hypothesis fits, 4 none fits, 1 bad input, 2 usage error. "
+      "docs/identify.md.\n");
   std::vector<std::string> reversed(rest.rbegin(), rest.rend());
   try {
     app.parse(reversed);
@@ -323,7 +358,8 @@ int run_identify(int argc, char** argv) {
   }
   const auto rep = parse_rep(a.rotation);
   if (!rep) {
-    std::fprintf(stderr, "gimbal: unknown REP for --rotation: \"%s\"\n%s", a.rotation.c_str(), rep_help().c_str());
+    std::fprintf(stderr, "gimbal: unknown REP for --rotation: \"%s\"\n%s", a.rotation.c_str(),
+                 rep_help().c_str());
     return kExitBadInput;
   }
   // `quat` without an order: both orders are hypotheses; quat:wxyz / quat:xyzw fix it.
@@ -341,7 +377,9 @@ int run_identify(int argc, char** argv) {
   std::vector<IdentifySample> samples;
   if (!a.rotation_values.empty() || !a.angle_values.empty()) {
     if (!a.have_angles || a.angle_values.empty()) {
-      std::fprintf(stderr, "gimbal: --angles A B C is missing (the three numbers the other program printed)\n");
+      std::fprintf(
+          stderr,
+          "gimbal: --angles A B C is missing (the three numbers the other program printed)\n");
       return kExitUsage;
     }
     std::vector<std::string> values = a.rotation_values;
@@ -351,7 +389,8 @@ int run_identify(int argc, char** argv) {
     std::size_t column = 0;
     const std::string problem = read_sample(joined.row, *rep, a, s, column);
     if (!problem.empty()) {
-      const std::string where = problem == "skip" || column == 0 ? "" : joined.where(column, values);
+      const std::string where =
+          problem == "skip" || column == 0 ? "" : joined.where(column, values);
       std::fprintf(stderr, "gimbal: %s%s%s\n", where.c_str(), where.empty() ? "" : ": ",
                    problem == "skip" ? "no numbers given" : problem.c_str());
       return kExitBadInput;
@@ -359,11 +398,15 @@ int run_identify(int argc, char** argv) {
     samples.push_back(s);
   } else {
     if (isatty(STDIN_FILENO))
-      std::fprintf(stderr, "gimbal: reading samples from standard input, one per row: %zu numbers of %s, then 3 "
-                           "angles (Ctrl-D ends)\n", value_count(rep->kind), rep->spelling.c_str());
+      std::fprintf(
+          stderr,
+          "gimbal: reading samples from standard input, one per row: %zu numbers of %s, then 3 "
+          "angles (Ctrl-D ends)\n",
+          value_count(rep->kind), rep->spelling.c_str());
     std::string input;
     char buf[65536];
-    for (std::size_t got; (got = std::fread(buf, 1, sizeof buf, stdin)) > 0;) input.append(buf, got);
+    for (std::size_t got; (got = std::fread(buf, 1, sizeof buf, stdin)) > 0;)
+      input.append(buf, got);
     std::size_t line = 0, start = 0;
     while (start < input.size()) {
       std::size_t end = input.find('\n', start);
@@ -371,7 +414,8 @@ int run_identify(int argc, char** argv) {
       ++line;
       IdentifySample s;
       std::size_t column = 0;
-      const std::string problem = read_sample(std::string_view(input).substr(start, end - start), *rep, a, s, column);
+      const std::string problem =
+          read_sample(std::string_view(input).substr(start, end - start), *rep, a, s, column);
       start = end + 1;
       if (problem == "skip") continue;
       if (!problem.empty()) {

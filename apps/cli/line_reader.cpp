@@ -1,17 +1,18 @@
 #include "line_reader.hpp"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include <unistd.h>
+
 namespace gimbal::cli {
 
 LineReader::LineReader(int fd, Output& out) noexcept : fd_(fd), out_(out) {
   if (::isatty(fd))
-    std::fputs("gimbal: reading rows from the terminal, one rotation per line (Ctrl-D ends)\n", stderr);
+    std::fputs("gimbal: reading rows from the terminal, one rotation per line (Ctrl-D ends)\n",
+               stderr);
 }
 
 bool LineReader::fill() {

@@ -18,7 +18,8 @@ int run_rates(const RatesArgs& args) {
   if (const int st = read_series_log(args.log, sep, log); st != kExitOk) return st;
   const VelocityFrame frame = args.frame == "world" ? VelocityFrame::fixed : VelocityFrame::body;
   std::vector<Vec3d> omega(log.times.size());
-  const SeriesStatus st = angular_velocity(log.times.data(), log.rotations.data(), log.times.size(), frame, omega.data());
+  const SeriesStatus st = angular_velocity(log.times.data(), log.rotations.data(), log.times.size(),
+                                           frame, omega.data());
   if (!st) {
     std::fprintf(stderr, "gimbal: %s (row index %zu)\n", st.reason(), st.index);
     return kExitBadInput;

@@ -10,11 +10,16 @@ namespace gimbal::cli {
 std::optional<Rep> parse_rep(std::string_view text) {
   Rep rep;
   rep.spelling = std::string(text);
-  if (text == "matrix") rep.kind = RepKind::matrix;
-  else if (text == "quat" || text == "quat:wxyz") rep.kind = RepKind::quat_wxyz;
-  else if (text == "quat:xyzw") rep.kind = RepKind::quat_xyzw;
-  else if (text == "axisangle") rep.kind = RepKind::axisangle;
-  else if (text == "rotvec") rep.kind = RepKind::rotvec;
+  if (text == "matrix")
+    rep.kind = RepKind::matrix;
+  else if (text == "quat" || text == "quat:wxyz")
+    rep.kind = RepKind::quat_wxyz;
+  else if (text == "quat:xyzw")
+    rep.kind = RepKind::quat_xyzw;
+  else if (text == "axisangle")
+    rep.kind = RepKind::axisangle;
+  else if (text == "rotvec")
+    rep.kind = RepKind::rotvec;
   else if (text.substr(0, 6) == "euler:") {
     const auto conv = Convention::parse(text.substr(6));
     if (!conv) return std::nullopt;
@@ -30,16 +35,21 @@ std::optional<Rep> parse_rep(std::string_view text) {
 
 std::size_t value_count(RepKind kind) noexcept {
   switch (kind) {
-    case RepKind::matrix: return 9;
-    case RepKind::euler: return 3;
-    case RepKind::rotvec: return 3;
-    default: return 4;
+    case RepKind::matrix:
+      return 9;
+    case RepKind::euler:
+      return 3;
+    case RepKind::rotvec:
+      return 3;
+    default:
+      return 4;
   }
 }
 
 std::string value_names(const Rep& rep) {
   switch (rep.kind) {
-    case RepKind::matrix: return "r11 r12 r13 r21 r22 r23 r31 r32 r33";
+    case RepKind::matrix:
+      return "r11 r12 r13 r21 r22 r23 r31 r32 r33";
     case RepKind::euler: {
       std::string s;
       for (std::size_t i = 0; i < 3; ++i)
@@ -47,10 +57,14 @@ std::string value_names(const Rep& rep) {
              lower_letter(rep.convention.axes[i]) + ")";
       return s;
     }
-    case RepKind::quat_wxyz: return "w x y z";
-    case RepKind::quat_xyzw: return "x y z w";
-    case RepKind::axisangle: return "x y z angle";
-    default: return "x y z";
+    case RepKind::quat_wxyz:
+      return "w x y z";
+    case RepKind::quat_xyzw:
+      return "x y z w";
+    case RepKind::axisangle:
+      return "x y z angle";
+    default:
+      return "x y z";
   }
 }
 
@@ -66,14 +80,19 @@ std::string angle_name(const Convention& conv, std::size_t i) {
 std::vector<std::string> output_names(const Rep& rep, bool degrees) {
   const std::string unit = degrees ? "_deg" : "_rad";
   switch (rep.kind) {
-    case RepKind::matrix: return {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
+    case RepKind::matrix:
+      return {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
     case RepKind::euler:
       return {angle_name(rep.convention, 0) + unit, angle_name(rep.convention, 1) + unit,
               angle_name(rep.convention, 2) + unit};
-    case RepKind::quat_wxyz: return {"qw", "qx", "qy", "qz"};
-    case RepKind::quat_xyzw: return {"qx", "qy", "qz", "qw"};
-    case RepKind::axisangle: return {"axis_x", "axis_y", "axis_z", "angle" + unit};
-    case RepKind::rotvec: return {"rotvec_x" + unit, "rotvec_y" + unit, "rotvec_z" + unit};
+    case RepKind::quat_wxyz:
+      return {"qw", "qx", "qy", "qz"};
+    case RepKind::quat_xyzw:
+      return {"qx", "qy", "qz", "qw"};
+    case RepKind::axisangle:
+      return {"axis_x", "axis_y", "axis_z", "angle" + unit};
+    case RepKind::rotvec:
+      return {"rotvec_x" + unit, "rotvec_y" + unit, "rotvec_z" + unit};
   }
   return {};
 }
@@ -84,7 +103,8 @@ std::string rep_help() {
          "  euler:SEQ   3 angles a1 a2 a3 in the order of the letters of SEQ:\n"
          "              ZYX, XYZ, ZXZ, ... intrinsic (upper case, rotating axes, as SciPy)\n"
          "              zyx, xyz, zxz, ... extrinsic (lower case, fixed axes, as SciPy)\n"
-         "              rzyx, sxyz, ...    transforms3d (r = rotating/intrinsic, s = static/extrinsic)\n"
+         "              rzyx, sxyz, ...    transforms3d (r = rotating/intrinsic, s = "
+         "static/extrinsic)\n"
          "              rpy (= xyz: roll pitch yaw), ypr (= ZYX)\n"
          "              `gimbal conventions` lists all 24\n"
          "  quat        4 numbers w x y z (Hamilton, scalar first; also quat:wxyz)\n"
@@ -134,10 +154,12 @@ bool read_quaternion(const Quatd& raw, const InputOptions& options, Rotation& ou
   const double off = std::abs(n - 1);
   if (off > options.tolerance) {
     if (!options.orthonormalize) {
-      problem.message = "not a unit quaternion: | |q| - 1 | = " + g(off) + " > tolerance " +
-                        g(options.tolerance) + " (norm " + format_double(n, 17) + "); " +
-                        (off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it (normalised), " : std::string()) +
-                        "--orthonormalize normalises it";
+      problem.message =
+          "not a unit quaternion: | |q| - 1 | = " + g(off) + " > tolerance " +
+          g(options.tolerance) + " (norm " + format_double(n, 17) + "); " +
+          (off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it (normalised), "
+                    : std::string()) +
+          "--orthonormalize normalises it";
       return false;
     }
     problem.replaced = true;
@@ -176,10 +198,12 @@ bool read_rotation(const Rep& rep, const double* v, const InputOptions& options,
       if (!(off <= options.tolerance)) {
         if (!options.orthonormalize) {
           // A --tol that accepts it only where that is still a rotation with noise (<= 1).
-          const std::string tol_hint = off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it as it is, " : "";
+          const std::string tol_hint =
+              off <= 1 ? "--tol " + accepting_tolerance(off) + " accepts it as it is, " : "";
           problem.message = "not a rotation: max |M^T M - I| = " + g(check.orthogonality_error) +
-                            ", |det M - 1| = " + g(det_off) + " > tolerance " + g(options.tolerance) +
-                            "; " + tol_hint + "--orthonormalize replaces it by the nearest rotation";
+                            ", |det M - 1| = " + g(det_off) + " > tolerance " +
+                            g(options.tolerance) + "; " + tol_hint +
+                            "--orthonormalize replaces it by the nearest rotation";
           return false;
         }
         out.R = nearest_rotation(M);

@@ -40,7 +40,8 @@ int read_times_file(const std::string& path, std::vector<double>& out) {
         first = false;
         continue;  // a header
       }
-      std::fprintf(stderr, "gimbal: --at %s, row %zu: \"%s\" is not a number\n", path.c_str(), row, field.c_str());
+      std::fprintf(stderr, "gimbal: --at %s, row %zu: \"%s\" is not a number\n", path.c_str(), row,
+                   field.c_str());
       return kExitBadInput;
     }
     first = false;
@@ -59,7 +60,8 @@ int run_resample(const ResampleArgs& args) {
   if (!args.to.empty()) {
     const auto r = parse_rep(args.to);
     if (!r) {
-      std::fprintf(stderr, "gimbal: unknown representation '%s'\n%s", args.to.c_str(), rep_help().c_str());
+      std::fprintf(stderr, "gimbal: unknown representation '%s'\n%s", args.to.c_str(),
+                   rep_help().c_str());
       return kExitBadInput;
     }
     to = *r;
@@ -72,20 +74,25 @@ int run_resample(const ResampleArgs& args) {
     const double t0 = log.times.front(), span = log.times.back() - t0;
     const auto steps = static_cast<std::size_t>(std::floor(span * args.rate * (1 + 1e-12)));
     at.reserve(steps + 1);
-    for (std::size_t k = 0; k <= steps; ++k) at.push_back(std::fmin(t0 + static_cast<double>(k) / args.rate, log.times.back()));
+    for (std::size_t k = 0; k <= steps; ++k)
+      at.push_back(std::fmin(t0 + static_cast<double>(k) / args.rate, log.times.back()));
   }
   for (std::size_t i = 0; i < at.size(); ++i)
     if (!(at[i] >= log.times.front() && at[i] <= log.times.back())) {
-      std::fprintf(stderr, "gimbal: --at %s, time %zu (%s) lies outside the log's time range [%s, %s]; resample does "
-                           "not extrapolate\n",
-                   args.at.c_str(), i + 1, format_double(at[i]).c_str(), format_double(log.times.front()).c_str(),
+      std::fprintf(stderr,
+                   "gimbal: --at %s, time %zu (%s) lies outside the log's time range [%s, %s]; "
+                   "resample does "
+                   "not extrapolate\n",
+                   args.at.c_str(), i + 1, format_double(at[i]).c_str(),
+                   format_double(log.times.front()).c_str(),
                    format_double(log.times.back()).c_str());
       return kExitBadInput;
     }
   std::vector<Quatd> q(at.size());
   SeriesStatus st;
   if (args.method == "slerp") {
-    st = slerp_series(log.times.data(), log.rotations.data(), log.times.size(), at.data(), at.size(), q.data());
+    st = slerp_series(log.times.data(), log.rotations.data(), log.times.size(), at.data(),
+                      at.size(), q.data());
   } else {
     RotationSpline<double> spline;
     st = spline.fit(log.times.data(), log.rotations.data(), log.times.size());

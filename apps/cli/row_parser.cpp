@@ -70,7 +70,8 @@ bool parse_out_of_range(const char* first, const char* last, double& value) noex
     ++p;
     const bool negative = p < last && *p == '-';
     if (p < last && (*p == '-' || *p == '+')) ++p;
-    for (; p < last; ++p) exponent = std::min(exponent * 10 + (*p - '0'), 1000000000000000LL);  // saturate
+    for (; p < last; ++p)
+      exponent = std::min(exponent * 10 + (*p - '0'), 1000000000000000LL);  // saturate
     if (negative) exponent = -exponent;
   }
   const int written = std::snprintf(copy + n, sizeof copy - n, "e%lld", exponent + shift);
@@ -113,8 +114,7 @@ RowResult parse(std::string_view line, std::size_t expected_count, double* out,
     std::size_t end = static_cast<std::size_t>(r.ptr - base);
     if (r.ec == std::errc::invalid_argument) return error_at(start, "not a number");
     if (end < n && !ends_token(base[end])) return error_at(start, "not a number");
-    if (r.ec == std::errc::result_out_of_range &&
-        !parse_out_of_range(base + p, base + end, value))
+    if (r.ec == std::errc::result_out_of_range && !parse_out_of_range(base + p, base + end, value))
       return error_at(start, "number too large for a double");
     if (!allow_nonfinite) {
       if (std::isnan(value)) return error_at(start, "NaN is not allowed");

@@ -23,7 +23,7 @@ enum class RowStatus { values, skip, error };
 
 struct RowResult {
   RowStatus status;
-  std::size_t column;        ///< 1-based byte column in `line` where the problem starts (error only)
+  std::size_t column;  ///< 1-based byte column in `line` where the problem starts (error only)
   std::string_view problem;  ///< static text, e.g. "not a number" (error only)
 };
 
@@ -33,7 +33,8 @@ struct RowResult {
 /// "number too large for a double", "empty field", "too few numbers", "too many numbers".
 /// For "too few numbers" the column is just past the last number (or at the comment).
 /// `out` may be written to even when the result is an error.
-[[nodiscard]] RowResult parse_row(std::string_view line, std::size_t expected_count, double* out) noexcept;
+[[nodiscard]] RowResult parse_row(std::string_view line, std::size_t expected_count,
+                                  double* out) noexcept;
 
 /// The same parser with NaN and infinity accepted (as from_chars spells them: nan, inf,
 /// infinity, any case, optional sign); `gimbal check` uses it to report a non-finite entry as

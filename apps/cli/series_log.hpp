@@ -13,13 +13,13 @@
 namespace gimbal::cli {
 
 struct SeriesLogArgs {
-  std::string from;              ///< REP of the rotation columns
-  std::string time = "1";        ///< --time: the time column, by name or 1-based index
-  bool degrees = false;          ///< --deg: angles read (and written) in degrees
-  InputOptions input;            ///< --tol, --orthonormalize
-  TableOptions table;            ///< --header, --no-header, --columns, --keep, --keep-rest
-  Format format = Format::csv;   ///< csv (default) or text (blank separated)
-  int digits = 0;                ///< 0: shortest round-trip form
+  std::string from;             ///< REP of the rotation columns
+  std::string time = "1";       ///< --time: the time column, by name or 1-based index
+  bool degrees = false;         ///< --deg: angles read (and written) in degrees
+  InputOptions input;           ///< --tol, --orthonormalize
+  TableOptions table;           ///< --header, --no-header, --columns, --keep, --keep-rest
+  Format format = Format::csv;  ///< csv (default) or text (blank separated)
+  int digits = 0;               ///< 0: shortest round-trip form
 };
 
 struct ResampleArgs {
@@ -38,9 +38,9 @@ struct RatesArgs {
 struct SeriesLog {
   Rep from;
   std::vector<double> times;
-  std::vector<Quatd> rotations;     ///< world_from_body, unit
-  std::vector<std::string> kept;    ///< per row: the pass-through fields, each followed by sep
-  std::string time_name = "t";      ///< the time column's header name (or "t")
+  std::vector<Quatd> rotations;   ///< world_from_body, unit
+  std::vector<std::string> kept;  ///< per row: the pass-through fields, each followed by sep
+  std::string time_name = "t";    ///< the time column's header name (or "t")
   bool has_header = false;
   std::vector<std::string> kept_names;
 };
@@ -50,6 +50,7 @@ struct SeriesLog {
 int read_series_log(const SeriesLogArgs& args, char sep, SeriesLog& log);
 
 /// Writes one row: `prefix` (already separated), then the numbers, '\n'.
-void write_series_row(Output& out, const std::string& prefix, const double* v, std::size_t n, char sep, int digits);
+void write_series_row(Output& out, const std::string& prefix, const double* v, std::size_t n,
+                      char sep, int digits);
 
 }  // namespace gimbal::cli

@@ -75,7 +75,8 @@ void Table::split(std::string_view line) {
           ++i;
         }
       }
-      const char* comma = i < n ? static_cast<const char*>(std::memchr(line.data() + i, ',', n - i)) : nullptr;
+      const char* comma =
+          i < n ? static_cast<const char*>(std::memchr(line.data() + i, ',', n - i)) : nullptr;
       const std::size_t end = comma ? static_cast<std::size_t>(comma - line.data()) : n;
       fields_.push_back(trim(line.substr(start, end - start)));
       if (!comma) break;
@@ -105,12 +106,14 @@ bool Table::resolve(const std::string& spec, std::size_t count, std::size_t& ind
       index = static_cast<std::size_t>(k - 1);
       return true;
     }
-    error = "column " + spec + " does not exist: the input has " + std::to_string(count) + " columns";
+    error =
+        "column " + spec + " does not exist: the input has " + std::to_string(count) + " columns";
     return false;
   }
   if (names_.empty())
-    error = "no header to find column \"" + spec +
-            "\" in (the first line is numbers; --header says it is a header, or give 1-based indices)";
+    error =
+        "no header to find column \"" + spec +
+        "\" in (the first line is numbers; --header says it is a header, or give 1-based indices)";
   else
     error = "no column \"" + spec + "\" in the header: " + join(names_, ", ");
   return false;
@@ -131,7 +134,8 @@ bool Table::start(std::string_view line, std::string& error) {
     header = !fields_.empty();
     for (std::string_view f : fields_) {
       double v = 0;
-      if (f.empty() || parse_row_allow_nonfinite(f, 1, &v).status == RowStatus::values) header = false;
+      if (f.empty() || parse_row_allow_nonfinite(f, 1, &v).status == RowStatus::values)
+        header = false;
     }
   }
   names_.clear();
@@ -191,7 +195,8 @@ bool Table::read(std::string_view line, double* values, RowProblem& problem) {
   if (fields_.size() != field_count_) {
     problem.column = 0;
     problem.what = std::to_string(fields_.size()) + " fields, " +
-                   (names_.empty() ? "the first row has " : "the header has ") + std::to_string(field_count_);
+                   (names_.empty() ? "the first row has " : "the header has ") +
+                   std::to_string(field_count_);
     return false;
   }
   for (std::size_t i = 0; i < value_index_.size(); ++i) {
@@ -199,9 +204,9 @@ bool Table::read(std::string_view line, double* values, RowProblem& problem) {
     const RowResult r = parse_row(fields_[k], 1, values + i);
     if (r.status == RowStatus::values) continue;
     problem.column = k + 1;
-    problem.what = r.status == RowStatus::skip ? "empty field"
+    problem.what = r.status == RowStatus::skip       ? "empty field"
                    : r.problem == "too many numbers" ? "not a number"
-                                                      : std::string(r.problem);
+                                                     : std::string(r.problem);
     return false;
   }
   return true;
@@ -223,19 +228,24 @@ std::string Table::header_row(const std::vector<std::string>& value_names, char 
 }
 
 std::string Table::value_columns() const {
-  if (!fielded_) return value_count_ == 1 ? "column 1" : "columns 1-" + std::to_string(value_count_);
+  if (!fielded_)
+    return value_count_ == 1 ? "column 1" : "columns 1-" + std::to_string(value_count_);
   std::string s;
   bool consecutive = true;
-  for (std::size_t i = 1; i < value_index_.size(); ++i) consecutive &= value_index_[i] == value_index_[i - 1] + 1;
+  for (std::size_t i = 1; i < value_index_.size(); ++i)
+    consecutive &= value_index_[i] == value_index_[i - 1] + 1;
   if (consecutive && value_index_.size() > 1) {
-    s = "columns " + std::to_string(value_index_.front() + 1) + "-" + std::to_string(value_index_.back() + 1);
+    s = "columns " + std::to_string(value_index_.front() + 1) + "-" +
+        std::to_string(value_index_.back() + 1);
   } else {
     s = value_index_.size() == 1 ? "column " : "columns ";
-    for (std::size_t i = 0; i < value_index_.size(); ++i) s += (i ? "," : "") + std::to_string(value_index_[i] + 1);
+    for (std::size_t i = 0; i < value_index_.size(); ++i)
+      s += (i ? "," : "") + std::to_string(value_index_[i] + 1);
   }
   if (!names_.empty()) {
     s += " (";
-    for (std::size_t i = 0; i < value_index_.size(); ++i) s += (i ? "," : "") + names_[value_index_[i]];
+    for (std::size_t i = 0; i < value_index_.size(); ++i)
+      s += (i ? "," : "") + names_[value_index_[i]];
     s += ")";
   }
   return s;
@@ -243,7 +253,8 @@ std::string Table::value_columns() const {
 
 std::string Table::column_label(std::size_t column) const {
   std::string s = "column " + std::to_string(column);
-  if (fielded_ && !names_.empty() && column >= 1 && column <= names_.size()) s += " (" + names_[column - 1] + ")";
+  if (fielded_ && !names_.empty() && column >= 1 && column <= names_.size())
+    s += " (" + names_[column - 1] + ")";
   return s;
 }
 

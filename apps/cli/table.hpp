@@ -89,19 +89,20 @@ class Table {
   [[nodiscard]] bool fielded() const noexcept { return fielded_; }
 
  private:
-  bool resolve(const std::string& spec, std::size_t count, std::size_t& index, std::string& error) const;
+  bool resolve(const std::string& spec, std::size_t count, std::size_t& index,
+               std::string& error) const;
   void split(std::string_view line);
 
   TableOptions options_;
   std::size_t value_count_;
   bool started_ = false;
   bool fielded_ = false;
-  bool comma_ = false;                      ///< fields separated by commas (else blanks)
-  std::size_t field_count_ = 0;             ///< fields per row (from the first line)
-  std::vector<std::string> names_;          ///< header names; empty without a header
-  std::vector<std::size_t> value_index_;    ///< 0-based fields read as numbers, in order
-  std::vector<std::size_t> kept_index_;     ///< 0-based fields passed through, in file order
-  std::vector<std::string_view> fields_;    ///< the fields of the current row
+  bool comma_ = false;                    ///< fields separated by commas (else blanks)
+  std::size_t field_count_ = 0;           ///< fields per row (from the first line)
+  std::vector<std::string> names_;        ///< header names; empty without a header
+  std::vector<std::size_t> value_index_;  ///< 0-based fields read as numbers, in order
+  std::vector<std::size_t> kept_index_;   ///< 0-based fields passed through, in file order
+  std::vector<std::string_view> fields_;  ///< the fields of the current row
 };
 
 }  // namespace gimbal::cli

@@ -1,6 +1,7 @@
 #pragma once
 // Everything in gimbal's ops layer (above convert): small angles, composition, distances,
-// interpolation, kinematics, orientation series (docs/series.md). docs/toolkit.md documents each function.
+// interpolation, kinematics, orientation series (docs/series.md). docs/toolkit.md documents each
+// function.
 
 #include "gimbal/ops/align_vectors.hpp"
 #include "gimbal/ops/angular_velocity.hpp"

@@ -43,7 +43,8 @@ inline __attribute__((always_inline)) bool all_unit_impl(const T* q, std::size_t
 // The scans read every input number once; with AVX2 they run at about twice the SSE2 speed
 // (measured 59 vs 30 GB/s in cache), so they are built for the wider targets too and the loader
 // picks (GCC function multiversioning, resolved once through an ifunc).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define GIMBAL_PY_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define GIMBAL_PY_CLONES
@@ -76,8 +77,8 @@ double accepting_tol(double d) {
 void raise(const Failure& f, const char* name, const Input& in) {
   std::ostringstream s;
   s.precision(17);
-  const std::string where = in.batch_shape.empty() ? std::string()
-                                                   : " at index " + index_string(f.index, in.batch_shape);
+  const std::string where =
+      in.batch_shape.empty() ? std::string() : " at index " + index_string(f.index, in.batch_shape);
   std::ostringstream dev;  // deviations and tolerances: 3 significant digits say enough
   dev.precision(3);
   switch (f.problem) {
@@ -93,7 +94,9 @@ void raise(const Failure& f, const char* name, const Input& in) {
         << index_string(f.index * in.width + f.component, full);
       break;
     }
-    case Problem::zero_norm: s << name << ": zero quaternion (no rotation)" << where; break;
+    case Problem::zero_norm:
+      s << name << ": zero quaternion (no rotation)" << where;
+      break;
     case Problem::out_of_range:
       s << name << ": values too large to convert" << where << " (the result overflows)";
       break;
@@ -110,7 +113,8 @@ void raise(const Failure& f, const char* name, const Input& in) {
       break;
     case Problem::beyond_tol:
       dev << "max |R^T R - I| = " << f.value << ", |det R - 1| = " << f.value2
-          << ", beyond tol = " << f.tol << "; pass tol=" << accepting_tol(std::max(f.value, f.value2));
+          << ", beyond tol = " << f.tol
+          << "; pass tol=" << accepting_tol(std::max(f.value, f.value2));
       s << name << ": not a rotation matrix" << where << ": " << dev.str()
         << " to accept it as it is, orthonormalize=True to replace it by the nearest rotation, "
            "or check=False to skip the check (gimbal.is_rotation and gimbal.nearest_rotation "
@@ -123,7 +127,9 @@ void raise(const Failure& f, const char* name, const Input& in) {
         << " to accept it (it is then normalised), orthonormalize=True to normalise it, or "
            "check=False to skip the check";
       break;
-    case Problem::none: s << name << ": internal error"; break;
+    case Problem::none:
+      s << name << ": internal error";
+      break;
   }
   throw py::value_error(s.str());
 }

@@ -62,7 +62,7 @@ inline std::string index_string(std::size_t flat, const std::vector<py::ssize_t>
 /// Checks `obj` as an array of shape (..., core...) and returns it C-contiguous, float64 or
 /// float32. `core` is {3}, {4} or {3, 3}. `expected` spells the shape for messages.
 inline Input take_array(py::handle obj, const char* name, std::vector<py::ssize_t> core,
-                 const char* expected) {
+                        const char* expected) {
   py::array a = py::array::ensure(obj);
   if (!a) throw py::value_error(std::string(name) + ": cannot be read as a NumPy array");
   const char kind = a.dtype().kind();
@@ -105,12 +105,13 @@ inline Input take_array(py::handle obj, const char* name, std::vector<py::ssize_
 inline Convention take_seq(const std::string& seq) {
   const auto c = Convention::parse(seq);
   if (!c)
-    throw py::value_error("seq: unknown Euler convention '" + seq + "'; valid: " +
-                          valid_convention_names());
+    throw py::value_error("seq: unknown Euler convention '" + seq +
+                          "'; valid: " + valid_convention_names());
   return *c;
 }
 
-inline std::vector<py::ssize_t> with_core(std::vector<py::ssize_t> batch, std::vector<py::ssize_t> core) {
+inline std::vector<py::ssize_t> with_core(std::vector<py::ssize_t> batch,
+                                          std::vector<py::ssize_t> core) {
   batch.insert(batch.end(), core.begin(), core.end());
   return batch;
 }
@@ -164,24 +165,24 @@ bool all_unit(const float* q, std::size_t n, float tol);
 
 enum class Problem : std::uint8_t {
   none,
-  non_finite,      ///< a NaN or Inf number (always refused)
-  zero_norm,       ///< the zero quaternion (always refused)
-  not_positive,    ///< a matrix with det <= 0: a reflection or degenerate (always refused)
-  beyond_tol,      ///< a matrix farther than tol from a rotation
-  not_unit,        ///< a quaternion whose | |q| - 1 | exceeds tol
-  overflow_matrix, ///< finite entries so large that the conversion overflows
-  out_of_range,    ///< other finite input whose result overflows
+  non_finite,       ///< a NaN or Inf number (always refused)
+  zero_norm,        ///< the zero quaternion (always refused)
+  not_positive,     ///< a matrix with det <= 0: a reflection or degenerate (always refused)
+  beyond_tol,       ///< a matrix farther than tol from a rotation
+  not_unit,         ///< a quaternion whose | |q| - 1 | exceeds tol
+  overflow_matrix,  ///< finite entries so large that the conversion overflows
+  out_of_range,     ///< other finite input whose result overflows
 };
 
 /// The first problem found, as the flat index of the rotation it is in.
 struct Failure {
   Problem problem = Problem::none;
-  std::size_t index = 0;       ///< rotation index (flat over the batch axes)
-  std::size_t component = 0;   ///< for non_finite: which of the rotation's numbers
-  double value = 0;            ///< non_finite: the value; not_positive: det; beyond_tol: max
-                               ///< |M^T M - I|; not_unit: | |q| - 1 |
-  double value2 = 0;           ///< beyond_tol: |det M - 1|
-  double tol = 0;              ///< beyond_tol, not_unit: the tolerance applied
+  std::size_t index = 0;      ///< rotation index (flat over the batch axes)
+  std::size_t component = 0;  ///< for non_finite: which of the rotation's numbers
+  double value = 0;           ///< non_finite: the value; not_positive: det; beyond_tol: max
+                              ///< |M^T M - I|; not_unit: | |q| - 1 |
+  double value2 = 0;          ///< beyond_tol: |det M - 1|
+  double tol = 0;             ///< beyond_tol, not_unit: the tolerance applied
 };
 
 template <class T>

@@ -64,7 +64,8 @@ Times take_times(const py::handle& obj, const char* name) {
   Times t;
   t.array = as_array(obj, name);
   if (t.array.ndim() > 1)
-    fail(std::string(name) + ": expected a 1-D array, got " + std::to_string(t.array.ndim()) + " dimensions");
+    fail(std::string(name) + ": expected a 1-D array, got " + std::to_string(t.array.ndim()) +
+         " dimensions");
   t.scalar = t.array.ndim() == 0;
   t.data = t.array.data();
   t.size = static_cast<std::size_t>(t.array.size());
@@ -78,7 +79,8 @@ struct Rotations {
   bool scalar_first = false;
 };
 
-Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_first, const py::object& tol_obj) {
+Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_first,
+                         const py::object& tol_obj) {
   const double tol = tol_obj.is_none() ? kInputTolerance<double> : tol_obj.cast<double>();
   if (!(tol >= 0)) fail("tol: must be a number >= 0");
   const Array a = as_array(obj, name);
@@ -94,8 +96,9 @@ Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_fi
       std::memcpy(M.m.data(), d + 9 * i, sizeof(M.m));
       const auto check = is_rotation(M, tol);
       if (!check)
-        fail(std::string(name) + "[" + std::to_string(i) + "]: " + check.reason() + " (max |M^T M - I| = " +
-             num(check.orthogonality_error) + ", det = " + num(check.determinant) + ", tol = " + num(tol) +
+        fail(std::string(name) + "[" + std::to_string(i) + "]: " + check.reason() +
+             " (max |M^T M - I| = " + num(check.orthogonality_error) +
+             ", det = " + num(check.determinant) + ", tol = " + num(tol) +
              "); pass gimbal.nearest_rotation(M) to repair a drifted matrix, or a larger tol=");
       r.q[i] = to_quaternion(M);
     }
@@ -104,22 +107,27 @@ Rotations take_rotations(const py::handle& obj, const char* name, bool scalar_fi
     r.q.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double* c = d + 4 * i;
-      const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3]) : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
+      const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3])
+                                   : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
       // A quaternion within tol of unit length has no overflow or underflow in |q|^2.
       const double norm = std::sqrt(q.squared_norm());
       if (!(std::abs(norm - 1) <= tol)) {
         if (!std::isfinite(c[0] + c[1] + c[2] + c[3]))
-          fail(std::string(name) + "[" + std::to_string(i) + "]: quaternion has a NaN or infinite component");
-        fail(std::string(name) + "[" + std::to_string(i) + "]: not a unit quaternion (| |q| - 1 | = " +
-             num(std::abs(norm - 1)) + ", tol = " + num(tol) + "); normalise it first or pass a larger tol=");
+          fail(std::string(name) + "[" + std::to_string(i) +
+               "]: quaternion has a NaN or infinite component");
+        fail(std::string(name) + "[" + std::to_string(i) +
+             "]: not a unit quaternion (| |q| - 1 | = " + num(std::abs(norm - 1)) +
+             ", tol = " + num(tol) + "); normalise it first or pass a larger tol=");
       }
       const double inv = 1 / norm;
       r.q[i] = Quatd::from_wxyz(inv * q.w(), inv * q.x(), inv * q.y(), inv * q.z());
     }
   } else {
     std::string shape = "(";
-    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
-    fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " + shape + ")");
+    for (py::ssize_t k = 0; k < a.ndim(); ++k)
+      shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " +
+         shape + ")");
   }
   return r;
 }
@@ -141,18 +149,23 @@ struct RotationSource {
       Mat3d M;
       std::memcpy(M.m.data(), data + 9 * i, sizeof(M.m));
       const auto check = is_rotation(M, tol);
-      if (!check) return record(i, std::string(check.reason()) + " (max |M^T M - I| = " + num(check.orthogonality_error) +
-                                       ", det = " + num(check.determinant) + ", tol = " + num(tol) +
-                                       "); pass gimbal.nearest_rotation(M) to repair a drifted matrix, or a larger tol=");
+      if (!check)
+        return record(
+            i,
+            std::string(check.reason()) + " (max |M^T M - I| = " + num(check.orthogonality_error) +
+                ", det = " + num(check.determinant) + ", tol = " + num(tol) +
+                "); pass gimbal.nearest_rotation(M) to repair a drifted matrix, or a larger tol=");
       return to_quaternion(M);
     }
     const double* c = data + 4 * i;
-    const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3]) : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
+    const Quatd q = scalar_first ? Quatd::from_wxyz(c[0], c[1], c[2], c[3])
+                                 : Quatd::from_xyzw(c[0], c[1], c[2], c[3]);
     const double norm = std::sqrt(q.squared_norm());
     if (!(std::abs(norm - 1) <= tol)) {
-      if (!std::isfinite(c[0] + c[1] + c[2] + c[3])) return record(i, "quaternion has a NaN or infinite component");
-      return record(i, "not a unit quaternion (| |q| - 1 | = " + num(std::abs(norm - 1)) + ", tol = " + num(tol) +
-                           "); normalise it first or pass a larger tol=");
+      if (!std::isfinite(c[0] + c[1] + c[2] + c[3]))
+        return record(i, "quaternion has a NaN or infinite component");
+      return record(i, "not a unit quaternion (| |q| - 1 | = " + num(std::abs(norm - 1)) +
+                           ", tol = " + num(tol) + "); normalise it first or pass a larger tol=");
     }
     const double inv = 1 / norm;
     return Quatd::from_wxyz(inv * q.w(), inv * q.x(), inv * q.y(), inv * q.z());
@@ -169,7 +182,8 @@ struct RotationSource {
 };
 
 /// Checks the shape of a rotation array and sets up its streaming source.
-RotationSource rotation_source(const Array& a, const char* name, bool scalar_first, const py::object& tol_obj) {
+RotationSource rotation_source(const Array& a, const char* name, bool scalar_first,
+                               const py::object& tol_obj) {
   RotationSource src;
   src.tol = tol_obj.is_none() ? kInputTolerance<double> : tol_obj.cast<double>();
   if (!(src.tol >= 0)) fail("tol: must be a number >= 0");
@@ -179,8 +193,10 @@ RotationSource rotation_source(const Array& a, const char* name, bool scalar_fir
     src.matrices = true;
   } else if (!(a.ndim() == 2 && a.shape(1) == 4)) {
     std::string shape = "(";
-    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
-    fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " + shape + ")");
+    for (py::ssize_t k = 0; k < a.ndim(); ++k)
+      shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    fail(std::string(name) + ": expected (N, 4) quaternions or (N, 3, 3) matrices, got shape " +
+         shape + ")");
   }
   src.count = static_cast<std::size_t>(a.shape(0));
   return src;
@@ -194,8 +210,10 @@ struct RotationOut {
   bool matrices, scalar_first;
 
   RotationOut(std::size_t m, const Rotations& like, bool scalar)
-      : array(like.matrices ? (scalar ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3, 3})
-                            : (scalar ? std::vector<py::ssize_t>{4} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 4})),
+      : array(like.matrices ? (scalar ? std::vector<py::ssize_t>{3, 3}
+                                      : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3, 3})
+                            : (scalar ? std::vector<py::ssize_t>{4}
+                                      : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 4})),
         data(array.mutable_data()),
         matrices(like.matrices),
         scalar_first(like.scalar_first) {}
@@ -217,36 +235,43 @@ struct VectorOut {
   double* data;
 
   VectorOut(std::size_t m, bool scalar)
-      : array(scalar ? std::vector<py::ssize_t>{3} : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3}),
+      : array(scalar ? std::vector<py::ssize_t>{3}
+                     : std::vector<py::ssize_t>{static_cast<py::ssize_t>(m), 3}),
         data(array.mutable_data()) {}
 
-  void operator()(std::size_t i, const Vec3d& v) const noexcept { std::memcpy(data + 3 * i, v.v.data(), sizeof(v.v)); }
+  void operator()(std::size_t i, const Vec3d& v) const noexcept {
+    std::memcpy(data + 3 * i, v.v.data(), sizeof(v.v));
+  }
 };
 
 // The loops themselves, built for x86-64-v3 (AVX2 + FMA: the series' multiply-adds fuse) and
 // the baseline, the loader picking one (GCC function multiversioning, as gimbal_module.cpp).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define GIMBAL_SERIES_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define GIMBAL_SERIES_CLONES
 #endif
 
-GIMBAL_SERIES_CLONES SeriesStatus spline_rotations(const RotationSpline<double>& s, const double* t, std::size_t m,
-                                                   const RotationOut& out) {
+GIMBAL_SERIES_CLONES SeriesStatus spline_rotations(const RotationSpline<double>& s, const double* t,
+                                                   std::size_t m, const RotationOut& out) {
   return s.evaluate_each(t, m, out);
 }
 
-GIMBAL_SERIES_CLONES SeriesStatus spline_derivatives(const RotationSpline<double>& s, const double* t, std::size_t m,
-                                                     int order, VelocityFrame f, const VectorOut& out) {
+GIMBAL_SERIES_CLONES SeriesStatus spline_derivatives(const RotationSpline<double>& s,
+                                                     const double* t, std::size_t m, int order,
+                                                     VelocityFrame f, const VectorOut& out) {
   return s.derivative_each(t, m, order, f, out);
 }
 
-GIMBAL_SERIES_CLONES SeriesStatus slerp_rotations(const double* t, const Quatd* q, std::size_t n, const double* nt,
-                                                  std::size_t m, const RotationOut& out) {
+GIMBAL_SERIES_CLONES SeriesStatus slerp_rotations(const double* t, const Quatd* q, std::size_t n,
+                                                  const double* nt, std::size_t m,
+                                                  const RotationOut& out) {
   return slerp_series_each(t, q, n, nt, m, out);
 }
 
-GIMBAL_SERIES_CLONES SeriesStatus series_rates(const double* t, const RotationSource& q, std::size_t n, VelocityFrame f,
+GIMBAL_SERIES_CLONES SeriesStatus series_rates(const double* t, const RotationSource& q,
+                                               std::size_t n, VelocityFrame f,
                                                const VectorOut& out) {
   return angular_velocity_from(t, n, f, q, out);
 }
@@ -259,8 +284,9 @@ VelocityFrame take_frame(const std::string& frame) {
 
 /// The ValueError for a failed series status. `times_name` names the knot times, `query_name`
 /// the query times (out_of_range and non-finite query times), `values_name` the rotations.
-[[noreturn]] void fail_status(const SeriesStatus& st, const char* times_name, const char* values_name,
-                              const char* query_name = nullptr, double first = 0, double last = 0) {
+[[noreturn]] void fail_status(const SeriesStatus& st, const char* times_name,
+                              const char* values_name, const char* query_name = nullptr,
+                              double first = 0, double last = 0) {
   const std::string i = std::to_string(st.index);
   switch (st.error) {
     case SeriesError::too_few:
@@ -268,13 +294,13 @@ VelocityFrame take_frame(const std::string& frame) {
     case SeriesError::non_finite_time:
       fail(std::string(query_name ? query_name : times_name) + "[" + i + "] is NaN or infinite");
     case SeriesError::non_increasing_time:
-      fail(std::string(times_name) + "[" + i + "] is not greater than " + times_name + "[" + std::to_string(st.index - 1) +
-           "]: times must be strictly increasing (no repeats)");
+      fail(std::string(times_name) + "[" + i + "] is not greater than " + times_name + "[" +
+           std::to_string(st.index - 1) + "]: times must be strictly increasing (no repeats)");
     case SeriesError::non_finite_value:
       fail(std::string(values_name) + "[" + i + "] has a NaN or infinite component");
     case SeriesError::out_of_range:
-      fail(std::string(query_name) + "[" + i + "] lies outside the samples' time range [" + num(first) + ", " +
-           num(last) + "]; the spline does not extrapolate");
+      fail(std::string(query_name) + "[" + i + "] lies outside the samples' time range [" +
+           num(first) + ", " + num(last) + "]; the spline does not extrapolate");
     default:
       fail(std::string(values_name) + ": " + st.reason());
   }
@@ -292,16 +318,18 @@ std::vector<Vec3d> take_vectors(const py::handle& obj, const char* name) {
   return v;
 }
 
-py::tuple align_vectors_py(const py::object& a_obj, const py::object& b_obj, const py::object& weights_obj,
-                           bool return_sensitivity) {
+py::tuple align_vectors_py(const py::object& a_obj, const py::object& b_obj,
+                           const py::object& weights_obj, bool return_sensitivity) {
   const std::vector<Vec3d> a = take_vectors(a_obj, "a"), b = take_vectors(b_obj, "b");
   if (a.size() != b.size())
-    fail("a and b: expected the same number of vectors, got " + std::to_string(a.size()) + " and " + std::to_string(b.size()));
+    fail("a and b: expected the same number of vectors, got " + std::to_string(a.size()) + " and " +
+         std::to_string(b.size()));
   Times w;
   if (!weights_obj.is_none()) {
     w = take_times(weights_obj, "weights");
     if (w.size != a.size())
-      fail("weights: expected one weight per pair (" + std::to_string(a.size()) + "), got " + std::to_string(w.size));
+      fail("weights: expected one weight per pair (" + std::to_string(a.size()) + "), got " +
+           std::to_string(w.size));
   }
   AlignResult<double> r;
   {
@@ -311,15 +339,22 @@ py::tuple align_vectors_py(const py::object& a_obj, const py::object& b_obj, con
   if (!r.status) {
     const std::string i = std::to_string(r.status.index);
     switch (r.status.error) {
-      case SeriesError::too_few: fail("a and b: need at least one pair, got none");
-      case SeriesError::non_finite_value: fail("a[" + i + "] or b[" + i + "] has a NaN or infinite component");
-      case SeriesError::zero_vector: fail("a[" + i + "] or b[" + i + "] is a zero vector (no direction)");
+      case SeriesError::too_few:
+        fail("a and b: need at least one pair, got none");
+      case SeriesError::non_finite_value:
+        fail("a[" + i + "] or b[" + i + "] has a NaN or infinite component");
+      case SeriesError::zero_vector:
+        fail("a[" + i + "] or b[" + i + "] is a zero vector (no direction)");
       case SeriesError::negative_weight:
-        fail("weights[" + i + "] is negative or NaN, or a second infinite weight (only one pair can be primary)");
-      case SeriesError::zero_weights: fail("weights: all zero; at least two pairs need a positive weight");
+        fail("weights[" + i +
+             "] is negative or NaN, or a second infinite weight (only one pair can be primary)");
+      case SeriesError::zero_weights:
+        fail("weights: all zero; at least two pairs need a positive weight");
       default:
-        fail("a and b: the vector pairs do not determine a rotation: they are all parallel (relative gap " +
-             num(r.status.measured) + " <= 1e-12); add a pair in another direction");
+        fail(
+            "a and b: the vector pairs do not determine a rotation: they are all parallel "
+            "(relative gap " +
+            num(r.status.measured) + " <= 1e-12); add a pair in another direction");
     }
   }
   if (return_sensitivity && !r.has_sensitivity)
@@ -361,13 +396,14 @@ struct PySpline {
   }
 };
 
-PySpline make_spline(const py::object& times, const py::object& rotations, bool scalar_first, const py::object& tol) {
+PySpline make_spline(const py::object& times, const py::object& rotations, bool scalar_first,
+                     const py::object& tol) {
   const Times t = take_times(times, "times");
   PySpline s;
   s.like = take_rotations(rotations, "rotations", scalar_first, tol);
   if (t.size != s.like.q.size())
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
-         std::to_string(s.like.q.size()) + " rotations");
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) +
+         " times and " + std::to_string(s.like.q.size()) + " rotations");
   const SeriesStatus st = s.spline.fit(t.data, s.like.q.data(), t.size);
   if (!st) fail_status(st, "times", "rotations");
   return s;
@@ -375,12 +411,12 @@ PySpline make_spline(const py::object& times, const py::object& rotations, bool 
 
 void check_lengths(const Times& t, const Rotations& r) {
   if (t.size != r.q.size())
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
-         std::to_string(r.q.size()) + " rotations");
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) +
+         " times and " + std::to_string(r.q.size()) + " rotations");
 }
 
-py::array slerp_series_py(const py::object& times, const py::object& rotations, const py::object& new_times,
-                          bool scalar_first, const py::object& tol) {
+py::array slerp_series_py(const py::object& times, const py::object& rotations,
+                          const py::object& new_times, bool scalar_first, const py::object& tol) {
   const Times t = take_times(times, "times");
   const Rotations r = take_rotations(rotations, "rotations", scalar_first, tol);
   check_lengths(t, r);
@@ -393,30 +429,32 @@ py::array slerp_series_py(const py::object& times, const py::object& rotations, 
   }
   if (!st) {
     // Query errors come after the knot checks have passed.
-    const bool query = st.error == SeriesError::out_of_range ||
-                       (st.error == SeriesError::non_finite_time && check_series_times(t.data, t.size, 2));
+    const bool query =
+        st.error == SeriesError::out_of_range ||
+        (st.error == SeriesError::non_finite_time && check_series_times(t.data, t.size, 2));
     fail_status(st, "times", "rotations", query ? "new_times" : nullptr, t.size ? t.data[0] : 0,
                 t.size ? t.data[t.size - 1] : 0);
   }
   return out.array;
 }
 
-py::array angular_velocity_py(const py::object& times, const py::object& rotations, const std::string& frame,
-                              bool scalar_first, const py::object& tol) {
+py::array angular_velocity_py(const py::object& times, const py::object& rotations,
+                              const std::string& frame, bool scalar_first, const py::object& tol) {
   const VelocityFrame f = take_frame(frame);
   const Times t = take_times(times, "times");
   const Array a = as_array(rotations, "rotations");
   const RotationSource src = rotation_source(a, "rotations", scalar_first, tol);
   if (t.size != src.count)
-    fail("times and rotations: expected the same length, got " + std::to_string(t.size) + " times and " +
-         std::to_string(src.count) + " rotations");
+    fail("times and rotations: expected the same length, got " + std::to_string(t.size) +
+         " times and " + std::to_string(src.count) + " rotations");
   const VectorOut out(t.size, false);
   SeriesStatus st;
   {
     py::gil_scoped_release release;
     st = series_rates(t.data, src, t.size, f, out);
   }
-  if (src.bad != static_cast<std::size_t>(-1)) fail("rotations[" + std::to_string(src.bad) + "]: " + src.problem);
+  if (src.bad != static_cast<std::size_t>(-1))
+    fail("rotations[" + std::to_string(src.bad) + "]: " + src.problem);
   if (!st) fail_status(st, "times", "rotations");
   return out.array;
 }
@@ -424,7 +462,8 @@ py::array angular_velocity_py(const py::object& times, const py::object& rotatio
 }  // namespace
 
 void bind_series(py::module_& m) {
-  m.def("align_vectors", &align_vectors_py, R"doc(align_vectors(a, b, weights=None, *, return_sensitivity=False)
+  m.def("align_vectors", &align_vectors_py,
+        R"doc(align_vectors(a, b, weights=None, *, return_sensitivity=False)
 
 The rotation matrix R (3, 3) minimising sum_i w_i |a_i - R b_i|^2 (Wahba's problem, as SciPy's
 Rotation.align_vectors: a in the target frame, b in the source frame), with
@@ -436,7 +475,8 @@ and pairs that are all parallel. Returns (R, rmsd) or (R, rmsd, sensitivity).)do
         py::arg("a"), py::arg("b"), py::arg("weights") = py::none(), py::kw_only(),
         py::arg("return_sensitivity") = false);
 
-  py::class_<PySpline>(m, "RotationSpline", R"doc(RotationSpline(times, rotations, *, scalar_first=False, tol=None)
+  py::class_<PySpline>(m, "RotationSpline",
+                       R"doc(RotationSpline(times, rotations, *, scalar_first=False, tol=None)
 
 Cubic rotation spline with continuous angular rate and acceleration through (times[i],
 rotations[i]) (the construction of SciPy's RotationSpline, same solution to rounding).
@@ -448,21 +488,24 @@ order 1 the angular rate, order 2 the angular acceleration, (M, 3), in the body 
 SciPy) or frame="world". t must lie inside [times[0], times[-1]] (no extrapolation).)doc")
       .def(py::init(&make_spline), py::arg("times"), py::arg("rotations"), py::kw_only(),
            py::arg("scalar_first") = false, py::arg("tol") = py::none())
-      .def("__call__", &PySpline::call, py::arg("times"), py::arg("order") = 0, py::arg("frame") = "body")
+      .def("__call__", &PySpline::call, py::arg("times"), py::arg("order") = 0,
+           py::arg("frame") = "body")
       .def_property_readonly("times", [](const PySpline& s) {
         const auto& t = s.spline.times();
         return Array(static_cast<py::ssize_t>(t.size()), t.data());
       });
 
-  m.def("slerp_series", &slerp_series_py, R"doc(slerp_series(times, rotations, new_times, *, scalar_first=False, tol=None)
+  m.def("slerp_series", &slerp_series_py,
+        R"doc(slerp_series(times, rotations, new_times, *, scalar_first=False, tol=None)
 
 Piecewise spherical linear interpolation (SciPy's Slerp) of the series (times, rotations) at
 new_times, each inside [times[0], times[-1]]. Rotations in and out as (N, 4) quaternions (x y z
 w unless scalar_first=True) or (N, 3, 3) matrices.)doc",
-        py::arg("times"), py::arg("rotations"), py::arg("new_times"), py::kw_only(), py::arg("scalar_first") = false,
-        py::arg("tol") = py::none());
+        py::arg("times"), py::arg("rotations"), py::arg("new_times"), py::kw_only(),
+        py::arg("scalar_first") = false, py::arg("tol") = py::none());
 
-  m.def("angular_velocity", &angular_velocity_py, R"doc(angular_velocity(times, rotations, frame="body", *, scalar_first=False, tol=None)
+  m.def("angular_velocity", &angular_velocity_py,
+        R"doc(angular_velocity(times, rotations, frame="body", *, scalar_first=False, tol=None)
 
 Angular velocity (N, 3), radians per unit of `times`, at every sample of an orientation series,
 by finite differences on SO(3): the three-point central difference of log(R_i^T R_j) inside

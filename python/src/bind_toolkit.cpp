@@ -15,9 +15,9 @@
 #include <pybind11/stl.h>
 
 #include <array>
-#include <initializer_list>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,7 +85,8 @@ Plan make_plan(std::vector<Arg> args) {
     Arg& a = args[k];
     a.source = a.in.dtype;
     if (a.in.dtype != p.dtype) {
-      a.in.array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a.in.array);
+      a.in.array =
+          py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a.in.array);
       a.in.dtype = DType::f64;
     }
     shapes[k] = py::tuple(py::cast(a.in.batch_shape));
@@ -140,8 +141,10 @@ Arg rotation_arg(const py::object& obj, const char* name, Rep& rep) {
     return {take_array(a, name, {4}, "(4,)"), name, 0, {4}};
   }
   std::vector<py::ssize_t> shape(a.shape(), a.shape() + nd);
-  throw py::value_error(std::string(name) + ": expected rotation matrices (..., 3, 3) or "
-                        "quaternions (..., 4), got shape " + shape_string(shape));
+  throw py::value_error(std::string(name) +
+                        ": expected rotation matrices (..., 3, 3) or "
+                        "quaternions (..., 4), got shape " +
+                        shape_string(shape));
 }
 
 /// The rotation of one element of argument k as a matrix or a quaternion, under the
@@ -198,8 +201,8 @@ struct RotationReader {
 /// costs nothing per element; otherwise every element goes through the policy (messages,
 /// normalisation, orthonormalisation).
 template <class T>
-RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo, const RotationPolicy& pol,
-                              std::initializer_list<std::size_t> ks) {
+RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo,
+                              const RotationPolicy& pol, std::initializer_list<std::size_t> ks) {
   RotationReader<T> rd{rep, qo, pol, {}};
   py::gil_scoped_release release;
   for (std::size_t k : ks) {
@@ -284,15 +287,17 @@ py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool deg
       store(rotvec_to_quaternion(v), qo, o + 4 * i);
     return true;
   });
-  if (continuous && to == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  if (continuous && to == Rep::quat)
+    make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
 py::object from_rotvec_py(const py::object& rotvec, Rep to, bool degrees, bool scalar_first,
                           bool continuous) {
   const Plan p = make_plan({vector_arg(rotvec, "rotvec")});
-  return p.dtype == DType::f64 ? from_rotvec_impl<double>(p, to, order(scalar_first), degrees, continuous)
-                               : from_rotvec_impl<float>(p, to, order(scalar_first), degrees, continuous);
+  return p.dtype == DType::f64
+             ? from_rotvec_impl<double>(p, to, order(scalar_first), degrees, continuous)
+             : from_rotvec_impl<float>(p, to, order(scalar_first), degrees, continuous);
 }
 
 template <class T>
@@ -316,11 +321,14 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
   Rep rep{};
   const Plan p = make_plan({rotation_arg(rot, name, rep)});
   if (rep != want)
-    throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
-                                                                   : ": expected shape (4,) or (..., 4)"));
+    throw py::value_error(std::string(name) + (want == Rep::matrix
+                                                   ? ": expected shape (3, 3) or (..., 3, 3)"
+                                                   : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_rotvec_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), degrees);
-  return to_rotvec_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), degrees);
+    return to_rotvec_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
+                                  degrees);
+  return to_rotvec_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
+                               degrees);
 }
 
 template <class T>
@@ -348,12 +356,13 @@ py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool
       store(to_quaternion(aa), qo, o + 4 * i);
     return true;
   });
-  if (continuous && to == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  if (continuous && to == Rep::quat)
+    make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
-py::object from_axis_angle_py(const py::object& axis, const py::object& angle, Rep to,
-                              bool degrees, bool scalar_first, bool continuous) {
+py::object from_axis_angle_py(const py::object& axis, const py::object& angle, Rep to, bool degrees,
+                              bool scalar_first, bool continuous) {
   const Plan p = make_plan({vector_arg(axis, "axis"), scalar_arg(angle, "angle")});
   return p.dtype == DType::f64
              ? from_axis_angle_impl<double>(p, to, order(scalar_first), degrees, continuous)
@@ -385,11 +394,14 @@ py::object to_axis_angle_py(const py::object& rot, const char* name, Rep want, b
   Rep rep{};
   const Plan p = make_plan({rotation_arg(rot, name, rep)});
   if (rep != want)
-    throw py::value_error(std::string(name) + (want == Rep::matrix ? ": expected shape (3, 3) or (..., 3, 3)"
-                                                                   : ": expected shape (4,) or (..., 4)"));
+    throw py::value_error(std::string(name) + (want == Rep::matrix
+                                                   ? ": expected shape (3, 3) or (..., 3, 3)"
+                                                   : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_axis_angle_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), degrees);
-  return to_axis_angle_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), degrees);
+    return to_axis_angle_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
+                                      degrees);
+  return to_axis_angle_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
+                                   degrees);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -434,17 +446,21 @@ py::object compose_impl(const Plan& p, const RotationReader<T>& rd, bool continu
     }
     return true;
   });
-  if (continuous && rd.rep == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  if (continuous && rd.rep == Rep::quat)
+    make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
-py::object compose_py(const py::object& a, const py::object& b, bool scalar_first,
-                      bool continuous, const py::object& tol, bool orthonormalize, bool check) {
+py::object compose_py(const py::object& a, const py::object& b, bool scalar_first, bool continuous,
+                      const py::object& tol, bool orthonormalize, bool check) {
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return compose_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}), continuous);
-  return compose_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}), continuous);
+  if (p.dtype == DType::f64)
+    return compose_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}),
+                                continuous);
+  return compose_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}),
+                             continuous);
 }
 
 template <class T>
@@ -472,7 +488,8 @@ py::object inverse_py(const py::object& r, bool scalar_first, const py::object& 
   Rep rep{};
   const Plan p = make_plan({rotation_arg(r, "r", rep)});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return inverse_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}));
+  if (p.dtype == DType::f64)
+    return inverse_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}));
   return inverse_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}));
 }
 
@@ -496,13 +513,17 @@ py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_r
     };
     if (rd.rep == Rep::matrix) {
       if (inverse_rotation)
-        loop([](const T* r, const Vec3<T>& v) { return rotate(inverse(Mat3<T>::from_row_major(r)), v); });
+        loop([](const T* r, const Vec3<T>& v) {
+          return rotate(inverse(Mat3<T>::from_row_major(r)), v);
+        });
       else
         loop([](const T* r, const Vec3<T>& v) { return rotate(Mat3<T>::from_row_major(r), v); });
     } else {
       const auto qo = rd.qo;
       if (inverse_rotation)
-        loop([qo](const T* r, const Vec3<T>& v) { return rotate(inverse(Quaternion<T>::from(qo, r)), v); });
+        loop([qo](const T* r, const Vec3<T>& v) {
+          return rotate(inverse(Quaternion<T>::from(qo, r)), v);
+        });
       else
         loop([qo](const T* r, const Vec3<T>& v) { return rotate(Quaternion<T>::from(qo, r), v); });
     }
@@ -528,14 +549,16 @@ py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_r
 }
 
 py::object apply_py(const py::object& r, const py::object& vectors, bool scalar_first,
-                    bool inverse_rotation, const py::object& tol, bool orthonormalize,
-                    bool check) {
+                    bool inverse_rotation, const py::object& tol, bool orthonormalize, bool check) {
   Rep rep{};
   Arg R = rotation_arg(r, "r", rep);
   const Plan p = make_plan({std::move(R), vector_arg(vectors, "vectors")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return apply_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), inverse_rotation);
-  return apply_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), inverse_rotation);
+  if (p.dtype == DType::f64)
+    return apply_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
+                              inverse_rotation);
+  return apply_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
+                           inverse_rotation);
 }
 
 template <class T>
@@ -558,22 +581,27 @@ py::object slerp_impl(const Plan& p, const RotationReader<T>& rd, bool continuou
       store(continuous ? q : q.canonical(), rd.qo, o + 4 * i);
     return true;
   });
-  if (continuous && rd.rep == Rep::quat) make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
+  if (continuous && rd.rep == Rep::quat)
+    make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
 py::object slerp_py(const py::object& r0, const py::object& r1, const py::object& t,
-                    bool scalar_first, bool continuous, const py::object& tol,
-                    bool orthonormalize, bool check) {
+                    bool scalar_first, bool continuous, const py::object& tol, bool orthonormalize,
+                    bool check) {
   Rep ra{}, rb{};
   Arg A = rotation_arg(r0, "r0", ra);
   Arg B = rotation_arg(r1, "r1", rb);
   if (ra != rb)
-    throw py::value_error("r0 and r1: one is a matrix and the other a quaternion; convert one first");
+    throw py::value_error(
+        "r0 and r1: one is a matrix and the other a quaternion; convert one first");
   const Plan p = make_plan({std::move(A), std::move(B), scalar_arg(t, "t")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return slerp_impl<double>(p, make_reader<double>(p, ra, order(scalar_first), pol, {0, 1}), continuous);
-  return slerp_impl<float>(p, make_reader<float>(p, ra, order(scalar_first), pol, {0, 1}), continuous);
+  if (p.dtype == DType::f64)
+    return slerp_impl<double>(p, make_reader<double>(p, ra, order(scalar_first), pol, {0, 1}),
+                              continuous);
+  return slerp_impl<float>(p, make_reader<float>(p, ra, order(scalar_first), pol, {0, 1}),
+                           continuous);
 }
 
 template <class T>
@@ -599,8 +627,11 @@ py::object distance_py(const py::object& a, const py::object& b, bool scalar_fir
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return distance_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}), degrees);
-  return distance_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}), degrees);
+  if (p.dtype == DType::f64)
+    return distance_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}),
+                                 degrees);
+  return distance_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}),
+                              degrees);
 }
 
 /// The chordal L2 mean: the rotation R minimising sum_i w_i |R - R_i|_F^2, which is the
@@ -678,7 +709,9 @@ py::object mean_py(const py::object& r, const py::object& weights, bool scalar_f
   }
   const Plan p = make_plan(std::move(args));
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64) return mean_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}), weighted);
+  if (p.dtype == DType::f64)
+    return mean_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
+                             weighted);
   return mean_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), weighted);
 }
 
@@ -702,8 +735,8 @@ template <class T>
 py::object rates_impl(const Plan& p, const Convention& conv, VelocityFrame frame, RateOp op,
                       bool return_singular) {
   const bool matrix_out = op == RateOp::matrix || op == RateOp::inverse_matrix;
-  py::array_t<T> out(p.out_shape(matrix_out ? std::vector<py::ssize_t>{3, 3}
-                                            : std::vector<py::ssize_t>{3}));
+  py::array_t<T> out(
+      p.out_shape(matrix_out ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{3}));
   py::array_t<bool> singular(p.shape);
   T* o = out.mutable_data();
   bool* sg = singular.mutable_data();
@@ -720,8 +753,12 @@ py::object rates_impl(const Plan& p, const Convention& conv, VelocityFrame frame
       v = load3(x);
     }
     switch (op) {
-      case RateOp::matrix: store(euler_rates_to_angular_velocity(e, frame), o + 9 * i); break;
-      case RateOp::to_omega: store(euler_rates_to_angular_velocity(e, frame) * v, o + 3 * i); break;
+      case RateOp::matrix:
+        store(euler_rates_to_angular_velocity(e, frame), o + 9 * i);
+        break;
+      case RateOp::to_omega:
+        store(euler_rates_to_angular_velocity(e, frame) * v, o + 3 * i);
+        break;
       case RateOp::inverse_matrix:
       case RateOp::to_rates: {
         const auto inv = angular_velocity_to_euler_rates(e, frame);
@@ -790,7 +827,8 @@ py::object small_impl(const Plan& p, const Convention& conv, int order_, bool de
       store(order_ == 1 ? small_angle_matrix_first_order(e) : small_angle_matrix_second_order(e),
             o + 9 * i);
     else
-      o[i] = op == SmallOp::bound ? small_angle_error_bound(e, order_) : small_angle_error(e, order_);
+      o[i] =
+          op == SmallOp::bound ? small_angle_error_bound(e, order_) : small_angle_error(e, order_);
     return true;
   });
   if (op != SmallOp::matrix && p.shape.empty()) return py::float_(o[0]);
@@ -812,45 +850,69 @@ py::object small_py(const py::object& angles, const std::string& seq, int order_
 void bind_toolkit(pybind11::module_& m) {
   using namespace gimbal::python;
   namespace py = pybind11;
-  auto policy = [](const py::object& tol, bool orth, bool check) { return take_policy(tol, orth, check); };
+  auto policy = [](const py::object& tol, bool orth, bool check) {
+    return take_policy(tol, orth, check);
+  };
 
-  m.def("rotvec_to_matrix", [](const py::object& r, bool degrees) {
-          return from_rotvec_py(r, Rep::matrix, degrees, false, false);
-        }, kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false);
-  m.def("rotvec_to_quat", [](const py::object& r, bool degrees, bool scalar_first, bool continuous) {
-          return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous);
-        }, kRotvecToQuatDoc, py::arg("rotvec"), py::arg("degrees") = false,
-        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
-  m.def("matrix_to_rotvec", [policy](const py::object& R, bool degrees, const py::object& tol,
-                                     bool orth, bool check) {
-          return to_rotvec_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
-        }, kMatrixToRotvecDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
-        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
-  m.def("quat_to_rotvec", [policy](const py::object& q, bool degrees, bool scalar_first,
-                                   const py::object& tol, bool orth, bool check) {
-          return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
-        }, kQuatToRotvecDoc, py::arg("q"), py::arg("degrees") = false,
-        py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
-        py::arg("orthonormalize") = false, py::arg("check") = true);
-  m.def("axis_angle_to_matrix", [](const py::object& axis, const py::object& angle, bool degrees) {
-          return from_axis_angle_py(axis, angle, Rep::matrix, degrees, false, false);
-        }, kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false);
-  m.def("axis_angle_to_quat", [](const py::object& axis, const py::object& angle, bool degrees,
-                                 bool scalar_first, bool continuous) {
-          return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous);
-        }, kAxisAngleToQuatDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
-        py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
-  m.def("matrix_to_axis_angle", [policy](const py::object& R, bool degrees, const py::object& tol,
-                                         bool orth, bool check) {
-          return to_axis_angle_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
-        }, kMatrixToAxisAngleDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
-        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
-  m.def("quat_to_axis_angle", [policy](const py::object& q, bool degrees, bool scalar_first,
-                                       const py::object& tol, bool orth, bool check) {
-          return to_axis_angle_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
-        }, kQuatToAxisAngleDoc, py::arg("q"), py::arg("degrees") = false,
-        py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
-        py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def(
+      "rotvec_to_matrix",
+      [](const py::object& r, bool degrees) {
+        return from_rotvec_py(r, Rep::matrix, degrees, false, false);
+      },
+      kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false);
+  m.def(
+      "rotvec_to_quat",
+      [](const py::object& r, bool degrees, bool scalar_first, bool continuous) {
+        return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous);
+      },
+      kRotvecToQuatDoc, py::arg("rotvec"), py::arg("degrees") = false,
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+  m.def(
+      "matrix_to_rotvec",
+      [policy](const py::object& R, bool degrees, const py::object& tol, bool orth, bool check) {
+        return to_rotvec_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
+      },
+      kMatrixToRotvecDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
+      py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def(
+      "quat_to_rotvec",
+      [policy](const py::object& q, bool degrees, bool scalar_first, const py::object& tol,
+               bool orth, bool check) {
+        return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
+      },
+      kQuatToRotvecDoc, py::arg("q"), py::arg("degrees") = false, py::arg("scalar_first") = false,
+      py::kw_only(), py::arg("tol") = py::none(), py::arg("orthonormalize") = false,
+      py::arg("check") = true);
+  m.def(
+      "axis_angle_to_matrix",
+      [](const py::object& axis, const py::object& angle, bool degrees) {
+        return from_axis_angle_py(axis, angle, Rep::matrix, degrees, false, false);
+      },
+      kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false);
+  m.def(
+      "axis_angle_to_quat",
+      [](const py::object& axis, const py::object& angle, bool degrees, bool scalar_first,
+         bool continuous) {
+        return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous);
+      },
+      kAxisAngleToQuatDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+  m.def(
+      "matrix_to_axis_angle",
+      [policy](const py::object& R, bool degrees, const py::object& tol, bool orth, bool check) {
+        return to_axis_angle_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
+      },
+      kMatrixToAxisAngleDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
+      py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+  m.def(
+      "quat_to_axis_angle",
+      [policy](const py::object& q, bool degrees, bool scalar_first, const py::object& tol,
+               bool orth, bool check) {
+        return to_axis_angle_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
+      },
+      kQuatToAxisAngleDoc, py::arg("q"), py::arg("degrees") = false,
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
+      py::arg("orthonormalize") = false, py::arg("check") = true);
 
   m.def("compose", &compose_py, kComposeDoc, py::arg("a"), py::arg("b"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
@@ -871,37 +933,50 @@ void bind_toolkit(pybind11::module_& m) {
         py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
         py::arg("orthonormalize") = false, py::arg("check") = true);
 
-  m.def("euler_rate_matrix", [](const py::object& angles, const std::string& seq,
-                                const std::string& frame, bool inverse) {
-          return rates_py(angles, nullptr, "", seq, frame,
-                          inverse ? RateOp::inverse_matrix : RateOp::matrix, false);
-        }, kEulerRateMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("frame") = "body",
-        py::kw_only(), py::arg("inverse") = false);
-  m.def("euler_rates_to_angular_velocity", [](const py::object& angles, const py::object& rates,
-                                              const std::string& seq, const std::string& frame) {
-          return rates_py(angles, &rates, "rates", seq, frame, RateOp::to_omega, false);
-        }, kEulerRatesToAngularVelocityDoc, py::arg("angles"), py::arg("rates"), py::arg("seq"),
-        py::arg("frame") = "body");
-  m.def("angular_velocity_to_euler_rates", [](const py::object& angles, const py::object& omega,
-                                              const std::string& seq, const std::string& frame,
-                                              bool return_singular) {
-          return rates_py(angles, &omega, "omega", seq, frame, RateOp::to_rates, return_singular);
-        }, kAngularVelocityToEulerRatesDoc, py::arg("angles"), py::arg("omega"), py::arg("seq"),
-        py::arg("frame") = "body", py::kw_only(), py::arg("return_singular") = false);
+  m.def(
+      "euler_rate_matrix",
+      [](const py::object& angles, const std::string& seq, const std::string& frame, bool inverse) {
+        return rates_py(angles, nullptr, "", seq, frame,
+                        inverse ? RateOp::inverse_matrix : RateOp::matrix, false);
+      },
+      kEulerRateMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("frame") = "body",
+      py::kw_only(), py::arg("inverse") = false);
+  m.def(
+      "euler_rates_to_angular_velocity",
+      [](const py::object& angles, const py::object& rates, const std::string& seq,
+         const std::string& frame) {
+        return rates_py(angles, &rates, "rates", seq, frame, RateOp::to_omega, false);
+      },
+      kEulerRatesToAngularVelocityDoc, py::arg("angles"), py::arg("rates"), py::arg("seq"),
+      py::arg("frame") = "body");
+  m.def(
+      "angular_velocity_to_euler_rates",
+      [](const py::object& angles, const py::object& omega, const std::string& seq,
+         const std::string& frame, bool return_singular) {
+        return rates_py(angles, &omega, "omega", seq, frame, RateOp::to_rates, return_singular);
+      },
+      kAngularVelocityToEulerRatesDoc, py::arg("angles"), py::arg("omega"), py::arg("seq"),
+      py::arg("frame") = "body", py::kw_only(), py::arg("return_singular") = false);
   m.def("euler_jacobian", &jacobian_py, kEulerJacobianDoc, py::arg("angles"), py::arg("seq"));
-  m.def("small_angle_matrix", [](const py::object& angles, const std::string& seq, int order_,
-                                 bool degrees) {
-          return small_py(angles, seq, order_, degrees, SmallOp::matrix);
-        }, kSmallAngleMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
-        py::arg("degrees") = false);
-  m.def("small_angle_error_bound", [](const py::object& angles, const std::string& seq, int order_,
-                                      bool degrees) {
-          return small_py(angles, seq, order_, degrees, SmallOp::bound);
-        }, kSmallAngleErrorBoundDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
-        py::arg("degrees") = false);
-  m.def("small_angle_error", [](const py::object& angles, const std::string& seq, int order_,
-                                bool degrees) {
-          return small_py(angles, seq, order_, degrees, SmallOp::error);
-        }, kSmallAngleErrorDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
-        py::arg("degrees") = false);
+  m.def(
+      "small_angle_matrix",
+      [](const py::object& angles, const std::string& seq, int order_, bool degrees) {
+        return small_py(angles, seq, order_, degrees, SmallOp::matrix);
+      },
+      kSmallAngleMatrixDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+      py::arg("degrees") = false);
+  m.def(
+      "small_angle_error_bound",
+      [](const py::object& angles, const std::string& seq, int order_, bool degrees) {
+        return small_py(angles, seq, order_, degrees, SmallOp::bound);
+      },
+      kSmallAngleErrorBoundDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+      py::arg("degrees") = false);
+  m.def(
+      "small_angle_error",
+      [](const py::object& angles, const std::string& seq, int order_, bool degrees) {
+        return small_py(angles, seq, order_, degrees, SmallOp::error);
+      },
+      kSmallAngleErrorDoc, py::arg("angles"), py::arg("seq"), py::arg("order") = 1,
+      py::arg("degrees") = false);
 }

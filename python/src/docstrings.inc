@@ -5,44 +5,44 @@
 namespace gimbal::python {
 namespace {
 
-#define GIMBAL_SEQ_DOC                                                                            \
-  "seq : str\n"                                                                                   \
-  "    The Euler convention, spelled as in SciPy: upper case is intrinsic (rotations about\n"     \
-  "    the moving axes), 'ZYX' is R = Rz(a1) @ Ry(a2) @ Rx(a3); lower case is extrinsic\n"       \
-  "    (rotations about the fixed axes), 'xyz' is R = Rz(a3) @ Ry(a2) @ Rx(a1). The angles\n"    \
-  "    a1, a2, a3 always come in the order of the letters. All 24 sequences are accepted\n"      \
-  "    (Tait-Bryan 'XYZ'... and proper Euler 'ZXZ'...), plus transforms3d's 'rzyx'\n"           \
-  "    (r = rotating = intrinsic) / 'sxyz' (s = static = extrinsic) and the presets 'rpy'\n"     \
-  "    (= 'xyz': roll, pitch, yaw) and 'ypr' (= 'ZYX').\n"    \
+#define GIMBAL_SEQ_DOC                                                                        \
+  "seq : str\n"                                                                               \
+  "    The Euler convention, spelled as in SciPy: upper case is intrinsic (rotations about\n" \
+  "    the moving axes), 'ZYX' is R = Rz(a1) @ Ry(a2) @ Rx(a3); lower case is extrinsic\n"    \
+  "    (rotations about the fixed axes), 'xyz' is R = Rz(a3) @ Ry(a2) @ Rx(a1). The angles\n" \
+  "    a1, a2, a3 always come in the order of the letters. All 24 sequences are accepted\n"   \
+  "    (Tait-Bryan 'XYZ'... and proper Euler 'ZXZ'...), plus transforms3d's 'rzyx'\n"         \
+  "    (r = rotating = intrinsic) / 'sxyz' (s = static = extrinsic) and the presets 'rpy'\n"  \
+  "    (= 'xyz': roll, pitch, yaw) and 'ypr' (= 'ZYX').\n"                                    \
   "    Anything else raises ValueError listing the valid names.\n"
 
-#define GIMBAL_ARRAY_DOC                                                                          \
-  "Arrays: float64 and float32 are computed in their own precision and returned in it;\n"        \
-  "integer arrays (and lists) are converted to float64; other dtypes raise ValueError. Any\n"     \
-  "number of leading batch axes is allowed; a non-C-contiguous input is copied once. NaN or\n"    \
-  "Inf anywhere raises ValueError naming the argument and the index. Rotation matrices are\n"     \
-  "row-major 3x3 acting on column vectors (v_to = R @ v_from). Angles are radians unless\n"       \
+#define GIMBAL_ARRAY_DOC                                                                       \
+  "Arrays: float64 and float32 are computed in their own precision and returned in it;\n"      \
+  "integer arrays (and lists) are converted to float64; other dtypes raise ValueError. Any\n"  \
+  "number of leading batch axes is allowed; a non-C-contiguous input is copied once. NaN or\n" \
+  "Inf anywhere raises ValueError naming the argument and the index. Rotation matrices are\n"  \
+  "row-major 3x3 acting on column vectors (v_to = R @ v_from). Angles are radians unless\n"    \
   "degrees=True.\n"
 
-#define GIMBAL_QUAT_DOC                                                                           \
-  "scalar_first : bool\n"                                                                         \
-  "    False (default): quaternions are (x, y, z, w), as SciPy's as_quat() and ROS;\n"          \
+#define GIMBAL_QUAT_DOC                                                                \
+  "scalar_first : bool\n"                                                              \
+  "    False (default): quaternions are (x, y, z, w), as SciPy's as_quat() and ROS;\n" \
   "    True: (w, x, y, z). Hamilton product, v -> q v q*.\n"
 
-#define GIMBAL_POLICY_DOC                                                                         \
-  "tol, orthonormalize, check : the input tolerance policy (keyword-only)\n"                      \
-  "    A matrix with det <= 0 or a NaN/Inf entry, and the zero quaternion, always raise\n"        \
-  "    ValueError. A matrix with max |R^T R - I| or |det R - 1| above `tol`, or a quaternion\n"   \
+#define GIMBAL_POLICY_DOC                                                                        \
+  "tol, orthonormalize, check : the input tolerance policy (keyword-only)\n"                     \
+  "    A matrix with det <= 0 or a NaN/Inf entry, and the zero quaternion, always raise\n"       \
+  "    ValueError. A matrix with max |R^T R - I| or |det R - 1| above `tol`, or a quaternion\n"  \
   "    with | |q| - 1 | above `tol`, raises ValueError naming the index, the deviation and\n"    \
-  "    the remedies; within `tol` it is accepted (a quaternion normalised). tol=None: 1e-5\n"   \
+  "    the remedies; within `tol` it is accepted (a quaternion normalised). tol=None: 1e-5\n"    \
   "    for float64, 1e-4 for float32. orthonormalize=True replaces a matrix beyond tol by its\n" \
-  "    nearest rotation (never a det <= 0 one) and normalises any quaternion. check=False\n"    \
+  "    nearest rotation (never a det <= 0 one) and normalises any quaternion. check=False\n"     \
   "    skips the test (NaN/Inf still raise) for input known to be rotations.\n"
 
-#define GIMBAL_OUT_DOC                                                                            \
-  "out : ndarray, optional\n"                                                                     \
-  "    Write the result here instead of a new array: C-contiguous, writeable, the result's\n"     \
-  "    shape and the computing dtype, not overlapping the input. Its content is unspecified\n"    \
+#define GIMBAL_OUT_DOC                                                                         \
+  "out : ndarray, optional\n"                                                                  \
+  "    Write the result here instead of a new array: C-contiguous, writeable, the result's\n"  \
+  "    shape and the computing dtype, not overlapping the input. Its content is unspecified\n" \
   "    if a ValueError is raised.\n"
 
 #define GIMBAL_EULER_OUT_DOC                                                                      \
@@ -71,15 +71,15 @@ namespace {
   "previous : array_like of shape (3,), optional\n"                                               \
   "    continuous=True only: angles (degrees if degrees=True) the series continues from.\n"       \
   "lock_split : 'third' or 'first'\n"                                                             \
-  "    At gimbal lock, which outer angle (in the order of the letters) is set to 0.\n"           \
+  "    At gimbal lock, which outer angle (in the order of the letters) is set to 0.\n"            \
   "lock_tolerance : float, optional\n"                                                            \
   "    Lock threshold on |cos(middle)| / |sin(middle)|; default: machine epsilon of the dtype.\n" \
   "return_lock : bool\n"                                                                          \
-  "    Also return the gimbal-lock details: (angles, lock), lock a gimbal.LockInfo named\n"      \
-  "    tuple of arrays of shape (...) (Python scalars for a single rotation): locked (bool),\n"  \
-  "    combination (int8: +1 where first + third is determined, -1 where first - third is,\n"  \
-  "    0 away from lock), value (that combination's angle in (-pi, pi], degrees if\n"          \
-  "    degrees=True; 0 away from lock), distance (|cos(middle)| or |sin(middle)| read off\n"  \
+  "    Also return the gimbal-lock details: (angles, lock), lock a gimbal.LockInfo named\n"       \
+  "    tuple of arrays of shape (...) (Python scalars for a single rotation): locked (bool),\n"   \
+  "    combination (int8: +1 where first + third is determined, -1 where first - third is,\n"     \
+  "    0 away from lock), value (that combination's angle in (-pi, pi], degrees if\n"             \
+  "    degrees=True; 0 away from lock), distance (|cos(middle)| or |sin(middle)| read off\n"      \
   "    the matrix: how far from lock).\n"
 
 constexpr const char* kModuleDoc =
@@ -126,8 +126,8 @@ constexpr const char* kEulerToQuatDoc =
     "Unit quaternions from Euler angles, (x, y, z, w) unless scalar_first=True.\n"
     "\n"
     "angles : array_like, shape (3,) or (..., 3)\n"
-    "    (a1, a2, a3) in the order of the letters of `seq`; radians unless degrees=True.\n"
-    GIMBAL_SEQ_DOC GIMBAL_QUAT_DOC GIMBAL_OUT_DOC
+    "    (a1, a2, a3) in the order of the letters of `seq`; radians unless "
+    "degrees=True.\n" GIMBAL_SEQ_DOC GIMBAL_QUAT_DOC GIMBAL_OUT_DOC
     "\n"
     "continuous : bool\n"
     "    Sign continuity for time series: each quaternion after the first (flattened C\n"
@@ -165,8 +165,8 @@ constexpr const char* kQuatToEulerDoc =
     "\n"
     "q : array_like, shape (4,) or (..., 4)\n"
     "    Quaternions, (x, y, z, w) unless scalar_first=True; within tol of unit norm they\n"
-    "    are normalised, beyond it refused (tolerance policy below).\n"
-    GIMBAL_SEQ_DOC GIMBAL_QUAT_DOC
+    "    are normalised, beyond it refused (tolerance policy below).\n" GIMBAL_SEQ_DOC
+        GIMBAL_QUAT_DOC
     "\n"
     "Returns: angles of shape (3,) or (..., 3), the dtype of q; with return_lock=True the\n"
     "tuple (angles, lock).\n"
@@ -182,8 +182,8 @@ constexpr const char* kMatrixToQuatDoc =
     "R : array_like, shape (3, 3) or (..., 3, 3)\n"
     "    Rotation matrices, checked under the tolerance policy.\n" GIMBAL_QUAT_DOC
     "continuous : bool\n"
-    "    Sign continuity for time series (as euler_to_quat) instead of w >= 0.\n"
-    GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
+    "    Sign continuity for time series (as euler_to_quat) instead of w >= 0.\n" GIMBAL_POLICY_DOC
+        GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (4,) or (..., 4), normalised, canonical sign w >= 0 (SciPy 1.10's\n"
     "from_matrix does not fix the sign).\n"
@@ -196,8 +196,8 @@ constexpr const char* kQuatToMatrixDoc =
     "Rotation matrices of quaternions, (x, y, z, w) unless scalar_first=True.\n"
     "\n"
     "q : array_like, shape (4,) or (..., 4)\n"
-    "    Quaternions; within tol of unit norm normalised, beyond it refused.\n"
-    GIMBAL_QUAT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
+    "    Quaternions; within tol of unit norm normalised, beyond it refused.\n" GIMBAL_QUAT_DOC
+        GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (3, 3) or (..., 3, 3).\n"
     "\n" GIMBAL_ARRAY_DOC;

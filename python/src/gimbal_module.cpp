@@ -54,11 +54,11 @@ enum class EulerTarget : std::uint8_t { matrix, quat };
 template <class T>
 py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, EulerTarget target,
                         batch::QuatOrder qo, bool continuous, const py::object& out_obj) {
-  auto out = make_output<T>(out_obj,
-                            with_core(in.batch_shape, target == EulerTarget::matrix
-                                                          ? std::vector<py::ssize_t>{3, 3}
-                                                          : std::vector<py::ssize_t>{4}),
-                            in);
+  auto out = make_output<T>(
+      out_obj,
+      with_core(in.batch_shape, target == EulerTarget::matrix ? std::vector<py::ssize_t>{3, 3}
+                                                              : std::vector<py::ssize_t>{4}),
+      in);
   const T* src = static_cast<const T*>(in.array.data());
   T* dst = out.mutable_data();
   const std::size_t n = in.count, chunk = chunk_size<T>(3);
@@ -159,9 +159,10 @@ EulerKeywords take_euler_keywords(bool degrees, bool alternate, bool continuous,
 
 /// gimbal.LockInfo, the namedtuple return_lock=True returns (made once, at import).
 py::object& lock_info_type() {
-  static auto* type = new py::object(py::module_::import("collections")
-                                         .attr("namedtuple")("LockInfo", py::make_tuple("locked", "combination",
-                                                                             "value", "distance")));
+  static auto* type =
+      new py::object(py::module_::import("collections")
+                         .attr("namedtuple")("LockInfo", py::make_tuple("locked", "combination",
+                                                                        "value", "distance")));
   return *type;
 }
 
@@ -278,10 +279,9 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
   if (f.problem != Problem::none) raise(f, source == EulerSource::matrix ? "R" : "q", in);
   if (!k.return_lock) return std::move(out);
   if (in.batch_shape.empty())
-    return py::make_tuple(out, lock_info_type()(py::bool_(lock.data()[0]),
-                                                py::int_(combination.data()[0]),
-                                                py::float_(value.data()[0]),
-                                                py::float_(distance.data()[0])));
+    return py::make_tuple(
+        out, lock_info_type()(py::bool_(lock.data()[0]), py::int_(combination.data()[0]),
+                              py::float_(value.data()[0]), py::float_(distance.data()[0])));
   return py::make_tuple(out, lock_info_type()(lock, combination, value, distance));
 }
 
@@ -423,7 +423,8 @@ py::object is_rotation_impl(const Input& in, const py::object& tol_obj) {
 
 py::object is_rotation_py(const py::object& R, const py::object& tol) {
   const Input in = take_array(R, "R", {3, 3}, "(3, 3) or (..., 3, 3)");
-  return in.dtype == DType::f64 ? is_rotation_impl<double>(in, tol) : is_rotation_impl<float>(in, tol);
+  return in.dtype == DType::f64 ? is_rotation_impl<double>(in, tol)
+                                : is_rotation_impl<float>(in, tol);
 }
 
 template <class T>
@@ -445,7 +446,8 @@ py::array nearest_rotation_impl(const Input& in) {
 
 py::array nearest_rotation_py(const py::object& R) {
   const Input in = take_array(R, "R", {3, 3}, "(3, 3) or (..., 3, 3)");
-  return in.dtype == DType::f64 ? nearest_rotation_impl<double>(in) : nearest_rotation_impl<float>(in);
+  return in.dtype == DType::f64 ? nearest_rotation_impl<double>(in)
+                                : nearest_rotation_impl<float>(in);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -497,8 +499,9 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
     auto a = py::array::ensure(out_obj);
     if (!a || !(a.flags() & py::array::c_style) || !a.writeable() ||
         static_cast<std::size_t>(a.size()) != n * ow || a.itemsize() != sizeof(T))
-      throw py::value_error("out: must be a writeable C-contiguous array of the output's size "
-                            "and dtype");
+      throw py::value_error(
+          "out: must be a writeable C-contiguous array of the output's size "
+          "and dtype");
     buffer = static_cast<T*>(a.mutable_data());
   } else if (!fresh) {
     own.resize(n * ow);  // not when fresh: the heap then looks as it does to the wrapper's call
@@ -516,7 +519,8 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
       clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
       return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
     }
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
   };
   for (int r = 0; r < repeats; ++r) {
     const double t0 = now();
@@ -544,8 +548,9 @@ std::vector<double> time_batch_py(const std::string& kind, const py::object& arr
   if (!a) throw py::value_error("array: cannot be read as a NumPy array");
   const bool matrix = a.ndim() >= 2 && a.shape(a.ndim() - 1) == 3 && a.shape(a.ndim() - 2) == 3 &&
                       (kind == "matrix_to_euler" || kind == "matrix_to_quat");
-  const Input in = matrix ? take_array(a, "array", {3, 3}, "(..., 3, 3)")
-                          : take_array(a, "array", {a.ndim() ? a.shape(a.ndim() - 1) : 0}, "(..., k)");
+  const Input in = matrix
+                       ? take_array(a, "array", {3, 3}, "(..., 3, 3)")
+                       : take_array(a, "array", {a.ndim() ? a.shape(a.ndim() - 1) : 0}, "(..., k)");
   if (repeats < 1) throw py::value_error("repeats: must be >= 1");
   if (clock != "wall" && clock != "cpu") throw py::value_error("clock: must be 'wall' or 'cpu'");
   const bool cpu = clock == "cpu";
@@ -567,7 +572,7 @@ std::vector<std::string> convention_names() {
 
 #include "docstrings.inc"
 
-void bind_toolkit(pybind11::module_& m);  // bind_toolkit.cpp
+void bind_toolkit(pybind11::module_& m);   // bind_toolkit.cpp
 void bind_identify(pybind11::module_& m);  // bind_identify.cpp
 namespace gimbal::python {
 void bind_series(py::module_& m);  // bind_series.cpp
@@ -619,19 +624,20 @@ PYBIND11_MODULE(_gimbal, m) {
   m.def("batch_target", &gb::active_target,
         "batch_target() -> str\n\nThe SIMD target the batch engine uses on this CPU "
         "('scalar', 'AVX2', 'AVX3', ...).");
-  m.def("_time_batch", &time_batch_py,
-        "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=False, fresh_output=False, "
-        "clock='wall', checked=True, out=None) -> list[float]\n\n"
-        "Private: seconds per call of the raw C++ batch function `kind` on `array` (C-contiguous "
-        "float64/float32), timed in C++. The output is `out` (an array of the output's size and "
-        "dtype) or a buffer allocated once, written by one untimed warm-up call first; or, with "
-        "fresh_output=True, a new NumPy array allocated and freed inside each timed call, as a "
-        "function returning a new array does. clock='cpu' times this thread's CPU time "
-        "(CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs. checked=True runs the input "
-        "checks the wrappers run in the engine by default (rotation_tolerance 1e-5 / 1e-4 for "
-        "matrices, unit_tolerance 8 eps for quaternions).",
-        py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
-        py::arg("scalar_first") = false, py::arg("fresh_output") = false,
-        py::arg("clock") = "wall", py::arg("checked") = true, py::arg("out") = py::none());
+  m.def(
+      "_time_batch", &time_batch_py,
+      "_time_batch(kind, array, repeats, seq='ZYX', scalar_first=False, fresh_output=False, "
+      "clock='wall', checked=True, out=None) -> list[float]\n\n"
+      "Private: seconds per call of the raw C++ batch function `kind` on `array` (C-contiguous "
+      "float64/float32), timed in C++. The output is `out` (an array of the output's size and "
+      "dtype) or a buffer allocated once, written by one untimed warm-up call first; or, with "
+      "fresh_output=True, a new NumPy array allocated and freed inside each timed call, as a "
+      "function returning a new array does. clock='cpu' times this thread's CPU time "
+      "(CLOCK_THREAD_CPUTIME_ID), for machines shared with other jobs. checked=True runs the input "
+      "checks the wrappers run in the engine by default (rotation_tolerance 1e-5 / 1e-4 for "
+      "matrices, unit_tolerance 8 eps for quaternions).",
+      py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
+      py::arg("scalar_first") = false, py::arg("fresh_output") = false, py::arg("clock") = "wall",
+      py::arg("checked") = true, py::arg("out") = py::none());
   bind_toolkit(m);
 }

@@ -17,8 +17,9 @@ RotationPolicy take_policy(const py::object& tol, bool orthonormalize, bool chec
     p.tol = t;
   }
   if (orthonormalize && !check)
-    throw py::value_error("orthonormalize: needs check=True (check=False skips the test that "
-                          "finds what to orthonormalise)");
+    throw py::value_error(
+        "orthonormalize: needs check=True (check=False skips the test that "
+        "finds what to orthonormalise)");
   return p;
 }
 
@@ -64,7 +65,8 @@ inline __attribute__((always_inline)) std::size_t count_impl(const T* p, std::si
 
 }  // namespace
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define GIMBAL_PY_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define GIMBAL_PY_CLONES

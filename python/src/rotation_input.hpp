@@ -54,7 +54,8 @@ bool take_matrix(const T* p, std::size_t index, const RotationPolicy& pol, Mat3<
   out = Mat3<T>::from_row_major(p);
   for (int k = 0; k < 9; ++k)
     if (!std::isfinite(p[k])) {
-      f = {Problem::non_finite, index, static_cast<std::size_t>(k), static_cast<double>(p[k]), 0, 0};
+      f = {Problem::non_finite,       index, static_cast<std::size_t>(k),
+           static_cast<double>(p[k]), 0,     0};
       return false;
     }
   if (!pol.check) return true;
@@ -73,8 +74,12 @@ bool take_matrix(const T* p, std::size_t index, const RotationPolicy& pol, Mat3<
     out = nearest_rotation(out);
     return true;
   }
-  f = {Problem::beyond_tol, index, 0, static_cast<double>(c.orthogonality_error),
-       static_cast<double>(std::abs(c.determinant - T(1))), static_cast<double>(tol)};
+  f = {Problem::beyond_tol,
+       index,
+       0,
+       static_cast<double>(c.orthogonality_error),
+       static_cast<double>(std::abs(c.determinant - T(1))),
+       static_cast<double>(tol)};
   return false;
 }
 
@@ -85,7 +90,8 @@ bool take_quat(const T* p, std::size_t index, batch::QuatOrder qo, const Rotatio
                Quaternion<T>& out, Failure& f) {
   for (int k = 0; k < 4; ++k)
     if (!std::isfinite(p[k])) {
-      f = {Problem::non_finite, index, static_cast<std::size_t>(k), static_cast<double>(p[k]), 0, 0};
+      f = {Problem::non_finite,       index, static_cast<std::size_t>(k),
+           static_cast<double>(p[k]), 0,     0};
       return false;
     }
   out = Quaternion<T>::from(qo, p);

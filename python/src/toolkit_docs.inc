@@ -4,16 +4,16 @@
 namespace gimbal::python {
 namespace {
 
-#define GIMBAL_TK_ROT                                                                             \
-  "Rotation arguments are (..., 3, 3) matrices or (..., 4) quaternions, (x, y, z, w) unless\n"  \
-  "scalar_first=True; the result comes back in the same form. Batch axes broadcast as\n"        \
+#define GIMBAL_TK_ROT                                                                          \
+  "Rotation arguments are (..., 3, 3) matrices or (..., 4) quaternions, (x, y, z, w) unless\n" \
+  "scalar_first=True; the result comes back in the same form. Batch axes broadcast as\n"       \
   "NumPy's. Input rotations go through the tolerance policy (keyword-only tol=None: 1e-5\n"    \
-  "float64 / 1e-4 float32 on max |R^T R - I|, |det R - 1| or | |q| - 1 |; det <= 0, NaN and\n"  \
+  "float64 / 1e-4 float32 on max |R^T R - I|, |det R - 1| or | |q| - 1 |; det <= 0, NaN and\n" \
   "the zero quaternion always raise ValueError; orthonormalize=True projects; check=False\n"   \
   "skips). float32 only when every argument is float32, else float64.\n"
 
-#define GIMBAL_TK_ANGLES                                                                          \
-  "angles : (..., 3) Euler angles in the order of the letters of `seq` (radians), in any of\n"  \
+#define GIMBAL_TK_ANGLES                                                                       \
+  "angles : (..., 3) Euler angles in the order of the letters of `seq` (radians), in any of\n" \
   "    the 24 conventions (see help(gimbal.euler_to_matrix) for `seq`).\n"
 
 constexpr const char* kRotvecToMatrixDoc =
@@ -27,7 +27,8 @@ constexpr const char* kRotvecToQuatDoc =
     "canonical sign w >= 0, or with continuous=True each one nearest in sign to its\n"
     "predecessor (flattened C order).\n";
 constexpr const char* kMatrixToRotvecDoc =
-    "matrix_to_rotvec(R, degrees=False, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
+    "matrix_to_rotvec(R, degrees=False, *, tol=None, orthonormalize=False, check=True) -> "
+    "ndarray\n\n"
     "Rotation vectors (..., 3), norm in [0, pi], of rotation matrices (..., 3, 3), as SciPy's\n"
     "as_rotvec(). At 180 degrees either of the two opposite vectors is correct.\n" GIMBAL_TK_ROT;
 constexpr const char* kQuatToRotvecDoc =
@@ -46,8 +47,8 @@ constexpr const char* kMatrixToAxisAngleDoc =
     "matrix_to_axis_angle(R, degrees=False, *, tol=None, orthonormalize=False, check=True)\n"
     "    -> (axis, angle)\n\n"
     "Unit axes (..., 3) and angles (...) in [0, pi] of rotation matrices; the identity gives\n"
-    "axis +x and angle 0. The angle is 2 atan2(|v|, |w|), accurate near 0 and near pi.\n"
-    GIMBAL_TK_ROT;
+    "axis +x and angle 0. The angle is 2 atan2(|v|, |w|), accurate near 0 and near "
+    "pi.\n" GIMBAL_TK_ROT;
 constexpr const char* kQuatToAxisAngleDoc =
     "quat_to_axis_angle(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
     "                   check=True) -> (axis, angle)\n\n"
@@ -74,8 +75,8 @@ constexpr const char* kSlerpDoc =
     "      check=True) -> ndarray\n\n"
     "Spherical linear interpolation from r0 (t = 0) to r1 (t = 1) along the shorter arc, at\n"
     "constant angular speed: r0 (r0^-1 r1)^t. r0, r1 and t (...) broadcast; t outside [0, 1]\n"
-    "extrapolates. Accurate when r0 and r1 are nearly equal. SciPy: Slerp(times, rotations).\n"
-    GIMBAL_TK_ROT;
+    "extrapolates. Accurate when r0 and r1 are nearly equal. SciPy: Slerp(times, "
+    "rotations).\n" GIMBAL_TK_ROT;
 constexpr const char* kGeodesicDistanceDoc =
     "geodesic_distance(a, b, scalar_first=False, degrees=False, *, tol=None,\n"
     "                  orthonormalize=False, check=True) -> ndarray | float\n\n"
@@ -107,8 +108,7 @@ constexpr const char* kAngularVelocityToEulerRatesDoc =
     "Euler-angle rates (..., 3) from the angular velocity (..., 3). The map has determinant\n"
     "+-cos(a2) (Tait-Bryan) or +-sin(a2) (proper), so the rates grow as 1/|det| near gimbal\n"
     "lock; where |det| <= machine epsilon (`singular`, returned with return_singular=True)\n"
-    "the minimum-norm rates are returned (the shared outer rate split equally).\n"
-    GIMBAL_TK_ANGLES;
+    "the minimum-norm rates are returned (the shared outer rate split equally).\n" GIMBAL_TK_ANGLES;
 constexpr const char* kEulerJacobianDoc =
     "euler_jacobian(angles, seq) -> ndarray\n\n"
     "The derivatives of R = euler_to_matrix(angles, seq) with respect to the three angles:\n"

@@ -115,12 +115,15 @@ struct Atan2Constants<double> {
 template <>
 struct Atan2Constants<float> {
   static constexpr int kTerms = 9;
-  static constexpr float kP[kTerms] = {
-      -0.33333301544189453125f,          0.1999863088130950927734375f,
-      -0.142651736736297607421875f,      0.109572328627109527587890625f,
-      -8.4185130894184112548828125e-2f,  5.821897089481353759765625e-2f,
-      -3.1440563499927520751953125e-2f,  1.105643808841705322265625e-2f,
-      -1.825438695959746837615966796875e-3f};
+  static constexpr float kP[kTerms] = {-0.33333301544189453125f,
+                                       0.1999863088130950927734375f,
+                                       -0.142651736736297607421875f,
+                                       0.109572328627109527587890625f,
+                                       -8.4185130894184112548828125e-2f,
+                                       5.821897089481353759765625e-2f,
+                                       -3.1440563499927520751953125e-2f,
+                                       1.105643808841705322265625e-2f,
+                                       -1.825438695959746837615966796875e-3f};
   static constexpr float kRcp[4] = {0.998737335205078125f, -0.950793445110321044921875f,
                                     0.6862914562225341796875f, -0.235498011112213134765625f};
   static constexpr float kHalfPiHi = 0x1.921fb6p0f, kHalfPiLo = -0x1.777a5cp-25f;
@@ -130,7 +133,6 @@ struct Atan2Constants<float> {
   static constexpr float kHuge = 0x1p100f, kScaleDown = 0x1p-60f;
   static constexpr float kSplit = 4097.0f;  // 2^12 + 1
 };
-
 
 /// a b - p exactly, where p = a b rounded (an error-free product): one FMA, or Dekker's
 /// two-product on targets without FMA (a and b below 2^996 double, 2^116 float: the split
@@ -188,8 +190,8 @@ HWY_INLINE void Atan2Core(D d, const V (&x)[M], const V (&n)[M], const V (&den)[
     // would otherwise cost up to 0.45 ulp.
     u[k] = hn::Mul(t[k], t[k]);
     t3[k] = hn::Mul(t[k], u[k]);
-    t3_lo[k] = hn::MulAdd(t[k], ProductError(d, t[k], t[k], u[k]),
-                          ProductError(d, t[k], u[k], t3[k]));
+    t3_lo[k] =
+        hn::MulAdd(t[k], ProductError(d, t[k], t[k], u[k]), ProductError(d, t[k], u[k], t3[k]));
     p[k] = hn::Set(d, K::kP[K::kTerms - 1]);
     rcp[k] = hn::Set(d, K::kRcp[3]);
   }
@@ -242,8 +244,8 @@ HWY_INLINE void Atan2(D d, const V (&y)[M], const V (&x)[M], V (&out)[M]) {
     den[k] = hn::Max(ay[k], ax[k]);
     sign_y[k] = hn::And(y[k], hn::SignBit(d));
     ordinary = hn::And(ordinary, hn::Lt(hn::Add(ax[k], ay[k]), limit));
-    ordinary = hn::And(ordinary, hn::Or(hn::Ge(n[k], tiny), hn::And(hn::Eq(n[k], hn::Zero(d)),
-                                                                   hn::Ge(den[k], tiny))));
+    ordinary = hn::And(ordinary, hn::Or(hn::Ge(n[k], tiny),
+                                        hn::And(hn::Eq(n[k], hn::Zero(d)), hn::Ge(den[k], tiny))));
   }
   if (HWY_LIKELY(hn::AllTrue(d, ordinary))) {
     Atan2Core(d, x, n, den, swap, out);

@@ -318,31 +318,30 @@ std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m
 
 }  // namespace
 
-#define GIMBAL_BATCH_DEFINE(T)                                                                   \
-  std::size_t matrix_to_euler(const T* matrices, std::size_t n, const Convention& conv,         \
-                              T* angles, const EulerBatchOptions& options) {                    \
-    return matrix_to_euler_impl<T>(matrices, n, conv, angles, options);                          \
-  }                                                                                              \
-  std::size_t quat_to_euler(const T* quats, std::size_t n, QuatOrder order,                      \
-                            const Convention& conv, T* angles,                                   \
-                            const EulerBatchOptions& options) {                                  \
-    return quat_to_euler_impl<T>(quats, n, order, conv, angles, options);                        \
-  }                                                                                              \
-  std::size_t euler_to_matrix(const T* angles, std::size_t n, const Convention& conv,           \
-                              T* matrices, const BatchOptions& options) {                        \
-    return euler_to_matrix_impl<T>(angles, n, conv, matrices, options);                          \
-  }                                                                                              \
-  std::size_t matrix_to_quat(const T* matrices, std::size_t n, QuatOrder order, T* quats,        \
-                             const BatchOptions& options) {                                      \
-    return matrix_to_quat_impl<T>(matrices, n, order, quats, options);                           \
-  }                                                                                              \
-  std::size_t quat_to_matrix(const T* quats, std::size_t n, QuatOrder order, T* matrices,        \
-                             const BatchOptions& options) {                                      \
-    return quat_to_matrix_impl<T>(quats, n, order, matrices, options);                           \
-  }                                                                                              \
-  std::size_t euler_to_quat(const T* angles, std::size_t n, const Convention& conv,              \
-                            QuatOrder order, T* quats, const BatchOptions& options) {            \
-    return euler_to_quat_impl<T>(angles, n, conv, order, quats, options);                        \
+#define GIMBAL_BATCH_DEFINE(T)                                                                     \
+  std::size_t matrix_to_euler(const T* matrices, std::size_t n, const Convention& conv, T* angles, \
+                              const EulerBatchOptions& options) {                                  \
+    return matrix_to_euler_impl<T>(matrices, n, conv, angles, options);                            \
+  }                                                                                                \
+  std::size_t quat_to_euler(const T* quats, std::size_t n, QuatOrder order,                        \
+                            const Convention& conv, T* angles, const EulerBatchOptions& options) { \
+    return quat_to_euler_impl<T>(quats, n, order, conv, angles, options);                          \
+  }                                                                                                \
+  std::size_t euler_to_matrix(const T* angles, std::size_t n, const Convention& conv, T* matrices, \
+                              const BatchOptions& options) {                                       \
+    return euler_to_matrix_impl<T>(angles, n, conv, matrices, options);                            \
+  }                                                                                                \
+  std::size_t matrix_to_quat(const T* matrices, std::size_t n, QuatOrder order, T* quats,          \
+                             const BatchOptions& options) {                                        \
+    return matrix_to_quat_impl<T>(matrices, n, order, quats, options);                             \
+  }                                                                                                \
+  std::size_t quat_to_matrix(const T* quats, std::size_t n, QuatOrder order, T* matrices,          \
+                             const BatchOptions& options) {                                        \
+    return quat_to_matrix_impl<T>(quats, n, order, matrices, options);                             \
+  }                                                                                                \
+  std::size_t euler_to_quat(const T* angles, std::size_t n, const Convention& conv,                \
+                            QuatOrder order, T* quats, const BatchOptions& options) {              \
+    return euler_to_quat_impl<T>(angles, n, conv, order, quats, options);                          \
   }
 
 GIMBAL_BATCH_DEFINE(double)

@@ -3,9 +3,12 @@
 // Targets: SSE4, AVX2, AVX3 (AVX-512 F/VL/DQ/BW), each with SLEEF's code for that ISA (the
 // fallback of the engine's own sin / cos) and the engine's atan2 / sin / cos compiled for it.
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dispatch.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <cstdint>
 

@@ -5,9 +5,12 @@
 // from the scalar one only through the vector sin and cos (SinCos3) against glibc's sin and cos
 // (each within 1 ulp of the correctly rounded value) and in the sign of zero entries.
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_euler_to_matrix.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <limits>
 
@@ -24,12 +27,39 @@ template <class D, class V>
 HWY_INLINE void Elementary(D d, int axis, V s, V c, V (&r)[9]) {
   const V zero = hn::Zero(d), one = hn::Set(d, hn::TFromD<D>(1)), ms = hn::Neg(s);
   switch (axis) {
-    case 0: r[0] = one; r[1] = zero; r[2] = zero; r[3] = zero; r[4] = c; r[5] = ms;
-            r[6] = zero; r[7] = s; r[8] = c; break;
-    case 1: r[0] = c; r[1] = zero; r[2] = s; r[3] = zero; r[4] = one; r[5] = zero;
-            r[6] = ms; r[7] = zero; r[8] = c; break;
-    default: r[0] = c; r[1] = ms; r[2] = zero; r[3] = s; r[4] = c; r[5] = zero;
-             r[6] = zero; r[7] = zero; r[8] = one; break;
+    case 0:
+      r[0] = one;
+      r[1] = zero;
+      r[2] = zero;
+      r[3] = zero;
+      r[4] = c;
+      r[5] = ms;
+      r[6] = zero;
+      r[7] = s;
+      r[8] = c;
+      break;
+    case 1:
+      r[0] = c;
+      r[1] = zero;
+      r[2] = s;
+      r[3] = zero;
+      r[4] = one;
+      r[5] = zero;
+      r[6] = ms;
+      r[7] = zero;
+      r[8] = c;
+      break;
+    default:
+      r[0] = c;
+      r[1] = ms;
+      r[2] = zero;
+      r[3] = s;
+      r[4] = c;
+      r[5] = zero;
+      r[6] = zero;
+      r[7] = zero;
+      r[8] = one;
+      break;
   }
 }
 
@@ -49,8 +79,7 @@ constexpr Kinds ElementaryKinds(int axis) {
   // columns, 0 elsewhere.
   Kinds r{};
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      r.k[3 * i + j] = (i == axis || j == axis) ? (i == j ? 1 : 0) : 2;
+    for (int j = 0; j < 3; ++j) r.k[3 * i + j] = (i == axis || j == axis) ? (i == j ? 1 : 0) : 2;
   return r;
 }
 
@@ -164,6 +193,8 @@ detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::
   const int first = p.intrinsic ? 0 : 2;
   const int al = p.axis[first], am = p.axis[1], ar = p.axis[2 - first];
   switch (9 * al + 3 * am + ar) {
+    // The cases are macro calls, which clang-format cannot lay out.
+    // clang-format off
 #define GIMBAL_E2M_SHAPE(L, M, R) \
   case 9 * L + 3 * M + R:         \
     return EulerToMatrixShape<T, L, M, R>(angles, n, first, m);
@@ -173,6 +204,7 @@ detail::KernelCount EulerToMatrix(const T* angles, std::size_t n, const detail::
     GIMBAL_E2M_SHAPE(2, 0, 2) GIMBAL_E2M_SHAPE(2, 1, 0) GIMBAL_E2M_SHAPE(2, 1, 2)
 #undef GIMBAL_E2M_SHAPE
     default: return {0, 0};  // not a convention: the scalar path takes all of it
+    // clang-format on
   }
 }
 

@@ -5,9 +5,12 @@
 // scalar result only through the vector sin and cos (SinCos3, simd-inl.hpp) against glibc's
 // sin and cos (each within 1 ulp of the correctly rounded value).
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_euler_to_quat.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <limits>
 
@@ -58,8 +61,8 @@ detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::Ax
     for (int k = 0; k < 3; ++k)
       e[k] = {c[k], p.axis[k] == 0 ? s[k] : zero, p.axis[k] == 1 ? s[k] : zero,
               p.axis[k] == 2 ? s[k] : zero};
-    QuatV<V> r = p.intrinsic ? Hamilton(e[0], Hamilton(e[1], e[2]))
-                             : Hamilton(e[2], Hamilton(e[1], e[0]));
+    QuatV<V> r =
+        p.intrinsic ? Hamilton(e[0], Hamilton(e[1], e[2])) : Hamilton(e[2], Hamilton(e[1], e[0]));
     Canonicalize(d, r.w, r.x, r.y, r.z);
     r = {hn::IfThenElse(bad, nan, r.w), hn::IfThenElse(bad, nan, r.x),
          hn::IfThenElse(bad, nan, r.y), hn::IfThenElse(bad, nan, r.z)};

@@ -8,9 +8,12 @@
 // scalar ones only through the vector atan2 (atan2-inl.hpp) against glibc's (each within 1 ulp
 // of the correctly rounded value).
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_matrix_to_euler.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <limits>
 
@@ -27,8 +30,8 @@ namespace gimbal::batch::HWY_NAMESPACE {
 /// Returns how many lanes got a non-finite angle.
 template <bool kProper, class D, class V = hn::Vec<D>>
 HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
-                              const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
-                              hn::TFromD<D>* out, std::uint8_t* flags) {
+                                     const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
+                                     hn::TFromD<D>* out, std::uint8_t* flags) {
   using namespace detail;
   using T = hn::TFromD<D>;
   const V zero = hn::Zero(d), one = hn::Set(d, T(1));
@@ -52,11 +55,11 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
   // Rows 1 and 2 of h N, N = Rx(-a) M; N is Ry(b) Rz(c) or Ry(b) Rx(c).
   V cy, cx;
   if (kProper) {
-    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));                  // n11
-    cy = hn::Neg(hn::Add(hn::Mul(ca, M[kM12]), hn::Mul(sa, M[kM22])));         // -n12
+    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));           // n11
+    cy = hn::Neg(hn::Add(hn::Mul(ca, M[kM12]), hn::Mul(sa, M[kM22])));  // -n12
   } else {
-    cy = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));                  // n10
-    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));                  // n11
+    cy = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));  // n10
+    cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));  // n11
   }
   // The three angles' atan2 side by side: b, a, c.
   const V ys[3] = {kProper ? bh : M[kM02], bya, cy};
@@ -77,8 +80,8 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
 
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   const V A = hn::IfThenElse(bad, nan, NoMinusPi(d, a));
-  const V B = hn::IfThenElse(bad, nan,
-                             NoMinusPi(d, hn::Mul(hn::Set(d, p.middle_sign), NoMinusPi(d, b))));
+  const V B =
+      hn::IfThenElse(bad, nan, NoMinusPi(d, hn::Mul(hn::Set(d, p.middle_sign), NoMinusPi(d, b))));
   const V C = hn::IfThenElse(bad, nan, NoMinusPi(d, c));
   if (p.reversed)
     hn::StoreInterleaved3(C, B, A, d, out);
@@ -91,7 +94,7 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
 
 template <class T, bool kProper>
 detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerParams<T>& p,
-                              T* angles, std::uint8_t* flags) {
+                                      T* angles, std::uint8_t* flags) {
   using namespace detail;
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
@@ -107,8 +110,7 @@ detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::E
     if (p.checks.rotation) bad = hn::Or(bad, NotRotation(d, R, p.checks.rotation_tolerance));
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
-    nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i,
-                                        flags ? flags + i : nullptr);
+    nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
   }
   return {i, nonfinite};
 }

@@ -25,9 +25,9 @@ inline constexpr int kCanonicalCol[kNumCanonical] = {0, 2, 0, 1, 2, 0, 1, 2};
 /// unset. Shared by the kernels and the scalar tail, so both refuse the same elements.
 template <class T>
 struct InputChecks {
-  bool unit = false;      ///< quaternion input: NaN where | |q|^2 - 1 | > unit_tolerance
+  bool unit = false;  ///< quaternion input: NaN where | |q|^2 - 1 | > unit_tolerance
   T unit_tolerance = 0;
-  bool rotation = false;  ///< matrix input: NaN where is_rotation(M, rotation_tolerance) fails
+  bool rotation = false;     ///< matrix input: NaN where is_rotation(M, rotation_tolerance) fails
   T rotation_tolerance = 0;  ///< or det M <= 0
 };
 

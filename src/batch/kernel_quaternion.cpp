@@ -5,9 +5,12 @@
 // scalar bit for bit; matrix -> quaternion runs in the working type while the scalar runs in
 // a wider one (detail::ShepperdPrecision), so it is within kBatchUlpBudget ulps of 1 of it.
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel_quaternion.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <limits>
 
@@ -81,8 +84,8 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
     // normalized(): each component / n, n = sqrt(w w + x x + y y + z z), through one
     // reciprocal as above. (A series for 1/n near 1 would save the square root too, but rounds
     // differently from the scalar's division where sqrt(n^2) rounds to 1.)
-    const V nrm = hn::Sqrt(hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)),
-                                   hn::Mul(z, z)));
+    const V nrm = hn::Sqrt(
+        hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z)));
     const V inv_n = hn::Div(one, nrm);
     w = QuotientByReciprocal(w, nrm, inv_n);
     x = QuotientByReciprocal(x, nrm, inv_n);

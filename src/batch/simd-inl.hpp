@@ -16,10 +16,10 @@
 
 #include "atan2-inl.hpp"
 #include "gimbal/core/scalar.hpp"
-#include "sincos-inl.hpp"
 #include "hwy/cache_control.h"
 #include "hwy/highway.h"
 #include "kernel_params.hpp"
+#include "sincos-inl.hpp"
 #include "sleef_x86.hpp"
 
 // GIMBAL_BATCH_SIMD is 1 for the targets that have SLEEF code (SSE4, AVX2, AVX3) and 0 for the
@@ -162,10 +162,9 @@ HWY_INLINE hn::Mask<D> NotRotation(D d, const V (&r)[9], hn::TFromD<D> tolerance
   ok = hn::And(ok, within(hn::Sub(g(2, 2), one)));
   ok = hn::And(ok, hn::And(within(g(0, 1)), within(g(0, 2))));
   ok = hn::And(ok, within(g(1, 2)));
-  const V det = hn::Add(
-      hn::Sub(hn::Mul(r[0], hn::Sub(hn::Mul(r[4], r[8]), hn::Mul(r[5], r[7]))),
-              hn::Mul(r[1], hn::Sub(hn::Mul(r[3], r[8]), hn::Mul(r[5], r[6])))),
-      hn::Mul(r[2], hn::Sub(hn::Mul(r[3], r[7]), hn::Mul(r[4], r[6]))));
+  const V det = hn::Add(hn::Sub(hn::Mul(r[0], hn::Sub(hn::Mul(r[4], r[8]), hn::Mul(r[5], r[7]))),
+                                hn::Mul(r[1], hn::Sub(hn::Mul(r[3], r[8]), hn::Mul(r[5], r[6])))),
+                        hn::Mul(r[2], hn::Sub(hn::Mul(r[3], r[7]), hn::Mul(r[4], r[6]))));
   ok = hn::And(ok, hn::And(within(hn::Sub(det, one)), hn::Gt(det, hn::Zero(d))));
   return hn::Not(ok);
 }
@@ -216,9 +215,15 @@ HWY_INLINE void LoadQuats(D d, const hn::TFromD<D>* p, bool xyzw, V& w, V& x, V&
   V a, b, c, e;
   hn::LoadInterleaved4(d, p, a, b, c, e);
   if (xyzw) {
-    x = a; y = b; z = c; w = e;
+    x = a;
+    y = b;
+    z = c;
+    w = e;
   } else {
-    w = a; x = b; y = c; z = e;
+    w = a;
+    x = b;
+    y = c;
+    z = e;
   }
 }
 
@@ -263,7 +268,8 @@ HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
   const std::size_t N = hn::Lanes(d);
   PrefetchAhead(p, 9 * N * sizeof(T));
   V x[3][3];  // x[block][c]
-  for (std::size_t b = 0; b < 3; ++b) hn::LoadInterleaved3(d, p + 3 * N * b, x[b][0], x[b][1], x[b][2]);
+  for (std::size_t b = 0; b < 3; ++b)
+    hn::LoadInterleaved3(d, p + 3 * N * b, x[b][0], x[b][1], x[b][2]);
   HWY_ALIGN T buf[3 * kMaxVectorBytes / sizeof(T)];
   for (int c = 0; c < 3; ++c) {
     for (std::size_t b = 0; b < 3; ++b) hn::Store(x[b][c], d, buf + N * b);

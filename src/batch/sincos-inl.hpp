@@ -70,14 +70,12 @@ struct SinCosConstants<double> {
 template <>
 struct SinCosConstants<float> {
   static constexpr int kSinTerms = 4, kCosTerms = 4;
-  static constexpr float kS[kSinTerms] = {-0.16666667163372039794921875f,
-                                          8.333397097885608673095703125e-3f,
-                                          -1.98612935491837561130523681640625e-4f,
-                                          2.92174217975116334855556488037109375e-6f};
-  static constexpr float kC[kCosTerms] = {4.16666679084300994873046875e-2f,
-                                          -1.38890487141907215118408203125e-3f,
-                                          2.4852770366123877465724945068359375e-5f,
-                                          -3.21313535778244840912520885467529296875e-7f};
+  static constexpr float kS[kSinTerms] = {
+      -0.16666667163372039794921875f, 8.333397097885608673095703125e-3f,
+      -1.98612935491837561130523681640625e-4f, 2.92174217975116334855556488037109375e-6f};
+  static constexpr float kC[kCosTerms] = {
+      4.16666679084300994873046875e-2f, -1.38890487141907215118408203125e-3f,
+      2.4852770366123877465724945068359375e-5f, -3.21313535778244840912520885467529296875e-7f};
   static constexpr float kC1 = 0x1.921fb6p0f, kC2 = -0x1.777a5cp-25f, kC3 = -0x1.ee59dap-50f;
   static constexpr float kTwoOverPi = 0x1.45f306p-1f;
   static constexpr float kRoundMagic = 0x1.8p23f;
@@ -121,7 +119,8 @@ HWY_INLINE void SinCosReduced(D d, V x, V& s, V& c) {
   const V cp = Horner<K::kCosTerms, 0>(d, u, K::kC);
   const V e_u = hn::MulSub(r_hi, r_hi, u);
   const V w = hn::Sub(one, hz);
-  const V tail = hn::NegMulAdd(half, e_u, hn::MulAdd(hn::Mul(u, u), cp, hn::Neg(hn::Mul(r_hi, r_lo))));
+  const V tail =
+      hn::NegMulAdd(half, e_u, hn::MulAdd(hn::Mul(u, u), cp, hn::Neg(hn::Mul(r_hi, r_lo))));
   const V cos_r = hn::Add(w, hn::Add(hn::Sub(hn::Sub(one, w), hz), tail));
   // Quadrant k mod 4 (the low bits of k_shifted): odd swaps sin and cos; sin is negated in
   // quadrants 2, 3 (bit 1 of k), cos in quadrants 1, 2 (bit 1 of k + 1).

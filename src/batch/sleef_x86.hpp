@@ -14,12 +14,24 @@
 
 extern "C" {
 
-struct GimbalSleefM128d2 { __m128d x, y; };
-struct GimbalSleefM128f2 { __m128 x, y; };
-struct GimbalSleefM256d2 { __m256d x, y; };
-struct GimbalSleefM256f2 { __m256 x, y; };
-struct GimbalSleefM512d2 { __m512d x, y; };
-struct GimbalSleefM512f2 { __m512 x, y; };
+struct GimbalSleefM128d2 {
+  __m128d x, y;
+};
+struct GimbalSleefM128f2 {
+  __m128 x, y;
+};
+struct GimbalSleefM256d2 {
+  __m256d x, y;
+};
+struct GimbalSleefM256f2 {
+  __m256 x, y;
+};
+struct GimbalSleefM512d2 {
+  __m512d x, y;
+};
+struct GimbalSleefM512f2 {
+  __m512 x, y;
+};
 
 GIMBAL_SLEEF_ISA("sse4.2") __m128d Sleef_atan2d2_u10sse4(__m128d y, __m128d x);
 GIMBAL_SLEEF_ISA("sse4.2") __m128 Sleef_atan2f4_u10sse4(__m128 y, __m128 x);

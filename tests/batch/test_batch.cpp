@@ -81,8 +81,8 @@ void expect_euler_matches(const MatrixOf& matrix_of, std::size_t n, const Conven
       ++failures;
       ADD_FAILURE() << what << " " << conv.name() << " element " << i << ": batch ("
                     << angles[3 * i] << ", " << angles[3 * i + 1] << ", " << angles[3 * i + 2]
-                    << ") flag " << (flags ? int(flags[i]) : -1) << " vs scalar (" << ref[0]
-                    << ", " << ref[1] << ", " << ref[2] << ") lock " << s.gimbal_lock;
+                    << ") flag " << (flags ? int(flags[i]) : -1) << " vs scalar (" << ref[0] << ", "
+                    << ref[1] << ", " << ref[2] << ") lock " << s.gimbal_lock;
     }
   }
 }
@@ -94,8 +94,8 @@ void expect_entries_match(const T* got, const T* ref, std::size_t count, const s
   for (std::size_t k = 0; k < count && failures < 5; ++k)
     if (unit_ulp_distance(got[k], ref[k]) > budget) {
       ++failures;
-      ADD_FAILURE() << what << " entry " << k << " (element " << k / 9 << " of 9, "
-                    << k / 4 << " of 4): batch " << got[k] << " vs scalar " << ref[k];
+      ADD_FAILURE() << what << " entry " << k << " (element " << k / 9 << " of 9, " << k / 4
+                    << " of 4): batch " << got[k] << " vs scalar " << ref[k];
     }
 }
 
@@ -103,7 +103,8 @@ template <class T>
 void expect_bits_equal(const T* got, const T* ref, std::size_t count, const std::string& what) {
   int failures = 0;
   for (std::size_t k = 0; k < count && failures < 5; ++k)
-    if (std::memcmp(got + k, ref + k, sizeof(T)) != 0 && !(std::isnan(got[k]) && std::isnan(ref[k]))) {
+    if (std::memcmp(got + k, ref + k, sizeof(T)) != 0 &&
+        !(std::isnan(got[k]) && std::isnan(ref[k]))) {
       ++failures;
       ADD_FAILURE() << what << " value " << k << ": " << got[k] << " vs " << ref[k];
     }
@@ -126,15 +127,16 @@ void check_matrix_to_euler(const std::vector<T>& m, std::size_t n, const Convent
 
 template <class T>
 void check_quat_to_euler(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder order,
-                         const Convention& conv, batch::EulerBatchOptions o, const std::string& what) {
+                         const Convention& conv, batch::EulerBatchOptions o,
+                         const std::string& what) {
   const std::vector<T> q = in_order(q_wxyz, order);
   std::vector<T> out(3 * n + 1, T(7));
   std::vector<std::uint8_t> flags(n + 1, 9);
   o.lock_flags = flags.data();
   EXPECT_EQ(batch::quat_to_euler(q.data(), n, order, conv, out.data(), o), 0u) << what;
-  expect_euler_matches<T>([&](std::size_t i) { return to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)); },
-                          n, conv, o, out.data(), flags.data(),
-                          what + " quat_to_euler " + order_name(order));
+  expect_euler_matches<T>(
+      [&](std::size_t i) { return to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)); }, n,
+      conv, o, out.data(), flags.data(), what + " quat_to_euler " + order_name(order));
   EXPECT_EQ(out[3 * n], T(7)) << what;
 }
 
@@ -169,8 +171,10 @@ void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder orde
                           const std::string& what) {
   std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
   EXPECT_EQ(batch::matrix_to_quat(m.data(), n, order, out.data()), 0u) << what;
-  for (std::size_t i = 0; i < n; ++i) to_quaternion(matrix_at(m, i)).store(order, ref.data() + 4 * i);
-  expect_entries_match(out.data(), ref.data(), 4 * n, what + " matrix_to_quat " + order_name(order));
+  for (std::size_t i = 0; i < n; ++i)
+    to_quaternion(matrix_at(m, i)).store(order, ref.data() + 4 * i);
+  expect_entries_match(out.data(), ref.data(), 4 * n,
+                       what + " matrix_to_quat " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
 
@@ -382,7 +386,8 @@ TEST_P(BatchOnTarget, SpecialRotationsMatchScalar) {
   add(Mat3<double>::from_rows(-1, 0, 0, 0, 0, 1, 0, 1, 0));
   while (m.size() < 9 * 16) add(Mat3<double>::from_rows(0, -1, 0, 1, 0, 0, 0, 0, 1));
   const std::size_t n = m.size() / 9;
-  for (const Convention& conv : all_conventions()) check_matrix_to_euler(m, n, conv, {}, GetParam());
+  for (const Convention& conv : all_conventions())
+    check_matrix_to_euler(m, n, conv, {}, GetParam());
   check_matrix_to_quat(m, n, QuatOrder::wxyz, GetParam());
 }
 
@@ -414,37 +419,70 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
             for (int c = 0; c < out_width; ++c) {
               const T v = out[out_width * i + c];
               if (i == k)
-                EXPECT_TRUE(std::isnan(v)) << what << " " << fn << " element " << k << " input " << j;
+                EXPECT_TRUE(std::isnan(v))
+                    << what << " " << fn << " element " << k << " input " << j;
               else
                 EXPECT_EQ(v, clean[out_width * i + c]) << what << " " << fn << " neighbour " << i;
             }
           EXPECT_EQ(flags[k], 0) << what << " " << fn;
         }
   };
-  check(m, 9, 3, [&](const T* in, T* out, std::uint8_t* f) {
-    batch::EulerBatchOptions o; o.lock_flags = f;
-    return batch::matrix_to_euler(in, n, conv, out, o);
-  }, "matrix_to_euler");
-  check(q, 4, 3, [&](const T* in, T* out, std::uint8_t* f) {
-    batch::EulerBatchOptions o; o.lock_flags = f;
-    return batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
-  }, "quat_to_euler");
-  check(m, 9, 4, [&](const T* in, T* out, std::uint8_t* f) {
-    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    return batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
-  }, "matrix_to_quat");
-  check(q, 4, 9, [&](const T* in, T* out, std::uint8_t* f) {
-    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    return batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
-  }, "quat_to_matrix");
-  check(a, 3, 9, [&](const T* in, T* out, std::uint8_t* f) {
-    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    return batch::euler_to_matrix(in, n, conv, out);
-  }, "euler_to_matrix");
-  check(a, 3, 4, [&](const T* in, T* out, std::uint8_t* f) {
-    f[0] = 0; f[5] = 0; f[17] = 0; f[n - 1] = 0;
-    return batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
-  }, "euler_to_quat");
+  check(
+      m, 9, 3,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        batch::EulerBatchOptions o;
+        o.lock_flags = f;
+        return batch::matrix_to_euler(in, n, conv, out, o);
+      },
+      "matrix_to_euler");
+  check(
+      q, 4, 3,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        batch::EulerBatchOptions o;
+        o.lock_flags = f;
+        return batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
+      },
+      "quat_to_euler");
+  check(
+      m, 9, 4,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        f[0] = 0;
+        f[5] = 0;
+        f[17] = 0;
+        f[n - 1] = 0;
+        return batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
+      },
+      "matrix_to_quat");
+  check(
+      q, 4, 9,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        f[0] = 0;
+        f[5] = 0;
+        f[17] = 0;
+        f[n - 1] = 0;
+        return batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
+      },
+      "quat_to_matrix");
+  check(
+      a, 3, 9,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        f[0] = 0;
+        f[5] = 0;
+        f[17] = 0;
+        f[n - 1] = 0;
+        return batch::euler_to_matrix(in, n, conv, out);
+      },
+      "euler_to_matrix");
+  check(
+      a, 3, 4,
+      [&](const T* in, T* out, std::uint8_t* f) {
+        f[0] = 0;
+        f[5] = 0;
+        f[17] = 0;
+        f[n - 1] = 0;
+        return batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
+      },
+      "euler_to_quat");
 }
 
 TEST_P(BatchOnTarget, NanAndInfAreElementLocal) {
@@ -552,7 +590,13 @@ void check_thread_counts(std::mt19937_64& rng, const std::string& what) {
     EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), o), 0u) << w;
     EXPECT_EQ(batch::euler_to_quat(a.data(), n, conv, QuatOrder::wxyz, eq.data(), o), 0u) << w;
     if (threads == 1) {
-      ref_e = e; ref_m = mm; ref_q = qq; ref_qm = qm; ref_eq = eq; ref_qe = qe; ref_flags = flags;
+      ref_e = e;
+      ref_m = mm;
+      ref_q = qq;
+      ref_qm = qm;
+      ref_eq = eq;
+      ref_qe = qe;
+      ref_flags = flags;
       continue;
     }
     expect_bits_equal(e.data(), ref_e.data(), e.size(), w + " matrix_to_euler");
@@ -611,7 +655,8 @@ TEST_P(BatchOnTarget, ContinuityFollowsNearestChain) {
   std::vector<double> m;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / n;
-    const Mat3<double> r = to_matrix(EulerAnglesd{conv, 2.5 + 2.0 * t, 1.5 * std::sin(6 * t), 0.3 * t});
+    const Mat3<double> r =
+        to_matrix(EulerAnglesd{conv, 2.5 + 2.0 * t, 1.5 * std::sin(6 * t), 0.3 * t});
     m.insert(m.end(), r.m.begin(), r.m.end());
   }
   const double previous[3] = {2.4, 0.0, 0.0};
@@ -675,10 +720,12 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
     for (std::size_t i = 0; i < n; ++i) {
       const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
       if (is_bad) {
-        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(out[3 * i + k])) << what << " element " << i;
+        for (int k = 0; k < 3; ++k)
+          EXPECT_TRUE(std::isnan(out[3 * i + k])) << what << " element " << i;
         continue;
       }
-      const EulerAngles<T> e = to_euler(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i), conv).angles;
+      const EulerAngles<T> e =
+          to_euler(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i), conv).angles;
       EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
@@ -689,9 +736,7 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
   std::vector<T> m(9 * n);
   batch::BatchOptions o_unit;
   o_unit.unit_tolerance = static_cast<double>(tol);
-  EXPECT_EQ(
-      batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), o_unit),
-      std::size(bad))
+  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), o_unit), std::size(bad))
       << what << " quat_to_matrix";
   for (std::size_t i = 0; i < n; ++i) {
     const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
@@ -737,7 +782,7 @@ void check_rotation_tolerance(std::mt19937_64& rng, const std::string& what) {
   Mat3<T> singular = matrix_at(m, 21);
   for (int c = 0; c < 3; ++c) singular(c, 2) = singular(c, 1);
   singular.to_row_major(m.data() + 9 * 21);
-  Mat3<T>{}.to_row_major(m.data() + 9 * 22);                       // zero
+  Mat3<T>{}.to_row_major(m.data() + 9 * 22);                           // zero
   (T(-1) * matrix_at(m, n - 1)).to_row_major(m.data() + 9 * (n - 1));  // reflection in the tail
   m[9 * (n - 3) + 4] = std::numeric_limits<T>::quiet_NaN();
   const Convention conv = *Convention::parse("XYX");

@@ -30,7 +30,8 @@ inline std::vector<std::int64_t> targets() {
   static const std::vector<std::int64_t> t = [] {
     std::vector<std::int64_t> out;
     const std::int64_t supported = hwy::SupportedTargets();
-    for (std::int64_t bit : {std::int64_t(HWY_AVX3), std::int64_t(HWY_AVX2), std::int64_t(HWY_SSE4)})
+    for (std::int64_t bit :
+         {std::int64_t(HWY_AVX3), std::int64_t(HWY_AVX2), std::int64_t(HWY_SSE4)})
       if ((HWY_TARGETS & bit) && (supported & bit)) out.push_back(bit);
     return out;
   }();

@@ -6,9 +6,12 @@
 // (+-0, +-Inf, NaN, subnormals against each other). GIMBAL_TEST_SEED replays a seed,
 // GIMBAL_MATH_SAMPLES sets the random set size (default 200000 per set).
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "test_atan2.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <cstddef>
 #include <cstdint>
@@ -26,8 +29,8 @@ void Atan2Array(const T* y, const T* x, std::size_t n, T* out) {
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0;
   for (; i + N <= n; i += N)
-    hn::StoreU(gimbal::batch::HWY_NAMESPACE::Atan2(d, hn::LoadU(d, y + i), hn::LoadU(d, x + i)),
-               d, out + i);
+    hn::StoreU(gimbal::batch::HWY_NAMESPACE::Atan2(d, hn::LoadU(d, y + i), hn::LoadU(d, x + i)), d,
+               out + i);
   if (i < n) {  // tail: pad with (1, 1)
     HWY_ALIGN T by[64], bx[64], bo[64];
     for (std::size_t k = 0; k < N; ++k) {
@@ -41,9 +44,7 @@ void Atan2Array(const T* y, const T* x, std::size_t n, T* out) {
 void Atan2D(const double* y, const double* x, std::size_t n, double* out) {
   Atan2Array(y, x, n, out);
 }
-void Atan2F(const float* y, const float* x, std::size_t n, float* out) {
-  Atan2Array(y, x, n, out);
-}
+void Atan2F(const float* y, const float* x, std::size_t n, float* out) { Atan2Array(y, x, n, out); }
 std::int64_t CompiledTarget() { return HWY_TARGET; }
 
 }  // namespace gimbal_test::HWY_NAMESPACE
@@ -51,9 +52,6 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include <gtest/gtest.h>
-#include <mpfr.h>
-
-#include "math_test_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,6 +63,10 @@ HWY_AFTER_NAMESPACE();
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include <mpfr.h>
+
+#include "math_test_support.hpp"
 
 namespace gimbal_test {
 using namespace gimbal_test::math;
@@ -150,15 +152,14 @@ Accuracy<T> check_set(const std::string& name, const std::vector<T>& y, const st
       // The sign of a zero result is part of the answer (atan2(-0, x) = -0).
       const bool sign_ok = std::signbit(got[i]) == std::signbit(cr[i]);
       if ((ulps > 1 || !sign_ok) && reported++ < 10)
-        ADD_FAILURE() << name << " " << hwy::TargetName(target) << ": atan2("
-                      << std::hexfloat << y[i] << ", " << x[i] << ") = " << got[i]
-                      << ", correctly rounded " << cr[i] << std::defaultfloat << " (" << ulps
-                      << " ulp apart)";
+        ADD_FAILURE() << name << " " << hwy::TargetName(target) << ": atan2(" << std::hexfloat
+                      << y[i] << ", " << x[i] << ") = " << got[i] << ", correctly rounded " << cr[i]
+                      << std::defaultfloat << " (" << ulps << " ulp apart)";
     }
     std::cout << "  " << name << " " << (sizeof(T) == 8 ? "double" : "float") << " "
-              << hwy::TargetName(target) << ": " << acc.count << " inputs, max "
-              << acc.max_ulps << " ulp from correctly rounded, max error "
-              << acc.max_error << " ulp, " << acc.not_rounded << " not correctly rounded\n";
+              << hwy::TargetName(target) << ": " << acc.count << " inputs, max " << acc.max_ulps
+              << " ulp from correctly rounded, max error " << acc.max_error << " ulp, "
+              << acc.not_rounded << " not correctly rounded\n";
     worst.max_ulps = std::max(worst.max_ulps, acc.max_ulps);
     worst.max_error = std::max(worst.max_error, acc.max_error);
     worst.count += acc.count;
@@ -248,11 +249,20 @@ TYPED_TEST(VectorAtan2, NearTheSwitchPoints) {
 TYPED_TEST(VectorAtan2, SpecialValuesInEveryCombination) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;
-  const std::vector<T> base = {T(0),          L::denorm_min(), T(3) * L::denorm_min(),
-                               L::min() / 3,  L::min(),        T(1e-30),
-                               T(0.5),        T(1),            T(3),
-                               T(1e30),       L::max() / 2,    L::max(),
-                               L::infinity(), L::quiet_NaN()};
+  const std::vector<T> base = {T(0),
+                               L::denorm_min(),
+                               T(3) * L::denorm_min(),
+                               L::min() / 3,
+                               L::min(),
+                               T(1e-30),
+                               T(0.5),
+                               T(1),
+                               T(3),
+                               T(1e30),
+                               L::max() / 2,
+                               L::max(),
+                               L::infinity(),
+                               L::quiet_NaN()};
   std::vector<T> values;
   for (T v : base) {
     values.push_back(v);

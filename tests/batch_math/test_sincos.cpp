@@ -6,9 +6,12 @@
 // SLEEF path), a vector mixing both, and the special values (+-0, subnormals, Inf, NaN).
 // GIMBAL_TEST_SEED replays a seed, GIMBAL_MATH_SAMPLES sets the random set size.
 
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "test_sincos.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
 
 #include <cstddef>
 #include <cstdint>
@@ -50,11 +53,12 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include <gtest/gtest.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <iostream>
 #include <string>
+
+#include <mpfr.h>
 
 #include "math_test_support.hpp"
 

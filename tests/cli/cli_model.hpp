@@ -22,8 +22,10 @@ struct TestRep {
 /// Every REP, Euler in several conventions: intrinsic and extrinsic, Tait-Bryan and proper,
 /// and the transforms3d and preset spellings.
 inline std::vector<TestRep> all_test_reps() {
-  std::vector<TestRep> reps{{"matrix", Kind::matrix}, {"quat", Kind::quat_wxyz},
-                            {"quat:xyzw", Kind::quat_xyzw}, {"axisangle", Kind::axisangle},
+  std::vector<TestRep> reps{{"matrix", Kind::matrix},
+                            {"quat", Kind::quat_wxyz},
+                            {"quat:xyzw", Kind::quat_xyzw},
+                            {"axisangle", Kind::axisangle},
                             {"rotvec", Kind::rotvec}};
   for (const char* c : {"ZYX", "XYZ", "zyx", "xzy", "ZXZ", "yxy", "rzyx", "sxyz", "rpy", "ypr"})
     reps.push_back({std::string("euler:") + c, Kind::euler, *Convention::parse(c)});
@@ -44,8 +46,10 @@ inline std::vector<Mat3d> test_rotations() {
   const Convention zyx = Convention::zyx_intrinsic(), zxz = *Convention::parse("ZXZ");
   for (LD offset : {0.0L, 1e-15L, -1e-8L, 1e-3L})
     for (const Convention& c : {zyx, zxz})
-      for (LD pole : poles(c)) out.push_back(exact_matrix<double>(EulerAngles<LD>{c, 0.7L, pole + offset, -2.1L}));
-  out.push_back(exact_matrix<double>(EulerAngles<LD>{zyx, 3.141592653589793238L, 0.3L, -3.141592653589793238L}));
+      for (LD pole : poles(c))
+        out.push_back(exact_matrix<double>(EulerAngles<LD>{c, 0.7L, pole + offset, -2.1L}));
+  out.push_back(exact_matrix<double>(
+      EulerAngles<LD>{zyx, 3.141592653589793238L, 0.3L, -3.141592653589793238L}));
   return out;
 }
 
@@ -91,15 +95,22 @@ inline std::vector<double> model_write(const TestRep& rep, const ModelRotation& 
                                        LockSplit split = LockSplit::third_zero) {
   const auto a = [&](double x) { return deg ? rad_to_deg(x) : x; };
   switch (rep.kind) {
-    case Kind::matrix: return std::vector<double>(m.R.m.begin(), m.R.m.end());
+    case Kind::matrix:
+      return std::vector<double>(m.R.m.begin(), m.R.m.end());
     case Kind::euler: {
       EulerOptions<double> o;
       o.split = split;
       const auto e = to_euler(m.R, rep.conv, o).angles;
       return {a(e.first), a(e.second), a(e.third)};
     }
-    case Kind::quat_wxyz: { const auto q = m.q.to_wxyz(); return {q[0], q[1], q[2], q[3]}; }
-    case Kind::quat_xyzw: { const auto q = m.q.to_xyzw(); return {q[0], q[1], q[2], q[3]}; }
+    case Kind::quat_wxyz: {
+      const auto q = m.q.to_wxyz();
+      return {q[0], q[1], q[2], q[3]};
+    }
+    case Kind::quat_xyzw: {
+      const auto q = m.q.to_xyzw();
+      return {q[0], q[1], q[2], q[3]};
+    }
     case Kind::axisangle: {
       const AxisAngled aa = to_axis_angle(m.q);
       return {aa.axis[0], aa.axis[1], aa.axis[2], a(aa.angle)};
@@ -115,11 +126,16 @@ inline std::vector<double> model_write(const TestRep& rep, const ModelRotation& 
 /// Which output values are angles (compared modulo a full turn).
 inline std::vector<bool> angle_slots(const TestRep& rep) {
   switch (rep.kind) {
-    case Kind::euler: return {true, true, true};
-    case Kind::axisangle: return {false, false, false, true};
-    case Kind::matrix: return std::vector<bool>(9, false);
-    case Kind::rotvec: return {false, false, false};
-    default: return {false, false, false, false};
+    case Kind::euler:
+      return {true, true, true};
+    case Kind::axisangle:
+      return {false, false, false, true};
+    case Kind::matrix:
+      return std::vector<bool>(9, false);
+    case Kind::rotvec:
+      return {false, false, false};
+    default:
+      return {false, false, false, false};
   }
 }
 

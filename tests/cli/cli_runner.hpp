@@ -2,9 +2,6 @@
 // Runs the real gimbal binary (GIMBAL_CLI_BINARY) with arguments and standard input, and
 // returns its exit status, standard output and standard error; helpers to read its numbers.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +9,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace gimbal::test {
 

@@ -15,20 +15,28 @@ namespace {
 // Degrees at the edges: the seed's ZYX matrix written out entry by entry (seed, section 3)
 // for psi = 30, theta = 20, phi = 10 degrees, against `--deg` on the command line.
 TEST(ConvertDegrees, SeedZyxClosedForm) {
-  const CliResult r = run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--deg", "--format", "csv", "30", "20", "10"});
+  const CliResult r = run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--deg",
+                               "--format", "csv", "30", "20", "10"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto got = csv_numbers(lines(r.out).at(0));
   const LD d = 3.141592653589793238462643383279502884L / 180;
-  const LD cs = std::cos(30 * d), ss = std::sin(30 * d), ct = std::cos(20 * d), st = std::sin(20 * d),
-           cp = std::cos(10 * d), sp = std::sin(10 * d);
-  const LD want[9] = {cs * ct, cs * st * sp - ss * cp, cs * st * cp + ss * sp,
-                      ss * ct, ss * st * sp + cs * cp, ss * st * cp - cs * sp,
-                      -st,     ct * sp,                ct * cp};
+  const LD cs = std::cos(30 * d), ss = std::sin(30 * d), ct = std::cos(20 * d),
+           st = std::sin(20 * d), cp = std::cos(10 * d), sp = std::sin(10 * d);
+  const LD want[9] = {cs * ct,
+                      cs * st * sp - ss * cp,
+                      cs * st * cp + ss * sp,
+                      ss * ct,
+                      ss * st * sp + cs * cp,
+                      ss * st * cp - cs * sp,
+                      -st,
+                      ct * sp,
+                      ct * cp};
   ASSERT_EQ(got.size(), 9u);
-  for (int k = 0; k < 9; ++k) EXPECT_NEAR(got[k], static_cast<double>(want[k]), 4e-16) << "entry " << k;
+  for (int k = 0; k < 9; ++k)
+    EXPECT_NEAR(got[k], static_cast<double>(want[k]), 4e-16) << "entry " << k;
   // and back: the angles in degrees, to within a few ulp of 30 / 20 / 10
-  const CliResult back = run_cli({"convert", "--from", "matrix", "--to", "euler:ZYX", "--deg", "--format", "csv",
-                                  exact_row(got)});
+  const CliResult back = run_cli({"convert", "--from", "matrix", "--to", "euler:ZYX", "--deg",
+                                  "--format", "csv", exact_row(got)});
   ASSERT_EQ(back.status, 0) << back.err;
   const auto angles = csv_numbers(lines(back.out).at(0));
   EXPECT_NEAR(angles.at(0), 30, 1e-13);
@@ -49,7 +57,8 @@ TEST(CsvRoundTrip, WrittenValuesReadBackExactly) {
   }
   rows.push_back({1, -0.0, 0, 0, 1, 4.9406564584124654e-324, -0.0, -2.2250738585072014e-308, 1});
   for (const auto& v : rows) input += exact_row(v) + "\n";
-  const CliResult r = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv"}, input);
+  const CliResult r =
+      run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv"}, input);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
   ASSERT_EQ(out.size(), rows.size());
@@ -80,7 +89,8 @@ TEST(CsvRoundTrip, WrittenValuesReadBackExactly) {
       }
       const auto got = csv_numbers(eout[i]);
       ASSERT_EQ(got.size(), want.size());
-      for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k], want[k]) << to << " row " << i + 1;
+      for (std::size_t k = 0; k < got.size(); ++k)
+        EXPECT_EQ(got[k], want[k]) << to << " row " << i + 1;
     }
   }
 }
@@ -93,7 +103,8 @@ TEST(Json, OneObjectPerRotationParsesWithPython) {
   for (int i = 0; i < 20; ++i) rotations.push_back(random_rotation<double>(rng));
   rotations.push_back(Mat3d::from_rows(0, 0, 1, 0, 1, 0, -1, 0, 0));  // pitch 90 deg exactly: lock
   std::string input;
-  for (const Mat3d& R : rotations) input += exact_row(std::vector<double>(R.m.begin(), R.m.end())) + "\n";
+  for (const Mat3d& R : rotations)
+    input += exact_row(std::vector<double>(R.m.begin(), R.m.end())) + "\n";
   const CliResult r = run_cli({"convert", "--from", "matrix", "--format", "json"}, input);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string json_path = scratch_dir() + "/all.json";
@@ -106,7 +117,8 @@ TEST(Json, OneObjectPerRotationParsesWithPython) {
       "    o = json.loads(line)\n"
       "    e = o['euler']\n"
       "    v = [o['row']] + sum(o['matrix'], []) + o['quat_wxyz'] + o['axis_angle']['axis'] + "
-      "[o['axis_angle']['angle']] + o['rotvec'] + e['angles'] + e['alternate'] + [int(e['gimbal_lock'])]\n"
+      "[o['axis_angle']['angle']] + o['rotvec'] + e['angles'] + e['alternate'] + "
+      "[int(e['gimbal_lock'])]\n"
       "    print(','.join(repr(float(x)) for x in v) + ',' + e['convention'] + ',' + o['units'])\n";
   write_file(scratch_dir() + "/flatten.py", script);
   const CliResult py = run_program(GIMBAL_PYTHON3, {scratch_dir() + "/flatten.py", json_path});
@@ -130,7 +142,8 @@ TEST(Json, OneObjectPerRotationParsesWithPython) {
     want.insert(want.end(), {s.angles.first, s.angles.second, s.angles.third});
     want.insert(want.end(), {s.alternate.first, s.alternate.second, s.alternate.third});
     want.push_back(s.gimbal_lock ? 1.0 : 0.0);
-    for (std::size_t k = 0; k < want.size(); ++k) EXPECT_EQ(got[k], want[k]) << "object " << i + 1 << " field " << k;
+    for (std::size_t k = 0; k < want.size(); ++k)
+      EXPECT_EQ(got[k], want[k]) << "object " << i + 1 << " field " << k;
   }
   const std::string last = out.back().substr(0, out.back().find(",xyz,rad"));
   EXPECT_EQ(csv_numbers(last).back(), 1.0) << "the last rotation is at gimbal lock";
@@ -138,12 +151,14 @@ TEST(Json, OneObjectPerRotationParsesWithPython) {
 
 // The json of one Euler rotation at lock names the determined combination and the split.
 TEST(Json, GimbalLockFields) {
-  const CliResult r = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "--format", "json", "40", "90", "15"});
+  const CliResult r = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg",
+                               "--format", "json", "40", "90", "15"});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string script =
       "import json, sys\n"
       "e = json.loads(sys.stdin.read())['euler']\n"
-      "print(e['gimbal_lock'], e['determined'], repr(float(e['determined_angle'])), e['split'], repr(float(e['angles'][2])))\n";
+      "print(e['gimbal_lock'], e['determined'], repr(float(e['determined_angle'])), e['split'], "
+      "repr(float(e['angles'][2])))\n";
   write_file(scratch_dir() + "/lock.py", script);
   const CliResult py = run_program(GIMBAL_PYTHON3, {scratch_dir() + "/lock.py"}, r.out);
   ASSERT_EQ(py.status, 0) << py.err;
@@ -155,7 +170,8 @@ TEST(Json, GimbalLockFields) {
 
 // Text output for people: both solutions, and the notes at and near gimbal lock.
 TEST(TextOutput, BothSolutionsAndLockNotes) {
-  const CliResult plain = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "30", "20", "10"});
+  const CliResult plain =
+      run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "30", "20", "10"});
   ASSERT_EQ(plain.status, 0) << plain.err;
   EXPECT_TRUE(contains(plain.out, "solution 1:  a1 = 30")) << plain.out;
   // the second branch: theta' = 180 - 20, outer angles moved by 180 (seed erratum E3)
@@ -163,37 +179,43 @@ TEST(TextOutput, BothSolutionsAndLockNotes) {
   EXPECT_TRUE(contains(plain.out, "a2 = 160")) << plain.out;
   EXPECT_FALSE(contains(plain.out, "gimbal lock")) << plain.out;
 
-  const CliResult lock = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "90", "15"});
+  const CliResult lock =
+      run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "90", "15"});
   ASSERT_EQ(lock.status, 0) << lock.err;
   EXPECT_TRUE(contains(lock.out, "gimbal lock")) << lock.out;
   EXPECT_TRUE(contains(lock.out, "a1 - a3 (first minus third angle) = 25 deg")) << lock.out;
   EXPECT_TRUE(contains(lock.out, "a3 (third) set to 0")) << lock.out;
   EXPECT_TRUE(contains(lock.out, "solution 1:  a1 = 25  a2 = 90  a3 = 0")) << lock.out;
 
-  const CliResult first = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "--lock-split", "first", "40", "90", "15"});
+  const CliResult first = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg",
+                                   "--lock-split", "first", "40", "90", "15"});
   EXPECT_TRUE(contains(first.out, "solution 1:  a1 = 0  a2 = 90  a3 = -25")) << first.out;
 
   // theta = -90 deg: the sum psi + phi = 55 deg is what is left.
-  const CliResult minus = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "-90", "15"});
+  const CliResult minus =
+      run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "-90", "15"});
   EXPECT_TRUE(contains(minus.out, "a1 + a3 (first plus third angle) = 55 deg")) << minus.out;
 
   // 1e-7 deg from the pole: not locked, both solutions, and a near-lock warning.
-  const CliResult near = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "89.9999999", "15"});
+  const CliResult near = run_cli(
+      {"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--deg", "40", "89.9999999", "15"});
   EXPECT_TRUE(contains(near.out, "near gimbal lock")) << near.out;
   EXPECT_TRUE(contains(near.out, "solution 2:")) << near.out;
   EXPECT_TRUE(contains(near.out, "a1 - a3 = 25")) << near.out;
 
   // proper Euler lock at a2 = 0 fixes the sum
-  const CliResult proper = run_cli({"convert", "--from", "euler:ZXZ", "--to", "euler:ZXZ", "--deg", "40", "0", "15"});
+  const CliResult proper =
+      run_cli({"convert", "--from", "euler:ZXZ", "--to", "euler:ZXZ", "--deg", "40", "0", "15"});
   EXPECT_TRUE(contains(proper.out, "a1 + a3 (first plus third angle) = 55 deg")) << proper.out;
 }
 
 // Without --to: every representation, Euler in the input's convention (or rpy).
 TEST(TextOutput, AllRepresentations) {
-  const CliResult r = run_cli({"convert", "--from", "matrix", "--deg", "0", "-1", "0", "1", "0", "0", "0", "0", "1"});
+  const CliResult r = run_cli(
+      {"convert", "--from", "matrix", "--deg", "0", "-1", "0", "1", "0", "0", "0", "0", "1"});
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* section : {"Rotation matrix", "Quaternion w x y z", "Axis-angle", "Rotation vector",
-                              "Euler angles xyz (extrinsic"})
+  for (const char* section : {"Rotation matrix", "Quaternion w x y z", "Axis-angle",
+                              "Rotation vector", "Euler angles xyz (extrinsic"})
     EXPECT_TRUE(contains(r.out, section)) << section << "\n" << r.out;
   // 90 degrees about z: axis (0, 0, 1), angle 90, yaw a3 = 90 in rpy
   EXPECT_TRUE(contains(r.out, "axis 0  0  1  angle 90")) << r.out;
@@ -205,7 +227,9 @@ TEST(TextOutput, AllRepresentations) {
 // Stream mode reads spaces, tabs, commas, comments, blank lines, CRLF and a last row without
 // '\n', and writes one row per data row.
 TEST(Stream, RowSyntax) {
-  const std::string input = "# header\n\n1 0 0\t0 1 0 0 0 1\r\n  0,-1,0, 1,0,0, 0,0,1  # 90 deg about z\n\n0 1 0 -1 0 0 0 0 1";
+  const std::string input =
+      "# header\n\n1 0 0\t0 1 0 0 0 1\r\n  0,-1,0, 1,0,0, 0,0,1  # 90 deg about z\n\n0 1 0 -1 0 0 "
+      "0 0 1";
   const CliResult r = run_cli({"convert", "--from", "matrix", "--to", "rotvec", "--deg"}, input);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
@@ -213,7 +237,8 @@ TEST(Stream, RowSyntax) {
   EXPECT_EQ(csv_numbers(out[0]), (std::vector<double>{0, 0, 0}));
   EXPECT_NEAR(csv_numbers(out[1]).at(2), 90, 1e-13);
   EXPECT_NEAR(csv_numbers(out[2]).at(2), -90, 1e-13);
-  const CliResult text = run_cli({"convert", "--from", "quat", "--to", "quat:xyzw", "--format", "text"}, "1 0 0 0\n");
+  const CliResult text =
+      run_cli({"convert", "--from", "quat", "--to", "quat:xyzw", "--format", "text"}, "1 0 0 0\n");
   EXPECT_EQ(text.out, "0 0 0 1\n");  // text in stream mode: space-separated
 }
 

@@ -71,7 +71,8 @@ TEST(Check, NotOrthogonalAndNonFinite) {
   CliResult r = run_cli({"check", "2", "0", "0", "0", "2", "0", "0", "0", "2"});
   EXPECT_EQ(r.status, 3);
   EXPECT_TRUE(contains(r.out, "NOT a rotation: not orthogonal")) << r.out;
-  EXPECT_NEAR(static_cast<double>(number_after(r.out, "max |M^T M - I| = ")), 3.0, 1e-12);  // 2^2 - 1
+  EXPECT_NEAR(static_cast<double>(number_after(r.out, "max |M^T M - I| = ")), 3.0,
+              1e-12);  // 2^2 - 1
   EXPECT_SAME_MATRIX(matrix_after(r.out, "nearest rotation"), Mat3d::identity(), 1e-15);
   r = run_cli({"check", "1", "0", "0", "0", "nan", "0", "0", "0", "1"});
   EXPECT_EQ(r.status, 3);
@@ -106,7 +107,8 @@ TEST(Check, StreamAndJson) {
              "    o = json.loads(line)\n"
              "    d = o.get('distance')\n"
              "    print(o['row'], o['rotation'], o['defect'], None if d is None else float(d))\n");
-  const CliResult py = run_program(GIMBAL_PYTHON3, {scratch_dir() + "/check.py", scratch_dir() + "/check.json"});
+  const CliResult py =
+      run_program(GIMBAL_PYTHON3, {scratch_dir() + "/check.py", scratch_dir() + "/check.json"});
   ASSERT_EQ(py.status, 0) << py.err;
   EXPECT_EQ(py.out, "1 True none 0.0\n3 False reflection 2.0\n4 False non_finite None\n");
   const CliResult text = run_cli({"check"}, in);
@@ -125,7 +127,9 @@ TEST(Check, StreamAndJson) {
 bool formula_matrix(const std::vector<std::string>& factors, const double a[3], Mat3d& M) {
   M = Mat3d::identity();
   for (const std::string& f : factors) {
-    if (f.size() != 6 || f[0] != 'R' || f.substr(2, 2) != "(a" || f[5] != ')' || f[4] < '1' || f[4] > '3') return false;
+    if (f.size() != 6 || f[0] != 'R' || f.substr(2, 2) != "(a" || f[5] != ')' || f[4] < '1' ||
+        f[4] > '3')
+      return false;
     const double t = a[f[4] - '1'];
     M = M * (f[1] == 'x' ? Rx(t) : f[1] == 'y' ? Ry(t) : f[1] == 'z' ? Rz(t) : Mat3d{});
   }
@@ -149,7 +153,8 @@ TEST(Conventions, ListsAll24AndThePresets) {
     const std::string name = w[0], kind = two_word_kind ? w[2] + " " + w[3] : w[2];
     const std::size_t f0 = two_word_kind ? 6 : 5;
     ASSERT_EQ(w[f0 - 2] + w[f0 - 1], "R=") << line;
-    const std::vector<std::string> factors(w.begin() + static_cast<long>(f0), w.begin() + static_cast<long>(f0) + 3);
+    const std::vector<std::string> factors(w.begin() + static_cast<long>(f0),
+                                           w.begin() + static_cast<long>(f0) + 3);
     const std::string t3d_listed = w.back();
     ASSERT_EQ(name.size(), 3u) << line;
     names.insert(name);
@@ -163,8 +168,9 @@ TEST(Conventions, ListsAll24AndThePresets) {
     // the formula: intrinsic a1 a2 a3 multiply in order, extrinsic in reverse (docs/conventions.md)
     for (int i = 0; i < 3; ++i) {
       const int k = intrinsic ? i : 2 - i;
-      const std::string want = std::string("R") + static_cast<char>(std::tolower(static_cast<unsigned char>(name[k]))) +
-                               "(a" + std::to_string(k + 1) + ")";
+      const std::string want =
+          std::string("R") + static_cast<char>(std::tolower(static_cast<unsigned char>(name[k]))) +
+          "(a" + std::to_string(k + 1) + ")";
       EXPECT_EQ(factors[static_cast<std::size_t>(i)], want) << line;
     }
     const auto conv = Convention::parse(name);
@@ -172,7 +178,8 @@ TEST(Conventions, ListsAll24AndThePresets) {
     EXPECT_EQ(*Convention::parse(t3d), *conv);
     Mat3d M;
     ASSERT_TRUE(formula_matrix(factors, angles, M)) << line;
-    EXPECT_SAME_MATRIX(M, to_matrix(EulerAnglesd{*conv, angles[0], angles[1], angles[2]}), 1e-15) << line;
+    EXPECT_SAME_MATRIX(M, to_matrix(EulerAnglesd{*conv, angles[0], angles[1], angles[2]}), 1e-15)
+        << line;
   }
   EXPECT_EQ(names.size(), 24u) << r.out;
   std::set<std::string> library;
@@ -196,24 +203,24 @@ TEST(Demo, ShowsTheSeedsKeyNumbers) {
   const auto zyx = [](LD psi, LD theta, LD phi) {  // seed section 3, R = Rz(psi) Ry(theta) Rx(phi)
     const LD cs = std::cos(psi), ss = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
              cp = std::cos(phi), sp = std::sin(phi);
-    return Mat3<LD>::from_rows(cs * ct, cs * st * sp - ss * cp, cs * st * cp + ss * sp,
-                               ss * ct, ss * st * sp + cs * cp, ss * st * cp - cs * sp,
-                               -st, ct * sp, ct * cp);
+    return Mat3<LD>::from_rows(cs * ct, cs * st * sp - ss * cp, cs * st * cp + ss * sp, ss * ct,
+                               ss * st * sp + cs * cp, ss * st * cp - cs * sp, -st, ct * sp,
+                               ct * cp);
   };
   const auto xyz = [](LD psi, LD theta, LD phi) {  // seed section 3, R = Rx(phi) Ry(theta) Rz(psi)
     const LD cs = std::cos(psi), ss = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
              cp = std::cos(phi), sp = std::sin(phi);
-    return Mat3<LD>::from_rows(ct * cs, -ct * ss, st,
-                               sp * st * cs + cp * ss, -sp * st * ss + cp * cs, -sp * ct,
-                               -cp * st * cs + sp * ss, cp * st * ss + sp * cs, cp * ct);
+    return Mat3<LD>::from_rows(ct * cs, -ct * ss, st, sp * st * cs + cp * ss,
+                               -sp * st * ss + cp * cs, -sp * ct, -cp * st * cs + sp * ss,
+                               cp * st * ss + sp * cs, cp * ct);
   };
   // 10 significant digits printed: relative 1e-9 (absolute for values below 1 in matrices)
   const auto near = [](LD got, LD want) { return std::abs(got - want) <= 1e-9L * std::abs(want); };
   const auto expect_matrix = [&](const std::string& label, const Mat3<LD>& want) {
     const Mat3<LD> got = matrix_after(out, label);
     for (int k = 0; k < 9; ++k)
-      EXPECT_TRUE(std::abs(got.m[k] - want.m[k]) <= 1e-9L) << label << " entry " << k << ": " << double(got.m[k])
-                                                            << " vs " << double(want.m[k]);
+      EXPECT_TRUE(std::abs(got.m[k] - want.m[k]) <= 1e-9L)
+          << label << " entry " << k << ": " << double(got.m[k]) << " vs " << double(want.m[k]);
   };
   const Mat3<LD> R = zyx(30 * d, 20 * d, 10 * d), Q = xyz(30 * d, 20 * d, 10 * d);
   expect_matrix("R_ZYX =", R);
@@ -231,25 +238,30 @@ TEST(Demo, ShowsTheSeedsKeyNumbers) {
   const LD psi = 0.02L, theta = -0.01L, phi = 0.03L;
   const Mat3<LD> exact = zyx(psi, theta, phi);
   const Mat3<LD> first = Mat3<LD>::from_rows(1, -psi, theta, psi, 1, -phi, -theta, phi, 1);
-  const Mat3<LD> second = Mat3<LD>::from_rows(1, phi * theta - psi, theta + phi * psi, psi, 1 + phi * theta * psi,
-                                              theta * psi - phi, -theta, phi, 1);
+  const Mat3<LD> second =
+      Mat3<LD>::from_rows(1, phi * theta - psi, theta + phi * psi, psi, 1 + phi * theta * psi,
+                          theta * psi - phi, -theta, phi, 1);
   expect_matrix("R_exact =", exact);
   expect_matrix("R_first =", first);
   expect_matrix("R_second =", second);
   // errors, to the 10 significant digits printed
-  EXPECT_TRUE(near(number_after(out, "first-order error |R_first - R_exact| = "), frobenius_ld(first, exact) + 0.0L));
-  EXPECT_TRUE(near(number_after(out, "second-order error |R_second - R_exact| = "), frobenius_ld(second, exact) + 0.0L));
+  EXPECT_TRUE(near(number_after(out, "first-order error |R_first - R_exact| = "),
+                   frobenius_ld(first, exact) + 0.0L));
+  EXPECT_TRUE(near(number_after(out, "second-order error |R_second - R_exact| = "),
+                   frobenius_ld(second, exact) + 0.0L));
   EXPECT_GT(frobenius_ld(first, exact), 1e-4);  // the forms are visibly approximate here
 }
 
 // ---- help ---------------------------------------------------------------------------------
 
 TEST(Help, ListsRepsAndExamples) {
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"--help"}, {"convert", "--help"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"convert", "--help"}}) {
     const CliResult r = run_cli(args);
     EXPECT_EQ(r.status, 0);
-    for (const char* s : {"matrix", "euler:SEQ", "quat ", "quat:xyzw", "axisangle", "rotvec", "ZYX", "zyx", "rzyx",
-                          "rpy", "--deg", "Examples:", "gimbal convert --from euler:ZYX --to matrix --deg 30 20 10"})
+    for (const char* s : {"matrix", "euler:SEQ", "quat ", "quat:xyzw", "axisangle", "rotvec", "ZYX",
+                          "zyx", "rzyx", "rpy", "--deg", "Examples:",
+                          "gimbal convert --from euler:ZYX --to matrix --deg 30 20 10"})
       EXPECT_TRUE(contains(r.out, s)) << args[0] << " lacks " << s << "\n" << r.out;
   }
   const CliResult check = run_cli({"check", "--help"});

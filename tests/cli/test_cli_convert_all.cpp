@@ -41,7 +41,8 @@ class ConvertAll : public ::testing::TestWithParam<std::string> {};
 // enough for degrees and for the Euler split at lock, which moves the matrix by 6e-16).
 TEST_P(ConvertAll, EveryOutputMatchesTheLibrary) {
   const auto reps = all_test_reps();
-  const TestRep from = *std::find_if(reps.begin(), reps.end(), [&](const TestRep& r) { return r.name == GetParam(); });
+  const TestRep from = *std::find_if(reps.begin(), reps.end(),
+                                     [&](const TestRep& r) { return r.name == GetParam(); });
   const auto rotations = test_rotations();
 #ifdef GIMBAL_CLI_ALL_DEGREES
   const bool modes[] = {true};
@@ -57,11 +58,13 @@ TEST_P(ConvertAll, EveryOutputMatchesTheLibrary) {
     }
     for (const TestRep& to : reps) {
 #ifndef GIMBAL_CLI_ALL_DEGREES
-      const bool angle_output = to.name == "euler:ZYX" || to.name == "euler:ZXZ" || to.kind == Kind::axisangle ||
-                                to.kind == Kind::rotvec || to.kind == Kind::matrix;
+      const bool angle_output = to.name == "euler:ZYX" || to.name == "euler:ZXZ" ||
+                                to.kind == Kind::axisangle || to.kind == Kind::rotvec ||
+                                to.kind == Kind::matrix;
       if (deg && !angle_output) continue;  // all of them: test_cli_degrees
 #endif
-      std::vector<std::string> args{"convert", "--from", from.name, "--to", to.name, "--format", "csv"};
+      std::vector<std::string> args{"convert", "--from",   from.name, "--to",
+                                    to.name,   "--format", "csv"};
       if (deg) args.push_back("--deg");
       const CliResult r = run_cli(args, input);
       ASSERT_EQ(r.status, 0) << from.name << " -> " << to.name << ": " << r.err;
@@ -77,10 +80,11 @@ TEST_P(ConvertAll, EveryOutputMatchesTheLibrary) {
         ASSERT_EQ(got.size(), want.size()) << out[i];
         for (std::size_t k = 0; k < got.size(); ++k)
           EXPECT_TRUE(same_value(got[k], want[k], slots[k], deg))
-              << from.name << " -> " << to.name << (deg ? " --deg" : "") << " row " << i + 1 << " value "
-              << k + 1 << ": got " << got[k] << " want " << want[k];
+              << from.name << " -> " << to.name << (deg ? " --deg" : "") << " row " << i + 1
+              << " value " << k + 1 << ": got " << got[k] << " want " << want[k];
         EXPECT_SAME_MATRIX(row_rotation(to, got, deg), m.R, 1e-13)
-            << from.name << " -> " << to.name << (deg ? " --deg" : "") << " row " << i + 1 << ": " << out[i];
+            << from.name << " -> " << to.name << (deg ? " --deg" : "") << " row " << i + 1 << ": "
+            << out[i];
       }
     }
   }

@@ -22,7 +22,8 @@ TEST(BadInput, StreamRowsNameRowColumnAndProblem) {
   const std::vector<BadRow> cases{
       {"1 0 0 0 1 0 0 0 abc", "row 3, column 17: not a number"},
       {"1 0 0 0 1 0 0 0 1.5x", "row 3, column 17: not a number"},
-      {"1 0 0 0 1 0 0 0", "row 3, column 16: too few numbers (matrix takes 9: r11 r12 r13 r21 r22 r23 r31 r32 r33)"},
+      {"1 0 0 0 1 0 0 0",
+       "row 3, column 16: too few numbers (matrix takes 9: r11 r12 r13 r21 r22 r23 r31 r32 r33)"},
       {"1 0 0 0 1 0 0 0 1 0", "row 3, column 19: too many numbers (matrix takes 9"},
       {"1 0 0 0 1 0 0 0 nan", "row 3, column 17: NaN is not allowed"},
       {"1 0 0 0 1 0 0 0 -NaN", "row 3, column 17: NaN is not allowed"},
@@ -33,7 +34,9 @@ TEST(BadInput, StreamRowsNameRowColumnAndProblem) {
       {",1,0,0,0,1,0,0,0,1", "row 3, column 1: empty field"},
       {"1,0,0,0,1,0,0,0,1,", "row 3, column 19: empty field"},
       {"1 0 0 0 1 0 0 0 -1", "row 3, columns 1-9: not a rotation: det = -1 <= 0 (a reflection"},
-      {"1 0 0 0 1 0 0 0 1.001", "row 3, columns 1-9: not a rotation: max |M^T M - I| = 0.002, |det M - 1| = 0.001 > tolerance 1e-05; --tol 0.0021 accepts it as it is, --orthonormalize replaces it"},
+      {"1 0 0 0 1 0 0 0 1.001",
+       "row 3, columns 1-9: not a rotation: max |M^T M - I| = 0.002, |det M - 1| = 0.001 > "
+       "tolerance 1e-05; --tol 0.0021 accepts it as it is, --orthonormalize replaces it"},
   };
   for (const BadRow& c : cases) {
     const std::string in = kIdentity + "\n" + kIdentity + "\n" + c.row + "\n" + kIdentity + "\n";
@@ -49,7 +52,10 @@ TEST(BadInput, StreamRowsNameRowColumnAndProblem) {
 TEST(BadInput, QuaternionAndAxisProblems) {
   CliResult r = run_cli({"convert", "--from", "quat", "--to", "matrix"}, "0.5 0.5 0.5 0.6\n");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.err, "row 1, columns 1-4: not a unit quaternion: | |q| - 1 | = 0.0536 > tolerance 1e-05 (norm 1.053565")) << r.err;
+  EXPECT_TRUE(contains(r.err,
+                       "row 1, columns 1-4: not a unit quaternion: | |q| - 1 | = 0.0536 > "
+                       "tolerance 1e-05 (norm 1.053565"))
+      << r.err;
   EXPECT_TRUE(contains(r.err, "--tol 0.054 accepts it (normalised)")) << r.err;
   EXPECT_TRUE(contains(r.err, "--orthonormalize normalises it")) << r.err;
   r = run_cli({"convert", "--from", "quat:xyzw", "--to", "matrix", "0", "0", "0", "0"});
@@ -73,12 +79,14 @@ TEST(BadInput, CommandLineValues) {
   EXPECT_TRUE(contains(r.err, "too few numbers (euler:ZYX takes 3: a1(z) a2(y) a3(x))")) << r.err;
   r = run_cli({"convert", "--from", "euler:ZYX", "--to", "quat", "0.1,0.2,0.3,0.4"});
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.err, "value 1 (\"0.1,0.2,0.3,0.4\"), column 13: too many numbers")) << r.err;
+  EXPECT_TRUE(contains(r.err, "value 1 (\"0.1,0.2,0.3,0.4\"), column 13: too many numbers"))
+      << r.err;
   r = run_cli({"convert", "--from", "euler:ZYX", "--to", "quat", "0.1", "nan", "0.3"});
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(contains(r.err, "value 2 (\"nan\"): NaN is not allowed")) << r.err;
   // negative numbers, also written "-.5", are values and not options
-  r = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--format", "csv", "-.5", "-0.25", "-1e-1"});
+  r = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--format", "csv", "-.5",
+               "-0.25", "-1e-1"});
   EXPECT_EQ(r.status, 0) << r.err;
   const auto v = csv_numbers(lines(r.out).at(0));
   EXPECT_NEAR(v.at(0), -0.5, 1e-15);
@@ -102,9 +110,9 @@ TEST(BadInput, UnknownRep) {
 // Usage errors: status 2.
 TEST(BadInput, UsageErrorsExitTwo) {
   const std::vector<std::vector<std::string>> cases{
-      {},                                                         // no command
-      {"rotate"},                                                 // unknown command
-      {"convert", "--to", "quat", "1", "0", "0", "0"},           // --from missing
+      {},                                               // no command
+      {"rotate"},                                       // unknown command
+      {"convert", "--to", "quat", "1", "0", "0", "0"},  // --from missing
       {"convert", "--from", "quat", "--bogus", "1", "0", "0", "0"},
       {"convert", "--from", "quat", "--format", "xml", "1", "0", "0", "0"},
       {"convert", "--from", "quat", "--on-error", "ignore"},
@@ -125,7 +133,8 @@ TEST(BadInput, UsageErrorsExitTwo) {
 // exit status 0.
 TEST(OnError, SkipReportsRowsAndKeepsGoodOnes) {
   const std::string in = "0 0 0\n0 x 0\n0.1 0.2 0.3\n\n0.1 0.2\n0.4 0.5 0.6\n";
-  const CliResult r = run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "skip"}, in);
+  const CliResult r =
+      run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "skip"}, in);
   EXPECT_EQ(r.status, 0) << r.err;
   const auto out = lines(r.out);
   ASSERT_EQ(out.size(), 3u) << r.out;
@@ -135,7 +144,8 @@ TEST(OnError, SkipReportsRowsAndKeepsGoodOnes) {
   EXPECT_TRUE(contains(r.err, "row 5, column 8: too few numbers")) << r.err;
   EXPECT_TRUE(contains(r.err, "skipped 2 of 5 rows")) << r.err;
   // default and explicit stop: the first bad row ends the command
-  const CliResult stop = run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "stop"}, in);
+  const CliResult stop =
+      run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "stop"}, in);
   EXPECT_EQ(stop.status, 1);
   EXPECT_EQ(lines(stop.out).size(), 1u);
   EXPECT_TRUE(contains(stop.err, "row 2, column 3: not a number")) << stop.err;
@@ -145,7 +155,8 @@ TEST(OnError, SkipReportsRowsAndKeepsGoodOnes) {
 // A row longer than the reader's buffer is an error of that row, not a crash or a silent cut.
 TEST(OnError, OverlongRow) {
   const std::string in = "0 0 0\n" + std::string(2 << 20, ' ') + "0 0 0\n0.1 0 0\n";
-  const CliResult r = run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "skip"}, in);
+  const CliResult r =
+      run_cli({"convert", "--from", "rotvec", "--to", "rotvec", "--on-error", "skip"}, in);
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "row 2: row longer than")) << r.err;
   EXPECT_EQ(lines(r.out).size(), 2u);
@@ -160,18 +171,22 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
   for (double& x : M.m) x += noise(rng);
   const std::string row = exact_row(std::vector<double>(M.m.begin(), M.m.end()));
 
-  const CliResult reject = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv", row});
+  const CliResult reject =
+      run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv", row});
   EXPECT_EQ(reject.status, 1);
   EXPECT_TRUE(contains(reject.err, "not a rotation: max |M^T M - I| = ")) << reject.err;
-  EXPECT_TRUE(contains(reject.err, "--orthonormalize replaces it by the nearest rotation")) << reject.err;
+  EXPECT_TRUE(contains(reject.err, "--orthonormalize replaces it by the nearest rotation"))
+      << reject.err;
 
-  const CliResult fixed = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format", "csv", "--orthonormalize", row});
+  const CliResult fixed = run_cli({"convert", "--from", "matrix", "--to", "matrix", "--format",
+                                   "csv", "--orthonormalize", row});
   ASSERT_EQ(fixed.status, 0) << fixed.err;
   EXPECT_TRUE(contains(fixed.err, "using the nearest rotation (Frobenius distance")) << fixed.err;
   const auto got = csv_numbers(lines(fixed.out).at(0));
   const Mat3d N = nearest_rotation(M);
   for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(got[k], N.m[k]);
-  const Mat3d G = Mat3d::from_rows(got[0], got[1], got[2], got[3], got[4], got[5], got[6], got[7], got[8]);
+  const Mat3d G =
+      Mat3d::from_rows(got[0], got[1], got[2], got[3], got[4], got[5], got[6], got[7], got[8]);
   EXPECT_SAME_MATRIX(G.transpose() * G, Mat3d::identity(), 1e-15);
 
   // stream mode: one summary line with the count and the largest change; a reflection is
@@ -182,20 +197,27 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
     for (double& x : M2.m) x *= 1.001;
     drifted_more = exact_row(std::vector<double>(M2.m.begin(), M2.m.end()));
   }
-  const CliResult stream = run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
-                                   row + "\n" + kIdentity + "\n" + drifted_more + "\n");
+  const CliResult stream =
+      run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
+              row + "\n" + kIdentity + "\n" + drifted_more + "\n");
   EXPECT_EQ(stream.status, 0) << stream.err;
   EXPECT_EQ(lines(stream.out).size(), 3u);
-  EXPECT_TRUE(contains(stream.err, "--orthonormalize replaced 2 of 3 rows by the nearest rotation")) << stream.err;
+  EXPECT_TRUE(contains(stream.err, "--orthonormalize replaced 2 of 3 rows by the nearest rotation"))
+      << stream.err;
   EXPECT_TRUE(contains(stream.err, "row 3)")) << stream.err;  // the scaled one moved most
-  const CliResult reflection = run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
-                                       kIdentity + "\n1 0 0 0 1 0 0 0 -1\n");
+  const CliResult reflection =
+      run_cli({"convert", "--from", "matrix", "--to", "quat", "--orthonormalize"},
+              kIdentity + "\n1 0 0 0 1 0 0 0 -1\n");
   EXPECT_EQ(reflection.status, 1);
-  EXPECT_TRUE(contains(reflection.err, "row 2, columns 1-9: not a rotation: det = -1 <= 0 (a reflection")) << reflection.err;
-  EXPECT_TRUE(contains(reflection.err, "neither --tol nor --orthonormalize accepts")) << reflection.err;
+  EXPECT_TRUE(
+      contains(reflection.err, "row 2, columns 1-9: not a rotation: det = -1 <= 0 (a reflection"))
+      << reflection.err;
+  EXPECT_TRUE(contains(reflection.err, "neither --tol nor --orthonormalize accepts"))
+      << reflection.err;
 
   // a non-unit quaternion is normalised
-  const CliResult q = run_cli({"convert", "--from", "quat", "--to", "quat", "--format", "csv", "--orthonormalize", "2", "0", "0", "0"});
+  const CliResult q = run_cli({"convert", "--from", "quat", "--to", "quat", "--format", "csv",
+                               "--orthonormalize", "2", "0", "0", "0"});
   EXPECT_EQ(q.status, 0) << q.err;
   EXPECT_EQ(q.out, "1,0,0,0\n");
   EXPECT_TRUE(contains(q.err, "normalised")) << q.err;
@@ -206,10 +228,12 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
 TEST(Orthonormalize, ToleranceOption) {
   const std::string row = "1.0000001 0 0 0 1 0 0 0 1";
   EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", row}).status, 0);
-  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-8", row}).status, 1);
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-8", row}).status,
+            1);
   const std::string far = "1.0001 0 0 0 1 0 0 0 1";
   EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", far}).status, 1);
-  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-3", far}).status, 0);
+  EXPECT_EQ(run_cli({"convert", "--from", "matrix", "--to", "quat", "--tol", "1e-3", far}).status,
+            0);
 }
 
 }  // namespace

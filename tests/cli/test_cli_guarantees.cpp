@@ -55,14 +55,16 @@ TEST(CliGuarantees, HugeAnglesGiveARotation) {
       {1e300, -1e300, 1e22}, {1e22, 0.5, -1e200}, {-1.7976931348623157e308, 1e300, 3.0}};
   for (const auto& a : cases) {
     const std::string row = exact_row({a[0], a[1], a[2]});
-    const CliResult r = run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--format", "csv", row});
+    const CliResult r =
+        run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--format", "csv", row});
     ASSERT_EQ(r.status, 0) << row << "\n" << r.err;
     const Mat3<LD> M = as_matrix(csv_row(r));
     expect_rotation(M, row);
     EXPECT_SAME_MATRIX(M, zyx_closed_form(a[0], a[1], a[2]), 4 * 2.3e-16) << row;
 
     // Back to Euler angles: canonical ranges, and they reproduce the matrix.
-    const CliResult e = run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--format", "csv", row});
+    const CliResult e =
+        run_cli({"convert", "--from", "euler:ZYX", "--to", "euler:ZYX", "--format", "csv", row});
     ASSERT_EQ(e.status, 0) << e.err;
     const auto b = csv_row(e);
     ASSERT_EQ(b.size(), 3u);
@@ -71,13 +73,14 @@ TEST(CliGuarantees, HugeAnglesGiveARotation) {
     EXPECT_SAME_MATRIX(zyx_closed_form(b[0], b[1], b[2]), M, 1e-15) << row;
   }
   // In degrees: the largest finite value is converted to radians (finite) and gives a rotation.
-  const CliResult d = run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--format", "csv", "--deg",
-                               "1.7976931348623157e308", "-1e300", "1e20"});
+  const CliResult d = run_cli({"convert", "--from", "euler:ZYX", "--to", "matrix", "--format",
+                               "csv", "--deg", "1.7976931348623157e308", "-1e300", "1e20"});
   ASSERT_EQ(d.status, 0) << d.err;
   expect_rotation(as_matrix(csv_row(d)), "degrees");
 
   // Axis-angle with a huge angle: the quaternion (cos(a/2), sin(a/2) u), canonical sign.
-  const CliResult q = run_cli({"convert", "--from", "axisangle", "--to", "quat", "--format", "csv", "0", "0", "2", "1e300"});
+  const CliResult q = run_cli({"convert", "--from", "axisangle", "--to", "quat", "--format", "csv",
+                               "0", "0", "2", "1e300"});
   ASSERT_EQ(q.status, 0) << q.err;
   const auto w = csv_row(q);
   ASSERT_EQ(w.size(), 4u);
@@ -106,11 +109,14 @@ TEST(CliGuarantees, AxesAndRotationVectorsBeyondNormalisingAreRefused) {
       {{"axisangle", "3e-310", "0", "0", "1"}, "the axis is the zero vector", {c, s, 0, 0}},
       {{"axisangle", "1e200", "0", "0", "1"}, "axis too large to normalise", {c, s, 0, 0}},
       {{"axisangle", "0", "0", "0", "1"}, "the axis is the zero vector", {}},
-      {{"rotvec", "1e200", "0", "0"}, "rotation vector too large",
-       {std::abs(std::cos(0.5e200)), std::cos(0.5e200) < 0 ? -std::sin(0.5e200) : std::sin(0.5e200), 0, 0}},
+      {{"rotvec", "1e200", "0", "0"},
+       "rotation vector too large",
+       {std::abs(std::cos(0.5e200)), std::cos(0.5e200) < 0 ? -std::sin(0.5e200) : std::sin(0.5e200),
+        0, 0}},
   };
   for (const Case& k : cases) {
-    std::vector<std::string> args{"convert", "--from", k.args[0], "--to", "quat", "--format", "csv"};
+    std::vector<std::string> args{"convert", "--from",   k.args[0], "--to",
+                                  "quat",    "--format", "csv"};
     args.insert(args.end(), k.args.begin() + 1, k.args.end());
     const CliResult r = run_cli(args);
     std::string joined;
@@ -120,7 +126,8 @@ TEST(CliGuarantees, AxesAndRotationVectorsBeyondNormalisingAreRefused) {
       EXPECT_TRUE(contains(r.err, k.refusal)) << joined << "\n" << r.err;
       EXPECT_TRUE(r.out.empty()) << joined << "\n" << r.out;
     } else {
-      ASSERT_FALSE(k.refusal == "the axis is the zero vector" && k.args[1] == "0") << "zero axis accepted";
+      ASSERT_FALSE(k.refusal == "the axis is the zero vector" && k.args[1] == "0")
+          << "zero axis accepted";
       const auto w = csv_row(r);
       ASSERT_EQ(w.size(), 4u) << joined;
       for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(w[i], k.wxyz[i], 4 * 2.3e-16) << joined << i;
@@ -135,8 +142,10 @@ TEST(CliGuarantees, SkipDropsEveryRejectedRow) {
   const std::string id = "1 0 0 0 1 0 0 0 1";
   const std::string rz = "0 -1 0 1 0 0 0 0 1";  // 90 degrees about z
   const std::string in = id + "\n" + "1 0 0 0 1 0 0 0 nan\n" + rz + "\n" + "inf 0 0 0 1 0 0 0 1\n" +
-                         "1 0 0 0 1 0 0 0 -1\n" + "2 0 0 0 2 0 0 0 2\n" + "1 0 0 0 1 0\n" + rz + "\n";
-  const std::vector<std::string> args{"convert", "--from", "matrix", "--to", "quat", "--format", "csv"};
+                         "1 0 0 0 1 0 0 0 -1\n" + "2 0 0 0 2 0 0 0 2\n" + "1 0 0 0 1 0\n" + rz +
+                         "\n";
+  const std::vector<std::string> args{"convert", "--from",   "matrix", "--to",
+                                      "quat",    "--format", "csv"};
   std::vector<std::string> skip = args;
   skip.insert(skip.end(), {"--on-error", "skip"});
   const CliResult r = run_cli(skip, in);
@@ -179,8 +188,26 @@ TEST(CliGuarantees, LongNumbersReadAsStrtodReadsThem) {
       "0." + std::string(320, '0') + "4940656458412465441765687928682213723651e-3",
       "-" + std::string(300, '0') + "1e-330",
       "0." + std::string(300, '0') + std::string(900, '9') + "e-10",
-      "2.4703282292062327208828439643411068618252990130716238221279284125033775363510437593264991818081799618989828234772285886546332835517796989819938739800539093906315035659515570226392290858392449105184435931802849936536152500319370457678249219365623669863658480757001585769269903706311928279558551332927834338409351978015531246597263579574622766465272827220056374006485499977096599470454020828166226237857393450736339007967761930577506740176324673600968951340535537458516661134223766678604162159680461914467291840300530057530849048765391711386591646239524912623653881879636239373280423891018672348497668235089863388587925628302755995657524455507255189313690836254779186948667994968324049705821028513185451396213837722826145437693412532098591327667236328125e-324",
-      "2.4703282292062327208828439643411068618252990130716238221279284125033775363510437593264991818081799618989828234772285886546332835517796989819938739800539093906315035659515570226392290858392449105184435931802849936536152500319370457678249219365623669863658480757001585769269903706311928279558551332927834338409351978015531246597263579574622766465272827220056374006485499977096599470454020828166226237857393450736339007967761930577506740176324673600968951340535537458516661134223766678604162159680461914467291840300530057530849048765391711386591646239524912623653881879636239373280423891018672348497668235089863388587925628302755995657524455507255189313690836254779186948667994968324049705821028513185451396213837722826145437693412532098591327667236328125000000001e-324",
+      "2."
+      "47032822920623272088284396434110686182529901307162382212792841250337753635104375932649918180"
+      "81799618989828234772285886546332835517796989819938739800539093906315035659515570226392290858"
+      "39244910518443593180284993653615250031937045767824921936562366986365848075700158576926990370"
+      "63119282795585513329278343384093519780155312465972635795746227664652728272200563740064854999"
+      "77096599470454020828166226237857393450736339007967761930577506740176324673600968951340535537"
+      "45851666113422376667860416215968046191446729184030053005753084904876539171138659164623952491"
+      "26236538818796362393732804238910186723484976682350898633885879256283027559956575244555072551"
+      "89313690836254779186948667994968324049705821028513185451396213837722826145437693412532098591"
+      "327667236328125e-324",
+      "2."
+      "47032822920623272088284396434110686182529901307162382212792841250337753635104375932649918180"
+      "81799618989828234772285886546332835517796989819938739800539093906315035659515570226392290858"
+      "39244910518443593180284993653615250031937045767824921936562366986365848075700158576926990370"
+      "63119282795585513329278343384093519780155312465972635795746227664652728272200563740064854999"
+      "77096599470454020828166226237857393450736339007967761930577506740176324673600968951340535537"
+      "45851666113422376667860416215968046191446729184030053005753084904876539171138659164623952491"
+      "26236538818796362393732804238910186723484976682350898633885879256283027559956575244555072551"
+      "89313690836254779186948667994968324049705821028513185451396213837722826145437693412532098591"
+      "327667236328125000000001e-324",
   };
   for (const std::string& t : tiny) {
     double want = std::strtod(t.c_str(), nullptr);
@@ -190,9 +217,11 @@ TEST(CliGuarantees, LongNumbersReadAsStrtodReadsThem) {
     ASSERT_EQ(r.status, 0) << t.substr(0, 40) << "...\n" << r.err;
     const auto v = csv_row(r);
     ASSERT_EQ(v.size(), 9u);
-    EXPECT_EQ(std::memcmp(&v[1], &want, sizeof want), 0) << t.substr(0, 40) << "...: " << v[1] << " vs " << want;
+    EXPECT_EQ(std::memcmp(&v[1], &want, sizeof want), 0)
+        << t.substr(0, 40) << "...: " << v[1] << " vs " << want;
   }
-  const CliResult big = run_cli({"convert", "--from", "rotvec", "--to", "rotvec", std::string(400, '1'), "0", "0"});
+  const CliResult big =
+      run_cli({"convert", "--from", "rotvec", "--to", "rotvec", std::string(400, '1'), "0", "0"});
   EXPECT_EQ(big.status, 1);
   EXPECT_TRUE(contains(big.err, "number too large for a double")) << big.err;
 }

@@ -56,7 +56,8 @@ std::vector<std::string> fixed(const std::vector<double>& v, int decimals) {
 }
 
 std::vector<std::string> identify_args(const std::string& rep, const std::vector<std::string>& rot,
-                                       const std::vector<std::string>& angles, std::vector<std::string> extra = {}) {
+                                       const std::vector<std::string>& angles,
+                                       std::vector<std::string> extra = {}) {
   std::vector<std::string> a{"identify", "--rotation", rep};
   a.insert(a.end(), rot.begin(), rot.end());
   a.push_back("--angles");
@@ -69,7 +70,9 @@ std::vector<std::string> identify_args(const std::string& rep, const std::vector
 std::string python_on_json(const std::string& json, const std::string& expression) {
   const std::string path = gimbal::test::scratch_dir() + "/identify.json";
   gimbal::test::write_file(path, json);
-  const CliResult r = run_program(GIMBAL_PYTHON3, {"-c", "import json; d = json.load(open('" + path + "')); print(" + expression + ")"});
+  const CliResult r = run_program(
+      GIMBAL_PYTHON3,
+      {"-c", "import json; d = json.load(open('" + path + "')); print(" + expression + ")"});
   EXPECT_EQ(r.status, 0) << r.err;
   return r.out;
 }
@@ -80,7 +83,8 @@ const double kRoll = 0.3141592653589793, kPitch = -0.5772156649015329, kYaw = 2.
 
 TEST(CliIdentify, RosRpyMatrixIsFoundWithItsNamedSoftware) {
   const M3 R = rpy(kRoll, kPitch, kYaw);
-  const CliResult r = run_cli(identify_args("matrix", numbers({R.begin(), R.end()}), numbers({kRoll, kPitch, kYaw})));
+  const CliResult r = run_cli(
+      identify_args("matrix", numbers({R.begin(), R.end()}), numbers({kRoll, kPitch, kYaw})));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "fits: 1 group")) << r.out;
   EXPECT_TRUE(contains(r.out, "ROS tf2 Matrix3x3::getRPY(roll, pitch, yaw)")) << r.out;
@@ -91,29 +95,36 @@ TEST(CliIdentify, JsonNamesTheHypothesisAndTheResidual) {
   const M3 R = rpy(kRoll, kPitch, kYaw);
   // Printed as yaw, pitch, roll in degrees: intrinsic ZYX in letter order.
   const double d = 180 / 3.14159265358979323846;
-  const CliResult r = run_cli(identify_args("matrix", numbers({R.begin(), R.end()}),
-                                            numbers({kYaw * d, kPitch * d, kRoll * d}), {"--format", "json"}));
+  const CliResult r =
+      run_cli(identify_args("matrix", numbers({R.begin(), R.end()}),
+                            numbers({kYaw * d, kPitch * d, kRoll * d}), {"--format", "json"}));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string got = python_on_json(
       r.out,
       "d['matched'], len(d['groups']), d['best_residual'] <= 1e-12, "
-      "sorted((m['convention'], m['frame'], tuple(m['printed']), m['units'], m['transposed']) for m in d['groups'][0]['members']), "
+      "sorted((m['convention'], m['frame'], tuple(m['printed']), m['units'], m['transposed']) for "
+      "m in d['groups'][0]['members']), "
       "any('getEulerYPR' in s for s in d['groups'][0]['named_software']), "
       "[c['library'] for c in d['groups'][0]['calls']][:4], d['sample_reports'][0]['degenerate']");
   EXPECT_EQ(got,
-            "True 1 True [('ZYX', 'intrinsic', (1, 2, 3), 'deg', False), ('xyz', 'extrinsic', (3, 2, 1), 'deg', False)] "
+            "True 1 True [('ZYX', 'intrinsic', (1, 2, 3), 'deg', False), ('xyz', 'extrinsic', (3, "
+            "2, 1), 'deg', False)] "
             "False ['gimbal C++', 'gimbal Python', 'gimbal CLI', 'SciPy'] []\n");
 }
 
 TEST(CliIdentify, UnrelatedAnglesGiveNoMatchAndStatus4) {
   const M3 R = rpy(kRoll, kPitch, kYaw);
-  CliResult r = run_cli(identify_args("matrix", numbers({R.begin(), R.end()}), {"0.7", "-1.1", "0.25"}));
+  CliResult r =
+      run_cli(identify_args("matrix", numbers({R.begin(), R.end()}), {"0.7", "-1.1", "0.25"}));
   EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, "no match")) << r.out;
-  r = run_cli(identify_args("matrix", numbers({R.begin(), R.end()}), {"0.7", "-1.1", "0.25"}, {"--format", "json"}));
+  r = run_cli(identify_args("matrix", numbers({R.begin(), R.end()}), {"0.7", "-1.1", "0.25"},
+                            {"--format", "json"}));
   EXPECT_EQ(r.status, 4);
-  EXPECT_EQ(python_on_json(r.out, "d['matched'], d['groups'], d['best_residual'] > 1e-3, len(d['nearest']) > 0"),
-            "False [] True True\n");
+  EXPECT_EQ(
+      python_on_json(r.out,
+                     "d['matched'], d['groups'], d['best_residual'] > 1e-3, len(d['nearest']) > 0"),
+      "False [] True True\n");
 }
 
 TEST(CliIdentify, ToleranceFollowsThePrintedDigits) {
@@ -126,8 +137,9 @@ TEST(CliIdentify, ToleranceFollowsThePrintedDigits) {
   CliResult r = run_cli(identify_args("quat", rot, ang, {"--format", "json"}));
   ASSERT_EQ(r.status, 0) << r.err;
   // A rotation about x with two zero angles fits many groups: flagged, with advice.
-  EXPECT_EQ(python_on_json(r.out, "d['matched'], 'zero_angle' in d['sample_reports'][0]['degenerate'], "
-                                  "len(d['advice']) > 0, d['sample_reports'][0]['tolerance'] > 1e-5"),
+  EXPECT_EQ(python_on_json(r.out,
+                           "d['matched'], 'zero_angle' in d['sample_reports'][0]['degenerate'], "
+                           "len(d['advice']) > 0, d['sample_reports'][0]['tolerance'] > 1e-5"),
             "True True True True\n");
   r = run_cli(identify_args("quat", rot, ang, {"--tol", "1e-12"}));
   EXPECT_EQ(r.status, 4) << r.out;
@@ -138,28 +150,32 @@ TEST(CliIdentify, StreamOfSamplesNarrowsToOneGroup) {
   // or the equivalent JPL-transposed reading).
   std::string rows = "# x y z w roll pitch yaw\n";
   for (const auto& a : std::vector<std::array<double, 3>>{{0.3, -0.5, 2.0}, {-1.2, 0.4, 0.9}}) {
-    const double cr = std::cos(a[0] / 2), sr = std::sin(a[0] / 2), cp = std::cos(a[1] / 2), sp = std::sin(a[1] / 2),
-                 cy = std::cos(a[2] / 2), sy = std::sin(a[2] / 2);
+    const double cr = std::cos(a[0] / 2), sr = std::sin(a[0] / 2), cp = std::cos(a[1] / 2),
+                 sp = std::sin(a[1] / 2), cy = std::cos(a[2] / 2), sy = std::sin(a[2] / 2);
     // q = qz(yaw) qy(pitch) qx(roll), written out.
-    const double w = cy * cp * cr + sy * sp * sr, x = cy * cp * sr - sy * sp * cr, y = cy * sp * cr + sy * cp * sr,
-                 z = sy * cp * cr - cy * sp * sr;
+    const double w = cy * cp * cr + sy * sp * sr, x = cy * cp * sr - sy * sp * cr,
+                 y = cy * sp * cr + sy * cp * sr, z = sy * cp * cr - cy * sp * sr;
     for (const auto& s : numbers({x, y, z, w, a[0], a[1], a[2]})) rows += s + ",";
     rows.back() = '\n';
   }
   const CliResult r = run_cli({"identify", "--rotation", "quat", "--format", "json"}, rows);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(python_on_json(r.out, "d['samples'], len(d['groups']), d['advice'], "
-                                  "sorted({(m['convention'], m['quaternion_order'], m['product'], m['transposed']) "
-                                  "for m in d['groups'][0]['members']})"),
+  EXPECT_EQ(python_on_json(
+                r.out,
+                "d['samples'], len(d['groups']), d['advice'], "
+                "sorted({(m['convention'], m['quaternion_order'], m['product'], m['transposed']) "
+                "for m in d['groups'][0]['members']})"),
             "2 1 [] [('ZYX', 'xyzw', 'hamilton', False), ('ZYX', 'xyzw', 'jpl', True), "
             "('xyz', 'xyzw', 'hamilton', False), ('xyz', 'xyzw', 'jpl', True)]\n");
 }
 
 TEST(CliIdentify, BadInputIsStatus1AndUsageErrorsStatus2) {
-  CliResult r = run_cli(identify_args("matrix", {"1", "0", "0", "0", "1", "0", "0", "0.10000", "1"}, {"0", "0", "0"}));
+  CliResult r = run_cli(identify_args("matrix", {"1", "0", "0", "0", "1", "0", "0", "0.10000", "1"},
+                                      {"0", "0", "0"}));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(contains(r.err, "sample 1: the matrix is not a rotation")) << r.err;
-  r = run_cli(identify_args("matrx", {"1", "0", "0", "0", "1", "0", "0", "0", "1"}, {"0", "0", "0"}));
+  r = run_cli(
+      identify_args("matrx", {"1", "0", "0", "0", "1", "0", "0", "0", "1"}, {"0", "0", "0"}));
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(contains(r.err, "unknown REP")) << r.err;
   r = run_cli(identify_args("matrix", {"1", "0", "0", "0", "1", "0", "0", "0"}, {"0", "0", "0"}));
@@ -170,7 +186,8 @@ TEST(CliIdentify, BadInputIsStatus1AndUsageErrorsStatus2) {
   r = run_cli({"identify", "--rotation", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "1"});
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "--angles")) << r.err;
-  r = run_cli(identify_args("matrix", {"1", "0", "0", "0", "1", "0", "0", "0", "1"}, {"0", "0", "0"}, {"--format", "xml"}));
+  r = run_cli(identify_args("matrix", {"1", "0", "0", "0", "1", "0", "0", "0", "1"},
+                            {"0", "0", "0"}, {"--format", "xml"}));
   EXPECT_EQ(r.status, 2);
   r = run_cli({"identify", "--rotation", "quat"}, "1 0 0 0 0 0 0\n1 0 0 0 0 0\n");
   EXPECT_EQ(r.status, 1);
@@ -183,7 +200,8 @@ TEST(CliIdentify, BadInputIsStatus1AndUsageErrorsStatus2) {
 TEST(CliIdentify, EulerInputAndNegativeValues) {
   // The rotation given as Euler angles of a known convention; the printed angles are the same
   // rotation in ZYZ, negative numbers included (values, never options).
-  const CliResult r = run_cli(identify_args("euler:ZYZ", {"-0.4", "1.1", "-2.5"}, {"-2.5", "1.1", "-0.4"}));
+  const CliResult r =
+      run_cli(identify_args("euler:ZYZ", {"-0.4", "1.1", "-2.5"}, {"-2.5", "1.1", "-0.4"}));
   ASSERT_EQ(r.status, 0) << r.err;
   // Printed in reverse: ZYZ printed (t3, t2, t1), the same group as extrinsic zyz in letter order.
   EXPECT_TRUE(contains(r.out, "extrinsic zyz, printed (t1, t2, t3), radians")) << r.out;
@@ -192,7 +210,8 @@ TEST(CliIdentify, EulerInputAndNegativeValues) {
 /// Runs the `gimbal CLI` call printed for the first group, with the sample's numbers put in,
 /// and returns its three angles in the printed order.
 std::vector<double> run_printed_cli_call(const std::string& json, const std::vector<double>& rot) {
-  std::string code = python_on_json(json, "[c['code'] for c in d['groups'][0]['calls'] if c['library'] == 'gimbal CLI'][0]");
+  std::string code = python_on_json(
+      json, "[c['code'] for c in d['groups'][0]['calls'] if c['library'] == 'gimbal CLI'][0]");
   code.pop_back();  // '\n'
   std::string order = "a1, a2, a3";
   if (const auto at = code.find("# printed order: ("); at != std::string::npos)
@@ -208,7 +227,8 @@ std::vector<double> run_printed_cli_call(const std::string& json, const std::vec
     if (name.size() == 3 && name[0] == 'r') index = (name[1] - '1') * 3 + (name[2] - '1');
     if (index >= 0) {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "%.17g", neg ? -rot[std::size_t(index)] : rot[std::size_t(index)]);
+      std::snprintf(buf, sizeof buf, "%.17g",
+                    neg ? -rot[std::size_t(index)] : rot[std::size_t(index)]);
       w = buf;
     }
     args.push_back(w);
@@ -235,15 +255,19 @@ TEST(CliIdentify, PrintedCliCallReproducesThePrintedAngles) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) Rt[3 * i + j] = R[3 * j + i];
   const std::vector<double> printed{kRoll * d, kYaw * d, kPitch * d};
-  CliResult r = run_cli(identify_args("matrix", numbers({Rt.begin(), Rt.end()}), numbers(printed), {"--format", "json"}));
+  CliResult r = run_cli(identify_args("matrix", numbers({Rt.begin(), Rt.end()}), numbers(printed),
+                                      {"--format", "json"}));
   ASSERT_EQ(r.status, 0) << r.err;
   std::vector<double> got = run_printed_cli_call(r.out, {Rt.begin(), Rt.end()});
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(got[k], printed[k], 1e-9) << k;
   // zxz (0.4, 1.2, -2.2): R = Rz(-2.2) Rx(1.2) Rz(0.4), quaternion w x y z written out.
   const double a = 0.4, b = 1.2, c = -2.2;
-  const double w = std::cos(b / 2) * std::cos((a + c) / 2), x = std::sin(b / 2) * std::cos((a - c) / 2),
-               y = std::sin(b / 2) * std::sin((a - c) / 2), z = std::cos(b / 2) * std::sin((a + c) / 2);
-  r = run_cli(identify_args("quat", numbers({w, x, y, z}), numbers({a, b, c}), {"--format", "json"}));
+  const double w = std::cos(b / 2) * std::cos((a + c) / 2),
+               x = std::sin(b / 2) * std::cos((a - c) / 2),
+               y = std::sin(b / 2) * std::sin((a - c) / 2),
+               z = std::cos(b / 2) * std::sin((a + c) / 2);
+  r = run_cli(
+      identify_args("quat", numbers({w, x, y, z}), numbers({a, b, c}), {"--format", "json"}));
   ASSERT_EQ(r.status, 0) << r.err;
   got = run_printed_cli_call(r.out, {w, x, y, z});
   const std::vector<double> want{a, b, c};

@@ -26,7 +26,8 @@ std::string make_log(double hz) {
   for (int i = 0; i <= static_cast<int>(hz); ++i) {
     const double t = i / hz;
     const auto q = truth(t).to_xyzw();
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,base\n", t, q[0], q[1], q[2], q[3]);
+    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,base\n", t, q[0], q[1], q[2],
+                  q[3]);
     s += buf;
   }
   return s;
@@ -44,8 +45,8 @@ double quat_distance(const std::vector<double>& xyzw, const Quatd& q) {
 
 TEST(CliSeries, ResampleFiftyToTwoHundredHertz) {
   for (const char* method : {"spline", "slerp"}) {
-    const CliResult r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--rate", "200",
-                                 "--method", method},
+    const CliResult r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw",
+                                 "--rate", "200", "--method", method},
                                 make_log(50));
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = lines(r.out);
@@ -66,8 +67,8 @@ TEST(CliSeries, ResampleFiftyToTwoHundredHertz) {
 TEST(CliSeries, ResampleAtTimesFromAFileToMatrices) {
   const std::string at = scratch_dir() + "/times.txt";
   write_file(at, "# new times\n0.013\n0.5\n0.9999\n");
-  const CliResult r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--at", at, "--to",
-                               "matrix", "--format", "text"},
+  const CliResult r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw",
+                               "--at", at, "--to", "matrix", "--format", "text"},
                               make_log(50));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = lines(r.out);
@@ -87,8 +88,9 @@ TEST(CliSeries, ResampleAtTimesFromAFileToMatrices) {
 }
 
 TEST(CliSeries, RatesPerRowWithPassThrough) {
-  const CliResult body = run_cli({"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--keep", "t,frame"},
-                                 make_log(100));
+  const CliResult body =
+      run_cli({"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--keep", "t,frame"},
+              make_log(100));
   ASSERT_EQ(body.status, 0) << body.err;
   const auto rows = lines(body.out);
   ASSERT_EQ(rows.size(), 102u);
@@ -99,9 +101,9 @@ TEST(CliSeries, RatesPerRowWithPassThrough) {
     ASSERT_EQ(v.size(), 3u);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(v[k], kRate[k], 1e-12) << rows[i];
   }
-  const CliResult world = run_cli(
-      {"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--keep", "t", "--frame", "world", "--deg"},
-      make_log(100));
+  const CliResult world = run_cli({"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw",
+                                   "--keep", "t", "--frame", "world", "--deg"},
+                                  make_log(100));
   ASSERT_EQ(world.status, 0) << world.err;
   const auto wrows = lines(world.out);
   EXPECT_EQ(wrows[0], "t,wx_deg_s,wy_deg_s,wz_deg_s");
@@ -128,7 +130,8 @@ TEST(CliSeries, BadInputNamesRowAndColumn) {
   rows[3] = "0.2,0.5,0.5,0.5,nan,base";
   std::string with_nan;
   for (const auto& row : rows) with_nan += row + "\n";
-  r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--rate", "100"}, with_nan);
+  r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw", "--rate", "100"},
+              with_nan);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("row 4"), std::string::npos) << r.err;
   rows[3] = "0.2,0.5,0.5,0.5,0.9,base";  // |q| = 1.14
@@ -144,7 +147,8 @@ TEST(CliSeries, BadInputNamesRowAndColumn) {
   EXPECT_NE(r.err.find("time 2 (1.5) lies outside"), std::string::npos) << r.err;
   r = run_cli({"resample", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw"}, log);
   EXPECT_EQ(r.status, 2);
-  r = run_cli({"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw"}, "t,qx,qy,qz,qw\n0,0,0,0,1\n");
+  r = run_cli({"rates", "--from", "quat:xyzw", "--columns", "qx,qy,qz,qw"},
+              "t,qx,qy,qz,qw\n0,0,0,0,1\n");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("at least 2"), std::string::npos) << r.err;
 }

@@ -27,8 +27,8 @@ Parsed parse(const std::string& line, std::size_t n) {
 }
 
 TEST(RowParser, SeparatorsCommentsAndBlankRows) {
-  for (const char* line : {"1 2 3", "1,2,3", "1\t2\t3", " 1 ,\t2 , 3 ", "1 2,3", "+1 2 3", "1 2 3 # note",
-                           "1 2 3#note", "1 2 3\r", "1.0e0 2E0 0.3e1"}) {
+  for (const char* line : {"1 2 3", "1,2,3", "1\t2\t3", " 1 ,\t2 , 3 ", "1 2,3", "+1 2 3",
+                           "1 2 3 # note", "1 2 3#note", "1 2 3\r", "1.0e0 2E0 0.3e1"}) {
     const Parsed p = parse(line, 3);
     EXPECT_EQ(p.result.status, RowStatus::values) << line << ": " << p.result.problem;
     EXPECT_EQ(p.values, (std::vector<double>{1, 2, 3})) << line;
@@ -50,20 +50,32 @@ struct ErrorCase {
 
 TEST(RowParser, ErrorsNameColumnAndProblem) {
   const ErrorCase cases[] = {
-      {"1 x 3", 3, "not a number"},          {"1 2 3x", 5, "not a number"},
-      {"1 2 1.2.3", 5, "not a number"},      {"1 2 0x10", 5, "not a number"},
-      {"1 2 1e", 5, "not a number"},         {"1 2 +-1", 5, "not a number"},
-      {"1 2 ++1", 5, "not a number"},        {"1 2 +", 5, "not a number"},
-      {"1 2 -", 5, "not a number"},          {"1 2 nan", 5, "NaN is not allowed"},
-      {"1 2 -nan", 5, "NaN is not allowed"}, {"1 2 NaN(0x1)", 5, "NaN is not allowed"},
-      {"1 2 inf", 5, "infinity is not allowed"}, {"1 2 -Infinity", 5, "infinity is not allowed"},
+      {"1 x 3", 3, "not a number"},
+      {"1 2 3x", 5, "not a number"},
+      {"1 2 1.2.3", 5, "not a number"},
+      {"1 2 0x10", 5, "not a number"},
+      {"1 2 1e", 5, "not a number"},
+      {"1 2 +-1", 5, "not a number"},
+      {"1 2 ++1", 5, "not a number"},
+      {"1 2 +", 5, "not a number"},
+      {"1 2 -", 5, "not a number"},
+      {"1 2 nan", 5, "NaN is not allowed"},
+      {"1 2 -nan", 5, "NaN is not allowed"},
+      {"1 2 NaN(0x1)", 5, "NaN is not allowed"},
+      {"1 2 inf", 5, "infinity is not allowed"},
+      {"1 2 -Infinity", 5, "infinity is not allowed"},
       {"1 2 1e309", 5, "number too large for a double"},
       {"1 2 -1e99999", 5, "number too large for a double"},
-      {"1 2", 4, "too few numbers"},         {"1 2   ", 7, "too few numbers"},
-      {"1 2 # 3", 5, "too few numbers"},     {"1 2 3 4", 7, "too many numbers"},
-      {"1 2 3 x", 7, "too many numbers"},    {"1,,2,3", 3, "empty field"},
-      {",1,2,3", 1, "empty field"},          {"1,2,3,", 7, "empty field"},
-      {"1,2,3, # c", 8, "empty field"},      {"1 , , 2 3", 5, "empty field"},
+      {"1 2", 4, "too few numbers"},
+      {"1 2   ", 7, "too few numbers"},
+      {"1 2 # 3", 5, "too few numbers"},
+      {"1 2 3 4", 7, "too many numbers"},
+      {"1 2 3 x", 7, "too many numbers"},
+      {"1,,2,3", 3, "empty field"},
+      {",1,2,3", 1, "empty field"},
+      {"1,2,3,", 7, "empty field"},
+      {"1,2,3, # c", 8, "empty field"},
+      {"1 , , 2 3", 5, "empty field"},
   };
   for (const auto& c : cases) {
     const Parsed p = parse(c.line, 3);
@@ -75,7 +87,8 @@ TEST(RowParser, ErrorsNameColumnAndProblem) {
 
 // Numbers too small for a double round as strtod rounds them (to a subnormal or zero).
 TEST(RowParser, UnderflowRoundsLikeStrtod) {
-  for (const char* s : {"1e-400", "-1e-400", "2.4703282292062328e-324", "2.4703282292062327e-324", "3e-324"}) {
+  for (const char* s :
+       {"1e-400", "-1e-400", "2.4703282292062328e-324", "2.4703282292062327e-324", "3e-324"}) {
     const Parsed p = parse(s, 1);
     ASSERT_EQ(p.result.status, RowStatus::values) << s << ": " << p.result.problem;
     const double want = std::strtod(s, nullptr);

@@ -10,8 +10,8 @@
 namespace gimbal::cli {
 namespace {
 
-TableOptions options(std::vector<std::string> columns, std::vector<std::string> keep = {}, bool rest = false,
-                     HeaderMode header = HeaderMode::detect) {
+TableOptions options(std::vector<std::string> columns, std::vector<std::string> keep = {},
+                     bool rest = false, HeaderMode header = HeaderMode::detect) {
   TableOptions o;
   o.columns = std::move(columns);
   o.keep = std::move(keep);

@@ -42,7 +42,8 @@ Track<T> follow(const Convention& c, int n, F angles) {
     // Unwrapped angles leave (-pi, pi] and carry their own rounding, up to eps*|angle|/2 each
     // (unwrap_near adds 2*pi*k; the alternate's pi - middle rounds too), which moves the matrix
     // by at most that per angle: the tolerance is the round-trip tolerance plus eps * sum |angle|.
-    const double bound = static_cast<double>(tol<T>::roundtrip) +
+    const double bound =
+        static_cast<double>(tol<T>::roundtrip) +
         static_cast<double>(std::numeric_limits<T>::epsilon()) *
             static_cast<double>(std::abs(got.first) + std::abs(got.second) + std::abs(got.third));
     tr.worst_roundtrip = std::max(tr.worst_roundtrip, roundtrip_error(R, got) / bound);
@@ -75,18 +76,20 @@ TYPED_TEST(Continuity, ThroughGimbalLockAndAcrossPi) {
     const LD step = pole / 1000;  // sample 1000 is exactly at the pole (to rounding)
     auto angles = [&](int t) {
       const LD u = static_cast<LD>(t);
-      return EulerAngles<T>{c, static_cast<T>(2.5L + 0.0015L * u), static_cast<T>(c.is_proper() ? 0.3L + step * u : step * u),
+      return EulerAngles<T>{c, static_cast<T>(2.5L + 0.0015L * u),
+                            static_cast<T>(c.is_proper() ? 0.3L + step * u : step * u),
                             static_cast<T>(-2.8L - 0.001L * u)};
     };
     if (c.is_proper()) {
       // Proper conventions: sweep the middle angle through its pole at 0 from above: 1.2 -> -0.8.
       auto angles_p = [&](int t) {
         const LD u = static_cast<LD>(t);
-        return EulerAngles<T>{c, static_cast<T>(2.5L + 0.0015L * u), static_cast<T>(1.0L - 0.001L * u),
+        return EulerAngles<T>{c, static_cast<T>(2.5L + 0.0015L * u),
+                              static_cast<T>(1.0L - 0.001L * u),
                               static_cast<T>(-2.8L - 0.001L * u)};
       };
       const auto tr = follow<T>(c, n, angles_p);
-      EXPECT_GE(tr.locks, 1) << c.name();  // sample 1000: middle exactly 0
+      EXPECT_GE(tr.locks, 1) << c.name();          // sample 1000: middle exactly 0
       EXPECT_LE(tr.worst_step, 0.01) << c.name();  // generator steps are <= 0.0015
       EXPECT_LE(tr.worst_roundtrip, 1.0) << c.name();
       EXPECT_LE(tr.worst_tracking, 100 * std::numeric_limits<T>::epsilon()) << c.name();
@@ -115,7 +118,8 @@ TYPED_TEST(Continuity, AtLockTheSplitIsNearestToThePrevious) {
       EXPECT_LE(std::abs(got.third - prev.third), T(0.05)) << c.name();
       // Equal moves: |d first| == |d third|.
       EXPECT_NEAR(std::abs(got.first - prev.first), std::abs(got.third - prev.third),
-                  16 * std::numeric_limits<T>::epsilon()) << c.name();
+                  16 * std::numeric_limits<T>::epsilon())
+          << c.name();
     }
 }
 
@@ -131,7 +135,8 @@ TYPED_TEST(Continuity, KeepsTheTurnCount) {
   EXPECT_NEAR(got.second, T(0.21), T(1e-5));
   EXPECT_NEAR(got.third, T(-13.02), T(1e-4));
   // Angles of 20 and 13 rad carry eps*|angle|/2 of rounding each (see the tolerance above).
-  EXPECT_LE(roundtrip_error(R, got), tol<T>::roundtrip + std::numeric_limits<T>::epsilon() * T(33.2));
+  EXPECT_LE(roundtrip_error(R, got),
+            tol<T>::roundtrip + std::numeric_limits<T>::epsilon() * T(33.2));
 }
 
 // ---- noisy input near gimbal lock ----
@@ -164,25 +169,28 @@ NoisyRun follow_noisy(const Convention& c, int n, double sigma, std::uint64_t se
     if (sigma > 0)
       for (double& v : M.m) v += noise(rng);
     const EulerAngles<double> got = to_euler_nearest(M, prev, options);
-    run.worst_step = std::max({run.worst_step, std::abs(got.first - prev.first),
-                               std::abs(got.second - prev.second), std::abs(got.third - prev.third)});
+    run.worst_step =
+        std::max({run.worst_step, std::abs(got.first - prev.first),
+                  std::abs(got.second - prev.second), std::abs(got.third - prev.third)});
     // The stated bound: R(out) is within the rotation angle `noise` of R(exact solution of M),
     // i.e. within 2 sqrt(2) sin(noise / 2) in Frobenius norm, and that solution reproduces the
     // nearest rotation to M, itself within |M - exact| of M (exact is a rotation): the tolerance is
     // |M - exact|_F * 2 + 2 sqrt(2) sin(noise / 2) + the round-trip tolerance with its unwrap term.
     const double used_noise = options.noise >= 0 ? options.noise : detail::input_noise(M, -1.0);
-    const double bound = 2 * frobenius_ld(M, exact) + 2 * std::sqrt(2.0) * std::sin(used_noise / 2) +
-        tol<double>::roundtrip +
-        std::numeric_limits<double>::epsilon() * (std::abs(got.first) + std::abs(got.second) + std::abs(got.third));
+    const double bound = 2 * frobenius_ld(M, exact) +
+                         2 * std::sqrt(2.0) * std::sin(used_noise / 2) + tol<double>::roundtrip +
+                         std::numeric_limits<double>::epsilon() *
+                             (std::abs(got.first) + std::abs(got.second) + std::abs(got.third));
     const double fit = frobenius_ld(to_matrix(got), M);
     run.worst_input_fit = std::max(run.worst_input_fit, fit);
     run.worst_excess = std::max(run.worst_excess, fit / bound);
     const double h = std::abs(c.is_proper() ? std::sin(static_cast<double>(truth.second))
                                             : std::cos(static_cast<double>(truth.second)));
     if (h > 1e-2)
-      run.worst_tracking = std::max({run.worst_tracking, std::abs(got.first - static_cast<double>(truth.first)),
-                                     std::abs(got.second - static_cast<double>(truth.second)),
-                                     std::abs(got.third - static_cast<double>(truth.third))});
+      run.worst_tracking =
+          std::max({run.worst_tracking, std::abs(got.first - static_cast<double>(truth.first)),
+                    std::abs(got.second - static_cast<double>(truth.second)),
+                    std::abs(got.third - static_cast<double>(truth.third))});
     prev = got;
   }
   return run;
@@ -196,7 +204,8 @@ struct PoleSeries {
   LD pole;
   int n;
   EulerAngles<LD> operator()(int k) const {
-    const LD t = 4.18879020478639098461685784437267051L * static_cast<LD>(k) / static_cast<LD>(n - 1);
+    const LD t =
+        4.18879020478639098461685784437267051L * static_cast<LD>(k) / static_cast<LD>(n - 1);
     return {c, 2.7L + 0.4L * t, pole + 1e-4L * std::sin(3 * t), -0.2L - 0.25L * t};
   }
 };
@@ -217,17 +226,21 @@ TEST(ContinuityNoisy, NearThePoleEveryStepStaysSmall) {
       const PoleSeries series{c, pole, n};
       const NoisyRun clean = follow_noisy(c, n, 0.0, test_seed(), series);
       const NoisyRun noisy = follow_noisy(c, n, sigma, test_seed(), series);
-      // The generator moves first - third by 0.65 * 4.19 / 2000 = 1.4e-3 a step, which near the pole one angle alone may take.
+      // The generator moves first - third by 0.65 * 4.19 / 2000 = 1.4e-3 a step, which near the
+      // pole one angle alone may take.
       EXPECT_LE(clean.worst_step, 2e-3) << c.name() << " pole " << static_cast<double>(pole);
-      EXPECT_LE(noisy.worst_step, 10 * clean.worst_step) << c.name() << " pole " << static_cast<double>(pole);
+      EXPECT_LE(noisy.worst_step, 10 * clean.worst_step)
+          << c.name() << " pole " << static_cast<double>(pole);
       EXPECT_LE(noisy.worst_excess, 1.0) << c.name() << " pole " << static_cast<double>(pole);
       EXPECT_LE(noisy.worst_input_fit, kInputTolerance<double>) << c.name();
       EXPECT_LE(clean.worst_excess, 1.0) << c.name() << " pole " << static_cast<double>(pole);
       worst_ratio = std::max(worst_ratio, noisy.worst_step / clean.worst_step);
       worst_fit = std::max(worst_fit, noisy.worst_input_fit);
     }
-  std::printf("[gimbal] noisy pole series: worst step %.2f x the noise-free one, worst |R(out) - M|_F %.2g\n",
-              worst_ratio, worst_fit);
+  std::printf(
+      "[gimbal] noisy pole series: worst step %.2f x the noise-free one, worst |R(out) - M|_F "
+      "%.2g\n",
+      worst_ratio, worst_fit);
 }
 
 // The same series without the hold (noise = 0: the input taken as exact) jumps: the test above
@@ -237,7 +250,8 @@ TEST(ContinuityNoisy, WithoutTheHoldTheSeriesJumps) {
   const Convention c = Convention::zyx_intrinsic();
   ContinuityOptions<double> exact_input;
   exact_input.noise = 0;
-  const NoisyRun run = follow_noisy(c, n, 1e-9, test_seed(), PoleSeries{c, poles(c)[0], n}, exact_input);
+  const NoisyRun run =
+      follow_noisy(c, n, 1e-9, test_seed(), PoleSeries{c, poles(c)[0], n}, exact_input);
   EXPECT_GE(run.worst_step, 0.1);
   std::printf("[gimbal] the same series taken as exact: worst step %.2f rad\n", run.worst_step);
 }
@@ -251,10 +265,11 @@ TEST(ContinuityNoisy, AcrossPlusMinus180) {
     auto angles = [&](int k) {
       const LD t = static_cast<LD>(k) / static_cast<LD>(n - 1);
       const LD mid = c.is_proper() ? 1.2L + 1.5L * t : -0.6L + 1.0L * t;
-      return EulerAngles<LD>{c, 2.9L + 0.6L * t, mid, -2.9L - 0.6L * t};  // first and third cross pi
+      return EulerAngles<LD>{c, 2.9L + 0.6L * t, mid,
+                             -2.9L - 0.6L * t};  // first and third cross pi
     };
     const NoisyRun run = follow_noisy(c, n, 1e-9, test_seed(), angles);
-    EXPECT_LE(run.worst_step, 2e-3) << c.name();  // generator steps <= 1.5e-3
+    EXPECT_LE(run.worst_step, 2e-3) << c.name();      // generator steps <= 1.5e-3
     EXPECT_LE(run.worst_tracking, 1e-7) << c.name();  // noise 1e-9 over lock distance >= 0.07
     EXPECT_LE(run.worst_excess, 1.0) << c.name();
   }
@@ -272,17 +287,20 @@ TEST(ContinuityNoisy, LockSignAgreesWithToEuler) {
     }
 }
 
-// hold_split: the output turns the matrix by at most the noise angle, exactly that at the reach (measured on the
-// matrices, not with the formula's own algebra), to first order in the distance to the pole.
+// hold_split: the output turns the matrix by at most the noise angle, exactly that at the reach
+// (measured on the matrices, not with the formula's own algebra), to first order in the distance to
+// the pole.
 TEST(ContinuityNoisy, HoldSplitStaysWithinTheNoise) {
   for (const auto& c : all_conventions())
     for (LD pole : poles(c))
       for (double r : {2e-6, 1e-5, 1e-4, 1e-3}) {
         const double noise = 1e-6;
-        const EulerAngles<double> input{c, 0.4, static_cast<double>(pole) + (pole > 0 ? -r : r), -1.1};
+        const EulerAngles<double> input{c, 0.4, static_cast<double>(pole) + (pole > 0 ? -r : r),
+                                        -1.1};
         const double s = detail::lock_sign(input);
         // previous's split 1 rad away: beyond the reach, the output sits at the disc's edge.
-        const EulerAngles<double> previous{c, input.first + 0.5, input.second, input.third - s * 0.5};
+        const EulerAngles<double> previous{c, input.first + 0.5, input.second,
+                                           input.third - s * 0.5};
         const EulerAngles<double> out = detail::hold_split(input, previous, r, noise);
         EXPECT_NEAR(out.first + s * out.third, input.first + s * input.third, 1e-15) << c.name();
         EXPECT_GT(std::abs(out.first - input.first), 0.0) << c.name();
@@ -333,11 +351,12 @@ TEST(ContinuityNoisy, RoundedQuaternionSeriesThroughThePole) {
       double worst = 0;
       for (int k = 1; k < n; ++k) {
         const EulerAngles<LD> t = series(k);
-        const EulerAnglesd e{c, static_cast<double>(t.first), static_cast<double>(t.second), static_cast<double>(t.third)};
+        const EulerAnglesd e{c, static_cast<double>(t.first), static_cast<double>(t.second),
+                             static_cast<double>(t.third)};
         const Mat3d R = to_matrix(to_quaternion(e));
         const EulerAnglesd got = to_euler_nearest(R, prev);
-        worst = std::max({worst, std::abs(got.first - prev.first), std::abs(got.second - prev.second),
-                          std::abs(got.third - prev.third)});
+        worst = std::max({worst, std::abs(got.first - prev.first),
+                          std::abs(got.second - prev.second), std::abs(got.third - prev.third)});
         EXPECT_LE(roundtrip_error(R, got), 4e-15) << c.name() << " sample " << k;
         prev = got;
       }

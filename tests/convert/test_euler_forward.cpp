@@ -27,7 +27,7 @@ Mat3<LD> seed_zyx(LD psi, LD theta, LD phi) {
 Mat3<LD> seed_xyz(LD phi, LD theta, LD psi) {
   const LD cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
            cp = std::cos(psi), sp = std::sin(psi);
-  return Mat3<LD>::from_rows(ct * cp, -ct * sp, st,                                    //
+  return Mat3<LD>::from_rows(ct * cp, -ct * sp, st,                                     //
                              cf * sp + sf * st * cp, cf * cp - sf * st * sp, -sf * ct,  //
                              sf * sp - cf * st * cp, sf * cp + cf * st * sp, cf * ct);
 }
@@ -35,9 +35,17 @@ Mat3<LD> seed_xyz(LD phi, LD theta, LD psi) {
 template <class T>
 std::vector<std::array<T, 3>> hard_and_random_angles(std::mt19937_64& rng, int n_random) {
   const T p = kPi<T>, h = kHalfPi<T>;
-  std::vector<std::array<T, 3>> out = {
-      {0, 0, 0}, {p, 0, 0}, {0, p, 0}, {0, 0, p}, {-p, -p, -p}, {p, h, -p}, {h, h, h},
-      {T(0.3), h, T(-0.4)}, {T(0.3), -h, T(-0.4)}, {T(1e-8), T(-1e-8), T(2e-8)}, {T(7), T(-4), T(12.5)}};
+  std::vector<std::array<T, 3>> out = {{0, 0, 0},
+                                       {p, 0, 0},
+                                       {0, p, 0},
+                                       {0, 0, p},
+                                       {-p, -p, -p},
+                                       {p, h, -p},
+                                       {h, h, h},
+                                       {T(0.3), h, T(-0.4)},
+                                       {T(0.3), -h, T(-0.4)},
+                                       {T(1e-8), T(-1e-8), T(2e-8)},
+                                       {T(7), T(-4), T(12.5)}};
   std::uniform_real_distribution<T> u(-p, p);
   for (int k = 0; k < n_random; ++k) out.push_back({u(rng), u(rng), u(rng)});
   return out;
@@ -169,7 +177,8 @@ TEST(ForwardAll24, FloatMatchesDoubleToFloatPrecision) {
 
 TEST(ForwardGolden, CsvHasEveryConventionFromBothSources) {
   const auto rows = read_golden();
-  ASSERT_EQ(rows.size(), 1008u) << "tests/data/euler_golden.csv: regenerate with make_euler_golden.py";
+  ASSERT_EQ(rows.size(), 1008u)
+      << "tests/data/euler_golden.csv: regenerate with make_euler_golden.py";
   for (const auto& c : all_conventions())
     for (const char* src : {"scipy", "transforms3d"}) {
       int forward = 0, inverse = 0;
@@ -191,7 +200,8 @@ TEST(ForwardGolden, MatchesScipyAndTransforms3d) {
     // SciPy goes through a quaternion and transforms3d through a different product: both are
     // a few ulp from the exact matrix, as is gimbal.
     EXPECT_LE(frobenius_ld(to_matrix(e), G), 2e-15)
-        << r.source << " " << r.convention_name << " (" << e.first << ", " << e.second << ", " << e.third << ")";
+        << r.source << " " << r.convention_name << " (" << e.first << ", " << e.second << ", "
+        << e.third << ")";
     const EulerAnglesf ef{r.convention, static_cast<float>(e.first), static_cast<float>(e.second),
                           static_cast<float>(e.third)};
     // The float angles themselves differ from the double ones by up to 1/2 ulp (1e-6 at 12.5).

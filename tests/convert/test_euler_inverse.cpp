@@ -56,7 +56,8 @@ TYPED_TEST(Inverse, LockDistanceIsCosOrSinOfMiddle) {
   for (const auto& c : all_conventions())
     for (int k = 0; k < 500; ++k) {
       const auto s = to_euler(random_rotation<T>(rng), c);
-      const T expected = c.is_proper() ? std::abs(std::sin(s.angles.second)) : std::abs(std::cos(s.angles.second));
+      const T expected =
+          c.is_proper() ? std::abs(std::sin(s.angles.second)) : std::abs(std::cos(s.angles.second));
       EXPECT_NEAR(s.lock_distance, expected, 8 * std::numeric_limits<T>::epsilon()) << c.name();
     }
 }
@@ -71,15 +72,18 @@ TYPED_TEST(Inverse, AnglesSurviveAnglesToMatrixToAngles) {
   std::uniform_real_distribution<T> outer(-kPi<T>, kPi<T>);
   double worst_scaled = 0;
   for (const auto& c : all_conventions()) {
-    std::uniform_real_distribution<T> mid = c.is_proper()
-        ? std::uniform_real_distribution<T>(T(1e-3), kPi<T> - T(1e-3))
-        : std::uniform_real_distribution<T>(-kHalfPi<T> + T(1e-3), kHalfPi<T> - T(1e-3));
+    std::uniform_real_distribution<T> mid =
+        c.is_proper()
+            ? std::uniform_real_distribution<T>(T(1e-3), kPi<T> - T(1e-3))
+            : std::uniform_real_distribution<T>(-kHalfPi<T> + T(1e-3), kHalfPi<T> - T(1e-3));
     for (int k = 0; k < 5000; ++k) {
       const EulerAngles<T> in{c, outer(rng), mid(rng), outer(rng)};
-      const auto s = to_euler(exact_matrix<T>(EulerAngles<LD>{c, in.first, in.second, in.third}), c);
+      const auto s =
+          to_euler(exact_matrix<T>(EulerAngles<LD>{c, in.first, in.second, in.third}), c);
       const T h = c.is_proper() ? std::abs(std::sin(in.second)) : std::abs(std::cos(in.second));
       const T err = max_angle_distance(s.angles, in);
-      worst_scaled = std::max(worst_scaled, static_cast<double>(err * h / std::numeric_limits<T>::epsilon()));
+      worst_scaled =
+          std::max(worst_scaled, static_cast<double>(err * h / std::numeric_limits<T>::epsilon()));
       ASSERT_LE(err, kCond * std::numeric_limits<T>::epsilon() / h)
           << c.name() << " (" << in.first << ", " << in.second << ", " << in.third << ")";
     }
@@ -91,12 +95,13 @@ TYPED_TEST(Inverse, AnglesSurviveAnglesToMatrixToAngles) {
 TYPED_TEST(Inverse, IdentityAndHalfTurns) {
   using T = TypeParam;
   const T p = kPi<T>;
-  std::vector<Mat3<T>> mats = {Mat3<T>::identity(),
-                               Mat3<T>::from_rows(1, 0, 0, 0, -1, 0, 0, 0, -1),    // pi about x
-                               Mat3<T>::from_rows(-1, 0, 0, 0, 1, 0, 0, 0, -1),    // pi about y
-                               Mat3<T>::from_rows(-1, 0, 0, 0, -1, 0, 0, 0, 1),    // pi about z
-                               Mat3<T>::from_rows(0, 1, 0, 1, 0, 0, 0, 0, -1),     // pi about (1,1,0)
-                               Mat3<T>::from_rows(0, 0, 1, 1, 0, 0, 0, 1, 0)};     // 120 deg about (1,1,1)
+  std::vector<Mat3<T>> mats = {
+      Mat3<T>::identity(),
+      Mat3<T>::from_rows(1, 0, 0, 0, -1, 0, 0, 0, -1),  // pi about x
+      Mat3<T>::from_rows(-1, 0, 0, 0, 1, 0, 0, 0, -1),  // pi about y
+      Mat3<T>::from_rows(-1, 0, 0, 0, -1, 0, 0, 0, 1),  // pi about z
+      Mat3<T>::from_rows(0, 1, 0, 1, 0, 0, 0, 0, -1),   // pi about (1,1,0)
+      Mat3<T>::from_rows(0, 0, 1, 1, 0, 0, 0, 1, 0)};   // 120 deg about (1,1,1)
   for (const auto& c : all_conventions())
     for (const auto& R : mats) {
       const auto s = to_euler(R, c);
@@ -131,7 +136,8 @@ TYPED_TEST(Inverse, OuterAnglesAtPlusMinusPiComeBackAsPlusPi) {
 // A NaN or Inf anywhere must reach the angles, also in an entry the convention's formulas do
 // not read (each reads only some of the nine), and also where the rest is at gimbal lock.
 TEST(InverseNonFinite, NanOrInfEntryGivesNanAnglesNotAWrongAnswer) {
-  const Mat3d generic = from_eigen(reference_matrix(EulerAnglesd{Convention::zyx_intrinsic(), 0.3, 0.2, 0.1}));
+  const Mat3d generic =
+      from_eigen(reference_matrix(EulerAnglesd{Convention::zyx_intrinsic(), 0.3, 0.2, 0.1}));
   for (const Mat3d& base : {Mat3d::identity(), generic})
     for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()})
       for (std::size_t k = 0; k < 9; ++k) {
@@ -139,7 +145,8 @@ TEST(InverseNonFinite, NanOrInfEntryGivesNanAnglesNotAWrongAnswer) {
         R.m[k] = bad;
         for (const auto& c : all_conventions()) {
           const auto s = to_euler(R, c);
-          EXPECT_TRUE(std::isnan(s.angles.first) && std::isnan(s.angles.second) && std::isnan(s.angles.third))
+          EXPECT_TRUE(std::isnan(s.angles.first) && std::isnan(s.angles.second) &&
+                      std::isnan(s.angles.third))
               << c.name() << " entry " << k << " = " << bad;
           EXPECT_TRUE(std::isnan(s.alternate.first)) << c.name();
           EXPECT_FALSE(s.gimbal_lock) << c.name();
@@ -161,8 +168,10 @@ TEST(InverseGolden, MatchesScipyAndTransforms3d) {
     for (std::size_t k = 0; k < 9; ++k) G.m[k] = r.matrix[k];
     const auto s = to_euler(G, r.convention);
     const EulerAnglesd ref{r.convention, r.angles[0], r.angles[1], r.angles[2]};
-    const bool odd_proper = r.convention.is_proper() && r.convention.as_intrinsic().axes[1] ==
-                                                            static_cast<Axis>((index(r.convention.as_intrinsic().axes[0]) + 2) % 3);
+    const bool odd_proper =
+        r.convention.is_proper() &&
+        r.convention.as_intrinsic().axes[1] ==
+            static_cast<Axis>((index(r.convention.as_intrinsic().axes[0]) + 2) % 3);
     const bool expect_alternate = r.source == "transforms3d" && odd_proper;
     EXPECT_EQ(in_primary_ranges(ref), !expect_alternate) << r.source << " " << r.convention_name;
     const double err = max_angle_distance(expect_alternate ? s.alternate : s.angles, ref);
@@ -174,7 +183,8 @@ TEST(InverseGolden, MatchesScipyAndTransforms3d) {
     const auto sf = to_euler(cast_matrix<float>(G), r.convention);
     const EulerAnglesf& af = expect_alternate ? sf.alternate : sf.angles;
     EXPECT_LE(max_angle_distance(EulerAnglesd{r.convention, af.first, af.second, af.third}, ref),
-              1e-5) << r.source << " " << r.convention_name;
+              1e-5)
+        << r.source << " " << r.convention_name;
     ++checked;
   }
   EXPECT_EQ(checked, 24 * 8 * 2);

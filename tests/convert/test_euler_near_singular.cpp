@@ -1,5 +1,5 @@
-// The near-singular set of docs/guarantees.md: middle angle at each pole +- 10^-k (k = 1..15) and exactly
-// at it, all 24 conventions, double and float, in two builds:
+// The near-singular set of docs/guarantees.md: middle angle at each pole +- 10^-k (k = 1..15) and
+// exactly at it, all 24 conventions, double and float, in two builds:
 //  (a) exact_matrix: the matrix of the angles in long double, correctly rounded;
 //  (b) "as real pipelines": the quaternion product to_quaternion(EulerAngles<T>) computed in T,
 //      then (i) its matrix made in long double and rounded, (ii) its matrix made in T by
@@ -20,8 +20,8 @@ namespace {
 /// Outer angles used at every pole offset: generic, near +-pi, exactly +-pi, zero.
 template <class T>
 std::vector<std::array<T, 2>> outer_pairs() {
-  return {{T(0.3), T(-0.4)}, {T(-2.9), T(3.1)}, {kPi<T>, -kPi<T>}, {T(0), T(0)},
-          {T(1.2), T(1.2)},  {T(-0.5), T(2.6)}};
+  return {{T(0.3), T(-0.4)}, {T(-2.9), T(3.1)}, {kPi<T>, -kPi<T>},
+          {T(0), T(0)},      {T(1.2), T(1.2)},  {T(-0.5), T(2.6)}};
 }
 
 template <class T>
@@ -74,22 +74,26 @@ TYPED_TEST(NearSingular, ExactBuildRoundTripsBothSolutionsAndRanges) {
   double worst = 0;
   for (const auto& c : all_conventions())
     for (const auto& k : near_singular_cases<T>(c)) {
-      const Mat3<T> R = exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
+      const Mat3<T> R =
+          exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
       const auto s = to_euler(R, c);
       const double e = std::max(roundtrip_error(R, s.angles), roundtrip_error(R, s.alternate));
       worst = std::max(worst, e);
       EXPECT_LE(e, tol<T>::roundtrip) << c.name() << " offset " << static_cast<double>(k.offset);
-      EXPECT_TRUE(in_primary_ranges(s.angles)) << c.name() << " offset " << static_cast<double>(k.offset);
+      EXPECT_TRUE(in_primary_ranges(s.angles))
+          << c.name() << " offset " << static_cast<double>(k.offset);
       EXPECT_TRUE(in_outer_ranges(s.alternate)) << c.name();
     }
-  std::printf("[measured] %s exact build: worst round trip %.3g\n", sizeof(T) == 8 ? "double" : "float", worst);
+  std::printf("[measured] %s exact build: worst round trip %.3g\n",
+              sizeof(T) == 8 ? "double" : "float", worst);
 }
 
 TYPED_TEST(NearSingular, LockFlagExactlyAtThePoleOnly) {
   using T = TypeParam;
   for (const auto& c : all_conventions())
     for (const auto& k : near_singular_cases<T>(c)) {
-      const Mat3<T> R = exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
+      const Mat3<T> R =
+          exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
       const auto s = to_euler(R, c);
       if (k.offset == 0) {
         EXPECT_TRUE(s.gimbal_lock) << c.name() << " pole " << static_cast<double>(k.pole);
@@ -119,14 +123,17 @@ TYPED_TEST(NearSingular, DeterminedCombinationAtLock) {
       (s.determined == LockCombination::sum ? sums : differences)++;
       const Mat3<LD> R0 = to_matrix(in);
       for (LD t : {0.7L, -2.0L}) {
-        const Mat3<LD> moved = to_matrix(EulerAngles<LD>{c, in.first + t, in.second, in.third - sign * t});
+        const Mat3<LD> moved =
+            to_matrix(EulerAngles<LD>{c, in.first + t, in.second, in.third - sign * t});
         // The pole itself is pi/2 rounded to T, so the identity holds to |cos(middle)| ~ eps.
-        EXPECT_LE(frobenius_ld(moved, R0), 4 * kLockTolerance<T>) << c.name() << " pole " << static_cast<double>(k.pole);
+        EXPECT_LE(frobenius_ld(moved, R0), 4 * kLockTolerance<T>)
+            << c.name() << " pole " << static_cast<double>(k.pole);
       }
       const T expected = wrap_angle(static_cast<T>(in.first + sign * in.third));
       EXPECT_LE(angle_distance(s.determined_angle, expected), 8 * std::numeric_limits<T>::epsilon())
           << c.name() << " pole " << static_cast<double>(k.pole);
-      EXPECT_LE(angle_distance(s.determined_angle, wrap_angle(s.angles.first + static_cast<T>(sign) * s.angles.third)),
+      EXPECT_LE(angle_distance(s.determined_angle,
+                               wrap_angle(s.angles.first + static_cast<T>(sign) * s.angles.third)),
                 4 * std::numeric_limits<T>::epsilon());
     }
   // Each convention has one pole of each kind.
@@ -138,7 +145,8 @@ TYPED_TEST(NearSingular, SplitPolicyAtLock) {
   for (const auto& c : all_conventions())
     for (const auto& k : near_singular_cases<T>(c)) {
       if (k.offset != 0) continue;
-      const Mat3<T> R = exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
+      const Mat3<T> R =
+          exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
       EulerOptions<T> third_zero, first_zero;
       first_zero.split = LockSplit::first_zero;
       const auto a = to_euler(R, c, third_zero);
@@ -169,8 +177,9 @@ TYPED_TEST(NearSingular, AnglesComeBackAwayFromLock) {
       const LD h = c.is_proper() ? std::abs(std::sin(in.second)) : std::abs(std::cos(in.second));
       if (h <= 2 * kLockTolerance<T>) continue;
       const auto s = to_euler(exact_matrix<T>(in), c);
-      const bool middle_in_primary = c.is_proper() ? (k.input.second >= 0 && k.input.second <= kPi<T>)
-                                                   : std::abs(k.input.second) <= kHalfPi<T>;
+      const bool middle_in_primary = c.is_proper()
+                                         ? (k.input.second >= 0 && k.input.second <= kPi<T>)
+                                         : std::abs(k.input.second) <= kHalfPi<T>;
       const EulerAngles<T> got = middle_in_primary ? s.angles : s.alternate;
       const double bound = kCond * std::numeric_limits<T>::epsilon() / static_cast<double>(h);
       EXPECT_LE(max_angle_distance(got, k.input), std::min(bound, static_cast<double>(kPi<T>)))
@@ -193,7 +202,8 @@ TYPED_TEST(NearSingular, PipelineBuildMatrixFromQuaternionInLongDouble) {
       EXPECT_LE(e, tol<T>::roundtrip) << c.name() << " offset " << static_cast<double>(k.offset);
       EXPECT_TRUE(in_primary_ranges(s.angles)) << c.name();
     }
-  std::printf("[measured] %s pipeline build (i): worst round trip %.3g\n", sizeof(T) == 8 ? "double" : "float", worst);
+  std::printf("[measured] %s pipeline build (i): worst round trip %.3g\n",
+              sizeof(T) == 8 ? "double" : "float", worst);
 }
 
 // Build (ii): to_matrix(q) in T is not exactly orthogonal; no rotation is closer to it than
@@ -211,14 +221,17 @@ TYPED_TEST(NearSingular, PipelineBuildMatrixFromQuaternionInWorkingPrecision) {
       worst = std::max(worst, e);
       worst_defect = std::max(worst_defect, defect);
       if (std::abs(k.offset) >= 0.1L) worst_far = std::max(worst_far, e);
-      if (defect > 0) worst_excess_ratio = std::max(worst_excess_ratio, (e - static_cast<double>(tol<T>::roundtrip)) / defect);
-      EXPECT_LE(e, tol<T>::roundtrip + defect) << c.name() << " offset " << static_cast<double>(k.offset)
-                                               << " defect " << defect;
+      if (defect > 0)
+        worst_excess_ratio =
+            std::max(worst_excess_ratio, (e - static_cast<double>(tol<T>::roundtrip)) / defect);
+      EXPECT_LE(e, tol<T>::roundtrip + defect)
+          << c.name() << " offset " << static_cast<double>(k.offset) << " defect " << defect;
       EXPECT_TRUE(in_primary_ranges(s.angles)) << c.name();
     }
-  std::printf("[measured] %s pipeline build (ii): worst round trip %.3g (%.3g at offsets >= 0.1), "
-              "worst defect %.3g, worst (err - tol)/defect %.3g\n",
-              sizeof(T) == 8 ? "double" : "float", worst, worst_far, worst_defect, worst_excess_ratio);
+  std::printf(
+      "[measured] %s pipeline build (ii): worst round trip %.3g (%.3g at offsets >= 0.1), "
+      "worst defect %.3g, worst (err - tol)/defect %.3g\n",
+      sizeof(T) == 8 ? "double" : "float", worst, worst_far, worst_defect, worst_excess_ratio);
 }
 
 // kLockTolerance's justification (scalar.hpp): forcing the split on a matrix at distance c
@@ -230,7 +243,8 @@ TYPED_TEST(NearSingular, ForcedSplitMovesTheMatrixByAtMostTwoRootTwoC) {
   for (const auto& c : all_conventions())
     for (const auto& k : near_singular_cases<T>(c)) {
       if (std::abs(k.offset) < 1e-12L || std::abs(k.offset) > 1e-2L) continue;
-      const Mat3<T> R = exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
+      const Mat3<T> R =
+          exact_matrix<T>(EulerAngles<LD>{c, k.input.first, k.input.second, k.input.third});
       for (LockSplit split : {LockSplit::third_zero, LockSplit::first_zero}) {
         EulerOptions<T> o;
         o.lock_tolerance = T(1);
@@ -241,7 +255,8 @@ TYPED_TEST(NearSingular, ForcedSplitMovesTheMatrixByAtMostTwoRootTwoC) {
         // The ratio is only meaningful where the split's error dominates rounding.
         if (s.lock_distance > 1000 * tol<T>::roundtrip)
           worst_ratio = std::max(worst_ratio, e / static_cast<double>(s.lock_distance));
-        EXPECT_LE(e, 2 * std::sqrt(2.0) * static_cast<double>(s.lock_distance) + static_cast<double>(tol<T>::roundtrip))
+        EXPECT_LE(e, 2 * std::sqrt(2.0) * static_cast<double>(s.lock_distance) +
+                         static_cast<double>(tol<T>::roundtrip))
             << c.name() << " offset " << static_cast<double>(k.offset);
       }
     }
@@ -252,7 +267,8 @@ TYPED_TEST(NearSingular, ForcedSplitMovesTheMatrixByAtMostTwoRootTwoC) {
 // Callers who want an earlier warning raise lock_tolerance; lock_distance says how close.
 TEST(NearSingularOptions, LargerToleranceFlagsEarlier) {
   const Convention c = Convention::zyx_intrinsic();
-  const Mat3d R = exact_matrix<double>(EulerAngles<LD>{c, 0.3L, 1.570796326794896619231321691639751442L - 1e-7L, -0.4L});
+  const Mat3d R = exact_matrix<double>(
+      EulerAngles<LD>{c, 0.3L, 1.570796326794896619231321691639751442L - 1e-7L, -0.4L});
   EXPECT_FALSE(to_euler(R, c).gimbal_lock);
   EXPECT_NEAR(to_euler(R, c).lock_distance, 1e-7, 1e-15);
   EulerOptions<double> o;

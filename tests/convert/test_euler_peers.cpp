@@ -3,8 +3,8 @@
 //    others in [-pi, pi]: equal to whichever of gimbal's two solutions has its first angle there;
 //  - unsupported/Eigen/EulerAngles (EulerSystem, positive axes): gimbal's primary ranges.
 // At the pole with noisy input (double quaternion product -> matrix) gimbal's round trip stays
-// within the tolerance; the peers' errors there are measured and printed for docs/conventions.md, never
-// asserted.
+// within the tolerance; the peers' errors there are measured and printed for docs/conventions.md,
+// never asserted.
 #include <unsupported/Eigen/EulerAngles>
 
 #include <random>
@@ -26,7 +26,8 @@ Eigen::Matrix3d to_eigen(const Mat3d& R) {
 
 /// Eigen's core eulerAngles for an intrinsic convention, as gimbal angles.
 EulerAnglesd eigen_core(const Mat3d& R, const Convention& c) {
-  const Eigen::Vector3d a = to_eigen(R).eulerAngles(index(c.axes[0]), index(c.axes[1]), index(c.axes[2]));
+  const Eigen::Vector3d a =
+      to_eigen(R).eulerAngles(index(c.axes[0]), index(c.axes[1]), index(c.axes[2]));
   return {c, a[0], a[1], a[2]};
 }
 
@@ -79,9 +80,10 @@ TEST(PeersEigenCore, ExtrinsicIsEigenOfTheReversedSequence) {
       const auto s = to_euler(R, c);
       const EulerAnglesd e = eigen_core(R, ic);
       // gimbal's extrinsic (t1, t2, t3) is intrinsic (t3, t2, t1).
-      const EulerAnglesd mine = s.angles.third < 0
-          ? EulerAnglesd{ic, s.alternate.third, s.alternate.second, s.alternate.first}
-          : EulerAnglesd{ic, s.angles.third, s.angles.second, s.angles.first};
+      const EulerAnglesd mine =
+          s.angles.third < 0
+              ? EulerAnglesd{ic, s.alternate.third, s.alternate.second, s.alternate.first}
+              : EulerAnglesd{ic, s.angles.third, s.angles.second, s.angles.first};
       EXPECT_LE(max_angle_distance(mine, e), kPeerAngleTol) << c.name();
     }
   }
@@ -107,10 +109,12 @@ TEST(PeersEigenEulerSystem, PrimarySolutionMatchesInItsRanges) {
 }
 
 // At the pole, with the noisy matrices of real pipelines (double quaternion product ->
-// to_matrix), gimbal's round trip stays within the tolerance (1e-15 + the input's orthogonality defect);
-// the peers' worst errors on the same inputs are printed, not asserted.
+// to_matrix), gimbal's round trip stays within the tolerance (1e-15 + the input's orthogonality
+// defect); the peers' worst errors on the same inputs are printed, not asserted.
 TEST(PeersAtThePole, GimbalStaysExactOnNoisyInput) {
-  struct Worst { double gimbal = 0, eigen_core = 0, eigen_system = 0; } w;
+  struct Worst {
+    double gimbal = 0, eigen_core = 0, eigen_system = 0;
+  } w;
   for (const char* name : {"ZYX", "XYZ", "ZYZ", "ZXZ"}) {
     const Convention c = Convention::parse(name).value();
     for (LD pole : poles(c))
@@ -123,18 +127,26 @@ TEST(PeersAtThePole, GimbalStaysExactOnNoisyInput) {
             const double defect = frobenius_ld(L.transpose() * L, Mat3<LD>::identity());
             const auto s = to_euler(R, c);
             const double eg = roundtrip_error(R, s.angles);
-            EXPECT_LE(eg, tol<double>::roundtrip + defect) << name << " offset " << static_cast<double>(off);
+            EXPECT_LE(eg, tol<double>::roundtrip + defect)
+                << name << " offset " << static_cast<double>(off);
             w.gimbal = std::max(w.gimbal, eg);
-            w.eigen_core = std::max(w.eigen_core, frobenius_ld(from_eigen(reference_matrix(eigen_core(R, c))), R));
+            w.eigen_core = std::max(
+                w.eigen_core, frobenius_ld(from_eigen(reference_matrix(eigen_core(R, c))), R));
             EulerAnglesd es;
-            if (c.name() == "ZYX") es = eigen_system<Eigen::EulerSystemZYX>(R, c);
-            else if (c.name() == "XYZ") es = eigen_system<Eigen::EulerSystemXYZ>(R, c);
-            else if (c.name() == "ZYZ") es = eigen_system<Eigen::EulerSystemZYZ>(R, c);
-            else es = eigen_system<Eigen::EulerSystemZXZ>(R, c);
-            w.eigen_system = std::max(w.eigen_system, frobenius_ld(from_eigen(reference_matrix(es)), R));
+            if (c.name() == "ZYX")
+              es = eigen_system<Eigen::EulerSystemZYX>(R, c);
+            else if (c.name() == "XYZ")
+              es = eigen_system<Eigen::EulerSystemXYZ>(R, c);
+            else if (c.name() == "ZYZ")
+              es = eigen_system<Eigen::EulerSystemZYZ>(R, c);
+            else
+              es = eigen_system<Eigen::EulerSystemZXZ>(R, c);
+            w.eigen_system =
+                std::max(w.eigen_system, frobenius_ld(from_eigen(reference_matrix(es)), R));
           }
   }
-  std::printf("[measured] pole +- 10^-k, noisy build, ZYX XYZ ZYZ ZXZ: worst Frobenius round trip: "
-              "gimbal %.3g, Eigen eulerAngles %.3g, Eigen EulerSystem %.3g\n",
-              w.gimbal, w.eigen_core, w.eigen_system);
+  std::printf(
+      "[measured] pole +- 10^-k, noisy build, ZYX XYZ ZYZ ZXZ: worst Frobenius round trip: "
+      "gimbal %.3g, Eigen eulerAngles %.3g, Eigen EulerSystem %.3g\n",
+      w.gimbal, w.eigen_core, w.eigen_system);
 }

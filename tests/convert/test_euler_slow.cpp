@@ -1,5 +1,5 @@
-// The full accuracy check of docs/guarantees.md: 10^6 uniform rotations (fixed seed) in each of the 24
-// conventions, matrix -> angles -> matrix within tol<double>::roundtrip = 1e-15 Frobenius for
+// The full accuracy check of docs/guarantees.md: 10^6 uniform rotations (fixed seed) in each of the
+// 24 conventions, matrix -> angles -> matrix within tol<double>::roundtrip = 1e-15 Frobenius for
 // for the primary and the alternate solution (float: 1e-6; kAlternateRoundTrip is the same
 // tolerance, see its comment), all primary solutions in range. Labeled `slow` in CMake: the
 // sanitizer pass skips it; test_euler runs the same check on 2*10^4 rotations per convention.
@@ -41,8 +41,9 @@ TYPED_TEST(SlowRoundTrip, MillionRandomRotationsInEachOf24Conventions) {
     EXPECT_EQ(s.non_finite, 0) << c.name();
     worst = std::max({worst, s.primary, s.alternate});
     if (s.alternate_over_bar)
-      std::printf("[measured] %s: %ld alternates over the tolerance, worst %.4g; primary worst %.4g\n",
-                  c.name().c_str(), s.alternate_over_bar, s.alternate, s.primary);
+      std::printf(
+          "[measured] %s: %ld alternates over the tolerance, worst %.4g; primary worst %.4g\n",
+          c.name().c_str(), s.alternate_over_bar, s.alternate, s.primary);
   }
   std::printf("[measured] %s: worst round trip over 24 x 10^6 rotations, both solutions: %.3g\n",
               sizeof(T) == 8 ? "double" : "float", worst);

@@ -5,8 +5,8 @@
 //               fed by gimbal's Shepperd quaternion of the matrix, lock test at eps;
 //   hypot       atan2 + hypot, third angle from the matrix entries directly (no de-rotation);
 //   asin        the seed's: middle = asin(entry) (acos for proper), outer from entries;
-// on 2*10^5 uniform rotations and on the near-singular set (both builds). Only gimbal's tolerance is
-// asserted; the others are printed.
+// on 2*10^5 uniform rotations and on the near-singular set (both builds). Only gimbal's tolerance
+// is asserted; the others are printed.
 #include <cmath>
 #include <random>
 
@@ -31,9 +31,15 @@ EulerAnglesd bv2022(const Quatd& q, const Convention& conv) {
   const double qv[3] = {q.x(), q.y(), q.z()}, w = q.w();
   double a, b, c, d;
   if (proper) {
-    a = w; b = qv[i]; c = qv[j]; d = qv[k] * sign;
+    a = w;
+    b = qv[i];
+    c = qv[j];
+    d = qv[k] * sign;
   } else {
-    a = w - qv[j]; b = qv[i] + qv[k] * sign; c = qv[j] + w; d = qv[k] * sign - qv[i];
+    a = w - qv[j];
+    b = qv[i] + qv[k] * sign;
+    c = qv[j] + w;
+    d = qv[k] * sign - qv[i];
   }
   double t[3];
   t[1] = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));
@@ -61,7 +67,8 @@ EulerAnglesd entrywise(const Mat3d& R, const Convention& c, bool use_asin) {
   const double eps = std::numeric_limits<double>::epsilon();
   if (!c.is_proper()) {  // ZYX: R = Rz(a) Ry(b) Rx(c)
     const double h = std::hypot(R(0, 0), R(1, 0));
-    const double b = use_asin ? std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) : std::atan2(-R(2, 0), h);
+    const double b =
+        use_asin ? std::asin(std::clamp(-R(2, 0), -1.0, 1.0)) : std::atan2(-R(2, 0), h);
     if (h <= eps) return {c, std::atan2(-R(0, 1), R(1, 1)), b, 0};
     return {c, std::atan2(R(1, 0), R(0, 0)), b, std::atan2(R(2, 1), R(2, 2))};
   }
@@ -86,8 +93,9 @@ void measure(const Mat3d& R, const Convention& c, Worst& w, bool entrywise_ok) {
 }
 
 void print(const char* set, const Worst& w) {
-  std::printf("[measured] %-34s gimbal %.3g | bv2022 %.3g | hypot, no de-rotation %.3g | asin %.3g\n",
-              set, w.gimbal, w.bv, w.hypot, w.asin);
+  std::printf(
+      "[measured] %-34s gimbal %.3g | bv2022 %.3g | hypot, no de-rotation %.3g | asin %.3g\n", set,
+      w.gimbal, w.bv, w.hypot, w.asin);
 }
 
 }  // namespace
@@ -118,18 +126,21 @@ TEST(InverseMethods, MeasuredRoundTripErrors) {
         for (double a1 : {0.3, -2.9, 1.2, 3.0})
           for (double a3 : {-0.4, 3.1, 1.2, -1.7}) {
             const EulerAnglesd in{c, a1, static_cast<double>(pole + off), a3};
-            measure(exact_matrix<double>(EulerAngles<LD>{c, in.first, in.second, in.third}), c, exact_set, ew);
+            measure(exact_matrix<double>(EulerAngles<LD>{c, in.first, in.second, in.third}), c,
+                    exact_set, ew);
             const Mat3d N = to_matrix(to_quaternion(in));
             const Mat3<LD> L = cast_matrix<LD>(N);
-            noisy_defect = std::max(noisy_defect, frobenius_ld(L.transpose() * L, Mat3<LD>::identity()));
+            noisy_defect =
+                std::max(noisy_defect, frobenius_ld(L.transpose() * L, Mat3<LD>::identity()));
             measure(N, c, noisy_set, ew);
           }
   }
   print("uniform, 24 x 10^4:", uniform);
   print("near-singular, exact build:", exact_set);
   print("near-singular, quaternion build:", noisy_set);
-  std::printf("[measured] (hypot/asin columns: ZYX and ZYZ only; quaternion build's worst defect %.3g)\n",
-              noisy_defect);
+  std::printf(
+      "[measured] (hypot/asin columns: ZYX and ZYZ only; quaternion build's worst defect %.3g)\n",
+      noisy_defect);
   EXPECT_LE(uniform.gimbal, tol<double>::roundtrip);
   EXPECT_LE(exact_set.gimbal, tol<double>::roundtrip);
   EXPECT_LE(noisy_set.gimbal, tol<double>::roundtrip + noisy_defect);

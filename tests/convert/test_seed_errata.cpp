@@ -17,13 +17,9 @@ const LD kHalfPiL = 1.570796326794896619231321691639751442L;
 const LD kPiL = 3.141592653589793238462643383279502884L;
 
 /// The seed's ZYX = Rz(psi) Ry(theta) Rx(phi), exact (long double), rounded to double.
-Mat3d zyx(LD psi, LD theta, LD phi) {
-  return cast_matrix<double>(Rz(psi) * Ry(theta) * Rx(phi));
-}
+Mat3d zyx(LD psi, LD theta, LD phi) { return cast_matrix<double>(Rz(psi) * Ry(theta) * Rx(phi)); }
 /// The seed's XYZ = Rx(phi) Ry(theta) Rz(psi).
-Mat3d xyz(LD phi, LD theta, LD psi) {
-  return cast_matrix<double>(Rx(phi) * Ry(theta) * Rz(psi));
-}
+Mat3d xyz(LD phi, LD theta, LD psi) { return cast_matrix<double>(Rx(phi) * Ry(theta) * Rz(psi)); }
 double err_zyx(const Mat3d& R, double psi, double theta, double phi) {
   return frobenius_ld(Rz<LD>(psi) * Ry<LD>(theta) * Rx<LD>(phi), R);
 }
@@ -66,10 +62,11 @@ TEST(SeedErrata, E2_ZyxSmallAngleFormsSwapPhiAndPsi) {
   const Mat3<LD> exact = Rz(psi) * Ry(theta) * Rx(phi);
   const auto first = Mat3<LD>::from_rows(1, -psi, theta, psi, 1, -phi, -theta, phi, 1);
   const auto seed_first = Mat3<LD>::from_rows(1, -phi, theta, phi, 1, -psi, -theta, psi, 1);
-  const auto second = Mat3<LD>::from_rows(1, phi * theta - psi, theta + phi * psi, psi, 1 + phi * theta * psi,
-                                          theta * psi - phi, -theta, phi, 1);
-  const auto seed_second = Mat3<LD>::from_rows(1, theta * psi - phi, theta + phi * psi, phi, phi * theta * psi + 1,
-                                               phi * theta - psi, -theta, psi, 1);
+  const auto second = Mat3<LD>::from_rows(1, phi * theta - psi, theta + phi * psi, psi,
+                                          1 + phi * theta * psi, theta * psi - phi, -theta, phi, 1);
+  const auto seed_second =
+      Mat3<LD>::from_rows(1, theta * psi - phi, theta + phi * psi, phi, phi * theta * psi + 1,
+                          phi * theta - psi, -theta, psi, 1);
   // The correct forms are off by second-order terms only (1 - cos a ~ a^2/2, dropped products).
   EXPECT_LE(max_entry(first, exact), 2 * a2);
   EXPECT_LE(max_entry(second, exact), 2 * a2);
@@ -80,8 +77,8 @@ TEST(SeedErrata, E2_ZyxSmallAngleFormsSwapPhiAndPsi) {
   // be: at first order rotations commute.
   EXPECT_LE(max_entry(first, Rx(phi) * Ry(theta) * Rz(psi)), 2 * a2);
   // gimbal's exact matrix at these angles agrees with the correct forms the same way.
-  const Mat3d g = to_matrix(EulerAnglesd{Convention::rpy(), static_cast<double>(phi), static_cast<double>(theta),
-                                         static_cast<double>(psi)});
+  const Mat3d g = to_matrix(EulerAnglesd{Convention::rpy(), static_cast<double>(phi),
+                                         static_cast<double>(theta), static_cast<double>(psi)});
   EXPECT_LE(max_entry(cast_matrix<LD>(g), first), 2 * a2);
 }
 
@@ -90,8 +87,10 @@ TEST(SeedErrata, E2_ZyxSmallAngleFormsSwapPhiAndPsi) {
 TEST(SeedErrata, E3_SecondBranchNeedsPiMinusAsin) {
   const LD psi = 0.4L, theta = 2.0L, phi = -0.7L;  // theta in (pi/2, 3pi/2)
   const Mat3d R = zyx(psi, theta, phi);
-  // ZYX, seed's second branch: psi = atan2(-r21, -r11), theta = asin(-r31), phi = atan2(-r32, -r33).
-  const double psi2 = std::atan2(-r(R, 2, 1), -r(R, 1, 1)), phi2 = std::atan2(-r(R, 3, 2), -r(R, 3, 3));
+  // ZYX, seed's second branch: psi = atan2(-r21, -r11), theta = asin(-r31), phi = atan2(-r32,
+  // -r33).
+  const double psi2 = std::atan2(-r(R, 2, 1), -r(R, 1, 1)),
+               phi2 = std::atan2(-r(R, 3, 2), -r(R, 3, 3));
   const double seed_theta = std::asin(-r(R, 3, 1));
   const double fixed_theta = kPi<double> - std::asin(-r(R, 3, 1));
   EXPECT_GT(err_zyx(R, psi2, seed_theta, phi2), 1.0);  // the seed's branch is a wrong rotation
@@ -99,12 +98,15 @@ TEST(SeedErrata, E3_SecondBranchNeedsPiMinusAsin) {
   EXPECT_NEAR(fixed_theta, 2.0, 1e-15);
   // gimbal's alternate solution is that branch: (psi, 2.0, phi) itself.
   const auto s = to_euler(R, Convention::zyx_intrinsic());
-  EXPECT_LE(max_angle_distance(s.alternate, EulerAnglesd{Convention::zyx_intrinsic(), 0.4, 2.0, -0.7}), 4e-15);
+  EXPECT_LE(
+      max_angle_distance(s.alternate, EulerAnglesd{Convention::zyx_intrinsic(), 0.4, 2.0, -0.7}),
+      4e-15);
   EXPECT_LE(roundtrip_error(R, s.alternate), tol<double>::roundtrip);
   // XYZ, seed's second branch with E5's fix: phi = atan2(r23, -r33), theta = pi - asin(r13),
   // psi = atan2(r12, -r11).
   const Mat3d X = xyz(0.4L, 2.0L, -0.7L);
-  const double xphi = std::atan2(r(X, 2, 3), -r(X, 3, 3)), xpsi = std::atan2(r(X, 1, 2), -r(X, 1, 1));
+  const double xphi = std::atan2(r(X, 2, 3), -r(X, 3, 3)),
+               xpsi = std::atan2(r(X, 1, 2), -r(X, 1, 1));
   EXPECT_GT(err_xyz(X, xphi, std::asin(r(X, 1, 3)), xpsi), 1.0);
   EXPECT_LE(err_xyz(X, xphi, kPi<double> - std::asin(r(X, 1, 3)), xpsi), 2e-15);
 }
@@ -126,7 +128,8 @@ TEST(SeedErrata, E4_ZyxLockRecipeFailsAtMinusHalfPi) {
     const auto s = to_euler(R, Convention::zyx_intrinsic());
     EXPECT_LE(roundtrip_error(R, s.angles), tol<double>::roundtrip) << static_cast<double>(off);
   }
-  std::printf("[measured] E4: seed's lock recipe near theta = -pi/2: Frobenius error %.3f\n", worst_seed);
+  std::printf("[measured] E4: seed's lock recipe near theta = -pi/2: Frobenius error %.3f\n",
+              worst_seed);
   EXPECT_GT(worst_seed, 0.5);
 
   // Exactly at the poles: gimbal reports the combination the corrected formulas give.
@@ -135,7 +138,9 @@ TEST(SeedErrata, E4_ZyxLockRecipeFailsAtMinusHalfPi) {
     const auto s = to_euler(R, Convention::zyx_intrinsic());
     ASSERT_TRUE(s.gimbal_lock);
     EXPECT_EQ(s.determined, LockCombination::difference);
-    EXPECT_LE(angle_distance(s.determined_angle, std::atan2(r(R, 2, 3) - r(R, 1, 2), r(R, 1, 3) + r(R, 2, 2))), 1e-15);
+    EXPECT_LE(angle_distance(s.determined_angle,
+                             std::atan2(r(R, 2, 3) - r(R, 1, 2), r(R, 1, 3) + r(R, 2, 2))),
+              1e-15);
     EXPECT_LE(angle_distance(s.determined_angle, static_cast<double>(psi - phi)), 1e-15);
   }
   {
@@ -148,7 +153,8 @@ TEST(SeedErrata, E4_ZyxLockRecipeFailsAtMinusHalfPi) {
     ASSERT_TRUE(s.gimbal_lock);
     EXPECT_EQ(s.determined, LockCombination::sum);
     EXPECT_LE(angle_distance(s.determined_angle,
-                             std::atan2(-(r(R, 2, 3) + r(R, 1, 2)), -(r(R, 1, 3) - r(R, 2, 2)))), 1e-15);
+                             std::atan2(-(r(R, 2, 3) + r(R, 1, 2)), -(r(R, 1, 3) - r(R, 2, 2)))),
+              1e-15);
     EXPECT_LE(angle_distance(s.determined_angle, static_cast<double>(psi + phi)), 1e-15);
     EXPECT_LE(roundtrip_error(R, s.angles), tol<double>::roundtrip);
   }
@@ -158,15 +164,17 @@ TEST(SeedErrata, E4_ZyxLockRecipeFailsAtMinusHalfPi) {
 TEST(SeedErrata, E5_XyzThetaIsAsinR13NotR33) {
   const LD phi = 0.3L, theta = 0.6L, psi = -1.1L;
   const Mat3d R = xyz(phi, theta, psi);
-  EXPECT_GT(std::abs(std::asin(r(R, 3, 3)) - 0.6), 0.1);   // the seed's theta
-  EXPECT_NEAR(std::asin(r(R, 1, 3)), 0.6, 1e-15);           // the corrected one
+  EXPECT_GT(std::abs(std::asin(r(R, 3, 3)) - 0.6), 0.1);  // the seed's theta
+  EXPECT_NEAR(std::asin(r(R, 1, 3)), 0.6, 1e-15);         // the corrected one
   // With the seed's theta the seed's first-branch formulas give a wrong rotation.
-  const double sphi = std::atan2(-r(R, 2, 3), r(R, 3, 3)), spsi = std::atan2(-r(R, 1, 2), r(R, 1, 1));
+  const double sphi = std::atan2(-r(R, 2, 3), r(R, 3, 3)),
+               spsi = std::atan2(-r(R, 1, 2), r(R, 1, 1));
   EXPECT_GT(err_xyz(R, sphi, std::asin(r(R, 3, 3)), spsi), 0.1);
   EXPECT_LE(err_xyz(R, sphi, std::asin(r(R, 1, 3)), spsi), 2e-15);
   const auto s = to_euler(R, Convention::xyz_intrinsic());
   EXPECT_NEAR(s.angles.second, 0.6, 4e-16);
-  EXPECT_LE(max_angle_distance(s.angles, EulerAnglesd{Convention::xyz_intrinsic(), 0.3, 0.6, -1.1}), 4e-15);
+  EXPECT_LE(max_angle_distance(s.angles, EulerAnglesd{Convention::xyz_intrinsic(), 0.3, 0.6, -1.1}),
+            4e-15);
 }
 
 // E6: the seed has no XYZ gimbal-lock case. At theta = +-pi/2, r11, r12, r23, r33 vanish and
@@ -175,16 +183,20 @@ TEST(SeedErrata, E6_XyzLockDeterminesOnlyPhiPlusOrMinusPsi) {
   const LD phi = 0.7L, psi = -0.2L;
   for (int sign : {1, -1}) {
     const Mat3d R = xyz(phi, sign * kHalfPiL, psi);
-    for (auto [i, j] : {std::pair{1, 1}, {1, 2}, {2, 3}, {3, 3}}) EXPECT_LE(std::abs(r(R, i, j)), 1e-16) << i << j;
+    for (auto [i, j] : {std::pair{1, 1}, {1, 2}, {2, 3}, {3, 3}})
+      EXPECT_LE(std::abs(r(R, i, j)), 1e-16) << i << j;
     // Only the combination matters: moving phi and psi along it leaves the matrix.
     const Mat3d moved = xyz(phi + 0.9L, sign * kHalfPiL, psi - sign * 0.9L);
     EXPECT_LE(frobenius_ld(moved, R), 4e-16);
     const auto s = to_euler(R, Convention::xyz_intrinsic());
     ASSERT_TRUE(s.gimbal_lock);
-    const double expected = sign > 0 ? std::atan2(r(R, 2, 1), r(R, 2, 2)) : std::atan2(-r(R, 2, 1), r(R, 2, 2));
+    const double expected =
+        sign > 0 ? std::atan2(r(R, 2, 1), r(R, 2, 2)) : std::atan2(-r(R, 2, 1), r(R, 2, 2));
     EXPECT_EQ(s.determined, sign > 0 ? LockCombination::sum : LockCombination::difference);
     EXPECT_LE(angle_distance(s.determined_angle, expected), 1e-15);
-    EXPECT_LE(angle_distance(s.determined_angle, static_cast<double>(sign > 0 ? phi + psi : phi - psi)), 1e-15);
+    EXPECT_LE(
+        angle_distance(s.determined_angle, static_cast<double>(sign > 0 ? phi + psi : phi - psi)),
+        1e-15);
     EXPECT_EQ(s.angles.third, 0.0);  // the default split
     EXPECT_LE(roundtrip_error(R, s.angles), tol<double>::roundtrip);
   }

@@ -17,9 +17,14 @@ const char* const kSequences[12] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
 
 Axis axis_of(char c) {
   switch (c) {
-    case 'X': case 'x': return Axis::x;
-    case 'Y': case 'y': return Axis::y;
-    default: return Axis::z;
+    case 'X':
+    case 'x':
+      return Axis::x;
+    case 'Y':
+    case 'y':
+      return Axis::y;
+    default:
+      return Axis::z;
   }
 }
 
@@ -70,11 +75,12 @@ TEST(ConventionParse, Presets) {
 }
 
 TEST(ConventionParse, RejectsEverythingElse) {
-  const char* const bad[] = {"",     "XYz",  "xYZ",  "XXY",  "XYY",   "xxy",  "abc",  "XY",
-                             "XYZX", "rxyz ", " rxyz", "RXYZ", "Sxyz", "rXYZ", "sXYZ", "txyz",
-                             "rxxy", "sxyy", "RPY",  "rpy ", "Ypr",  "seed", "seed_yxz", "XYW",
-                             "seed_zyx", "seed_xyz",  // names of a document, not conventions
-                             "x y", "123",  "r",    "s",    "zyx\n"};
+  // "seed" and "seed_*" are names of a document, not conventions.
+  const char* const bad[] = {"",     "XYz",      "xYZ",   "XXY",      "XYY",      "xxy",  "abc",
+                             "XY",   "XYZX",     "rxyz ", " rxyz",    "RXYZ",     "Sxyz", "rXYZ",
+                             "sXYZ", "txyz",     "rxxy",  "sxyy",     "RPY",      "rpy ", "Ypr",
+                             "seed", "seed_yxz", "XYW",   "seed_zyx", "seed_xyz", "x y",  "123",
+                             "r",    "s",        "zyx\n"};
   for (const char* s : bad) EXPECT_FALSE(Convention::parse(s).has_value()) << "'" << s << "'";
   // A string_view with an embedded NUL is not "ZYX".
   EXPECT_FALSE(Convention::parse(std::string_view("ZY\0", 3)).has_value());

@@ -33,7 +33,8 @@ TYPED_TEST(Units, DegreesToRadiansAtLandmarks) {
   EXPECT_LE(ulp_distance(deg_to_rad(T(360)), kTwoPi<T>), 1);
   // Every whole degree: within one rounding of the exact value (computed in long double).
   for (int d = -720; d <= 720; ++d) {
-    const long double exact = static_cast<long double>(d) * 3.141592653589793238462643383279502884L / 180.0L;
+    const long double exact =
+        static_cast<long double>(d) * 3.141592653589793238462643383279502884L / 180.0L;
     EXPECT_LE(ulp_distance(deg_to_rad(static_cast<T>(d)), static_cast<T>(exact)), 1) << d;
   }
 }
@@ -51,7 +52,7 @@ TYPED_TEST(Units, WrapAngleIntoHalfOpenInterval) {
   EXPECT_EQ(wrap_angle(-kPi<T>), kPi<T>);  // (-pi, pi]: -pi moves to +pi
   EXPECT_EQ(wrap_angle(kPi<T>), kPi<T>);
   EXPECT_EQ(wrap_angle(T(0)), T(0));
-  EXPECT_EQ(wrap_angle(T(1)), T(1));       // already in range: unchanged, exactly
+  EXPECT_EQ(wrap_angle(T(1)), T(1));  // already in range: unchanged, exactly
   EXPECT_EQ(wrap_angle(T(-3)), T(-3));
   EXPECT_NEAR(wrap_angle(T(3) * kHalfPi<T>), -kHalfPi<T>, 4 * std::numeric_limits<T>::epsilon());
   EXPECT_NEAR(wrap_angle(T(7)), T(7) - kTwoPi<T>, 8 * std::numeric_limits<T>::epsilon());
@@ -62,7 +63,10 @@ TYPED_TEST(Units, WrapAngleIntoHalfOpenInterval) {
     EXPECT_GT(w, -kPi<T>);
     EXPECT_LE(w, kPi<T>);
     // |a| up to 315: std::remainder is exact, the only error is 2*pi's rounding times k.
-    EXPECT_NEAR(w, T(0.25), std::abs(static_cast<T>(k)) * 8 * std::numeric_limits<T>::epsilon() + std::numeric_limits<T>::epsilon()) << k;
+    EXPECT_NEAR(w, T(0.25),
+                std::abs(static_cast<T>(k)) * 8 * std::numeric_limits<T>::epsilon() +
+                    std::numeric_limits<T>::epsilon())
+        << k;
   }
 }
 
@@ -70,7 +74,8 @@ TYPED_TEST(Units, UnwrapNearPicksTheNearestTurn) {
   using T = TypeParam;
   EXPECT_NEAR(unwrap_near(T(-3), T(3)), T(-3) + kTwoPi<T>, 4 * std::numeric_limits<T>::epsilon());
   EXPECT_EQ(unwrap_near(T(0.5), T(0.4)), T(0.5));
-  EXPECT_NEAR(unwrap_near(T(0.5), T(20)), T(0.5) + 3 * kTwoPi<T>, 32 * std::numeric_limits<T>::epsilon());
+  EXPECT_NEAR(unwrap_near(T(0.5), T(20)), T(0.5) + 3 * kTwoPi<T>,
+              32 * std::numeric_limits<T>::epsilon());
   for (T ref = T(-10); ref <= T(10); ref += T(0.37)) {
     const T u = unwrap_near(T(1), ref);
     EXPECT_LE(std::abs(u - ref), kPi<T> * (1 + 1e-5f)) << ref;

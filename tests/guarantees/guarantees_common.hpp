@@ -43,7 +43,9 @@ Quaternion<LD> widen(const Quaternion<T>& q) {
 }
 
 /// max(acc, v), NaN once either is NaN (std::fmax would drop it and hide a NaN result).
-inline LD worse(LD acc, LD v) { return std::isnan(acc) || std::isnan(v) ? std::numeric_limits<LD>::quiet_NaN() : std::max(acc, v); }
+inline LD worse(LD acc, LD v) {
+  return std::isnan(acc) || std::isnan(v) ? std::numeric_limits<LD>::quiet_NaN() : std::max(acc, v);
+}
 
 /// max |M^T M - I| and |det M - 1| of a T matrix, computed in long double.
 template <class T>

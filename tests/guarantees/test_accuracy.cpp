@@ -58,7 +58,8 @@ TYPED_TEST(GuaranteesAccuracy, MatrixToEulerRoundTrip) {
     std::vector<Mat3<T>> ms;
     for (int i = 0; i < 300; ++i) ms.push_back(random_rotation<T>(rng));
     for (LD pole : poles(c))
-      for (LD off : pole_offsets()) ms.push_back(exact_matrix<T>(EulerAngles<LD>{c, u(rng), pole + off, u(rng)}));
+      for (LD off : pole_offsets())
+        ms.push_back(exact_matrix<T>(EulerAngles<LD>{c, u(rng), pole + off, u(rng)}));
     for (const Mat3<T>& M : ms) {
       const EulerSolution<T> s = to_euler(M, c);
       worst = worse(worst, frobenius_ld(to_matrix(widen(s.angles)), M));
@@ -78,7 +79,7 @@ TYPED_TEST(GuaranteesAccuracy, MatrixToQuaternion) {
   LD worst = 0;
   for (int i = 0; i < 30000; ++i) {
     LD w = n(rng), x = n(rng), y = n(rng), z = n(rng);
-    if (i % 3 == 1) w = 0;             // 180 degrees
+    if (i % 3 == 1) w = 0;                            // 180 degrees
     if (i % 3 == 2) x *= 1e-9, y *= 1e-9, z *= 1e-9;  // near identity
     const Quaternion<LD> q = Quaternion<LD>::from_wxyz(w, x, y, z).normalized();
     const Quaternion<T> got = to_quaternion(cast_matrix<T>(to_matrix(q)));
@@ -96,10 +97,12 @@ TYPED_TEST(GuaranteesAccuracy, QuaternionToMatrixOrthogonal) {
   std::normal_distribution<double> n;
   LD worst_entry = 0, worst_orth = 0;
   for (int i = 0; i < 100000; ++i) {
-    const auto q = Quaternion<T>::from_wxyz(T(n(rng)), T(n(rng)), T(n(rng)), T(n(rng))).normalized();
+    const auto q =
+        Quaternion<T>::from_wxyz(T(n(rng)), T(n(rng)), T(n(rng)), T(n(rng))).normalized();
     const Mat3<T> M = to_matrix(q);
     const Mat3<LD> ref = to_matrix(widen(q));
-    for (std::size_t k = 0; k < 9; ++k) worst_entry = worse(worst_entry, std::abs(M.m[k] - ref.m[k]));
+    for (std::size_t k = 0; k < 9; ++k)
+      worst_entry = worse(worst_entry, std::abs(M.m[k] - ref.m[k]));
     worst_orth = worse(worst_orth, worse(orthogonality_ld(M), det_error_ld(M)));
   }
   report<T>("quaternion->matrix max |entry error|", worst_entry / kEps<T>);
@@ -133,8 +136,10 @@ TYPED_TEST(GuaranteesAccuracy, RotationVector) {
   for (int i = 0; i < 30000; ++i) {
     const LD t = std::pow(10.0L, static_cast<LD>(logt(rng)));
     const LD ax = n(rng), ay = n(rng), az = n(rng), an = std::sqrt(ax * ax + ay * ay + az * az);
-    const Vec3<T> r{{static_cast<T>(t * ax / an), static_cast<T>(t * ay / an), static_cast<T>(t * az / an)}};
-    const LD tr = std::sqrt(static_cast<LD>(r[0]) * r[0] + static_cast<LD>(r[1]) * r[1] + static_cast<LD>(r[2]) * r[2]);
+    const Vec3<T> r{
+        {static_cast<T>(t * ax / an), static_cast<T>(t * ay / an), static_cast<T>(t * az / an)}};
+    const LD tr = std::sqrt(static_cast<LD>(r[0]) * r[0] + static_cast<LD>(r[1]) * r[1] +
+                            static_cast<LD>(r[2]) * r[2]);
     const LD k = std::sin(tr / 2) / tr;
     const auto ref = Quaternion<LD>::from_wxyz(std::cos(tr / 2), k * r[0], k * r[1], k * r[2]);
     const Quaternion<T> q = rotvec_to_quaternion(r);
@@ -171,7 +176,8 @@ TYPED_TEST(GuaranteesAccuracy, NonOrthogonalInputGain) {
     } else {
       const Convention& c = convs[static_cast<std::size_t>(it % 24)];
       const LD off = pole_offsets()[static_cast<std::size_t>((it / 7) % 31)];
-      R = exact_matrix<T>(EulerAngles<LD>{c, u(rng) * 3.14, poles(c)[static_cast<std::size_t>(it / 2 % 2)] + off, u(rng) * 3.14});
+      R = exact_matrix<T>(EulerAngles<LD>{
+          c, u(rng) * 3.14, poles(c)[static_cast<std::size_t>(it / 2 % 2)] + off, u(rng) * 3.14});
     }
     const int k = 1 + (it / 3) % (sizeof(T) >= 8 ? 14 : 5);
     const double eps = std::pow(10.0, -k);
@@ -191,8 +197,8 @@ TYPED_TEST(GuaranteesAccuracy, NonOrthogonalInputGain) {
     const LD err = frobenius_ld(to_matrix(widen(to_quaternion(M))), M);
     if (err > tol<T>::roundtrip) gain_q = worse(gain_q, (err - tol<T>::roundtrip) / orth);
   }
-  std::printf("[measured] non-orthogonal gain %s: euler %.3Lf, quaternion %.3Lf (%d accepted)\n", tname<T>(),
-              gain_e, gain_q, accepted);
+  std::printf("[measured] non-orthogonal gain %s: euler %.3Lf, quaternion %.3Lf (%d accepted)\n",
+              tname<T>(), gain_e, gain_q, accepted);
   EXPECT_GT(accepted, 1000);
   EXPECT_LE(gain_e, 4);
   EXPECT_LE(gain_q, 4);

@@ -2,13 +2,13 @@
 // noexcept (checked at compile time), how RotationCheck converts to bool, and that every
 // value-returning function of core/ and convert/ is [[nodiscard]] (checked on the headers).
 
-#include <dirent.h>
-
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include <dirent.h>
 
 #if GIMBAL_TEST_BATCH
 #include "gimbal/batch/batch.hpp"
@@ -28,21 +28,16 @@ namespace {
 #define GIMBAL_X std::declval<T>()
 template <class T>
 constexpr bool scalar_api_is_noexcept() {
-  return noexcept(to_matrix(GIMBAL_E)) && noexcept(to_euler(GIMBAL_M, GIMBAL_C)) &&
-         noexcept(to_euler(GIMBAL_M, GIMBAL_C, EulerOptions<T>{})) && noexcept(to_euler(GIMBAL_Q, GIMBAL_C)) &&
-         noexcept(to_euler_nearest(GIMBAL_M, GIMBAL_E)) && noexcept(to_quaternion(GIMBAL_M)) &&
-         noexcept(to_quaternion(GIMBAL_E)) && noexcept(to_matrix(GIMBAL_Q)) &&
-         noexcept(to_quaternion(GIMBAL_AA)) && noexcept(to_axis_angle(GIMBAL_Q)) &&
-         noexcept(to_axis_angle(GIMBAL_M)) && noexcept(to_matrix(GIMBAL_AA)) &&
-         noexcept(rotvec_to_quaternion(GIMBAL_V)) && noexcept(rotvec_to_matrix(GIMBAL_V)) &&
-         noexcept(to_rotvec(GIMBAL_Q)) && noexcept(to_rotvec(GIMBAL_M)) && noexcept(is_rotation(GIMBAL_M)) &&
-         noexcept(nearest_rotation(GIMBAL_M)) && noexcept(orthonormalize(GIMBAL_M)) &&
-         noexcept(wrap_angle(GIMBAL_X)) && noexcept(unwrap_near(GIMBAL_X, GIMBAL_X)) &&
-         noexcept(deg_to_rad(GIMBAL_X)) && noexcept(rad_to_deg(GIMBAL_X)) && noexcept(GIMBAL_Q.normalized()) &&
-         noexcept(GIMBAL_Q.canonical()) && noexcept(GIMBAL_Q * GIMBAL_Q) && noexcept(rotate(GIMBAL_Q, GIMBAL_V)) &&
-         noexcept(determinant(GIMBAL_M)) && noexcept(frobenius_distance(GIMBAL_M, GIMBAL_M)) &&
-         noexcept(Rx(GIMBAL_X)) && noexcept(rotation_about(Axis::x, GIMBAL_X)) &&
-         noexcept(is_rotation(GIMBAL_M).reason()) && noexcept(static_cast<bool>(is_rotation(GIMBAL_M)));
+  return noexcept(to_matrix(GIMBAL_E))&& noexcept(to_euler(GIMBAL_M, GIMBAL_C))&& noexcept(to_euler(GIMBAL_M, GIMBAL_C, EulerOptions<T>{}))&& noexcept(to_euler(GIMBAL_Q, GIMBAL_C))&& noexcept(to_euler_nearest(GIMBAL_M, GIMBAL_E))&& noexcept(to_quaternion(GIMBAL_M))&& noexcept(to_quaternion(GIMBAL_E))&& noexcept(
+      to_matrix(
+          GIMBAL_Q))&& noexcept(to_quaternion(GIMBAL_AA))&& noexcept(to_axis_angle(GIMBAL_Q))&& noexcept(to_axis_angle(GIMBAL_M))&& noexcept(to_matrix(GIMBAL_AA))&& noexcept(rotvec_to_quaternion(GIMBAL_V))&& noexcept(rotvec_to_matrix(GIMBAL_V))&& noexcept(to_rotvec(GIMBAL_Q))&& noexcept(to_rotvec(GIMBAL_M))&& noexcept(is_rotation(GIMBAL_M))&& noexcept(nearest_rotation(GIMBAL_M))&& noexcept(orthonormalize(GIMBAL_M))&& noexcept(wrap_angle(GIMBAL_X))&& noexcept(unwrap_near(GIMBAL_X,
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                           GIMBAL_X))&& noexcept(deg_to_rad(GIMBAL_X))&& noexcept(rad_to_deg(GIMBAL_X))&& noexcept(GIMBAL_Q
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                       .normalized())&& noexcept(GIMBAL_Q
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                     .canonical())&& noexcept(GIMBAL_Q *
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                              GIMBAL_Q)&& noexcept(rotate(GIMBAL_Q, GIMBAL_V))&& noexcept(determinant(GIMBAL_M))&& noexcept(frobenius_distance(GIMBAL_M, GIMBAL_M))&& noexcept(Rx(GIMBAL_X))&& noexcept(rotation_about(Axis::
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                           x,
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                       GIMBAL_X))&& noexcept(is_rotation(GIMBAL_M)
+                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                                 .reason())&& noexcept(static_cast<bool>(is_rotation(GIMBAL_M)));
 }
 #undef GIMBAL_M
 #undef GIMBAL_Q
@@ -114,11 +109,12 @@ std::vector<std::string> missing_nodiscard(const std::string& path) {
     const std::string head = text.substr(start, i - start);
     start = i + 8;
     if (head.find('(') == std::string::npos) continue;
-    const bool exempt = head.find("[[nodiscard]]") != std::string::npos ||
-                        head.find("void ") != std::string::npos ||
-                        head.find("::parse(") != std::string::npos ||  // definition; declared nodiscard
-                        head.find("Quaternion() ") != std::string::npos ||
-                        head.find("constexpr Quaternion(T") != std::string::npos;
+    const bool exempt =
+        head.find("[[nodiscard]]") != std::string::npos ||
+        head.find("void ") != std::string::npos ||
+        head.find("::parse(") != std::string::npos ||  // definition; declared nodiscard
+        head.find("Quaternion() ") != std::string::npos ||
+        head.find("constexpr Quaternion(T") != std::string::npos;
     if (!exempt) out.push_back(path + ": " + head);
   }
   return out;
@@ -137,7 +133,8 @@ TEST(GuaranteesApi, NodiscardOnResults) {
       const std::string name = entry->d_name;
       if (name.size() < 5 || name.compare(name.size() - 4, 4, ".hpp") != 0) continue;
       ++headers;
-      for (const std::string& m : missing_nodiscard(root + "/" + name)) ADD_FAILURE() << "no [[nodiscard]]: " << m;
+      for (const std::string& m : missing_nodiscard(root + "/" + name))
+        ADD_FAILURE() << "no [[nodiscard]]: " << m;
     }
     closedir(d);
   }

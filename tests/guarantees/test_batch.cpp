@@ -41,16 +41,21 @@ template <class T>
 std::vector<std::array<T, 3>> special_angles() {
   const T big = sizeof(T) >= 8 ? T(1e300) : T(1e38f);
   const T d = std::numeric_limits<T>::denorm_min();
-  return {{kNaN<T>, T(0.1), T(0.2)}, {T(0.1), kInf<T>, T(0.2)}, {T(0.3), T(0.1), -kInf<T>},
-          {big, -big, big / T(3)},   {d, -d, d},                 {T(0.3), T(-0.2), T(1.1)},
+  return {{kNaN<T>, T(0.1), T(0.2)},
+          {T(0.1), kInf<T>, T(0.2)},
+          {T(0.3), T(0.1), -kInf<T>},
+          {big, -big, big / T(3)},
+          {d, -d, d},
+          {T(0.3), T(-0.2), T(1.1)},
           {kPi<T>, -kPi<T>, T(0)}};
 }
 
 template <class T>
 std::vector<Quaternion<T>> special_quaternions() {
-  return {Quaternion<T>::from_wxyz(0, 0, 0, 0),       Quaternion<T>::from_wxyz(2, 0, 0, 0),
-          Quaternion<T>::from_wxyz(1, 1, 1, 1),       Quaternion<T>::from_wxyz(kNaN<T>, 0, 0, 1),
-          Quaternion<T>::from_wxyz(0, kInf<T>, 0, 0), Quaternion<T>::from_wxyz(T(0.6), 0, T(0.8), 0)};
+  return {
+      Quaternion<T>::from_wxyz(0, 0, 0, 0),       Quaternion<T>::from_wxyz(2, 0, 0, 0),
+      Quaternion<T>::from_wxyz(1, 1, 1, 1),       Quaternion<T>::from_wxyz(kNaN<T>, 0, 0, 1),
+      Quaternion<T>::from_wxyz(0, kInf<T>, 0, 0), Quaternion<T>::from_wxyz(T(0.6), 0, T(0.8), 0)};
 }
 
 // The batch rule (docs/batch.md): an element with a NaN or Inf among its inputs gets NaN in
@@ -70,7 +75,8 @@ void expect_same(const std::vector<T>& batch, const std::vector<T>& scalar, std:
         EXPECT_TRUE(std::isnan(batch[i])) << what << " element " << e << " value " << k;
       } else {
         ASSERT_FALSE(std::isnan(batch[i])) << what << " element " << e << " value " << k;
-        EXPECT_LE(ulp_distance(batch[i], scalar[i]), batch::kBatchUlpBudget) << what << " element " << e;
+        EXPECT_LE(ulp_distance(batch[i], scalar[i]), batch::kBatchUlpBudget)
+            << what << " element " << e;
       }
     }
   }

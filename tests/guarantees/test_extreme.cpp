@@ -29,7 +29,8 @@ TYPED_TEST_SUITE(GuaranteesWrap, ScalarTypes, ScalarName);
 template <class T>
 std::vector<T> subnormals() {
   using L = std::numeric_limits<T>;
-  return {L::denorm_min(), T(3) * L::denorm_min(), L::min() / T(2), L::min() * (T(1) - L::epsilon())};
+  return {L::denorm_min(), T(3) * L::denorm_min(), L::min() / T(2),
+          L::min() * (T(1) - L::epsilon())};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -46,7 +47,8 @@ TYPED_TEST(GuaranteesSubnormal, EulerToMatrixIsExact) {
       const Mat3<T> rx = to_matrix(EulerAngles<T>{Convention::parse("xyz").value(), s, T(0), T(0)});
       EXPECT_EQ(rx, Mat3<T>::from_rows(1, 0, 0, 0, 1, -s, 0, s, 1)) << s;
       EXPECT_TRUE(is_rotation(rz));
-      const Quaternion<T> q = to_quaternion(EulerAngles<T>{Convention::parse("ZYX").value(), s, T(0), T(0)});
+      const Quaternion<T> q =
+          to_quaternion(EulerAngles<T>{Convention::parse("ZYX").value(), s, T(0), T(0)});
       EXPECT_EQ(q.w(), T(1));
       EXPECT_EQ(q.z(), s / T(2));  // sin(s/2) = s/2 (one rounding of the halving)
     }
@@ -87,7 +89,8 @@ TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
     EXPECT_EQ(r[0], T(0));
   }
   const T tiny = floor / T(8);  // normal, but its square underflows
-  EXPECT_LE(std::abs(to_rotvec(Quaternion<T>::from_wxyz(T(1), tiny, T(0), T(0)))[0] - T(2) * tiny), floor);
+  EXPECT_LE(std::abs(to_rotvec(Quaternion<T>::from_wxyz(T(1), tiny, T(0), T(0)))[0] - T(2) * tiny),
+            floor);
 }
 
 TYPED_TEST(GuaranteesSubnormal, ToRotvecIsExact) {
@@ -149,7 +152,8 @@ TYPED_TEST(GuaranteesHugeAngle, DoubleAngleIdentity) {
   using T = TypeParam;
   for (T x : huge_angles<T>()) {
     if (!std::isfinite(T(2) * x)) continue;
-    for (const Convention& c : {Convention::parse("XYZ").value(), Convention::parse("zxz").value()}) {
+    for (const Convention& c :
+         {Convention::parse("XYZ").value(), Convention::parse("zxz").value()}) {
       const Mat3<T> once = to_matrix(EulerAngles<T>{c, x, T(0), T(0)});
       const Mat3<T> twice = to_matrix(EulerAngles<T>{c, T(2) * x, T(0), T(0)});
       EXPECT_SAME_MATRIX(twice, widen(once) * widen(once), 8 * kEps<T>) << c.name() << " " << x;
@@ -171,18 +175,21 @@ TYPED_TEST(GuaranteesHugeAngle, ToEulerIsCanonical) {
 
 // Rotation vectors: |r| up to sqrt(max)/4 (1e153 double, 4e18 float) works, the quaternion
 // equals the one of the same angle about the same axis. Beyond, NaN or the right rotation,
-// never a wrong one (the weaker property, kept; RotvecAnyFiniteNorm is the exact statement, guarantee F3).
+// never a wrong one (the weaker property, kept; RotvecAnyFiniteNorm is the exact statement,
+// guarantee F3).
 TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
   using T = TypeParam;
   const T big = std::sqrt(std::numeric_limits<T>::max()) / T(4);
   for (T t : {big, T(12345.678), -big}) {
     const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{t, T(0), T(0)}});
-    const Quaternion<T> ref = to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), t, T(0), T(0)});
+    const Quaternion<T> ref =
+        to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), t, T(0), T(0)});
     EXPECT_SAME_QUATERNION(q, ref, 4 * kEps<T>) << t;
   }
   const T huge = std::numeric_limits<T>::max() / 2;
   const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{huge, T(0), T(0)}});
-  const Quaternion<T> ref = to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), huge, T(0), T(0)});
+  const Quaternion<T> ref =
+      to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), huge, T(0), T(0)});
   EXPECT_TRUE(nan_count(q) == 4 || strict_quat_distance(q, ref) <= 4 * kEps<T>);
 }
 
@@ -190,7 +197,8 @@ TYPED_TEST(GuaranteesHugeAngle, RotvecAnyFiniteNorm) {
   using T = TypeParam;
   for (T t : huge_angles<T>()) {
     const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{T(0), T(0), t}});
-    const Quaternion<T> ref = to_quaternion(EulerAngles<T>{Convention::parse("ZYX").value(), t, T(0), T(0)});
+    const Quaternion<T> ref =
+        to_quaternion(EulerAngles<T>{Convention::parse("ZYX").value(), t, T(0), T(0)});
     EXPECT_SAME_QUATERNION(q, ref, 4 * kEps<T>) << t;
   }
 }
@@ -219,16 +227,19 @@ TYPED_TEST(GuaranteesWrap, RangeForEveryFiniteInput) {
 // against the exactly reduced std::sin(x), std::cos(x).
 TYPED_TEST(GuaranteesWrap, ModerateAnglesAreConsistent) {
   using T = TypeParam;
-  const LD two_pi_error = std::abs(static_cast<LD>(kTwoPi<T>) - 6.283185307179586476925286766559005768L);
+  const LD two_pi_error =
+      std::abs(static_cast<LD>(kTwoPi<T>) - 6.283185307179586476925286766559005768L);
   for (T x : {T(3.5), T(-10), T(100.25), T(-1000.5), T(65536)}) {
     const T w = wrap_angle(x);
-    const LD bound = std::abs(static_cast<LD>(x)) / static_cast<LD>(kTwoPi<T>) * two_pi_error + 4 * kEps<T>;
+    const LD bound =
+        std::abs(static_cast<LD>(x)) / static_cast<LD>(kTwoPi<T>) * two_pi_error + 4 * kEps<T>;
     EXPECT_LE(std::abs(std::sin(static_cast<LD>(w)) - std::sin(static_cast<LD>(x))), bound) << x;
     EXPECT_LE(std::abs(std::cos(static_cast<LD>(w)) - std::cos(static_cast<LD>(x))), bound) << x;
   }
 }
 
-// Guarantee F4 (docs/guarantees.md): wrap_angle(x) is the same angle as x to a few eps for every finite x.
+// Guarantee F4 (docs/guarantees.md): wrap_angle(x) is the same angle as x to a few eps for every
+// finite x.
 TYPED_TEST(GuaranteesWrap, HugeAnglesAreConsistent) {
   using T = TypeParam;
   for (T x : huge_angles<T>()) {
@@ -264,7 +275,8 @@ TYPED_TEST(GuaranteesQuaternion, NormalizedAtEveryScale) {
   // Powers of two, so 3 s and 4 s are exact even where s is subnormal.
   const T tiny = std::numeric_limits<T>::denorm_min() * T(1024);
   const T huge_pow2 = std::ldexp(T(1), std::numeric_limits<T>::max_exponent - 4);
-  for (T s : {tiny, std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 2 - 8), T(1), huge_pow2}) {
+  for (T s :
+       {tiny, std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 2 - 8), T(1), huge_pow2}) {
     const Quaternion<T> q = Quaternion<T>::from_wxyz(T(3) * s, T(4) * s, 0, 0).normalized();
     EXPECT_NEAR(q.w(), T(0.6), 4 * kEps<T>) << s;
     EXPECT_NEAR(q.x(), T(0.8), 4 * kEps<T>) << s;
@@ -283,7 +295,8 @@ TYPED_TEST(GuaranteesQuaternion, NonUnitGivesAffineBlend) {
     const Quaternion<T> u = random_quaternion<T>(rng);
     const Mat3<LD> R = to_matrix(widen(u));
     for (T lambda : {T(0.5), T(2), T(1) + T(1e-3)}) {
-      const auto q = Quaternion<T>::from_wxyz(lambda * u.w(), lambda * u.x(), lambda * u.y(), lambda * u.z());
+      const auto q =
+          Quaternion<T>::from_wxyz(lambda * u.w(), lambda * u.x(), lambda * u.y(), lambda * u.z());
       const LD l2 = static_cast<LD>(lambda) * lambda;
       const Mat3<LD> expected = (1 - l2) * Mat3<LD>::identity() + l2 * R;
       EXPECT_SAME_MATRIX(to_matrix(q), expected, 16 * kEps<T> * l2);
@@ -305,7 +318,8 @@ TYPED_TEST(GuaranteesQuaternion, AxisAngleIsScaleInvariant) {
     const Quaternion<T> u = random_quaternion<T>(rng);
     const Vec3<T> r = to_rotvec(u);
     for (T lambda : {T(1e-3), T(7), T(-2)}) {
-      const auto q = Quaternion<T>::from_wxyz(lambda * u.w(), lambda * u.x(), lambda * u.y(), lambda * u.z());
+      const auto q =
+          Quaternion<T>::from_wxyz(lambda * u.w(), lambda * u.x(), lambda * u.y(), lambda * u.z());
       const Vec3<T> s = to_rotvec(q);
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(s[k], r[k], 16 * kEps<T>) << lambda;
     }
@@ -338,8 +352,8 @@ TYPED_TEST(GuaranteesAxis, AxisIsNormalised) {
   }
 }
 
-// Guarantee F3: axes of any non-zero finite norm (subnormal, near max) are normalised (with a naive norm a
-// subnormal axis gives inf/NaN and a norm above sqrt(max) a finite non-unit quaternion).
+// Guarantee F3: axes of any non-zero finite norm (subnormal, near max) are normalised (with a naive
+// norm a subnormal axis gives inf/NaN and a norm above sqrt(max) a finite non-unit quaternion).
 TYPED_TEST(GuaranteesAxis, AnyFiniteAxisIsNormalised) {
   using T = TypeParam;
   using L = std::numeric_limits<T>;
@@ -368,17 +382,20 @@ TYPED_TEST(GuaranteesAxis, ZeroRotvecIsIdentity) {
 
 // Every documented spelling parses, written out here independently of convention.hpp.
 TEST(GuaranteesParse, AcceptsDocumentedSpellings) {
-  const char* seqs[12] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
+  const char* seqs[12] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+                          "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};
   for (const char* s : seqs) {
     std::string upper(s);
     for (char& ch : upper) ch = static_cast<char>(ch - 'a' + 'A');
     const auto in = Convention::parse(upper), ex = Convention::parse(s);
-    const auto r = Convention::parse(std::string("r") + s), st = Convention::parse(std::string("s") + s);
+    const auto r = Convention::parse(std::string("r") + s),
+               st = Convention::parse(std::string("s") + s);
     ASSERT_TRUE(in && ex && r && st) << s;
     EXPECT_TRUE(in->is_intrinsic() && !ex->is_intrinsic()) << s;
     EXPECT_EQ(*r, *in) << s;
     EXPECT_EQ(*st, *ex) << s;
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(lower_letter(in->axes[static_cast<std::size_t>(k)]), s[k]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(lower_letter(in->axes[static_cast<std::size_t>(k)]), s[k]);
   }
   EXPECT_EQ(Convention::parse("rpy"), Convention::extrinsic(Axis::x, Axis::y, Axis::z));
   EXPECT_EQ(Convention::parse("ypr"), Convention::intrinsic(Axis::z, Axis::y, Axis::x));
@@ -391,10 +408,10 @@ TEST(GuaranteesParse, AcceptsDocumentedSpellings) {
 TEST(GuaranteesParse, RejectsGarbage) {
   const std::string nul_name("ZYX\0", 4);
   for (const std::string& bad :
-       {std::string(), std::string(" "), std::string("ZZX"), std::string("zYx"), std::string("XYZX"),
-        std::string("rZYX"), std::string("qzyx"), std::string("RPY"), std::string("Rpy"),
-        std::string(" ZYX"), std::string("ZYX "), std::string("zyx\n"), nul_name,
-        std::string("seed_"), std::string("seed_yzx"), std::string("\xc3\x9fyx"),
+       {std::string(), std::string(" "), std::string("ZZX"), std::string("zYx"),
+        std::string("XYZX"), std::string("rZYX"), std::string("qzyx"), std::string("RPY"),
+        std::string("Rpy"), std::string(" ZYX"), std::string("ZYX "), std::string("zyx\n"),
+        nul_name, std::string("seed_"), std::string("seed_yzx"), std::string("\xc3\x9fyx"),
         std::string(1000, 'x'), std::string("xyy"), std::string("sxx")})
     EXPECT_FALSE(Convention::parse(bad).has_value()) << '"' << bad << '"';
 }

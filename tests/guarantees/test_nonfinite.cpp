@@ -47,8 +47,8 @@ TYPED_TEST(GuaranteesNaN, IsRotationReportsNonFinite) {
 }
 
 // The documented contract of to_euler ("NaN entries give NaN angles"), also for an entry the
-// method never reads (a NaN r11 in XYZ must not give 0, 0, 0; guarantee F1 in docs/guarantees.md): every
-// angle NaN for a NaN in any entry, all 24 conventions, both solutions, no lock report.
+// method never reads (a NaN r11 in XYZ must not give 0, 0, 0; guarantee F1 in docs/guarantees.md):
+// every angle NaN for a NaN in any entry, all 24 conventions, both solutions, no lock report.
 TYPED_TEST(GuaranteesNaN, ToEulerPropagatesEveryEntry) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
@@ -78,7 +78,8 @@ TYPED_TEST(GuaranteesNaN, ToEulerNeverReportsLock) {
 // by a NaN norm).
 TYPED_TEST(GuaranteesNaN, MatrixToQuaternionPropagates) {
   using T = TypeParam;
-  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(nan_count(to_quaternion(identity_with(k, kNaN<T>))), 4) << k;
+  for (std::size_t k = 0; k < 9; ++k)
+    EXPECT_EQ(nan_count(to_quaternion(identity_with(k, kNaN<T>))), 4) << k;
 }
 
 // Quaternion -> matrix, axis-angle and rotation vector: NaN in, NaN out.
@@ -144,18 +145,21 @@ TYPED_TEST(GuaranteesInf, IsRotationReportsNonFinite) {
 }
 
 // Matrix -> quaternion with an infinite entry: at least one component is NaN, so the result
-// never passes for a rotation (the weaker property, kept; MatrixToQuaternionAllNaN is guarantee F2).
+// never passes for a rotation (the weaker property, kept; MatrixToQuaternionAllNaN is guarantee
+// F2).
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionHasNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
-    for (T v : {kInf<T>, -kInf<T>}) EXPECT_GE(nan_count(to_quaternion(identity_with(k, v))), 1) << k;
+    for (T v : {kInf<T>, -kInf<T>})
+      EXPECT_GE(nan_count(to_quaternion(identity_with(k, v))), 1) << k;
 }
 
 // Guarantee F2: every component NaN for any non-finite entry.
 TYPED_TEST(GuaranteesInf, MatrixToQuaternionAllNaN) {
   using T = TypeParam;
   for (std::size_t k = 0; k < 9; ++k)
-    for (T v : {kInf<T>, -kInf<T>}) EXPECT_EQ(nan_count(to_quaternion(identity_with(k, v))), 4) << k;
+    for (T v : {kInf<T>, -kInf<T>})
+      EXPECT_EQ(nan_count(to_quaternion(identity_with(k, v))), 4) << k;
 }
 
 // Guarantee F1: an infinite entry gives NaN angles (a method that ignores it returns finite

@@ -70,7 +70,8 @@ TYPED_TEST(GuaranteesNonRotation, ConversionsReturnSomeRotation) {
   for (int i = 0; i < 50; ++i) {
     const Mat3<T> R = random_rotation<T>(rng);
     const Mat3<T> F = cast_matrix<T>(widen(R) * widen(flip));
-    const Mat3<T> S = cast_matrix<T>(widen(R) * widen(Mat3<T>::from_rows(1, T(0.3), 0, 0, 1, 0, 0, 0, T(1.5))));
+    const Mat3<T> S =
+        cast_matrix<T>(widen(R) * widen(Mat3<T>::from_rows(1, T(0.3), 0, 0, 1, 0, 0, 0, T(1.5))));
     for (int which = 0; which < 2; ++which) {
       const Mat3<T>& M = which == 0 ? F : S;
       const bool reflection = which == 0;

@@ -3,9 +3,8 @@
 // residual is accurate, unrelated data gives no match, degenerate samples are flagged, and bad
 // input gets a status with a message.
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
@@ -39,15 +38,17 @@ Eigen::Quaterniond eigen_rotation(const Convention& c, const std::array<double, 
 }
 
 Mat3d to_gimbal(const Eigen::Matrix3d& m) {
-  return Mat3d::from_rows(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+  return Mat3d::from_rows(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1),
+                          m(2, 2));
 }
 
 /// Generic letter-order angles: all away from 0, the poles and +-pi.
 std::array<double, 3> generic_angles(std::mt19937_64& rng, const Convention& c) {
   std::uniform_real_distribution<double> outer(0.3, 2.8), sign(-1, 1);
   const double s1 = sign(rng) < 0 ? -1 : 1, s3 = sign(rng) < 0 ? -1 : 1;
-  std::uniform_real_distribution<double> mid = c.is_proper() ? std::uniform_real_distribution<double>(0.3, 2.8)
-                                                             : std::uniform_real_distribution<double>(-1.25, 1.25);
+  std::uniform_real_distribution<double> mid =
+      c.is_proper() ? std::uniform_real_distribution<double>(0.3, 2.8)
+                    : std::uniform_real_distribution<double>(-1.25, 1.25);
   double m = mid(rng);
   if (!c.is_proper() && std::abs(m) < 0.3) m = m < 0 ? -0.3 : 0.3;
   return {s1 * outer(rng), m, s3 * outer(rng)};
@@ -68,7 +69,8 @@ IdentifySample make_sample(const Truth& truth, SampleKind kind) {
   std::array<double, 3> printed{};
   for (std::size_t i = 0; i < 3; ++i)
     printed[h.position[i]] = h.unit == AngleUnit::degrees ? truth.t[i] * 180.0 / kPiD : truth.t[i];
-  if (kind == SampleKind::matrix) return IdentifySample::from_matrix(to_gimbal(q.toRotationMatrix()), printed);
+  if (kind == SampleKind::matrix)
+    return IdentifySample::from_matrix(to_gimbal(q.toRotationMatrix()), printed);
   // A JPL quaternion of rotation R has the components of the Hamilton quaternion of R^T.
   if (h.jpl) q = q.conjugate();
   const std::array<double, 4> v = h.quaternion_order == QuaternionOrder::wxyz
@@ -80,7 +82,8 @@ IdentifySample make_sample(const Truth& truth, SampleKind kind) {
 bool same_hypothesis(const IdentifyHypothesis& a, const IdentifyHypothesis& b, SampleKind kind) {
   bool same = a.convention == b.convention && a.position == b.position && a.unit == b.unit &&
               a.transposed == b.transposed;
-  if (kind == SampleKind::quaternion) same = same && a.quaternion_order == b.quaternion_order && a.jpl == b.jpl;
+  if (kind == SampleKind::quaternion)
+    same = same && a.quaternion_order == b.quaternion_order && a.jpl == b.jpl;
   return same;
 }
 
@@ -164,8 +167,9 @@ void check_whole_space(SampleKind kind, int decimals, int samples) {
       bool flagged = false;
       for (const auto& rep : r.samples) flagged |= rep.fitting_alone > 1 && rep.degenerate();
       EXPECT_TRUE(flagged && samples == 1)
-          << label(h, kind) << " is not in the first group (" << describe(r.groups.front().members.front(), kind)
-          << ", residual " << r.groups.front().residual << " of " << r.groups.size() << " groups; printed "
+          << label(h, kind) << " is not in the first group ("
+          << describe(r.groups.front().members.front(), kind) << ", residual "
+          << r.groups.front().residual << " of " << r.groups.size() << " groups; printed "
           << ::testing::PrintToString(s.front().angles) << ")";
     }
     const double e = truth->residual;
@@ -176,15 +180,18 @@ void check_whole_space(SampleKind kind, int decimals, int samples) {
     EXPECT_LE(truth->worst_ratio, 1.0) << label(h, kind);
     ++count;
   }
-  std::printf("[identify] %zu hypotheses (%s, %s, %d sample%s): true one fits, worst residual %.3g rad; "
-              "first group %zu times, the only group %zu times\n",
-              count, kind == SampleKind::matrix ? "matrix" : "quaternion",
-              decimals ? (std::to_string(decimals) + " decimals").c_str() : "full precision", samples,
-              samples > 1 ? "s" : "", worst, count - ambiguous, single);
+  std::printf(
+      "[identify] %zu hypotheses (%s, %s, %d sample%s): true one fits, worst residual %.3g rad; "
+      "first group %zu times, the only group %zu times\n",
+      count, kind == SampleKind::matrix ? "matrix" : "quaternion",
+      decimals ? (std::to_string(decimals) + " decimals").c_str() : "full precision", samples,
+      samples > 1 ? "s" : "", worst, count - ambiguous, single);
 }
 
 TEST(IdentifyWholeSpace, MatrixFullPrecision) { check_whole_space(SampleKind::matrix, 0, 1); }
-TEST(IdentifyWholeSpace, QuaternionFullPrecision) { check_whole_space(SampleKind::quaternion, 0, 1); }
+TEST(IdentifyWholeSpace, QuaternionFullPrecision) {
+  check_whole_space(SampleKind::quaternion, 0, 1);
+}
 TEST(IdentifyWholeSpace, MatrixPrinted4_6_9) {
   for (int d : {4, 6, 9})
     for (int n : {1, 2}) check_whole_space(SampleKind::matrix, d, n);
@@ -224,10 +231,12 @@ TEST(IdentifyResidual, IsTheRotationAngleToFullRelativeAccuracy) {
   const std::array<double, 3> t{0.7, 0.2, -1.3};
   const Eigen::Quaterniond exact = eigen_rotation(h.convention, t);
   for (double d : {1e-10, 1e-7, 1e-4, 0.3, 3.0}) {
-    const Eigen::Quaterniond off = exact * Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d(1, 2, 2) / 3.0));
+    const Eigen::Quaterniond off =
+        exact * Eigen::Quaterniond(Eigen::AngleAxisd(d, Eigen::Vector3d(1, 2, 2) / 3.0));
     IdentifyOptions o;
     o.tolerance = 4.0;  // everything fits, so the true group is listed with its residual
-    const IdentifyResult r = identify({IdentifySample::from_matrix(to_gimbal(off.toRotationMatrix()), t)}, o);
+    const IdentifyResult r =
+        identify({IdentifySample::from_matrix(to_gimbal(off.toRotationMatrix()), t)}, o);
     bool found = false;
     for (const auto& g : r.groups)
       if (group_has(g, h, SampleKind::matrix)) {
@@ -247,18 +256,21 @@ TEST(IdentifyNoMatch, RandomUnrelatedPairs) {
     q.normalize();
     const std::array<double, 3> angles{a(rng), a(rng), a(rng)};
     for (SampleKind kind : {SampleKind::matrix, SampleKind::quaternion}) {
-      const IdentifySample s = kind == SampleKind::matrix
-                                   ? IdentifySample::from_matrix(to_gimbal(q.toRotationMatrix()), angles)
-                                   : IdentifySample::from_quaternion({q.w(), q.x(), q.y(), q.z()}, angles);
+      const IdentifySample s =
+          kind == SampleKind::matrix
+              ? IdentifySample::from_matrix(to_gimbal(q.toRotationMatrix()), angles)
+              : IdentifySample::from_quaternion({q.w(), q.x(), q.y(), q.z()}, angles);
       const IdentifyResult r = identify({s});
       EXPECT_EQ(r.status, IdentifyStatus::ok);
-      EXPECT_FALSE(r.matched()) << "pair " << k << " matched " << describe(r.groups.front().members.front(), kind);
+      EXPECT_FALSE(r.matched()) << "pair " << k << " matched "
+                                << describe(r.groups.front().members.front(), kind);
       ASSERT_FALSE(r.nearest.empty());
       EXPECT_GT(r.best_residual(), kIdentifyToleranceFloor);
       smallest = std::min(smallest, r.best_residual());
     }
   }
-  std::printf("[identify] 400 unrelated pairs: no match, smallest best residual %.3g rad\n", smallest);
+  std::printf("[identify] 400 unrelated pairs: no match, smallest best residual %.3g rad\n",
+              smallest);
 }
 
 IdentifySample zyx_matrix_sample(std::array<double, 3> t) {
@@ -413,7 +425,8 @@ TEST(IdentifyCalls, NamedSoftwareAndCallsForWellKnownGroups) {
   r = identify({make_sample({h, {0.3, -0.5, 2.0}}, SampleKind::matrix)});
   ASSERT_EQ(r.groups.size(), 1u);
   names = named_software(r.groups.front(), SampleKind::matrix);
-  EXPECT_TRUE(has(names, "three.js Euler().setFromRotationMatrix(m, 'ZYX')")) << ::testing::PrintToString(names);
+  EXPECT_TRUE(has(names, "three.js Euler().setFromRotationMatrix(m, 'ZYX')"))
+      << ::testing::PrintToString(names);
   EXPECT_TRUE(has(names, "getRPY"));  // the same group: extrinsic xyz in letter order
   // three.js 'YXZ' printed as (x, y, z) is neither YXZ nor zxy in letter order.
   h.convention = *Convention::parse("YXZ");
@@ -421,7 +434,8 @@ TEST(IdentifyCalls, NamedSoftwareAndCallsForWellKnownGroups) {
   r = identify({make_sample({h, {0.3, -0.5, 2.0}}, SampleKind::matrix)});
   ASSERT_EQ(r.groups.size(), 1u);
   names = named_software(r.groups.front(), SampleKind::matrix);
-  EXPECT_TRUE(has(names, "three.js Euler().setFromRotationMatrix(m, 'YXZ')")) << ::testing::PrintToString(names);
+  EXPECT_TRUE(has(names, "three.js Euler().setFromRotationMatrix(m, 'YXZ')"))
+      << ::testing::PrintToString(names);
   EXPECT_FALSE(has(names, "SciPy"));
 }
 

@@ -33,8 +33,10 @@ struct Motion {
 };
 
 inline double quat_distance(const Quatd& p, const Quatd& q) {
-  const double d1 = std::hypot(std::hypot(p.w() - q.w(), p.x() - q.x()), std::hypot(p.y() - q.y(), p.z() - q.z()));
-  const double d2 = std::hypot(std::hypot(p.w() + q.w(), p.x() + q.x()), std::hypot(p.y() + q.y(), p.z() + q.z()));
+  const double d1 = std::hypot(std::hypot(p.w() - q.w(), p.x() - q.x()),
+                               std::hypot(p.y() - q.y(), p.z() - q.z()));
+  const double d2 = std::hypot(std::hypot(p.w() + q.w(), p.x() + q.x()),
+                               std::hypot(p.y() + q.y(), p.z() + q.z()));
   return std::fmin(d1, d2);
 }
 

@@ -1,8 +1,8 @@
 // align_vectors: Wahba's problem against Eigen's SVD (Kabsch with the det correction), exact
 // recovery from noise-free pairs, the primary pair, and every degenerate input.
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -80,7 +80,8 @@ SvdReference svd_reference(const Pairs& p, bool weighted) {
   (void)sq;
   const double zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
   const double kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
-  r.sensitivity = (wsum / static_cast<double>(p.a.size())) / zeta * (kappa * Eigen::Matrix3d::Identity() + B * B.transpose());
+  r.sensitivity = (wsum / static_cast<double>(p.a.size())) / zeta *
+                  (kappa * Eigen::Matrix3d::Identity() + B * B.transpose());
   return r;
 }
 #pragma GCC diagnostic pop
@@ -110,8 +111,8 @@ TEST(AlignVectors, MatchesSvdOnNoisySets) {
       worst_sens = std::fmax(worst_sens, max_abs_diff(got.sensitivity, ref.sensitivity) / smax);
     }
   }
-  std::printf("align vs SVD: rotation %.2e, rmsd (rel) %.2e, sensitivity (rel) %.2e\n", worst_r, worst_rmsd,
-              worst_sens);
+  std::printf("align vs SVD: rotation %.2e, rmsd (rel) %.2e, sensitivity (rel) %.2e\n", worst_r,
+              worst_rmsd, worst_sens);
   EXPECT_LE(worst_r, 1e-12);
   EXPECT_LE(worst_rmsd, 1e-12);
   EXPECT_LE(worst_sens, 1e-12);
@@ -133,14 +134,18 @@ TEST(AlignVectors, ExactRecoveryFromNoiseFreePairs) {
     const auto got = align_vectors(p.a.data(), p.b.data(), p.w.data(), n);
     ASSERT_TRUE(got.status);
     // Both matrices built in long double, so the measure adds no rounding of its own.
-    auto ld = [](const Quatd& q) { return to_matrix(Quaternion<test::LD>::from_wxyz(q.w(), q.x(), q.y(), q.z())); };
+    auto ld = [](const Quatd& q) {
+      return to_matrix(Quaternion<test::LD>::from_wxyz(q.w(), q.x(), q.y(), q.z()));
+    };
     const double e = test::frobenius_ld(ld(got.a_from_b), ld(truth));
     if (got.gap >= 0.5) worst_well = std::fmax(worst_well, e);
     worst_scaled = std::fmax(worst_scaled, e * got.gap / std::numeric_limits<double>::epsilon());
     worst_rmsd = std::fmax(worst_rmsd, got.rmsd);
   }
-  std::printf("noise-free recovery: worst Frobenius %.2e (gap >= 0.5), worst error x gap %.2f eps, rmsd %.2e\n",
-              worst_well, worst_scaled, worst_rmsd);
+  std::printf(
+      "noise-free recovery: worst Frobenius %.2e (gap >= 0.5), worst error x gap %.2f eps, rmsd "
+      "%.2e\n",
+      worst_well, worst_scaled, worst_rmsd);
   EXPECT_LE(worst_well, 1.5e-15);
   EXPECT_LE(worst_scaled, 4.0);
   EXPECT_LE(worst_rmsd, 1e-14);
@@ -151,8 +156,11 @@ TEST(AlignVectors, HardRotationsIdentityAndHalfTurn) {
   // Identity, half turns about x and about (0, 0.6, 0.8), a quarter turn, 120 degrees about
   // (1, 1, 1) and a rotation within 1e-9 of a half turn. The first, second, fourth and fifth
   // map small-integer vectors to small-integer vectors exactly; all are recovered to 1e-15.
-  const Quatd cases[] = {Quatd::identity(), Quatd::from_wxyz(0, 1, 0, 0), Quatd::from_wxyz(0, 0, 0.6, 0.8),
-                         Quatd::from_wxyz(1, 0, 0, 1).normalized(), Quatd::from_wxyz(0.5, 0.5, 0.5, 0.5),
+  const Quatd cases[] = {Quatd::identity(),
+                         Quatd::from_wxyz(0, 1, 0, 0),
+                         Quatd::from_wxyz(0, 0, 0.6, 0.8),
+                         Quatd::from_wxyz(1, 0, 0, 1).normalized(),
+                         Quatd::from_wxyz(0.5, 0.5, 0.5, 0.5),
                          Quatd::from_wxyz(1e-9, 0, 1, 0).normalized()};
   std::uniform_int_distribution<int> small(-4, 4);
   for (const Quatd& truth : cases) {
@@ -215,7 +223,8 @@ TEST(AlignVectors, PrimaryPairAlignedExactlyAndRestOptimal) {
     };
     const double best = loss(got.a_from_b);
     EXPECT_NEAR(std::sqrt(best), got.rmsd, 1e-12 * (1 + got.rmsd));
-    for (double delta : {1e-4, -1e-4}) EXPECT_GE(loss(rotvec_to_quaternion(delta * k) * got.a_from_b), best);
+    for (double delta : {1e-4, -1e-4})
+      EXPECT_GE(loss(rotvec_to_quaternion(delta * k) * got.a_from_b), best);
   }
   std::printf("primary pair: worst direction error %.2e rad\n", worst_dir);
   EXPECT_LE(worst_dir, 4e-15);  // angle between two rounded unit vectors: a few eps
@@ -231,7 +240,8 @@ TEST(AlignVectors, PrimaryPairAntiparallel) {
 }
 
 TEST(AlignVectors, DegenerateInputSaysWhatAndWhere) {
-  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity(),
+               nan = std::numeric_limits<double>::quiet_NaN();
   const Vec3d x{{1, 0, 0}}, y{{0, 1, 0}}, z{{0, 0, 1}};
   {
     const auto r = align_vectors<double>(nullptr, nullptr, nullptr, 0);

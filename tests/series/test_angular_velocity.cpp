@@ -58,7 +58,8 @@ TEST(AngularVelocity, MatricesAndFlippedSignsGiveTheSameRates) {
   ASSERT_TRUE(angular_velocity(s.t.data(), s.q.data(), 30, VelocityFrame::body, ref.data()));
   std::vector<Mat3d> R;
   for (auto& q : s.q) R.push_back(to_matrix(q));
-  for (std::size_t i = 0; i < 30; i += 3) s.q[i] = Quatd::from_wxyz(-s.q[i].w(), -s.q[i].x(), -s.q[i].y(), -s.q[i].z());
+  for (std::size_t i = 0; i < 30; i += 3)
+    s.q[i] = Quatd::from_wxyz(-s.q[i].w(), -s.q[i].x(), -s.q[i].y(), -s.q[i].z());
   ASSERT_TRUE(angular_velocity(s.t.data(), s.q.data(), 30, VelocityFrame::body, flipped.data()));
   ASSERT_TRUE(angular_velocity(s.t.data(), R.data(), 30, VelocityFrame::body, mat.data()));
   for (std::size_t i = 0; i < 30; ++i) {
@@ -91,9 +92,11 @@ TEST(AngularVelocity, ConingConvergesAtSecondOrderInsideFirstAtEnds) {
       }
     }
   }
-  std::printf("coning h=0.01: inner %.3e (world %.3e), ends %.3e; ratios on halving h: %.2f, %.2f\n", inner[0],
-              inner_w[0], ends[0], inner[0] / inner[1], ends[0] / ends[1]);
-  // Central: error = h^2/6 |phi'''| = h^2/6 |d^2 omega/dt^2| ~ h^2/6 W^2 |omega_xy| (|omega_xy| = 2W sin(beta/2)).
+  std::printf(
+      "coning h=0.01: inner %.3e (world %.3e), ends %.3e; ratios on halving h: %.2f, %.2f\n",
+      inner[0], inner_w[0], ends[0], inner[0] / inner[1], ends[0] / ends[1]);
+  // Central: error = h^2/6 |phi'''| = h^2/6 |d^2 omega/dt^2| ~ h^2/6 W^2 |omega_xy| (|omega_xy| =
+  // 2W sin(beta/2)).
   EXPECT_LE(inner[0], 0.01 * 0.01 / 6 * W * W * 2 * W * std::sin(beta / 2) * 1.5);
   EXPECT_NEAR(inner[0] / inner[1], 4.0, 0.2);
   EXPECT_NEAR(ends[0] / ends[1], 2.0, 0.1);
@@ -105,7 +108,8 @@ TEST(AngularVelocity, BadInputNamesTheIndex) {
   std::vector<double> t{0, 1, 2, 3};
   std::vector<Quatd> q(4);
   std::vector<Vec3d> w(4);
-  EXPECT_EQ(angular_velocity(t.data(), q.data(), 1, VelocityFrame::body, w.data()).error, SeriesError::too_few);
+  EXPECT_EQ(angular_velocity(t.data(), q.data(), 1, VelocityFrame::body, w.data()).error,
+            SeriesError::too_few);
   t[2] = 1;
   auto st = angular_velocity(t.data(), q.data(), 4, VelocityFrame::body, w.data());
   EXPECT_EQ(st.error, SeriesError::non_increasing_time);
@@ -133,7 +137,8 @@ TEST(AngularVelocity, SeriesLogMatchesAtan2Log) {
   std::mt19937_64 rng(test::test_seed() + 12);
   std::uniform_real_distribution<double> u(-1, 1);
   double worst = 0;
-  for (double angle : {0.0, 1e-300, 1e-12, 1e-6, 1e-3, 0.1, 0.5, 0.78, 0.79, 0.8, 1.5, 3.0, 3.14159}) {
+  for (double angle :
+       {0.0, 1e-300, 1e-12, 1e-6, 1e-3, 0.1, 0.5, 0.78, 0.79, 0.8, 1.5, 3.0, 3.14159}) {
     for (int trial = 0; trial < 200; ++trial) {
       Vec3d axis{{u(rng), u(rng), u(rng)}};
       axis = (1 / norm(axis)) * axis;

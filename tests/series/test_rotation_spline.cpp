@@ -45,7 +45,8 @@ TEST(RotationSpline, PassesThroughTheKnots) {
     ASSERT_TRUE(s.fit(k.t.data(), k.q.data(), n));
     std::vector<Quatd> out(n);
     ASSERT_TRUE(s.evaluate(k.t.data(), n, out.data()));
-    for (std::size_t i = 0; i < n; ++i) EXPECT_LE(quat_distance(out[i], k.q[i]), 1e-14) << n << " " << i;
+    for (std::size_t i = 0; i < n; ++i)
+      EXPECT_LE(quat_distance(out[i], k.q[i]), 1e-14) << n << " " << i;
   }
 }
 
@@ -86,7 +87,8 @@ TEST(RotationSpline, DerivativesMatchFiniteDifferencesOfTheRotation) {
     ASSERT_TRUE(s.derivative(&t, 1, 1, VelocityFrame::fixed, &ww));
     ASSERT_TRUE(s.derivative(&t, 1, 2, VelocityFrame::body, &a));
     // body rate = log(R(t)^T R(t + h)) - log(R(t)^T R(t - h)) over 2h, error O(h^2)
-    const Vec3d fd = (0.5 / h) * (to_rotvec(q[1].conjugate() * q[2]) - to_rotvec(q[1].conjugate() * q[0]));
+    const Vec3d fd =
+        (0.5 / h) * (to_rotvec(q[1].conjugate() * q[2]) - to_rotvec(q[1].conjugate() * q[0]));
     worst = std::fmax(worst, norm(fd - w));
     worst_w = std::fmax(worst_w, norm(rotate(q[1], w) - ww));
     Vec3d wm, wp;
@@ -146,8 +148,8 @@ TEST(RotationSpline, ConingRateAndAccelerationConverge) {
       err_acc[level] = std::fmax(err_acc[level], norm(a - m.alpha_body(t)));
     }
   }
-  std::printf("coning spline h=0.05: rate %.2e acc %.2e; halving h: x%.1f, x%.1f\n", err_rate[0], err_acc[0],
-              err_rate[0] / err_rate[1], err_acc[0] / err_acc[1]);
+  std::printf("coning spline h=0.05: rate %.2e acc %.2e; halving h: x%.1f, x%.1f\n", err_rate[0],
+              err_acc[0], err_rate[0] / err_rate[1], err_acc[0] / err_acc[1]);
   EXPECT_LE(err_rate[0], 1e-3);
   EXPECT_GE(err_rate[0] / err_rate[1], 3.5);
   EXPECT_GE(err_acc[0] / err_acc[1], 1.8);
@@ -165,7 +167,8 @@ TEST(SlerpSeries, ConstantRateExactAndKnotsHit) {
   query.insert(query.end(), t.begin(), t.end());
   std::vector<Quatd> out(query.size());
   ASSERT_TRUE(slerp_series(t.data(), q.data(), t.size(), query.data(), query.size(), out.data()));
-  for (std::size_t i = 0; i < query.size(); ++i) EXPECT_LE(quat_distance(out[i], m.at(query[i])), 1e-14);
+  for (std::size_t i = 0; i < query.size(); ++i)
+    EXPECT_LE(quat_distance(out[i], m.at(query[i])), 1e-14);
 }
 
 TEST(RotationSpline, BadInputNamesTheIndex) {

@@ -1,9 +1,9 @@
 // Axis-angle and rotation vector round trips (tiny angles, pi), Eigen::AngleAxis as the
 // oracle, and the gimbal/eigen.hpp conversions (exact, component order explicit).
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -30,7 +30,8 @@ Vec3<T> random_unit(Rng& rng) {
 template <class T>
 std::vector<T> test_angles() {
   std::vector<T> out = {T(1e-8), T(1e-6), T(1e-3), T(0.5), T(1), T(2), T(3), kPi<T>};
-  for (int k = 1; k <= (sizeof(T) == 8 ? 12 : 5); ++k) out.push_back(kPi<T> - T(std::pow(10.0, -k)));
+  for (int k = 1; k <= (sizeof(T) == 8 ? 12 : 5); ++k)
+    out.push_back(kPi<T> - T(std::pow(10.0, -k)));
   return out;
 }
 
@@ -47,14 +48,16 @@ TYPED_TEST(AxisAngleTyped, QuaternionRoundTripAndEigenOracle) {
       EXPECT_SAME_ROTATION(q, from_eigen(Eigen::Quaternion<T>(ea)), 2 * eps) << "angle " << angle;
       // Two independent roundings (ours through the quaternion, Eigen's Rodrigues from
       // sin/cos), each a few eps per entry: 16 eps in Frobenius norm.
-      EXPECT_SAME_MATRIX(to_matrix(aa), from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())), 16 * eps);
+      EXPECT_SAME_MATRIX(to_matrix(aa), from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())),
+                         16 * eps);
       EXPECT_GE(q.w(), T(0));
       // Back: angle in [0, pi], relative accuracy (2 atan2 of |v| and w); axis to eps, up to
       // sign at exactly pi (where +-axis are the same rotation).
       const AxisAngle<T> back = to_axis_angle(q);
       EXPECT_NEAR(back.angle, angle, 4 * eps * angle) << "angle " << angle;
       const T sign = angle == kPi<T> && dot(back.axis, aa.axis) < 0 ? T(-1) : T(1);
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.axis[i], sign * aa.axis[i], 4 * eps) << "angle " << angle;
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(back.axis[i], sign * aa.axis[i], 4 * eps) << "angle " << angle;
       // Through the matrix the entries carry absolute error eps, so the angle is accurate to
       // ~eps absolutely and the axis to ~eps / sin(angle / 2) ... (cot of the half angle).
       const AxisAngle<T> via_m = to_axis_angle(to_matrix(aa));
@@ -64,7 +67,8 @@ TYPED_TEST(AxisAngleTyped, QuaternionRoundTripAndEigenOracle) {
       if (angle < kPi<T> - T(1e-3)) {
         EXPECT_EQ(sign_m, T(1));
       }
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(via_m.axis[i], sign_m * aa.axis[i], axis_tol) << "angle " << angle;
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(via_m.axis[i], sign_m * aa.axis[i], axis_tol) << "angle " << angle;
       // Eigen's matrix -> AngleAxis agrees on the angle.
       const Eigen::AngleAxis<T> e_from_m(Eigen::Matrix<T, 3, 3>(to_eigen(to_matrix(aa))));
       EXPECT_NEAR(via_m.angle, e_from_m.angle(), 16 * eps) << "angle " << angle;
@@ -82,12 +86,14 @@ TYPED_TEST(AxisAngleTyped, RotationVectorRoundTrips) {
       const Quaternion<T> q = rotvec_to_quaternion(r);
       const Eigen::AngleAxis<T> ea(angle, to_eigen(u));
       EXPECT_SAME_ROTATION(q, from_eigen(Eigen::Quaternion<T>(ea)), 2 * eps) << "angle " << angle;
-      EXPECT_SAME_MATRIX(rotvec_to_matrix(r), from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())), 16 * eps);
+      EXPECT_SAME_MATRIX(rotvec_to_matrix(r),
+                         from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())), 16 * eps);
       // rotvec -> quaternion -> rotvec: relative accuracy, also at 1e-8 (the series branch);
       // at exactly pi the sign of the vector is free.
       const Vec3<T> back = to_rotvec(q);
       const T sign = angle == kPi<T> && dot(back, r) < 0 ? T(-1) : T(1);
-      for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[i], sign * r[i], 4 * eps * angle) << "angle " << angle;
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(back[i], sign * r[i], 4 * eps * angle) << "angle " << angle;
     }
   // The zero vector is the identity, exactly.
   EXPECT_TRUE(rotvec_to_quaternion(Vec3<T>{}) == Quaternion<T>::identity());
@@ -129,7 +135,8 @@ TYPED_TEST(AxisAngleTyped, EigenConversionsAreExactAndKeepComponentOrder) {
   // Same action on vectors: gimbal's matrix of q and Eigen's rotate the same way.
   std::mt19937_64 rng(test::test_seed() + 2);
   const Quaternion<T> r = test::random_quaternion<T>(rng);
-  const Eigen::Matrix<T, 3, 1> a = to_eigen(r) * to_eigen(v), b = to_eigen(to_matrix(r)) * to_eigen(v);
+  const Eigen::Matrix<T, 3, 1> a = to_eigen(r) * to_eigen(v),
+                               b = to_eigen(to_matrix(r)) * to_eigen(v);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a(i), b(i), 16 * std::numeric_limits<T>::epsilon());
 }
 

@@ -28,8 +28,10 @@ EulerAngles<LD> widen(const EulerAngles<T>& e) {
 
 /// dR/dt along the angle rates `rate`, by central differences of the exact matrix.
 Mat3<LD> fd_dR(const EulerAngles<LD>& e, const LD rate[3]) {
-  const EulerAngles<LD> p{e.convention, e.first + kH * rate[0], e.second + kH * rate[1], e.third + kH * rate[2]};
-  const EulerAngles<LD> m{e.convention, e.first - kH * rate[0], e.second - kH * rate[1], e.third - kH * rate[2]};
+  const EulerAngles<LD> p{e.convention, e.first + kH * rate[0], e.second + kH * rate[1],
+                          e.third + kH * rate[2]};
+  const EulerAngles<LD> m{e.convention, e.first - kH * rate[0], e.second - kH * rate[1],
+                          e.third - kH * rate[2]};
   return (LD(1) / (2 * kH)) * (to_matrix(p) - to_matrix(m));
 }
 
@@ -73,7 +75,8 @@ TYPED_TEST(Kinematics, RateMatrixMatchesFiniteDifferencesInBothFrames) {
       const Vec3<LD> rates{{rate[0], rate[1], rate[2]}};
       const Mat3<T> Wb = euler_rates_to_angular_velocity(e, VelocityFrame::body);
       const Mat3<T> Wf = euler_rates_to_angular_velocity(e, VelocityFrame::fixed);
-      const Vec3<LD> got_b = test::cast_matrix<LD>(Wb) * rates, got_f = test::cast_matrix<LD>(Wf) * rates;
+      const Vec3<LD> got_b = test::cast_matrix<LD>(Wb) * rates,
+                     got_f = test::cast_matrix<LD>(Wf) * rates;
       const double tol = 3 * w_tolerance<T>();  // three terms of |rate| <= 1
       EXPECT_LE(max_abs_diff(got_b, w_body), tol) << c.name() << " trial " << trial;
       EXPECT_LE(max_abs_diff(got_f, w_fixed), tol) << c.name() << " trial " << trial;
@@ -89,13 +92,16 @@ TYPED_TEST(Kinematics, InverseInvertsAwayFromLockAndDeterminantIsCosOrSinOfMiddl
       for (const VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
         const Mat3<T> W = euler_rates_to_angular_velocity(e, f);
         const EulerRateInverse<T> inv = angular_velocity_to_euler_rates(e, f);
-        const T expected_abs_det = c.is_proper() ? std::abs(std::sin(e.second)) : std::abs(std::cos(e.second));
+        const T expected_abs_det =
+            c.is_proper() ? std::abs(std::sin(e.second)) : std::abs(std::cos(e.second));
         const T eps = std::numeric_limits<T>::epsilon();
         EXPECT_NEAR(std::abs(inv.determinant), expected_abs_det, 8 * eps) << c.name();
         if (expected_abs_det < T(1e-3)) continue;  // conditioning: checked below at the pole
         EXPECT_FALSE(inv.singular);
         // W W^-1 = I within rounding times the condition number 1/|det|.
-        EXPECT_LE(test::frobenius_ld(W * inv.matrix, Mat3<T>::identity()), 16 * eps / expected_abs_det) << c.name();
+        EXPECT_LE(test::frobenius_ld(W * inv.matrix, Mat3<T>::identity()),
+                  16 * eps / expected_abs_det)
+            << c.name();
       }
     }
 }
@@ -110,7 +116,8 @@ TYPED_TEST(Kinematics, SingularInverseIsFlaggedFiniteAndMinimumNorm) {
         const EulerAngles<T> e{c, T(u(rng)), T(pole + offset), T(u(rng))};
         for (const VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
           const EulerRateInverse<T> inv = angular_velocity_to_euler_rates(e, f);
-          for (T v : inv.matrix.m) EXPECT_TRUE(std::isfinite(v)) << c.name() << " offset " << double(offset);
+          for (T v : inv.matrix.m)
+            EXPECT_TRUE(std::isfinite(v)) << c.name() << " offset " << double(offset);
           const T eps = std::numeric_limits<T>::epsilon();
           const T dist = std::abs(inv.determinant);
           EXPECT_EQ(inv.singular, dist <= eps) << c.name() << " offset " << double(offset);
@@ -125,7 +132,8 @@ TYPED_TEST(Kinematics, SingularInverseIsFlaggedFiniteAndMinimumNorm) {
             EXPECT_LE(test::frobenius_ld(PW, PW.transpose()), 32 * eps) << c.name();
           } else {
             // Finite and exact: W W^-1 = I up to rounding times 1/|det|.
-            EXPECT_LE(test::frobenius_ld(W * inv.matrix, Mat3<T>::identity()), 16 * eps / dist) << c.name();
+            EXPECT_LE(test::frobenius_ld(W * inv.matrix, Mat3<T>::identity()), 16 * eps / dist)
+                << c.name();
           }
         }
       }
@@ -172,9 +180,9 @@ TEST(Kinematics, ZyxRateMatrixMatchesTheTextbookForm) {
   // kinematic equation: p = phi' - sin(theta) psi', q = cos(phi) theta' + sin(phi) cos(theta) psi',
   // r = -sin(phi) theta' + cos(phi) cos(theta) psi'. Columns in angle order (psi, theta, phi).
   const double psi = 0.4, theta = -0.7, phi = 1.1;
-  const Mat3d W = euler_rates_to_angular_velocity(EulerAnglesd{Convention::zyx_intrinsic(), psi, theta, phi},
-                                                  VelocityFrame::body);
-  const Mat3d ref = Mat3d::from_rows(-std::sin(theta), 0, 1,  //
+  const Mat3d W = euler_rates_to_angular_velocity(
+      EulerAnglesd{Convention::zyx_intrinsic(), psi, theta, phi}, VelocityFrame::body);
+  const Mat3d ref = Mat3d::from_rows(-std::sin(theta), 0, 1,                             //
                                      std::sin(phi) * std::cos(theta), std::cos(phi), 0,  //
                                      std::cos(phi) * std::cos(theta), -std::sin(phi), 0);
   for (int k = 0; k < 9; ++k) EXPECT_NEAR(W.m[k], ref.m[k], 4e-16) << "entry " << k;

@@ -2,10 +2,10 @@
 // is_rotation reasons, nearest_rotation vs a JacobiSVD reference, orthonormalize, compose,
 // rotate, geodesic distance, slerp.
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -105,7 +105,8 @@ TYPED_TEST(MatrixOps, NearestRotationAgreesWithSvdOnPerturbedRotations) {
       const Mat3<T> M = R + T(delta) * gaussian_matrix<T>(rng);
       const Mat3<T> N = nearest_rotation(M);
       // Reference in double for float too (JacobiSVD of the same rounded M).
-      const Mat3d ref = from_eigen(svd_nearest_rotation<double>(to_eigen(test::cast_matrix<double>(M))));
+      const Mat3d ref =
+          from_eigen(svd_nearest_rotation<double>(to_eigen(test::cast_matrix<double>(M))));
       const double d = test::frobenius_ld(N, ref);
       worst = std::fmax(worst, d);
       EXPECT_LE(d, tol) << "delta " << delta << " trial " << trial;
@@ -129,7 +130,8 @@ TYPED_TEST(MatrixOps, NearestRotationOfNegativeDeterminantMatrices) {
     const Mat3<T> M = test::cast_matrix<T>(M_ld);
     ASSERT_LT(determinant(M), T(0));
     const Mat3<LD> closed_form = U * V.transpose();
-    const Mat3d svd = from_eigen(svd_nearest_rotation<double>(to_eigen(test::cast_matrix<double>(M))));
+    const Mat3d svd =
+        from_eigen(svd_nearest_rotation<double>(to_eigen(test::cast_matrix<double>(M))));
     EXPECT_LE(test::frobenius_ld(svd, closed_form), tol) << trial;  // M rounded to T
     EXPECT_LE(test::frobenius_ld(nearest_rotation(M), svd), tol) << trial;
   }
@@ -189,7 +191,8 @@ TYPED_TEST(MatrixOps, CompositionInverseAndRotationMatchEigen) {
     // Matrices: to_matrix(q) = Eigen's toRotationMatrix; composition in the same order.
     const Mat3<T> A = to_matrix(a), B = to_matrix(b);
     EXPECT_SAME_MATRIX(A, from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())), tol);
-    EXPECT_SAME_MATRIX(compose(A, B), from_eigen(Eigen::Matrix<T, 3, 3>(eab.toRotationMatrix())), 2 * tol);
+    EXPECT_SAME_MATRIX(compose(A, B), from_eigen(Eigen::Matrix<T, 3, 3>(eab.toRotationMatrix())),
+                       2 * tol);
     EXPECT_SAME_MATRIX(compose(A, inverse(A)), Mat3<T>::identity(), tol);
     EXPECT_SAME_ROTATION(compose(a, inverse(a)), Quaternion<T>::identity(), tol);
     // Rotating a vector: matrix, quaternion, Eigen all agree.
@@ -239,7 +242,8 @@ TEST(MatrixOps, GeodesicDistanceIsAccurateNearZeroAndPi) {
     u = (LD(1) / norm(u)) * u;
     for (const LD t : {small, big}) {
       const LD h = std::sin(t / 2);
-      const Quaternion<LD> q = Quaternion<LD>::from_wxyz(std::cos(t / 2), h * u[0], h * u[1], h * u[2]);
+      const Quaternion<LD> q =
+          Quaternion<LD>::from_wxyz(std::cos(t / 2), h * u[0], h * u[1], h * u[2]);
       const Quatd qd = Quatd::from_wxyz(double(q.w()), double(q.x()), double(q.y()), double(q.z()));
       const double d = geodesic_distance(Quatd::identity(), qd);
       if (t == small) {
@@ -248,7 +252,8 @@ TEST(MatrixOps, GeodesicDistanceIsAccurateNearZeroAndPi) {
         EXPECT_NEAR(d, double(t), 8e-16) << "t = pi - 1e-" << k;
       }
       // Through matrices: absolute accuracy of the entries (~eps), also near 0.
-      EXPECT_NEAR(geodesic_distance(Mat3d::identity(), test::cast_matrix<double>(to_matrix(q))), double(t), 2e-15);
+      EXPECT_NEAR(geodesic_distance(Mat3d::identity(), test::cast_matrix<double>(to_matrix(q))),
+                  double(t), 2e-15);
     }
   }
 }
@@ -262,7 +267,8 @@ TYPED_TEST(MatrixOps, SlerpEndpointsShortestPathAndConstantSpeed) {
   for (int trial = 0; trial < 300; ++trial) {
     const Quaternion<T> a = test::random_quaternion<T>(rng);
     Quaternion<T> b = test::random_quaternion<T>(rng);
-    if (trial % 2) b = Quaternion<T>::from_wxyz(-b.w(), -b.x(), -b.y(), -b.z());  // sign must not matter
+    if (trial % 2)
+      b = Quaternion<T>::from_wxyz(-b.w(), -b.x(), -b.y(), -b.z());  // sign must not matter
     const T total = geodesic_distance(a, b);
     EXPECT_SAME_ROTATION(slerp(a, b, T(0)), a, 4 * eps);
     EXPECT_SAME_ROTATION(slerp(a, b, T(1)), b, 8 * eps);
@@ -279,7 +285,8 @@ TYPED_TEST(MatrixOps, SlerpEndpointsShortestPathAndConstantSpeed) {
       EXPECT_SAME_ROTATION(s, from_eigen(es), 32 * eps) << "t " << t;
     }
     // The matrix overload follows the same path.
-    EXPECT_SAME_MATRIX(slerp(to_matrix(a), to_matrix(b), T(0.3)), to_matrix(slerp(a, b, T(0.3))), 16 * eps);
+    EXPECT_SAME_MATRIX(slerp(to_matrix(a), to_matrix(b), T(0.3)), to_matrix(slerp(a, b, T(0.3))),
+                       16 * eps);
   }
 }
 

@@ -41,7 +41,8 @@ TYPED_TEST(RoundTrip, RandomRotationsMatrixQuaternionMatrix) {
     worst_m = std::fmax(worst_m, em);
     worst_q = std::fmax(worst_q, eq);
     if (!(em <= test::tol<T>::roundtrip && eq <= test::tol<T>::roundtrip) && bad++ < 5)
-      ADD_FAILURE() << "sample " << n << ": matrix round trip " << em << ", quaternion round trip " << eq;
+      ADD_FAILURE() << "sample " << n << ": matrix round trip " << em << ", quaternion round trip "
+                    << eq;
     // Canonical sign, always.
     if (!(q.w() >= 0) && bad++ < 5) ADD_FAILURE() << "sample " << n << ": w < 0";
   }
@@ -60,9 +61,10 @@ Reference reference(Vec3<LD> axis, LD angle) {
   axis = (LD(1) / norm(axis)) * axis;
   const LD s = std::sin(angle), c1 = 1 - std::cos(angle);
   const LD x = axis[0], y = axis[1], z = axis[2];
-  const Mat3<LD> R = Mat3<LD>::from_rows(1 - c1 * (y * y + z * z), -s * z + c1 * x * y, s * y + c1 * x * z,
-                                         s * z + c1 * x * y, 1 - c1 * (x * x + z * z), -s * x + c1 * y * z,
-                                         -s * y + c1 * x * z, s * x + c1 * y * z, 1 - c1 * (x * x + y * y));
+  const Mat3<LD> R =
+      Mat3<LD>::from_rows(1 - c1 * (y * y + z * z), -s * z + c1 * x * y, s * y + c1 * x * z,
+                          s * z + c1 * x * y, 1 - c1 * (x * x + z * z), -s * x + c1 * y * z,
+                          -s * y + c1 * x * z, s * x + c1 * y * z, 1 - c1 * (x * x + y * y));
   const LD h = std::sin(angle / 2);
   return {Quaternion<LD>::from_wxyz(std::cos(angle / 2), h * x, h * y, h * z), R};
 }
@@ -73,8 +75,9 @@ Quaternion<T> narrow(const Quaternion<LD>& q) {
 }
 
 std::vector<Vec3<LD>> half_turn_axes() {
-  std::vector<Vec3<LD>> axes = {{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}, {{-1, 0, 0}}, {{0, -1, 0}},
-                                {{0, 0, -1}}, {{1, 1, 0}}, {{0, -1, 1}}, {{1, 1, 1}}, {{-1, 2, -3}}};
+  std::vector<Vec3<LD>> axes = {{{1, 0, 0}},  {{0, 1, 0}},  {{0, 0, 1}}, {{-1, 0, 0}},
+                                {{0, -1, 0}}, {{0, 0, -1}}, {{1, 1, 0}}, {{0, -1, 1}},
+                                {{1, 1, 1}},  {{-1, 2, -3}}};
   std::mt19937_64 rng(test::test_seed() + 7);
   std::normal_distribution<double> n;
   for (int i = 0; i < 200; ++i) axes.push_back({{LD(n(rng)), LD(n(rng)), LD(n(rng))}});
@@ -96,8 +99,10 @@ TYPED_TEST(RoundTrip, HalfTurnsAndNearHalfTurns) {
       const Reference ref = reference(axis, angle);
       const Mat3<T> R = test::cast_matrix<T>(ref.R);
       const Quaternion<T> q = to_quaternion(R);
-      const auto where = ::testing::Message() << "axis (" << double(axis[0]) << ", " << double(axis[1]) << ", "
-                                              << double(axis[2]) << ") angle pi - " << double(3.141592653589793238L - angle);
+      const auto where = ::testing::Message()
+                         << "axis (" << double(axis[0]) << ", " << double(axis[1]) << ", "
+                         << double(axis[2]) << ") angle pi - "
+                         << double(3.141592653589793238L - angle);
       // The quaternion of the rounded matrix is the reference one, up to sign.
       EXPECT_SAME_ROTATION(q, narrow<T>(ref.q), 2 * tol) << where;
       EXPECT_SAME_MATRIX(to_matrix(q), R, tol) << where;

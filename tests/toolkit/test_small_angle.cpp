@@ -22,7 +22,7 @@ EulerAngles<T> angles(const Convention& c, T a, T b, T d) {
 
 // The matrices as the corrected seed writes them (erratum E2), R = Rz(psi) Ry(theta) Rx(phi).
 Mat3d zyx_second_order_corrected(double psi, double theta, double phi) {
-  return Mat3d::from_rows(1, phi * theta - psi, theta + phi * psi,  //
+  return Mat3d::from_rows(1, phi * theta - psi, theta + phi * psi,        //
                           psi, 1 + phi * theta * psi, theta * psi - phi,  //
                           -theta, phi, 1);
 }
@@ -39,7 +39,7 @@ Mat3d zyx_second_order_seed(double psi, double theta, double phi) {
 // XYZ, R = Rx(phi) Ry(theta) Rz(psi): (I + phi Kx)(I + theta Ky)(I + psi Kz), multiplied out
 // by hand.
 Mat3d xyz_second_order_by_hand(double phi, double theta, double psi) {
-  return Mat3d::from_rows(1, -psi, theta,  //
+  return Mat3d::from_rows(1, -psi, theta,                                  //
                           psi + phi * theta, 1 - phi * theta * psi, -phi,  //
                           -theta + phi * psi, phi + theta * psi, 1);
 }
@@ -47,14 +47,19 @@ Mat3d xyz_second_order_by_hand(double phi, double theta, double psi) {
 struct Triple {
   double psi, theta, phi;
 };
-const Triple kSamples[] = {{0.01, 0.02, 0.03}, {-0.03, 0.015, 0.02}, {0.05, -0.04, -0.01},
-                           {1e-8, -2e-8, 3e-8}, {0.2, 0.1, -0.3}};
+const Triple kSamples[] = {{0.01, 0.02, 0.03},
+                           {-0.03, 0.015, 0.02},
+                           {0.05, -0.04, -0.01},
+                           {1e-8, -2e-8, 3e-8},
+                           {0.2, 0.1, -0.3}};
 
 TEST(SmallAngleSeed, OursMatchCorrectedZyxFormsEntryByEntry) {
   for (const auto& s : kSamples) {
     const auto e = angles(Convention::zyx_intrinsic(), s.psi, s.theta, s.phi);
-    const Mat3d a2 = small_angle_matrix_second_order(e), r2 = zyx_second_order_corrected(s.psi, s.theta, s.phi);
-    const Mat3d a1 = small_angle_matrix_first_order(e), r1 = zyx_first_order_corrected(s.psi, s.theta, s.phi);
+    const Mat3d a2 = small_angle_matrix_second_order(e),
+                r2 = zyx_second_order_corrected(s.psi, s.theta, s.phi);
+    const Mat3d a1 = small_angle_matrix_first_order(e),
+                r1 = zyx_first_order_corrected(s.psi, s.theta, s.phi);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         EXPECT_NEAR(a2(i, j), r2(i, j), 4e-16) << "second order entry " << i << j;
@@ -66,7 +71,8 @@ TEST(SmallAngleSeed, OursMatchCorrectedZyxFormsEntryByEntry) {
 TEST(SmallAngleSeed, XyzSecondOrderMatchesHandExpansion) {
   for (const auto& s : kSamples) {
     const double phi = s.phi, theta = s.theta, psi = s.psi;
-    const Mat3d a2 = small_angle_matrix_second_order(angles(Convention::xyz_intrinsic(), phi, theta, psi));
+    const Mat3d a2 =
+        small_angle_matrix_second_order(angles(Convention::xyz_intrinsic(), phi, theta, psi));
     const Mat3d r2 = xyz_second_order_by_hand(phi, theta, psi);
     for (int k = 0; k < 9; ++k) EXPECT_NEAR(a2.m[k], r2.m[k], 4e-16) << "entry " << k;
   }
@@ -75,7 +81,8 @@ TEST(SmallAngleSeed, XyzSecondOrderMatchesHandExpansion) {
 TEST(SmallAngleSeed, ExtrinsicReversedIsTheSameSecondOrderForm) {
   // Extrinsic xyz (phi, theta, psi) is R = Rz(psi) Ry(theta) Rx(phi): the seed's ZYX.
   for (const auto& s : kSamples) {
-    const Mat3d a = small_angle_matrix_second_order(angles(Convention::rpy(), s.phi, s.theta, s.psi));
+    const Mat3d a =
+        small_angle_matrix_second_order(angles(Convention::rpy(), s.phi, s.theta, s.psi));
     const Mat3d r = zyx_second_order_corrected(s.psi, s.theta, s.phi);
     for (int k = 0; k < 9; ++k) EXPECT_NEAR(a.m[k], r.m[k], 4e-16) << "entry " << k;
   }
@@ -134,7 +141,8 @@ TYPED_TEST(SmallAngleTyped, HalvingAnglesDividesBothErrorsByFour) {
       for (int order : {1, 2}) {
         const double ratio = static_cast<double>(small_angle_error(big, order)) /
                              static_cast<double>(small_angle_error(half, order));
-        EXPECT_NEAR(ratio, 4.0, 4.0 * slack) << c.name() << " order " << order << " trial " << trial;
+        EXPECT_NEAR(ratio, 4.0, 4.0 * slack)
+            << c.name() << " order " << order << " trial " << trial;
       }
     }
 }
@@ -142,7 +150,7 @@ TYPED_TEST(SmallAngleTyped, HalvingAnglesDividesBothErrorsByFour) {
 TYPED_TEST(SmallAngleTyped, FirstOrderIsTheSameForEveryConvention) {
   using T = TypeParam;
   const T w[3] = {T(0.011), T(-0.023), T(0.037)};  // angle about x, y, z
-  auto expected = [](const T* v) {  // I + [v]x, written out
+  auto expected = [](const T* v) {                 // I + [v]x, written out
     return Mat3<T>::from_rows(1, -v[2], v[1], v[2], 1, -v[0], -v[1], v[0], 1);
   };
   const Mat3<T> tait_bryan = expected(w);
@@ -160,7 +168,8 @@ TYPED_TEST(SmallAngleTyped, FirstOrderIsTheSameForEveryConvention) {
     }
     const Mat3<T> a1 = small_angle_matrix_first_order(e);
     for (int k = 0; k < 9; ++k)
-      EXPECT_NEAR(a1.m[k], want.m[k], std::numeric_limits<T>::epsilon() * T(0.04)) << c.name() << " entry " << k;
+      EXPECT_NEAR(a1.m[k], want.m[k], std::numeric_limits<T>::epsilon() * T(0.04))
+          << c.name() << " entry " << k;
     // Tait-Bryan: bit-identical whatever the order of the letters.
     if (!c.is_proper()) {
       EXPECT_TRUE(a1 == tait_bryan) << c.name();
@@ -188,8 +197,10 @@ TEST(SmallAngle, SecondOrderKeepsTheExactMixedSecondDerivatives) {
           const EulerAngles<LD> e{c, a[0], a[1], a[2]};
           return approx ? small_angle_matrix_second_order(e) : to_matrix(e);
         };
-        const Mat3<LD> d_exact = (LD(1) / (4 * h * h)) * (at(h, h, false) - at(h, -h, false) - at(-h, h, false) + at(-h, -h, false));
-        const Mat3<LD> d_approx = (LD(1) / (4 * h * h)) * (at(h, h, true) - at(h, -h, true) - at(-h, h, true) + at(-h, -h, true));
+        const Mat3<LD> d_exact = (LD(1) / (4 * h * h)) * (at(h, h, false) - at(h, -h, false) -
+                                                          at(-h, h, false) + at(-h, -h, false));
+        const Mat3<LD> d_approx = (LD(1) / (4 * h * h)) * (at(h, h, true) - at(h, -h, true) -
+                                                           at(-h, h, true) + at(-h, -h, true));
         EXPECT_LE(test::frobenius_ld(d_exact, d_approx), 1e-6) << c.name() << " angles " << i << j;
       }
 }
@@ -206,11 +217,13 @@ TYPED_TEST(SmallAngleTyped, BoundHoldsOnRandomSmallAngles) {
         for (int order : {1, 2}) {
           // In long double the error is the exact-arithmetic one to 1e-18: the bound's claim.
           const LD err = small_angle_error(e, order), bound = small_angle_error_bound(e, order);
-          EXPECT_LE(err, bound * (1 + 1e-12L) + 1e-17L) << c.name() << " order " << order << " scale " << scale;
+          EXPECT_LE(err, bound * (1 + 1e-12L) + 1e-17L)
+              << c.name() << " order " << order << " scale " << scale;
           // ...and is tight for small angles (measured: within 1.43x for order 1, 1.004x for
           // order 2 at 1e-3; docs/toolkit.md).
           if (scale <= 1e-3 && sizeof(T) == 8) {
-            EXPECT_LE(bound, (order == 1 ? 2.0L : 1.05L) * err) << c.name() << " order " << order << " scale " << scale;
+            EXPECT_LE(bound, (order == 1 ? 2.0L : 1.05L) * err)
+                << c.name() << " order " << order << " scale " << scale;
           }
           // In T, rounding of the two matrices adds at most ~ 8 eps.
           const T slack = 8 * std::numeric_limits<T>::epsilon();

@@ -43,10 +43,11 @@ std::vector<double> values_after(const std::string& json, const std::string& anc
 
 TEST(WebPaste, EveryFormatReadsTheSameNumbers) {
   const double want[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};
-  for (const char* text : {"0 -1 0 1 0 0 0 0 1", "0, -1, 0\n1, 0, 0\n0, 0, 1\n",
-                           "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])",
-                           "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "[0 -1 0; 1 0 0; 0 0 1]",
-                           "[[0,-1,0],[1,0,0],[0,0,1]]", "+0 -1 0 1 0 0 0 0 1e0"}) {
+  for (const char* text :
+       {"0 -1 0 1 0 0 0 0 1", "0, -1, 0\n1, 0, 0\n0, 0, 1\n",
+        "array([[ 0., -1.,  0.],\n       [ 1.,  0.,  0.],\n       [ 0.,  0.,  1.]])",
+        "np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]])", "[0 -1 0; 1 0 0; 0 0 1]",
+        "[[0,-1,0],[1,0,0],[0,0,1]]", "+0 -1 0 1 0 0 0 0 1e0"}) {
     double v[9];
     const auto r = parse_pasted(text, 9, "r11 ... r33", v);
     ASSERT_TRUE(r.ok) << text << ": " << r.message;
@@ -56,7 +57,8 @@ TEST(WebPaste, EveryFormatReadsTheSameNumbers) {
 
 TEST(WebPaste, ErrorsSayWhatAndWhere) {
   double v[9];
-  const auto expect = [&](const char* text, std::size_t n, const std::string& message, std::size_t offset) {
+  const auto expect = [&](const char* text, std::size_t n, const std::string& message,
+                          std::size_t offset) {
     const auto r = parse_pasted(text, n, "names", v);
     EXPECT_FALSE(r.ok) << text;
     EXPECT_EQ(r.message, message) << text;
@@ -83,12 +85,18 @@ TEST(WebModel, ZyxMatrixIsTheTutorialsClosedForm) {
   const std::string a = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "30, 20, 10"}});
   ASSERT_NE(a.find("\"ok\":true"), std::string::npos) << a;
   const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
-  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta), cph = std::cos(phi),
-               sph = std::sin(phi);
+  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
+               cph = std::cos(phi), sph = std::sin(phi);
   // The tutorial's ZYX = Rz(psi) Ry(theta) Rx(phi), entry by entry.
-  const double want[9] = {cps * ct, cps * st * sph - sps * cph, cps * st * cph + sps * sph,
-                          sps * ct, sps * st * sph + cps * cph, sps * st * cph - cps * sph,
-                          -st,      ct * sph,                   ct * cph};
+  const double want[9] = {cps * ct,
+                          cps * st * sph - sps * cph,
+                          cps * st * cph + sps * sph,
+                          sps * ct,
+                          sps * st * sph + cps * cph,
+                          sps * st * cph - cps * sph,
+                          -st,
+                          ct * sph,
+                          ct * cph};
   const auto m = values_after(a, "\"rep\":\"matrix\"");
   ASSERT_EQ(m.size(), 9u);
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(m[i], want[i], 4e-16) << i;
@@ -110,7 +118,8 @@ TEST(WebModel, LockIsReportedWithTheDeterminedCombination) {
 }
 
 TEST(WebModel, UserTextStaysData) {
-  for (const char* hostile : {"<img src=x onerror=alert(1)>", "\"};alert(1);//", "</script><script>x</script>"}) {
+  for (const char* hostile :
+       {"<img src=x onerror=alert(1)>", "\"};alert(1);//", "</script><script>x</script>"}) {
     const std::string a = request({{"from", "euler:ZYX"}, {"values", hostile}});
     EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
     EXPECT_EQ(a.find('<'), std::string::npos) << a;
@@ -125,7 +134,9 @@ TEST(WebModel, ABadToleranceIsAnError) {
     const std::string a = request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", tol}});
     EXPECT_NE(a.find("\"field\":\"tol\""), std::string::npos) << tol << ": " << a;
   }
-  EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "1e-6"}}).find("\"ok\":true"), std::string::npos);
+  EXPECT_NE(
+      request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "1e-6"}}).find("\"ok\":true"),
+      std::string::npos);
 }
 
 /// The JSON string after `"key":"` in a JSON answer (the first one), unescaped (\" \\ and the
@@ -152,7 +163,8 @@ std::string string_after(const std::string& json, const std::string& key) {
 double number_after(const std::string& json, const std::string& key) {
   const std::size_t p = json.find("\"" + key + "\":");
   EXPECT_NE(p, std::string::npos) << key << " in " << json;
-  return p == std::string::npos ? std::nan("") : std::strtod(json.c_str() + p + key.size() + 3, nullptr);
+  return p == std::string::npos ? std::nan("")
+                                : std::strtod(json.c_str() + p + key.size() + 3, nullptr);
 }
 
 // The input tolerance policy (docs/guarantees.md, "Input tolerance"), as the CLI applies it.
@@ -163,7 +175,8 @@ TEST(WebModel, DefaultToleranceIsTheInputTolerance) {
   EXPECT_EQ(number_after(a, "tolerance"), 1e-5) << a;  // the documented value
   const std::string m = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 1"}});
   EXPECT_EQ(number_after(m, "tolerance"), 1e-5) << m;  // the verdict's, with no tol field
-  EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "x"}}).find("the default is 1e-05"),
+  EXPECT_NE(request({{"from", "euler:ZYX"}, {"values", "1 2 3"}, {"tol", "x"}})
+                .find("the default is 1e-05"),
             std::string::npos);
 }
 
@@ -171,11 +184,17 @@ TEST(WebModel, RotationPrintedToSixDecimalsIsAccepted) {
   // ZYX (30, 20, 10) degrees from the tutorial's closed form, printed with 6 decimals: off by
   // up to 5e-7 per entry, so max |M^T M - I| is about 1e-6, inside 1e-5 and outside 1e-9.
   const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
-  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta), cph = std::cos(phi),
-               sph = std::sin(phi);
-  const double exact[9] = {cps * ct, cps * st * sph - sps * cph, cps * st * cph + sps * sph,
-                           sps * ct, sps * st * sph + cps * cph, sps * st * cph - cps * sph,
-                           -st,      ct * sph,                   ct * cph};
+  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
+               cph = std::cos(phi), sph = std::sin(phi);
+  const double exact[9] = {cps * ct,
+                           cps * st * sph - sps * cph,
+                           cps * st * cph + sps * sph,
+                           sps * ct,
+                           sps * st * sph + cps * cph,
+                           sps * st * cph - cps * sph,
+                           -st,
+                           ct * sph,
+                           ct * cph};
   std::string printed;
   for (double x : exact) {
     char buf[32];
@@ -188,7 +207,8 @@ TEST(WebModel, RotationPrintedToSixDecimalsIsAccepted) {
   EXPECT_EQ(a.find("\"replaced\""), std::string::npos) << a;  // used as it is
   const auto e = values_after(a, "\"rep\":\"euler:ZYX\"");
   ASSERT_EQ(e.size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(e[i] / d, 30.0 - 10 * i, 1e-4) << i;  // 6 decimals: ~1e-6 rad
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(e[i] / d, 30.0 - 10 * i, 1e-4) << i;  // 6 decimals: ~1e-6 rad
   // The same text with the old 1e-9 tolerance is refused, with the measured deviation.
   const std::string b = request({{"from", "matrix"}, {"values", printed}, {"tol", "1e-9"}});
   EXPECT_NE(b.find("\"ok\":false"), std::string::npos) << b;
@@ -198,22 +218,26 @@ TEST(WebModel, RotationPrintedToSixDecimalsIsAccepted) {
 TEST(WebModel, ReflectionIsRefusedWithAndWithoutTheNearestRotation) {
   for (const char* ortho : {"0", "1"})
     for (const char* tol : {"", "0.5", "3"}) {
-      const std::string a = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}, {"ortho", ortho}, {"tol", tol}});
+      const std::string a = request(
+          {{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 -1"}, {"ortho", ortho}, {"tol", tol}});
       const std::string where = std::string("ortho=") + ortho + " tol=" + tol + ": " + a;
       EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << where;
       EXPECT_EQ(string_after(a, "message"),
-                "not a rotation: det = -1 <= 0 (a reflection; max |M^T M - I| = 0); neither \"Rotation tolerance\" nor "
+                "not a rotation: det = -1 <= 0 (a reflection; max |M^T M - I| = 0); neither "
+                "\"Rotation tolerance\" nor "
                 "\"Use the nearest rotation\" accepts a matrix with det <= 0")
           << where;
       // The verdict and the nearest rotation are shown as information, marked as not usable.
       EXPECT_NE(a.find("\"rotation\":false,\"reason\":\"a reflection"), std::string::npos) << where;
       EXPECT_EQ(number_after(a, "determinant"), -1) << where;
-      EXPECT_EQ(values_after(a, "\"nearest\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1})) << where;
+      EXPECT_EQ(values_after(a, "\"nearest\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}))
+          << where;
       EXPECT_EQ(number_after(a, "distance"), 2) << where;  // |diag(0, 0, -2)|_F
       EXPECT_NE(a.find("\"nearest_usable\":false"), std::string::npos) << where;
     }
   // Singular (det = 0) likewise, also with a huge tolerance.
-  const std::string z = request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 0"}, {"ortho", "1"}, {"tol", "10"}});
+  const std::string z =
+      request({{"from", "matrix"}, {"values", "1 0 0 0 1 0 0 0 0"}, {"ortho", "1"}, {"tol", "10"}});
   EXPECT_NE(string_after(z, "message").find("det = 0 <= 0 (singular"), std::string::npos) << z;
   EXPECT_NE(z.find("\"rotation\":false,\"reason\":\"singular"), std::string::npos) << z;
 }
@@ -224,25 +248,32 @@ TEST(WebModel, MatrixOffByTwoHundredthsIsRefusedWithTheMeasuredDeviation) {
   const std::string a = request({{"from", "matrix"}, {"values", values}});
   EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
   EXPECT_EQ(string_after(a, "message"),
-            "not a rotation: max |M^T M - I| = 0.0201, |det M - 1| = 0.01 > tolerance 1e-05; \"Rotation tolerance\" "
-            "0.021 accepts it as it is, \"Use the nearest rotation\" replaces it by the nearest rotation");
+            "not a rotation: max |M^T M - I| = 0.0201, |det M - 1| = 0.01 > tolerance 1e-05; "
+            "\"Rotation tolerance\" "
+            "0.021 accepts it as it is, \"Use the nearest rotation\" replaces it by the nearest "
+            "rotation");
   EXPECT_NEAR(number_after(a, "orthogonality_error"), 1.01 * 1.01 - 1, 1e-15);
   EXPECT_NEAR(number_after(a, "determinant"), 1.01, 1e-15);
   // The tolerance the message offers accepts it as it is (the matrix output is the input).
   const std::string b = request({{"from", "matrix"}, {"values", values}, {"tol", "0.021"}});
   ASSERT_NE(b.find("\"ok\":true"), std::string::npos) << b;
-  EXPECT_EQ(values_after(b, "\"rep\":\"matrix\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1.01}));
+  EXPECT_EQ(values_after(b, "\"rep\":\"matrix\""),
+            (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1.01}));
   EXPECT_EQ(b.find("\"replaced\""), std::string::npos) << b;
   // Just below the deviation it is still refused.
-  EXPECT_NE(request({{"from", "matrix"}, {"values", values}, {"tol", "0.02"}}).find("\"ok\":false"), std::string::npos);
+  EXPECT_NE(request({{"from", "matrix"}, {"values", values}, {"tol", "0.02"}}).find("\"ok\":false"),
+            std::string::npos);
   // "Use the nearest rotation": the identity, 0.01 away (Frobenius), said in the answer.
   const std::string c = request({{"from", "matrix"}, {"values", values}, {"ortho", "1"}});
   ASSERT_NE(c.find("\"ok\":true"), std::string::npos) << c;
-  EXPECT_EQ(values_after(c, "\"rep\":\"matrix\""), (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_EQ(values_after(c, "\"rep\":\"matrix\""),
+            (std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
   EXPECT_NE(c.find("using the nearest rotation (Frobenius distance 0.01)"), std::string::npos) << c;
   EXPECT_NE(c.find("\"nearest_usable\":true"), std::string::npos) << c;
   // The CLI snippet carries the options, so it accepts what the page accepted.
-  EXPECT_NE(string_after(b, "cli").find("gimbal convert --from matrix --tol 0.021 1.0 0.0"), std::string::npos) << b;
+  EXPECT_NE(string_after(b, "cli").find("gimbal convert --from matrix --tol 0.021 1.0 0.0"),
+            std::string::npos)
+      << b;
   EXPECT_NE(string_after(c, "cli").find("--orthonormalize"), std::string::npos) << c;
 }
 
@@ -250,12 +281,16 @@ TEST(WebModel, NonUnitQuaternionFollowsThePolicy) {
   // |(1, 0, 0, 0.1)| = sqrt(1.01): | |q| - 1 | = 0.00499 > 1e-5.
   const std::string a = request({{"from", "quat"}, {"values", "1 0 0 0.1"}});
   EXPECT_NE(a.find("\"ok\":false"), std::string::npos) << a;
-  EXPECT_NE(string_after(a, "message").find("not a unit quaternion: | |q| - 1 | = 0.00499 > tolerance 1e-05"),
+  EXPECT_NE(string_after(a, "message")
+                .find("not a unit quaternion: | |q| - 1 | = 0.00499 > tolerance 1e-05"),
             std::string::npos)
       << a;
-  EXPECT_NE(string_after(a, "message").find("\"Rotation tolerance\" 0.005 accepts it (normalised)"), std::string::npos) << a;
+  EXPECT_NE(string_after(a, "message").find("\"Rotation tolerance\" 0.005 accepts it (normalised)"),
+            std::string::npos)
+      << a;
   for (const auto& extra : {std::pair<const char*, const char*>{"tol", "0.005"}, {"ortho", "1"}}) {
-    const std::string b = request({{"from", "quat"}, {"values", "1 0 0 0.1"}, {extra.first, extra.second}});
+    const std::string b =
+        request({{"from", "quat"}, {"values", "1 0 0 0.1"}, {extra.first, extra.second}});
     ASSERT_NE(b.find("\"ok\":true"), std::string::npos) << b;
     const auto q = values_after(b, "\"rep\":\"quat\"");
     ASSERT_EQ(q.size(), 4u);
@@ -283,7 +318,8 @@ TEST(WebModel, StepAnimationEndsAtTheBodyAndStartsAtTheIdentity) {
   };
   // The product of the three elementary rotations (from the angles read back off the matrix)
   // is the body's quaternion to rounding; at s = 0 nothing has turned yet.
-  const auto body = numbers(request({{"from", "euler:zxy"}, {"values", "0.3 -1.2 2.5"}}), "\"body\":[");
+  const auto body =
+      numbers(request({{"from", "euler:zxy"}, {"values", "0.3 -1.2 2.5"}}), "\"body\":[");
   const auto end = numbers(step("3"), "\"q\":[");
   ASSERT_EQ(end.size(), 4u);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(end[i], body[i], 1e-15) << i;

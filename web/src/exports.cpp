@@ -19,10 +19,13 @@ __attribute__((export_name("gw_request_buffer"))) char* gw_request_buffer(unsign
 }
 
 __attribute__((export_name("gw_handle"))) void gw_handle(unsigned long n) {
-  answer = gimbal::web::handle_request(std::string_view(request_buffer.data(), n < request_buffer.size() ? n : request_buffer.size()));
+  answer = gimbal::web::handle_request(std::string_view(
+      request_buffer.data(), n < request_buffer.size() ? n : request_buffer.size()));
 }
 
 __attribute__((export_name("gw_answer"))) const char* gw_answer() { return answer.data(); }
 
-__attribute__((export_name("gw_answer_length"))) unsigned long gw_answer_length() { return answer.size(); }
+__attribute__((export_name("gw_answer_length"))) unsigned long gw_answer_length() {
+  return answer.size();
+}
 }

@@ -31,7 +31,8 @@ void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, S
     for (const std::string& s : named_software(g, kind)) j.v(s);
     j.close(']');
     j.key("calls").open('[');
-    for (const IdentifyCall& c : reproducing_calls(g, kind)) j.open('{').key("library").v(c.library).key("code").v(c.code).close('}');
+    for (const IdentifyCall& c : reproducing_calls(g, kind))
+      j.open('{').key("library").v(c.library).key("code").v(c.code).close('}');
     j.close(']');
     j.close('}');
   }
@@ -40,11 +41,12 @@ void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, S
 
 }  // namespace
 
-void write_identify(Json& j, const cli::Rep& from, const double* v, const PasteResult& typed, cli::Rotation& rotation,
-                    const std::string& angles_text) {
+void write_identify(Json& j, const cli::Rep& from, const double* v, const PasteResult& typed,
+                    cli::Rotation& rotation, const std::string& angles_text) {
   j.key("identify").open('{');
   double a[3];
-  const PasteResult angles = parse_pasted(angles_text, 3, "the three angles as the other software printed them", a);
+  const PasteResult angles =
+      parse_pasted(angles_text, 3, "the three angles as the other software printed them", a);
   if (!angles.ok) {
     j.key("ok").v(false).key("message").v(angles.message).close('}');
     return;
@@ -55,7 +57,8 @@ void write_identify(Json& j, const cli::Rep& from, const double* v, const PasteR
     s = IdentifySample::from_quaternion({v[0], v[1], v[2], v[3]}, {a[0], a[1], a[2]});
     s.rotation_half_ulp = half_ulp(typed.tokens);
   } else if (from.kind == RepKind::matrix) {
-    s = IdentifySample::from_matrix(Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]), {a[0], a[1], a[2]});
+    s = IdentifySample::from_matrix(
+        Mat3d::from_rows(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]), {a[0], a[1], a[2]});
     s.rotation_half_ulp = half_ulp(typed.tokens);
   } else {
     s = IdentifySample::from_matrix(rotation.matrix(), {a[0], a[1], a[2]});

@@ -30,7 +30,8 @@ Fields split_fields(std::string_view request) {
     const std::size_t end = request.find('\x1f');
     const std::string_view field = request.substr(0, end);
     const std::size_t eq = field.find('=');
-    if (eq != std::string_view::npos) f[std::string(field.substr(0, eq))] = std::string(field.substr(eq + 1));
+    if (eq != std::string_view::npos)
+      f[std::string(field.substr(0, eq))] = std::string(field.substr(eq + 1));
     if (end == std::string_view::npos) break;
     request.remove_prefix(end + 1);
   }
@@ -65,7 +66,9 @@ struct State {
 
 const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
 
-double shown_angle(const State& st, double radians) { return st.degrees ? rad_to_deg(radians) : radians; }
+double shown_angle(const State& st, double radians) {
+  return st.degrees ? rad_to_deg(radians) : radians;
+}
 
 std::string cell(const State& st, double v) { return cli::format_double(v, st.digits); }
 
@@ -90,12 +93,18 @@ Convention shown_convention(const State& st) {
 
 std::string rep_name(const Rep& r) {
   switch (r.kind) {
-    case RepKind::matrix: return "matrix";
-    case RepKind::euler: return "euler:" + r.convention.name();
-    case RepKind::quat_wxyz: return "quat";
-    case RepKind::quat_xyzw: return "quat:xyzw";
-    case RepKind::axisangle: return "axisangle";
-    case RepKind::rotvec: return "rotvec";
+    case RepKind::matrix:
+      return "matrix";
+    case RepKind::euler:
+      return "euler:" + r.convention.name();
+    case RepKind::quat_wxyz:
+      return "quat";
+    case RepKind::quat_xyzw:
+      return "quat:xyzw";
+    case RepKind::axisangle:
+      return "axisangle";
+    case RepKind::rotvec:
+      return "rotvec";
   }
   return "";
 }
@@ -104,19 +113,26 @@ std::string rep_name(const Rep& r) {
 std::string label(const Rep& r, const State& st) {
   const std::string unit_word = st.degrees ? "degrees" : "radians";
   switch (r.kind) {
-    case RepKind::matrix: return "Rotation matrix (rows r11 r12 r13 / r21 r22 r23 / r31 r32 r33)";
-    case RepKind::euler: return "Euler angles " + cli::describe_convention(r.convention) + ", " + unit_word;
-    case RepKind::quat_wxyz: return "Quaternion w x y z (Hamilton, w >= 0)";
-    case RepKind::quat_xyzw: return "Quaternion x y z w (Hamilton, w >= 0)";
+    case RepKind::matrix:
+      return "Rotation matrix (rows r11 r12 r13 / r21 r22 r23 / r31 r32 r33)";
+    case RepKind::euler:
+      return "Euler angles " + cli::describe_convention(r.convention) + ", " + unit_word;
+    case RepKind::quat_wxyz:
+      return "Quaternion w x y z (Hamilton, w >= 0)";
+    case RepKind::quat_xyzw:
+      return "Quaternion x y z w (Hamilton, w >= 0)";
     case RepKind::axisangle:
-      return "Axis-angle (unit axis x y z, angle in " + unit_word + (st.degrees ? ", in [0, 180])" : ", in [0, pi])");
-    case RepKind::rotvec: return "Rotation vector (axis * angle, " + unit_word + ")";
+      return "Axis-angle (unit axis x y z, angle in " + unit_word +
+             (st.degrees ? ", in [0, 180])" : ", in [0, pi])");
+    case RepKind::rotvec:
+      return "Rotation vector (axis * angle, " + unit_word + ")";
   }
   return "";
 }
 
 /// At or near gimbal lock: the combination that is (well) determined (apps/cli/convert.cpp).
-LockCombination near_lock_combination(const EulerSolution<double>& s, const Mat3d& R, const Convention& conv) {
+LockCombination near_lock_combination(const EulerSolution<double>& s, const Mat3d& R,
+                                      const Convention& conv) {
   if (s.gimbal_lock) return s.determined;
   if (!(s.lock_distance < cli::kNearLockDistance)) return LockCombination::none;
   EulerOptions<double> wide;
@@ -132,7 +148,8 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
   cli::EulerOutputOptions eo = st.euler;
   eo.alternate = false;
   cli::output_values(rep, rotation, st.degrees, eo, v, &sol);
-  const double alt[3] = {shown_angle(st, sol.alternate.first), shown_angle(st, sol.alternate.second),
+  const double alt[3] = {shown_angle(st, sol.alternate.first),
+                         shown_angle(st, sol.alternate.second),
                          shown_angle(st, sol.alternate.third)};
   const Mat3d& R = rotation.matrix();
   const LockCombination c = near_lock_combination(sol, R, conv);
@@ -144,16 +161,21 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
     const bool third = st.euler.split == LockSplit::third_zero;
     const std::string value = cell(st, shown_angle(st, sol.determined_angle)) + " " + u;
     note = "Gimbal lock: a2 = " + cell(st, v[1]) + " " + u + " (lock distance " + dist + " = " +
-           cli::format_double(sol.lock_distance, 3) + " <= " + cli::format_double(kLockTolerance<double>, 3) +
-           "). The matrix fixes only " + comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
-           " third angle) = " + value + ". Split: " + (third ? "a3 (third) set to 0" : "a1 (first) set to 0") +
+           cli::format_double(sol.lock_distance, 3) +
+           " <= " + cli::format_double(kLockTolerance<double>, 3) + "). The matrix fixes only " +
+           comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
+           " third angle) = " + value +
+           ". Split: " + (third ? "a3 (third) set to 0" : "a1 (first) set to 0") +
            "; every a1, a3 with " + comb + " = " + value + " gives this matrix.";
   } else if (c != LockCombination::none) {
-    const double combined = wrap_angle(c == LockCombination::sum ? sol.angles.first + sol.angles.third
-                                                                  : sol.angles.first - sol.angles.third);
-    note = "Near gimbal lock: lock distance " + dist + " = " + cli::format_double(sol.lock_distance, 3) + " < " +
+    const double combined =
+        wrap_angle(c == LockCombination::sum ? sol.angles.first + sol.angles.third
+                                             : sol.angles.first - sol.angles.third);
+    note = "Near gimbal lock: lock distance " + dist + " = " +
+           cli::format_double(sol.lock_distance, 3) + " < " +
            cli::format_double(cli::kNearLockDistance, 3) +
-           ", so a1 and a3 are ill-conditioned (a change of 1e-16 in the matrix can move them by about " +
+           ", so a1 and a3 are ill-conditioned (a change of 1e-16 in the matrix can move them by "
+           "about " +
            cli::format_double(1.1e-16 / sol.lock_distance, 2) + " rad); " + comb + " = " +
            cell(st, shown_angle(st, combined)) + " " + u + " is determined to rounding.";
   }
@@ -166,7 +188,9 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
   j.key("alt_cells");
   cells(j, st, alt, 3);
   j.key("gimbal_lock").v(sol.gimbal_lock);
-  j.key("lock").v(!sol.gimbal_lock ? "none" : sol.determined == LockCombination::sum ? "sum" : "difference");
+  j.key("lock").v(!sol.gimbal_lock                         ? "none"
+                  : sol.determined == LockCombination::sum ? "sum"
+                                                           : "difference");
   j.key("near_lock").v(!sol.gimbal_lock && c != LockCombination::none);
   j.key("lock_distance").v(sol.lock_distance);
   j.key("note").v(note);
@@ -181,7 +205,7 @@ void check_member(Json& j, const State& st, const Mat3d& M) {
   const bool refused_det = check && !(check.determinant > 0);
   j.key("check").open('{');
   j.key("rotation").v(check && !refused_det);
-  j.key("reason").v(!refused_det                ? check.reason()
+  j.key("reason").v(!refused_det            ? check.reason()
                     : check.determinant < 0 ? "a reflection (determinant < 0), not a rotation"
                                             : "singular (determinant 0), not a rotation");
   j.key("orthogonality_error").v(check.orthogonality_error);
@@ -243,13 +267,15 @@ void rings_member(Json& j, const EulerAnglesd& e, double s) {
     return s >= double(step + 1) ? 1.0 : s <= double(step) ? 0.0 : s - double(step);
   };
   const bool intrinsic = conv.is_intrinsic();
-  const double u[3] = {intrinsic ? e.first * fraction(0) : e.third * fraction(2), e.second * fraction(1),
+  const double u[3] = {intrinsic ? e.first * fraction(0) : e.third * fraction(2),
+                       e.second * fraction(1),
                        intrinsic ? e.third * fraction(2) : e.first * fraction(0)};
   j.key("rings").open('[');
   Quatd q = Quatd::identity();
   for (std::size_t k = 0; k < 3; ++k) {
     q = q * elementary(in.axes[k], u[k]);
-    const std::size_t other = k < 2 ? 3 - index(in.axes[k]) - index(in.axes[k + 1]) : index(in.axes[1]);
+    const std::size_t other =
+        k < 2 ? 3 - index(in.axes[k]) - index(in.axes[k + 1]) : index(in.axes[1]);
     j.open('{').key("pivot").v(std::string(1, lower_letter(in.axes[k])));
     j.key("normal").v(std::string(1, "xyz"[other]));
     j.key("q");
@@ -325,7 +351,9 @@ void drag_answer(Json& j, const State& st, cli::Rotation& rotation, const Fields
   if (length > 0) {
     const Vec3d axis_camera{{dy / length, dx / length, 0}};
     const Vec3d axis_world = rotate(world_from_camera, axis_camera);
-    world_from_body = (to_quaternion(AxisAngled{axis_world, 0.01 * length}) * world_from_body).normalized().canonical();
+    world_from_body = (to_quaternion(AxisAngled{axis_world, 0.01 * length}) * world_from_body)
+                          .normalized()
+                          .canonical();
   }
   cli::Rotation turned;
   turned.source = RepKind::quat_wxyz;
@@ -363,8 +391,8 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     const Mat3d F = rotation_about(conv.axes[k], t[k]);
     product = product * F;
     j.open('{');
-    j.key("name").v(std::string("R") + lower_letter(conv.axes[k]) + "(a" + std::to_string(k + 1) + " = " +
-                    cell(st, shown_angle(st, t[k])) + " " + u + ")");
+    j.key("name").v(std::string("R") + lower_letter(conv.axes[k]) + "(a" + std::to_string(k + 1) +
+                    " = " + cell(st, shown_angle(st, t[k])) + " " + u + ")");
     matrix_member(j, "matrix", st, F);
     j.close('}');
   }
@@ -375,11 +403,14 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
 
   // Order matters: the seed's ZYX and XYZ with the same yaw psi, pitch theta, roll phi.
   {
-    const EulerAnglesd zyx = to_euler(R, Convention::zyx_intrinsic(), o).angles;  // (psi, theta, phi)
-    const EulerAnglesd xyz{Convention::xyz_intrinsic(), zyx.third, zyx.second, zyx.first};  // (phi, theta, psi)
+    const EulerAnglesd zyx =
+        to_euler(R, Convention::zyx_intrinsic(), o).angles;  // (psi, theta, phi)
+    const EulerAnglesd xyz{Convention::xyz_intrinsic(), zyx.third, zyx.second,
+                           zyx.first};  // (phi, theta, psi)
     const Mat3d Rxyz = to_matrix(xyz);
     j.key("order").open('{');
-    const double angles[3] = {shown_angle(st, zyx.first), shown_angle(st, zyx.second), shown_angle(st, zyx.third)};
+    const double angles[3] = {shown_angle(st, zyx.first), shown_angle(st, zyx.second),
+                              shown_angle(st, zyx.third)};
     j.key("psi_theta_phi");
     cells(j, st, angles, 3);
     matrix_member(j, "zyx", st, R);
@@ -395,7 +426,8 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     const EulerAnglesd* both[2] = {&sol.angles, &sol.alternate};
     j.key("solutions").open('[');
     for (const EulerAnglesd* s : both) {
-      const double a[3] = {shown_angle(st, s->first), shown_angle(st, s->second), shown_angle(st, s->third)};
+      const double a[3] = {shown_angle(st, s->first), shown_angle(st, s->second),
+                           shown_angle(st, s->third)};
       j.open('{').key("cells");
       cells(j, st, a, 3);
       j.key("round_trip").v(frobenius_distance(to_matrix(*s), R));
@@ -423,7 +455,8 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
                              shown_angle(st, ls.angles.third)};
     j.key("split");
     cells(j, st, split, 3);
-    const double moved[3] = {shown_angle(st, other.first), shown_angle(st, other.second), shown_angle(st, other.third)};
+    const double moved[3] = {shown_angle(st, other.first), shown_angle(st, other.second),
+                             shown_angle(st, other.third)};
     j.key("other");
     cells(j, st, moved, 3);
     j.key("other_distance").v(frobenius_distance(to_matrix(other), L));
@@ -445,7 +478,8 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     j.key("first_bound").v(small_angle_error_bound(e, 1));
     j.key("second_bound").v(small_angle_error_bound(e, 2));
     // Above 0.1 rad the O(angle^2) terms the forms drop are over 1e-2: not small any more.
-    j.key("not_small").v(std::abs(e.first) > 0.1 || std::abs(e.second) > 0.1 || std::abs(e.third) > 0.1);
+    j.key("not_small")
+        .v(std::abs(e.first) > 0.1 || std::abs(e.second) > 0.1 || std::abs(e.third) > 0.1);
     j.close('}');
   }
   j.close('}');
@@ -454,10 +488,11 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
 /// The CLI's message in the page's words: its remedies are options there (`--tol 0.021`,
 /// `--orthonormalize`), controls here ("Rotation tolerance" 0.021, "Use the nearest rotation").
 std::string page_words(std::string message) {
-  const std::pair<std::string_view, std::string_view> words[] = {{"--tol", "\"Rotation tolerance\""},
-                                                                 {"--orthonormalize", "\"Use the nearest rotation\""}};
+  const std::pair<std::string_view, std::string_view> words[] = {
+      {"--tol", "\"Rotation tolerance\""}, {"--orthonormalize", "\"Use the nearest rotation\""}};
   for (const auto& [option, control] : words)
-    for (std::size_t at = message.find(option); at != std::string::npos; at = message.find(option, at + control.size()))
+    for (std::size_t at = message.find(option); at != std::string::npos;
+         at = message.find(option, at + control.size()))
       message.replace(at, option.size(), control);
   return message;
 }
@@ -483,8 +518,11 @@ std::string handle_request(std::string_view request) {
   const auto rep = cli::parse_rep(from);
   if (!rep) {
     error_answer(j, "from",
-                 from.rfind("euler:", 0) == 0 ? "unknown Euler convention \"" + from.substr(6) + "\"; valid: " + valid_convention_names()
-                                              : "unknown REP \"" + from + "\"; valid: matrix, euler:SEQ, quat, quat:xyzw, axisangle, rotvec");
+                 from.rfind("euler:", 0) == 0
+                     ? "unknown Euler convention \"" + from.substr(6) +
+                           "\"; valid: " + valid_convention_names()
+                     : "unknown REP \"" + from +
+                           "\"; valid: matrix, euler:SEQ, quat, quat:xyzw, axisangle, rotvec");
     return j.close('}').text();
   }
   st.from = *rep;
@@ -502,14 +540,17 @@ std::string handle_request(std::string_view request) {
   // decimals passes).
   st.input.tolerance = get(f, "tol").empty() ? kInputTolerance<double> : number(f, "tol", -1);
   if (!(st.input.tolerance >= 0)) {
-    error_answer(j, "tol", "rotation tolerance \"" + get(f, "tol") + "\": not a number >= 0 (the default is " +
-                               cli::format_double(kInputTolerance<double>, 3) + ")");
+    error_answer(j, "tol",
+                 "rotation tolerance \"" + get(f, "tol") +
+                     "\": not a number >= 0 (the default is " +
+                     cli::format_double(kInputTolerance<double>, 3) + ")");
     return j.close('}').text();
   }
   st.input.orthonormalize = get(f, "ortho") == "1";
   st.euler.split = get(f, "split") == "first" ? LockSplit::first_zero : LockSplit::third_zero;
   const double digits = number(f, "digits", 0);
-  st.digits = digits >= 1 && digits <= 17 ? static_cast<int>(digits) : 0;  // else shortest round-trip
+  st.digits =
+      digits >= 1 && digits <= 17 ? static_cast<int>(digits) : 0;  // else shortest round-trip
   st.values = get(f, "values");
 
   double v[9];
@@ -561,14 +602,17 @@ std::string handle_request(std::string_view request) {
   j.key("units").v(units(st.degrees));
   j.key("input").nums(v, count);
   if (problem.replaced)
-    j.key("replaced").v(st.from.kind == RepKind::matrix
-                            ? "The input matrix is not a rotation; using the nearest rotation (Frobenius distance " +
-                                  cli::format_double(problem.replaced_by, 3) + ")."
-                            : "The input quaternion is not unit (| |q| - 1 | = " + cli::format_double(problem.replaced_by, 3) +
-                                  "); using it normalised.");
+    j.key("replaced")
+        .v(st.from.kind == RepKind::matrix
+               ? "The input matrix is not a rotation; using the nearest rotation (Frobenius "
+                 "distance " +
+                     cli::format_double(problem.replaced_by, 3) + ")."
+               : "The input quaternion is not unit (| |q| - 1 | = " +
+                     cli::format_double(problem.replaced_by, 3) + "); using it normalised.");
   const Convention conv = shown_convention(st);
-  const Rep plain[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}}, Rep{RepKind::quat_xyzw, {}, {}},
-                       Rep{RepKind::axisangle, {}, {}}, Rep{RepKind::rotvec, {}, {}}};
+  const Rep plain[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}},
+                       Rep{RepKind::quat_xyzw, {}, {}}, Rep{RepKind::axisangle, {}, {}},
+                       Rep{RepKind::rotvec, {}, {}}};
   j.key("outputs").open('[');
   for (const Rep& r : plain) {
     double w[9];
@@ -589,8 +633,8 @@ std::string handle_request(std::string_view request) {
   scene_member(j, st, rotation, conv);
   panels_member(j, st, rotation, conv);
   j.key("snippets");
-  write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(), st.to ? rep_name(*st.to) : "",
-                 st.input);
+  write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(),
+                 st.to ? rep_name(*st.to) : "", st.input);
   return j.close('}').text();
 }
 

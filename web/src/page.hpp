@@ -18,9 +18,11 @@ namespace gimbal::web {
 ///   split   third (default) | first: which angle is set to 0 at gimbal lock
 ///   digits  0 (default): shortest round-trip; 1..17 significant digits
 ///   tol     the input tolerance on max |M^T M - I|, |det M - 1| or | |q| - 1 | (default
-///           kInputTolerance<double> = 1e-5, the CLI's --tol; docs/guarantees.md, "Input tolerance")
+///           kInputTolerance<double> = 1e-5, the CLI's --tol; docs/guarantees.md, "Input
+///           tolerance")
 ///   ortho   1: replace a matrix beyond the tolerance by the nearest rotation, normalise a
-///           quaternion (the CLI's --orthonormalize); a matrix with det <= 0 is refused all the same
+///           quaternion (the CLI's --orthonormalize); a matrix with det <= 0 is refused all the
+///           same
 ///   s       (op=step) animation parameter in [0, 3]
 ///   dx, dy, cam (op=drag) drag in pixels and the camera's world_from_camera quaternion x,y,z,w
 ///   ida     (op=identify) the three angles another program printed for the input rotation

@@ -27,7 +27,8 @@ std::string where(std::string_view text, std::size_t offset) {
       ++column;
     }
   }
-  return (multi ? "line " + std::to_string(line) + ", " : std::string()) + "column " + std::to_string(column);
+  return (multi ? "line " + std::to_string(line) + ", " : std::string()) + "column " +
+         std::to_string(column);
 }
 
 /// The token as quoted in a message: at most 24 bytes, cut on a UTF-8 character boundary.
@@ -40,8 +41,8 @@ std::string quoted(std::string_view token) {
 
 /// The message names the value (when there is one), then the place: `value 3 ("x"), column 7:
 /// not a number`, as the CLI does.
-PasteResult fail(std::string_view text, std::size_t offset, std::size_t count, const std::string& what,
-                 const std::string& value_name = {}) {
+PasteResult fail(std::string_view text, std::size_t offset, std::size_t count,
+                 const std::string& what, const std::string& value_name = {}) {
   PasteResult r;
   r.count = count;
   r.offset = offset;
@@ -67,7 +68,8 @@ std::string_view unwrap_array(std::string_view text, std::size_t& start) {
 
 }  // namespace
 
-PasteResult parse_pasted(std::string_view full, std::size_t expected, const std::string& what, double* out) {
+PasteResult parse_pasted(std::string_view full, std::size_t expected, const std::string& what,
+                         double* out) {
   std::size_t base = 0;
   const std::string_view text = unwrap_array(full, base);
   const std::size_t n = text.size();
@@ -89,12 +91,15 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
       continue;
     }
     if (c == ']' || c == ',' || c == ';') {
-      if (after_comma) return fail(full, base + comma_at, count, "empty field (nothing between this comma and the next separator)");
+      if (after_comma)
+        return fail(full, base + comma_at, count,
+                    "empty field (nothing between this comma and the next separator)");
       if (c == ']') {
         if (depth == 0) return fail(full, base + i, count, "']' without a matching '['");
         --depth;
       } else if (c == ',') {
-        if (!any) return fail(full, base + i, count, "empty field (a comma before the first number)");
+        if (!any)
+          return fail(full, base + i, count, "empty field (a comma before the first number)");
         after_comma = true;
         comma_at = i;
       }
@@ -105,7 +110,8 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
     std::size_t j = i;
     while (j < n && !is_separator(text[j])) ++j;
     const std::string token(text.substr(i, j - i));
-    const std::string value_name = "value " + std::to_string(count + 1) + " (" + quoted(token) + ")";
+    const std::string value_name =
+        "value " + std::to_string(count + 1) + " (" + quoted(token) + ")";
     std::size_t skip = token[0] == '+' ? 1 : 0;
     const bool hex_or_named = token.find_first_of("xXpP", 0) != std::string::npos ||
                               token.find_first_of("nNiI", 0) != std::string::npos;
@@ -119,12 +125,15 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
         for (char ch : token) s += static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
         return s;
       }();
-      const std::string_view t = std::string_view(lower).substr(lower[0] == '+' || lower[0] == '-' ? 1 : 0);
+      const std::string_view t =
+          std::string_view(lower).substr(lower[0] == '+' || lower[0] == '-' ? 1 : 0);
       if (t == "nan") return fail(full, base + i, count, "NaN is not allowed", value_name);
-      if (t == "inf" || t == "infinity") return fail(full, base + i, count, "infinity is not allowed", value_name);
+      if (t == "inf" || t == "infinity")
+        return fail(full, base + i, count, "infinity is not allowed", value_name);
       return fail(full, base + i, count, "not a number", value_name);
     }
-    if (std::isinf(v) || (errno == ERANGE && std::abs(v) > 1)) return fail(full, base + i, count, "number too large for a double", value_name);
+    if (std::isinf(v) || (errno == ERANGE && std::abs(v) > 1))
+      return fail(full, base + i, count, "number too large for a double", value_name);
     if (count == expected) return fail(full, base + i, count, "too many numbers" + names);
     out[count++] = v;
     tokens.push_back(token);
@@ -132,10 +141,12 @@ PasteResult parse_pasted(std::string_view full, std::size_t expected, const std:
     after_comma = false;
     i = j;
   }
-  if (after_comma) return fail(full, base + comma_at, count, "empty field (a comma after the last number)");
+  if (after_comma)
+    return fail(full, base + comma_at, count, "empty field (a comma after the last number)");
   if (depth != 0) return fail(full, base + open_at, count, "'[' is never closed");
   if (count < expected) {
-    PasteResult r = fail(full, base + n, count, "too few numbers, found " + std::to_string(count) + names);
+    PasteResult r =
+        fail(full, base + n, count, "too few numbers, found " + std::to_string(count) + names);
     if (count == 0) r.message = "no numbers given" + names;
     return r;
   }

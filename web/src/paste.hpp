@@ -14,9 +14,9 @@ namespace gimbal::web {
 
 struct PasteResult {
   bool ok = false;
-  std::size_t count = 0;  ///< numbers read (also on error, up to the problem)
-  std::string message;    ///< what and where, e.g. `value 3 ("x"), line 1, column 7: not a number`
-  std::size_t offset = 0; ///< 0-based byte offset of the problem in the text
+  std::size_t count = 0;   ///< numbers read (also on error, up to the problem)
+  std::string message;     ///< what and where, e.g. `value 3 ("x"), line 1, column 7: not a number`
+  std::size_t offset = 0;  ///< 0-based byte offset of the problem in the text
   std::vector<std::string> tokens;  ///< each number as written (for its printed precision)
 };
 

@@ -19,7 +19,8 @@ namespace gimbal::web {
 /// carry when they are not the defaults, so those accept what the page accepted.
 /// The SciPy snippet leaves a `Rotation` in `rotation`, the transforms3d one a 3x3 array in
 /// `world_from_body` (the pytest suite runs both).
-void write_snippets(Json& j, const cli::Rep& from, const double* values, bool degrees, const Quatd& q,
-                    const Mat3d& R, const std::string& to, const cli::InputOptions& input);
+void write_snippets(Json& j, const cli::Rep& from, const double* values, bool degrees,
+                    const Quatd& q, const Mat3d& R, const std::string& to,
+                    const cli::InputOptions& input);
 
 }  // namespace gimbal::web

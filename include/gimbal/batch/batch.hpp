@@ -95,11 +95,11 @@ struct EulerBatchOptions : BatchOptions {
 
 /// angles (n x 3) in `conv` -> quats (n x 4, `order`), as to_quaternion; returns the
 /// non-finite count.
-[[nodiscard]] std::size_t euler_to_quat(const double* angles, std::size_t n,
-                                        const Convention& conv, QuatOrder order, double* quats,
+[[nodiscard]] std::size_t euler_to_quat(const double* angles, std::size_t n, const Convention& conv,
+                                        QuatOrder order, double* quats,
                                         const BatchOptions& options = {});
-[[nodiscard]] std::size_t euler_to_quat(const float* angles, std::size_t n,
-                                        const Convention& conv, QuatOrder order, float* quats,
+[[nodiscard]] std::size_t euler_to_quat(const float* angles, std::size_t n, const Convention& conv,
+                                        QuatOrder order, float* quats,
                                         const BatchOptions& options = {});
 
 /// matrices (n x 9) -> quats (n x 4, `order`), as to_quaternion; returns the non-finite count.

@@ -53,7 +53,8 @@ template <class T>
   const T n = detail::scaled_norm(aa.axis);
   const Vec3<T> u{{aa.axis[0] / n, aa.axis[1] / n, aa.axis[2] / n}};
   const T s = std::sin(aa.angle / T(2));
-  return Quaternion<T>::from_wxyz(std::cos(aa.angle / T(2)), s * u[0], s * u[1], s * u[2]).canonical();
+  return Quaternion<T>::from_wxyz(std::cos(aa.angle / T(2)), s * u[0], s * u[1], s * u[2])
+      .canonical();
 }
 
 /// The axis-angle of the unit quaternion q: angle in [0, pi], axis a unit vector. For the

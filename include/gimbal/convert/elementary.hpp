@@ -33,9 +33,12 @@ template <class T>
 template <class T>
 [[nodiscard]] inline Mat3<T> rotation_about(Axis axis, T radians) noexcept {
   switch (axis) {
-    case Axis::x: return Rx(radians);
-    case Axis::y: return Ry(radians);
-    default: return Rz(radians);
+    case Axis::x:
+      return Rx(radians);
+    case Axis::y:
+      return Ry(radians);
+    default:
+      return Rz(radians);
   }
 }
 

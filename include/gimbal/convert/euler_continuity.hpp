@@ -51,7 +51,8 @@ template <class T>
 inline constexpr T kSplitSlack = sizeof(T) >= 8 ? T(1.0 / 67108864.0) : T(1.0 / 64.0);
 
 template <class T>
-[[nodiscard]] inline EulerAngles<T> unwrap_all(const EulerAngles<T>& e, const EulerAngles<T>& prev) noexcept {
+[[nodiscard]] inline EulerAngles<T> unwrap_all(const EulerAngles<T>& e,
+                                               const EulerAngles<T>& prev) noexcept {
   return {e.convention, unwrap_near(e.first, prev.first), unwrap_near(e.second, prev.second),
           unwrap_near(e.third, prev.third)};
 }
@@ -131,8 +132,9 @@ template <class T>
 /// result is within `noise` of the input (to first order in r) and the determined combination
 /// is the input's.
 template <class T>
-[[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e, const EulerAngles<T>& previous,
-                                               T r, T noise) noexcept {
+[[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e,
+                                               const EulerAngles<T>& previous, T r,
+                                               T noise) noexcept {
   const T s = lock_sign(e);
   const T gap = (previous.first - s * previous.third) - (e.first - s * e.third);
   const T reach = noise >= r ? kTwoPi<T> : split_reach(r, noise) - kSplitSlack<T>;
@@ -167,15 +169,17 @@ template <class T>
 /// Same preconditions as to_euler; `previous` must be finite. Same accuracy, plus the rounding
 /// of the unwrapped angles themselves (up to eps * |angle| / 2 each once they leave [-pi, pi]).
 template <class T>
-[[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R, const EulerAngles<T>& previous,
-                                                     const ContinuityOptions<T>& options = {}) noexcept {
+[[nodiscard]] inline EulerAngles<T> to_euler_nearest(
+    const Mat3<T>& R, const EulerAngles<T>& previous,
+    const ContinuityOptions<T>& options = {}) noexcept {
   const EulerSolution<T> s = to_euler(R, previous.convention, options);
   if (!s.gimbal_lock) {
     EulerAngles<T> a = detail::unwrap_all(s.angles, previous);
     EulerAngles<T> b = detail::unwrap_all(s.alternate, previous);
     const T r = std::asin(std::fmin(s.lock_distance, T(1)));  // h = sin r
     T noise = detail::input_noise(R, options.noise);
-    if (options.noise < 0 && r <= detail::kRoundingLockBand<T>) noise = detail::kRoundingLockBand<T>;  // hold in full
+    if (options.noise < 0 && r <= detail::kRoundingLockBand<T>)
+      noise = detail::kRoundingLockBand<T>;  // hold in full
     if (noise > 0) {
       a = detail::hold_split(a, previous, r, noise);
       b = detail::hold_split(b, previous, r, noise);
@@ -194,7 +198,8 @@ template <class T>
 
 /// to_euler_nearest with to_euler's options; the noise level is estimated from R.
 template <class T>
-[[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R, const EulerAngles<T>& previous,
+[[nodiscard]] inline EulerAngles<T> to_euler_nearest(const Mat3<T>& R,
+                                                     const EulerAngles<T>& previous,
                                                      const EulerOptions<T>& options) noexcept {
   ContinuityOptions<T> o;
   static_cast<EulerOptions<T>&>(o) = options;

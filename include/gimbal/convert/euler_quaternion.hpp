@@ -15,9 +15,12 @@ template <class T>
 [[nodiscard]] inline Quaternion<T> quaternion_about(Axis axis, T radians) noexcept {
   const T c = std::cos(radians / T(2)), s = std::sin(radians / T(2));
   switch (axis) {
-    case Axis::x: return Quaternion<T>::from_wxyz(c, s, T(0), T(0));
-    case Axis::y: return Quaternion<T>::from_wxyz(c, T(0), s, T(0));
-    default: return Quaternion<T>::from_wxyz(c, T(0), T(0), s);
+    case Axis::x:
+      return Quaternion<T>::from_wxyz(c, s, T(0), T(0));
+    case Axis::y:
+      return Quaternion<T>::from_wxyz(c, T(0), s, T(0));
+    default:
+      return Quaternion<T>::from_wxyz(c, T(0), T(0), s);
   }
 }
 

@@ -129,15 +129,16 @@ template <class T>
 /// canonical index a stands for axis p[a] with sign q[a], so M(r, s) = q[r] q[s] R(p[r], p[s])
 /// with det Q = +1. Shared by to_euler and the batch kernels, so both take the same path.
 struct CanonicalFrame {
-  int p[3];          ///< axis index (0, 1, 2 = x, y, z) behind canonical index 0, 1, 2
-  int q[3];          ///< its sign, +-1
-  bool proper;       ///< canonical Rx Ry Rx (else Rx Ry Rz)
-  bool reversed;     ///< extrinsic: the user's angles are the intrinsic ones reversed
-  bool first_zero;   ///< at lock, the canonical first angle is the one set to 0
-  int middle_sign;   ///< the middle angle is middle_sign times the canonical one
+  int p[3];         ///< axis index (0, 1, 2 = x, y, z) behind canonical index 0, 1, 2
+  int q[3];         ///< its sign, +-1
+  bool proper;      ///< canonical Rx Ry Rx (else Rx Ry Rz)
+  bool reversed;    ///< extrinsic: the user's angles are the intrinsic ones reversed
+  bool first_zero;  ///< at lock, the canonical first angle is the one set to 0
+  int middle_sign;  ///< the middle angle is middle_sign times the canonical one
 };
 
-[[nodiscard]] constexpr CanonicalFrame canonical_frame(const Convention& conv, LockSplit split) noexcept {
+[[nodiscard]] constexpr CanonicalFrame canonical_frame(const Convention& conv,
+                                                       LockSplit split) noexcept {
   const Convention ic = conv.as_intrinsic();
   const bool reversed = !conv.is_intrinsic();
   const bool proper = ic.is_proper();
@@ -162,10 +163,10 @@ struct CanonicalFrame {
 /// Decomposes the rotation matrix `R` into Euler angles of convention `conv`.
 ///
 /// Precondition: R is a rotation (orthogonal, det +1) to within rounding; check user input
-/// with is_rotation() first. `conv` is valid (GIMBAL_ASSERT). For such R this never fails, never returns NaN, and both
-/// solutions reproduce R to rounding (Frobenius error <= ~4 ulp; docs/guarantees.md). A NaN or
-/// infinite entry, wherever it is, gives NaN for all angles of both solutions (gimbal_lock
-/// false). At gimbal lock the third angle is 0 by default (see LockSplit)
+/// with is_rotation() first. `conv` is valid (GIMBAL_ASSERT). For such R this never fails, never
+/// returns NaN, and both solutions reproduce R to rounding (Frobenius error <= ~4 ulp;
+/// docs/guarantees.md). A NaN or infinite entry, wherever it is, gives NaN for all angles of both
+/// solutions (gimbal_lock false). At gimbal lock the third angle is 0 by default (see LockSplit)
 /// and `determined` says which combination of first and third the matrix fixes.
 template <class T>
 [[nodiscard]] inline EulerSolution<T> to_euler(const Mat3<T>& R, const Convention& conv,
@@ -201,7 +202,8 @@ template <class T>
   out.lock_distance = primary.h;
   out.gimbal_lock = primary.lock;
   if (!primary.lock) {
-    out.alternate = to_user(detail::solve_canonical(M, proper, T(-1), first_zero, options.lock_tolerance));
+    out.alternate =
+        to_user(detail::solve_canonical(M, proper, T(-1), first_zero, options.lock_tolerance));
     return out;
   }
   out.alternate = out.angles;
@@ -209,8 +211,8 @@ template <class T>
   // Canonical proper: b = 0 fixes a + c, b = pi fixes a - c.
   const bool sum = proper ? primary.b < kHalfPi<T> : primary.b > 0;
   out.determined = sum ? LockCombination::sum : LockCombination::difference;
-  out.determined_angle = wrap_angle(sum ? out.angles.first + out.angles.third
-                                        : out.angles.first - out.angles.third);
+  out.determined_angle =
+      wrap_angle(sum ? out.angles.first + out.angles.third : out.angles.first - out.angles.third);
   return out;
 }
 

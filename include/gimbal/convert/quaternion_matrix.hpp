@@ -57,7 +57,8 @@ struct ShepperdPrecision<float> {
 };
 template <>
 struct ShepperdPrecision<double> {
-  using type = std::conditional_t<std::numeric_limits<long double>::digits == 64, long double, double>;
+  using type =
+      std::conditional_t<std::numeric_limits<long double>::digits == 64, long double, double>;
 };
 
 }  // namespace detail
@@ -109,8 +110,8 @@ template <class T>
   }
   // In W the divisions and the normalisation round at 2^-64 (x87), far below T's ulp.
   const Quaternion<W> q = Quaternion<W>::from_wxyz(w, x, y, z).normalized();
-  return Quaternion<T>::from_wxyz(static_cast<T>(q.w()), static_cast<T>(q.x()), static_cast<T>(q.y()),
-                                  static_cast<T>(q.z()))
+  return Quaternion<T>::from_wxyz(static_cast<T>(q.w()), static_cast<T>(q.x()),
+                                  static_cast<T>(q.y()), static_cast<T>(q.z()))
       .canonical();
 }
 

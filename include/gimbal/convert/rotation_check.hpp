@@ -39,13 +39,19 @@ struct RotationCheck {
   T orthogonality_error = 0;  ///< max |M^T M - I| over the nine entries
   T determinant = 1;
 
-  [[nodiscard]] explicit constexpr operator bool() const noexcept { return defect == RotationDefect::none; }
+  [[nodiscard]] explicit constexpr operator bool() const noexcept {
+    return defect == RotationDefect::none;
+  }
   [[nodiscard]] constexpr const char* reason() const noexcept {
     switch (defect) {
-      case RotationDefect::none: return "a rotation";
-      case RotationDefect::non_finite: return "has a NaN or infinite entry";
-      case RotationDefect::not_orthogonal: return "not orthogonal (max |M^T M - I| above tolerance)";
-      default: return "a reflection (determinant -1), not a rotation";
+      case RotationDefect::none:
+        return "a rotation";
+      case RotationDefect::non_finite:
+        return "has a NaN or infinite entry";
+      case RotationDefect::not_orthogonal:
+        return "not orthogonal (max |M^T M - I| above tolerance)";
+      default:
+        return "a reflection (determinant -1), not a rotation";
     }
   }
 };
@@ -53,7 +59,8 @@ struct RotationCheck {
 /// Checks that M is a rotation: finite, M^T M = I within `tol` entry-wise, det M = +1 within
 /// `tol`. Checks in that order and reports the first defect.
 template <class T>
-[[nodiscard]] inline RotationCheck<T> is_rotation(const Mat3<T>& M, T tol = kRotationTolerance<T>) noexcept {
+[[nodiscard]] inline RotationCheck<T> is_rotation(const Mat3<T>& M,
+                                                  T tol = kRotationTolerance<T>) noexcept {
   RotationCheck<T> out;
   for (T v : M.m)
     if (!std::isfinite(v)) {
@@ -64,11 +71,14 @@ template <class T>
   const Mat3<T> g = M.transpose() * M;
   T worst = 0;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) worst = std::fmax(worst, std::abs(g(i, j) - (i == j ? T(1) : T(0))));
+    for (int j = 0; j < 3; ++j)
+      worst = std::fmax(worst, std::abs(g(i, j) - (i == j ? T(1) : T(0))));
   out.orthogonality_error = worst;
   out.determinant = determinant(M);
-  if (!(worst <= tol)) out.defect = RotationDefect::not_orthogonal;
-  else if (!(std::abs(out.determinant - T(1)) <= tol)) out.defect = RotationDefect::reflection;
+  if (!(worst <= tol))
+    out.defect = RotationDefect::not_orthogonal;
+  else if (!(std::abs(out.determinant - T(1)) <= tol))
+    out.defect = RotationDefect::reflection;
   return out;
 }
 
@@ -85,13 +95,16 @@ template <class T>
       diag += a[p][p] * a[p][p];
       for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
     }
-    if (off <= std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * diag * T(1e-4)) break;
+    if (off <=
+        std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * diag * T(1e-4))
+      break;
     for (int p = 0; p < 3; ++p)
       for (int q = p + 1; q < 4; ++q) {
         if (a[p][q] == T(0)) continue;
         // Rotation that zeroes a[p][q]: t = tan(phi) from theta = (a_qq - a_pp) / (2 a_pq).
         const T theta = (a[q][q] - a[p][p]) / (T(2) * a[p][q]);
-        const T t = (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
+        const T t =
+            (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
         const T c = T(1) / std::sqrt(t * t + T(1)), s = t * c;
         for (int k = 0; k < 4; ++k) {  // columns p, q
           const T akp = a[k][p], akq = a[k][q];
@@ -119,10 +132,10 @@ template <class T>
 }  // namespace detail
 
 /// The rotation nearest to M in Frobenius norm, for any finite M (also det < 0, where the
-/// answer is not the polar factor). Method of Bar-Itzhack [3]: argmax over unit q of trace(M^T R(q)) = q^T K q, the eigenvector of the
-/// largest eigenvalue of the symmetric 4x4 K below (q ordered w, x, y, z). For M a rotation
-/// the eigenvalues are 3, -1, -1, -1, so the eigenvector is well separated and exact to
-/// rounding. Precondition: M finite (NaN entries give NaN).
+/// answer is not the polar factor). Method of Bar-Itzhack [3]: argmax over unit q of trace(M^T
+/// R(q)) = q^T K q, the eigenvector of the largest eigenvalue of the symmetric 4x4 K below (q
+/// ordered w, x, y, z). For M a rotation the eigenvalues are 3, -1, -1, -1, so the eigenvector is
+/// well separated and exact to rounding. Precondition: M finite (NaN entries give NaN).
 template <class T>
 [[nodiscard]] inline Mat3<T> nearest_rotation(const Mat3<T>& M) noexcept {
   T k[4][4] = {

@@ -83,11 +83,13 @@ struct Convention {
   /// Returns nothing for anything else; valid_convention_names() lists what is accepted.
   [[nodiscard]] static std::optional<Convention> parse(std::string_view text) noexcept;
 
-  [[nodiscard]] friend constexpr bool operator==(const Convention& a, const Convention& b) noexcept {
+  [[nodiscard]] friend constexpr bool operator==(const Convention& a,
+                                                 const Convention& b) noexcept {
     return a.axes[0] == b.axes[0] && a.axes[1] == b.axes[1] && a.axes[2] == b.axes[2] &&
            a.frame == b.frame;
   }
-  [[nodiscard]] friend constexpr bool operator!=(const Convention& a, const Convention& b) noexcept {
+  [[nodiscard]] friend constexpr bool operator!=(const Convention& a,
+                                                 const Convention& b) noexcept {
     return !(a == b);
   }
 };
@@ -96,10 +98,17 @@ namespace detail {
 
 [[nodiscard]] constexpr std::optional<Axis> axis_from_letter(char c) noexcept {
   switch (c) {
-    case 'x': case 'X': return Axis::x;
-    case 'y': case 'Y': return Axis::y;
-    case 'z': case 'Z': return Axis::z;
-    default: return std::nullopt;
+    case 'x':
+    case 'X':
+      return Axis::x;
+    case 'y':
+    case 'Y':
+      return Axis::y;
+    case 'z':
+    case 'Z':
+      return Axis::z;
+    default:
+      return std::nullopt;
   }
 }
 

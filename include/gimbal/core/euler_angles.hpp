@@ -16,7 +16,9 @@ struct EulerAngles {
   T second = 0;  ///< about convention.axes[1] (the middle angle)
   T third = 0;   ///< about convention.axes[2]
 
-  [[nodiscard]] constexpr std::array<T, 3> angles() const noexcept { return {first, second, third}; }
+  [[nodiscard]] constexpr std::array<T, 3> angles() const noexcept {
+    return {first, second, third};
+  }
   /// Reads three angles p[0..3) (radians, in the order of `conv.axes`; any alignment).
   [[nodiscard]] static constexpr EulerAngles from(const Convention& conv, const T* p) noexcept {
     return EulerAngles{conv, p[0], p[1], p[2]};

@@ -55,7 +55,8 @@ struct Mat3 {
   [[nodiscard]] friend constexpr Mat3 operator*(const Mat3& a, const Mat3& b) noexcept {
     Mat3 c;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) c(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+      for (int j = 0; j < 3; ++j)
+        c(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
     return c;
   }
   [[nodiscard]] friend constexpr Vec3<T> operator*(const Mat3& a, const Vec3<T>& v) noexcept {
@@ -78,9 +79,7 @@ struct Mat3 {
     for (std::size_t k = 0; k < 9; ++k) c.m[k] = s * a.m[k];
     return c;
   }
-  [[nodiscard]] friend bool operator==(const Mat3& a, const Mat3& b) noexcept {
-    return a.m == b.m;
-  }
+  [[nodiscard]] friend bool operator==(const Mat3& a, const Mat3& b) noexcept { return a.m == b.m; }
 };
 
 using Mat3f = Mat3<float>;

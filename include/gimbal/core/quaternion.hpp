@@ -70,18 +70,21 @@ class Quaternion {
   /// The same rotation with w >= 0; when w == 0, the first non-zero of x, y, z is positive.
   /// This is the sign every gimbal conversion returns (docs/conventions.md, "Quaternions").
   [[nodiscard]] constexpr Quaternion canonical() const noexcept {
-    const bool flip = w_ < 0 || (w_ == 0 && (x_ < 0 || (x_ == 0 && (y_ < 0 || (y_ == 0 && z_ < 0)))));
+    const bool flip =
+        w_ < 0 || (w_ == 0 && (x_ < 0 || (x_ == 0 && (y_ < 0 || (y_ == 0 && z_ < 0)))));
     return flip ? Quaternion(-w_, -x_, -y_, -z_) : *this;
   }
 
   /// Hamilton product a * b: the rotation b first, then a.
-  [[nodiscard]] friend constexpr Quaternion operator*(const Quaternion& a, const Quaternion& b) noexcept {
+  [[nodiscard]] friend constexpr Quaternion operator*(const Quaternion& a,
+                                                      const Quaternion& b) noexcept {
     return Quaternion(a.w_ * b.w_ - a.x_ * b.x_ - a.y_ * b.y_ - a.z_ * b.z_,
                       a.w_ * b.x_ + a.x_ * b.w_ + a.y_ * b.z_ - a.z_ * b.y_,
                       a.w_ * b.y_ - a.x_ * b.z_ + a.y_ * b.w_ + a.z_ * b.x_,
                       a.w_ * b.z_ + a.x_ * b.y_ - a.y_ * b.x_ + a.z_ * b.w_);
   }
-  [[nodiscard]] friend constexpr bool operator==(const Quaternion& a, const Quaternion& b) noexcept {
+  [[nodiscard]] friend constexpr bool operator==(const Quaternion& a,
+                                                 const Quaternion& b) noexcept {
     return a.w_ == b.w_ && a.x_ == b.x_ && a.y_ == b.y_ && a.z_ == b.z_;
   }
 

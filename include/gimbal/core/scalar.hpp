@@ -77,7 +77,8 @@ template <class T, std::size_t N>
   for (T x : v) ss += x * x;
   const T n = std::sqrt(ss);
   // n >= 2 sqrt(min): underflow cost the squares less than eps/2 of n^2; n finite: no overflow.
-  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max())) return n;
+  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max()))
+    return n;
   T s = 0;
   for (T x : v) s = std::fmax(s, std::abs(x));
   if (s == T(0) || s > std::numeric_limits<T>::max()) return s;  // zero, or an infinite value

@@ -32,9 +32,7 @@ struct Vec3 {
     return {{s * a.v[0], s * a.v[1], s * a.v[2]}};
   }
   [[nodiscard]] friend constexpr Vec3 operator*(const Vec3& a, T s) noexcept { return s * a; }
-  [[nodiscard]] friend bool operator==(const Vec3& a, const Vec3& b) noexcept {
-    return a.v == b.v;
-  }
+  [[nodiscard]] friend bool operator==(const Vec3& a, const Vec3& b) noexcept { return a.v == b.v; }
 };
 
 using Vec3f = Vec3<float>;

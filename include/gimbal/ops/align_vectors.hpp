@@ -89,12 +89,15 @@ template <class T>
       diag += a[p][p] * a[p][p];
       for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
     }
-    if (!(off > std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * T(1e-4) * diag)) break;
+    if (!(off >
+          std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * T(1e-4) * diag))
+      break;
     for (int p = 0; p < 3; ++p)
       for (int q = p + 1; q < 4; ++q) {
         if (a[p][q] == T(0)) continue;
         const T theta = (a[q][q] - a[p][p]) / (T(2) * a[p][q]);
-        const T t = (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
+        const T t =
+            (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
         const T c = T(1) / std::sqrt(t * t + T(1)), s = t * c;
         for (int k = 0; k < 4; ++k) {
           const T akp = a[k][p], akq = a[k][q];
@@ -115,7 +118,8 @@ template <class T>
   }
   int order[4] = {0, 1, 2, 3};
   for (int i = 1; i < 4; ++i)
-    for (int j = i; j > 0 && a[order[j]][order[j]] > a[order[j - 1]][order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
+    for (int j = i; j > 0 && a[order[j]][order[j]] > a[order[j - 1]][order[j - 1]]; --j)
+      std::swap(order[j], order[j - 1]);
   Eigen4<T> out{};
   for (int i = 0; i < 4; ++i) out.values[i] = a[order[i]][order[i]];
   for (int k = 0; k < 4; ++k) out.dominant[k] = v[k][order[0]];
@@ -166,9 +170,9 @@ template <class T>
 /// (negative_weight); all weights zero; pairs that do not fix a rotation, i.e. all parallel
 /// (degenerate, `measured` = the relative gap, below kAlignDegenerateGap).
 template <class T>
-[[nodiscard]] inline AlignResult<T> align_vectors(const Vec3<T>* a, const Vec3<T>* b,
-                                                 const typename detail::NonDeduced<T>::type* weights,
-                                                 std::size_t n, T degenerate_gap = kAlignDegenerateGap<T>) noexcept {
+[[nodiscard]] inline AlignResult<T> align_vectors(
+    const Vec3<T>* a, const Vec3<T>* b, const typename detail::NonDeduced<T>::type* weights,
+    std::size_t n, T degenerate_gap = kAlignDegenerateGap<T>) noexcept {
   AlignResult<T> out;
   out.primary = n;
   if (n == 0) {
@@ -220,7 +224,8 @@ template <class T>
     }
     const T half = T(0.5) * std::atan2(S, C);
     const T sh = std::sin(half);
-    const Quaternion<T> about_k = Quaternion<T>::from_wxyz(std::cos(half), sh * k[0], sh * k[1], sh * k[2]);
+    const Quaternion<T> about_k =
+        Quaternion<T>::from_wxyz(std::cos(half), sh * k[0], sh * k[1], sh * k[2]);
     out.a_from_b = (about_k * r1).normalized().canonical();
   } else {
     Mat3<T> B{};
@@ -246,7 +251,8 @@ template <class T>
       return out;
     }
     const Quaternion<T> q0 =
-        Quaternion<T>::from_wxyz(eig.dominant[0], eig.dominant[1], eig.dominant[2], eig.dominant[3]).normalized();
+        Quaternion<T>::from_wxyz(eig.dominant[0], eig.dominant[1], eig.dominant[2], eig.dominant[3])
+            .normalized();
     // One Newton step on the optimality condition "R^T B symmetric": with M = R0^T B and
     // R = R0 exp([d]x), skew((I - [d]x) M) = 0 to first order gives
     // d = 2 (trace(S) I - S)^-1 vee(M), S = (M + M^T)/2 (vee([d]x S + S [d]x) = (tr S - S) d).

@@ -53,7 +53,8 @@ template <class T>
   // P(z2) = sum_{k<13} c_k (-z2)^k, c_k = 1/(2k + 1), by Estrin's scheme (short dependency chain).
   const T x = -z2, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
   const T e0 = T(1) + x / T(3), e1 = T(1) / T(5) + x / T(7), e2 = T(1) / T(9) + x / T(11);
-  const T e3 = T(1) / T(13) + x / T(15), e4 = T(1) / T(17) + x / T(19), e5 = T(1) / T(21) + x / T(23);
+  const T e3 = T(1) / T(13) + x / T(15), e4 = T(1) / T(17) + x / T(19),
+          e5 = T(1) / T(21) + x / T(23);
   const T p = (e0 + e1 * x2) + (e2 + e3 * x2) * x4 + ((e4 + e5 * x2) + x4 / T(25)) * x8;
   return (T(4) * p / d) * v;
 }
@@ -69,8 +70,10 @@ template <class T>
 /// handed over the samples before it (the checks run in the same single pass over the data
 /// as the estimate). Precondition: unit quaternions (either sign).
 template <class T, class Source, class Sink>
-[[nodiscard]] inline SeriesStatus angular_velocity_from(const T* times, std::size_t n, VelocityFrame frame,
-                                                        Source&& world_from_body, Sink&& sink) noexcept {
+[[nodiscard]] inline SeriesStatus angular_velocity_from(const T* times, std::size_t n,
+                                                        VelocityFrame frame,
+                                                        Source&& world_from_body,
+                                                        Sink&& sink) noexcept {
   if (n < 2) return {SeriesError::too_few, n, 0};
   if (!std::isfinite(times[0])) return {SeriesError::non_finite_time, 0, 0};
   Quaternion<T> q_prev = world_from_body(std::size_t{0});
@@ -108,24 +111,30 @@ template <class T, class Source, class Sink>
 
 /// The same from an array of quaternions, handing each rate to sink(i, omega).
 template <class T, class Sink>
-[[nodiscard]] inline SeriesStatus angular_velocity_each(const T* times, const Quaternion<T>* world_from_body,
-                                                        std::size_t n, VelocityFrame frame, Sink&& sink) noexcept {
+[[nodiscard]] inline SeriesStatus angular_velocity_each(const T* times,
+                                                        const Quaternion<T>* world_from_body,
+                                                        std::size_t n, VelocityFrame frame,
+                                                        Sink&& sink) noexcept {
   return angular_velocity_from(
       times, n, frame, [world_from_body](std::size_t i) { return world_from_body[i]; }, sink);
 }
 
 /// angular_velocity_each writing omega[0..n) (on failure, the entries before the offender).
 template <class T>
-[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Quaternion<T>* world_from_body,
-                                                   std::size_t n, VelocityFrame frame, Vec3<T>* omega) noexcept {
-  return angular_velocity_each(times, world_from_body, n, frame, [omega](std::size_t i, const Vec3<T>& w) { omega[i] = w; });
+[[nodiscard]] inline SeriesStatus angular_velocity(const T* times,
+                                                   const Quaternion<T>* world_from_body,
+                                                   std::size_t n, VelocityFrame frame,
+                                                   Vec3<T>* omega) noexcept {
+  return angular_velocity_each(times, world_from_body, n, frame,
+                               [omega](std::size_t i, const Vec3<T>& w) { omega[i] = w; });
 }
 
 /// The same from rotation matrices (through the stable matrix -> quaternion; the matrices are
 /// expected to be rotations, checked by the caller).
 template <class T>
-[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Mat3<T>* world_from_body, std::size_t n,
-                                                   VelocityFrame frame, Vec3<T>* omega) {
+[[nodiscard]] inline SeriesStatus angular_velocity(const T* times, const Mat3<T>* world_from_body,
+                                                   std::size_t n, VelocityFrame frame,
+                                                   Vec3<T>* omega) {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   std::vector<Quaternion<T>> q(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -88,18 +88,18 @@ struct IdentifyHypothesis {
 /// order where a member has it, else the intrinsic one; Hamilton before JPL).
 struct IdentifyGroup {
   std::vector<IdentifyHypothesis> members;
-  double residual = 0;              ///< radians: worst over samples of the rebuilt-vs-given angle
-  double worst_ratio = 0;           ///< worst over samples of residual / that sample's tolerance
-  bool fits = false;                ///< every sample's residual within its tolerance
-  std::vector<double> residuals;    ///< per sample, radians
+  double residual = 0;            ///< radians: worst over samples of the rebuilt-vs-given angle
+  double worst_ratio = 0;         ///< worst over samples of residual / that sample's tolerance
+  bool fits = false;              ///< every sample's residual within its tolerance
+  std::vector<double> residuals;  ///< per sample, radians
 };
 
 /// Why a sample cannot tell many hypotheses apart (bit flags).
 enum DegeneracyFlag : std::uint8_t {
-  kNearIdentity = 1,   ///< rotation angle near 0: orders, sequences and R/R^T nearly coincide
-  kNear180 = 2,        ///< rotation angle near 180 deg: R = R^T, so transposed readings coincide
-  kNearGimbalLock = 4, ///< middle angle at the sequence's pole: only first +- third is fixed
-  kZeroAngle = 8,      ///< a printed angle near 0: sequences that differ in that axis coincide
+  kNearIdentity = 1,    ///< rotation angle near 0: orders, sequences and R/R^T nearly coincide
+  kNear180 = 2,         ///< rotation angle near 180 deg: R = R^T, so transposed readings coincide
+  kNearGimbalLock = 4,  ///< middle angle at the sequence's pole: only first +- third is fixed
+  kZeroAngle = 8,       ///< a printed angle near 0: sequences that differ in that axis coincide
   /// None of the above, but this sample alone fits several groups: the rotation is near one
   /// where two hypotheses coincide (e.g. a rotation symmetric under swapping two axes, where
   /// XZX (a, b, c) and YZY (c, b, a) agree), closer than the tolerance can tell.
@@ -107,10 +107,10 @@ enum DegeneracyFlag : std::uint8_t {
 };
 
 struct IdentifySampleReport {
-  std::uint8_t flags = 0;        ///< DegeneracyFlag bits
-  std::size_t fitting_alone = 0; ///< how many groups this sample alone admits (1 when generic)
-  double rotation_angle = 0;     ///< of the given rotation, radians
-  double tolerance = 0;          ///< radians, for the leading group's unit
+  std::uint8_t flags = 0;         ///< DegeneracyFlag bits
+  std::size_t fitting_alone = 0;  ///< how many groups this sample alone admits (1 when generic)
+  double rotation_angle = 0;      ///< of the given rotation, radians
+  double tolerance = 0;           ///< radians, for the leading group's unit
   [[nodiscard]] constexpr bool degenerate() const noexcept { return flags != 0; }
 };
 
@@ -122,33 +122,35 @@ struct IdentifyOptions {
   std::optional<bool> letter_order;  ///< the angles come in the convention's letter order
   std::optional<QuaternionOrder> quaternion_order;
   std::optional<bool> jpl;
-  std::optional<bool> proper;        ///< proper Euler (true) or Tait-Bryan (false)
+  std::optional<bool> proper;  ///< proper Euler (true) or Tait-Bryan (false)
   /// Radians: replaces every sample's printed-precision tolerance.
   std::optional<double> tolerance;
 };
 
 enum class IdentifyStatus : std::uint8_t {
-  ok,          ///< searched (matched() says whether anything fits)
+  ok,  ///< searched (matched() says whether anything fits)
   no_samples,
-  mixed_kinds, ///< matrix and quaternion samples in one call
-  bad_sample,  ///< a sample is not finite, not a rotation or not a unit quaternion: see message
-  bad_option,  ///< a negative or non-finite tolerance
+  mixed_kinds,  ///< matrix and quaternion samples in one call
+  bad_sample,   ///< a sample is not finite, not a rotation or not a unit quaternion: see message
+  bad_option,   ///< a negative or non-finite tolerance
 };
 
 struct IdentifyResult {
   IdentifyStatus status = IdentifyStatus::ok;
-  std::string message;                   ///< empty when ok; otherwise what, where and the remedy
-  std::size_t bad_sample = 0;            ///< 0-based index of the rejected sample (bad_sample)
+  std::string message;         ///< empty when ok; otherwise what, where and the remedy
+  std::size_t bad_sample = 0;  ///< 0-based index of the rejected sample (bad_sample)
   SampleKind kind = SampleKind::matrix;
-  std::vector<IdentifyGroup> groups;     ///< the groups that fit, best residual first
-  std::vector<IdentifyGroup> nearest;    ///< the best groups that do not fit (up to 3)
+  std::vector<IdentifyGroup> groups;   ///< the groups that fit, best residual first
+  std::vector<IdentifyGroup> nearest;  ///< the best groups that do not fit (up to 3)
   std::vector<IdentifySampleReport> samples;
   /// What kind of further sample would separate the remaining groups (empty when one fits).
   std::vector<std::string> advice;
   [[nodiscard]] bool matched() const noexcept { return !groups.empty(); }
   /// The smallest residual over the whole space, radians (the leading group's).
   [[nodiscard]] double best_residual() const noexcept {
-    return !groups.empty() ? groups.front().residual : !nearest.empty() ? nearest.front().residual : 0.0;
+    return !groups.empty()    ? groups.front().residual
+           : !nearest.empty() ? nearest.front().residual
+                              : 0.0;
   }
 };
 
@@ -204,7 +206,8 @@ inline constexpr double kIdentifyRotationSlack = 8;
 [[nodiscard]] inline double shortest_half_ulp(double value) noexcept {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, value);
-  return r.ec == std::errc() ? printed_half_ulp(std::string_view(buf, std::size_t(r.ptr - buf))) : 0.0;
+  return r.ec == std::errc() ? printed_half_ulp(std::string_view(buf, std::size_t(r.ptr - buf)))
+                             : 0.0;
 }
 
 namespace detail {
@@ -212,7 +215,7 @@ namespace detail {
 /// The six orders in which a program may list three angles: kIdentifyPositions[k][i] is the
 /// printed position of the angle about the convention's i-th letter.
 inline constexpr std::uint8_t kIdentifyPositions[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
-                                                           {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+                                                          {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
 /// The 12 intrinsic sequences (each group's intrinsic member), as all_conventions() lists them.
 inline constexpr Axis kIdentifySequences[12][3] = {
     {Axis::x, Axis::y, Axis::z}, {Axis::x, Axis::z, Axis::y}, {Axis::y, Axis::x, Axis::z},
@@ -230,9 +233,12 @@ struct HalfTurn {
                                                       HalfTurn h) noexcept {
   const double w = q[0], x = q[1], y = q[2], z = q[3], c = h.c, s = h.s;
   switch (axis) {
-    case Axis::x: return {w * c - x * s, x * c + w * s, y * c + z * s, z * c - y * s};
-    case Axis::y: return {w * c - y * s, x * c - z * s, y * c + w * s, z * c + x * s};
-    default: return {w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s};
+    case Axis::x:
+      return {w * c - x * s, x * c + w * s, y * c + z * s, z * c - y * s};
+    case Axis::y:
+      return {w * c - y * s, x * c - z * s, y * c + w * s, z * c + x * s};
+    default:
+      return {w * c - z * s, x * c + y * s, y * c - x * s, z * c + w * s};
   }
 }
 
@@ -256,7 +262,7 @@ struct PreparedSample {
   std::size_t target_count = 2;
   HalfTurn half[2][3]{};  ///< [unit][printed position]
   double angle_radians[2][3]{};
-  double tolerance[2]{};  ///< [unit], radians
+  double tolerance[2]{};       ///< [unit], radians
   double rotation_angle[2]{};  ///< [quaternion order] (a matrix has one), radians
 };
 
@@ -298,13 +304,15 @@ struct PreparedSample {
       message = where + "the matrix is not a rotation: " + std::string(check.reason()) +
                 ", max |M^T M - I| = " + short_number(check.orthogonality_error) +
                 ", det = " + short_number(check.determinant) + " (allowed " + short_number(slack) +
-                " for its printed precision); give a rotation matrix, or the precision it was printed with "
+                " for its printed precision); give a rotation matrix, or the precision it was "
+                "printed with "
                 "(rotation_half_ulp; Python: rotation_decimals)";
       return false;
     }
     // Within the slack but not to rounding: the nearest rotation is at most twice as far from
     // the true one as the printed matrix (triangle inequality), which the tolerance covers.
-    const Mat3d R = is_rotation(s.matrix, kRotationTolerance<double>) ? s.matrix : nearest_rotation(s.matrix);
+    const Mat3d R =
+        is_rotation(s.matrix, kRotationTolerance<double>) ? s.matrix : nearest_rotation(s.matrix);
     const auto g = to_quaternion(R).to_wxyz();
     out.targets[0] = g;
     out.targets[1] = {g[0], -g[1], -g[2], -g[3]};  // R^T
@@ -320,7 +328,8 @@ struct PreparedSample {
     if (!(std::abs(n - 1.0) <= slack)) {
       message = where + "the quaternion is not a unit quaternion: norm " + short_number(n, 9) +
                 " (| |q| - 1 | = " + short_number(std::abs(n - 1.0)) + " > " + short_number(slack) +
-                " allowed for its printed precision); give a unit quaternion, or the precision it was printed "
+                " allowed for its printed precision); give a unit quaternion, or the precision it "
+                "was printed "
                 "with (rotation_half_ulp; Python: rotation_decimals)";
       return false;
     }
@@ -334,7 +343,8 @@ struct PreparedSample {
   }
   for (std::size_t o = 0; o < 2; ++o) {
     const auto& t = out.targets[o * (out.target_count / 2)];
-    out.rotation_angle[o] = 2.0 * std::atan2(std::sqrt(t[1] * t[1] + t[2] * t[2] + t[3] * t[3]), std::abs(t[0]));
+    out.rotation_angle[o] =
+        2.0 * std::atan2(std::sqrt(t[1] * t[1] + t[2] * t[2] + t[3] * t[3]), std::abs(t[0]));
   }
   // First-order error bounds (docs/identify.md, "Tolerance"): an error d in one elementary
   // angle moves the rebuilt rotation by exactly |d| (the metric is bi-invariant), so three
@@ -350,8 +360,10 @@ struct PreparedSample {
       out.angle_radians[u][k] = a;
       out.half[u][k] = {std::cos(a / 2), std::sin(a / 2)};
     }
-    const double printed = kIdentifyToleranceSafety * (3.0 * s.angle_half_ulp * scale + rotation_part);
-    out.tolerance[u] = options.tolerance ? *options.tolerance : std::max(kIdentifyToleranceFloor, printed);
+    const double printed =
+        kIdentifyToleranceSafety * (3.0 * s.angle_half_ulp * scale + rotation_part);
+    out.tolerance[u] =
+        options.tolerance ? *options.tolerance : std::max(kIdentifyToleranceFloor, printed);
   }
   return true;
 }
@@ -373,10 +385,9 @@ struct PreparedSample {
 
 /// The members of group (sequence, order, unit, reading), constraints applied, representative
 /// first.
-[[nodiscard]] inline std::vector<IdentifyHypothesis> group_members(std::size_t seq, std::size_t order,
-                                                                   std::size_t unit, std::size_t reading,
-                                                                   SampleKind kind,
-                                                                   const IdentifyOptions& o) {
+[[nodiscard]] inline std::vector<IdentifyHypothesis> group_members(
+    std::size_t seq, std::size_t order, std::size_t unit, std::size_t reading, SampleKind kind,
+    const IdentifyOptions& o) {
   const auto& ax = kIdentifySequences[seq];
   const auto& pos = kIdentifyPositions[order];
   IdentifyHypothesis in;
@@ -423,13 +434,14 @@ struct PreparedSample {
 }
 
 /// The printed positions of the angles in the order of the intrinsic form's letters.
-[[nodiscard]] inline std::array<std::uint8_t, 3> intrinsic_position(const IdentifyHypothesis& h) noexcept {
+[[nodiscard]] inline std::array<std::uint8_t, 3> intrinsic_position(
+    const IdentifyHypothesis& h) noexcept {
   const auto& p = h.position;
   return h.convention.is_intrinsic() ? p : std::array<std::uint8_t, 3>{{p[2], p[1], p[0]}};
 }
 
-[[nodiscard]] inline std::vector<std::string> separating_advice(const std::vector<IdentifyGroup>& groups,
-                                                                SampleKind kind) {
+[[nodiscard]] inline std::vector<std::string> separating_advice(
+    const std::vector<IdentifyGroup>& groups, SampleKind kind) {
   std::vector<std::string> advice;
   if (groups.size() < 2) return advice;
   const IdentifyHypothesis& first = groups.front().members.front();
@@ -443,20 +455,23 @@ struct PreparedSample {
     qorder |= kind == SampleKind::quaternion && h.quaternion_order != first.quaternion_order;
   }
   if (sequence)
-    advice.push_back("a sample with all three angles clearly non-zero and the middle angle away from "
-                     "+-90 deg (Tait-Bryan) and from 0 and 180 deg (proper Euler) separates the axis "
-                     "sequences and angle orders");
+    advice.push_back(
+        "a sample with all three angles clearly non-zero and the middle angle away from "
+        "+-90 deg (Tait-Bryan) and from 0 and 180 deg (proper Euler) separates the axis "
+        "sequences and angle orders");
   if (transposed)
-    advice.push_back("a rotation away from identity and from 180 deg (where R = R^T) separates a "
-                     "rotation from its transpose (active/passive, body->world/world->body)");
-  if (unit)
-    advice.push_back("angles of more than a few degrees separate degrees from radians");
+    advice.push_back(
+        "a rotation away from identity and from 180 deg (where R = R^T) separates a "
+        "rotation from its transpose (active/passive, body->world/world->body)");
+  if (unit) advice.push_back("angles of more than a few degrees separate degrees from radians");
   if (qorder)
-    advice.push_back("a rotation whose quaternion has w clearly different from x, y and z separates "
-                     "w-first from w-last");
+    advice.push_back(
+        "a rotation whose quaternion has w clearly different from x, y and z separates "
+        "w-first from w-last");
   if (advice.empty())
-    advice.push_back("the remaining groups differ only where these samples are degenerate; add a "
-                     "generic sample (all angles non-zero, away from gimbal lock, 0 and 180 deg)");
+    advice.push_back(
+        "the remaining groups differ only where these samples are degenerate; add a "
+        "generic sample (all angles non-zero, away from gimbal lock, 0 and 180 deg)");
   return advice;
 }
 
@@ -490,7 +505,8 @@ struct PreparedSample {
       result.bad_sample = i;
       result.message = "sample " + std::to_string(i + 1) + " is a " +
                        (samples[i].kind == SampleKind::matrix ? "matrix" : "quaternion") +
-                       " but sample 1 is a " + (result.kind == SampleKind::matrix ? "matrix" : "quaternion") +
+                       " but sample 1 is a " +
+                       (result.kind == SampleKind::matrix ? "matrix" : "quaternion") +
                        "; give all samples in one representation (convert them first)";
       return result;
     }
@@ -556,19 +572,22 @@ struct PreparedSample {
     group.residual = worst[g];
     group.worst_ratio = ratio[g];
     group.fits = fits;
-    group.residuals.assign(residual.begin() + std::ptrdiff_t(g * n), residual.begin() + std::ptrdiff_t(g * n + n));
+    group.residuals.assign(residual.begin() + std::ptrdiff_t(g * n),
+                           residual.begin() + std::ptrdiff_t(g * n + n));
     (fits ? result.groups : result.nearest).push_back(std::move(group));
   }
 
-  const IdentifyGroup* lead = result.matched() ? &result.groups.front()
-                              : !result.nearest.empty() ? &result.nearest.front() : nullptr;
+  const IdentifyGroup* lead = result.matched()          ? &result.groups.front()
+                              : !result.nearest.empty() ? &result.nearest.front()
+                                                        : nullptr;
   result.samples.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     IdentifySampleReport& rep = result.samples[i];
     rep.fitting_alone = fit_alone_count[i];
     if (lead) {
       const IdentifyHypothesis& h = lead->members.front();
-      rep.rotation_angle = prepared[i].rotation_angle[h.quaternion_order == QuaternionOrder::xyzw ? 1 : 0];
+      rep.rotation_angle =
+          prepared[i].rotation_angle[h.quaternion_order == QuaternionOrder::xyzw ? 1 : 0];
       const std::size_t u = h.unit == AngleUnit::radians ? 0 : 1;
       rep.tolerance = prepared[i].tolerance[u];
       rep.flags = detail::degeneracy(prepared[i], h, kIdentifyDegenerateFactor * rep.tolerance);

@@ -56,7 +56,8 @@ namespace detail {
 
 /// c_k (fixed) or d_k (body) of the header comment, in the user's angle order.
 template <class T>
-[[nodiscard]] inline std::array<Vec3<T>, 3> rate_axes(const EulerAngles<T>& e, VelocityFrame frame) noexcept {
+[[nodiscard]] inline std::array<Vec3<T>, 3> rate_axes(const EulerAngles<T>& e,
+                                                      VelocityFrame frame) noexcept {
   const auto& a = e.convention.axes;
   const bool intrinsic = e.convention.is_intrinsic();
   // Factor k (left to right) is user angle u[k].
@@ -76,18 +77,21 @@ template <class T>
   } else {
     out[static_cast<std::size_t>(u[2])] = unit_vector<T>(b[2]);
     out[static_cast<std::size_t>(u[1])] = F[2].transpose() * unit_vector<T>(b[1]);
-    out[static_cast<std::size_t>(u[0])] = F[2].transpose() * (F[1].transpose() * unit_vector<T>(b[0]));
+    out[static_cast<std::size_t>(u[0])] =
+        F[2].transpose() * (F[1].transpose() * unit_vector<T>(b[0]));
   }
   return out;
 }
 
 template <class T>
-[[nodiscard]] constexpr Mat3<T> from_columns(const Vec3<T>& c0, const Vec3<T>& c1, const Vec3<T>& c2) noexcept {
+[[nodiscard]] constexpr Mat3<T> from_columns(const Vec3<T>& c0, const Vec3<T>& c1,
+                                             const Vec3<T>& c2) noexcept {
   return Mat3<T>::from_rows(c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2]);
 }
 
 template <class T>
-[[nodiscard]] constexpr Mat3<T> from_rows(const Vec3<T>& r0, const Vec3<T>& r1, const Vec3<T>& r2) noexcept {
+[[nodiscard]] constexpr Mat3<T> from_rows(const Vec3<T>& r0, const Vec3<T>& r1,
+                                          const Vec3<T>& r2) noexcept {
   return Mat3<T>::from_rows(r0[0], r0[1], r0[2], r1[0], r1[1], r1[2], r2[0], r2[1], r2[2]);
 }
 
@@ -111,8 +115,8 @@ template <class T>
 /// NaN for finite angles. Away from it the inverse is the cofactor formula (rows c2 x c3,
 /// c3 x c1, c1 x c2 over det), exact to rounding times the condition 1/|det|.
 template <class T>
-[[nodiscard]] inline EulerRateInverse<T> angular_velocity_to_euler_rates(const EulerAngles<T>& e, VelocityFrame frame,
-                                                                         T tolerance = kLockTolerance<T>) noexcept {
+[[nodiscard]] inline EulerRateInverse<T> angular_velocity_to_euler_rates(
+    const EulerAngles<T>& e, VelocityFrame frame, T tolerance = kLockTolerance<T>) noexcept {
   const auto c = detail::rate_axes(e, frame);
   EulerRateInverse<T> out;
   const Vec3<T> r0 = cross(c[1], c[2]), r1 = cross(c[2], c[0]), r2 = cross(c[0], c[1]);

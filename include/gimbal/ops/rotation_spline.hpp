@@ -74,7 +74,8 @@ constexpr long double inverse_factorial(int n) {
 constexpr long double alternating(int k) { return k % 2 ? -1.0L : 1.0L; }
 
 // exp: cos(x) and sin(x)/x with x = t/2, in u = x^2 (u <= 3 on the series range).
-inline constexpr SplineSeries kCosSeries = make_series([](int k) { return alternating(k) * inverse_factorial(2 * k); });
+inline constexpr SplineSeries kCosSeries =
+    make_series([](int k) { return alternating(k) * inverse_factorial(2 * k); });
 inline constexpr SplineSeries kSincSeries =
     make_series([](int k) { return alternating(k) * inverse_factorial(2 * k + 1); });
 // J: (1 - cos t)/t^2 and (t - sin t)/t^3 (also k3 of the acceleration).
@@ -162,7 +163,8 @@ inline constexpr T kInverseSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
 
 /// J(r) v: rotation-vector derivative -> body angular rate (header comment).
 template <class T>
-[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r, const Vec3<T>& v) noexcept {
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r,
+                                                                const Vec3<T>& v) noexcept {
   const T t2 = dot(r, r);
   T c1, c2;
   if (t2 <= kSplineSeriesRange<T>) {
@@ -205,7 +207,8 @@ template <class T>
 
 /// The part of the angular acceleration non-linear in r' (header comment).
 template <class T>
-[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(const Vec3<T>& r, const Vec3<T>& rd) noexcept {
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(const Vec3<T>& r,
+                                                                  const Vec3<T>& rd) noexcept {
   const T t2 = dot(r, r);
   T k1, k2, k3;
   if (t2 <= kSplineSeriesRange<T>) {
@@ -224,14 +227,15 @@ template <class T>
   return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
 }
 
-
 /// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
 /// (so t = knots[n-1] is in the last segment). `hint` is tried first (sorted queries walk).
 template <class T>
-[[nodiscard]] GIMBAL_SERIES_INLINE std::size_t segment_right(const std::vector<T>& knots, T t, std::size_t hint) noexcept {
+[[nodiscard]] GIMBAL_SERIES_INLINE std::size_t segment_right(const std::vector<T>& knots, T t,
+                                                             std::size_t hint) noexcept {
   const std::size_t last = knots.size() - 2;
   if (hint <= last && knots[hint] <= t && (t < knots[hint + 1] || hint == last)) return hint;
-  if (hint < last && knots[hint + 1] <= t && (hint + 1 == last || t < knots[hint + 2])) return hint + 1;
+  if (hint < last && knots[hint + 1] <= t && (hint + 1 == last || t < knots[hint + 2]))
+    return hint + 1;
   const auto it = std::upper_bound(knots.begin(), knots.end(), t);
   const std::size_t k = it == knots.begin() ? 0 : static_cast<std::size_t>(it - knots.begin()) - 1;
   return std::min(k, last);
@@ -239,7 +243,8 @@ template <class T>
 
 /// Checks the n query times against [knots.front(), knots.back()].
 template <class T>
-[[nodiscard]] inline SeriesStatus check_query_times(const std::vector<T>& knots, const T* t, std::size_t m) noexcept {
+[[nodiscard]] inline SeriesStatus check_query_times(const std::vector<T>& knots, const T* t,
+                                                    std::size_t m) noexcept {
   for (std::size_t i = 0; i < m; ++i)
     if (!(t[i] >= knots.front() && t[i] <= knots.back()))
       return {std::isfinite(t[i]) ? SeriesError::out_of_range : SeriesError::non_finite_time, i, 0};
@@ -260,11 +265,13 @@ class RotationSpline {
   /// Fits the spline through (times[i], world_from_body[i]), i < n. Needs n >= 2, finite
   /// strictly increasing times, finite quaternions (either sign; unit is a precondition).
   /// Returns the status of the first offender; on failure the spline is left empty.
-  [[nodiscard]] SeriesStatus fit(const T* times, const Quaternion<T>* world_from_body, std::size_t n) {
+  [[nodiscard]] SeriesStatus fit(const T* times, const Quaternion<T>* world_from_body,
+                                 std::size_t n) {
     *this = RotationSpline{};
     if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
     for (std::size_t i = 0; i < n; ++i)
-      if (!detail::finite_quaternion(world_from_body[i])) return {SeriesError::non_finite_value, i, 0};
+      if (!detail::finite_quaternion(world_from_body[i]))
+        return {SeriesError::non_finite_value, i, 0};
     const std::size_t segs = n - 1;
     std::vector<T> dt(segs);
     std::vector<Vec3<T>> rv(segs), rates(segs), rvdot(segs);
@@ -307,7 +314,8 @@ class RotationSpline {
 
   /// Rotations at t[0..m) into out; out-of-range or NaN times return out_of_range /
   /// non_finite_time with the index and write nothing.
-  [[nodiscard]] SeriesStatus evaluate(const T* t, std::size_t m, Quaternion<T>* out) const noexcept {
+  [[nodiscard]] SeriesStatus evaluate(const T* t, std::size_t m,
+                                      Quaternion<T>* out) const noexcept {
     return evaluate_each(t, m, [out](std::size_t i, const Quaternion<T>& q) { out[i] = q; });
   }
 
@@ -339,9 +347,10 @@ class RotationSpline {
       }
       for (std::size_t j = 0; j < n; ++j) {
         const Vec3<T> r{{rx[j], ry[j], rz[j]}};
-        const Quaternion<T> e = dot(r, r) <= detail::kSplineSeriesRange<T>
-                                    ? Quaternion<T>::from_wxyz(cw[j], ck[j] * r[0], ck[j] * r[1], ck[j] * r[2])
-                                    : detail::exp_quaternion(r);
+        const Quaternion<T> e =
+            dot(r, r) <= detail::kSplineSeriesRange<T>
+                ? Quaternion<T>::from_wxyz(cw[j], ck[j] * r[0], ck[j] * r[1], ck[j] * r[2])
+                : detail::exp_quaternion(r);
         sink(base + j, detail::canonical_fast(rotations_[seg[j]] * e));
       }
     }
@@ -352,13 +361,14 @@ class RotationSpline {
   /// per unit time (squared). Body frame is what SciPy's RotationSpline returns.
   [[nodiscard]] SeriesStatus derivative(const T* t, std::size_t m, int order, VelocityFrame frame,
                                         Vec3<T>* out) const noexcept {
-    return derivative_each(t, m, order, frame, [out](std::size_t i, const Vec3<T>& v) { out[i] = v; });
+    return derivative_each(t, m, order, frame,
+                           [out](std::size_t i, const Vec3<T>& v) { out[i] = v; });
   }
 
   /// The same, handing each vector to sink(i, v).
   template <class Sink>
-  [[nodiscard]] SeriesStatus derivative_each(const T* t, std::size_t m, int order, VelocityFrame frame,
-                                             Sink&& sink) const noexcept {
+  [[nodiscard]] SeriesStatus derivative_each(const T* t, std::size_t m, int order,
+                                             VelocityFrame frame, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     std::size_t hint = 0;
     for (std::size_t i = 0; i < m; ++i) {
@@ -374,13 +384,15 @@ class RotationSpline {
         v = detail::rate_from_rotvec_dot(r, rdd) + detail::acceleration_nonlinear(r, rd);
       }
       // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
-      sink(i, frame == VelocityFrame::body ? v : rotate(rotations_[k] * detail::exp_quaternion(r), v));
+      sink(i,
+           frame == VelocityFrame::body ? v : rotate(rotations_[k] * detail::exp_quaternion(r), v));
     }
     return {};
   }
 
  private:
-  [[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> rotation_at(T t, std::size_t& hint) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE Quaternion<T> rotation_at(T t,
+                                                               std::size_t& hint) const noexcept {
     const std::size_t k = hint = detail::segment_right(knots_, t, hint);
     const T s = t - knots_[k];
     const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
@@ -390,8 +402,8 @@ class RotationSpline {
   /// SciPy's _solve_for_angular_rates (header comment). In: rates = r_k / dt_k. Out: rates[k]
   /// = omega_{k+1} for k < segs - 1 (rates[segs - 1] keeps the end rate), and rvdot[k] =
   /// J(r_k)^-1 rates[k], the rotation-vector derivative at each segment's end.
-  static void solve_rates(const std::vector<T>& dt, const std::vector<Vec3<T>>& rv, std::vector<Vec3<T>>& rates,
-                          std::vector<Vec3<T>>& rvdot) {
+  static void solve_rates(const std::vector<T>& dt, const std::vector<Vec3<T>>& rv,
+                          std::vector<Vec3<T>>& rates, std::vector<Vec3<T>>& rvdot) {
     const std::size_t segs = dt.size(), m = segs - 1;  // m unknown knot rates
     std::vector<Mat3<T>> A(segs), Ainv(segs);
     for (std::size_t k = 0; k < segs; ++k) {
@@ -400,7 +412,8 @@ class RotationSpline {
     }
     std::vector<Vec3<T>> b0(m), b(m), x(m), g(m);
     for (std::size_t k = 0; k < m; ++k)
-      b0[k] = T(6) * ((T(1) / (dt[k] * dt[k])) * rv[k] + (T(1) / (dt[k + 1] * dt[k + 1])) * rv[k + 1]);
+      b0[k] =
+          T(6) * ((T(1) / (dt[k] * dt[k])) * rv[k] + (T(1) / (dt[k + 1] * dt[k + 1])) * rv[k + 1]);
     b0[0] = b0[0] - (T(2) / dt[0]) * (Ainv[0] * rates[0]);
     b0[m - 1] = b0[m - 1] - (T(2) / dt[segs - 1]) * (A[segs - 1] * rates[segs - 1]);
     // Block Thomas factorisation of the (constant) matrix: row k has sub-block
@@ -421,13 +434,15 @@ class RotationSpline {
         const Vec3<T> rd = A[k] * rates[k];
         b[k] = b0[k] - detail::acceleration_nonlinear(rv[k], rd);
       }
-      for (std::size_t k = 0; k < m; ++k) g[k] = Minv[k] * (k > 0 ? b[k] - sub[k] * g[k - 1] : b[k]);
+      for (std::size_t k = 0; k < m; ++k)
+        g[k] = Minv[k] * (k > 0 ? b[k] - sub[k] * g[k - 1] : b[k]);
       x[m - 1] = g[m - 1];
       for (std::size_t k = m - 1; k-- > 0;) x[k] = g[k] - Cp[k] * x[k + 1];
       bool converged = true;
       for (std::size_t k = 0; k < m; ++k) {
         for (int c = 0; c < 3; ++c)
-          if (!(std::abs(x[k][c] - rates[k][c]) < kIterationTolerance * (T(1) + std::abs(x[k][c])))) converged = false;
+          if (!(std::abs(x[k][c] - rates[k][c]) < kIterationTolerance * (T(1) + std::abs(x[k][c]))))
+            converged = false;
         rates[k] = x[k];
       }
       if (converged) break;
@@ -445,15 +460,19 @@ class RotationSpline {
 /// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
 template <class T, class Sink>
-[[nodiscard]] inline SeriesStatus slerp_series_each(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
-                                                    const T* query, std::size_t m, Sink&& sink) {
+[[nodiscard]] inline SeriesStatus slerp_series_each(const T* times,
+                                                    const Quaternion<T>* world_from_body,
+                                                    std::size_t n, const T* query, std::size_t m,
+                                                    Sink&& sink) {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   for (std::size_t i = 0; i < n; ++i)
-    if (!detail::finite_quaternion(world_from_body[i])) return {SeriesError::non_finite_value, i, 0};
+    if (!detail::finite_quaternion(world_from_body[i]))
+      return {SeriesError::non_finite_value, i, 0};
   const std::vector<T> knots(times, times + n);
   if (const SeriesStatus st = detail::check_query_times(knots, query, m); !st) return st;
   std::vector<Vec3<T>> rv(n - 1);
-  for (std::size_t k = 0; k + 1 < n; ++k) rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
   std::size_t k = 0;
   for (std::size_t i = 0; i < m; ++i) {
     const T t = query[i];
@@ -475,9 +494,11 @@ template <class T, class Sink>
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
 /// slerp_series_each hands each rotation to sink(i, q) instead.
 template <class T>
-[[nodiscard]] inline SeriesStatus slerp_series(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
-                                               const T* query, std::size_t m, Quaternion<T>* out) {
-  return slerp_series_each(times, world_from_body, n, query, m, [out](std::size_t i, const Quaternion<T>& q) { out[i] = q; });
+[[nodiscard]] inline SeriesStatus slerp_series(const T* times, const Quaternion<T>* world_from_body,
+                                               std::size_t n, const T* query, std::size_t m,
+                                               Quaternion<T>* out) {
+  return slerp_series_each(times, world_from_body, n, query, m,
+                           [out](std::size_t i, const Quaternion<T>& q) { out[i] = q; });
 }
 
 }  // namespace gimbal

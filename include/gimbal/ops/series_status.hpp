@@ -41,20 +41,32 @@ struct SeriesStatus {
   std::size_t index = 0;
   double measured = 0;
 
-  [[nodiscard]] explicit constexpr operator bool() const noexcept { return error == SeriesError::none; }
+  [[nodiscard]] explicit constexpr operator bool() const noexcept {
+    return error == SeriesError::none;
+  }
   /// A short English description of `error`, without the index (front ends add it).
   [[nodiscard]] constexpr const char* reason() const noexcept {
     switch (error) {
-      case SeriesError::none: return "valid";
-      case SeriesError::too_few: return "too few samples";
-      case SeriesError::non_finite_time: return "time is NaN or infinite";
-      case SeriesError::non_increasing_time: return "times are not strictly increasing";
-      case SeriesError::non_finite_value: return "value is NaN or infinite";
-      case SeriesError::zero_vector: return "zero vector (no direction)";
-      case SeriesError::negative_weight: return "weight is negative or NaN";
-      case SeriesError::zero_weights: return "all weights are zero";
-      case SeriesError::degenerate: return "the vector pairs do not determine a rotation";
-      case SeriesError::out_of_range: return "time outside the range of the samples";
+      case SeriesError::none:
+        return "valid";
+      case SeriesError::too_few:
+        return "too few samples";
+      case SeriesError::non_finite_time:
+        return "time is NaN or infinite";
+      case SeriesError::non_increasing_time:
+        return "times are not strictly increasing";
+      case SeriesError::non_finite_value:
+        return "value is NaN or infinite";
+      case SeriesError::zero_vector:
+        return "zero vector (no direction)";
+      case SeriesError::negative_weight:
+        return "weight is negative or NaN";
+      case SeriesError::zero_weights:
+        return "all weights are zero";
+      case SeriesError::degenerate:
+        return "the vector pairs do not determine a rotation";
+      case SeriesError::out_of_range:
+        return "time outside the range of the samples";
     }
     return "unknown";
   }
@@ -62,7 +74,8 @@ struct SeriesStatus {
 
 /// Checks that times[0..n) are finite and strictly increasing, and that n >= min_count.
 template <class T>
-[[nodiscard]] inline SeriesStatus check_series_times(const T* times, std::size_t n, std::size_t min_count) noexcept {
+[[nodiscard]] inline SeriesStatus check_series_times(const T* times, std::size_t n,
+                                                     std::size_t min_count) noexcept {
   if (n < min_count) return {SeriesError::too_few, n, 0};
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(times[i])) return {SeriesError::non_finite_time, i, 0};
@@ -75,7 +88,8 @@ namespace detail {
 
 template <class T>
 [[nodiscard]] constexpr bool finite_quaternion(const Quaternion<T>& q) noexcept {
-  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z());
+  return std::isfinite(q.w()) && std::isfinite(q.x()) && std::isfinite(q.y()) &&
+         std::isfinite(q.z());
 }
 
 /// The inverse of a 3x3 matrix by its adjugate (the small systems of the series functions;
@@ -83,9 +97,11 @@ template <class T>
 template <class T>
 [[nodiscard]] inline Mat3<T> inverse3(const Mat3<T>& m) noexcept {
   const Mat3<T> adj = Mat3<T>::from_rows(
-      m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1), m(0, 2) * m(2, 1) - m(0, 1) * m(2, 2), m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1),
-      m(1, 2) * m(2, 0) - m(1, 0) * m(2, 2), m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0), m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2),
-      m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0), m(0, 1) * m(2, 0) - m(0, 0) * m(2, 1), m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0));
+      m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1), m(0, 2) * m(2, 1) - m(0, 1) * m(2, 2),
+      m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1), m(1, 2) * m(2, 0) - m(1, 0) * m(2, 2),
+      m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0), m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2),
+      m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0), m(0, 1) * m(2, 0) - m(0, 0) * m(2, 1),
+      m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0));
   return (T(1) / determinant(m)) * adj;
 }
 

@@ -21,7 +21,8 @@ namespace gimbal {
 /// shortest and the one given by the sign of q0^-1 q1 (its first non-zero of w, x, y, z
 /// positive) is taken. Precondition: |q0| = |q1| = 1 to rounding (GIMBAL_ASSERT).
 template <class T>
-[[nodiscard]] inline Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1, T t) noexcept {
+[[nodiscard]] inline Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1,
+                                         T t) noexcept {
   GIMBAL_ASSERT(detail::unit_or_non_finite(q0) && detail::unit_or_non_finite(q1),
                 "slerp: unit quaternions");
   const Quaternion<T> r = (q0.conjugate() * q1).canonical();
@@ -30,7 +31,8 @@ template <class T>
   if (n == T(0)) return q0.normalized();
   const T half = std::atan2(n, r.w());  // in [0, pi/2]
   const T k = std::sin(t * half) / n;
-  const Quaternion<T> step = Quaternion<T>::from_wxyz(std::cos(t * half), k * v[0], k * v[1], k * v[2]);
+  const Quaternion<T> step =
+      Quaternion<T>::from_wxyz(std::cos(t * half), k * v[0], k * v[1], k * v[2]);
   return (q0 * step).normalized();
 }
 

@@ -155,7 +155,8 @@ template <class T>
 /// component of w along the axis the convention never uses cannot be written with small
 /// proper-Euler angles and is dropped. Angles in radians; meaningful only for |w| << 1.
 template <class T>
-[[nodiscard]] constexpr EulerAngles<T> small_angle_from_matrix(const Mat3<T>& R, const Convention& c) noexcept {
+[[nodiscard]] constexpr EulerAngles<T> small_angle_from_matrix(const Mat3<T>& R,
+                                                               const Convention& c) noexcept {
   const Vec3<T> w = vee(R);
   EulerAngles<T> out{c, w[index(c.axes[0])], w[index(c.axes[1])], T(0)};
   if (!c.is_proper()) out.third = w[index(c.axes[2])];

@@ -14,9 +14,7 @@
 
 namespace gimbal::test {
 
-inline Eigen::Vector3d unit_axis(Axis a) {
-  return Eigen::Vector3d::Unit(index(a));
-}
+inline Eigen::Vector3d unit_axis(Axis a) { return Eigen::Vector3d::Unit(index(a)); }
 
 /// The rotation of `e` built from its definition, not from gimbal's product formula:
 /// - extrinsic: rotate about the fixed axes a1, a2, a3 in turn, each new rotation applied on
@@ -46,8 +44,8 @@ inline Mat3d from_eigen(const Eigen::Matrix3d& a) {
 /// Exact (long double) matrix of angles given in T.
 template <class T>
 Mat3<LD> matrix_ld(const EulerAngles<T>& e) {
-  return to_matrix(EulerAngles<LD>{e.convention, static_cast<LD>(e.first), static_cast<LD>(e.second),
-                                   static_cast<LD>(e.third)});
+  return to_matrix(EulerAngles<LD>{e.convention, static_cast<LD>(e.first),
+                                   static_cast<LD>(e.second), static_cast<LD>(e.third)});
 }
 
 /// Round trip matrix -> angles -> matrix, Frobenius, measured in long double.
@@ -95,9 +93,9 @@ inline constexpr T kAlternateRoundTrip = tol<T>::roundtrip;
 
 /// Worst round trips over n random rotations for one convention.
 struct RoundTripStats {
-  double primary = 0;    ///< worst Frobenius error of the primary solution
-  double alternate = 0;  ///< worst Frobenius error of the alternate solution
-  long out_of_range = 0; ///< primary solutions outside the documented ranges
+  double primary = 0;           ///< worst Frobenius error of the primary solution
+  double alternate = 0;         ///< worst Frobenius error of the alternate solution
+  long out_of_range = 0;        ///< primary solutions outside the documented ranges
   long alternate_over_bar = 0;  ///< alternate solutions over tol<T>::roundtrip
   long non_finite = 0;
 };
