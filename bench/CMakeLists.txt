@@ -4,11 +4,13 @@
 # prints them side by side as ratios.
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(hwy CONFIG REQUIRED)  # imported targets are directory-scoped: find them here too
+find_package(SLEEF REQUIRED)       # cmake/FindSLEEF.cmake
 
 add_executable(bench_batch bench_batch.cpp floors.cpp)
 target_link_libraries(bench_batch PRIVATE gimbal::batch benchmark::benchmark Eigen3::Eigen
-                      ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${CMAKE_THREAD_LIBS_INIT})
-target_include_directories(bench_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${GIMBAL_HWY_INCLUDE_DIR}
+                      hwy::hwy SLEEF::sleef ${CMAKE_THREAD_LIBS_INIT})
+target_include_directories(bench_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/batch)
 # floors.cpp: the engine's Highway set-up (shared libhwy, no SSSE3 target).
 set_source_files_properties(floors.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -7,14 +7,16 @@ if(NOT GIMBAL_BUILD_BATCH)
 endif()
 find_path(GIMBAL_MPFR_INCLUDE_DIR mpfr.h)
 find_library(GIMBAL_MPFR_LIBRARY NAMES mpfr)
+find_package(hwy CONFIG REQUIRED)  # imported targets are directory-scoped: find them here too
+find_package(SLEEF REQUIRED)       # cmake/FindSLEEF.cmake
 if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
   message(FATAL_ERROR "tests/batch_math needs MPFR (Debian: libmpfr-dev; scripts/setup.sh "
                       "installs it)")
 endif()
 gimbal_add_test(test_batch_math SOURCES test_atan2.cpp test_sincos.cpp
-                LIBS ${GIMBAL_HWY_LIBRARY} ${GIMBAL_SLEEF_LIBRARY} ${GIMBAL_MPFR_LIBRARY})
+                LIBS hwy::hwy SLEEF::sleef ${GIMBAL_MPFR_LIBRARY})
 target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_HWY_INCLUDE_DIR}
+                           ${PROJECT_SOURCE_DIR}/src/batch
                            ${GIMBAL_MPFR_INCLUDE_DIR})
 target_compile_definitions(test_batch_math PRIVATE HWY_SHARED_DEFINE
                            HWY_DISABLED_TARGETS=HWY_SSSE3)
