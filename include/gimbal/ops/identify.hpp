@@ -521,7 +521,7 @@ struct PreparedSample {
   // R^T; 4 for a quaternion: wxyz or xyzw, each plain or conjugated).
   const std::size_t readings = prepared.front().target_count;
   const std::size_t n = samples.size();
-  constexpr std::size_t kBuilds = 12 * 6 * 2;
+  constexpr std::size_t kBuilds = std::size_t{12} * 6 * 2;
   std::vector<double> worst(kBuilds * readings, 0.0), ratio(kBuilds * readings, 0.0);
   std::vector<double> residual(kBuilds * readings * n);
   std::vector<std::size_t> fit_alone_count(n, 0);
