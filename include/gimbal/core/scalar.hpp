@@ -58,7 +58,7 @@ template <class T>
 /// on a matrix whose distance from the pole is c moves it by at most 2*sqrt(2)*c in
 /// Frobenius norm (measured: the worst ratio over all 24 conventions, both splits, is
 /// 2.8284), so a tolerance of one machine epsilon keeps the forced split within 6.3e-16
-/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip bars. Matrices further
+/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip tolerances. Matrices further
 /// from the pole are decomposed exactly, however ill-conditioned, so no larger tolerance is
 /// needed; EulerSolution::lock_distance lets callers warn earlier.
 template <class T>
@@ -77,7 +77,8 @@ template <class T, std::size_t N>
   for (T x : v) ss += x * x;
   const T n = std::sqrt(ss);
   // n >= 2 sqrt(min): underflow cost the squares less than eps/2 of n^2; n finite: no overflow.
-  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max())) return n;
+  if (!(n < T(2) * std::sqrt(std::numeric_limits<T>::min()) || n > std::numeric_limits<T>::max()))
+    return n;
   T s = 0;
   for (T x : v) s = std::fmax(s, std::abs(x));
   if (s == T(0) || s > std::numeric_limits<T>::max()) return s;  // zero, or an infinite value

@@ -14,9 +14,7 @@
 
 namespace gimbal::test {
 
-inline Eigen::Vector3d unit_axis(Axis a) {
-  return Eigen::Vector3d::Unit(index(a));
-}
+inline Eigen::Vector3d unit_axis(Axis a) { return Eigen::Vector3d::Unit(index(a)); }
 
 /// The rotation of `e` built from its definition, not from gimbal's product formula:
 /// - extrinsic: rotate about the fixed axes a1, a2, a3 in turn, each new rotation applied on
@@ -46,8 +44,8 @@ inline Mat3d from_eigen(const Eigen::Matrix3d& a) {
 /// Exact (long double) matrix of angles given in T.
 template <class T>
 Mat3<LD> matrix_ld(const EulerAngles<T>& e) {
-  return to_matrix(EulerAngles<LD>{e.convention, static_cast<LD>(e.first), static_cast<LD>(e.second),
-                                   static_cast<LD>(e.third)});
+  return to_matrix(EulerAngles<LD>{e.convention, static_cast<LD>(e.first),
+                                   static_cast<LD>(e.second), static_cast<LD>(e.third)});
 }
 
 /// Round trip matrix -> angles -> matrix, Frobenius, measured in long double.
@@ -83,21 +81,21 @@ T max_angle_distance(const EulerAngles<T>& a, const EulerAngles<T>& b) {
 /// The intrinsic/extrinsic sequence name for messages, e.g. "ZYX" or "zyx".
 inline std::string label(const Convention& c) { return c.name(); }
 
-/// Round-trip bar for the *alternate* solution on uniform rotations. Its outer angles are the
+/// Round-trip tolerance for the *alternate* solution on uniform rotations. Its outer angles are the
 /// primary's +- pi, so they mostly lie in [2, pi] where one ulp is 4.4e-16 (twice that at
-/// [1, 2)); a one-ulp atan2 error in each of them adds up to ~2.5e-16 over the primary's bar.
+/// [1, 2)); a one-ulp atan2 error in each of them adds up to ~2.5e-16 over the primary's tolerance.
 /// That margin is enough: since the de-rotation uses h (cos a, sin a) undivided, the shared
 /// 10^6 set of test_euler_slow peaks at 9.09e-16 for both solutions (9.3e-16 to 9.45e-16 with
-/// GIMBAL_TEST_SEED = 1, 2, 3), so the alternate is held to the primary's bar. (Before, with a
+/// GIMBAL_TEST_SEED = 1, 2, 3), so the alternate is held to the primary's tolerance. (With a
 /// division by h, one alternate in 24 x 10^6 of another stream reached 1.038e-15.)
 template <class T>
 inline constexpr T kAlternateRoundTrip = tol<T>::roundtrip;
 
 /// Worst round trips over n random rotations for one convention.
 struct RoundTripStats {
-  double primary = 0;    ///< worst Frobenius error of the primary solution
-  double alternate = 0;  ///< worst Frobenius error of the alternate solution
-  long out_of_range = 0; ///< primary solutions outside the documented ranges
+  double primary = 0;           ///< worst Frobenius error of the primary solution
+  double alternate = 0;         ///< worst Frobenius error of the alternate solution
+  long out_of_range = 0;        ///< primary solutions outside the documented ranges
   long alternate_over_bar = 0;  ///< alternate solutions over tol<T>::roundtrip
   long non_finite = 0;
 };
