@@ -29,7 +29,8 @@ fi
 
 mkdir -p "$out/vendor"
 # Every number on the page comes from this module: the core headers and the CLI's REP code.
-clang++-14 --target=wasm32-wasi -std=c++17 -Oz -flto -fno-exceptions -fno-rtti -mexec-model=reactor \
+# NDEBUG: a release build (GIMBAL_ASSERT off), so the module needs no WASI imports.
+clang++-14 --target=wasm32-wasi -std=c++17 -Oz -DNDEBUG -flto -fno-exceptions -fno-rtti -mexec-model=reactor \
   -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Werror \
   -Iinclude -Iapps/cli -Iweb/src \
   web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/identify_panel.cpp web/src/exports.cpp \
