@@ -136,16 +136,6 @@ std::string json_number(double v) {
   return std::string(buf, append_double(buf, v));
 }
 
-std::vector<std::string> flag_names(std::uint8_t f) {
-  std::vector<std::string> n;
-  if (f & kNearIdentity) n.emplace_back("near_identity");
-  if (f & kNear180) n.emplace_back("near_180_deg");
-  if (f & kNearGimbalLock) n.emplace_back("gimbal_lock");
-  if (f & kZeroAngle) n.emplace_back("zero_angle");
-  if (f & kCoincidence) n.emplace_back("coincidence");
-  return n;
-}
-
 std::string flag_text(std::uint8_t f) {
   std::string s;
   const auto add = [&](const char* t) { s += (s.empty() ? "" : "; ") + std::string(t); };
@@ -216,7 +206,7 @@ std::string result_json(const IdentifyResult& r) {
          ",\"rotation_angle\":" + json_number(p.rotation_angle) +
          ",\"tolerance\":" + json_number(p.tolerance) +
          ",\"fitting_alone\":" + std::to_string(p.fitting_alone) + ",\"degenerate\":[";
-    const auto f = flag_names(p.flags);
+    const auto f = degeneracy_names(p.flags);
     for (std::size_t k = 0; k < f.size(); ++k) s += (k ? "," : "") + json_string(f[k]);
     s += "]}";
   }

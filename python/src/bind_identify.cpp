@@ -44,16 +44,6 @@ py::tuple printed_order(const IdentifyHypothesis& h) {
   return py::make_tuple(inv[0] + 1, inv[1] + 1, inv[2] + 1);
 }
 
-std::vector<std::string> flag_names(std::uint8_t f) {
-  std::vector<std::string> n;
-  if (f & kNearIdentity) n.emplace_back("near_identity");
-  if (f & kNear180) n.emplace_back("near_180_deg");
-  if (f & kNearGimbalLock) n.emplace_back("gimbal_lock");
-  if (f & kZeroAngle) n.emplace_back("zero_angle");
-  if (f & kCoincidence) n.emplace_back("coincidence");
-  return n;
-}
-
 template <class T>
 std::optional<T> pick(const py::object& value, const char* name, const char* a, T va, const char* b,
                       T vb) {
@@ -270,7 +260,7 @@ void bind_identify(py::module_& m) {
 
   py::class_<PySampleReport>(m, "IdentifySampleReport")
       .def_property_readonly(
-          "degenerate", [](const PySampleReport& p) { return flag_names(p.r.flags); },
+          "degenerate", [](const PySampleReport& p) { return degeneracy_names(p.r.flags); },
           "why this sample fits many hypotheses: near_identity, near_180_deg, gimbal_lock, "
           "zero_angle, coincidence (empty when generic)")
       .def_property_readonly("fitting_alone",
@@ -281,7 +271,7 @@ void bind_identify(py::module_& m) {
       .def("__repr__", [](const PySampleReport& p) {
         std::string s =
             "<IdentifySampleReport fits " + std::to_string(p.r.fitting_alone) + " groups alone";
-        for (const auto& f : flag_names(p.r.flags)) s += ", " + f;
+        for (const auto& f : degeneracy_names(p.r.flags)) s += ", " + f;
         return s + ">";
       });
 

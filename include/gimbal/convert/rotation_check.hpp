@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/core/mat3.hpp"
@@ -84,19 +85,26 @@ template <class T>
 
 namespace detail {
 
-/// Eigenvector of the largest eigenvalue of the symmetric 4x4 matrix `a` (cyclic Jacobi
-/// rotations; [7], sec. 8.5). `a` is overwritten.
+/// Eigenvalues (descending) and the eigenvector of the largest one of a symmetric 4x4
+/// matrix, by cyclic Jacobi rotations ([7], sec. 8.5); `a` is overwritten:
+/// eigenvalues to eps |K| absolute, the eigenvector to eps |K| / gap.
 template <class T>
-[[nodiscard]] inline std::array<T, 4> dominant_eigenvector(T a[4][4]) noexcept {
+struct Eigen4 {
+  T values[4];
+  T dominant[4];
+};
+
+template <class T>
+[[nodiscard]] inline Eigen4<T> symmetric_eigen4(T a[4][4]) noexcept {
   T v[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
-  for (int sweep = 0; sweep < 30; ++sweep) {
+  for (int sweep = 0; sweep < 32; ++sweep) {
     T off = 0, diag = 0;
     for (int p = 0; p < 4; ++p) {
       diag += a[p][p] * a[p][p];
       for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
     }
-    if (off <=
-        std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * diag * T(1e-4))
+    if (!(off >
+          std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * T(1e-4) * diag))
       break;
     for (int p = 0; p < 3; ++p)
       for (int q = p + 1; q < 4; ++q) {
@@ -106,12 +114,12 @@ template <class T>
         const T t =
             (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
         const T c = T(1) / std::sqrt(t * t + T(1)), s = t * c;
-        for (int k = 0; k < 4; ++k) {  // columns p, q
+        for (int k = 0; k < 4; ++k) {
           const T akp = a[k][p], akq = a[k][q];
           a[k][p] = c * akp - s * akq;
           a[k][q] = s * akp + c * akq;
         }
-        for (int k = 0; k < 4; ++k) {  // rows p, q
+        for (int k = 0; k < 4; ++k) {
           const T apk = a[p][k], aqk = a[q][k];
           a[p][k] = c * apk - s * aqk;
           a[q][k] = s * apk + c * aqk;
@@ -123,10 +131,14 @@ template <class T>
         }
       }
   }
-  int best = 0;
-  for (int p = 1; p < 4; ++p)
-    if (a[p][p] > a[best][best]) best = p;
-  return {v[0][best], v[1][best], v[2][best], v[3][best]};
+  int order[4] = {0, 1, 2, 3};
+  for (int i = 1; i < 4; ++i)
+    for (int j = i; j > 0 && a[order[j]][order[j]] > a[order[j - 1]][order[j - 1]]; --j)
+      std::swap(order[j], order[j - 1]);
+  Eigen4<T> out{};
+  for (int i = 0; i < 4; ++i) out.values[i] = a[order[i]][order[i]];
+  for (int k = 0; k < 4; ++k) out.dominant[k] = v[k][order[0]];
+  return out;
 }
 
 }  // namespace detail
@@ -148,7 +160,8 @@ template <class T>
   for (auto& row : k)
     for (T& v : row)
       if (std::isnan(v)) return Mat3<T>{{v, v, v, v, v, v, v, v, v}};
-  const auto e = detail::dominant_eigenvector(k);
+  const detail::Eigen4<T> eig = detail::symmetric_eigen4(k);
+  const T* e = eig.dominant;
   return to_matrix(Quaternion<T>::from_wxyz(e[0], e[1], e[2], e[3]).normalized());
 }
 

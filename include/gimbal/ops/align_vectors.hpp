@@ -34,6 +34,7 @@
 
 #include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/convert/rotation_check.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/quaternion.hpp"
 #include "gimbal/core/vec3.hpp"
@@ -70,61 +71,6 @@ struct AlignResult {
 };
 
 namespace detail {
-
-/// Eigenvalues (descending) and the eigenvector of the largest one of a symmetric 4x4
-/// matrix, by cyclic Jacobi rotations (Golub & Van Loan, Matrix Computations, sec. 8.5):
-/// eigenvalues to eps |K| absolute, the eigenvector to eps |K| / gap.
-template <class T>
-struct Eigen4 {
-  T values[4];
-  T dominant[4];
-};
-
-template <class T>
-[[nodiscard]] inline Eigen4<T> symmetric_eigen4(T a[4][4]) noexcept {
-  T v[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
-  for (int sweep = 0; sweep < 32; ++sweep) {
-    T off = 0, diag = 0;
-    for (int p = 0; p < 4; ++p) {
-      diag += a[p][p] * a[p][p];
-      for (int q = p + 1; q < 4; ++q) off += a[p][q] * a[p][q];
-    }
-    if (!(off >
-          std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon() * T(1e-4) * diag))
-      break;
-    for (int p = 0; p < 3; ++p)
-      for (int q = p + 1; q < 4; ++q) {
-        if (a[p][q] == T(0)) continue;
-        const T theta = (a[q][q] - a[p][p]) / (T(2) * a[p][q]);
-        const T t =
-            (theta >= 0 ? T(1) : T(-1)) / (std::abs(theta) + std::sqrt(theta * theta + T(1)));
-        const T c = T(1) / std::sqrt(t * t + T(1)), s = t * c;
-        for (int k = 0; k < 4; ++k) {
-          const T akp = a[k][p], akq = a[k][q];
-          a[k][p] = c * akp - s * akq;
-          a[k][q] = s * akp + c * akq;
-        }
-        for (int k = 0; k < 4; ++k) {
-          const T apk = a[p][k], aqk = a[q][k];
-          a[p][k] = c * apk - s * aqk;
-          a[q][k] = s * apk + c * aqk;
-        }
-        for (int k = 0; k < 4; ++k) {
-          const T vkp = v[k][p], vkq = v[k][q];
-          v[k][p] = c * vkp - s * vkq;
-          v[k][q] = s * vkp + c * vkq;
-        }
-      }
-  }
-  int order[4] = {0, 1, 2, 3};
-  for (int i = 1; i < 4; ++i)
-    for (int j = i; j > 0 && a[order[j]][order[j]] > a[order[j - 1]][order[j - 1]]; --j)
-      std::swap(order[j], order[j - 1]);
-  Eigen4<T> out{};
-  for (int i = 0; i < 4; ++i) out.values[i] = a[order[i]][order[i]];
-  for (int k = 0; k < 4; ++k) out.dominant[k] = v[k][order[0]];
-  return out;
-}
 
 /// Keeps `weights` out of template deduction, so a null pointer can be passed.
 template <class T>

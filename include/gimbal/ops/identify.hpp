@@ -106,6 +106,19 @@ enum DegeneracyFlag : std::uint8_t {
   kCoincidence = 16,
 };
 
+/// The names of the DegeneracyFlag bits set in `flags`, in bit order, as the CLI's JSON and the
+/// Python results spell them ("near_identity", "near_180_deg", "gimbal_lock", "zero_angle",
+/// "coincidence").
+[[nodiscard]] inline std::vector<std::string> degeneracy_names(std::uint8_t flags) {
+  std::vector<std::string> n;
+  if (flags & kNearIdentity) n.emplace_back("near_identity");
+  if (flags & kNear180) n.emplace_back("near_180_deg");
+  if (flags & kNearGimbalLock) n.emplace_back("gimbal_lock");
+  if (flags & kZeroAngle) n.emplace_back("zero_angle");
+  if (flags & kCoincidence) n.emplace_back("coincidence");
+  return n;
+}
+
 struct IdentifySampleReport {
   std::uint8_t flags = 0;         ///< DegeneracyFlag bits
   std::size_t fitting_alone = 0;  ///< how many groups this sample alone admits (1 when generic)
