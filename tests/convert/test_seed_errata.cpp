@@ -1,4 +1,4 @@
-// The seed's errata E1-E7 (shared/seed/README.md, docs/seed-errata.md): each test shows the
+// The tutorial's errata E1-E7 (docs/seed-errata.md; docs/references.md [1]): each test shows the
 // seed's form is wrong and the corrected form, and gimbal, are right. Matrices are built in
 // long double from the seed's own closed forms (written out in test_euler_forward.cpp) or from
 // elementary rotations, never from the code under test.
