@@ -216,8 +216,8 @@ void BM_MatrixToQuat_GimbalBatch(benchmark::State& state) {
   gimbal::batch::BatchOptions o;
   o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quat(
-        d.matrices.data(), kN, gimbal::QuatOrder::wxyz, d.out4.data(), o));
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quaternion(
+        d.matrices.data(), kN, gimbal::QuaternionOrder::wxyz, d.out4.data(), o));
   finish(state, d.out4);
 }
 
@@ -226,8 +226,8 @@ void BM_MatrixToQuat_GimbalChecked(benchmark::State& state) {
   auto& d = data<T>();
   const gimbal::batch::BatchOptions o = checked_options<T>();
   for (auto _ : state)
-    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quat(
-        d.matrices.data(), kN, gimbal::QuatOrder::wxyz, d.out4.data(), o));
+    benchmark::DoNotOptimize(gimbal::batch::matrix_to_quaternion(
+        d.matrices.data(), kN, gimbal::QuaternionOrder::wxyz, d.out4.data(), o));
   finish(state, d.out4);
 }
 
@@ -237,7 +237,7 @@ void BM_MatrixToQuat_GimbalScalar(benchmark::State& state) {
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
       const auto m = gimbal::Mat3<T>::from_row_major(d.matrices.data() + 9 * i);
-      gimbal::to_quaternion(m).store(gimbal::QuatOrder::wxyz, d.out4.data() + 4 * i);
+      gimbal::to_quaternion(m).store(gimbal::QuaternionOrder::wxyz, d.out4.data() + 4 * i);
     }
   finish(state, d.out4);
 }
@@ -262,39 +262,40 @@ void BM_MatrixToQuat_EigenQuaternion(benchmark::State& state) {
 // ---- quaternion -> matrix ----
 
 template <class T>
-void BM_QuatToMatrix_GimbalBatch(benchmark::State& state) {
+void BM_QuaternionToMatrix_GimbalBatch(benchmark::State& state) {
   auto& d = data<T>();
   gimbal::batch::BatchOptions o;
   o.threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state)
-    benchmark::DoNotOptimize(gimbal::batch::quat_to_matrix(
-        d.quats.data(), kN, gimbal::QuatOrder::wxyz, d.out9.data(), o));
+    benchmark::DoNotOptimize(gimbal::batch::quaternion_to_matrix(
+        d.quats.data(), kN, gimbal::QuaternionOrder::wxyz, d.out9.data(), o));
   finish(state, d.out9);
 }
 
 template <class T>
-void BM_QuatToMatrix_GimbalChecked(benchmark::State& state) {
+void BM_QuaternionToMatrix_GimbalChecked(benchmark::State& state) {
   auto& d = data<T>();
   const gimbal::batch::BatchOptions o = checked_options<T>();
   for (auto _ : state)
-    benchmark::DoNotOptimize(gimbal::batch::quat_to_matrix(
-        d.quats.data(), kN, gimbal::QuatOrder::wxyz, d.out9.data(), o));
+    benchmark::DoNotOptimize(gimbal::batch::quaternion_to_matrix(
+        d.quats.data(), kN, gimbal::QuaternionOrder::wxyz, d.out9.data(), o));
   finish(state, d.out9);
 }
 
 template <class T>
-void BM_QuatToMatrix_GimbalScalar(benchmark::State& state) {
+void BM_QuaternionToMatrix_GimbalScalar(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
-      const auto q = gimbal::Quaternion<T>::from(gimbal::QuatOrder::wxyz, d.quats.data() + 4 * i);
+      const auto q =
+          gimbal::Quaternion<T>::from(gimbal::QuaternionOrder::wxyz, d.quats.data() + 4 * i);
       gimbal::to_matrix(q).to_row_major(d.out9.data() + 9 * i);
     }
   finish(state, d.out9);
 }
 
 template <class T>
-void BM_QuatToMatrix_EigenQuaternion(benchmark::State& state) {
+void BM_QuaternionToMatrix_EigenQuaternion(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
@@ -333,7 +334,7 @@ void BM_MatrixToQuat_StreamFloor(benchmark::State& state) {
   stream(state, data<T>().matrices, 9, data<T>().out4, 4);
 }
 template <class T>
-void BM_QuatToMatrix_StreamFloor(benchmark::State& state) {
+void BM_QuaternionToMatrix_StreamFloor(benchmark::State& state) {
   stream(state, data<T>().quats, 4, data<T>().out9, 9);
 }
 
@@ -460,10 +461,10 @@ GIMBAL_BENCH_THREADS(BM_MatrixToQuat_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToQuat_EigenQuaternion)
-GIMBAL_BENCH_THREADS(BM_QuatToMatrix_GimbalBatch)
-GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalChecked)
-GIMBAL_BENCH_BOTH(BM_QuatToMatrix_GimbalScalar)
-GIMBAL_BENCH_BOTH(BM_QuatToMatrix_EigenQuaternion)
+GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalChecked)
+GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_EigenQuaternion)
 GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_EigenEulerAngles)
@@ -472,7 +473,7 @@ GIMBAL_BENCH_THREADS(BM_MatrixToZYX_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_MatrixToQuat_StreamFloor)
-GIMBAL_BENCH_THREADS(BM_QuatToMatrix_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_StreamFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_ComputeFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_ComputeFloor)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_ComputeFloor)

@@ -45,10 +45,10 @@ ctx = doc["context"]
 print(f"host: {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
       f"load avg {ctx.get('load_avg')}, best of {doc['benchmarks'][0].get('repetitions', '?')} "
       f"repetitions, floors on {label}")
-ops = ["MatrixToZYX", "MatrixToZXZ", "ZYXToMatrix", "MatrixToQuat", "QuatToMatrix"]
+ops = ["MatrixToZYX", "MatrixToZXZ", "ZYXToMatrix", "MatrixToQuaternion", "QuaternionToMatrix"]
 peers = {"MatrixToZYX": ["EigenEulerAngles", "EigenModule"], "MatrixToZXZ": ["EigenEulerAngles", "EigenModule"],
          "ZYXToMatrix": ["EigenAngleAxis", "EigenModule"],
-         "MatrixToQuat": ["EigenQuaternion"], "QuatToMatrix": ["EigenQuaternion"]}
+         "MatrixToQuaternion": ["EigenQuaternion"], "QuaternionToMatrix": ["EigenQuaternion"]}
 def M(x): return f"{x / 1e6:7.1f}" if x else "    n/a"
 def R(a, b): return f"{a / b:5.2f}x" if a and b else "  n/a"
 def table(rate, title):
@@ -90,7 +90,7 @@ for dt in ["double", "float"]:
               f"(own speed / u10 {v[2] / v[1]:.2f}x, own speed / u35 {v[2] / v[0]:.2f}x)")
 print("\nInput checks on (rotation_tolerance for matrices, unit_tolerance for quaternions, at")
 print("kInputTolerance) / off, batch 1 thread, CPU time:")
-for op in ["MatrixToZYX", "MatrixToQuat", "QuatToMatrix"]:
+for op in ["MatrixToZYX", "MatrixToQuaternion", "QuaternionToMatrix"]:
     for dt in ["double", "float"]:
         on, off = cpu[(op, "GimbalChecked", dt, 1)], cpu[(op, "GimbalBatch", dt, 1)]
         if on and off:

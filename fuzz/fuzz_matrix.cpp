@@ -316,7 +316,7 @@ void check(const Mat3<T>& M) {
   // Entry points that must never misbehave, whatever the input (ASan/UBSan watch them).
   for (const Convention& c : all_conventions()) (void)to_euler(M, c);
   (void)to_axis_angle(M);
-  (void)to_rotvec(M);
+  (void)to_rotation_vector(M).vector();
   (void)orthonormalize(M);
 
   const RotationCheck<T> chk = is_rotation(M);

@@ -20,15 +20,12 @@ endfunction()
 set(_gimbal_test_dirs
   core
   convert
-  toolkit
-  guarantees
-  cli
-  install
+  ops
   batch
-  batch_math
-  identify
-  series
+  cli
   web
+  guarantees
+  install
 )
 foreach(dir ${_gimbal_test_dirs})
   add_subdirectory(${dir})

@@ -239,7 +239,7 @@ bool read_rotation(const Rep& rep, const double* v, const InputOptions& options,
         problem.message = "rotation vector too large";
         return false;
       }
-      out.q = rotvec_to_quaternion(r);
+      out.q = to_quaternion(RotationVector(r));
       out.has_quaternion = true;
       return true;
     }
@@ -289,7 +289,7 @@ std::size_t output_values(const Rep& to, Rotation& rotation, bool degrees,
       return 4;
     }
     case RepKind::rotvec: {
-      const Vec3d r = to_rotvec(rotation.quaternion());
+      const Vec3d r = to_rotation_vector(rotation.quaternion()).vector();
       out[0] = angle(r[0]);
       out[1] = angle(r[1]);
       out[2] = angle(r[2]);

@@ -86,9 +86,9 @@ def main():
     vg, q2g, R2g, rvg = v.astype(dt), q2.astype(dt), R2.astype(dt), rv.astype(dt)
     toolkit = [
         # name, gimbal call, scipy call (the whole user operation)
-        ("euler ZYX -> quat", lambda: gimbal.euler_to_quat(ag, "ZYX"),
+        ("euler ZYX -> quat", lambda: gimbal.euler_to_quaternion(ag, "ZYX"),
          lambda: Rotation.from_euler("ZYX", angles).as_quat()),
-        ("quat -> matrix", lambda: gimbal.quat_to_matrix(qg),
+        ("quat -> matrix", lambda: gimbal.quaternion_to_matrix(qg),
          lambda: Rotation.from_quat(q_xyzw).as_matrix()),
         ("apply quat", lambda: gimbal.apply(qg, vg), lambda: Rotation.from_quat(q_xyzw).apply(v)),
         ("apply matrix", lambda: gimbal.apply(Rg, vg), lambda: Rotation.from_matrix(R).apply(v)),
@@ -101,7 +101,7 @@ def main():
          lambda: Rotation.from_rotvec(rv).as_matrix()),
         ("matrix -> rotvec", lambda: gimbal.matrix_to_rotvec(Rg),
          lambda: Rotation.from_matrix(R).as_rotvec()),
-        ("quat -> rotvec", lambda: gimbal.quat_to_rotvec(qg),
+        ("quat -> rotvec", lambda: gimbal.quaternion_to_rotvec(qg),
          lambda: Rotation.from_quat(q_xyzw).as_rotvec()),
         ("geodesic distance", lambda: gimbal.geodesic_distance(qg, q2g),
          lambda: (Rotation.from_quat(q_xyzw).inv() * Rotation.from_quat(q2)).magnitude()),
@@ -118,11 +118,11 @@ def main():
         ("euler ZYX -> matrix", "euler_to_matrix",
          lambda out=None: gimbal.euler_to_matrix(ag, "ZYX", out=out),
          lambda: Rotation.from_euler("ZYX", angles).as_matrix(), ag, (n, 3, 3), {}),
-        ("matrix -> quat", "matrix_to_quat",
-         lambda out=None: gimbal.matrix_to_quat(Rg, out=out),
+        ("matrix -> quat", "matrix_to_quaternion",
+         lambda out=None: gimbal.matrix_to_quaternion(Rg, out=out),
          lambda: Rotation.from_matrix(R).as_quat(), Rg, (n, 4), {"scalar_first": False}),
-        ("quat -> euler ZYX", "quat_to_euler",
-         lambda out=None: gimbal.quat_to_euler(qg, "ZYX", out=out),
+        ("quat -> euler ZYX", "quaternion_to_euler",
+         lambda out=None: gimbal.quaternion_to_euler(qg, "ZYX", out=out),
          lambda: Rotation.from_quat(q_xyzw).as_euler("ZYX"), qg, (n, 3), {"scalar_first": False}),
     ]
 

@@ -28,7 +28,7 @@ class LockInfo(NamedTuple):
 def euler_to_matrix(
     angles: _ArrayIn, seq: str, degrees: bool = False, *, out: Optional[_FloatArray] = None
 ) -> _FloatArray: ...
-def euler_to_quat(
+def euler_to_quaternion(
     angles: _ArrayIn,
     seq: str,
     degrees: bool = False,
@@ -72,7 +72,7 @@ def matrix_to_euler(
     out: Optional[_FloatArray] = None,
 ) -> Tuple[_FloatArray, LockInfo]: ...
 @overload
-def quat_to_euler(
+def quaternion_to_euler(
     q: _ArrayIn,
     seq: str,
     degrees: bool = False,
@@ -90,7 +90,7 @@ def quat_to_euler(
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 @overload
-def quat_to_euler(
+def quaternion_to_euler(
     q: _ArrayIn,
     seq: str,
     degrees: bool = False,
@@ -107,7 +107,7 @@ def quat_to_euler(
     check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> Tuple[_FloatArray, LockInfo]: ...
-def matrix_to_quat(
+def matrix_to_quaternion(
     R: _ArrayIn,
     scalar_first: bool = False,
     *,
@@ -117,7 +117,7 @@ def matrix_to_quat(
     check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
-def quat_to_matrix(
+def quaternion_to_matrix(
     q: _ArrayIn,
     scalar_first: bool = False,
     *,
@@ -127,7 +127,7 @@ def quat_to_matrix(
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def rotvec_to_matrix(rotvec: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
-def rotvec_to_quat(
+def rotvec_to_quaternion(
     rotvec: _ArrayIn, degrees: bool = False, scalar_first: bool = False, *, continuous: bool = False
 ) -> _FloatArray: ...
 def matrix_to_rotvec(
@@ -138,7 +138,7 @@ def matrix_to_rotvec(
     orthonormalize: bool = False,
     check: bool = True,
 ) -> _FloatArray: ...
-def quat_to_rotvec(
+def quaternion_to_rotvec(
     q: _ArrayIn,
     degrees: bool = False,
     scalar_first: bool = False,
@@ -148,7 +148,7 @@ def quat_to_rotvec(
     check: bool = True,
 ) -> _FloatArray: ...
 def axis_angle_to_matrix(axis: _ArrayIn, angle: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
-def axis_angle_to_quat(
+def axis_angle_to_quaternion(
     axis: _ArrayIn,
     angle: _ArrayIn,
     degrees: bool = False,
@@ -164,7 +164,7 @@ def matrix_to_axis_angle(
     orthonormalize: bool = False,
     check: bool = True,
 ) -> Tuple[_FloatArray, _FloatOrArray]: ...
-def quat_to_axis_angle(
+def quaternion_to_axis_angle(
     q: _ArrayIn,
     degrees: bool = False,
     scalar_first: bool = False,

@@ -220,8 +220,8 @@ bool check_batch_result(std::size_t nonfinite, const T* in, std::size_t in_width
 /// measured deviation and the remedies (docs/guarantees.md, "Input tolerance").
 [[noreturn]] void raise(const Failure& f, const char* name, const Input& in);
 
-inline batch::QuatOrder order(bool scalar_first) {
-  return scalar_first ? batch::QuatOrder::wxyz : batch::QuatOrder::xyzw;
+inline batch::QuaternionOrder order(bool scalar_first) {
+  return scalar_first ? batch::QuaternionOrder::wxyz : batch::QuaternionOrder::xyzw;
 }
 
 template <class T>

@@ -155,7 +155,7 @@ Arg rotation_arg(const py::object& obj, const char* name, Rep& rep) {
 template <class T>
 struct RotationReader {
   Rep rep;
-  batch::QuatOrder qo;
+  batch::QuaternionOrder qo;
   RotationPolicy pol;
   std::array<bool, 3> clean{};
 
@@ -201,7 +201,7 @@ struct RotationReader {
 /// costs nothing per element; otherwise every element goes through the policy (messages,
 /// normalisation, orthonormalisation).
 template <class T>
-RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo,
+RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuaternionOrder qo,
                               const RotationPolicy& pol, std::initializer_list<std::size_t> ks) {
   RotationReader<T> rd{rep, qo, pol, {}};
   py::gil_scoped_release release;
@@ -210,7 +210,7 @@ RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo,
     const T* x = static_cast<const T*>(a.in.array.data());
     const std::size_t n = a.in.count;
     if (rep == Rep::quat) {
-      rd.clean[k] = all_unit(x, n, kQuatUnitTolerance<T>);
+      rd.clean[k] = all_unit(x, n, kQuaternionUnitTolerance<T>);
     } else if (pol.check) {
       rd.clean[k] = count_non_rotations(x, n, rd.policy(p, k).template tolerance<T>()) == 0;
     } else {
@@ -221,7 +221,7 @@ RotationReader<T> make_reader(const Plan& p, Rep rep, batch::QuatOrder qo,
 }
 
 template <class T>
-void store(const Quaternion<T>& q, batch::QuatOrder qo, T* out) {
+void store(const Quaternion<T>& q, batch::QuaternionOrder qo, T* out) {
   q.store(qo, out);
 }
 template <class T>
@@ -270,7 +270,7 @@ T angle_factor(bool degrees) {
 // Rotation vectors and axis-angle
 
 template <class T>
-py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool degrees,
+py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
                             bool continuous) {
   py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
                                                    : std::vector<py::ssize_t>{4}));
@@ -282,9 +282,9 @@ py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool deg
     if (!finite_vector(r, i, f)) return false;
     const Vec3<T> v{{r[0] * k, r[1] * k, r[2] * k}};
     if (to == Rep::matrix)
-      store(rotvec_to_matrix(v), o + 9 * i);
+      store(to_matrix(RotationVector(v)), o + 9 * i);
     else
-      store(rotvec_to_quaternion(v), qo, o + 4 * i);
+      store(to_quaternion(RotationVector(v)), qo, o + 4 * i);
     return true;
   });
   if (continuous && to == Rep::quat)
@@ -309,7 +309,7 @@ py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degre
     failed = 0;
     Quaternion<T> q;
     if (!rd.quat(p, 0, i, q, f)) return false;
-    const Vec3<T> r = to_rotvec(q);
+    const Vec3<T> r = to_rotation_vector(q).vector();
     for (int c = 0; c < 3; ++c) o[3 * i + static_cast<std::size_t>(c)] = r[c] * k;
     return true;
   });
@@ -332,7 +332,7 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
 }
 
 template <class T>
-py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuatOrder qo, bool degrees,
+py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
                                 bool continuous) {
   py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
                                                    : std::vector<py::ssize_t>{4}));
@@ -861,11 +861,11 @@ void bind_toolkit(pybind11::module_& m) {
       },
       kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false);
   m.def(
-      "rotvec_to_quat",
+      "rotvec_to_quaternion",
       [](const py::object& r, bool degrees, bool scalar_first, bool continuous) {
         return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous);
       },
-      kRotvecToQuatDoc, py::arg("rotvec"), py::arg("degrees") = false,
+      kRotvecToQuaternionDoc, py::arg("rotvec"), py::arg("degrees") = false,
       py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
   m.def(
       "matrix_to_rotvec",
@@ -875,14 +875,14 @@ void bind_toolkit(pybind11::module_& m) {
       kMatrixToRotvecDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
       py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
   m.def(
-      "quat_to_rotvec",
+      "quaternion_to_rotvec",
       [policy](const py::object& q, bool degrees, bool scalar_first, const py::object& tol,
                bool orth, bool check) {
         return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
       },
-      kQuatToRotvecDoc, py::arg("q"), py::arg("degrees") = false, py::arg("scalar_first") = false,
-      py::kw_only(), py::arg("tol") = py::none(), py::arg("orthonormalize") = false,
-      py::arg("check") = true);
+      kQuaternionToRotvecDoc, py::arg("q"), py::arg("degrees") = false,
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
+      py::arg("orthonormalize") = false, py::arg("check") = true);
   m.def(
       "axis_angle_to_matrix",
       [](const py::object& axis, const py::object& angle, bool degrees) {
@@ -890,12 +890,12 @@ void bind_toolkit(pybind11::module_& m) {
       },
       kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false);
   m.def(
-      "axis_angle_to_quat",
+      "axis_angle_to_quaternion",
       [](const py::object& axis, const py::object& angle, bool degrees, bool scalar_first,
          bool continuous) {
         return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous);
       },
-      kAxisAngleToQuatDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
+      kAxisAngleToQuaternionDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
       py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
   m.def(
       "matrix_to_axis_angle",
@@ -905,12 +905,12 @@ void bind_toolkit(pybind11::module_& m) {
       kMatrixToAxisAngleDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
       py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
   m.def(
-      "quat_to_axis_angle",
+      "quaternion_to_axis_angle",
       [policy](const py::object& q, bool degrees, bool scalar_first, const py::object& tol,
                bool orth, bool check) {
         return to_axis_angle_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
       },
-      kQuatToAxisAngleDoc, py::arg("q"), py::arg("degrees") = false,
+      kQuaternionToAxisAngleDoc, py::arg("q"), py::arg("degrees") = false,
       py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
       py::arg("orthonormalize") = false, py::arg("check") = true);
 

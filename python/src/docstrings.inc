@@ -93,10 +93,10 @@ constexpr const char* kModuleDoc =
     "Quaternions are (x, y, z, w) by default, as SciPy and ROS (scalar_first=True for\n"
     "w, x, y, z). Matrices and quaternions given as input are checked to tol=1e-5 (float64).\n"
     "\n"
-    "Conversions: euler_to_matrix, matrix_to_euler, euler_to_quat, quat_to_euler,\n"
-    "matrix_to_quat, quat_to_matrix, rotvec_to_matrix, matrix_to_rotvec, rotvec_to_quat,\n"
-    "quat_to_rotvec, axis_angle_to_matrix, matrix_to_axis_angle, axis_angle_to_quat,\n"
-    "quat_to_axis_angle. Toolkit: compose, inverse, apply, slerp, geodesic_distance, mean,\n"
+    "Conversions: euler_to_matrix, matrix_to_euler, euler_to_quaternion, quaternion_to_euler,\n"
+    "matrix_to_quaternion, quaternion_to_matrix, rotvec_to_matrix, matrix_to_rotvec, rotvec_to_quaternion,\n"
+    "quaternion_to_rotvec, axis_angle_to_matrix, matrix_to_axis_angle, axis_angle_to_quaternion,\n"
+    "quaternion_to_axis_angle. Toolkit: compose, inverse, apply, slerp, geodesic_distance, mean,\n"
     "euler_rate_matrix, euler_rates_to_angular_velocity, angular_velocity_to_euler_rates,\n"
     "euler_jacobian, small_angle_matrix, small_angle_error, small_angle_error_bound.\n"
     "Checks: is_rotation, nearest_rotation. Also conventions, valid_convention_names,\n"
@@ -119,8 +119,8 @@ constexpr const char* kEulerToMatrixDoc =
     "Example: euler_to_matrix([yaw, pitch, roll], 'ZYX') == Rz(yaw) @ Ry(pitch) @ Rx(roll),\n"
     "the same as scipy Rotation.from_euler('ZYX', angles).as_matrix().\n";
 
-constexpr const char* kEulerToQuatDoc =
-    "euler_to_quat(angles, seq, degrees=False, scalar_first=False, *, continuous=False,\n"
+constexpr const char* kEulerToQuaternionDoc =
+    "euler_to_quaternion(angles, seq, degrees=False, scalar_first=False, *, continuous=False,\n"
     "              out=None) -> ndarray\n"
     "\n"
     "Unit quaternions from Euler angles, (x, y, z, w) unless scalar_first=True.\n"
@@ -154,14 +154,14 @@ constexpr const char* kMatrixToEulerDoc =
     "dtype of R; with return_lock=True the tuple (angles, lock).\n"
     "\n" GIMBAL_EULER_OUT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
 
-constexpr const char* kQuatToEulerDoc =
-    "quat_to_euler(q, seq, degrees=False, scalar_first=False, *, alternate=False,\n"
+constexpr const char* kQuaternionToEulerDoc =
+    "quaternion_to_euler(q, seq, degrees=False, scalar_first=False, *, alternate=False,\n"
     "              continuous=False, previous=None, lock_split='third', lock_tolerance=None,\n"
     "              return_lock=False, tol=None, orthonormalize=False, check=True,\n"
     "              out=None) -> ndarray | tuple\n"
     "\n"
     "Euler angles of quaternions (through the rotation matrix, so the same angles and lock\n"
-    "decisions as matrix_to_euler(quat_to_matrix(q), ...)).\n"
+    "decisions as matrix_to_euler(quaternion_to_matrix(q), ...)).\n"
     "\n"
     "q : array_like, shape (4,) or (..., 4)\n"
     "    Quaternions, (x, y, z, w) unless scalar_first=True; within tol of unit norm they\n"
@@ -172,8 +172,8 @@ constexpr const char* kQuatToEulerDoc =
     "tuple (angles, lock).\n"
     "\n" GIMBAL_EULER_OUT_DOC GIMBAL_POLICY_DOC GIMBAL_OUT_DOC "\n" GIMBAL_ARRAY_DOC;
 
-constexpr const char* kMatrixToQuatDoc =
-    "matrix_to_quat(R, scalar_first=False, *, continuous=False, tol=None,\n"
+constexpr const char* kMatrixToQuaternionDoc =
+    "matrix_to_quaternion(R, scalar_first=False, *, continuous=False, tol=None,\n"
     "               orthonormalize=False, check=True, out=None) -> ndarray\n"
     "\n"
     "Unit quaternions of rotation matrices, (x, y, z, w) unless scalar_first=True\n"
@@ -182,15 +182,15 @@ constexpr const char* kMatrixToQuatDoc =
     "R : array_like, shape (3, 3) or (..., 3, 3)\n"
     "    Rotation matrices, checked under the tolerance policy.\n" GIMBAL_QUAT_DOC
     "continuous : bool\n"
-    "    Sign continuity for time series (as euler_to_quat) instead of w >= 0.\n" GIMBAL_POLICY_DOC
+    "    Sign continuity for time series (as euler_to_quaternion) instead of w >= 0.\n" GIMBAL_POLICY_DOC
         GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (4,) or (..., 4), normalised, canonical sign w >= 0 (SciPy 1.10's\n"
     "from_matrix does not fix the sign).\n"
     "\n" GIMBAL_ARRAY_DOC;
 
-constexpr const char* kQuatToMatrixDoc =
-    "quat_to_matrix(q, scalar_first=False, *, tol=None, orthonormalize=False, check=True,\n"
+constexpr const char* kQuaternionToMatrixDoc =
+    "quaternion_to_matrix(q, scalar_first=False, *, tol=None, orthonormalize=False, check=True,\n"
     "               out=None) -> ndarray\n"
     "\n"
     "Rotation matrices of quaternions, (x, y, z, w) unless scalar_first=True.\n"

@@ -53,7 +53,7 @@ enum class EulerTarget : std::uint8_t { matrix, quat };
 
 template <class T>
 py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, EulerTarget target,
-                        batch::QuatOrder qo, bool continuous, const py::object& out_obj) {
+                        batch::QuaternionOrder qo, bool continuous, const py::object& out_obj) {
   auto out = make_output<T>(
       out_obj,
       with_core(in.batch_shape, target == EulerTarget::matrix ? std::vector<py::ssize_t>{3, 3}
@@ -77,7 +77,7 @@ py::array euler_to_impl(const Input& in, const Convention& conv, bool degrees, E
       // (batch.hpp), so a valid chunk needs no scan; a bad one raises before it is returned.
       const std::size_t bad = target == EulerTarget::matrix
                                   ? batch::euler_to_matrix(a, m, conv, dst + 9 * s)
-                                  : batch::euler_to_quat(a, m, conv, qo, dst + 4 * s);
+                                  : batch::euler_to_quaternion(a, m, conv, qo, dst + 4 * s);
       if (!check_batch_result(bad, src, 3, dst, target == EulerTarget::matrix ? 9 : 4, s, m, f))
         break;
       if (continuous) make_sign_continuous(dst + 4 * s, m, s ? dst + 4 * (s - 1) : nullptr);
@@ -96,8 +96,8 @@ py::array euler_to_matrix_py(const py::object& angles, const std::string& seq, b
              : euler_to_impl<float>(in, conv, degrees, EulerTarget::matrix, {}, false, out);
 }
 
-py::array euler_to_quat_py(const py::object& angles, const std::string& seq, bool degrees,
-                           bool scalar_first, bool continuous, const py::object& out) {
+py::array euler_to_quaternion_py(const py::object& angles, const std::string& seq, bool degrees,
+                                 bool scalar_first, bool continuous, const py::object& out) {
   const Convention conv = take_seq(seq);
   const Input in = take_array(angles, "angles", {3}, "(3,) or (..., 3)");
   const auto qo = order(scalar_first);
@@ -169,7 +169,7 @@ py::object& lock_info_type() {
 /// The gimbal-lock details of the scalar to_euler, per element, for return_lock=True: the
 /// determined combination (+1 sum, -1 difference, 0 none), its value and the lock distance.
 template <class T>
-void lock_details(const T* rotations, std::size_t width, batch::QuatOrder qo, std::size_t n,
+void lock_details(const T* rotations, std::size_t width, batch::QuaternionOrder qo, std::size_t n,
                   const Convention& conv, const EulerKeywords& k, std::int8_t* combination,
                   T* value, T* distance) {
   EulerOptions<T> o;
@@ -196,8 +196,8 @@ enum class EulerSource : std::uint8_t { matrix, quat };
 
 template <class T>
 py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource source,
-                         batch::QuatOrder qo, const EulerKeywords& k, const RotationPolicy& pol,
-                         const py::object& out_obj) {
+                         batch::QuaternionOrder qo, const EulerKeywords& k,
+                         const RotationPolicy& pol, const py::object& out_obj) {
   auto out = make_output<T>(out_obj, with_core(in.batch_shape, {3}), in);
   py::array_t<bool> lock;
   py::array_t<std::int8_t> combination;
@@ -255,14 +255,14 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
         // quaternions, and normalisation of the others into `scratch` (as SciPy), then the
         // call again.
         used = src + 4 * s;
-        o.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
-        const std::size_t bad = batch::quat_to_euler(used, m, qo, conv, a, o);
+        o.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
+        const std::size_t bad = batch::quaternion_to_euler(used, m, qo, conv, a, o);
         o.unit_tolerance.reset();
         if (bad != 0) {
           used = prepare_quats(src, s, m, qo, pol, scratch, f);
           if (!used) break;
           // Finite unit quaternions now: every element converts, the count is 0.
-          static_cast<void>(batch::quat_to_euler(used, m, qo, conv, a, o));
+          static_cast<void>(batch::quaternion_to_euler(used, m, qo, conv, a, o));
         }
       }
       if (k.return_lock)
@@ -300,12 +300,12 @@ py::object matrix_to_euler_py(const py::object& R, const std::string& seq, bool 
              : to_euler_impl<float>(in, conv, EulerSource::matrix, {}, k, pol, out);
 }
 
-py::object quat_to_euler_py(const py::object& q, const std::string& seq, bool degrees,
-                            bool scalar_first, bool alternate, bool continuous,
-                            const py::object& previous, const std::string& lock_split,
-                            const py::object& lock_tolerance, bool return_lock,
-                            const py::object& tol, bool orthonormalize, bool check,
-                            const py::object& out) {
+py::object quaternion_to_euler_py(const py::object& q, const std::string& seq, bool degrees,
+                                  bool scalar_first, bool alternate, bool continuous,
+                                  const py::object& previous, const std::string& lock_split,
+                                  const py::object& lock_tolerance, bool return_lock,
+                                  const py::object& tol, bool orthonormalize, bool check,
+                                  const py::object& out) {
   const Convention conv = take_seq(seq);
   const EulerKeywords k = take_euler_keywords(degrees, alternate, continuous, previous, lock_split,
                                               lock_tolerance, return_lock);
@@ -321,8 +321,9 @@ py::object quat_to_euler_py(const py::object& q, const std::string& seq, bool de
 // Matrix <-> quaternion
 
 template <class T>
-py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, const RotationPolicy& pol,
-                              bool continuous, const py::object& out_obj) {
+py::array matrix_to_quaternion_impl(const Input& in, batch::QuaternionOrder qo,
+                                    const RotationPolicy& pol, bool continuous,
+                                    const py::object& out_obj) {
   auto out = make_output<T>(out_obj, with_core(in.batch_shape, {4}), in);
   const T* src = static_cast<const T*>(in.array.data());
   T* dst = out.mutable_data();
@@ -338,11 +339,11 @@ py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, const Rotati
       batch::BatchOptions o;
       if (pol.check) o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
       const T* used = src + 9 * s;
-      std::size_t bad = batch::matrix_to_quat(used, m, qo, dst + 4 * s, o);
+      std::size_t bad = batch::matrix_to_quaternion(used, m, qo, dst + 4 * s, o);
       if (bad != 0 && pol.check) {
         used = prepare_matrices(src, s, m, pol, scratch, f);
         if (!used) break;
-        bad = batch::matrix_to_quat(used, m, qo, dst + 4 * s);
+        bad = batch::matrix_to_quaternion(used, m, qo, dst + 4 * s);
       }
       if (!check_batch_result(bad, src, 9, dst, 4, s, m, f)) break;
       if (continuous) make_sign_continuous(dst + 4 * s, m, s ? dst + 4 * (s - 1) : nullptr);
@@ -353,8 +354,8 @@ py::array matrix_to_quat_impl(const Input& in, batch::QuatOrder qo, const Rotati
 }
 
 template <class T>
-py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const RotationPolicy& pol,
-                              const py::object& out_obj) {
+py::array quaternion_to_matrix_impl(const Input& in, batch::QuaternionOrder qo,
+                                    const RotationPolicy& pol, const py::object& out_obj) {
   auto out = make_output<T>(out_obj, with_core(in.batch_shape, {3, 3}), in);
   const T* src = static_cast<const T*>(in.array.data());
   T* dst = out.mutable_data();
@@ -365,17 +366,17 @@ py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const Rotati
     py::gil_scoped_release release;
     for (std::size_t s = 0; s < n; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      // As quat_to_euler: the engine marks and counts non-finite and non-unit elements, so a
+      // As quaternion_to_euler: the engine marks and counts non-finite and non-unit elements, so a
       // count of 0 validates the chunk; otherwise the checked path (exact messages, or
       // normalisation into `scratch`) and the call again.
       batch::BatchOptions unit;
-      unit.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
-      const std::size_t bad = batch::quat_to_matrix(src + 4 * s, m, qo, dst + 9 * s, unit);
+      unit.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
+      const std::size_t bad = batch::quaternion_to_matrix(src + 4 * s, m, qo, dst + 9 * s, unit);
       if (bad != 0) {
         const T* q = prepare_quats(src, s, m, qo, pol, scratch, f);
         if (!q) break;
         // Finite unit quaternions now: every element converts, the count is 0.
-        static_cast<void>(batch::quat_to_matrix(q, m, qo, dst + 9 * s));
+        static_cast<void>(batch::quaternion_to_matrix(q, m, qo, dst + 9 * s));
       }
     }
   }
@@ -383,22 +384,23 @@ py::array quat_to_matrix_impl(const Input& in, batch::QuatOrder qo, const Rotati
   return std::move(out);
 }
 
-py::array matrix_to_quat_py(const py::object& R, bool scalar_first, bool continuous,
-                            const py::object& tol, bool orthonormalize, bool check,
-                            const py::object& out) {
+py::array matrix_to_quaternion_py(const py::object& R, bool scalar_first, bool continuous,
+                                  const py::object& tol, bool orthonormalize, bool check,
+                                  const py::object& out) {
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   const Input in = take_array(R, "R", {3, 3}, "(3, 3) or (..., 3, 3)");
   return in.dtype == DType::f64
-             ? matrix_to_quat_impl<double>(in, order(scalar_first), pol, continuous, out)
-             : matrix_to_quat_impl<float>(in, order(scalar_first), pol, continuous, out);
+             ? matrix_to_quaternion_impl<double>(in, order(scalar_first), pol, continuous, out)
+             : matrix_to_quaternion_impl<float>(in, order(scalar_first), pol, continuous, out);
 }
 
-py::array quat_to_matrix_py(const py::object& q, bool scalar_first, const py::object& tol,
-                            bool orthonormalize, bool check, const py::object& out) {
+py::array quaternion_to_matrix_py(const py::object& q, bool scalar_first, const py::object& tol,
+                                  bool orthonormalize, bool check, const py::object& out) {
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   const Input in = take_array(q, "q", {4}, "(4,) or (..., 4)");
-  return in.dtype == DType::f64 ? quat_to_matrix_impl<double>(in, order(scalar_first), pol, out)
-                                : quat_to_matrix_impl<float>(in, order(scalar_first), pol, out);
+  return in.dtype == DType::f64
+             ? quaternion_to_matrix_impl<double>(in, order(scalar_first), pol, out)
+             : quaternion_to_matrix_impl<float>(in, order(scalar_first), pol, out);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -455,7 +457,7 @@ py::array nearest_rotation_py(const py::object& R) {
 
 template <class T>
 std::vector<double> time_batch_impl(const std::string& kind, const Input& in, int repeats,
-                                    const Convention& conv, batch::QuatOrder qo, bool fresh,
+                                    const Convention& conv, batch::QuaternionOrder qo, bool fresh,
                                     bool cpu_clock, bool checked, const py::object& out_obj) {
   const std::size_t n = in.count;
   const T* src = static_cast<const T*>(in.array.data());
@@ -466,27 +468,27 @@ std::vector<double> time_batch_impl(const std::string& kind, const Input& in, in
   batch::EulerBatchOptions eo;
   if (checked) {
     eo.rotation_tolerance = static_cast<double>(kInputTolerance<T>);
-    eo.unit_tolerance = static_cast<double>(kQuatUnitTolerance<T>);
+    eo.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
   }
   const batch::BatchOptions& bo = eo;
   if (kind == "matrix_to_euler" && in.width == 9) {
     ow = 3;
     call = [&](T* o) { static_cast<void>(batch::matrix_to_euler(src, n, conv, o, eo)); };
-  } else if (kind == "quat_to_euler" && in.width == 4) {
+  } else if (kind == "quaternion_to_euler" && in.width == 4) {
     ow = 3;
-    call = [&](T* o) { static_cast<void>(batch::quat_to_euler(src, n, qo, conv, o, eo)); };
+    call = [&](T* o) { static_cast<void>(batch::quaternion_to_euler(src, n, qo, conv, o, eo)); };
   } else if (kind == "euler_to_matrix" && in.width == 3) {
     ow = 9;
     call = [&](T* o) { static_cast<void>(batch::euler_to_matrix(src, n, conv, o)); };
-  } else if (kind == "euler_to_quat" && in.width == 3) {
+  } else if (kind == "euler_to_quaternion" && in.width == 3) {
     ow = 4;
-    call = [&](T* o) { static_cast<void>(batch::euler_to_quat(src, n, conv, qo, o)); };
-  } else if (kind == "matrix_to_quat" && in.width == 9) {
+    call = [&](T* o) { static_cast<void>(batch::euler_to_quaternion(src, n, conv, qo, o)); };
+  } else if (kind == "matrix_to_quaternion" && in.width == 9) {
     ow = 4;
-    call = [&](T* o) { static_cast<void>(batch::matrix_to_quat(src, n, qo, o, bo)); };
-  } else if (kind == "quat_to_matrix" && in.width == 4) {
+    call = [&](T* o) { static_cast<void>(batch::matrix_to_quaternion(src, n, qo, o, bo)); };
+  } else if (kind == "quaternion_to_matrix" && in.width == 4) {
     ow = 9;
-    call = [&](T* o) { static_cast<void>(batch::quat_to_matrix(src, n, qo, o, bo)); };
+    call = [&](T* o) { static_cast<void>(batch::quaternion_to_matrix(src, n, qo, o, bo)); };
   } else {
     throw py::value_error("kind: unknown kind '" + kind + "' for an input of this shape");
   }
@@ -547,7 +549,7 @@ std::vector<double> time_batch_py(const std::string& kind, const py::object& arr
   py::array a = py::array::ensure(array);
   if (!a) throw py::value_error("array: cannot be read as a NumPy array");
   const bool matrix = a.ndim() >= 2 && a.shape(a.ndim() - 1) == 3 && a.shape(a.ndim() - 2) == 3 &&
-                      (kind == "matrix_to_euler" || kind == "matrix_to_quat");
+                      (kind == "matrix_to_euler" || kind == "matrix_to_quaternion");
   const Input in = matrix
                        ? take_array(a, "array", {3, 3}, "(..., 3, 3)")
                        : take_array(a, "array", {a.ndim() ? a.shape(a.ndim() - 1) : 0}, "(..., k)");
@@ -590,8 +592,8 @@ PYBIND11_MODULE(_gimbal, m) {
   bind_series(m);
   m.def("euler_to_matrix", &euler_to_matrix_py, kEulerToMatrixDoc, py::arg("angles"),
         py::arg("seq"), py::arg("degrees") = false, py::kw_only(), py::arg("out") = py::none());
-  m.def("euler_to_quat", &euler_to_quat_py, kEulerToQuatDoc, py::arg("angles"), py::arg("seq"),
-        py::arg("degrees") = false, py::arg("scalar_first") = false, py::kw_only(),
+  m.def("euler_to_quaternion", &euler_to_quaternion_py, kEulerToQuaternionDoc, py::arg("angles"),
+        py::arg("seq"), py::arg("degrees") = false, py::arg("scalar_first") = false, py::kw_only(),
         py::arg("continuous") = false, py::arg("out") = py::none());
   m.def("matrix_to_euler", &matrix_to_euler_py, kMatrixToEulerDoc, py::arg("R"), py::arg("seq"),
         py::arg("degrees") = false, py::kw_only(), py::arg("alternate") = false,
@@ -599,18 +601,18 @@ PYBIND11_MODULE(_gimbal, m) {
         py::arg("lock_split") = "third", py::arg("lock_tolerance") = py::none(),
         py::arg("return_lock") = false, py::arg("tol") = py::none(),
         py::arg("orthonormalize") = false, py::arg("check") = true, py::arg("out") = py::none());
-  m.def("quat_to_euler", &quat_to_euler_py, kQuatToEulerDoc, py::arg("q"), py::arg("seq"),
-        py::arg("degrees") = false, py::arg("scalar_first") = false, py::kw_only(),
+  m.def("quaternion_to_euler", &quaternion_to_euler_py, kQuaternionToEulerDoc, py::arg("q"),
+        py::arg("seq"), py::arg("degrees") = false, py::arg("scalar_first") = false, py::kw_only(),
         py::arg("alternate") = false, py::arg("continuous") = false,
         py::arg("previous") = py::none(), py::arg("lock_split") = "third",
         py::arg("lock_tolerance") = py::none(), py::arg("return_lock") = false,
         py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
         py::arg("out") = py::none());
-  m.def("matrix_to_quat", &matrix_to_quat_py, kMatrixToQuatDoc, py::arg("R"),
+  m.def("matrix_to_quaternion", &matrix_to_quaternion_py, kMatrixToQuaternionDoc, py::arg("R"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
         py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
         py::arg("out") = py::none());
-  m.def("quat_to_matrix", &quat_to_matrix_py, kQuatToMatrixDoc, py::arg("q"),
+  m.def("quaternion_to_matrix", &quaternion_to_matrix_py, kQuaternionToMatrixDoc, py::arg("q"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
         py::arg("orthonormalize") = false, py::arg("check") = true, py::arg("out") = py::none());
   m.def("is_rotation", &is_rotation_py, kIsRotationDoc, py::arg("R"), py::arg("tol") = py::none());

@@ -37,7 +37,7 @@ RotationPolicy take_policy(const py::object& tol, bool orthonormalize, bool chec
 /// |q|^2 of a quaternion rounded from a unit one is 1 within a few ulp; 8 eps leaves room.
 /// Quaternions within it are used as they are (no copy, no normalisation).
 template <class T>
-constexpr T kQuatUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
+constexpr T kQuaternionUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
 
 /// How many of the n matrices at p fail the policy's test (non-finite, det <= 0, or max
 /// |M^T M - I| or |det M - 1| above tol), without branches, built for SSE2, AVX2 and AVX-512.
@@ -86,7 +86,7 @@ bool take_matrix(const T* p, std::size_t index, const RotationPolicy& pol, Mat3<
 /// One quaternion (4 numbers at `p` in order `qo`) under the policy: true with `out` the unit
 /// quaternion to use (normalised unless unit to rounding already), else false with `f` set.
 template <class T>
-bool take_quat(const T* p, std::size_t index, batch::QuatOrder qo, const RotationPolicy& pol,
+bool take_quat(const T* p, std::size_t index, batch::QuaternionOrder qo, const RotationPolicy& pol,
                Quaternion<T>& out, Failure& f) {
   for (int k = 0; k < 4; ++k)
     if (!std::isfinite(p[k])) {
@@ -95,7 +95,7 @@ bool take_quat(const T* p, std::size_t index, batch::QuatOrder qo, const Rotatio
       return false;
     }
   out = Quaternion<T>::from(qo, p);
-  if (all_unit(p, 1, kQuatUnitTolerance<T>)) return true;
+  if (all_unit(p, 1, kQuaternionUnitTolerance<T>)) return true;
   // hypot-style scaling keeps tiny and huge quaternions from under/overflowing.
   const T m = std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2]), std::abs(p[3])});
   if (!(m > 0)) {
@@ -145,12 +145,12 @@ const T* prepare_matrices(const T* p, std::size_t first, std::size_t n, const Ro
 /// unchanged, so an element's result never depends on its neighbours); nullptr with `f` set
 /// for the first refused one.
 template <class T>
-const T* prepare_quats(const T* p, std::size_t first, std::size_t n, batch::QuatOrder qo,
+const T* prepare_quats(const T* p, std::size_t first, std::size_t n, batch::QuaternionOrder qo,
                        const RotationPolicy& pol, std::vector<T>& scratch, Failure& f) {
   const T* chunk = p + 4 * first;
   // A NaN or Inf component fails this test too, so in the usual case (all unit) this one pass
   // over the chunk is the whole check.
-  if (all_unit(chunk, n, kQuatUnitTolerance<T>)) return chunk;
+  if (all_unit(chunk, n, kQuaternionUnitTolerance<T>)) return chunk;
   scratch.resize(4 * n);
   for (std::size_t i = 0; i < n; ++i) {
     Quaternion<T> q;

@@ -21,8 +21,8 @@ constexpr const char* kRotvecToMatrixDoc =
     "Rotation matrices (..., 3, 3) of rotation vectors (..., 3): axis times angle (radians, or\n"
     "degrees if degrees=True), as SciPy's Rotation.from_rotvec(...).as_matrix(). Exact near\n"
     "zero (series for sin(t/2)/t); the zero vector is the identity.\n";
-constexpr const char* kRotvecToQuatDoc =
-    "rotvec_to_quat(rotvec, degrees=False, scalar_first=False, *, continuous=False) -> ndarray\n\n"
+constexpr const char* kRotvecToQuaternionDoc =
+    "rotvec_to_quaternion(rotvec, degrees=False, scalar_first=False, *, continuous=False) -> ndarray\n\n"
     "Unit quaternions (..., 4), (x, y, z, w) unless scalar_first=True, of rotation vectors,\n"
     "canonical sign w >= 0, or with continuous=True each one nearest in sign to its\n"
     "predecessor (flattened C order).\n";
@@ -31,16 +31,16 @@ constexpr const char* kMatrixToRotvecDoc =
     "ndarray\n\n"
     "Rotation vectors (..., 3), norm in [0, pi], of rotation matrices (..., 3, 3), as SciPy's\n"
     "as_rotvec(). At 180 degrees either of the two opposite vectors is correct.\n" GIMBAL_TK_ROT;
-constexpr const char* kQuatToRotvecDoc =
-    "quat_to_rotvec(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
+constexpr const char* kQuaternionToRotvecDoc =
+    "quaternion_to_rotvec(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
     "               check=True) -> ndarray\n\n"
     "Rotation vectors (..., 3), norm in [0, pi], of quaternions (..., 4).\n" GIMBAL_TK_ROT;
 constexpr const char* kAxisAngleToMatrixDoc =
     "axis_angle_to_matrix(axis, angle, degrees=False) -> ndarray\n\n"
     "Rotation matrices of the right-handed rotations by `angle` (...) about `axis` (..., 3),\n"
     "which need not be unit (a zero axis raises ValueError). axis and angle broadcast.\n";
-constexpr const char* kAxisAngleToQuatDoc =
-    "axis_angle_to_quat(axis, angle, degrees=False, scalar_first=False, *, continuous=False)\n"
+constexpr const char* kAxisAngleToQuaternionDoc =
+    "axis_angle_to_quaternion(axis, angle, degrees=False, scalar_first=False, *, continuous=False)\n"
     "    -> ndarray\n\n"
     "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n";
 constexpr const char* kMatrixToAxisAngleDoc =
@@ -49,8 +49,8 @@ constexpr const char* kMatrixToAxisAngleDoc =
     "Unit axes (..., 3) and angles (...) in [0, pi] of rotation matrices; the identity gives\n"
     "axis +x and angle 0. The angle is 2 atan2(|v|, |w|), accurate near 0 and near "
     "pi.\n" GIMBAL_TK_ROT;
-constexpr const char* kQuatToAxisAngleDoc =
-    "quat_to_axis_angle(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
+constexpr const char* kQuaternionToAxisAngleDoc =
+    "quaternion_to_axis_angle(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
     "                   check=True) -> (axis, angle)\n\n"
     "Unit axes (..., 3) and angles (...) in [0, pi] of quaternions.\n" GIMBAL_TK_ROT;
 constexpr const char* kComposeDoc =

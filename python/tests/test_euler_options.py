@@ -1,4 +1,4 @@
-"""matrix_to_euler / quat_to_euler options: the alternate solution, gimbal-lock flags and split,
+"""matrix_to_euler / quaternion_to_euler options: the alternate solution, gimbal-lock flags and split,
 lock tolerance, and the continuity mode."""
 
 import numpy as np
@@ -24,8 +24,8 @@ def test_alternate_solution_maps_back_and_is_the_other_branch(seq, rng):
     assert angle_diff(a, expect).max() <= 1e-12
     assert (a > -np.pi).all() and (a <= np.pi).all()
     assert angle_diff(a, p).max(axis=-1).min() > 1e-3  # really a different triple
-    q = gimbal.matrix_to_quat(R, scalar_first=True)
-    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, alternate=True, scalar_first=True), a, atol=1e-13, rtol=0)
+    q = gimbal.matrix_to_quaternion(R, scalar_first=True)
+    np.testing.assert_allclose(gimbal.quaternion_to_euler(q, seq, alternate=True, scalar_first=True), a, atol=1e-13, rtol=0)
 
 
 @pytest.mark.parametrize("seq", ["ZYX", "XYZ", "zxy", "ZXZ", "yzy"])
@@ -57,7 +57,7 @@ def test_lock_flags_and_split(seq, rng):
     # Same decisions through quaternions, and single-rotation input gives a bool.
     _, (one, *_) = gimbal.matrix_to_euler(R[0], seq, return_lock=True)
     assert one is bool(at_pole[0])
-    _, (lq, *_) = gimbal.quat_to_euler(gimbal.matrix_to_quat(R[~at_pole], scalar_first=True), seq, return_lock=True, scalar_first=True)
+    _, (lq, *_) = gimbal.quaternion_to_euler(gimbal.matrix_to_quaternion(R[~at_pole], scalar_first=True), seq, return_lock=True, scalar_first=True)
     assert not lq.any()
 
 
@@ -95,8 +95,8 @@ def test_continuity_follows_a_smooth_path(seq):
     # Degrees, float32 and quaternions follow the same path.
     deg = gimbal.matrix_to_euler(R, seq, degrees=True, continuous=True, previous=np.rad2deg(path[0]))
     np.testing.assert_array_equal(deg, np.rad2deg(smooth))
-    q = gimbal.matrix_to_quat(R, scalar_first=True)
-    np.testing.assert_allclose(gimbal.quat_to_euler(q, seq, continuous=True, previous=path[0], scalar_first=True),
+    q = gimbal.matrix_to_quaternion(R, scalar_first=True)
+    np.testing.assert_allclose(gimbal.quaternion_to_euler(q, seq, continuous=True, previous=path[0], scalar_first=True),
                                path, atol=1e-9, rtol=0)
     s32 = gimbal.matrix_to_euler(R.astype(np.float32), seq, continuous=True, previous=path[0])
     np.testing.assert_allclose(s32, path, atol=5e-4, rtol=0)
@@ -122,5 +122,5 @@ def test_lock_flags_across_chunks():
     R[locked] = reference_matrix(np.array([0.1, PI_LD / 2, 0], dtype=LD), "ZYX")
     _, (lock, *_) = gimbal.matrix_to_euler(R, "ZYX", return_lock=True)
     assert np.flatnonzero(lock).tolist() == locked
-    _, (lockq, *_) = gimbal.quat_to_euler(gimbal.matrix_to_quat(R, scalar_first=True), "ZYX", return_lock=True, scalar_first=True)
+    _, (lockq, *_) = gimbal.quaternion_to_euler(gimbal.matrix_to_quaternion(R, scalar_first=True), "ZYX", return_lock=True, scalar_first=True)
     assert np.flatnonzero(lockq).tolist() == locked

@@ -42,7 +42,7 @@ def test_huge_angles_give_a_rotation(dtype, huge, tol):
         ref = zyx_closed_form(a1, a2, a3)
         assert np.abs(R64[k] - ref.astype(np.float64)).max() <= tol, k
     # The quaternion path gives the same rotation.
-    q = gimbal.euler_to_quat(a, "ZYX", scalar_first=True)
+    q = gimbal.euler_to_quaternion(a, "ZYX", scalar_first=True)
     assert frobenius(quat_wxyz_to_matrix(q.astype(np.float64)), R64).max() <= 4 * tol
     # Back to angles: canonical ranges, reproducing the matrix.
     e = gimbal.matrix_to_euler(R, "ZYX").astype(np.float64)
@@ -61,15 +61,15 @@ def test_quaternions_of_any_finite_scale_are_normalised(scale, rng):
     with orthonormalize=True, at any finite scale."""
     q = random_quaternions(rng, 50) * scale
     with pytest.raises(ValueError, match=r"^q: not a unit quaternion at index \(0,\)"):
-        gimbal.quat_to_matrix(q, scalar_first=True)
+        gimbal.quaternion_to_matrix(q, scalar_first=True)
     # Reference: normalised in long double, whose exponent range holds the squares.
     ref = quat_wxyz_to_matrix(q)
-    got = gimbal.quat_to_matrix(q, scalar_first=True, orthonormalize=True)
+    got = gimbal.quaternion_to_matrix(q, scalar_first=True, orthonormalize=True)
     assert np.isfinite(got).all()
     assert frobenius(got, ref).max() <= 1e-15
     # orthogonal within the C++ bound for quaternion -> matrix (16 eps, GuaranteesAccuracy)
     assert np.abs(got.transpose(0, 2, 1) @ got - np.eye(3)).max() <= 16 * np.finfo(np.float64).eps
-    e = gimbal.quat_to_euler(q, "ZYX", scalar_first=True, orthonormalize=True)
+    e = gimbal.quaternion_to_euler(q, "ZYX", scalar_first=True, orthonormalize=True)
     assert frobenius(gimbal.euler_to_matrix(e, "ZYX"), ref).max() <= 1e-14
 
 
@@ -83,18 +83,18 @@ def test_non_finite_index_in_non_contiguous_and_float32_input(rng):
         gimbal.matrix_to_euler(view, "ZYX")
     f = np.asfortranarray(view.astype(np.float32))
     with pytest.raises(ValueError, match=r"^R: non-finite value nan at index \(3, 1, 2\)$"):
-        gimbal.matrix_to_quat(f, scalar_first=True)
+        gimbal.matrix_to_quaternion(f, scalar_first=True)
     q = np.tile(np.array([1, 0, 0, 0], dtype=np.float32), (6, 1))
     q[5, 0] = np.float32(np.inf)
     with pytest.raises(ValueError, match=r"^q: non-finite value inf at index \(5, 0\)$"):
-        gimbal.quat_to_euler(q[:, :], "XYZ", scalar_first=True)
+        gimbal.quaternion_to_euler(q[:, :], "XYZ", scalar_first=True)
     q[5] = 0
     with pytest.raises(ValueError, match=r"^q: zero quaternion \(no rotation\) at index \(5,\)$"):
-        gimbal.quat_to_matrix(q, scalar_first=True)
+        gimbal.quaternion_to_matrix(q, scalar_first=True)
     a = np.zeros((3, 5), dtype=np.float32).T  # (5, 3), transposed view
     a[2, 1] = -np.inf
     with pytest.raises(ValueError, match=r"^angles: non-finite value -inf at index \(2, 1\)$"):
-        gimbal.euler_to_quat(a, "zxz", scalar_first=True)
+        gimbal.euler_to_quaternion(a, "zxz", scalar_first=True)
     # The input arrays are not modified by the failed calls.
     assert np.isnan(view[3, 1, 2]) and q[5].tolist() == [0, 0, 0, 0]
 
@@ -112,15 +112,15 @@ def test_float32_input_uses_the_float32_tolerance(rng):
     (lambda R: gimbal.matrix_to_euler(R, "zxz"), True, 1e300),
     (lambda R: gimbal.matrix_to_euler(R, "XYZ", out=np.empty(R.shape[:-1])), True, 1e300),
     (lambda R: gimbal.matrix_to_euler(R.astype(np.float32), "yxy"), True, 3e38),  # < float32 max
-    (lambda R: gimbal.matrix_to_quat(R, scalar_first=True), False, 1e300),
-    (lambda R: gimbal.matrix_to_quat(R, out=np.empty(R.shape[:-2] + (4,)), scalar_first=True), False, 1e300),
+    (lambda R: gimbal.matrix_to_quaternion(R, scalar_first=True), False, 1e300),
+    (lambda R: gimbal.matrix_to_quaternion(R, out=np.empty(R.shape[:-2] + (4,)), scalar_first=True), False, 1e300),
 ])
 def test_non_finite_matrix_found_from_the_batch_count(func, euler, huge_value, rng):
     """Matrix inputs are validated by the count of non-finite outputs the batch call returns
     (an element with a NaN/Inf input comes back all NaN and is counted): the error must still
     name the exact input index and value, at every position of a batch of several chunks with
     a scalar tail (n = 70001), and finite entries far too large for a rotation (whose angles
-    overflow) must raise too, never return NaN. (matrix_to_quat of such a matrix is a finite
+    overflow) must raise too, never return NaN. (matrix_to_quaternion of such a matrix is a finite
     unit quaternion of some rotation, as for any non-rotation without check_rotation.)"""
     n = 70_001  # 19 of the wrapper's chunks, the last one ending in a scalar tail
     R = quat_wxyz_to_matrix(random_quaternions(rng, n)).astype(np.float64)
@@ -138,9 +138,9 @@ def test_non_finite_matrix_found_from_the_batch_count(func, euler, huge_value, r
 @pytest.mark.parametrize("func, width, name", [
     (lambda a: gimbal.euler_to_matrix(a, "ZYX"), 3, "angles"),
     (lambda a: gimbal.euler_to_matrix(a, "xzx", out=np.empty(a.shape + (3,), a.dtype)), 3, "angles"),
-    (lambda a: gimbal.euler_to_quat(a.astype(np.float32), "YZX", scalar_first=True), 3, "angles"),
-    (lambda q: gimbal.quat_to_euler(q, "ZYX", scalar_first=True), 4, "q"),
-    (lambda q: gimbal.quat_to_euler(q.astype(np.float32), "zyz", scalar_first=False), 4, "q"),
+    (lambda a: gimbal.euler_to_quaternion(a.astype(np.float32), "YZX", scalar_first=True), 3, "angles"),
+    (lambda q: gimbal.quaternion_to_euler(q, "ZYX", scalar_first=True), 4, "q"),
+    (lambda q: gimbal.quaternion_to_euler(q.astype(np.float32), "zyz", scalar_first=False), 4, "q"),
 ])
 def test_non_finite_angles_and_quaternions_found_from_the_batch_count(func, width, name, rng):
     """The same for angle and quaternion input: every position of a batch of several chunks
@@ -158,7 +158,7 @@ def test_non_finite_angles_and_quaternions_found_from_the_batch_count(func, widt
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
 def test_non_unit_quaternions_anywhere_in_a_large_batch_are_normalised(dtype, rng):
-    """quat_to_matrix and quat_to_euler validate through the batch engine's count (non-unit
+    """quaternion_to_matrix and quaternion_to_euler validate through the batch engine's count (non-unit
     quaternions come back NaN and counted); a chunk with any goes down the normalising path.
     Scaled quaternions at the start, middle and scalar tail of a many-chunk batch must give the
     matrix of their unit quaternion (long-double reference) and the same angles as the unit
@@ -172,16 +172,16 @@ def test_non_unit_quaternions_anywhere_in_a_large_batch_are_normalised(dtype, rn
     tol = 16 * np.finfo(dtype).eps  # the C++ bound for quaternion -> matrix (16 eps)
     ref = quat_wxyz_to_matrix(q_t.astype(np.float64))
     with pytest.raises(ValueError, match=r"^q: not a unit quaternion at index \(0,\)"):
-        gimbal.quat_to_matrix(scaled_t, scalar_first=True)
-    got = gimbal.quat_to_matrix(scaled_t, scalar_first=True, orthonormalize=True)
+        gimbal.quaternion_to_matrix(scaled_t, scalar_first=True)
+    got = gimbal.quaternion_to_matrix(scaled_t, scalar_first=True, orthonormalize=True)
     assert got.dtype == dtype
     assert frobenius(got.astype(np.float64), ref).max() <= tol
-    unit = gimbal.quat_to_matrix(q_t, scalar_first=True)
+    unit = gimbal.quaternion_to_matrix(q_t, scalar_first=True)
     mask = np.ones(n, bool)
     mask[picks] = False
     assert np.array_equal(got[mask], unit[mask])
-    e_scaled = gimbal.quat_to_euler(scaled_t, "XZY", scalar_first=True, orthonormalize=True)
-    e_unit = gimbal.quat_to_euler(q_t, "XZY", scalar_first=True)
+    e_scaled = gimbal.quaternion_to_euler(scaled_t, "XZY", scalar_first=True, orthonormalize=True)
+    e_unit = gimbal.quaternion_to_euler(q_t, "XZY", scalar_first=True)
     assert np.array_equal(e_scaled[mask], e_unit[mask])
     d = np.abs(np.angle(np.exp(1j * (e_scaled[picks].astype(np.float64) - e_unit[picks]))))
     assert d.max() <= (1e-14 if dtype == np.float64 else 2e-6)

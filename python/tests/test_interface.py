@@ -25,13 +25,13 @@ def test_any_leading_batch_shape(batch, rng):
     n = int(np.prod(batch, dtype=int))
     R_flat = random_rotations(rng, max(n, 1))[:n]
     R = R_flat.reshape(batch + (3, 3))
-    q = gimbal.matrix_to_quat(R, scalar_first=True)
+    q = gimbal.matrix_to_quaternion(R, scalar_first=True)
     e = gimbal.matrix_to_euler(R, "ZXZ")
     assert q.shape == batch + (4,) and e.shape == batch + (3,)
-    assert gimbal.quat_to_matrix(q, scalar_first=True).shape == batch + (3, 3)
+    assert gimbal.quaternion_to_matrix(q, scalar_first=True).shape == batch + (3, 3)
     assert gimbal.euler_to_matrix(e, "ZXZ").shape == batch + (3, 3)
-    assert gimbal.euler_to_quat(e, "ZXZ", scalar_first=True).shape == batch + (4,)
-    assert gimbal.quat_to_euler(q, "ZXZ", scalar_first=True).shape == batch + (3,)
+    assert gimbal.euler_to_quaternion(e, "ZXZ", scalar_first=True).shape == batch + (4,)
+    assert gimbal.quaternion_to_euler(q, "ZXZ", scalar_first=True).shape == batch + (3,)
     assert gimbal.nearest_rotation(R).shape == batch + (3, 3)
     ok = gimbal.is_rotation(R)
     _, (lock, *_) = gimbal.matrix_to_euler(R, "ZXZ", return_lock=True)
@@ -57,9 +57,9 @@ def test_python_lists_and_integers_become_float64():
     # A 90-degree turn about z as an integer matrix.
     Rz = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1]], dtype=np.int64)
     np.testing.assert_allclose(gimbal.matrix_to_euler(Rz, "ZYX"), [np.pi / 2, 0, 0], atol=1e-15)
-    np.testing.assert_array_equal(gimbal.matrix_to_quat(Rz.astype(np.int8), scalar_first=True),
-                                  gimbal.matrix_to_quat(Rz.astype(np.float64), scalar_first=True))
-    np.testing.assert_array_equal(gimbal.matrix_to_quat(np.eye(3, dtype=np.uint16), scalar_first=True), [1, 0, 0, 0])
+    np.testing.assert_array_equal(gimbal.matrix_to_quaternion(Rz.astype(np.int8), scalar_first=True),
+                                  gimbal.matrix_to_quaternion(Rz.astype(np.float64), scalar_first=True))
+    np.testing.assert_array_equal(gimbal.matrix_to_quaternion(np.eye(3, dtype=np.uint16), scalar_first=True), [1, 0, 0, 0])
 
 
 # --- float32 ---
@@ -77,13 +77,13 @@ def test_float32_computes_in_float32(seq, rng):
     assert angle_diff(e32, e64)[far].max() <= FLOAT32_TOL
     # Not a float64 computation rounded at the end: that would equal e64 rounded everywhere.
     assert (e32 != e64.astype(np.float32)).any()
-    for fn, arg in [(gimbal.matrix_to_quat, R32), (gimbal.nearest_rotation, R32),
-                    (gimbal.euler_to_matrix, (e32, seq)), (gimbal.euler_to_quat, (e32, seq))]:
+    for fn, arg in [(gimbal.matrix_to_quaternion, R32), (gimbal.nearest_rotation, R32),
+                    (gimbal.euler_to_matrix, (e32, seq)), (gimbal.euler_to_quaternion, (e32, seq))]:
         out = fn(*arg) if isinstance(arg, tuple) else fn(arg)
         assert out.dtype == np.float32
-    q32 = gimbal.matrix_to_quat(R32, scalar_first=True)
-    assert gimbal.quat_to_matrix(q32, scalar_first=True).dtype == np.float32
-    assert gimbal.quat_to_euler(q32, seq, scalar_first=True).dtype == np.float32
+    q32 = gimbal.matrix_to_quaternion(R32, scalar_first=True)
+    assert gimbal.quaternion_to_matrix(q32, scalar_first=True).dtype == np.float32
+    assert gimbal.quaternion_to_euler(q32, seq, scalar_first=True).dtype == np.float32
     assert frobenius(gimbal.euler_to_matrix(e32, seq), R64).max() <= FLOAT32_TOL
     assert bool(gimbal.is_rotation(R32).all())  # float32 default tolerance 1e-4
 
@@ -118,7 +118,7 @@ def test_out_argument(rng):
     assert got is out
     np.testing.assert_array_equal(out, gimbal.matrix_to_euler(R, "ZYX"))
     q = np.empty((50, 4))
-    assert gimbal.matrix_to_quat(R, out=q, scalar_first=True) is q
+    assert gimbal.matrix_to_quaternion(R, out=q, scalar_first=True) is q
     M = np.empty((50, 3, 3))
     assert gimbal.euler_to_matrix(out, "ZYX", out=M) is M
     assert frobenius(M, R).max() <= ROTATION_TOL
@@ -133,7 +133,7 @@ def test_out_argument(rng):
     with pytest.raises(ValueError, match="out: is read-only"):
         gimbal.matrix_to_euler(R, "ZYX", out=ro)
     with pytest.raises(ValueError, match="out: overlaps the input"):
-        gimbal.matrix_to_quat(R, out=R.reshape(-1)[: 50 * 4].reshape(50, 4), scalar_first=True)
+        gimbal.matrix_to_quaternion(R, out=R.reshape(-1)[: 50 * 4].reshape(50, 4), scalar_first=True)
 
 
 # --- degrees ---
@@ -144,14 +144,14 @@ def test_degrees_convert_at_the_edges(rng):
     for seq in ("ZYX", "zxz"):
         rad = gimbal.matrix_to_euler(R, seq)
         np.testing.assert_array_equal(gimbal.matrix_to_euler(R, seq, degrees=True), np.rad2deg(rad))
-        q = gimbal.matrix_to_quat(R, scalar_first=True)
-        np.testing.assert_array_equal(gimbal.quat_to_euler(q, seq, degrees=True, scalar_first=True),
-                                      np.rad2deg(gimbal.quat_to_euler(q, seq, scalar_first=True)))
+        q = gimbal.matrix_to_quaternion(R, scalar_first=True)
+        np.testing.assert_array_equal(gimbal.quaternion_to_euler(q, seq, degrees=True, scalar_first=True),
+                                      np.rad2deg(gimbal.quaternion_to_euler(q, seq, scalar_first=True)))
         deg = np.rad2deg(rad)
         np.testing.assert_array_equal(gimbal.euler_to_matrix(deg, seq, degrees=True),
                                       gimbal.euler_to_matrix(np.deg2rad(deg), seq))
-        np.testing.assert_array_equal(gimbal.euler_to_quat(deg, seq, degrees=True, scalar_first=True),
-                                      gimbal.euler_to_quat(np.deg2rad(deg), seq, scalar_first=True))
+        np.testing.assert_array_equal(gimbal.euler_to_quaternion(deg, seq, degrees=True, scalar_first=True),
+                                      gimbal.euler_to_quaternion(np.deg2rad(deg), seq, scalar_first=True))
     np.testing.assert_allclose(gimbal.euler_to_matrix([90, 0, 0], "ZYX", degrees=True),
                                [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-16)
     assert gimbal.euler_to_matrix(np.float32([90, 0, 0]), "ZYX", degrees=True).dtype == np.float32
@@ -179,17 +179,17 @@ def test_every_convention_spelling(rng):
     (gimbal.matrix_to_euler, np.zeros((4, 3)), "R", r"\(3, 3\) or \(\.\.\., 3, 3\), got \(4, 3\)"),
     (gimbal.matrix_to_euler, np.zeros(9), "R", r"got \(9,\)"),
     (gimbal.matrix_to_euler, np.zeros((2, 3, 4)), "R", r"got \(2, 3, 4\)"),
-    (gimbal.matrix_to_quat, np.zeros((3,)), "R", r"got \(3,\)"),
+    (gimbal.matrix_to_quaternion, np.zeros((3,)), "R", r"got \(3,\)"),
     (gimbal.nearest_rotation, np.zeros((3, 2)), "R", r"got \(3, 2\)"),
     (gimbal.is_rotation, np.float64(1.0), "R", r"got \(\)"),
-    (gimbal.quat_to_matrix, np.zeros((5, 3)), "q", r"\(4,\) or \(\.\.\., 4\), got \(5, 3\)"),
-    (gimbal.quat_to_euler, np.zeros((2, 2)), "q", r"got \(2, 2\)"),
+    (gimbal.quaternion_to_matrix, np.zeros((5, 3)), "q", r"\(4,\) or \(\.\.\., 4\), got \(5, 3\)"),
+    (gimbal.quaternion_to_euler, np.zeros((2, 2)), "q", r"got \(2, 2\)"),
     (gimbal.euler_to_matrix, np.zeros((3, 4)), "angles", r"\(3,\) or \(\.\.\., 3\), got \(3, 4\)"),
-    (gimbal.euler_to_quat, [1.0, 2.0], "angles", r"got \(2,\)"),
+    (gimbal.euler_to_quaternion, [1.0, 2.0], "angles", r"got \(2,\)"),
 ])
 def test_wrong_shape_names_argument_and_shape(fn, arg, name, expected):
-    args = (arg, "ZYX") if fn in (gimbal.matrix_to_euler, gimbal.quat_to_euler,
-                                  gimbal.euler_to_matrix, gimbal.euler_to_quat) else (arg,)
+    args = (arg, "ZYX") if fn in (gimbal.matrix_to_euler, gimbal.quaternion_to_euler,
+                                  gimbal.euler_to_matrix, gimbal.euler_to_quaternion) else (arg,)
     with pytest.raises(ValueError, match=rf"^{name}: expected shape .*{expected}$"):
         fn(*args)
 
@@ -216,18 +216,18 @@ def test_non_finite_values_name_argument_and_index(value, rng):
     R = random_rotations(rng, 12).reshape(3, 4, 3, 3)
     R[2, 1, 0, 2] = value
     text = "inf" if value == np.inf else "-inf" if value == -np.inf else "nan"
-    for fn in (lambda x: gimbal.matrix_to_euler(x, "ZYX"), gimbal.matrix_to_quat,
+    for fn in (lambda x: gimbal.matrix_to_euler(x, "ZYX"), gimbal.matrix_to_quaternion,
                gimbal.nearest_rotation, lambda x: gimbal.matrix_to_euler(x.astype(np.float32), "zxz")):
         with pytest.raises(ValueError, match=rf"^R: non-finite value {text} at index \(2, 1, 0, 2\)$"):
             fn(R)
     q = random_quaternions(rng, 5)
     q[4, 3] = value
-    for fn in (gimbal.quat_to_matrix, lambda x: gimbal.quat_to_euler(x, "XYZ", scalar_first=True)):
+    for fn in (gimbal.quaternion_to_matrix, lambda x: gimbal.quaternion_to_euler(x, "XYZ", scalar_first=True)):
         with pytest.raises(ValueError, match=rf"^q: non-finite value {text} at index \(4, 3\)$"):
             fn(q)
     a = np.zeros(3)
     a[1] = value
-    for fn in (gimbal.euler_to_matrix, gimbal.euler_to_quat):
+    for fn in (gimbal.euler_to_matrix, gimbal.euler_to_quaternion):
         with pytest.raises(ValueError, match=rf"^angles: non-finite value {text} at index \(1,\)$"):
             fn(a, "ZYX")
     # The check covers every chunk, not just the first (the wrapper works in 256 KiB chunks).
@@ -245,28 +245,28 @@ def test_bad_seq_lists_the_valid_names():
             gimbal.matrix_to_euler(np.eye(3), bad)
         for name in ALL_SEQS + ["rzyx", "sxyz", "rpy", "ypr"]:
             assert name in str(e.value)
-    for fn in (gimbal.euler_to_matrix, gimbal.euler_to_quat):
+    for fn in (gimbal.euler_to_matrix, gimbal.euler_to_quaternion):
         with pytest.raises(ValueError, match="^seq: unknown"):
             fn(np.zeros(3), "ABC")
     with pytest.raises(ValueError, match="^seq: unknown"):
-        gimbal.quat_to_euler([1.0, 0, 0, 0], "XX", scalar_first=True)
+        gimbal.quaternion_to_euler([1.0, 0, 0, 0], "XX", scalar_first=True)
 
 
 def test_zero_quaternion_and_non_unit_quaternions(rng):
     q = random_quaternions(rng, 10)
-    R = gimbal.quat_to_matrix(q, scalar_first=True)
+    R = gimbal.quaternion_to_matrix(q, scalar_first=True)
     # Non-unit quaternions are normalised, as SciPy does, when asked (orthonormalize=True).
     scale = rng.uniform(1e-3, 1e3, size=(10, 1))
     kw = dict(scalar_first=True, orthonormalize=True)
-    assert frobenius(gimbal.quat_to_matrix(q * scale, **kw), R).max() <= ROTATION_TOL
-    assert frobenius(gimbal.quat_to_matrix(q * scale, **kw), Rotation.from_quat((q * scale)[:, [1, 2, 3, 0]]).as_matrix()).max() <= ROTATION_TOL
-    assert angle_diff(gimbal.quat_to_euler(q * scale, "ZYX", **kw), gimbal.quat_to_euler(q, "ZYX", scalar_first=True)).max() <= 1e-14
-    np.testing.assert_allclose(gimbal.quat_to_matrix([2, 0, 0, 0], **kw), np.eye(3), atol=0)
+    assert frobenius(gimbal.quaternion_to_matrix(q * scale, **kw), R).max() <= ROTATION_TOL
+    assert frobenius(gimbal.quaternion_to_matrix(q * scale, **kw), Rotation.from_quat((q * scale)[:, [1, 2, 3, 0]]).as_matrix()).max() <= ROTATION_TOL
+    assert angle_diff(gimbal.quaternion_to_euler(q * scale, "ZYX", **kw), gimbal.quaternion_to_euler(q, "ZYX", scalar_first=True)).max() <= 1e-14
+    np.testing.assert_allclose(gimbal.quaternion_to_matrix([2, 0, 0, 0], **kw), np.eye(3), atol=0)
     q[7] = 0
     with pytest.raises(ValueError, match=r"^q: zero quaternion \(no rotation\) at index \(7,\)$"):
-        gimbal.quat_to_matrix(q, scalar_first=True)
+        gimbal.quaternion_to_matrix(q, scalar_first=True)
     with pytest.raises(ValueError, match=r"^q: zero quaternion"):
-        gimbal.quat_to_euler(np.zeros(4), "ZYX", scalar_first=True)
+        gimbal.quaternion_to_euler(np.zeros(4), "ZYX", scalar_first=True)
 
 
 def test_matrices_are_checked_by_default(rng):
@@ -277,7 +277,7 @@ def test_matrices_are_checked_by_default(rng):
     gimbal.matrix_to_euler(R, "ZYX", check=False)  # the caller vouches for the input
     R[4] = -R[3]
     with pytest.raises(ValueError, match=r"^R: not a rotation matrix at index \(4,\): det = -1 <= 0"):
-        gimbal.matrix_to_quat(R, scalar_first=True)
+        gimbal.matrix_to_quaternion(R, scalar_first=True)
 
 
 def test_bad_keywords():
@@ -298,14 +298,14 @@ def test_bad_keywords():
 
 
 def test_docstrings_carry_the_conventions():
-    for fn in (gimbal.matrix_to_euler, gimbal.quat_to_euler, gimbal.euler_to_matrix, gimbal.euler_to_quat):
+    for fn in (gimbal.matrix_to_euler, gimbal.quaternion_to_euler, gimbal.euler_to_matrix, gimbal.euler_to_quaternion):
         doc = fn.__doc__
         assert doc.startswith(fn.__name__ + "(")
         for word in ("intrinsic", "extrinsic", "'ZYX'", "rzyx", "degrees", "ValueError"):
             assert word in doc, (fn.__name__, word)
     for word in ("alternate", "continuous", "return_lock", "lock_split", "[-pi/2, pi/2]", "[0, pi]"):
         assert word in gimbal.matrix_to_euler.__doc__
-    assert "(x, y, z, w)" in gimbal.matrix_to_quat.__doc__
+    assert "(x, y, z, w)" in gimbal.matrix_to_quaternion.__doc__
 
 
 def test_stubs_match_the_module():

@@ -125,12 +125,12 @@ def test_return_lock_details(seq, rng):
         _, one = gimbal.matrix_to_euler(Rl[0], seq, return_lock=True, degrees=True)
         assert one.locked is True and isinstance(one.combination, int)
         assert abs(one.value - np.degrees(info.value[0])) <= 1e-12
-        _, viaq = gimbal.quat_to_euler(gimbal.matrix_to_quat(Rl), seq, return_lock=True)
+        _, viaq = gimbal.quaternion_to_euler(gimbal.matrix_to_quaternion(Rl), seq, return_lock=True)
         assert viaq.locked[0] and viaq.combination[0] == info.combination[0]
 
 
 @pytest.mark.parametrize("func", [
-    lambda q: gimbal.quat_to_matrix(q),  # (the reference: the rotation must not change)
+    lambda q: gimbal.quaternion_to_matrix(q),  # (the reference: the rotation must not change)
 ])
 def test_quaternion_sign_continuity(func, rng):
     """continuous=True on every quaternion output: consecutive quaternions never point into
@@ -141,12 +141,12 @@ def test_quaternion_sign_continuity(func, rng):
     rotvec = gimbal.matrix_to_rotvec(R)
     axis, ang = gimbal.matrix_to_axis_angle(R)
     outputs = {
-        "euler_to_quat": (gimbal.euler_to_quat(angles, "ZYX"), gimbal.euler_to_quat(angles, "ZYX", continuous=True)),
-        "matrix_to_quat": (gimbal.matrix_to_quat(R), gimbal.matrix_to_quat(R, continuous=True)),
-        "rotvec_to_quat": (gimbal.rotvec_to_quat(rotvec), gimbal.rotvec_to_quat(rotvec, continuous=True)),
-        "axis_angle_to_quat": (gimbal.axis_angle_to_quat(axis, ang), gimbal.axis_angle_to_quat(axis, ang, continuous=True)),
+        "euler_to_quaternion": (gimbal.euler_to_quaternion(angles, "ZYX"), gimbal.euler_to_quaternion(angles, "ZYX", continuous=True)),
+        "matrix_to_quaternion": (gimbal.matrix_to_quaternion(R), gimbal.matrix_to_quaternion(R, continuous=True)),
+        "rotvec_to_quaternion": (gimbal.rotvec_to_quaternion(rotvec), gimbal.rotvec_to_quaternion(rotvec, continuous=True)),
+        "axis_angle_to_quaternion": (gimbal.axis_angle_to_quaternion(axis, ang), gimbal.axis_angle_to_quaternion(axis, ang, continuous=True)),
     }
-    q_all = outputs["matrix_to_quat"][0]
+    q_all = outputs["matrix_to_quaternion"][0]
     outputs["compose"] = (gimbal.compose(q_all, q_all[::-1]), gimbal.compose(q_all, q_all[::-1], continuous=True))
     for name, (canonical, smooth) in outputs.items():
         assert (canonical[:, 3] >= 0).all(), name
@@ -170,7 +170,7 @@ def test_noisy_series_near_the_pole_stays_smooth(rng):
         ref_steps = np.abs(np.diff(gimbal.matrix_to_euler(clean, seq, continuous=True), axis=0)).max()
         for name, got in [
             ("matrix", gimbal.matrix_to_euler(noisy, seq, continuous=True)),
-            ("quat", gimbal.quat_to_euler(gimbal.matrix_to_quat(noisy), seq, continuous=True)),
+            ("quat", gimbal.quaternion_to_euler(gimbal.matrix_to_quaternion(noisy), seq, continuous=True)),
         ]:
             steps = np.abs(np.diff(got, axis=0)).max()
             assert steps <= 10 * ref_steps, (seq, name, steps, ref_steps)

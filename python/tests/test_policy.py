@@ -15,7 +15,7 @@ from conftest import frobenius, random_quaternions, random_rotations
 # Every public function with a matrix / quaternion argument, as f(x, **policy keywords).
 MATRIX_FUNCS = {
     "matrix_to_euler": lambda R, **k: gimbal.matrix_to_euler(R, "ZYX", **k),
-    "matrix_to_quat": lambda R, **k: gimbal.matrix_to_quat(R, **k),
+    "matrix_to_quaternion": lambda R, **k: gimbal.matrix_to_quaternion(R, **k),
     "matrix_to_rotvec": lambda R, **k: gimbal.matrix_to_rotvec(R, **k),
     "matrix_to_axis_angle": lambda R, **k: gimbal.matrix_to_axis_angle(R, **k)[0],
     "compose": lambda R, **k: gimbal.compose(R, np.eye(3), **k),
@@ -26,10 +26,10 @@ MATRIX_FUNCS = {
     "mean": lambda R, **k: gimbal.mean(R, **k),
 }
 QUAT_FUNCS = {
-    "quat_to_euler": lambda q, **k: gimbal.quat_to_euler(q, "ZYX", **k),
-    "quat_to_matrix": lambda q, **k: gimbal.quat_to_matrix(q, **k),
-    "quat_to_rotvec": lambda q, **k: gimbal.quat_to_rotvec(q, **k),
-    "quat_to_axis_angle": lambda q, **k: gimbal.quat_to_axis_angle(q, **k)[0],
+    "quaternion_to_euler": lambda q, **k: gimbal.quaternion_to_euler(q, "ZYX", **k),
+    "quaternion_to_matrix": lambda q, **k: gimbal.quaternion_to_matrix(q, **k),
+    "quaternion_to_rotvec": lambda q, **k: gimbal.quaternion_to_rotvec(q, **k),
+    "quaternion_to_axis_angle": lambda q, **k: gimbal.quaternion_to_axis_angle(q, **k)[0],
     "compose": lambda q, **k: gimbal.compose(q, [0, 0, 0, 1.0], **k),
     "inverse": lambda q, **k: gimbal.inverse(q, **k),
     "apply": lambda q, **k: gimbal.apply(q, [1.0, 2.0, 3.0], **k),
@@ -130,7 +130,7 @@ def test_policy_keywords_checked():
     with pytest.raises(ValueError, match=r"^tol: must be a finite number >= 0"):
         gimbal.matrix_to_euler(np.eye(3), "ZYX", tol=-1.0)
     with pytest.raises(ValueError, match=r"^orthonormalize: needs check=True"):
-        gimbal.quat_to_matrix([0, 0, 0, 1.0], orthonormalize=True, check=False)
+        gimbal.quaternion_to_matrix([0, 0, 0, 1.0], orthonormalize=True, check=False)
 
 
 def test_printed_to_six_decimals_passes(rng):
@@ -139,7 +139,7 @@ def test_printed_to_six_decimals_passes(rng):
     angles = gimbal.matrix_to_euler(R, "ZYX")
     assert frobenius(gimbal.euler_to_matrix(angles, "ZYX"), R).max() <= 1e-5
     q = np.round(Rotation.from_matrix(R).as_quat(), 6)
-    gimbal.quat_to_matrix(q)
+    gimbal.quaternion_to_matrix(q)
 
 
 def test_large_batch_check_finds_the_one_bad_matrix(rng):
@@ -151,8 +151,8 @@ def test_large_batch_check_finds_the_one_bad_matrix(rng):
         bad[idx] *= 1.001
         with pytest.raises(ValueError, match=rf"^R: not a rotation matrix at index \({idx},\): max"):
             gimbal.matrix_to_euler(bad, "ZYX")
-        fixed = gimbal.matrix_to_quat(bad, orthonormalize=True)
-        np.testing.assert_array_equal(np.delete(fixed, idx, 0), np.delete(gimbal.matrix_to_quat(R), idx, 0))
+        fixed = gimbal.matrix_to_quaternion(bad, orthonormalize=True)
+        np.testing.assert_array_equal(np.delete(fixed, idx, 0), np.delete(gimbal.matrix_to_quaternion(R), idx, 0))
 
 
 @pytest.mark.skipif(tuple(int(x) for x in scipy.__version__.split(".")[:2]) < (1, 15),
@@ -167,18 +167,18 @@ def test_det_refusal_agrees_with_current_scipy():
     scaled = 1.01 * np.eye(3)
     Rotation.from_matrix(scaled)
     with pytest.raises(ValueError, match=r"beyond tol"):
-        gimbal.matrix_to_quat(scaled)
-    np.testing.assert_allclose(gimbal.matrix_to_quat(scaled, orthonormalize=True),
+        gimbal.matrix_to_quaternion(scaled)
+    np.testing.assert_allclose(gimbal.matrix_to_quaternion(scaled, orthonormalize=True),
                                Rotation.from_matrix(scaled).as_quat(), atol=1e-15)
 
 
 def test_scalar_first_default_is_scipys(rng):
     """The default quaternion order is SciPy's (x, y, z, w): a SciPy quaternion goes in as is."""
     q = Rotation.random(50, random_state=7).as_quat()
-    np.testing.assert_allclose(gimbal.quat_to_euler(q, "xyz"), Rotation.from_quat(q).as_euler("xyz"), atol=1e-12)
+    np.testing.assert_allclose(gimbal.quaternion_to_euler(q, "xyz"), Rotation.from_quat(q).as_euler("xyz"), atol=1e-12)
     R = Rotation.from_quat(q).as_matrix()
-    out = gimbal.matrix_to_quat(R)
+    out = gimbal.matrix_to_quaternion(R)
     assert np.abs(np.abs(np.einsum("ij,ij->i", out, q)) - 1).max() <= 1e-15
     assert (out[:, 3] >= 0).all()
-    wxyz = gimbal.matrix_to_quat(R, scalar_first=True)
+    wxyz = gimbal.matrix_to_quaternion(R, scalar_first=True)
     np.testing.assert_array_equal(wxyz, out[:, [3, 0, 1, 2]])

@@ -24,17 +24,17 @@ def unit(q):
 @given(quats, quats)
 def test_compose_inverse_and_distance_identities(a, b):
     a, b = unit(a), unit(b)
-    ident = gimbal.quat_to_matrix(gimbal.compose(a, gimbal.inverse(a)))
+    ident = gimbal.quaternion_to_matrix(gimbal.compose(a, gimbal.inverse(a)))
     assert frobenius(ident, np.eye(3)) <= 1e-15 * 8
     # geodesic distance: symmetric, zero to itself, the angle of a^-1 b
     d = gimbal.geodesic_distance(a, b)
     assert abs(d - gimbal.geodesic_distance(b, a)) <= 1e-15 * 8
     assert gimbal.geodesic_distance(a, a) <= 1e-7  # sqrt(eps): the distance of a rounded product
     rel = gimbal.compose(gimbal.inverse(a), b)
-    assert abs(d - gimbal.quat_to_axis_angle(rel)[1]) <= 1e-14
+    assert abs(d - gimbal.quaternion_to_axis_angle(rel)[1]) <= 1e-14
     # apply agrees with the matrix product, both forms
     v = np.array([0.3, -1.2, 2.0])
-    Ra, Rb = gimbal.quat_to_matrix(a), gimbal.quat_to_matrix(b)
+    Ra, Rb = gimbal.quaternion_to_matrix(a), gimbal.quaternion_to_matrix(b)
     assert np.abs(gimbal.apply(gimbal.compose(a, b), v) - Ra @ (Rb @ v)).max() <= 1e-14
 
 
@@ -43,8 +43,8 @@ def test_compose_inverse_and_distance_identities(a, b):
 def test_round_trips_in_every_convention(a, seq):
     R = gimbal.euler_to_matrix(a, seq)
     assert frobenius(gimbal.euler_to_matrix(gimbal.matrix_to_euler(R, seq), seq), R) <= 1e-14
-    q = gimbal.euler_to_quat(a, seq)
-    assert frobenius(gimbal.quat_to_matrix(q), R) <= 1e-14
+    q = gimbal.euler_to_quaternion(a, seq)
+    assert frobenius(gimbal.quaternion_to_matrix(q), R) <= 1e-14
     r = gimbal.matrix_to_rotvec(R)
     assert frobenius(gimbal.rotvec_to_matrix(r), R) <= 1e-14
     # kinematics: rates -> omega -> rates is the identity away from lock

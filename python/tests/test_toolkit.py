@@ -35,10 +35,10 @@ def test_rotvec_to_matrix_and_quat_match_scipy(rng):
     r = hard_rotvecs(rng)
     ref = Rotation.from_rotvec(r)
     assert frobenius(gimbal.rotvec_to_matrix(r), ref.as_matrix()).max() <= 4 * EPS
-    q = gimbal.rotvec_to_quat(r)  # x y z w
+    q = gimbal.rotvec_to_quaternion(r)  # x y z w
     assert quat_diff(q, ref.as_quat()).max() <= 4 * EPS
     assert (q[:, 3] >= 0).all()
-    assert quat_diff(gimbal.rotvec_to_quat(r, scalar_first=True), ref.as_quat()[:, [3, 0, 1, 2]]).max() <= 4 * EPS
+    assert quat_diff(gimbal.rotvec_to_quaternion(r, scalar_first=True), ref.as_quat()[:, [3, 0, 1, 2]]).max() <= 4 * EPS
     deg = gimbal.rotvec_to_matrix(np.degrees(r), degrees=True)
     assert frobenius(deg, ref.as_matrix()).max() <= 8 * EPS
 
@@ -56,7 +56,7 @@ def test_matrix_and_quat_to_rotvec_match_scipy(rng):
     assert frobenius(Rotation.from_rotvec(got).as_matrix(), R).max() <= 1e-14
     assert (np.linalg.norm(got, axis=-1) <= np.pi + 4 * EPS).all()
     q = Rotation.from_matrix(R).as_quat()
-    got_q = gimbal.quat_to_rotvec(q)
+    got_q = gimbal.quaternion_to_rotvec(q)
     assert frobenius(Rotation.from_rotvec(got_q).as_matrix(), R).max() <= 1e-14
     assert np.abs(got_q[regular] - theirs[regular]).max() <= 1e-13
     np.testing.assert_allclose(gimbal.matrix_to_rotvec(R, degrees=True), np.degrees(got), rtol=1e-15, atol=1e-13)
@@ -64,9 +64,9 @@ def test_matrix_and_quat_to_rotvec_match_scipy(rng):
 
 def test_tiny_rotvec_keeps_full_relative_accuracy():
     r = np.array([3e-12, -1e-12, 2e-12])
-    q = gimbal.rotvec_to_quat(r)
+    q = gimbal.rotvec_to_quaternion(r)
     np.testing.assert_allclose(q[:3], r / 2, rtol=1e-15)
-    np.testing.assert_allclose(gimbal.quat_to_rotvec(q), r, rtol=1e-14)
+    np.testing.assert_allclose(gimbal.quaternion_to_rotvec(q), r, rtol=1e-14)
 
 
 def test_axis_angle_matches_transforms3d(rng):
@@ -76,7 +76,7 @@ def test_axis_angle_matches_transforms3d(rng):
     R = gimbal.axis_angle_to_matrix(axis, angle)
     ref = np.array([t3a.axangle2mat(a, t) for a, t in zip(axis, angle)])
     assert frobenius(R, ref).max() <= 5e-14  # transforms3d: Rodrigues with its own rounding
-    q = gimbal.axis_angle_to_quat(axis, angle, scalar_first=True)
+    q = gimbal.axis_angle_to_quaternion(axis, angle, scalar_first=True)
     ref_q = np.array([t3q.axangle2quat(a, t) for a, t in zip(axis, angle)])
     assert quat_diff(q, ref_q).max() <= 1e-15
     # back: unit axis, angle in [0, pi], the same rotation
@@ -84,7 +84,7 @@ def test_axis_angle_matches_transforms3d(rng):
     assert np.abs(np.linalg.norm(ax, axis=-1) - 1).max() <= 4 * EPS
     assert ((an >= 0) & (an <= np.pi)).all()
     assert frobenius(np.array([t3a.axangle2mat(a, t) for a, t in zip(ax, an)]), R).max() <= 1e-14
-    ax_q, an_q = gimbal.quat_to_axis_angle(q, scalar_first=True)
+    ax_q, an_q = gimbal.quaternion_to_axis_angle(q, scalar_first=True)
     t3 = [t3q.quat2axangle(x) for x in q]
     # transforms3d takes the angle from 2 acos(w), off by ~eps / sin(angle / 2): compare where
     # that is small; gimbal's 2 atan2(|v|, |w|) is checked near 0 in test_geodesic_distance_*.
@@ -157,8 +157,8 @@ def test_slerp_matches_scipy(rng):
         R0, R1 = Rotation.from_quat([q0[i], q1[i]]).as_matrix()
         assert frobenius(gimbal.slerp(R0, R1, t), ref).max() <= 1e-14
     # elementwise: pairs against their own t; the end points are the inputs
-    assert frobenius(gimbal.quat_to_matrix(gimbal.slerp(q0, q1, 0.0)), Rotation.from_quat(q0).as_matrix()).max() <= 1e-15
-    assert frobenius(gimbal.quat_to_matrix(gimbal.slerp(q0, q1, 1.0)), Rotation.from_quat(q1).as_matrix()).max() <= 1e-14
+    assert frobenius(gimbal.quaternion_to_matrix(gimbal.slerp(q0, q1, 0.0)), Rotation.from_quat(q0).as_matrix()).max() <= 1e-15
+    assert frobenius(gimbal.quaternion_to_matrix(gimbal.slerp(q0, q1, 1.0)), Rotation.from_quat(q1).as_matrix()).max() <= 1e-14
     # constant angular speed: the distance from q0 grows linearly in t
     d = gimbal.geodesic_distance(q0[10], gimbal.slerp(q0[10], q1[10], t))
     np.testing.assert_allclose(d, t * gimbal.geodesic_distance(q0[10], q1[10]), rtol=1e-12, atol=1e-15)

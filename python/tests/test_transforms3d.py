@@ -23,6 +23,6 @@ def test_euler_to_matrix_and_back_match_transforms3d(axes, rng):
     ours = gimbal.euler_to_matrix(angles, axes)
     for a, M in zip(angles, ours):
         np.testing.assert_allclose(M, t3d.euler2mat(*a, axes), atol=1e-14, rtol=0)
-        q = gimbal.euler_to_quat(a, axes, scalar_first=True)
+        q = gimbal.euler_to_quaternion(a, axes, scalar_first=True)
         qt = t3d.euler2quat(*a, axes)  # w, x, y, z
         assert min(np.abs(q - qt).max(), np.abs(q + qt).max()) <= 1e-14

@@ -146,9 +146,9 @@ def test_euler_to_matrix_and_quat_random(seq, rng):
     rot = Rotation.from_euler(seq, angles)
     assert frobenius(gimbal.euler_to_matrix(angles, seq), rot.as_matrix()).max() <= ROTATION_TOL
     assert frobenius(gimbal.euler_to_matrix(angles, seq), reference_matrix(angles, seq)).max() <= ROTATION_TOL
-    q = gimbal.euler_to_quat(angles, seq, scalar_first=False)
+    q = gimbal.euler_to_quaternion(angles, seq, scalar_first=False)
     assert quat_diff(q, rot.as_quat()).max() <= QUAT_TOL
-    wxyz = gimbal.euler_to_quat(angles, seq, scalar_first=True)
+    wxyz = gimbal.euler_to_quaternion(angles, seq, scalar_first=True)
     assert (wxyz[:, 0] >= 0).all()  # documented canonical sign
     np.testing.assert_array_equal(wxyz, q[:, [3, 0, 1, 2]])
 
@@ -156,7 +156,7 @@ def test_euler_to_matrix_and_quat_random(seq, rng):
 @pytest.mark.parametrize("seq", ALL_SEQS)
 def test_quat_to_euler_random(seq, rng):
     q_xyzw = random_quaternions(rng, N_RANDOM)[:, [1, 2, 3, 0]]
-    ours = gimbal.quat_to_euler(q_xyzw, seq, scalar_first=False)
+    ours = gimbal.quaternion_to_euler(q_xyzw, seq, scalar_first=False)
     theirs = Rotation.from_quat(q_xyzw).as_euler(seq)
     unique = lock_distance_from_middle(theirs[:, 1], seq) > UNIQUE_MIN_LOCK_DISTANCE
     assert angle_diff(ours, theirs)[unique].max() <= ANGLE_TOL
@@ -167,12 +167,12 @@ def test_quat_to_euler_random(seq, rng):
 def test_matrix_quaternion_random_and_half_turns(rng):
     R = np.concatenate([random_rotations(rng, N_RANDOM), half_turns(rng), np.eye(3)[None]])
     theirs = Rotation.from_matrix(R).as_quat()  # xyzw
-    ours = gimbal.matrix_to_quat(R, scalar_first=False)
+    ours = gimbal.matrix_to_quaternion(R, scalar_first=False)
     assert quat_diff(ours, theirs).max() <= QUAT_TOL
-    wxyz = gimbal.matrix_to_quat(R, scalar_first=True)
+    wxyz = gimbal.matrix_to_quaternion(R, scalar_first=True)
     np.testing.assert_array_equal(wxyz, ours[:, [3, 0, 1, 2]])
     assert (wxyz[:, 0] >= 0).all()
-    back = gimbal.quat_to_matrix(theirs, scalar_first=False)
+    back = gimbal.quaternion_to_matrix(theirs, scalar_first=False)
     assert frobenius(back, Rotation.from_quat(theirs).as_matrix()).max() <= ROTATION_TOL
     assert frobenius(back, R).max() <= ROTATION_TOL
 

@@ -14,7 +14,7 @@ add_library(gimbal_batch STATIC
   dispatch.cpp
   kernel_matrix_to_euler.cpp
   kernel_euler_to_matrix.cpp
-  kernel_euler_to_quat.cpp
+  kernel_euler_to_quaternion.cpp
   kernel_quaternion.cpp)
 add_library(gimbal::batch ALIAS gimbal_batch)
 target_link_libraries(gimbal_batch PUBLIC gimbal::gimbal)

@@ -1,5 +1,5 @@
 // Vector atan2(y, x) for the batch kernels, within 1 ulp of the correctly rounded result over
-// the whole input range (tests/batch_math/test_atan2.cpp checks it against MPFR on every
+// the whole input range (tests/batch/test_atan2.cpp checks it against MPFR on every
 // target), at 1.5x (double) to 2x (float) the speed of SLEEF's 1-ulp atan2, which evaluates
 // its polynomial in double-double arithmetic (docs/benchmarks.md). Here only the places where
 // the working type loses the last bit carry a second word:

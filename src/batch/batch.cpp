@@ -192,8 +192,9 @@ std::size_t matrix_to_euler_impl(const T* m, std::size_t n, const Convention& co
 }
 
 template <class T>
-std::size_t quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const Convention& conv,
-                               T* angles, const EulerBatchOptions& o) {
+std::size_t quaternion_to_euler_impl(const T* q, std::size_t n, QuaternionOrder order,
+                                     const Convention& conv, T* angles,
+                                     const EulerBatchOptions& o) {
   const auto load = [q, order](std::size_t i) {
     return gimbal::detail::unchecked_to_matrix(Quaternion<T>::from(order, q + 4 * i));
   };
@@ -205,9 +206,9 @@ std::size_t quat_to_euler_impl(const T* q, std::size_t n, QuatOrder order, const
   };
   if (o.continuous) return to_euler_continuous<T>(load, valid, n, conv, angles, o);
   const detail::KernelTable* k = detail::current_kernels();
-  const auto kernel = k ? detail::typed<T>(*k).quat_to_euler : nullptr;
+  const auto kernel = k ? detail::typed<T>(*k).quaternion_to_euler : nullptr;
   const detail::EulerParams<T> p = detail::make_euler_params<T>(conv, o);
-  const bool xyzw = order == QuatOrder::xyzw;
+  const bool xyzw = order == QuaternionOrder::xyzw;
   const bool alias = overlaps(q, n * 4 * sizeof(T), angles, n * 3 * sizeof(T));
   return run_chunks(n, alias ? 1 : thread_count(o), [&](std::size_t b, std::size_t e) {
     detail::KernelCount simd{};
@@ -259,12 +260,12 @@ std::size_t euler_to_matrix_impl(const T* a, std::size_t n, const Convention& co
 }
 
 template <class T>
-std::size_t euler_to_quat_impl(const T* a, std::size_t n, const Convention& conv, QuatOrder order,
-                               T* q, const BatchOptions& o) {
+std::size_t euler_to_quaternion_impl(const T* a, std::size_t n, const Convention& conv,
+                                     QuaternionOrder order, T* q, const BatchOptions& o) {
   const detail::KernelTable* k = detail::current_kernels();
-  const auto kernel = k ? detail::typed<T>(*k).euler_to_quat : nullptr;
+  const auto kernel = k ? detail::typed<T>(*k).euler_to_quaternion : nullptr;
   const detail::AxisParams p = detail::make_axis_params(conv);
-  const bool xyzw = order == QuatOrder::xyzw;
+  const bool xyzw = order == QuaternionOrder::xyzw;
   return run_elementwise(
       a, 3, q, 4, n, thread_count(o),
       [&](std::size_t b, std::size_t e) {
@@ -277,11 +278,11 @@ std::size_t euler_to_quat_impl(const T* a, std::size_t n, const Convention& conv
 }
 
 template <class T>
-std::size_t matrix_to_quat_impl(const T* m, std::size_t n, QuatOrder order, T* q,
-                                const BatchOptions& o) {
+std::size_t matrix_to_quaternion_impl(const T* m, std::size_t n, QuaternionOrder order, T* q,
+                                      const BatchOptions& o) {
   const detail::KernelTable* k = detail::current_kernels();
-  const auto kernel = k ? detail::typed<T>(*k).matrix_to_quat : nullptr;
-  const bool xyzw = order == QuatOrder::xyzw;
+  const auto kernel = k ? detail::typed<T>(*k).matrix_to_quaternion : nullptr;
+  const bool xyzw = order == QuaternionOrder::xyzw;
   const detail::InputChecks<T> checks = detail::make_input_checks<T>(o);
   return run_elementwise(
       m, 9, q, 4, n, thread_count(o),
@@ -297,11 +298,11 @@ std::size_t matrix_to_quat_impl(const T* m, std::size_t n, QuatOrder order, T* q
 }
 
 template <class T>
-std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m,
-                                const BatchOptions& o) {
+std::size_t quaternion_to_matrix_impl(const T* q, std::size_t n, QuaternionOrder order, T* m,
+                                      const BatchOptions& o) {
   const detail::KernelTable* k = detail::current_kernels();
-  const auto kernel = k ? detail::typed<T>(*k).quat_to_matrix : nullptr;
-  const bool xyzw = order == QuatOrder::xyzw;
+  const auto kernel = k ? detail::typed<T>(*k).quaternion_to_matrix : nullptr;
+  const bool xyzw = order == QuaternionOrder::xyzw;
   const detail::InputChecks<T> checks = detail::make_input_checks<T>(o);
   return run_elementwise(
       q, 4, m, 9, n, thread_count(o),
@@ -323,25 +324,26 @@ std::size_t quat_to_matrix_impl(const T* q, std::size_t n, QuatOrder order, T* m
                               const EulerBatchOptions& options) {                                  \
     return matrix_to_euler_impl<T>(matrices, n, conv, angles, options);                            \
   }                                                                                                \
-  std::size_t quat_to_euler(const T* quats, std::size_t n, QuatOrder order,                        \
-                            const Convention& conv, T* angles, const EulerBatchOptions& options) { \
-    return quat_to_euler_impl<T>(quats, n, order, conv, angles, options);                          \
+  std::size_t quaternion_to_euler(const T* quats, std::size_t n, QuaternionOrder order,            \
+                                  const Convention& conv, T* angles,                               \
+                                  const EulerBatchOptions& options) {                              \
+    return quaternion_to_euler_impl<T>(quats, n, order, conv, angles, options);                    \
   }                                                                                                \
   std::size_t euler_to_matrix(const T* angles, std::size_t n, const Convention& conv, T* matrices, \
                               const BatchOptions& options) {                                       \
     return euler_to_matrix_impl<T>(angles, n, conv, matrices, options);                            \
   }                                                                                                \
-  std::size_t matrix_to_quat(const T* matrices, std::size_t n, QuatOrder order, T* quats,          \
-                             const BatchOptions& options) {                                        \
-    return matrix_to_quat_impl<T>(matrices, n, order, quats, options);                             \
+  std::size_t matrix_to_quaternion(const T* matrices, std::size_t n, QuaternionOrder order,        \
+                                   T* quats, const BatchOptions& options) {                        \
+    return matrix_to_quaternion_impl<T>(matrices, n, order, quats, options);                       \
   }                                                                                                \
-  std::size_t quat_to_matrix(const T* quats, std::size_t n, QuatOrder order, T* matrices,          \
-                             const BatchOptions& options) {                                        \
-    return quat_to_matrix_impl<T>(quats, n, order, matrices, options);                             \
+  std::size_t quaternion_to_matrix(const T* quats, std::size_t n, QuaternionOrder order,           \
+                                   T* matrices, const BatchOptions& options) {                     \
+    return quaternion_to_matrix_impl<T>(quats, n, order, matrices, options);                       \
   }                                                                                                \
-  std::size_t euler_to_quat(const T* angles, std::size_t n, const Convention& conv,                \
-                            QuatOrder order, T* quats, const BatchOptions& options) {              \
-    return euler_to_quat_impl<T>(angles, n, conv, order, quats, options);                          \
+  std::size_t euler_to_quaternion(const T* angles, std::size_t n, const Convention& conv,          \
+                                  QuaternionOrder order, T* quats, const BatchOptions& options) {  \
+    return euler_to_quaternion_impl<T>(angles, n, conv, order, quats, options);                    \
   }
 
 GIMBAL_BATCH_DEFINE(double)

@@ -51,7 +51,7 @@ struct Registry {
       if (!runnable[i]) continue;
       fill_euler_kernels(t, tables[i]);
       fill_euler_to_matrix_kernels(t, tables[i]);
-      fill_euler_to_quat_kernels(t, tables[i]);
+      fill_euler_to_quaternion_kernels(t, tables[i]);
       fill_quaternion_kernels(t, tables[i]);
     }
   }

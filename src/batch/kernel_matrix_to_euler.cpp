@@ -123,9 +123,9 @@ detail::KernelCount MatrixToEuler(const T* m, std::size_t n, const detail::Euler
 }
 
 template <class T, bool kProper>
-detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw,
-                                    const detail::EulerParams<T>& p, T* angles,
-                                    std::uint8_t* flags) {
+detail::KernelCount QuaternionToEulerImpl(const T* q, std::size_t n, bool xyzw,
+                                          const detail::EulerParams<T>& p, T* angles,
+                                          std::uint8_t* flags) {
   using namespace detail;
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
@@ -137,7 +137,7 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw,
     auto bad = NonFinite(d, w, x, y, z);
     if (p.checks.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.checks.unit_tolerance));
     V r[9];
-    QuatToMatrix(d, w, x, y, z, r);
+    QuaternionToMatrix(d, w, x, y, z, r);
     V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(hn::Set(d, p.sign[e]), r[p.index[e]]);
     nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
@@ -146,17 +146,18 @@ detail::KernelCount QuatToEulerImpl(const T* q, std::size_t n, bool xyzw,
 }
 
 template <class T>
-detail::KernelCount QuatToEuler(const T* q, std::size_t n, bool xyzw,
-                                const detail::EulerParams<T>& p, T* angles, std::uint8_t* flags) {
-  return p.proper ? QuatToEulerImpl<T, true>(q, n, xyzw, p, angles, flags)
-                  : QuatToEulerImpl<T, false>(q, n, xyzw, p, angles, flags);
+detail::KernelCount QuaternionToEuler(const T* q, std::size_t n, bool xyzw,
+                                      const detail::EulerParams<T>& p, T* angles,
+                                      std::uint8_t* flags) {
+  return p.proper ? QuaternionToEulerImpl<T, true>(q, n, xyzw, p, angles, flags)
+                  : QuaternionToEulerImpl<T, false>(q, n, xyzw, p, angles, flags);
 }
 
 void FillEuler(detail::KernelTable& t) {
   t.d.matrix_to_euler = &MatrixToEuler<double>;
   t.f.matrix_to_euler = &MatrixToEuler<float>;
-  t.d.quat_to_euler = &QuatToEuler<double>;
-  t.f.quat_to_euler = &QuatToEuler<float>;
+  t.d.quaternion_to_euler = &QuaternionToEuler<double>;
+  t.f.quaternion_to_euler = &QuaternionToEuler<float>;
 }
 
 #else

@@ -100,16 +100,16 @@ template <class T>
 struct TypedKernels {
   KernelCount (*matrix_to_euler)(const T* m, std::size_t n, const EulerParams<T>& p, T* angles,
                                  std::uint8_t* flags) = nullptr;
-  KernelCount (*quat_to_euler)(const T* q, std::size_t n, bool xyzw, const EulerParams<T>& p,
-                               T* angles, std::uint8_t* flags) = nullptr;
+  KernelCount (*quaternion_to_euler)(const T* q, std::size_t n, bool xyzw, const EulerParams<T>& p,
+                                     T* angles, std::uint8_t* flags) = nullptr;
   KernelCount (*euler_to_matrix)(const T* angles, std::size_t n, const AxisParams& p,
                                  T* m) = nullptr;
-  KernelCount (*euler_to_quat)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
-                               T* q) = nullptr;
-  KernelCount (*matrix_to_quat)(const T* m, std::size_t n, bool xyzw, const InputChecks<T>& c,
-                                T* q) = nullptr;
-  KernelCount (*quat_to_matrix)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
-                                T* m) = nullptr;
+  KernelCount (*euler_to_quaternion)(const T* angles, std::size_t n, const AxisParams& p, bool xyzw,
+                                     T* q) = nullptr;
+  KernelCount (*matrix_to_quaternion)(const T* m, std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                      T* q) = nullptr;
+  KernelCount (*quaternion_to_matrix)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                      T* m) = nullptr;
 };
 
 struct KernelTable {
@@ -133,7 +133,7 @@ template <>
 // target it has no code for).
 void fill_euler_kernels(std::int64_t target, KernelTable& table);
 void fill_euler_to_matrix_kernels(std::int64_t target, KernelTable& table);
-void fill_euler_to_quat_kernels(std::int64_t target, KernelTable& table);
+void fill_euler_to_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_quaternion_kernels(std::int64_t target, KernelTable& table);
 
 /// The table the batch functions use now (forced or automatic); null means scalar.

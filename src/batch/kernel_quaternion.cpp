@@ -36,8 +36,8 @@ HWY_INLINE V QuotientByReciprocal(V n, V s, V inv_s) {
 }
 
 template <class T>
-detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
-                                 const detail::InputChecks<T>& checks, T* q) {
+detail::KernelCount MatrixToQuaternion(const T* m, std::size_t n, bool xyzw,
+                                       const detail::InputChecks<T>& checks, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -104,8 +104,8 @@ detail::KernelCount MatrixToQuat(const T* m, std::size_t n, bool xyzw,
 }
 
 template <class T>
-detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw,
-                                       const detail::InputChecks<T>& checks, T* m) {
+detail::KernelCount QuaternionToMatrixKernel(const T* q, std::size_t n, bool xyzw,
+                                             const detail::InputChecks<T>& checks, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -117,7 +117,7 @@ detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw,
     auto bad = NonFinite(d, w, x, y, z);
     if (checks.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, checks.unit_tolerance));
     V r[9];
-    QuatToMatrix(d, w, x, y, z, r);
+    QuaternionToMatrix(d, w, x, y, z, r);
     for (int k = 0; k < 9; ++k) r[k] = hn::IfThenElse(bad, nan, r[k]);
     StoreMatrices(d, r, m + 9 * i);
     // Huge finite components overflow the products: test every entry.
@@ -127,10 +127,10 @@ detail::KernelCount QuatToMatrixKernel(const T* q, std::size_t n, bool xyzw,
 }
 
 void FillQuaternion(detail::KernelTable& t) {
-  t.d.matrix_to_quat = &MatrixToQuat<double>;
-  t.f.matrix_to_quat = &MatrixToQuat<float>;
-  t.d.quat_to_matrix = &QuatToMatrixKernel<double>;
-  t.f.quat_to_matrix = &QuatToMatrixKernel<float>;
+  t.d.matrix_to_quaternion = &MatrixToQuaternion<double>;
+  t.f.matrix_to_quaternion = &MatrixToQuaternion<float>;
+  t.d.quaternion_to_matrix = &QuaternionToMatrixKernel<double>;
+  t.f.quaternion_to_matrix = &QuaternionToMatrixKernel<float>;
 }
 
 #else

@@ -237,7 +237,7 @@ HWY_INLINE void StoreQuats(D d, V w, V x, V y, V z, bool xyzw, hn::TFromD<D>* p)
 
 /// gimbal::to_matrix(Quaternion) lane-wise, same operations in the same order.
 template <class D, class V>
-HWY_INLINE void QuatToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
+HWY_INLINE void QuaternionToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
   const V one = hn::Set(d, 1), two = hn::Set(d, 2);
   const V xx = hn::Mul(x, x), yy = hn::Mul(y, y), zz = hn::Mul(z, z);
   const V xy = hn::Mul(x, y), xz = hn::Mul(x, z), yz = hn::Mul(y, z);

@@ -2,7 +2,7 @@
 // 1 ulp of the correctly rounded values for |x| <= kMaxReduced (2^16 rad double, 2^12 float);
 // the callers (simd-inl.hpp) send vectors with a larger, infinite or NaN lane to SLEEF's
 // 1-ulp sincos instead. FMA targets only (the reduction's first step relies on the fused
-// product); SSE4 keeps SLEEF. tests/batch_math/test_sincos.cpp checks both against MPFR.
+// product); SSE4 keeps SLEEF. tests/batch/test_sincos.cpp checks both against MPFR.
 //
 // Reduction (Cody and Waite, with FMA): k = nearest integer to x 2/pi, found by adding
 // 1.5 * 2^52 (the low bits of the sum's mantissa then hold k, and k mod 4 the quadrant);

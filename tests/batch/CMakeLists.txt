@@ -1,4 +1,25 @@
-# The batch engine against the scalar reference on every dispatch target (needs gimbal::batch).
-if(TARGET gimbal::batch)
-  gimbal_add_test(test_batch SOURCES test_batch.cpp test_batch_targets.cpp LIBS gimbal::batch)
+# The batch engine against the scalar reference on every dispatch target (needs gimbal::batch),
+# and the accuracy of its own vector functions (src/batch/*-inl.hpp) against MPFR's correctly
+# rounded results, on every Highway target this CPU runs. test_batch_math compiles the headers
+# itself (foreach_target), with the library's flags, so it checks the very code the kernels inline.
+if(NOT TARGET gimbal::batch)
+  return()
 endif()
+gimbal_add_test(test_batch SOURCES test_batch.cpp test_batch_targets.cpp LIBS gimbal::batch)
+
+# Imported targets are local to the folder that finds them: find the engine's again here.
+find_package(hwy CONFIG REQUIRED)
+find_package(SLEEF REQUIRED)
+find_path(GIMBAL_MPFR_INCLUDE_DIR mpfr.h)
+find_library(GIMBAL_MPFR_LIBRARY NAMES mpfr)
+if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
+  message(FATAL_ERROR "tests/batch needs MPFR (Debian: libmpfr-dev; scripts/setup.sh "
+                      "installs it)")
+endif()
+gimbal_add_test(test_batch_math SOURCES test_atan2.cpp test_sincos.cpp
+                LIBS hwy::hwy SLEEF::sleef ${GIMBAL_MPFR_LIBRARY})
+target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_MPFR_INCLUDE_DIR})
+# hwy::hwy brings HWY_SHARED_DEFINE; SSSE3 is left out as in the library (src/batch).
+target_compile_definitions(test_batch_math PRIVATE HWY_DISABLED_TARGETS=HWY_SSSE3)
+target_compile_options(test_batch_math PRIVATE -ffp-contract=off)

@@ -28,14 +28,14 @@ namespace gimbal::test {
 namespace {
 
 using batch::kBatchUlpBudget;
-using batch::QuatOrder;
+using batch::QuaternionOrder;
 
 // The batch header's name and the core name are one type: code written against either compiles.
-static_assert(std::is_same_v<batch::QuatOrder, gimbal::QuatOrder>);
+static_assert(std::is_same_v<batch::QuaternionOrder, gimbal::QuaternionOrder>);
 
-constexpr QuatOrder kOrders[2] = {QuatOrder::wxyz, QuatOrder::xyzw};
+constexpr QuaternionOrder kOrders[2] = {QuaternionOrder::wxyz, QuaternionOrder::xyzw};
 
-const char* order_name(QuatOrder o) { return o == QuatOrder::wxyz ? "wxyz" : "xyzw"; }
+const char* order_name(QuaternionOrder o) { return o == QuaternionOrder::wxyz ? "wxyz" : "xyzw"; }
 
 /// Element i of an n x 9 array.
 template <class T>
@@ -45,8 +45,8 @@ Mat3<T> matrix_at(const std::vector<T>& m, std::size_t i) {
 
 /// Re-orders an n x 4 w x y z array into `o`.
 template <class T>
-std::vector<T> in_order(const std::vector<T>& wxyz, QuatOrder o) {
-  if (o == QuatOrder::wxyz) return wxyz;
+std::vector<T> in_order(const std::vector<T>& wxyz, QuaternionOrder o) {
+  if (o == QuaternionOrder::wxyz) return wxyz;
   std::vector<T> out(wxyz.size());
   for (std::size_t i = 0; i < wxyz.size() / 4; ++i)
     for (int k = 0; k < 4; ++k) out[4 * i + k] = wxyz[4 * i + (k + 1) % 4];
@@ -126,17 +126,17 @@ void check_matrix_to_euler(const std::vector<T>& m, std::size_t n, const Convent
 }
 
 template <class T>
-void check_quat_to_euler(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder order,
+void check_quat_to_euler(const std::vector<T>& q_wxyz, std::size_t n, QuaternionOrder order,
                          const Convention& conv, batch::EulerBatchOptions o,
                          const std::string& what) {
   const std::vector<T> q = in_order(q_wxyz, order);
   std::vector<T> out(3 * n + 1, T(7));
   std::vector<std::uint8_t> flags(n + 1, 9);
   o.lock_flags = flags.data();
-  EXPECT_EQ(batch::quat_to_euler(q.data(), n, order, conv, out.data(), o), 0u) << what;
+  EXPECT_EQ(batch::quaternion_to_euler(q.data(), n, order, conv, out.data(), o), 0u) << what;
   expect_euler_matches<T>(
       [&](std::size_t i) { return to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)); }, n,
-      conv, o, out.data(), flags.data(), what + " quat_to_euler " + order_name(order));
+      conv, o, out.data(), flags.data(), what + " quaternion_to_euler " + order_name(order));
   EXPECT_EQ(out[3 * n], T(7)) << what;
 }
 
@@ -152,14 +152,14 @@ void check_euler_to_matrix(const std::vector<T>& a, std::size_t n, const Convent
 }
 
 template <class T>
-void check_euler_to_quat(const std::vector<T>& a, std::size_t n, const Convention& conv,
-                         QuatOrder order, const std::string& what) {
+void check_euler_to_quaternion(const std::vector<T>& a, std::size_t n, const Convention& conv,
+                               QuaternionOrder order, const std::string& what) {
   std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
-  EXPECT_EQ(batch::euler_to_quat(a.data(), n, conv, order, out.data()), 0u) << what;
+  EXPECT_EQ(batch::euler_to_quaternion(a.data(), n, conv, order, out.data()), 0u) << what;
   for (std::size_t i = 0; i < n; ++i)
     to_quaternion(EulerAngles<T>::from(conv, a.data() + 3 * i)).store(order, ref.data() + 4 * i);
   expect_entries_match(out.data(), ref.data(), 4 * n,
-                       what + " euler_to_quat " + conv.name() + " " + order_name(order));
+                       what + " euler_to_quaternion " + conv.name() + " " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
 
@@ -167,26 +167,27 @@ void check_euler_to_quat(const std::vector<T>& a, std::size_t n, const Conventio
 /// double for double, double for float: quaternion_matrix.hpp), the kernels in the working
 /// type, so they differ by the kernel's own rounding: within the budget in ulps of 1.
 template <class T>
-void check_matrix_to_quat(const std::vector<T>& m, std::size_t n, QuatOrder order,
-                          const std::string& what) {
+void check_matrix_to_quaternion(const std::vector<T>& m, std::size_t n, QuaternionOrder order,
+                                const std::string& what) {
   std::vector<T> out(4 * n + 1, T(7)), ref(4 * n);
-  EXPECT_EQ(batch::matrix_to_quat(m.data(), n, order, out.data()), 0u) << what;
+  EXPECT_EQ(batch::matrix_to_quaternion(m.data(), n, order, out.data()), 0u) << what;
   for (std::size_t i = 0; i < n; ++i)
     to_quaternion(matrix_at(m, i)).store(order, ref.data() + 4 * i);
   expect_entries_match(out.data(), ref.data(), 4 * n,
-                       what + " matrix_to_quat " + order_name(order));
+                       what + " matrix_to_quaternion " + order_name(order));
   EXPECT_EQ(out[4 * n], T(7)) << what;
 }
 
 template <class T>
-void check_quat_to_matrix(const std::vector<T>& q_wxyz, std::size_t n, QuatOrder order,
+void check_quat_to_matrix(const std::vector<T>& q_wxyz, std::size_t n, QuaternionOrder order,
                           const std::string& what) {
   const std::vector<T> q = in_order(q_wxyz, order);
   std::vector<T> out(9 * n + 1, T(7)), ref(9 * n);
-  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, order, out.data()), 0u) << what;
+  EXPECT_EQ(batch::quaternion_to_matrix(q.data(), n, order, out.data()), 0u) << what;
   for (std::size_t i = 0; i < n; ++i)
     to_matrix(Quaternion<T>::from(order, q.data() + 4 * i)).to_row_major(ref.data() + 9 * i);
-  expect_bits_equal(out.data(), ref.data(), 9 * n, what + " quat_to_matrix " + order_name(order));
+  expect_bits_equal(out.data(), ref.data(), 9 * n,
+                    what + " quaternion_to_matrix " + order_name(order));
   EXPECT_EQ(out[9 * n], T(7)) << what;
 }
 
@@ -203,13 +204,13 @@ void check_everything(std::mt19937_64& rng, std::size_t n, const std::string& wh
     o.split = LockSplit::first_zero;
     check_matrix_to_euler(m, n, conv, o, what + " alternate");
     check_euler_to_matrix(a, n, conv, what);
-    for (QuatOrder order : kOrders) {
+    for (QuaternionOrder order : kOrders) {
       check_quat_to_euler(q, n, order, conv, {}, what);
-      check_euler_to_quat(a, n, conv, order, what);
+      check_euler_to_quaternion(a, n, conv, order, what);
     }
   }
-  for (QuatOrder order : kOrders) {
-    check_matrix_to_quat(m, n, order, what);
+  for (QuaternionOrder order : kOrders) {
+    check_matrix_to_quaternion(m, n, order, what);
     check_quat_to_matrix(q, n, order, what);
   }
 }
@@ -246,17 +247,17 @@ TEST_P(BatchOnTarget, TailsOfEveryLengthMatchScalar) {
       const Convention conv = *Convention::parse(name);
       check_matrix_to_euler(md, n, conv, {}, what);
       check_matrix_to_euler(mf, n, conv, {}, what);
-      check_quat_to_euler(qd, n, QuatOrder::xyzw, conv, {}, what);
-      check_quat_to_euler(qf, n, QuatOrder::wxyz, conv, {}, what);
+      check_quat_to_euler(qd, n, QuaternionOrder::xyzw, conv, {}, what);
+      check_quat_to_euler(qf, n, QuaternionOrder::wxyz, conv, {}, what);
       check_euler_to_matrix(ad, n, conv, what);
       check_euler_to_matrix(af, n, conv, what);
-      check_euler_to_quat(ad, n, conv, QuatOrder::wxyz, what);
-      check_euler_to_quat(af, n, conv, QuatOrder::xyzw, what);
+      check_euler_to_quaternion(ad, n, conv, QuaternionOrder::wxyz, what);
+      check_euler_to_quaternion(af, n, conv, QuaternionOrder::xyzw, what);
     }
-    check_matrix_to_quat(md, n, QuatOrder::wxyz, what);
-    check_matrix_to_quat(mf, n, QuatOrder::xyzw, what);
-    check_quat_to_matrix(qd, n, QuatOrder::xyzw, what);
-    check_quat_to_matrix(qf, n, QuatOrder::wxyz, what);
+    check_matrix_to_quaternion(md, n, QuaternionOrder::wxyz, what);
+    check_matrix_to_quaternion(mf, n, QuaternionOrder::xyzw, what);
+    check_quat_to_matrix(qd, n, QuaternionOrder::xyzw, what);
+    check_quat_to_matrix(qf, n, QuaternionOrder::wxyz, what);
   }
 }
 
@@ -273,8 +274,8 @@ TEST_P(BatchOnTarget, LargeAnglesMatchScalar) {
       const std::string what = GetParam() + " range " + std::to_string(range);
       check_euler_to_matrix(ad, n, conv, what);
       check_euler_to_matrix(af, n, conv, what);
-      check_euler_to_quat(ad, n, conv, QuatOrder::wxyz, what);
-      check_euler_to_quat(af, n, conv, QuatOrder::xyzw, what);
+      check_euler_to_quaternion(ad, n, conv, QuaternionOrder::wxyz, what);
+      check_euler_to_quaternion(af, n, conv, QuaternionOrder::xyzw, what);
     }
   }
 }
@@ -301,12 +302,12 @@ void check_unaligned(std::mt19937_64& rng, const std::string& what) {
     EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
     EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
   }
-  EXPECT_EQ(batch::quat_to_matrix(q.data() + 1, n, QuatOrder::wxyz, out), 0u) << what;
+  EXPECT_EQ(batch::quaternion_to_matrix(q.data() + 1, n, QuaternionOrder::wxyz, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
-    const Mat3<T> r = to_matrix(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 1 + 4 * i));
+    const Mat3<T> r = to_matrix(Quaternion<T>::from(QuaternionOrder::wxyz, q.data() + 1 + 4 * i));
     for (int k = 0; k < 9; ++k) EXPECT_EQ(out[9 * i + k], r.m[k]) << what << " " << i;
   }
-  EXPECT_EQ(batch::matrix_to_quat(m.data() + 1, n, QuatOrder::xyzw, out), 0u) << what;
+  EXPECT_EQ(batch::matrix_to_quaternion(m.data() + 1, n, QuaternionOrder::xyzw, out), 0u) << what;
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = to_quaternion(matrix_at(m1, i)).to_xyzw();
     for (int k = 0; k < 4; ++k)
@@ -318,7 +319,8 @@ void check_unaligned(std::mt19937_64& rng, const std::string& what) {
     for (int k = 0; k < 9; ++k)
       EXPECT_LE(unit_ulp_distance(out[9 * i + k], r.m[k]), kBatchUlpBudget) << what << " " << i;
   }
-  EXPECT_EQ(batch::euler_to_quat(a.data() + 1, n, conv, QuatOrder::wxyz, out), 0u) << what;
+  EXPECT_EQ(batch::euler_to_quaternion(a.data() + 1, n, conv, QuaternionOrder::wxyz, out), 0u)
+      << what;
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = to_quaternion(EulerAngles<T>::from(conv, a.data() + 1 + 3 * i)).to_wxyz();
     for (int k = 0; k < 4; ++k)
@@ -363,7 +365,7 @@ void check_near_singular(std::mt19937_64& rng, const std::string& what) {
       const auto w = to_quaternion(matrix_at(m, i)).to_wxyz();
       q.insert(q.end(), w.begin(), w.end());
     }
-    check_quat_to_euler(q, n, QuatOrder::wxyz, conv, {}, what + " near-singular");
+    check_quat_to_euler(q, n, QuaternionOrder::wxyz, conv, {}, what + " near-singular");
   }
 }
 
@@ -388,7 +390,7 @@ TEST_P(BatchOnTarget, SpecialRotationsMatchScalar) {
   const std::size_t n = m.size() / 9;
   for (const Convention& conv : all_conventions())
     check_matrix_to_euler(m, n, conv, {}, GetParam());
-  check_matrix_to_quat(m, n, QuatOrder::wxyz, GetParam());
+  check_matrix_to_quaternion(m, n, QuaternionOrder::wxyz, GetParam());
 }
 
 /// A NaN (or Inf) in any input value of element k makes all of element k's outputs NaN (and
@@ -440,9 +442,9 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
       [&](const T* in, T* out, std::uint8_t* f) {
         batch::EulerBatchOptions o;
         o.lock_flags = f;
-        return batch::quat_to_euler(in, n, QuatOrder::wxyz, conv, out, o);
+        return batch::quaternion_to_euler(in, n, QuaternionOrder::wxyz, conv, out, o);
       },
-      "quat_to_euler");
+      "quaternion_to_euler");
   check(
       m, 9, 4,
       [&](const T* in, T* out, std::uint8_t* f) {
@@ -450,9 +452,9 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
         f[5] = 0;
         f[17] = 0;
         f[n - 1] = 0;
-        return batch::matrix_to_quat(in, n, QuatOrder::wxyz, out);
+        return batch::matrix_to_quaternion(in, n, QuaternionOrder::wxyz, out);
       },
-      "matrix_to_quat");
+      "matrix_to_quaternion");
   check(
       q, 4, 9,
       [&](const T* in, T* out, std::uint8_t* f) {
@@ -460,9 +462,9 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
         f[5] = 0;
         f[17] = 0;
         f[n - 1] = 0;
-        return batch::quat_to_matrix(in, n, QuatOrder::xyzw, out);
+        return batch::quaternion_to_matrix(in, n, QuaternionOrder::xyzw, out);
       },
-      "quat_to_matrix");
+      "quaternion_to_matrix");
   check(
       a, 3, 9,
       [&](const T* in, T* out, std::uint8_t* f) {
@@ -480,9 +482,9 @@ void check_nan_is_element_local(std::mt19937_64& rng, const std::string& what) {
         f[5] = 0;
         f[17] = 0;
         f[n - 1] = 0;
-        return batch::euler_to_quat(in, n, conv, QuatOrder::xyzw, out);
+        return batch::euler_to_quaternion(in, n, conv, QuaternionOrder::xyzw, out);
       },
-      "euler_to_quat");
+      "euler_to_quaternion");
 }
 
 TEST_P(BatchOnTarget, NanAndInfAreElementLocal) {
@@ -534,17 +536,21 @@ void check_nonfinite_count(std::mt19937_64& rng, const std::string& what) {
     o.threads = threads;
     // Each call first, then the scan (inside one EXPECT_EQ the order would be unspecified).
     const std::size_t ce = batch::matrix_to_euler(m.data(), n, conv, e.data(), o);
-    const std::size_t cqe = batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, qe.data(), o);
+    const std::size_t cqe =
+        batch::quaternion_to_euler(q.data(), n, QuaternionOrder::xyzw, conv, qe.data(), o);
     const std::size_t cmm = batch::euler_to_matrix(a.data(), n, conv, mm.data(), o);
-    const std::size_t cqq = batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, qq.data(), o);
-    const std::size_t cqm = batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), o);
-    const std::size_t ceq = batch::euler_to_quat(a.data(), n, conv, QuatOrder::xyzw, eq.data(), o);
+    const std::size_t cqq =
+        batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::wxyz, qq.data(), o);
+    const std::size_t cqm =
+        batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::wxyz, qm.data(), o);
+    const std::size_t ceq =
+        batch::euler_to_quaternion(a.data(), n, conv, QuaternionOrder::xyzw, eq.data(), o);
     EXPECT_EQ(ce, scan_nonfinite(e, 3)) << w << " matrix_to_euler";
-    EXPECT_EQ(cqe, scan_nonfinite(qe, 3)) << w << " quat_to_euler";
+    EXPECT_EQ(cqe, scan_nonfinite(qe, 3)) << w << " quaternion_to_euler";
     EXPECT_EQ(cmm, scan_nonfinite(mm, 9)) << w << " euler_to_matrix";
-    EXPECT_EQ(cqq, scan_nonfinite(qq, 4)) << w << " matrix_to_quat";
-    EXPECT_EQ(cqm, scan_nonfinite(qm, 9)) << w << " quat_to_matrix";
-    EXPECT_EQ(ceq, scan_nonfinite(eq, 4)) << w << " euler_to_quat";
+    EXPECT_EQ(cqq, scan_nonfinite(qq, 4)) << w << " matrix_to_quaternion";
+    EXPECT_EQ(cqm, scan_nonfinite(qm, 9)) << w << " quaternion_to_matrix";
+    EXPECT_EQ(ceq, scan_nonfinite(eq, 4)) << w << " euler_to_quaternion";
     // At least the elements spoiled with NaN or Inf (2 in 3; a few picks may coincide).
     EXPECT_GE(ce, 2 * spoiled / 3 - 3) << w;
     EXPECT_GE(cmm, 2 * spoiled / 3 - 3) << w;
@@ -553,9 +559,9 @@ void check_nonfinite_count(std::mt19937_64& rng, const std::string& what) {
     std::vector<T> e(3 * n);
     batch::EulerBatchOptions o;
     o.continuous = true;
-    const std::size_t c =
-        in == &m ? batch::matrix_to_euler(m.data(), n, conv, e.data(), o)
-                 : batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, e.data(), o);
+    const std::size_t c = in == &m ? batch::matrix_to_euler(m.data(), n, conv, e.data(), o)
+                                   : batch::quaternion_to_euler(q.data(), n, QuaternionOrder::wxyz,
+                                                                conv, e.data(), o);
     EXPECT_EQ(c, scan_nonfinite(e, 3)) << what << " continuous " << (in == &m ? "matrix" : "quat");
   }
 }
@@ -584,11 +590,17 @@ void check_thread_counts(std::mt19937_64& rng, const std::string& what) {
     o.lock_flags = flags.data();
     const std::string w = what + " threads=" + std::to_string(threads);
     EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e.data(), o), 0u) << w;
-    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, qe.data(), o), 0u) << w;
+    EXPECT_EQ(batch::quaternion_to_euler(q.data(), n, QuaternionOrder::wxyz, conv, qe.data(), o),
+              0u)
+        << w;
     EXPECT_EQ(batch::euler_to_matrix(a.data(), n, conv, mm.data(), o), 0u) << w;
-    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, qq.data(), o), 0u) << w;
-    EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, qm.data(), o), 0u) << w;
-    EXPECT_EQ(batch::euler_to_quat(a.data(), n, conv, QuatOrder::wxyz, eq.data(), o), 0u) << w;
+    EXPECT_EQ(batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::xyzw, qq.data(), o), 0u)
+        << w;
+    EXPECT_EQ(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::wxyz, qm.data(), o), 0u)
+        << w;
+    EXPECT_EQ(batch::euler_to_quaternion(a.data(), n, conv, QuaternionOrder::wxyz, eq.data(), o),
+              0u)
+        << w;
     if (threads == 1) {
       ref_e = e;
       ref_m = mm;
@@ -600,11 +612,11 @@ void check_thread_counts(std::mt19937_64& rng, const std::string& what) {
       continue;
     }
     expect_bits_equal(e.data(), ref_e.data(), e.size(), w + " matrix_to_euler");
-    expect_bits_equal(qe.data(), ref_qe.data(), qe.size(), w + " quat_to_euler");
+    expect_bits_equal(qe.data(), ref_qe.data(), qe.size(), w + " quaternion_to_euler");
     expect_bits_equal(mm.data(), ref_m.data(), mm.size(), w + " euler_to_matrix");
-    expect_bits_equal(qq.data(), ref_q.data(), qq.size(), w + " matrix_to_quat");
-    expect_bits_equal(qm.data(), ref_qm.data(), qm.size(), w + " quat_to_matrix");
-    expect_bits_equal(eq.data(), ref_eq.data(), eq.size(), w + " euler_to_quat");
+    expect_bits_equal(qq.data(), ref_q.data(), qq.size(), w + " matrix_to_quaternion");
+    expect_bits_equal(qm.data(), ref_qm.data(), qm.size(), w + " quaternion_to_matrix");
+    expect_bits_equal(eq.data(), ref_eq.data(), eq.size(), w + " euler_to_quaternion");
     EXPECT_EQ(flags, ref_flags) << w;
   }
 }
@@ -630,14 +642,22 @@ void check_in_place(std::mt19937_64& rng, const std::string& what) {
     EXPECT_EQ(batch::matrix_to_euler(buf.data(), n, conv, buf.data(), o), 0u) << what;
     expect_bits_equal(buf.data(), ref.data(), ref.size(), what + " matrix_to_euler in place");
     std::vector<T> refq(4 * n), bufq = m;
-    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::wxyz, refq.data(), o), 0u) << what;
-    EXPECT_EQ(batch::matrix_to_quat(bufq.data(), n, QuatOrder::wxyz, bufq.data(), o), 0u) << what;
-    expect_bits_equal(bufq.data(), refq.data(), refq.size(), what + " matrix_to_quat in place");
-    std::vector<T> refe(3 * n), bufe = q;
-    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::xyzw, conv, refe.data(), o), 0u) << what;
-    EXPECT_EQ(batch::quat_to_euler(bufe.data(), n, QuatOrder::xyzw, conv, bufe.data(), o), 0u)
+    EXPECT_EQ(batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::wxyz, refq.data(), o), 0u)
         << what;
-    expect_bits_equal(bufe.data(), refe.data(), refe.size(), what + " quat_to_euler in place");
+    EXPECT_EQ(batch::matrix_to_quaternion(bufq.data(), n, QuaternionOrder::wxyz, bufq.data(), o),
+              0u)
+        << what;
+    expect_bits_equal(bufq.data(), refq.data(), refq.size(),
+                      what + " matrix_to_quaternion in place");
+    std::vector<T> refe(3 * n), bufe = q;
+    EXPECT_EQ(batch::quaternion_to_euler(q.data(), n, QuaternionOrder::xyzw, conv, refe.data(), o),
+              0u)
+        << what;
+    EXPECT_EQ(
+        batch::quaternion_to_euler(bufe.data(), n, QuaternionOrder::xyzw, conv, bufe.data(), o), 0u)
+        << what;
+    expect_bits_equal(bufe.data(), refe.data(), refe.size(),
+                      what + " quaternion_to_euler in place");
   }
 }
 
@@ -696,7 +716,7 @@ TEST_P(BatchOnTarget, RoundTripThroughBatchKeepsTheMatrix) {
 /// unit_tolerance: elements with | |q|^2 - 1 | within it equal the scalar to_euler(q) within
 /// the budget (to_matrix(q) exactly); zero, non-finite and non-unit quaternions give NaN for
 /// that element only and are counted, on the SIMD lanes and the scalar tail alike (n = 37
-/// leaves a tail on every target); in quat_to_euler and in quat_to_matrix.
+/// leaves a tail on every target); in quaternion_to_euler and in quaternion_to_matrix.
 template <class T>
 void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
   const AllowPreconditionViolations on_purpose;  // zero and non-unit quaternions, on purpose
@@ -714,7 +734,7 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
     std::vector<T> out(3 * n);
     batch::EulerBatchOptions o;
     o.unit_tolerance = static_cast<double>(tol);
-    EXPECT_EQ(batch::quat_to_euler(q.data(), n, QuatOrder::wxyz, conv, out.data(), o),
+    EXPECT_EQ(batch::quaternion_to_euler(q.data(), n, QuaternionOrder::wxyz, conv, out.data(), o),
               std::size(bad))
         << what;
     for (std::size_t i = 0; i < n; ++i) {
@@ -725,32 +745,33 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
         continue;
       }
       const EulerAngles<T> e =
-          to_euler(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i), conv).angles;
+          to_euler(Quaternion<T>::from(QuaternionOrder::wxyz, q.data() + 4 * i), conv).angles;
       EXPECT_LE(angle_ulp_distance(out[3 * i], e.first), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 1], e.second), kBatchUlpBudget) << what << " " << i;
       EXPECT_LE(angle_ulp_distance(out[3 * i + 2], e.third), kBatchUlpBudget) << what << " " << i;
     }
   }
-  // quat_to_matrix takes the same tolerance: the same elements NaN and counted, the others
+  // quaternion_to_matrix takes the same tolerance: the same elements NaN and counted, the others
   // bit for bit the scalar to_matrix(q) (the kernel repeats its operations exactly).
   std::vector<T> m(9 * n);
   batch::BatchOptions o_unit;
   o_unit.unit_tolerance = static_cast<double>(tol);
-  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data(), o_unit), std::size(bad))
-      << what << " quat_to_matrix";
+  EXPECT_EQ(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::wxyz, m.data(), o_unit),
+            std::size(bad))
+      << what << " quaternion_to_matrix";
   for (std::size_t i = 0; i < n; ++i) {
     const bool is_bad = std::find(std::begin(bad), std::end(bad), i) != std::end(bad);
-    const Mat3<T> ref = to_matrix(Quaternion<T>::from(QuatOrder::wxyz, q.data() + 4 * i));
+    const Mat3<T> ref = to_matrix(Quaternion<T>::from(QuaternionOrder::wxyz, q.data() + 4 * i));
     for (int k = 0; k < 9; ++k) {
       if (is_bad)
-        EXPECT_TRUE(std::isnan(m[9 * i + k])) << what << " quat_to_matrix element " << i;
+        EXPECT_TRUE(std::isnan(m[9 * i + k])) << what << " quaternion_to_matrix element " << i;
       else
-        EXPECT_EQ(m[9 * i + k], ref.m[k]) << what << " quat_to_matrix element " << i;
+        EXPECT_EQ(m[9 * i + k], ref.m[k]) << what << " quaternion_to_matrix element " << i;
     }
   }
   // Off (the default): every finite quaternion is converted by the formula as it is (the zero
   // one included, to the identity): only the NaN element is non-finite.
-  EXPECT_EQ(batch::quat_to_matrix(q.data(), n, QuatOrder::wxyz, m.data()), 1u) << what;
+  EXPECT_EQ(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::wxyz, m.data()), 1u) << what;
 }
 
 /// rotation_tolerance: an element is refused (all NaN, counted) exactly when
@@ -759,7 +780,8 @@ void check_unit_tolerance(std::mt19937_64& rng, const std::string& what) {
 /// perturbations whose orthogonality error sits just below and just above the tolerance (the
 /// kernels repeat is_rotation's operations, so even those must agree), reflections, a singular
 /// and a zero matrix, a NaN; with a tolerance >= 1 a reflection passes is_rotation but is
-/// still refused by det <= 0. In matrix_to_euler (also in continuity mode) and matrix_to_quat.
+/// still refused by det <= 0. In matrix_to_euler (also in continuity mode) and
+/// matrix_to_quaternion.
 template <class T>
 void check_rotation_tolerance(std::mt19937_64& rng, const std::string& what) {
   const std::size_t n = 3 * 16 + 11;  // a tail on every target
@@ -803,10 +825,12 @@ void check_rotation_tolerance(std::mt19937_64& rng, const std::string& what) {
     continuous.continuous = true;
     std::vector<T> e_ref(3 * n), e(3 * n), e_cont(3 * n), q_ref(4 * n), q(4 * n);
     static_cast<void>(batch::matrix_to_euler(m.data(), n, conv, e_ref.data()));
-    static_cast<void>(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, q_ref.data()));
+    static_cast<void>(
+        batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::xyzw, q_ref.data()));
     EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e.data(), checked), expected) << w;
     EXPECT_EQ(batch::matrix_to_euler(m.data(), n, conv, e_cont.data(), continuous), expected) << w;
-    EXPECT_EQ(batch::matrix_to_quat(m.data(), n, QuatOrder::xyzw, q.data(), checked), expected)
+    EXPECT_EQ(batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::xyzw, q.data(), checked),
+              expected)
         << w;
     for (std::size_t i = 0; i < n; ++i) {
       const std::string wi = w + " element " + std::to_string(i);
@@ -816,7 +840,7 @@ void check_rotation_tolerance(std::mt19937_64& rng, const std::string& what) {
         for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isnan(q[4 * i + k])) << wi;
       } else {
         expect_bits_equal(e.data() + 3 * i, e_ref.data() + 3 * i, 3, wi + " matrix_to_euler");
-        expect_bits_equal(q.data() + 4 * i, q_ref.data() + 4 * i, 4, wi + " matrix_to_quat");
+        expect_bits_equal(q.data() + 4 * i, q_ref.data() + 4 * i, 4, wi + " matrix_to_quaternion");
         for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(e_cont[3 * i + k])) << wi;
       }
     }

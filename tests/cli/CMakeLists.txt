@@ -19,6 +19,10 @@ if(TARGET gimbal_cli)
   add_dependencies(test_cli_degrees gimbal_cli)
   gtest_discover_tests(test_cli_degrees DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
+  gimbal_add_test(test_cli_identify SOURCES test_cli_identify.cpp)
+  target_compile_definitions(test_cli_identify PRIVATE ${_cli_defs})
+  add_dependencies(test_cli_identify gimbal_cli)
+
   gimbal_add_test(test_cli_series SOURCES test_cli_series.cpp)
   target_compile_definitions(test_cli_series PRIVATE ${_cli_defs})
   add_dependencies(test_cli_series gimbal_cli)

@@ -83,7 +83,7 @@ inline ModelRotation model_read(const TestRep& rep, const std::vector<double>& v
       return {to_matrix(q), q};
     }
     case Kind::rotvec: {
-      const Quatd q = rotvec_to_quaternion(Vec3d{{a(v[0]), a(v[1]), a(v[2])}});
+      const Quatd q = to_quaternion(RotationVector(Vec3d{{a(v[0]), a(v[1]), a(v[2])}}));
       return {to_matrix(q), q};
     }
   }
@@ -116,7 +116,7 @@ inline std::vector<double> model_write(const TestRep& rep, const ModelRotation& 
       return {aa.axis[0], aa.axis[1], aa.axis[2], a(aa.angle)};
     }
     case Kind::rotvec: {
-      const Vec3d r = to_rotvec(m.q);
+      const Vec3d r = to_rotation_vector(m.q).vector();
       return {a(r[0]), a(r[1]), a(r[2])};
     }
   }

@@ -133,7 +133,7 @@ TEST(Json, OneObjectPerRotationParsesWithPython) {
     const Mat3d& R = rotations[i];
     const Quatd q = to_quaternion(R);
     const AxisAngled aa = to_axis_angle(q);
-    const Vec3d rv = to_rotvec(q);
+    const Vec3d rv = to_rotation_vector(q).vector();
     const auto s = to_euler(R, Convention::rpy());
     std::vector<double> want{double(i + 1)};
     want.insert(want.end(), R.m.begin(), R.m.end());

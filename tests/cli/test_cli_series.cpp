@@ -17,7 +17,7 @@ namespace {
 const Vec3d kRate{{0.3, -0.2, 1.0}};  // rad/s, body frame
 const Quatd kStart = Quatd::from_wxyz(0.9, 0.1, -0.3, 0.2).normalized();
 
-Quatd truth(double t) { return kStart * rotvec_to_quaternion(t * kRate); }
+Quatd truth(double t) { return kStart * to_quaternion(RotationVector(t * kRate)); }
 
 /// t,qx,qy,qz,qw,frame at `hz` for one second, 17 significant digits.
 std::string make_log(double hz) {

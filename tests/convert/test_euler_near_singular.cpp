@@ -234,7 +234,7 @@ TYPED_TEST(NearSingular, PipelineBuildMatrixFromQuaternionInWorkingPrecision) {
       sizeof(T) == 8 ? "double" : "float", worst, worst_far, worst_defect, worst_excess_ratio);
 }
 
-// kLockTolerance's justification (scalar.hpp): forcing the split on a matrix at distance c
+// kLockTolerance's justification (matrix_to_euler.hpp): forcing the split on a matrix at distance c
 // from the pole moves it by at most 2*sqrt(2)*c. Checked by forcing lock (tolerance 1) on
 // matrices at 10^-k from every pole.
 TYPED_TEST(NearSingular, ForcedSplitMovesTheMatrixByAtMostTwoRootTwoC) {

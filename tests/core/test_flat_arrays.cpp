@@ -38,18 +38,18 @@ TYPED_TEST(FlatArrays, QuaternionOrderIsTheNamedOne) {
   const std::array<T, 5> wxyz = {-7, 1, 2, 3, 4};
   const std::array<T, 5> xyzw = {-7, 2, 3, 4, 1};
   const auto ref = Quaternion<T>::from_wxyz(1, 2, 3, 4);
-  EXPECT_EQ(Quaternion<T>::from(QuatOrder::wxyz, wxyz.data() + 1), ref);
-  EXPECT_EQ(Quaternion<T>::from(QuatOrder::xyzw, xyzw.data() + 1), ref);
-  EXPECT_EQ(ref.to(QuatOrder::wxyz), ref.to_wxyz());
-  EXPECT_EQ(ref.to(QuatOrder::xyzw), ref.to_xyzw());
-  for (const QuatOrder order : {QuatOrder::wxyz, QuatOrder::xyzw}) {
+  EXPECT_EQ(Quaternion<T>::from(QuaternionOrder::wxyz, wxyz.data() + 1), ref);
+  EXPECT_EQ(Quaternion<T>::from(QuaternionOrder::xyzw, xyzw.data() + 1), ref);
+  EXPECT_EQ(ref.to(QuaternionOrder::wxyz), ref.to_wxyz());
+  EXPECT_EQ(ref.to(QuaternionOrder::xyzw), ref.to_xyzw());
+  for (const QuaternionOrder order : {QuaternionOrder::wxyz, QuaternionOrder::xyzw}) {
     std::array<T, 6> out{};
     out.fill(T(-1));
     ref.store(order, out.data() + 1);
     EXPECT_EQ(out[0], T(-1));
     EXPECT_EQ(out[5], T(-1));
     EXPECT_EQ(Quaternion<T>::from(order, out.data() + 1), ref);
-    const auto& expected = order == QuatOrder::wxyz ? wxyz : xyzw;
+    const auto& expected = order == QuaternionOrder::wxyz ? wxyz : xyzw;
     for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(out[k], expected[k]) << k;
   }
 }

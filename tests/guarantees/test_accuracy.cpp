@@ -142,9 +142,9 @@ TYPED_TEST(GuaranteesAccuracy, RotationVector) {
                             static_cast<LD>(r[2]) * r[2]);
     const LD k = std::sin(tr / 2) / tr;
     const auto ref = Quaternion<LD>::from_wxyz(std::cos(tr / 2), k * r[0], k * r[1], k * r[2]);
-    const Quaternion<T> q = rotvec_to_quaternion(r);
+    const Quaternion<T> q = to_quaternion(RotationVector(r));
     worst_q = worse(worst_q, strict_quat_distance(q, ref));
-    const Vec3<T> back = to_rotvec(q);
+    const Vec3<T> back = to_rotation_vector(q).vector();
     // exact rotation vector of the rounded q
     const Quaternion<LD> ql = widen(q).canonical();
     const LD vn = std::sqrt(ql.x() * ql.x() + ql.y() * ql.y() + ql.z() * ql.z());

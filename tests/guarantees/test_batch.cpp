@@ -114,34 +114,36 @@ void run_all(const std::string& target) {
       std::copy(ang[i].begin(), ang[i].end(), a.begin() + 3 * i);
       const EulerAngles<T> e{c, ang[i][0], ang[i][1], ang[i][2]};
       to_matrix(e).to_row_major(mref.data() + 9 * i);
-      to_quaternion(e).store(QuatOrder::wxyz, qref.data() + 4 * i);
+      to_quaternion(e).store(QuaternionOrder::wxyz, qref.data() + 4 * i);
     }
     static_cast<void>(batch::euler_to_matrix(a.data(), ang.size(), c, m.data()));
     expect_same(m, mref, 9, target + " euler_to_matrix " + c.name());
-    static_cast<void>(batch::euler_to_quat(a.data(), ang.size(), c, QuatOrder::wxyz, q.data()));
-    expect_same(q, qref, 4, target + " euler_to_quat " + c.name());
+    static_cast<void>(
+        batch::euler_to_quaternion(a.data(), ang.size(), c, QuaternionOrder::wxyz, q.data()));
+    expect_same(q, qref, 4, target + " euler_to_quaternion " + c.name());
   }
 
   std::vector<T> q(4 * n), qref(4 * n);
-  static_cast<void>(batch::matrix_to_quat(flat.data(), n, QuatOrder::wxyz, q.data()));
+  static_cast<void>(batch::matrix_to_quaternion(flat.data(), n, QuaternionOrder::wxyz, q.data()));
   for (std::size_t i = 0; i < n; ++i) {
-    to_quaternion(mats[i]).store(QuatOrder::wxyz, qref.data() + 4 * i);
+    to_quaternion(mats[i]).store(QuaternionOrder::wxyz, qref.data() + 4 * i);
   }
-  expect_same(q, qref, 4, target + " matrix_to_quat");
+  expect_same(q, qref, 4, target + " matrix_to_quaternion");
 
   const auto qs = special_quaternions<T>();
   std::vector<T> qin(4 * qs.size()), m(9 * qs.size()), mref(9 * qs.size());
   std::vector<T> e(3 * qs.size()), eref(3 * qs.size());
   for (std::size_t i = 0; i < qs.size(); ++i) {
-    qs[i].store(QuatOrder::wxyz, qin.data() + 4 * i);
+    qs[i].store(QuaternionOrder::wxyz, qin.data() + 4 * i);
     to_matrix(qs[i]).to_row_major(mref.data() + 9 * i);
     to_euler(qs[i], Convention::zyx_intrinsic()).angles.store(eref.data() + 3 * i);
   }
-  static_cast<void>(batch::quat_to_matrix(qin.data(), qs.size(), QuatOrder::wxyz, m.data()));
-  expect_same(m, mref, 9, target + " quat_to_matrix");
-  static_cast<void>(batch::quat_to_euler(qin.data(), qs.size(), QuatOrder::wxyz,
-                                         Convention::zyx_intrinsic(), e.data()));
-  expect_same(e, eref, 3, target + " quat_to_euler");
+  static_cast<void>(
+      batch::quaternion_to_matrix(qin.data(), qs.size(), QuaternionOrder::wxyz, m.data()));
+  expect_same(m, mref, 9, target + " quaternion_to_matrix");
+  static_cast<void>(batch::quaternion_to_euler(qin.data(), qs.size(), QuaternionOrder::wxyz,
+                                               Convention::zyx_intrinsic(), e.data()));
+  expect_same(e, eref, 3, target + " quaternion_to_euler");
 }
 
 TYPED_TEST(GuaranteesBatch, SpecialInputsMatchScalar) {

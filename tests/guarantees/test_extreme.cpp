@@ -81,22 +81,25 @@ TYPED_TEST(GuaranteesSubnormal, RotvecToQuaternionIsExact) {
   using T = TypeParam;
   const T floor = T(2) * std::sqrt(std::numeric_limits<T>::min());
   for (T d : subnormals<T>()) {
-    const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{T(0), d, T(0)}});
+    const Quaternion<T> q = to_quaternion(RotationVector(Vec3<T>{{T(0), d, T(0)}}));
     EXPECT_EQ(q.w(), T(1));
     EXPECT_EQ(q.y(), d / T(2));
-    const Vec3<T> r = to_rotvec(Quaternion<T>::from_wxyz(T(1), T(0), d, T(0)));
+    const Vec3<T> r = to_rotation_vector(Quaternion<T>::from_wxyz(T(1), T(0), d, T(0))).vector();
     EXPECT_LE(std::abs(r[1] - T(2) * d), floor);
     EXPECT_EQ(r[0], T(0));
   }
   const T tiny = floor / T(8);  // normal, but its square underflows
-  EXPECT_LE(std::abs(to_rotvec(Quaternion<T>::from_wxyz(T(1), tiny, T(0), T(0)))[0] - T(2) * tiny),
-            floor);
+  EXPECT_LE(
+      std::abs(to_rotation_vector(Quaternion<T>::from_wxyz(T(1), tiny, T(0), T(0))).vector()[0] -
+               T(2) * tiny),
+      floor);
 }
 
 TYPED_TEST(GuaranteesSubnormal, ToRotvecIsExact) {
   using T = TypeParam;
   for (T d : subnormals<T>())
-    EXPECT_EQ(to_rotvec(Quaternion<T>::from_wxyz(T(1), T(0), d, T(0)))[1], T(2) * d);
+    EXPECT_EQ(to_rotation_vector(Quaternion<T>::from_wxyz(T(1), T(0), d, T(0))).vector()[1],
+              T(2) * d);
 }
 
 // A matrix of subnormals is not a rotation; nearest_rotation of any matrix whose largest
@@ -181,13 +184,13 @@ TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
   using T = TypeParam;
   const T big = std::sqrt(std::numeric_limits<T>::max()) / T(4);
   for (T t : {big, T(12345.678), -big}) {
-    const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{t, T(0), T(0)}});
+    const Quaternion<T> q = to_quaternion(RotationVector(Vec3<T>{{t, T(0), T(0)}}));
     const Quaternion<T> ref =
         to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), t, T(0), T(0)});
     EXPECT_SAME_QUATERNION(q, ref, 4 * kEps<T>) << t;
   }
   const T huge = std::numeric_limits<T>::max() / 2;
-  const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{huge, T(0), T(0)}});
+  const Quaternion<T> q = to_quaternion(RotationVector(Vec3<T>{{huge, T(0), T(0)}}));
   const Quaternion<T> ref =
       to_quaternion(EulerAngles<T>{Convention::parse("XYZ").value(), huge, T(0), T(0)});
   EXPECT_TRUE(nan_count(q) == 4 || strict_quat_distance(q, ref) <= 4 * kEps<T>);
@@ -196,7 +199,7 @@ TYPED_TEST(GuaranteesHugeAngle, RotvecUpToNormOverflow) {
 TYPED_TEST(GuaranteesHugeAngle, RotvecAnyFiniteNorm) {
   using T = TypeParam;
   for (T t : huge_angles<T>()) {
-    const Quaternion<T> q = rotvec_to_quaternion(Vec3<T>{{T(0), T(0), t}});
+    const Quaternion<T> q = to_quaternion(RotationVector(Vec3<T>{{T(0), T(0), t}}));
     const Quaternion<T> ref =
         to_quaternion(EulerAngles<T>{Convention::parse("ZYX").value(), t, T(0), T(0)});
     EXPECT_SAME_QUATERNION(q, ref, 4 * kEps<T>) << t;
@@ -261,7 +264,7 @@ TYPED_TEST(GuaranteesQuaternion, ZeroGivesIdentityMatrix) {
   const auto zero = Quaternion<T>::from_wxyz(0, 0, 0, 0);
   EXPECT_EQ(to_matrix(zero), Mat3<T>::identity());
   EXPECT_EQ(nan_count(zero.normalized()), 4);
-  const Vec3<T> r = to_rotvec(zero);
+  const Vec3<T> r = to_rotation_vector(zero).vector();
   EXPECT_EQ(r, (Vec3<T>{}));
   EXPECT_EQ(to_axis_angle(zero).angle, T(0));
 }
@@ -316,11 +319,11 @@ TYPED_TEST(GuaranteesQuaternion, AxisAngleIsScaleInvariant) {
   std::mt19937_64 rng(test_seed() + 1);
   for (int i = 0; i < 100; ++i) {
     const Quaternion<T> u = random_quaternion<T>(rng);
-    const Vec3<T> r = to_rotvec(u);
+    const Vec3<T> r = to_rotation_vector(u).vector();
     for (T lambda : {T(1e-3), T(7), T(-2)}) {
       const auto q =
           Quaternion<T>::from_wxyz(lambda * u.w(), lambda * u.x(), lambda * u.y(), lambda * u.z());
-      const Vec3<T> s = to_rotvec(q);
+      const Vec3<T> s = to_rotation_vector(q).vector();
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(s[k], r[k], 16 * kEps<T>) << lambda;
     }
   }
@@ -368,10 +371,10 @@ TYPED_TEST(GuaranteesAxis, AnyFiniteAxisIsNormalised) {
 TYPED_TEST(GuaranteesAxis, ZeroRotvecIsIdentity) {
   using T = TypeParam;
   const Vec3<T> zero{};
-  EXPECT_EQ(rotvec_to_quaternion(zero), Quaternion<T>::identity());
-  EXPECT_EQ(rotvec_to_matrix(zero), Mat3<T>::identity());
-  EXPECT_EQ(to_rotvec(Quaternion<T>::identity()), zero);
-  EXPECT_EQ(to_rotvec(Mat3<T>::identity()), zero);
+  EXPECT_EQ(to_quaternion(RotationVector(zero)), Quaternion<T>::identity());
+  EXPECT_EQ(to_matrix(RotationVector(zero)), Mat3<T>::identity());
+  EXPECT_EQ(to_rotation_vector(Quaternion<T>::identity()).vector(), zero);
+  EXPECT_EQ(to_rotation_vector(Mat3<T>::identity()).vector(), zero);
   const AxisAngle<T> aa = to_axis_angle(Quaternion<T>::identity());
   EXPECT_EQ(aa.angle, T(0));
   EXPECT_EQ(aa.axis, (Vec3<T>{{T(1), T(0), T(0)}}));

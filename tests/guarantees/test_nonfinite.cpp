@@ -92,13 +92,13 @@ TYPED_TEST(GuaranteesNaN, QuaternionAndAxisAnglePropagate) {
     const Mat3<T> M = to_matrix(q);
     EXPECT_TRUE(any_nan(M)) << slot;
     EXPECT_EQ(is_rotation(M).defect, RotationDefect::non_finite);
-    const Vec3<T> r = to_rotvec(q);
+    const Vec3<T> r = to_rotation_vector(q).vector();
     EXPECT_TRUE(std::isnan(r[0]) && std::isnan(r[1]) && std::isnan(r[2])) << slot;
     EXPECT_TRUE(std::isnan(to_axis_angle(q).angle)) << slot;
   }
   EXPECT_EQ(nan_count(to_quaternion(AxisAngle<T>{{{T(0), T(0), T(1)}}, kNaN<T>})), 4);
   EXPECT_GE(nan_count(to_quaternion(AxisAngle<T>{{{kNaN<T>, T(0), T(1)}}, T(1)})), 3);
-  EXPECT_EQ(nan_count(rotvec_to_quaternion(Vec3<T>{{T(0), kNaN<T>, T(0)}})), 4);
+  EXPECT_EQ(nan_count(to_quaternion(RotationVector(Vec3<T>{{T(0), kNaN<T>, T(0)}}))), 4);
 }
 
 // nearest_rotation: NaN in, all nine entries NaN out (documented precondition: finite M).
@@ -131,7 +131,7 @@ TYPED_TEST(GuaranteesInf, EulerToMatrixAndQuaternionPropagate) {
         EXPECT_EQ(is_rotation(to_matrix(e)).defect, RotationDefect::non_finite) << c.name();
         EXPECT_EQ(nan_count(to_quaternion(e)), 4) << c.name() << " slot " << slot;
       }
-  EXPECT_EQ(nan_count(rotvec_to_quaternion(Vec3<T>{{kInf<T>, T(0), T(0)}})), 4);
+  EXPECT_EQ(nan_count(to_quaternion(RotationVector(Vec3<T>{{kInf<T>, T(0), T(0)}}))), 4);
 }
 
 TYPED_TEST(GuaranteesInf, IsRotationReportsNonFinite) {

@@ -66,10 +66,11 @@ std::string cpp(const cli::Rep& from, const double* v, bool deg) {
              list(v, 3) + "}}, " + angle_cpp(v[3], deg) + "});\n";
     case RepKind::rotvec:
       return s +
-             "const gimbal::Quatd world_from_body = gimbal::rotvec_to_quaternion(gimbal::Vec3d{{" +
+             "const gimbal::Quatd world_from_body = "
+             "gimbal::to_quaternion(gimbal::RotationVector(gimbal::Vec3d{{" +
              (deg ? angle_cpp(v[0], deg) + ", " + angle_cpp(v[1], deg) + ", " + angle_cpp(v[2], deg)
                   : list(v, 3)) +
-             "}});\n";
+             "}}));\n";
   }
   return s;
 }
@@ -89,10 +90,10 @@ std::string python(const cli::Rep& from, const double* v, bool deg,
              rows(v, "[", "]", ",\n                            ") + "])\n";
     // The module's quaternions are x y z w, as SciPy's, unless scalar_first=True.
     case RepKind::quat_wxyz:
-      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) +
+      return s + "world_from_body = gimbal.quaternion_to_matrix([[" + list(v, 4) +
              "]], scalar_first=True" + policy + ")[0]  # w x y z\n";
     case RepKind::quat_xyzw:
-      return s + "world_from_body = gimbal.quat_to_matrix([[" + list(v, 4) + "]]" + policy +
+      return s + "world_from_body = gimbal.quaternion_to_matrix([[" + list(v, 4) + "]]" + policy +
              ")[0]  # x y z w (the default)\n";
     case RepKind::axisangle:
       return s + "world_from_body = gimbal.axis_angle_to_matrix([" + list(v, 3) + "], " + n(v[3]) +

@@ -382,10 +382,10 @@ test("copy as: the buttons show each peer's snippet for the page's rotation", as
   // gimbal Python's quaternions are x y z w unless scalar_first=True (as SciPy's).
   await open("#from=quat&values=0,1,0,0");
   await page.click('#copy-buttons button:text-is("gimbal Python")');
-  assert.match(await page.textContent("#snippet"), /gimbal\.quat_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\], scalar_first=True\)/);
+  assert.match(await page.textContent("#snippet"), /gimbal\.quaternion_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\], scalar_first=True\)/);
   await open("#from=quat:xyzw&values=0,1,0,0");
   await page.click('#copy-buttons button:text-is("gimbal Python")');
-  assert.match(await page.textContent("#snippet"), /gimbal\.quat_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\]\)\[0\]/);
+  assert.match(await page.textContent("#snippet"), /gimbal\.quaternion_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\]\)\[0\]/);
 });
 
 test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {

@@ -6,7 +6,7 @@
 // Layouts (all row-major, contiguous, any alignment):
 //   matrices    n x 9  (r11 r12 r13 r21 ... r33 per rotation)
 //   angles      n x 3  (in the order of the convention's letters, radians)
-//   quaternions n x 4  (QuatOrder says wxyz or xyzw)
+//   quaternions n x 4  (QuaternionOrder says wxyz or xyzw)
 // Output may alias input when its element is no larger than the input's (matrix -> euler,
 // matrix -> quat, quat -> euler): each block is read in full before it is written, and
 // overlapping arrays run on one thread.
@@ -35,8 +35,8 @@ namespace gimbal::batch {
 /// angles compared with wrap-around at +-pi).
 inline constexpr int kBatchUlpBudget = 4;
 
-/// gimbal::QuatOrder (core/quaternion.hpp), under its old name here.
-using QuatOrder = gimbal::QuatOrder;
+/// gimbal::QuaternionOrder (core/quaternion.hpp), under its old name here.
+using QuaternionOrder = gimbal::QuaternionOrder;
 
 /// Options of every batch function. An unset optional means the default it names. The input
 /// checks apply where the input has their kind and are ignored elsewhere: `unit_tolerance` for
@@ -78,12 +78,13 @@ struct EulerBatchOptions : BatchOptions {
                                           const EulerBatchOptions& options = {});
 
 /// quats (n x 4, `order`) -> angles (n x 3) in `conv`, as to_euler; returns the non-finite count.
-[[nodiscard]] std::size_t quat_to_euler(const double* quats, std::size_t n, QuatOrder order,
-                                        const Convention& conv, double* angles,
-                                        const EulerBatchOptions& options = {});
-[[nodiscard]] std::size_t quat_to_euler(const float* quats, std::size_t n, QuatOrder order,
-                                        const Convention& conv, float* angles,
-                                        const EulerBatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_euler(const double* quats, std::size_t n,
+                                              QuaternionOrder order, const Convention& conv,
+                                              double* angles,
+                                              const EulerBatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_euler(const float* quats, std::size_t n,
+                                              QuaternionOrder order, const Convention& conv,
+                                              float* angles, const EulerBatchOptions& options = {});
 
 /// angles (n x 3) in `conv` -> matrices (n x 9), as to_matrix; returns the non-finite count.
 [[nodiscard]] std::size_t euler_to_matrix(const double* angles, std::size_t n,
@@ -95,24 +96,28 @@ struct EulerBatchOptions : BatchOptions {
 
 /// angles (n x 3) in `conv` -> quats (n x 4, `order`), as to_quaternion; returns the
 /// non-finite count.
-[[nodiscard]] std::size_t euler_to_quat(const double* angles, std::size_t n, const Convention& conv,
-                                        QuatOrder order, double* quats,
-                                        const BatchOptions& options = {});
-[[nodiscard]] std::size_t euler_to_quat(const float* angles, std::size_t n, const Convention& conv,
-                                        QuatOrder order, float* quats,
-                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t euler_to_quaternion(const double* angles, std::size_t n,
+                                              const Convention& conv, QuaternionOrder order,
+                                              double* quats, const BatchOptions& options = {});
+[[nodiscard]] std::size_t euler_to_quaternion(const float* angles, std::size_t n,
+                                              const Convention& conv, QuaternionOrder order,
+                                              float* quats, const BatchOptions& options = {});
 
 /// matrices (n x 9) -> quats (n x 4, `order`), as to_quaternion; returns the non-finite count.
-[[nodiscard]] std::size_t matrix_to_quat(const double* matrices, std::size_t n, QuatOrder order,
-                                         double* quats, const BatchOptions& options = {});
-[[nodiscard]] std::size_t matrix_to_quat(const float* matrices, std::size_t n, QuatOrder order,
-                                         float* quats, const BatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_quaternion(const double* matrices, std::size_t n,
+                                               QuaternionOrder order, double* quats,
+                                               const BatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_quaternion(const float* matrices, std::size_t n,
+                                               QuaternionOrder order, float* quats,
+                                               const BatchOptions& options = {});
 
 /// quats (n x 4, `order`) -> matrices (n x 9), as to_matrix; returns the non-finite count.
-[[nodiscard]] std::size_t quat_to_matrix(const double* quats, std::size_t n, QuatOrder order,
-                                         double* matrices, const BatchOptions& options = {});
-[[nodiscard]] std::size_t quat_to_matrix(const float* quats, std::size_t n, QuatOrder order,
-                                         float* matrices, const BatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_matrix(const double* quats, std::size_t n,
+                                               QuaternionOrder order, double* matrices,
+                                               const BatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_matrix(const float* quats, std::size_t n,
+                                               QuaternionOrder order, float* matrices,
+                                               const BatchOptions& options = {});
 
 /// The SIMD target the batch functions use now ("scalar", "SSE4", "AVX2", "AVX3", ...).
 [[nodiscard]] std::string active_target();

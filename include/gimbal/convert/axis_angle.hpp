@@ -1,25 +1,17 @@
 #pragma once
-// Axis-angle and rotation vector <-> quaternion and matrix.
+// Axis-angle and rotation vector <-> quaternion and matrix (the types are in core/).
 
 #include <cmath>
 #include <limits>
 
 #include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/core/axis_angle.hpp"
 #include "gimbal/core/quaternion.hpp"
+#include "gimbal/core/rotation_vector.hpp"
 #include "gimbal/core/scalar.hpp"
 #include "gimbal/core/vec3.hpp"
 
 namespace gimbal {
-
-/// A rotation by `angle` radians about the unit vector `axis` (right-handed).
-template <class T>
-struct AxisAngle {
-  Vec3<T> axis{{T(1), T(0), T(0)}};
-  T angle = 0;
-};
-
-using AxisAnglef = AxisAngle<float>;
-using AxisAngled = AxisAngle<double>;
 
 namespace detail {
 
@@ -81,34 +73,37 @@ template <class T>
   return to_axis_angle(to_quaternion(R));
 }
 
-/// Rotation vector (axis * angle, radians) -> unit quaternion, canonical sign. Exact near
-/// zero through a series for sin(t/2)/t; the zero vector is the identity.
+/// The unit quaternion of the rotation vector r, canonical sign. Exact near zero through a
+/// series for sin(t/2)/t; the zero vector is the identity.
 template <class T>
-[[nodiscard]] inline Quaternion<T> rotvec_to_quaternion(const Vec3<T>& r) noexcept {
-  const T t = detail::scaled_norm(r);
+[[nodiscard]] inline Quaternion<T> to_quaternion(const RotationVector<T>& r) noexcept {
+  const Vec3<T>& v = r.vector();
+  const T t = detail::scaled_norm(v);
   const T k = detail::half_sinc(t);
-  return Quaternion<T>::from_wxyz(std::cos(t / T(2)), k * r[0], k * r[1], k * r[2]).canonical();
+  return Quaternion<T>::from_wxyz(std::cos(t / T(2)), k * v[0], k * v[1], k * v[2]).canonical();
 }
 
-/// Unit quaternion -> rotation vector with norm in [0, pi].
+/// The rotation vector of the unit quaternion q, of norm (angle) in [0, pi]. Scale-invariant in q.
 template <class T>
-[[nodiscard]] inline Vec3<T> to_rotvec(const Quaternion<T>& q) noexcept {
+[[nodiscard]] inline RotationVector<T> to_rotation_vector(const Quaternion<T>& q) noexcept {
   const Quaternion<T> c = q.canonical();
   const Vec3<T> v = c.vec();
   const T n = detail::scaled_norm(v);
   if (n == T(0)) return {};
   const T angle = T(2) * std::atan2(n, c.w());
-  return (angle / n) * v;
+  return RotationVector<T>((angle / n) * v);
 }
 
+/// The rotation matrix of the rotation vector r (through the quaternion).
 template <class T>
-[[nodiscard]] inline Mat3<T> rotvec_to_matrix(const Vec3<T>& r) noexcept {
-  return to_matrix(rotvec_to_quaternion(r));
+[[nodiscard]] inline Mat3<T> to_matrix(const RotationVector<T>& r) noexcept {
+  return to_matrix(to_quaternion(r));
 }
 
+/// The rotation vector of the rotation matrix R (through the stable matrix -> quaternion).
 template <class T>
-[[nodiscard]] inline Vec3<T> to_rotvec(const Mat3<T>& R) noexcept {
-  return to_rotvec(to_quaternion(R));
+[[nodiscard]] inline RotationVector<T> to_rotation_vector(const Mat3<T>& R) noexcept {
+  return to_rotation_vector(to_quaternion(R));
 }
 
 }  // namespace gimbal

@@ -45,11 +45,24 @@ enum class LockCombination : std::uint8_t {
   difference,  ///< first - third is determined
 };
 
+/// Tolerance under which a matrix counts as exactly at gimbal lock, on the quantity
+/// |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper Euler) read off the matrix.
+///
+/// At lock the outer angles are split by policy (third = 0 by default). Forcing that split
+/// on a matrix whose distance from the pole is c moves it by at most 2*sqrt(2)*c in
+/// Frobenius norm (measured: the worst ratio over all 24 conventions, both splits, is
+/// 2.8284), so a tolerance of one machine epsilon keeps the forced split within 6.3e-16
+/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip tolerances. Matrices further
+/// from the pole are decomposed exactly, however ill-conditioned, so no larger tolerance is
+/// needed; EulerSolution::lock_distance lets callers warn earlier.
+template <class T>
+inline constexpr T kLockTolerance = std::numeric_limits<T>::epsilon();
+
 template <class T>
 struct EulerOptions {
   /// Gimbal lock when |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper) <= this.
   /// The default, kLockTolerance<T> = machine epsilon, is the largest value that keeps the
-  /// forced split within the round-trip tolerance; see scalar.hpp.
+  /// forced split within the round-trip tolerance (above).
   T lock_tolerance = kLockTolerance<T>;
   LockSplit split = LockSplit::third_zero;
 };

@@ -101,4 +101,11 @@ template <class T>
   return std::sqrt(s);
 }
 
+/// v_to = R v_from: the vector v rotated by R (active), or equivalently v's coordinates in
+/// the frame R maps to. For a quaternion, gimbal::rotate(q, v) in core/quaternion.hpp.
+template <class T>
+[[nodiscard]] constexpr Vec3<T> rotate(const Mat3<T>& R, const Vec3<T>& v) noexcept {
+  return R * v;
+}
+
 }  // namespace gimbal

@@ -11,9 +11,11 @@
 
 namespace gimbal {
 
-/// Where w goes in four numbers stored side by side: first (w x y z; Eigen's constructor,
-/// transforms3d) or last (x y z w; SciPy, ROS, Eigen's coeffs()).
-enum class QuatOrder : std::uint8_t { wxyz, xyzw };
+/// Where w goes in four numbers stored side by side.
+enum class QuaternionOrder : std::uint8_t {
+  wxyz,  ///< scalar first: Eigen's constructor, transforms3d, the CLI's `quat`
+  xyzw,  ///< scalar last: SciPy's as_quat, ROS, three.js, Eigen's coeffs()
+};
 
 /// A quaternion w + x i + y j + z k with Hamilton's product (i j = k), as in Eigen, SciPy and
 /// ROS. A unit quaternion q represents the rotation v -> q v q*. There is no four-number
@@ -30,9 +32,9 @@ class Quaternion {
     return Quaternion(w, x, y, z);
   }
   /// Reads four numbers p[0..4) in `order` (any alignment).
-  [[nodiscard]] static constexpr Quaternion from(QuatOrder order, const T* p) noexcept {
-    return order == QuatOrder::wxyz ? Quaternion(p[0], p[1], p[2], p[3])
-                                    : Quaternion(p[3], p[0], p[1], p[2]);
+  [[nodiscard]] static constexpr Quaternion from(QuaternionOrder order, const T* p) noexcept {
+    return order == QuaternionOrder::wxyz ? Quaternion(p[0], p[1], p[2], p[3])
+                                          : Quaternion(p[3], p[0], p[1], p[2]);
   }
   [[nodiscard]] static constexpr Quaternion identity() noexcept { return {}; }
 
@@ -45,11 +47,11 @@ class Quaternion {
   [[nodiscard]] constexpr std::array<T, 4> to_wxyz() const noexcept { return {w_, x_, y_, z_}; }
   [[nodiscard]] constexpr std::array<T, 4> to_xyzw() const noexcept { return {x_, y_, z_, w_}; }
   /// The four components in `order`.
-  [[nodiscard]] constexpr std::array<T, 4> to(QuatOrder order) const noexcept {
-    return order == QuatOrder::wxyz ? to_wxyz() : to_xyzw();
+  [[nodiscard]] constexpr std::array<T, 4> to(QuaternionOrder order) const noexcept {
+    return order == QuaternionOrder::wxyz ? to_wxyz() : to_xyzw();
   }
   /// Writes the four components in `order` to p[0..4) (any alignment).
-  constexpr void store(QuatOrder order, T* p) const noexcept {
+  constexpr void store(QuaternionOrder order, T* p) const noexcept {
     const std::array<T, 4> a = to(order);
     for (std::size_t k = 0; k < 4; ++k) p[k] = a[k];
   }

@@ -51,19 +51,6 @@ template <class T>
   return angle + k * kTwoPi<T>;
 }
 
-/// Tolerance under which a matrix counts as exactly at gimbal lock, on the quantity
-/// |cos(middle)| (Tait-Bryan) or |sin(middle)| (proper Euler) read off the matrix.
-///
-/// At lock the outer angles are split by policy (third = 0 by default). Forcing that split
-/// on a matrix whose distance from the pole is c moves it by at most 2*sqrt(2)*c in
-/// Frobenius norm (measured: the worst ratio over all 24 conventions, both splits, is
-/// 2.8284), so a tolerance of one machine epsilon keeps the forced split within 6.3e-16
-/// (double) and 3.4e-7 (float): inside the 1e-15 / 1e-6 round-trip tolerances. Matrices further
-/// from the pole are decomposed exactly, however ill-conditioned, so no larger tolerance is
-/// needed; EulerSolution::lock_distance lets callers warn earlier.
-template <class T>
-inline constexpr T kLockTolerance = std::numeric_limits<T>::epsilon();
-
 namespace detail {
 
 /// Euclidean norm of N values without spurious underflow or overflow. The plain sqrt of the

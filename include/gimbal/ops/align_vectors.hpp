@@ -208,7 +208,7 @@ template <class T>
     const Mat3<T> S = T(0.5) * (M0 + M0.transpose());
     const T trace = S(0, 0) + S(1, 1) + S(2, 2);
     const Vec3<T> d = T(2) * (detail::inverse3(trace * Mat3<T>::identity() - S) * vee(M0));
-    out.a_from_b = (q0 * rotvec_to_quaternion(d)).normalized().canonical();
+    out.a_from_b = (q0 * to_quaternion(RotationVector(d))).normalized().canonical();
     // s_i = l0 - (sum of the other two).
     const T s1 = l[0] - p23, s2 = l[0] - p13, s3 = l[0] - p12;
     const T zeta = p12 * p23 * p13;

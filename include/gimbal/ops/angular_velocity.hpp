@@ -49,7 +49,7 @@ template <class T>
   const T n2 = dot(v, v);
   const T d = std::sqrt(n2 + w * w) + w;
   const T z2 = n2 / (d * d);
-  if (!(z2 <= kLogSeriesRange<T>)) return to_rotvec(q);
+  if (!(z2 <= kLogSeriesRange<T>)) return to_rotation_vector(q).vector();
   // P(z2) = sum_{k<13} c_k (-z2)^k, c_k = 1/(2k + 1), by Estrin's scheme (short dependency chain).
   const T x = -z2, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
   const T e0 = T(1) + x / T(3), e1 = T(1) / T(5) + x / T(7), e2 = T(1) / T(9) + x / T(11);

@@ -37,13 +37,6 @@ template <class T>
   return a_from_b * b_from_c;
 }
 
-/// v_to = R v_from: the vector v rotated by R (active), or equivalently v's coordinates in
-/// the frame R maps to. For a quaternion, gimbal::rotate(q, v) in core/quaternion.hpp.
-template <class T>
-[[nodiscard]] constexpr Vec3<T> rotate(const Mat3<T>& R, const Vec3<T>& v) noexcept {
-  return R * v;
-}
-
 /// The point p rotated by R about the point `center`: center + R (p - center).
 template <class T>
 [[nodiscard]] constexpr Vec3<T> rotate_about(const Mat3<T>& R, const Vec3<T>& center,

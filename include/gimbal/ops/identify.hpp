@@ -26,11 +26,6 @@
 namespace gimbal {
 
 enum class AngleUnit : std::uint8_t { radians, degrees };
-/// Where a printed quaternion keeps its scalar part.
-enum class QuaternionOrder : std::uint8_t {
-  wxyz,  ///< scalar first: Eigen's constructor, transforms3d, gimbal's `quat`
-  xyzw,  ///< scalar last: SciPy as_quat, ROS, three.js, Eigen coeffs()
-};
 enum class SampleKind : std::uint8_t { matrix, quaternion };
 
 /// One observation: a rotation and the three numbers some software printed for it.

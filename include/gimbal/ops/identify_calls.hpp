@@ -140,9 +140,9 @@ namespace detail {
     out.push_back({"gimbal C++", c});
   }
   {  // gimbal Python
-    std::string c = quat ? "gimbal.quat_to_euler(np.array([" + detail::wxyz_expression(qo, conj) +
-                               "]), \"" + name + "\"" + (deg ? ", degrees=True" : "") +
-                               ", scalar_first=True)"
+    std::string c = quat ? "gimbal.quaternion_to_euler(np.array([" +
+                               detail::wxyz_expression(qo, conj) + "]), \"" + name + "\"" +
+                               (deg ? ", degrees=True" : "") + ", scalar_first=True)"
                          : std::string("gimbal.matrix_to_euler(R") + (conj ? ".T" : "") + ", \"" +
                                name + "\"" + (deg ? ", degrees=True" : "") + ")";
     out.push_back({"gimbal Python", c + detail::numpy_index(lead)});

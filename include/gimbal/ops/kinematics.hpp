@@ -21,6 +21,7 @@
 
 #include "gimbal/convert/elementary.hpp"
 #include "gimbal/convert/euler_to_matrix.hpp"
+#include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/core/euler_angles.hpp"
 #include "gimbal/core/mat3.hpp"
 #include "gimbal/core/scalar.hpp"

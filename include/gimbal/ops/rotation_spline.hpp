@@ -277,7 +277,7 @@ class RotationSpline {
     std::vector<Vec3<T>> rv(segs), rates(segs), rvdot(segs);
     for (std::size_t k = 0; k < segs; ++k) {
       dt[k] = times[k + 1] - times[k];
-      rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
+      rv[k] = to_rotation_vector(world_from_body[k].conjugate() * world_from_body[k + 1]).vector();
       rates[k] = (T(1) / dt[k]) * rv[k];
     }
     const Vec3<T> rate_first = rates[0];
@@ -472,7 +472,7 @@ template <class T, class Sink>
   if (const SeriesStatus st = detail::check_query_times(knots, query, m); !st) return st;
   std::vector<Vec3<T>> rv(n - 1);
   for (std::size_t k = 0; k + 1 < n; ++k)
-    rv[k] = to_rotvec(world_from_body[k].conjugate() * world_from_body[k + 1]);
+    rv[k] = to_rotation_vector(world_from_body[k].conjugate() * world_from_body[k + 1]).vector();
   std::size_t k = 0;
   for (std::size_t i = 0; i < m; ++i) {
     const T t = query[i];

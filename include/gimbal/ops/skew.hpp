@@ -1,5 +1,5 @@
 #pragma once
-// The hat and vee maps between 3-vectors and skew-symmetric matrices, and the unit axis vectors.
+// The hat and vee maps between 3-vectors and skew-symmetric matrices.
 
 #include "gimbal/core/axis.hpp"
 #include "gimbal/core/mat3.hpp"
@@ -19,14 +19,6 @@ template <class T>
 template <class T>
 [[nodiscard]] constexpr Vec3<T> vee(const Mat3<T>& M) noexcept {
   return {{(M(2, 1) - M(1, 2)) / T(2), (M(0, 2) - M(2, 0)) / T(2), (M(1, 0) - M(0, 1)) / T(2)}};
-}
-
-/// The unit vector along `a`.
-template <class T>
-[[nodiscard]] constexpr Vec3<T> unit_vector(Axis a) noexcept {
-  Vec3<T> e{};
-  e[index(a)] = T(1);
-  return e;
 }
 
 }  // namespace gimbal

@@ -83,24 +83,24 @@ TYPED_TEST(AxisAngleTyped, RotationVectorRoundTrips) {
     for (int trial = 0; trial < 50; ++trial) {
       const Vec3<T> u = random_unit<T>(rng);
       const Vec3<T> r = angle * u;
-      const Quaternion<T> q = rotvec_to_quaternion(r);
+      const Quaternion<T> q = to_quaternion(RotationVector(r));
       const Eigen::AngleAxis<T> ea(angle, to_eigen(u));
       EXPECT_SAME_ROTATION(q, from_eigen(Eigen::Quaternion<T>(ea)), 2 * eps) << "angle " << angle;
-      EXPECT_SAME_MATRIX(rotvec_to_matrix(r),
+      EXPECT_SAME_MATRIX(to_matrix(RotationVector(r)),
                          from_eigen(Eigen::Matrix<T, 3, 3>(ea.toRotationMatrix())), 16 * eps);
       // rotvec -> quaternion -> rotvec: relative accuracy, also at 1e-8 (the series branch);
       // at exactly pi the sign of the vector is free.
-      const Vec3<T> back = to_rotvec(q);
+      const Vec3<T> back = to_rotation_vector(q).vector();
       const T sign = angle == kPi<T> && dot(back, r) < 0 ? T(-1) : T(1);
       for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(back[i], sign * r[i], 4 * eps * angle) << "angle " << angle;
     }
   // The zero vector is the identity, exactly.
-  EXPECT_TRUE(rotvec_to_quaternion(Vec3<T>{}) == Quaternion<T>::identity());
-  EXPECT_TRUE(to_rotvec(Quaternion<T>::identity()) == Vec3<T>{});
+  EXPECT_TRUE(to_quaternion(RotationVector(Vec3<T>{})) == Quaternion<T>::identity());
+  EXPECT_TRUE(to_rotation_vector(Quaternion<T>::identity()).vector() == Vec3<T>{});
   // Tiny vector: q = (1, r/2) to relative accuracy.
   const Vec3<T> tiny{{T(1e-8), T(-2e-8), T(3e-8)}};
-  const Quaternion<T> qt = rotvec_to_quaternion(tiny);
+  const Quaternion<T> qt = to_quaternion(RotationVector(tiny));
   EXPECT_NEAR(qt.x(), tiny[0] / 2, eps * T(1e-8));
   EXPECT_NEAR(qt.y(), tiny[1] / 2, eps * T(2e-8));
   EXPECT_NEAR(qt.z(), tiny[2] / 2, eps * T(3e-8));

@@ -32,7 +32,7 @@ Knots random_knots(std::mt19937_64& rng, std::size_t n) {
     k.t.push_back(t);
     k.q.push_back(q);
     t += dt(rng);
-    q = q * rotvec_to_quaternion(Vec3d{{small(rng), small(rng), small(rng)}});
+    q = q * to_quaternion(RotationVector(Vec3d{{small(rng), small(rng), small(rng)}}));
   }
   return k;
 }
@@ -87,8 +87,8 @@ TEST(RotationSpline, DerivativesMatchFiniteDifferencesOfTheRotation) {
     ASSERT_TRUE(s.derivative(&t, 1, 1, VelocityFrame::fixed, &ww));
     ASSERT_TRUE(s.derivative(&t, 1, 2, VelocityFrame::body, &a));
     // body rate = log(R(t)^T R(t + h)) - log(R(t)^T R(t - h)) over 2h, error O(h^2)
-    const Vec3d fd =
-        (0.5 / h) * (to_rotvec(q[1].conjugate() * q[2]) - to_rotvec(q[1].conjugate() * q[0]));
+    const Vec3d fd = (0.5 / h) * (to_rotation_vector(q[1].conjugate() * q[2]).vector() -
+                                  to_rotation_vector(q[1].conjugate() * q[0]).vector());
     worst = std::fmax(worst, norm(fd - w));
     worst_w = std::fmax(worst_w, norm(rotate(q[1], w) - ww));
     Vec3d wm, wp;
@@ -128,7 +128,7 @@ TEST(RotationSpline, ConstantRateIsReproducedExactly) {
 
 TEST(RotationSpline, ConingRateAndAccelerationConverge) {
   const double W = 2.0;
-  const Motion m{{{0, 0, W}}, {{0, 0, -W}}, rotvec_to_quaternion(Vec3d{{0.3, 0, 0}})};
+  const Motion m{{{0, 0, W}}, {{0, 0, -W}}, to_quaternion(RotationVector(Vec3d{{0.3, 0, 0}}))};
   double err_rate[2], err_acc[2];
   for (int level = 0; level < 2; ++level) {
     const double h = 0.05 / (1 << level);

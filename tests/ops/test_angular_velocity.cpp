@@ -52,7 +52,7 @@ TEST(AngularVelocity, ConstantRateIsExactInBothFrames) {
 
 TEST(AngularVelocity, MatricesAndFlippedSignsGiveTheSameRates) {
   std::mt19937_64 rng(test::test_seed() + 11);
-  const Motion m{{{0, 0, 1.5}}, {{0, 0, -1.5}}, rotvec_to_quaternion(Vec3d{{0.4, 0, 0}})};
+  const Motion m{{{0, 0, 1.5}}, {{0, 0, -1.5}}, to_quaternion(RotationVector(Vec3d{{0.4, 0, 0}}))};
   Sampled s = sample(m, 30, 0.02, &rng);
   std::vector<Vec3d> ref(30), flipped(30), mat(30);
   ASSERT_TRUE(angular_velocity(s.t.data(), s.q.data(), 30, VelocityFrame::body, ref.data()));
@@ -71,7 +71,7 @@ TEST(AngularVelocity, MatricesAndFlippedSignsGiveTheSameRates) {
 // Coning: body rate varies; the central difference is O(h^2), the ends O(h).
 TEST(AngularVelocity, ConingConvergesAtSecondOrderInsideFirstAtEnds) {
   const double W = 2.0, beta = 0.3;
-  const Motion m{{{0, 0, W}}, {{0, 0, -W}}, rotvec_to_quaternion(Vec3d{{beta, 0, 0}})};
+  const Motion m{{{0, 0, W}}, {{0, 0, -W}}, to_quaternion(RotationVector(Vec3d{{beta, 0, 0}}))};
   double inner[2], ends[2], inner_w[2];
   for (int level = 0; level < 2; ++level) {
     const double h = 0.01 / (1 << level);
@@ -142,11 +142,11 @@ TEST(AngularVelocity, SeriesLogMatchesAtan2Log) {
     for (int trial = 0; trial < 200; ++trial) {
       Vec3d axis{{u(rng), u(rng), u(rng)}};
       axis = (1 / norm(axis)) * axis;
-      Quatd q = rotvec_to_quaternion(angle * axis);
+      Quatd q = to_quaternion(RotationVector(angle * axis));
       const double scale = trial % 3 == 0 ? 1.0 + 1e-12 : 1.0;
       if (trial % 2) q = Quatd::from_wxyz(-q.w(), -q.x(), -q.y(), -q.z());
       q = Quatd::from_wxyz(scale * q.w(), scale * q.x(), scale * q.y(), scale * q.z());
-      const Vec3d a = detail::log_relative(q), b = to_rotvec(q);
+      const Vec3d a = detail::log_relative(q), b = to_rotation_vector(q).vector();
       worst = std::fmax(worst, norm(a - b) / std::fmax(angle, 1e-300));
     }
   }

@@ -8,7 +8,7 @@
 // foreach_target.h comes first (Highway's per-target re-inclusion of this file).
 // clang-format off
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "kernel_euler_to_quat.cpp"
+#define HWY_TARGET_INCLUDE "kernel_euler_to_quaternion.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 // clang-format on
 
@@ -40,8 +40,8 @@ HWY_INLINE QuatV<V> Hamilton(const QuatV<V>& a, const QuatV<V>& b) {
 }
 
 template <class T>
-detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::AxisParams& p,
-                                bool xyzw, T* q) {
+detail::KernelCount EulerToQuaternion(const T* angles, std::size_t n, const detail::AxisParams& p,
+                                      bool xyzw, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -74,13 +74,13 @@ detail::KernelCount EulerToQuat(const T* angles, std::size_t n, const detail::Ax
   return {i, nonfinite};
 }
 
-void FillEulerToQuat(detail::KernelTable& t) {
-  t.d.euler_to_quat = &EulerToQuat<double>;
-  t.f.euler_to_quat = &EulerToQuat<float>;
+void FillEulerToQuaternion(detail::KernelTable& t) {
+  t.d.euler_to_quaternion = &EulerToQuaternion<double>;
+  t.f.euler_to_quaternion = &EulerToQuaternion<float>;
 }
 
 #else
-void FillEulerToQuat(detail::KernelTable&) {}
+void FillEulerToQuaternion(detail::KernelTable&) {}
 #endif  // GIMBAL_BATCH_SIMD
 
 }  // namespace gimbal::batch::HWY_NAMESPACE
@@ -88,5 +88,5 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include "fill_table.hpp"
-GIMBAL_BATCH_DEFINE_FILL(fill_euler_to_quat_kernels, FillEulerToQuat)
+GIMBAL_BATCH_DEFINE_FILL(fill_euler_to_quaternion_kernels, FillEulerToQuaternion)
 #endif

@@ -224,7 +224,7 @@ TEST(AlignVectors, PrimaryPairAlignedExactlyAndRestOptimal) {
     const double best = loss(got.a_from_b);
     EXPECT_NEAR(std::sqrt(best), got.rmsd, 1e-12 * (1 + got.rmsd));
     for (double delta : {1e-4, -1e-4})
-      EXPECT_GE(loss(rotvec_to_quaternion(delta * k) * got.a_from_b), best);
+      EXPECT_GE(loss(to_quaternion(RotationVector(delta * k)) * got.a_from_b), best);
   }
   std::printf("primary pair: worst direction error %.2e rad\n", worst_dir);
   EXPECT_LE(worst_dir, 4e-15);  // angle between two rounded unit vectors: a few eps

@@ -20,7 +20,7 @@ struct Motion {
   Quatd r0;
 
   [[nodiscard]] Quatd at(double t) const {
-    return rotvec_to_quaternion(t * a) * r0 * rotvec_to_quaternion(t * c);
+    return to_quaternion(RotationVector(t * a)) * r0 * to_quaternion(RotationVector(t * c));
   }
   [[nodiscard]] Vec3d omega_body(double t) const { return rotate(at(t).conjugate(), a) + c; }
   [[nodiscard]] Vec3d omega_world(double t) const { return a + rotate(at(t), c); }

@@ -10,15 +10,15 @@
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal_test/support.hpp"
 
-#ifndef GIMBAL_TOOLKIT_ROUNDTRIP_COUNT
-#define GIMBAL_TOOLKIT_ROUNDTRIP_COUNT 100000
+#ifndef GIMBAL_QUATERNION_ROUNDTRIP_COUNT
+#define GIMBAL_QUATERNION_ROUNDTRIP_COUNT 100000
 #endif
 
 namespace gimbal {
 namespace {
 
 using test::LD;
-constexpr long kCount = GIMBAL_TOOLKIT_ROUNDTRIP_COUNT;
+constexpr long kCount = GIMBAL_QUATERNION_ROUNDTRIP_COUNT;
 
 template <class T>
 class RoundTrip : public ::testing::Test {};

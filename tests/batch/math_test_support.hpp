@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the batch_math tests: seeds and sizes, the targets to test, the distance between
-// two values in ulps, and random finite values over the whole range of a type.
+// Shared by the vector-function tests (test_batch_math): seeds and sizes, the targets to test, the
+// distance between two values in ulps, and random finite values over the whole range of a type.
 
 #include <cmath>
 #include <cstdint>

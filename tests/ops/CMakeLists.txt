@@ -1,0 +1,13 @@
+# The operations on rotations (include/gimbal/ops/): small angles, kinematics, matrix
+# operations, identify, and the series functions (align vectors, rotation splines and slerp
+# series, angular velocity). Eigen is the independent oracle (JacobiSVD for nearest_rotation
+# and align_vectors, its own conversions to build identify's samples); the series functions are
+# also checked against closed-form motions.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+gimbal_add_test(test_ops_small_angle SOURCES test_small_angle.cpp)
+gimbal_add_test(test_ops_kinematics SOURCES test_kinematics.cpp)
+gimbal_add_test(test_ops_matrix_ops SOURCES test_matrix_ops.cpp LIBS Eigen3::Eigen)
+gimbal_add_test(test_identify SOURCES test_identify.cpp LIBS Eigen3::Eigen)
+gimbal_add_test(test_series SOURCES test_align_vectors.cpp test_angular_velocity.cpp
+                test_rotation_spline.cpp LIBS Eigen3::Eigen)
