@@ -211,7 +211,7 @@ void BM_ZYXToMatrix_EigenModule(benchmark::State& state) {
 // ---- matrix -> quaternion ----
 
 template <class T>
-void BM_MatrixToQuat_GimbalBatch(benchmark::State& state) {
+void BM_MatrixToQuaternion_GimbalBatch(benchmark::State& state) {
   auto& d = data<T>();
   gimbal::batch::BatchOptions o;
   o.threads = static_cast<unsigned>(state.range(0));
@@ -222,7 +222,7 @@ void BM_MatrixToQuat_GimbalBatch(benchmark::State& state) {
 }
 
 template <class T>
-void BM_MatrixToQuat_GimbalChecked(benchmark::State& state) {
+void BM_MatrixToQuaternion_GimbalChecked(benchmark::State& state) {
   auto& d = data<T>();
   const gimbal::batch::BatchOptions o = checked_options<T>();
   for (auto _ : state)
@@ -232,7 +232,7 @@ void BM_MatrixToQuat_GimbalChecked(benchmark::State& state) {
 }
 
 template <class T>
-void BM_MatrixToQuat_GimbalScalar(benchmark::State& state) {
+void BM_MatrixToQuaternion_GimbalScalar(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
@@ -243,7 +243,7 @@ void BM_MatrixToQuat_GimbalScalar(benchmark::State& state) {
 }
 
 template <class T>
-void BM_MatrixToQuat_EigenQuaternion(benchmark::State& state) {
+void BM_MatrixToQuaternion_EigenQuaternion(benchmark::State& state) {
   auto& d = data<T>();
   for (auto _ : state)
     for (std::size_t i = 0; i < kN; ++i) {
@@ -330,7 +330,7 @@ void BM_ZYXToMatrix_StreamFloor(benchmark::State& state) {
   stream(state, data<T>().angles, 3, data<T>().out9, 9);
 }
 template <class T>
-void BM_MatrixToQuat_StreamFloor(benchmark::State& state) {
+void BM_MatrixToQuaternion_StreamFloor(benchmark::State& state) {
   stream(state, data<T>().matrices, 9, data<T>().out4, 4);
 }
 template <class T>
@@ -457,10 +457,10 @@ GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenAngleAxis)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_EigenModule)
-GIMBAL_BENCH_THREADS(BM_MatrixToQuat_GimbalBatch)
-GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalChecked)
-GIMBAL_BENCH_BOTH(BM_MatrixToQuat_GimbalScalar)
-GIMBAL_BENCH_BOTH(BM_MatrixToQuat_EigenQuaternion)
+GIMBAL_BENCH_THREADS(BM_MatrixToQuaternion_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuaternion_GimbalChecked)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuaternion_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuaternion_EigenQuaternion)
 GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalScalar)
@@ -472,7 +472,7 @@ GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_EigenModule)
 GIMBAL_BENCH_THREADS(BM_MatrixToZYX_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_StreamFloor)
-GIMBAL_BENCH_THREADS(BM_MatrixToQuat_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_MatrixToQuaternion_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_StreamFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_ComputeFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_ComputeFloor)
