@@ -53,7 +53,9 @@ target_link_libraries(gimbal_python PRIVATE gimbal::batch)
 # The series loops pass 3-vectors between scalar steps; GCC's SLP pass packs them into 16-byte
 # loads that miss store forwarding (measured: angular_velocity 15% slower with it).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/bind_series.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+  # -fno-math-errno: sqrt vectorises in the block loops (errno is never read).
+  set_source_files_properties(src/bind_series.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-tree-slp-vectorize;-fno-math-errno")
 endif()
 target_compile_definitions(gimbal_python PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(gimbal_python PROPERTIES

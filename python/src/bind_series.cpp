@@ -17,6 +17,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -171,6 +172,49 @@ struct RotationSource {
     return Quatd::from_wxyz(inv * q.w(), inv * q.x(), inv * q.y(), inv * q.z());
   }
 
+  /// Rotations first .. first + count - 1 as four arrays (angular_velocity_blocks' loader):
+  /// the same checks and normalisation as operator(), without the message; false when one of
+  /// them fails (the caller then reruns the per-sample pass, which records it).
+  GIMBAL_SERIES_INLINE bool load(std::size_t first, std::size_t size, double* w, double* x,
+                                 double* y, double* z) const {
+    if (matrices) {
+      bool ok = true;
+      for (std::size_t j = 0; j < size; ++j) {
+        Mat3d M;
+        std::memcpy(M.m.data(), data + 9 * (first + j), sizeof(M.m));
+        ok &= static_cast<bool>(is_rotation(M, tol));
+        const Quatd q = to_quaternion(M);
+        w[j] = q.w();
+        x[j] = q.x();
+        y[j] = q.y();
+        z[j] = q.z();
+      }
+      return ok;
+    }
+    // One loop per component order, each a branch-free loop over the block (vectorised:
+    // the four strided reads, |q|, the tolerance test, the normalisation).
+    const double* c = data + 4 * first;
+    int refused = 0;
+    const auto run = [&](auto ow, auto ov) {  // std::integral_constant: offsets known
+      for (std::size_t j = 0; j < size; ++j) {
+        const double* p = c + 4 * j;
+        const double qw = p[ow], qx = p[ov], qy = p[ov + 1], qz = p[ov + 2];
+        const double norm = std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+        refused |= !(std::abs(norm - 1) <= tol);
+        const double inv = 1 / norm;
+        w[j] = inv * qw;
+        x[j] = inv * qx;
+        y[j] = inv * qy;
+        z[j] = inv * qz;
+      }
+    };
+    if (scalar_first)
+      run(std::integral_constant<std::size_t, 0>{}, std::integral_constant<std::size_t, 1>{});
+    else
+      run(std::integral_constant<std::size_t, 3>{}, std::integral_constant<std::size_t, 0>{});
+    return refused == 0;
+  }
+
  private:
   __attribute__((noinline, cold)) Quatd record(std::size_t i, std::string what) const {
     if (bad == static_cast<std::size_t>(-1)) {
@@ -242,6 +286,17 @@ struct VectorOut {
   void operator()(std::size_t i, const Vec3d& v) const noexcept {
     std::memcpy(data + 3 * i, v.v.data(), sizeof(v.v));
   }
+
+  /// Vectors first .. first + count - 1 from three arrays (the block sinks).
+  GIMBAL_SERIES_INLINE void operator()(std::size_t first, std::size_t count, const double* x,
+                                       const double* y, const double* z) const noexcept {
+    double* o = data + 3 * first;
+    for (std::size_t j = 0; j < count; ++j) {
+      o[3 * j] = x[j];
+      o[3 * j + 1] = y[j];
+      o[3 * j + 2] = z[j];
+    }
+  }
 };
 
 // The loops themselves, built for x86-64-v3 (AVX2 + FMA: the series' multiply-adds fuse) and
@@ -270,10 +325,28 @@ GIMBAL_SERIES_CLONES SeriesStatus slerp_rotations(const double* t, const Quatd* 
   return slerp_series_each(t, q, n, nt, m, out);
 }
 
+/// The per-sample pass: exact diagnosis of bad input (the offender's index).
 GIMBAL_SERIES_CLONES SeriesStatus series_rates(const double* t, const RotationSource& q,
                                                std::size_t n, VelocityFrame f,
                                                const VectorOut& out) {
   return angular_velocity_from(t, n, f, q, out);
+}
+
+/// RotationSource::load as angular_velocity_blocks' loader (a struct, not a lambda: lambdas
+/// are not always-inline, and a call out of the target clone runs the baseline code).
+struct BlockLoader {
+  const RotationSource& source;
+  GIMBAL_SERIES_INLINE bool operator()(std::size_t first, std::size_t size, double* w, double* x,
+                                       double* y, double* z) const {
+    return source.load(first, size, w, x, y, z);
+  }
+};
+
+/// The vectorised pass (angular_velocity_blocks); false: some input is bad, run series_rates.
+GIMBAL_SERIES_CLONES bool series_rates_blocks(const double* t, const RotationSource& q,
+                                              std::size_t n, VelocityFrame f,
+                                              const VectorOut& out) {
+  return angular_velocity_blocks(t, n, f, BlockLoader{q}, out);
 }
 
 VelocityFrame take_frame(const std::string& frame) {
@@ -451,7 +524,8 @@ py::array angular_velocity_py(const py::object& times, const py::object& rotatio
   SeriesStatus st;
   {
     py::gil_scoped_release release;
-    st = series_rates(t.data, src, t.size, f, out);
+    if (!series_rates_blocks(t.data, src, t.size, f, out))
+      st = series_rates(t.data, src, t.size, f, out);
   }
   if (src.bad != static_cast<std::size_t>(-1))
     fail("rotations[" + std::to_string(src.bad) + "]: " + src.problem);

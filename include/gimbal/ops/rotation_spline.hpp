@@ -321,7 +321,7 @@ class RotationSpline {
 
   /// The same, handing each rotation to sink(i, q) (to write it in any layout).
   template <class Sink>
-  [[nodiscard]] SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     // In chunks, so that exp's two series run as one loop over plain arrays, which the
     // compiler vectorises; segment search and the product with R_k stay scalar.
@@ -367,7 +367,7 @@ class RotationSpline {
 
   /// The same, handing each vector to sink(i, v).
   template <class Sink>
-  [[nodiscard]] SeriesStatus derivative_each(const T* t, std::size_t m, int order,
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m, int order,
                                              VelocityFrame frame, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     std::size_t hint = 0;
@@ -460,7 +460,7 @@ class RotationSpline {
 /// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
 template <class T, class Sink>
-[[nodiscard]] inline SeriesStatus slerp_series_each(const T* times,
+[[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus slerp_series_each(const T* times,
                                                     const Quaternion<T>* world_from_body,
                                                     std::size_t n, const T* query, std::size_t m,
                                                     Sink&& sink) {
