@@ -50,12 +50,9 @@ pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp sr
                     src/bind_toolkit.cpp src/bind_identify.cpp
                     src/bind_series.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)
-# The series loops pass 3-vectors between scalar steps; GCC's SLP pass packs them into 16-byte
-# loads that miss store forwarding (measured: angular_velocity 15% slower with it).
+# -fno-math-errno for the series loops: sqrt then vectorises (errno is never read there).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # -fno-math-errno: sqrt vectorises in the block loops (errno is never read).
-  set_source_files_properties(src/bind_series.cpp PROPERTIES COMPILE_OPTIONS
-                              "-fno-tree-slp-vectorize;-fno-math-errno")
+  set_source_files_properties(src/bind_series.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
 target_compile_definitions(gimbal_python PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(gimbal_python PROPERTIES

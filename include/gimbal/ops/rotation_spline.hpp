@@ -161,6 +161,14 @@ template <class T>
 template <class T>
 inline constexpr T kInverseSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
 
+/// J(r) v with J's coefficients c1 = (1 - cos t)/t^2, c2 = (t - sin t)/t^3 given.
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(T c1, T c2, const Vec3<T>& r,
+                                                                const Vec3<T>& v) noexcept {
+  const Vec3<T> rv = cross(r, v);
+  return v - c1 * rv + c2 * cross(r, rv);
+}
+
 /// J(r) v: rotation-vector derivative -> body angular rate (header comment).
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r,
@@ -175,8 +183,7 @@ template <class T>
     c1 = T(2) * h * h;
     c2 = (t - std::sin(t)) / (t2 * t);
   }
-  const Vec3<T> rv = cross(r, v);
-  return v - c1 * rv + c2 * cross(r, rv);
+  return rate_from_rotvec_dot(c1, c2, r, v);
 }
 
 /// J(r)^-1 w: body angular rate -> rotation-vector derivative.
@@ -205,6 +212,16 @@ template <class T>
   return m;
 }
 
+/// The same with its coefficients k1, k2, k3 given.
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(T k1, T k2, T k3,
+                                                                  const Vec3<T>& r,
+                                                                  const Vec3<T>& rd) noexcept {
+  const Vec3<T> cp = cross(r, rd);
+  const T dp = dot(r, rd);
+  return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
+}
+
 /// The part of the angular acceleration non-linear in r' (header comment).
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(const Vec3<T>& r,
@@ -222,9 +239,7 @@ template <class T>
     k2 = (T(3) * s - t * c - T(2) * t) / (t2 * t2 * t);
     k3 = (t - s) / (t2 * t);
   }
-  const Vec3<T> cp = cross(r, rd);
-  const T dp = dot(r, rd);
-  return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
+  return acceleration_nonlinear(k1, k2, k3, r, rd);
 }
 
 /// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
@@ -370,22 +385,75 @@ class RotationSpline {
   [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m, int order,
                                              VelocityFrame frame, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
+    // In chunks, as evaluate_each: the segment search and the cubic's value and derivatives
+    // scalar, then J's (and the acceleration's) coefficient series and the products as one
+    // branch-free loop over plain arrays, which the compiler vectorises; the rare points with
+    // |r|^2 beyond the series' range are redone with the closed forms in a second pass.
+    constexpr std::size_t kChunk = 256;
+    std::size_t seg[kChunk];
+    T rx[kChunk], ry[kChunk], rz[kChunk], ax[kChunk], ay[kChunk], az[kChunk];
+    T bx[kChunk], by[kChunk], bz[kChunk];  // r' (a) and r'' (b); the result goes into b
     std::size_t hint = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t k = hint = detail::segment_right(knots_, t[i], hint);
-      const T s = t[i] - knots_[k];
-      const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
-      const Vec3<T> rd = s * (T(3) * s * c3_[k] + T(2) * c2_[k]) + c1_[k];
-      Vec3<T> v;
-      if (order == 1) {
-        v = detail::rate_from_rotvec_dot(r, rd);
-      } else {
+    for (std::size_t base = 0; base < m; base += kChunk) {
+      const std::size_t n = std::min(kChunk, m - base);
+      bool wide = false;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
+        const T s = t[base + j] - knots_[k];
+        const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+        const Vec3<T> rd = s * (T(3) * s * c3_[k] + T(2) * c2_[k]) + c1_[k];
         const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
-        v = detail::rate_from_rotvec_dot(r, rdd) + detail::acceleration_nonlinear(r, rd);
+        seg[j] = k;
+        rx[j] = r[0], ry[j] = r[1], rz[j] = r[2];
+        ax[j] = rd[0], ay[j] = rd[1], az[j] = rd[2];
+        bx[j] = rdd[0], by[j] = rdd[1], bz[j] = rdd[2];
+        wide |= !(dot(r, r) <= detail::kSplineSeriesRange<T>);
       }
-      // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
-      sink(i,
-           frame == VelocityFrame::body ? v : rotate(rotations_[k] * detail::exp_quaternion(r), v));
+      if (order == 1) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}}, rd{{ax[j], ay[j], az[j]}};
+          const T t2 = dot(r, r);
+          const Vec3<T> v = detail::rate_from_rotvec_dot(
+              detail::estrin(detail::kC1T<T>, t2), detail::estrin(detail::kC2T<T>, t2), r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      } else {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}}, rd{{ax[j], ay[j], az[j]}};
+          const Vec3<T> rdd{{bx[j], by[j], bz[j]}};
+          const T t2 = dot(r, r);
+          const T c2 = detail::estrin(detail::kC2T<T>, t2);  // also k3
+          const Vec3<T> v =
+              detail::rate_from_rotvec_dot(detail::estrin(detail::kC1T<T>, t2), c2, r, rdd) +
+              detail::acceleration_nonlinear(detail::estrin(detail::kK1T<T>, t2),
+                                             detail::estrin(detail::kK2T<T>, t2), c2, r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      }
+      if (wide) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}};
+          if (dot(r, r) <= detail::kSplineSeriesRange<T>) continue;
+          const std::size_t k = seg[j];
+          const T s = t[base + j] - knots_[k];
+          const Vec3<T> rd{{ax[j], ay[j], az[j]}};
+          const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
+          const Vec3<T> v = order == 1 ? detail::rate_from_rotvec_dot(r, rd)
+                                       : detail::rate_from_rotvec_dot(r, rdd) +
+                                             detail::acceleration_nonlinear(r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const Vec3<T> v{{bx[j], by[j], bz[j]}};
+        // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
+        if (frame == VelocityFrame::body) {
+          sink(base + j, v);
+        } else {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}};
+          sink(base + j, rotate(rotations_[seg[j]] * detail::exp_quaternion(r), v));
+        }
+      }
     }
     return {};
   }
