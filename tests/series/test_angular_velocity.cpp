@@ -103,6 +103,98 @@ TEST(AngularVelocity, ConingConvergesAtSecondOrderInsideFirstAtEnds) {
   EXPECT_LE(inner_w[0], 2 * inner[0]);
 }
 
+// The block path (blocks of detail::kRateBlock samples, wide steps redone in a second pass)
+// across block boundaries: lengths around one and two blocks (the last block holding a single
+// sample at n = 2 kRateBlock + 1), a stretch of steps of more than 45 degrees (beyond the
+// series log), jittered times. Constant rate: exact (to rounding) in both frames, at every
+// sample; coning: equal to the per-sample pass (angular_velocity_each) to rounding.
+TEST(AngularVelocity, BlocksAreExactAcrossBoundariesAndWideSteps) {
+  std::mt19937_64 rng(test::test_seed() + 13);
+  constexpr std::size_t B = detail::kRateBlock;
+  const Vec3d c{{0.7, -1.9, 2.3}};  // |c| = 3.06 rad/s
+  const Motion constant{{{0, 0, 0}}, c, test::random_quaternion<double>(rng)};
+  const Motion coning{{{0, 0, 2.0}}, {{0, 0, -2.0}}, rotvec_to_quaternion(Vec3d{{0.3, 0, 0}})};
+  std::uniform_real_distribution<double> u(0.5, 1.5);
+  for (std::size_t n : {std::size_t{2}, std::size_t{3}, B - 1, B, B + 1, 2 * B + 1, std::size_t{1000}}) {
+    std::vector<double> t(n);
+    double x = 0.3;
+    std::size_t wide = 0;
+    for (std::size_t i = 0; i < n; ++i, x += (i % 97 < 5 ? 0.3 : 0.02) * u(rng)) t[i] = x;
+    for (std::size_t i = 0; i + 1 < n; ++i) wide += norm(c) * (t[i + 1] - t[i]) > std::acos(-1) / 4;
+    if (n > 100) {
+      EXPECT_GT(wide, 5u);
+    }
+    for (const Motion* m : {&constant, &coning}) {
+      std::vector<Quatd> q(n);
+      for (std::size_t i = 0; i < n; ++i) q[i] = m->at(t[i]);
+      for (std::size_t i = 0; i < n; i += 3) q[i] = Quatd::from_wxyz(-q[i].w(), -q[i].x(), -q[i].y(), -q[i].z());
+      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+        std::vector<Vec3d> w(n), ref(n);
+        ASSERT_TRUE(angular_velocity(t.data(), q.data(), n, f, w.data()));
+        ASSERT_TRUE(angular_velocity_each(t.data(), q.data(), n, f,
+                                          [&](std::size_t i, const Vec3d& v) { ref[i] = v; }));
+        for (std::size_t i = 0; i < n; ++i) {
+          EXPECT_LE(norm(w[i] - ref[i]), 1e-14 * (1 + norm(ref[i]))) << n << " " << i;
+          if (m == &constant) {
+            const Vec3d exact = f == VelocityFrame::body ? c : m->omega_world(t[i]);
+            // Exact but for the rounding of the steps: eps t / h = 2.2e-16 * 40 / 0.01 relative.
+            EXPECT_LE(norm(w[i] - exact), 5e-12) << n << " " << i;
+          }
+        }
+      }
+    }
+  }
+}
+
+// float: the same block path in single precision, against the closed form.
+TEST(AngularVelocity, FloatBlocksMatchTheConstantRate) {
+  std::mt19937_64 rng(test::test_seed() + 14);
+  const Vec3d c{{0.7, -1.9, 2.3}};
+  const Motion m{{{0, 0, 0}}, c, test::random_quaternion<double>(rng)};
+  const std::size_t n = 700;
+  std::vector<float> t(n);
+  std::vector<Quatf> q(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = 0.05f * static_cast<float>(i);
+    const Quatd qd = m.at(static_cast<double>(t[i]));
+    q[i] = Quatf::from_wxyz(static_cast<float>(qd.w()), static_cast<float>(qd.x()),
+                            static_cast<float>(qd.y()), static_cast<float>(qd.z()));
+  }
+  std::vector<Vec3f> w(n);
+  ASSERT_TRUE(angular_velocity(t.data(), q.data(), n, VelocityFrame::body, w.data()));
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) worst = std::fmax(worst, std::abs(double(w[i][k]) - c[k]));
+  std::printf("float angular_velocity, constant rate 3.06 rad/s, h = 0.05: worst %.2e rad/s\n",
+              worst);
+  // float quaternions carry 6e-8 per component, a relative log error of that size over
+  // h = 0.05 s is about 1.2e-6 rad/s; the steps' rounding (times up to 35 s: 2e-6 s of 0.05)
+  // adds 4e-5 relative, 1.2e-4 rad/s at most.
+  EXPECT_LE(worst, 2e-4);
+}
+
+// Bad input in a later block: the offender's index, and the rates before it written.
+TEST(AngularVelocity, BadInputInALaterBlockNamesTheIndex) {
+  const Vec3d c{{0.3, 0.2, -0.1}};
+  const Motion m{{{0, 0, 0}}, c, Quatd::identity()};
+  const std::size_t n = 600;
+  std::vector<double> t(n);
+  std::vector<Quatd> q(n);
+  for (std::size_t i = 0; i < n; ++i) q[i] = m.at(t[i] = 0.01 * static_cast<double>(i));
+  std::vector<Vec3d> w(n);
+  t[300] = t[299];
+  auto st = angular_velocity(t.data(), q.data(), n, VelocityFrame::body, w.data());
+  EXPECT_EQ(st.error, SeriesError::non_increasing_time);
+  EXPECT_EQ(st.index, 300u);
+  EXPECT_LE(norm(w[298] - c), 1e-12);
+  t[300] = 3.0;
+  q[555] = Quatd::from_wxyz(std::numeric_limits<double>::infinity(), 0, 0, 0);
+  st = angular_velocity(t.data(), q.data(), n, VelocityFrame::body, w.data());
+  EXPECT_EQ(st.error, SeriesError::non_finite_value);
+  EXPECT_EQ(st.index, 555u);
+  EXPECT_LE(norm(w[553] - c), 1e-12);
+}
+
 TEST(AngularVelocity, BadInputNamesTheIndex) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> t{0, 1, 2, 3};

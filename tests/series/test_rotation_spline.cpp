@@ -3,6 +3,7 @@
 // coning motion, and every bad input named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -123,6 +124,56 @@ TEST(RotationSpline, ConstantRateIsReproducedExactly) {
     EXPECT_LE(quat_distance(q, m.at(x)), 1e-14);
     EXPECT_LE(norm(w - c), 1e-12);
     EXPECT_LE(norm(a), 1e-11);
+  }
+}
+
+// Batch calls run in chunks of 256 (the coefficient series vectorised, points beyond their
+// range redone with the closed forms): 1000 sorted times in one call agree with one call per
+// time, and the constant rate is reproduced at every one of them.
+TEST(RotationSpline, BatchCallsAcrossChunksMatchSinglePoints) {
+  std::mt19937_64 rng(test::test_seed() + 24);
+  const Vec3d c{{0.3, -0.5, 0.9}};
+  const Motion m{{{0, 0, 0}}, c, test::random_quaternion<double>(rng)};
+  for (int kind = 0; kind < 2; ++kind) {
+    Knots k;
+    if (kind == 0) {
+      std::uniform_real_distribution<double> dt(0.2, 0.6);
+      double t = 0;
+      for (int i = 0; i < 15; ++i, t += dt(rng)) {
+        k.t.push_back(t);
+        k.q.push_back(m.at(t));
+      }
+    } else {
+      k = random_knots(rng, 40);  // steps up to 0.8 rad per axis: large r on some segments
+    }
+    RotationSpline<double> s;
+    ASSERT_TRUE(s.fit(k.t.data(), k.q.data(), k.t.size()));
+    std::uniform_real_distribution<double> u(k.t.front(), k.t.back());
+    std::vector<double> x(1000);
+    for (double& v : x) v = u(rng);
+    std::sort(x.begin(), x.end());
+    std::vector<Quatd> q(x.size());
+    std::vector<Vec3d> w(x.size()), a(x.size()), ww(x.size());
+    ASSERT_TRUE(s.evaluate(x.data(), x.size(), q.data()));
+    ASSERT_TRUE(s.derivative(x.data(), x.size(), 1, VelocityFrame::body, w.data()));
+    ASSERT_TRUE(s.derivative(x.data(), x.size(), 2, VelocityFrame::body, a.data()));
+    ASSERT_TRUE(s.derivative(x.data(), x.size(), 1, VelocityFrame::fixed, ww.data()));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Quatd q1;
+      Vec3d w1, a1;
+      ASSERT_TRUE(s.evaluate(&x[i], 1, &q1));
+      ASSERT_TRUE(s.derivative(&x[i], 1, 1, VelocityFrame::body, &w1));
+      ASSERT_TRUE(s.derivative(&x[i], 1, 2, VelocityFrame::body, &a1));
+      EXPECT_LE(quat_distance(q[i], q1), 1e-15) << i;
+      EXPECT_LE(norm(w[i] - w1), 1e-14 * (1 + norm(w1))) << i;
+      EXPECT_LE(norm(a[i] - a1), 1e-14 * (1 + norm(a1))) << i;
+      EXPECT_LE(norm(ww[i] - rotate(q[i], w[i])), 1e-14 * (1 + norm(w1))) << i;
+      if (kind == 0) {
+        EXPECT_LE(quat_distance(q[i], m.at(x[i])), 1e-14) << i;
+        EXPECT_LE(norm(w[i] - c), 1e-12) << i;
+        EXPECT_LE(norm(a[i]), 1e-11) << i;
+      }
+    }
   }
 }
 

@@ -49,8 +49,8 @@ inline constexpr T kLogSeriesRange = T(0.04);
 /// Branch-free, so that a loop over many relative rotations vectorises.
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE T log_series_factor(T n2, T w, T& z2) noexcept {
-  const T d = std::sqrt(n2 + w * w) + w, inv_d = T(1) / d;  // one division, two uses
-  z2 = (n2 * inv_d) * inv_d;
+  const T d = std::sqrt(n2 + w * w) + w;
+  z2 = n2 / (d * d);
   // P(z2) = sum_{k<13} c_k (-z2)^k, c_k = 1/(2k + 1) (rounded once, at compile time: a
   // division in the loop would cost more than the rest of the series), by Estrin's scheme
   // (short dependency chain).
@@ -61,7 +61,7 @@ template <class T>
   const T e0 = T(1) + c1 * x, e1 = c2 + c3 * x, e2 = c4 + c5 * x;
   const T e3 = c6 + c7 * x, e4 = c8 + c9 * x, e5 = c10 + c11 * x;
   const T p = (e0 + e1 * x2) + (e2 + e3 * x2) * x4 + ((e4 + e5 * x2) + c12 * x4) * x8;
-  return T(4) * p * inv_d;
+  return T(4) * p / d;
 }
 
 template <class T>
