@@ -6,7 +6,8 @@ ratios (SciPy time / gimbal time; > 1: gimbal faster).
 
 Each figure is the best of --repeats calls, in process CPU time (time.process_time: both sides
 run single-threaded, and on a shared machine CPU time counts the work, not the wait for a
-core; --clock wall for wall-clock time). The cases and their targets:
+core; --clock wall for wall-clock time), the two sides' calls interleaved after one untimed
+call each. The cases and their targets:
   spline eval   RotationSpline through 1000 random rotations, evaluated at M sorted random
                 times, orders 0, 1, 2 (SciPy: spline(t, order), .as_quat() for order 0;
                 gimbal: the same call, quaternions out)                                   >= 20x
@@ -38,13 +39,32 @@ CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 clock = time.process_time
 
 
-def best(fn, repeats):
-    times = []
+def best_pair(scipy_fn, gimbal_fn, repeats):
+    """Best times of the two sides, their calls interleaved (SciPy, gimbal, SciPy, ...) after
+    one untimed call each, so that both see the same machine: on a shared machine the load
+    changes within seconds, and timing all of one side first and then the other made the
+    ratio swing by 2x between runs."""
+    scipy_fn(), gimbal_fn()
+    s = g = float("inf")
     for _ in range(repeats):
         t0 = clock()
-        fn()
-        times.append(clock() - t0)
-    return min(times)
+        scipy_fn()
+        t1 = clock()
+        gimbal_fn()
+        t2 = clock()
+        s, g = min(s, t1 - t0), min(g, t2 - t1)
+    return s, g
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
 
 
 def scipy_angular_velocity(t, R):
@@ -70,7 +90,8 @@ def main():
     clock = CLOCKS[args.clock]
     rng = np.random.default_rng(20261215)
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-          f"gimbal {gimbal.__version__}; {platform.machine()}, best of {args.repeats}, {args.clock} clock")
+          f"gimbal {gimbal.__version__}; {cpu_model()}, load average {os.getloadavg()[0]:.2f}; "
+          f"best of {args.repeats} (interleaved), {args.clock} clock")
 
     t = np.cumsum(rng.uniform(0.5, 1.5, args.knots))
     R = Rotation.random(args.knots, random_state=2)
@@ -82,19 +103,17 @@ def main():
     # Both sides produce the same arrays from the same arrays, as bench_vs_scipy.py: SciPy's
     # order 0 returns a Rotation, so its side includes .as_quat(); its inputs are built from
     # the quaternion array inside the timed call where a SciPy user has to (from_quat).
-    s = best(lambda: spline_ref(tq).as_quat(), args.repeats)
-    g = best(lambda: spline(tq), args.repeats)
+    s, g = best_pair(lambda: spline_ref(tq).as_quat(), lambda: spline(tq), args.repeats)
     rows.append((f"spline eval order 0, {args.m} times", s, g, 20))
     for order in (1, 2):
-        s = best(lambda: spline_ref(tq, order), args.repeats)
-        g = best(lambda: spline(tq, order), args.repeats)
+        s, g = best_pair(lambda: spline_ref(tq, order), lambda: spline(tq, order), args.repeats)
         rows.append((f"spline eval order {order}, {args.m} times", s, g, 20))
-    s = best(lambda: RotationSpline(t, Rotation.from_quat(q)), args.repeats)
-    g = best(lambda: gimbal.RotationSpline(t, q), args.repeats)
+    s, g = best_pair(lambda: RotationSpline(t, Rotation.from_quat(q)),
+                     lambda: gimbal.RotationSpline(t, q), args.repeats)
     rows.append((f"spline build, {args.knots} knots", s, g, None))
     slerp_ref = Slerp(t, R)
-    s = best(lambda: slerp_ref(tq).as_quat(), args.repeats)
-    g = best(lambda: gimbal.slerp_series(t, q, tq), args.repeats)
+    s, g = best_pair(lambda: slerp_ref(tq).as_quat(), lambda: gimbal.slerp_series(t, q, tq),
+                     args.repeats)
     rows.append((f"slerp, {args.m} times", s, g, None))
 
     # A smooth series (a 100 Hz log): a random start turned by a random-walk rotation vector.
@@ -102,8 +121,8 @@ def main():
     rv = np.cumsum(rng.uniform(-0.05, 0.05, (args.m, 3)), axis=0)
     Rs = Rotation.random(random_state=3) * Rotation.from_rotvec(rv)
     qs = Rs.as_quat()
-    s = best(lambda: scipy_angular_velocity(ts, Rotation.from_quat(qs)), args.repeats)
-    g = best(lambda: gimbal.angular_velocity(ts, qs), args.repeats)
+    s, g = best_pair(lambda: scipy_angular_velocity(ts, Rotation.from_quat(qs)),
+                     lambda: gimbal.angular_velocity(ts, qs), args.repeats)
     rows.append((f"angular_velocity, {args.m} samples", s, g, 20))
 
     Ra = Rotation.random(random_state=4)
@@ -111,8 +130,8 @@ def main():
     a = Ra.apply(b) + 0.1 * rng.normal(size=(args.pairs, 3))
     w = rng.uniform(0.5, 2, args.pairs)
     reps = max(args.repeats, 200)
-    s = best(lambda: Rotation.align_vectors(a, b, w, return_sensitivity=True), reps)
-    g = best(lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
+    s, g = best_pair(lambda: Rotation.align_vectors(a, b, w, return_sensitivity=True),
+                     lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
     rows.append((f"align_vectors, {args.pairs} pairs", s, g, 5))
 
     print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  target")

@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "gimbal/convert/axis_angle.hpp"
@@ -303,15 +304,19 @@ class RotationSpline {
     }
     knots_.assign(times, times + n);
     rotations_.assign(world_from_body, world_from_body + n);
-    c3_.resize(segs);
-    c2_.resize(segs);
-    c1_.resize(segs);
+    c3_.resize(3 * segs);
+    c2_.resize(3 * segs);
+    c1_.resize(3 * segs);
     for (std::size_t k = 0; k < segs; ++k) {
       const Vec3<T> w0 = k == 0 ? rate_first : rates[k - 1];
       const T h = dt[k];
-      c3_[k] = (T(1) / (h * h * h)) * (T(-2) * rv[k] + h * w0 + h * rvdot[k]);
-      c2_[k] = (T(1) / (h * h)) * (T(3) * rv[k] - T(2) * h * w0 - h * rvdot[k]);
-      c1_[k] = w0;
+      const Vec3<T> c3 = (T(1) / (h * h * h)) * (T(-2) * rv[k] + h * w0 + h * rvdot[k]);
+      const Vec3<T> c2 = (T(1) / (h * h)) * (T(3) * rv[k] - T(2) * h * w0 - h * rvdot[k]);
+      for (int i = 0; i < 3; ++i) {
+        c3_[3 * k + static_cast<std::size_t>(i)] = c3[i];
+        c2_[3 * k + static_cast<std::size_t>(i)] = c2[i];
+        c1_[3 * k + static_cast<std::size_t>(i)] = w0[i];
+      }
     }
     return {};
   }
@@ -349,7 +354,7 @@ class RotationSpline {
       for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
         const T s = t[base + j] - knots_[k];
-        const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+        const Vec3<T> r = s * (s * (s * c3(k) + c2(k)) + c1(k));
         seg[j] = k;
         rx[j] = r[0];
         ry[j] = r[1];
@@ -385,10 +390,10 @@ class RotationSpline {
   [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m, int order,
                                              VelocityFrame frame, Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
-    // In chunks, as evaluate_each: the segment search and the cubic's value and derivatives
-    // scalar, then J's (and the acceleration's) coefficient series and the products as one
-    // branch-free loop over plain arrays, which the compiler vectorises; the rare points with
-    // |r|^2 beyond the series' range are redone with the closed forms in a second pass.
+    // In chunks, as evaluate_each: the segment search scalar, then the cubic's value and
+    // derivatives, J's (and the acceleration's) coefficient series and the products as
+    // branch-free loops over plain arrays, which the compiler vectorises; the rare points
+    // with |r|^2 beyond the series' range are redone with the closed forms in a second pass.
     constexpr std::size_t kChunk = 256;
     std::size_t seg[kChunk];
     T rx[kChunk], ry[kChunk], rz[kChunk], ax[kChunk], ay[kChunk], az[kChunk];
@@ -396,18 +401,24 @@ class RotationSpline {
     std::size_t hint = 0;
     for (std::size_t base = 0; base < m; base += kChunk) {
       const std::size_t n = std::min(kChunk, m - base);
-      bool wide = false;
       for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
-        const T s = t[base + j] - knots_[k];
-        const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
-        const Vec3<T> rd = s * (T(3) * s * c3_[k] + T(2) * c2_[k]) + c1_[k];
-        const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
         seg[j] = k;
+        ax[j] = t[base + j] - knots_[k];  // s, until r' takes its place below
+      }
+      // The cubic and its derivatives (the coefficients gathered by segment), vectorised.
+      std::uint64_t wide = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = seg[j];
+        const T s = ax[j];
+        const Vec3<T> c3 = this->c3(k), c2 = this->c2(k), c1 = this->c1(k);
+        const Vec3<T> r = s * (s * (s * c3 + c2) + c1);
+        const Vec3<T> rd = s * (T(3) * s * c3 + T(2) * c2) + c1;
+        const Vec3<T> rdd = T(6) * s * c3 + T(2) * c2;
         rx[j] = r[0], ry[j] = r[1], rz[j] = r[2];
         ax[j] = rd[0], ay[j] = rd[1], az[j] = rd[2];
         bx[j] = rdd[0], by[j] = rdd[1], bz[j] = rdd[2];
-        wide |= !(dot(r, r) <= detail::kSplineSeriesRange<T>);
+        wide |= dot(r, r) <= detail::kSplineSeriesRange<T> ? std::uint64_t{0} : std::uint64_t{1};
       }
       if (order == 1) {
         for (std::size_t j = 0; j < n; ++j) {
@@ -437,7 +448,7 @@ class RotationSpline {
           const std::size_t k = seg[j];
           const T s = t[base + j] - knots_[k];
           const Vec3<T> rd{{ax[j], ay[j], az[j]}};
-          const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
+          const Vec3<T> rdd = T(6) * s * c3(k) + T(2) * c2(k);
           const Vec3<T> v = order == 1 ? detail::rate_from_rotvec_dot(r, rd)
                                        : detail::rate_from_rotvec_dot(r, rdd) +
                                              detail::acceleration_nonlinear(r, rd);
@@ -463,7 +474,7 @@ class RotationSpline {
                                                                std::size_t& hint) const noexcept {
     const std::size_t k = hint = detail::segment_right(knots_, t, hint);
     const T s = t - knots_[k];
-    const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+    const Vec3<T> r = s * (s * (s * c3(k) + c2(k)) + c1(k));
     return detail::canonical_fast(rotations_[k] * detail::exp_quaternion(r));
   }
 
@@ -520,7 +531,18 @@ class RotationSpline {
 
   std::vector<T> knots_;
   std::vector<Quaternion<T>> rotations_;
-  std::vector<Vec3<T>> c3_, c2_, c1_;  // r(s) = ((c3 s + c2) s + c1) s on each segment
+  // r(s) = ((c3 s + c2) s + c1) s on segment k, the three components of each at 3k .. 3k + 2
+  // (flat arrays: a loop over queries gathers them by index, which the compiler vectorises).
+  std::vector<T> c3_, c2_, c1_;
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c3(std::size_t k) const noexcept {
+    return {{c3_[3 * k], c3_[3 * k + 1], c3_[3 * k + 2]}};
+  }
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c2(std::size_t k) const noexcept {
+    return {{c2_[3 * k], c2_[3 * k + 1], c2_[3 * k + 2]}};
+  }
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c1(std::size_t k) const noexcept {
+    return {{c1_[3 * k], c1_[3 * k + 1], c1_[3 * k + 2]}};
+  }
 };
 
 /// Piecewise slerp through (times[i], world_from_body[i]), i < n, evaluated at query[0..m)
