@@ -2,12 +2,13 @@
 """gimbal's orientation-series functions vs SciPy 1.10, one run, the same arrays, printed as
 ratios (SciPy time / gimbal time; > 1: gimbal faster).
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5] [--cold]
 
 Each figure is the best of --repeats calls, in process CPU time (time.process_time: both sides
 run single-threaded, and on a shared machine CPU time counts the work, not the wait for a
-core; --clock wall for wall-clock time), the two sides' calls interleaved after one untimed
-call each. The cases and their targets:
+core; --clock wall for wall-clock time), the two sides timed in turns, each timed call after
+an untimed one of the same function (--cold: after the other side's; see best_pair). The
+cases and their targets:
   spline eval   RotationSpline through 1000 random rotations, evaluated at M sorted random
                 times, orders 0, 1, 2 (SciPy: spline(t, order), .as_quat() for order 0;
                 gimbal: the same call, quaternions out)                                   >= 20x
@@ -39,20 +40,30 @@ CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 clock = time.process_time
 
 
+COLD = False
+
+
 def best_pair(scipy_fn, gimbal_fn, repeats):
-    """Best times of the two sides, their calls interleaved (SciPy, gimbal, SciPy, ...) after
-    one untimed call each, so that both see the same machine: on a shared machine the load
-    changes within seconds, and timing all of one side first and then the other made the
-    ratio swing by 2x between runs."""
-    scipy_fn(), gimbal_fn()
+    """Best times of the two sides, measured in turns (SciPy, gimbal, SciPy, ...) so that both
+    see the same machine: on a shared machine the load changes within seconds, and timing
+    all of one side first, then the other, made the ratio swing by 2x between runs. Each
+    timed call follows an untimed call of the same function (warm: the steady state of
+    repeated calls, as timeit measures it, with the memory of the previous call's arrays
+    reused); with --cold, each timed call follows the other side's instead, so that its
+    output arrays are new memory whose first touch (page faults, zeroing) it pays."""
     s = g = float("inf")
     for _ in range(repeats):
+        if not COLD:
+            scipy_fn()
         t0 = clock()
         scipy_fn()
         t1 = clock()
-        gimbal_fn()
+        if not COLD:
+            gimbal_fn()
         t2 = clock()
-        s, g = min(s, t1 - t0), min(g, t2 - t1)
+        gimbal_fn()
+        t3 = clock()
+        s, g = min(s, t1 - t0), min(g, t3 - t2)
     return s, g
 
 
@@ -85,13 +96,16 @@ def main():
     ap.add_argument("--pairs", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--clock", choices=sorted(CLOCKS), default="cpu")
+    ap.add_argument("--cold", action="store_true",
+                    help="time each call right after the other side's (new output memory)")
     args = ap.parse_args()
-    global clock
+    global clock, COLD
     clock = CLOCKS[args.clock]
+    COLD = args.cold
     rng = np.random.default_rng(20261215)
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
           f"gimbal {gimbal.__version__}; {cpu_model()}, load average {os.getloadavg()[0]:.2f}; "
-          f"best of {args.repeats} (interleaved), {args.clock} clock")
+          f"best of {args.repeats}, in turns, {'cold' if args.cold else 'warm'}, {args.clock} clock")
 
     t = np.cumsum(rng.uniform(0.5, 1.5, args.knots))
     R = Rotation.random(args.knots, random_state=2)
