@@ -296,6 +296,48 @@ def test_angular_velocity_matches_scipy_formula(frame):
     assert np.abs(gimbal.angular_velocity(t, R.as_matrix(), frame) - got).max() <= 1e-13
 
 
+@pytest.mark.parametrize("n", [257, 513, 1000])
+@pytest.mark.parametrize("frame", ["body", "world"])
+def test_angular_velocity_long_series_all_layouts(n, frame):
+    # Longer than the blocks of 256 the rates are computed in, with steps of up to 80 degrees
+    # (beyond the series log's 45); every layout gives SciPy's numbers.
+    g = rng(42)
+    t, R = knots(g, n, step=0.8)
+    ref = scipy_angular_velocity(t, R, frame)
+    scale = np.abs(ref).max()
+    q = R.as_quat()
+    q[::3] *= -1
+    wxyz = np.ascontiguousarray(np.roll(q, 1, axis=1))
+    for got in (gimbal.angular_velocity(t, q, frame),
+                gimbal.angular_velocity(t, wxyz, frame, scalar_first=True),
+                gimbal.angular_velocity(t, R.as_matrix(), frame),
+                gimbal.angular_velocity(t, q * (1 + 1e-7), frame)):
+        assert np.abs(got - ref).max() <= SCIPY_TOL * scale
+
+
+def test_angular_velocity_bad_input_in_a_later_block_names_the_index():
+    g = rng(43)
+    t, R = knots(g, 600, step=0.3)
+    q = R.as_quat()
+    bad = t.copy()
+    bad[300] = bad[299]
+    with pytest.raises(ValueError, match=r"times\[300\].*strictly increasing"):
+        gimbal.angular_velocity(bad, q)
+    badq = q.copy()
+    badq[555] *= 1.01
+    with pytest.raises(ValueError, match=r"rotations\[555\].*unit quaternion"):
+        gimbal.angular_velocity(t, badq)
+    badq[555] = np.nan
+    with pytest.raises(ValueError, match=r"rotations\[555\].*NaN"):
+        gimbal.angular_velocity(t, badq)
+    badq = q.copy()
+    badq[400] *= 1.01
+    bad[300] = t[300]
+    bad[500] = np.nan
+    with pytest.raises(ValueError, match=r"rotations\[400\]"):  # the first offender
+        gimbal.angular_velocity(bad, badq)
+
+
 def test_angular_velocity_closed_forms():
     g = rng(41)
     omega = np.array([0.7, -1.9, 2.3])
