@@ -115,7 +115,8 @@ TEST(AngularVelocity, BlocksAreExactAcrossBoundariesAndWideSteps) {
   const Motion constant{{{0, 0, 0}}, c, test::random_quaternion<double>(rng)};
   const Motion coning{{{0, 0, 2.0}}, {{0, 0, -2.0}}, rotvec_to_quaternion(Vec3d{{0.3, 0, 0}})};
   std::uniform_real_distribution<double> u(0.5, 1.5);
-  for (std::size_t n : {std::size_t{2}, std::size_t{3}, B - 1, B, B + 1, 2 * B + 1, std::size_t{1000}}) {
+  for (std::size_t n :
+       {std::size_t{2}, std::size_t{3}, B - 1, B, B + 1, 2 * B + 1, std::size_t{1000}}) {
     std::vector<double> t(n);
     double x = 0.3;
     std::size_t wide = 0;
@@ -127,7 +128,8 @@ TEST(AngularVelocity, BlocksAreExactAcrossBoundariesAndWideSteps) {
     for (const Motion* m : {&constant, &coning}) {
       std::vector<Quatd> q(n);
       for (std::size_t i = 0; i < n; ++i) q[i] = m->at(t[i]);
-      for (std::size_t i = 0; i < n; i += 3) q[i] = Quatd::from_wxyz(-q[i].w(), -q[i].x(), -q[i].y(), -q[i].z());
+      for (std::size_t i = 0; i < n; i += 3)
+        q[i] = Quatd::from_wxyz(-q[i].w(), -q[i].x(), -q[i].y(), -q[i].z());
       for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
         std::vector<Vec3d> w(n), ref(n);
         ASSERT_TRUE(angular_velocity(t.data(), q.data(), n, f, w.data()));

@@ -90,9 +90,9 @@ inline constexpr std::size_t kRateBlock = 256;
 /// as the estimate). Precondition: unit quaternions (either sign).
 template <class T, class Source, class Sink>
 [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus angular_velocity_from(const T* times, std::size_t n,
-                                                        VelocityFrame frame,
-                                                        Source&& world_from_body,
-                                                        Sink&& sink) noexcept {
+                                                                      VelocityFrame frame,
+                                                                      Source&& world_from_body,
+                                                                      Sink&& sink) noexcept {
   if (n < 2) return {SeriesError::too_few, n, 0};
   if (!std::isfinite(times[0])) return {SeriesError::non_finite_time, 0, 0};
   Quaternion<T> q_prev = world_from_body(std::size_t{0});
@@ -142,8 +142,8 @@ template <class T, class Source, class Sink>
 /// offender's index and the rates before it).
 template <class T, class Loader, class Sink>
 [[nodiscard]] GIMBAL_SERIES_INLINE bool angular_velocity_blocks(const T* times, std::size_t n,
-                                                  VelocityFrame frame, Loader&& load,
-                                                  Sink&& sink) noexcept {
+                                                                VelocityFrame frame, Loader&& load,
+                                                                Sink&& sink) noexcept {
   constexpr std::size_t B = detail::kRateBlock;
   if (n < 2 || !(times[0] - times[0] == T(0)) || !(times[n - 1] - times[n - 1] == T(0)))
     return false;
@@ -156,8 +156,8 @@ template <class T, class Loader, class Sink>
   if (!load(std::size_t{0}, std::size_t{1}, qw, qx, qy, qz)) return false;
   dx[0] = dy[0] = dz[0] = hs[0] = T(0);
   for (std::size_t i0 = 0; i0 < n; i0 += B) {
-    const std::size_t c = std::min(B, n - i0);          // samples in this block
-    const std::size_t ci = std::min(c, n - 1 - i0);     // intervals starting in it
+    const std::size_t c = std::min(B, n - i0);       // samples in this block
+    const std::size_t ci = std::min(c, n - 1 - i0);  // intervals starting in it
     if (!load(i0 + 1, ci, qw + 1, qx + 1, qy + 1, qz + 1)) return false;
     // d = log(R_a^T R_b) for a = slot j, b = slot j + 1 (as log_relative), h = t_b - t_a.
     // The two flags are 64-bit (the width of the doubles beside them): an int flag stops
@@ -187,7 +187,8 @@ template <class T, class Loader, class Sink>
     if (wide) {
       for (std::size_t j = 0; j < ci; ++j) {
         const Quaternion<T> a = Quaternion<T>::from_wxyz(qw[j], qx[j], qy[j], qz[j]);
-        const Quaternion<T> b = Quaternion<T>::from_wxyz(qw[j + 1], qx[j + 1], qy[j + 1], qz[j + 1]);
+        const Quaternion<T> b =
+            Quaternion<T>::from_wxyz(qw[j + 1], qx[j + 1], qy[j + 1], qz[j + 1]);
         const Vec3<T> d = detail::log_relative(a.conjugate() * b);
         dx[j + 1] = d[0];
         dy[j + 1] = d[1];
@@ -229,8 +230,7 @@ template <class T, class Loader, class Sink>
         oz[j] = vz + w * tz + (ux * ty - uy * tx);
       }
     }
-    sink(i0, c, static_cast<const T*>(ox), static_cast<const T*>(oy),
-         static_cast<const T*>(oz));
+    sink(i0, c, static_cast<const T*>(ox), static_cast<const T*>(oy), static_cast<const T*>(oz));
     if (i0 + c == n) break;
     qw[0] = qw[c];
     qx[0] = qx[c];

@@ -341,7 +341,8 @@ class RotationSpline {
 
   /// The same, handing each rotation to sink(i, q) (to write it in any layout).
   template <class Sink>
-  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus evaluate_each(const T* t, std::size_t m,
+                                                                Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     // In chunks, so that exp's two series run as one loop over plain arrays, which the
     // compiler vectorises; segment search and the product with R_k stay scalar.
@@ -387,8 +388,9 @@ class RotationSpline {
 
   /// The same, handing each vector to sink(i, v).
   template <class Sink>
-  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m, int order,
-                                             VelocityFrame frame, Sink&& sink) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m,
+                                                                  int order, VelocityFrame frame,
+                                                                  Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     // In chunks, as evaluate_each: the segment search scalar, then the cubic's value and
     // derivatives, J's (and the acceleration's) coefficient series and the products as
@@ -550,10 +552,9 @@ class RotationSpline {
 /// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
 template <class T, class Sink>
-[[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus slerp_series_each(const T* times,
-                                                    const Quaternion<T>* world_from_body,
-                                                    std::size_t n, const T* query, std::size_t m,
-                                                    Sink&& sink) {
+[[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus
+slerp_series_each(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
+                  const T* query, std::size_t m, Sink&& sink) {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   for (std::size_t i = 0; i < n; ++i)
     if (!detail::finite_quaternion(world_from_body[i]))
