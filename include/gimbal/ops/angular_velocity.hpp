@@ -16,6 +16,12 @@
 // interval's log is taken once. The log is to_rotvec of the relative quaternion in canonical
 // sign, so q and -q give the same rate (sign-robust); it returns the rotation of angle <= pi,
 // so the samples must be dense enough that the body turns less than pi between two of them.
+//
+// Two passes over the data implement it: angular_velocity_from, one sample at a time from any
+// source, which names the first bad input; and angular_velocity_blocks, blocks of 256 samples
+// as branch-free loops over structure-of-arrays that the compiler vectorises (with
+// -fno-math-errno, so that sqrt vectorises too), which only says whether the input was
+// valid. The array overloads run the second and fall back on the first for the diagnosis.
 
 #include <algorithm>
 #include <cmath>
