@@ -2,11 +2,13 @@
 """gimbal's orientation-series functions vs SciPy 1.10, one run, the same arrays, printed as
 ratios (SciPy time / gimbal time; > 1: gimbal faster).
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_series.py [--m 1000000] [--repeats 5] [--cold]
 
 Each figure is the best of --repeats calls, in process CPU time (time.process_time: both sides
 run single-threaded, and on a shared machine CPU time counts the work, not the wait for a
-core; --clock wall for wall-clock time). The cases and their targets:
+core; --clock wall for wall-clock time), the two sides timed in turns, each timed call after
+an untimed one of the same function (--cold: after the other side's; see best_pair). The
+cases and their targets:
   spline eval   RotationSpline through 1000 random rotations, evaluated at M sorted random
                 times, orders 0, 1, 2 (SciPy: spline(t, order), .as_quat() for order 0;
                 gimbal: the same call, quaternions out)                                   >= 20x
@@ -38,13 +40,42 @@ CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 clock = time.process_time
 
 
-def best(fn, repeats):
-    times = []
+COLD = False
+
+
+def best_pair(scipy_fn, gimbal_fn, repeats):
+    """Best times of the two sides, measured in turns (SciPy, gimbal, SciPy, ...) so that both
+    see the same machine: on a shared machine the load changes within seconds, and timing
+    all of one side first, then the other, made the ratio swing by 2x between runs. Each
+    timed call follows an untimed call of the same function (warm: the steady state of
+    repeated calls, as timeit measures it, with the memory of the previous call's arrays
+    reused); with --cold, each timed call follows the other side's instead, so that its
+    output arrays are new memory whose first touch (page faults, zeroing) it pays."""
+    s = g = float("inf")
     for _ in range(repeats):
+        if not COLD:
+            scipy_fn()
         t0 = clock()
-        fn()
-        times.append(clock() - t0)
-    return min(times)
+        scipy_fn()
+        t1 = clock()
+        if not COLD:
+            gimbal_fn()
+        t2 = clock()
+        gimbal_fn()
+        t3 = clock()
+        s, g = min(s, t1 - t0), min(g, t3 - t2)
+    return s, g
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
 
 
 def scipy_angular_velocity(t, R):
@@ -65,12 +96,16 @@ def main():
     ap.add_argument("--pairs", type=int, default=1000)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--clock", choices=sorted(CLOCKS), default="cpu")
+    ap.add_argument("--cold", action="store_true",
+                    help="time each call right after the other side's (new output memory)")
     args = ap.parse_args()
-    global clock
+    global clock, COLD
     clock = CLOCKS[args.clock]
+    COLD = args.cold
     rng = np.random.default_rng(20261215)
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
-          f"gimbal {gimbal.__version__}; {platform.machine()}, best of {args.repeats}, {args.clock} clock")
+          f"gimbal {gimbal.__version__}; {cpu_model()}, load average {os.getloadavg()[0]:.2f}; "
+          f"best of {args.repeats}, in turns, {'cold' if args.cold else 'warm'}, {args.clock} clock")
 
     t = np.cumsum(rng.uniform(0.5, 1.5, args.knots))
     R = Rotation.random(args.knots, random_state=2)
@@ -82,19 +117,17 @@ def main():
     # Both sides produce the same arrays from the same arrays, as bench_vs_scipy.py: SciPy's
     # order 0 returns a Rotation, so its side includes .as_quat(); its inputs are built from
     # the quaternion array inside the timed call where a SciPy user has to (from_quat).
-    s = best(lambda: spline_ref(tq).as_quat(), args.repeats)
-    g = best(lambda: spline(tq), args.repeats)
+    s, g = best_pair(lambda: spline_ref(tq).as_quat(), lambda: spline(tq), args.repeats)
     rows.append((f"spline eval order 0, {args.m} times", s, g, 20))
     for order in (1, 2):
-        s = best(lambda: spline_ref(tq, order), args.repeats)
-        g = best(lambda: spline(tq, order), args.repeats)
+        s, g = best_pair(lambda: spline_ref(tq, order), lambda: spline(tq, order), args.repeats)
         rows.append((f"spline eval order {order}, {args.m} times", s, g, 20))
-    s = best(lambda: RotationSpline(t, Rotation.from_quat(q)), args.repeats)
-    g = best(lambda: gimbal.RotationSpline(t, q), args.repeats)
+    s, g = best_pair(lambda: RotationSpline(t, Rotation.from_quat(q)),
+                     lambda: gimbal.RotationSpline(t, q), args.repeats)
     rows.append((f"spline build, {args.knots} knots", s, g, None))
     slerp_ref = Slerp(t, R)
-    s = best(lambda: slerp_ref(tq).as_quat(), args.repeats)
-    g = best(lambda: gimbal.slerp_series(t, q, tq), args.repeats)
+    s, g = best_pair(lambda: slerp_ref(tq).as_quat(), lambda: gimbal.slerp_series(t, q, tq),
+                     args.repeats)
     rows.append((f"slerp, {args.m} times", s, g, None))
 
     # A smooth series (a 100 Hz log): a random start turned by a random-walk rotation vector.
@@ -102,8 +135,8 @@ def main():
     rv = np.cumsum(rng.uniform(-0.05, 0.05, (args.m, 3)), axis=0)
     Rs = Rotation.random(random_state=3) * Rotation.from_rotvec(rv)
     qs = Rs.as_quat()
-    s = best(lambda: scipy_angular_velocity(ts, Rotation.from_quat(qs)), args.repeats)
-    g = best(lambda: gimbal.angular_velocity(ts, qs), args.repeats)
+    s, g = best_pair(lambda: scipy_angular_velocity(ts, Rotation.from_quat(qs)),
+                     lambda: gimbal.angular_velocity(ts, qs), args.repeats)
     rows.append((f"angular_velocity, {args.m} samples", s, g, 20))
 
     Ra = Rotation.random(random_state=4)
@@ -111,8 +144,8 @@ def main():
     a = Ra.apply(b) + 0.1 * rng.normal(size=(args.pairs, 3))
     w = rng.uniform(0.5, 2, args.pairs)
     reps = max(args.repeats, 200)
-    s = best(lambda: Rotation.align_vectors(a, b, w, return_sensitivity=True), reps)
-    g = best(lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
+    s, g = best_pair(lambda: Rotation.align_vectors(a, b, w, return_sensitivity=True),
+                     lambda: gimbal.align_vectors(a, b, w, return_sensitivity=True), reps)
     rows.append((f"align_vectors, {args.pairs} pairs", s, g, 5))
 
     print(f"{'case':40s} {'scipy ms':>10s} {'gimbal ms':>10s} {'ratio':>8s}  target")

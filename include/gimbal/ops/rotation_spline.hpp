@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "gimbal/convert/axis_angle.hpp"
@@ -161,6 +162,14 @@ template <class T>
 template <class T>
 inline constexpr T kInverseSeriesCutoff = sizeof(T) >= 8 ? T(0.02) : T(0.2);
 
+/// J(r) v with J's coefficients c1 = (1 - cos t)/t^2, c2 = (t - sin t)/t^3 given.
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(T c1, T c2, const Vec3<T>& r,
+                                                                const Vec3<T>& v) noexcept {
+  const Vec3<T> rv = cross(r, v);
+  return v - c1 * rv + c2 * cross(r, rv);
+}
+
 /// J(r) v: rotation-vector derivative -> body angular rate (header comment).
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> rate_from_rotvec_dot(const Vec3<T>& r,
@@ -175,8 +184,7 @@ template <class T>
     c1 = T(2) * h * h;
     c2 = (t - std::sin(t)) / (t2 * t);
   }
-  const Vec3<T> rv = cross(r, v);
-  return v - c1 * rv + c2 * cross(r, rv);
+  return rate_from_rotvec_dot(c1, c2, r, v);
 }
 
 /// J(r)^-1 w: body angular rate -> rotation-vector derivative.
@@ -205,6 +213,16 @@ template <class T>
   return m;
 }
 
+/// The same with its coefficients k1, k2, k3 given.
+template <class T>
+[[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(T k1, T k2, T k3,
+                                                                  const Vec3<T>& r,
+                                                                  const Vec3<T>& rd) noexcept {
+  const Vec3<T> cp = cross(r, rd);
+  const T dp = dot(r, rd);
+  return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
+}
+
 /// The part of the angular acceleration non-linear in r' (header comment).
 template <class T>
 [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> acceleration_nonlinear(const Vec3<T>& r,
@@ -222,9 +240,7 @@ template <class T>
     k2 = (T(3) * s - t * c - T(2) * t) / (t2 * t2 * t);
     k3 = (t - s) / (t2 * t);
   }
-  const Vec3<T> cp = cross(r, rd);
-  const T dp = dot(r, rd);
-  return dp * (k1 * cp + k2 * cross(r, cp)) + k3 * cross(rd, cp);
+  return acceleration_nonlinear(k1, k2, k3, r, rd);
 }
 
 /// Segment of t for knots[0..n): the k with knots[k] <= t < knots[k+1], clipped to [0, n-2]
@@ -288,15 +304,19 @@ class RotationSpline {
     }
     knots_.assign(times, times + n);
     rotations_.assign(world_from_body, world_from_body + n);
-    c3_.resize(segs);
-    c2_.resize(segs);
-    c1_.resize(segs);
+    c3_.resize(3 * segs);
+    c2_.resize(3 * segs);
+    c1_.resize(3 * segs);
     for (std::size_t k = 0; k < segs; ++k) {
       const Vec3<T> w0 = k == 0 ? rate_first : rates[k - 1];
       const T h = dt[k];
-      c3_[k] = (T(1) / (h * h * h)) * (T(-2) * rv[k] + h * w0 + h * rvdot[k]);
-      c2_[k] = (T(1) / (h * h)) * (T(3) * rv[k] - T(2) * h * w0 - h * rvdot[k]);
-      c1_[k] = w0;
+      const Vec3<T> c3 = (T(1) / (h * h * h)) * (T(-2) * rv[k] + h * w0 + h * rvdot[k]);
+      const Vec3<T> c2 = (T(1) / (h * h)) * (T(3) * rv[k] - T(2) * h * w0 - h * rvdot[k]);
+      for (int i = 0; i < 3; ++i) {
+        c3_[3 * k + static_cast<std::size_t>(i)] = c3[i];
+        c2_[3 * k + static_cast<std::size_t>(i)] = c2[i];
+        c1_[3 * k + static_cast<std::size_t>(i)] = w0[i];
+      }
     }
     return {};
   }
@@ -321,7 +341,8 @@ class RotationSpline {
 
   /// The same, handing each rotation to sink(i, q) (to write it in any layout).
   template <class Sink>
-  [[nodiscard]] SeriesStatus evaluate_each(const T* t, std::size_t m, Sink&& sink) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus evaluate_each(const T* t, std::size_t m,
+                                                                Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
     // In chunks, so that exp's two series run as one loop over plain arrays, which the
     // compiler vectorises; segment search and the product with R_k stay scalar.
@@ -334,7 +355,7 @@ class RotationSpline {
       for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
         const T s = t[base + j] - knots_[k];
-        const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+        const Vec3<T> r = s * (s * (s * c3(k) + c2(k)) + c1(k));
         seg[j] = k;
         rx[j] = r[0];
         ry[j] = r[1];
@@ -367,25 +388,85 @@ class RotationSpline {
 
   /// The same, handing each vector to sink(i, v).
   template <class Sink>
-  [[nodiscard]] SeriesStatus derivative_each(const T* t, std::size_t m, int order,
-                                             VelocityFrame frame, Sink&& sink) const noexcept {
+  [[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus derivative_each(const T* t, std::size_t m,
+                                                                  int order, VelocityFrame frame,
+                                                                  Sink&& sink) const noexcept {
     if (const SeriesStatus st = detail::check_query_times(knots_, t, m); !st) return st;
+    // In chunks, as evaluate_each: the segment search scalar, then the cubic's value and
+    // derivatives, J's (and the acceleration's) coefficient series and the products as
+    // branch-free loops over plain arrays, which the compiler vectorises; the rare points
+    // with |r|^2 beyond the series' range are redone with the closed forms in a second pass.
+    constexpr std::size_t kChunk = 256;
+    std::size_t seg[kChunk];
+    T rx[kChunk], ry[kChunk], rz[kChunk], ax[kChunk], ay[kChunk], az[kChunk];
+    T bx[kChunk], by[kChunk], bz[kChunk];  // r' (a) and r'' (b); the result goes into b
     std::size_t hint = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t k = hint = detail::segment_right(knots_, t[i], hint);
-      const T s = t[i] - knots_[k];
-      const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
-      const Vec3<T> rd = s * (T(3) * s * c3_[k] + T(2) * c2_[k]) + c1_[k];
-      Vec3<T> v;
-      if (order == 1) {
-        v = detail::rate_from_rotvec_dot(r, rd);
-      } else {
-        const Vec3<T> rdd = T(6) * s * c3_[k] + T(2) * c2_[k];
-        v = detail::rate_from_rotvec_dot(r, rdd) + detail::acceleration_nonlinear(r, rd);
+    for (std::size_t base = 0; base < m; base += kChunk) {
+      const std::size_t n = std::min(kChunk, m - base);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = hint = detail::segment_right(knots_, t[base + j], hint);
+        seg[j] = k;
+        ax[j] = t[base + j] - knots_[k];  // s, until r' takes its place below
       }
-      // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
-      sink(i,
-           frame == VelocityFrame::body ? v : rotate(rotations_[k] * detail::exp_quaternion(r), v));
+      // The cubic and its derivatives (the coefficients gathered by segment), vectorised.
+      std::uint64_t wide = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = seg[j];
+        const T s = ax[j];
+        const Vec3<T> c3 = this->c3(k), c2 = this->c2(k), c1 = this->c1(k);
+        const Vec3<T> r = s * (s * (s * c3 + c2) + c1);
+        const Vec3<T> rd = s * (T(3) * s * c3 + T(2) * c2) + c1;
+        const Vec3<T> rdd = T(6) * s * c3 + T(2) * c2;
+        rx[j] = r[0], ry[j] = r[1], rz[j] = r[2];
+        ax[j] = rd[0], ay[j] = rd[1], az[j] = rd[2];
+        bx[j] = rdd[0], by[j] = rdd[1], bz[j] = rdd[2];
+        wide |= dot(r, r) <= detail::kSplineSeriesRange<T> ? std::uint64_t{0} : std::uint64_t{1};
+      }
+      if (order == 1) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}}, rd{{ax[j], ay[j], az[j]}};
+          const T t2 = dot(r, r);
+          const Vec3<T> v = detail::rate_from_rotvec_dot(
+              detail::estrin(detail::kC1T<T>, t2), detail::estrin(detail::kC2T<T>, t2), r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      } else {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}}, rd{{ax[j], ay[j], az[j]}};
+          const Vec3<T> rdd{{bx[j], by[j], bz[j]}};
+          const T t2 = dot(r, r);
+          const T c2 = detail::estrin(detail::kC2T<T>, t2);  // also k3
+          const Vec3<T> v =
+              detail::rate_from_rotvec_dot(detail::estrin(detail::kC1T<T>, t2), c2, r, rdd) +
+              detail::acceleration_nonlinear(detail::estrin(detail::kK1T<T>, t2),
+                                             detail::estrin(detail::kK2T<T>, t2), c2, r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      }
+      if (wide) {
+        for (std::size_t j = 0; j < n; ++j) {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}};
+          if (dot(r, r) <= detail::kSplineSeriesRange<T>) continue;
+          const std::size_t k = seg[j];
+          const T s = t[base + j] - knots_[k];
+          const Vec3<T> rd{{ax[j], ay[j], az[j]}};
+          const Vec3<T> rdd = T(6) * s * c3(k) + T(2) * c2(k);
+          const Vec3<T> v = order == 1 ? detail::rate_from_rotvec_dot(r, rd)
+                                       : detail::rate_from_rotvec_dot(r, rdd) +
+                                             detail::acceleration_nonlinear(r, rd);
+          bx[j] = v[0], by[j] = v[1], bz[j] = v[2];
+        }
+      }
+      for (std::size_t j = 0; j < n; ++j) {
+        const Vec3<T> v{{bx[j], by[j], bz[j]}};
+        // omega_world = R omega_body, and d/dt (R omega_body) = R alpha_body (omega x omega = 0).
+        if (frame == VelocityFrame::body) {
+          sink(base + j, v);
+        } else {
+          const Vec3<T> r{{rx[j], ry[j], rz[j]}};
+          sink(base + j, rotate(rotations_[seg[j]] * detail::exp_quaternion(r), v));
+        }
+      }
     }
     return {};
   }
@@ -395,7 +476,7 @@ class RotationSpline {
                                                                std::size_t& hint) const noexcept {
     const std::size_t k = hint = detail::segment_right(knots_, t, hint);
     const T s = t - knots_[k];
-    const Vec3<T> r = s * (s * (s * c3_[k] + c2_[k]) + c1_[k]);
+    const Vec3<T> r = s * (s * (s * c3(k) + c2(k)) + c1(k));
     return detail::canonical_fast(rotations_[k] * detail::exp_quaternion(r));
   }
 
@@ -452,7 +533,18 @@ class RotationSpline {
 
   std::vector<T> knots_;
   std::vector<Quaternion<T>> rotations_;
-  std::vector<Vec3<T>> c3_, c2_, c1_;  // r(s) = ((c3 s + c2) s + c1) s on each segment
+  // r(s) = ((c3 s + c2) s + c1) s on segment k, the three components of each at 3k .. 3k + 2
+  // (flat arrays: a loop over queries gathers them by index, which the compiler vectorises).
+  std::vector<T> c3_, c2_, c1_;
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c3(std::size_t k) const noexcept {
+    return {{c3_[3 * k], c3_[3 * k + 1], c3_[3 * k + 2]}};
+  }
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c2(std::size_t k) const noexcept {
+    return {{c2_[3 * k], c2_[3 * k + 1], c2_[3 * k + 2]}};
+  }
+  [[nodiscard]] GIMBAL_SERIES_INLINE Vec3<T> c1(std::size_t k) const noexcept {
+    return {{c1_[3 * k], c1_[3 * k + 1], c1_[3 * k + 2]}};
+  }
 };
 
 /// Piecewise slerp through (times[i], world_from_body[i]), i < n, evaluated at query[0..m)
@@ -460,10 +552,9 @@ class RotationSpline {
 /// quaternions, and every query time in [times[0], times[n-1]]; otherwise the status of the
 /// first offender (query offenders: out_of_range / non_finite_time with the query index).
 template <class T, class Sink>
-[[nodiscard]] inline SeriesStatus slerp_series_each(const T* times,
-                                                    const Quaternion<T>* world_from_body,
-                                                    std::size_t n, const T* query, std::size_t m,
-                                                    Sink&& sink) {
+[[nodiscard]] GIMBAL_SERIES_INLINE SeriesStatus
+slerp_series_each(const T* times, const Quaternion<T>* world_from_body, std::size_t n,
+                  const T* query, std::size_t m, Sink&& sink) {
   if (const SeriesStatus st = check_series_times(times, n, 2); !st) return st;
   for (std::size_t i = 0; i < n; ++i)
     if (!detail::finite_quaternion(world_from_body[i]))
