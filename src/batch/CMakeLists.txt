@@ -17,6 +17,17 @@ add_library(gimbal_batch STATIC
   kernel_euler_to_quat.cpp
   kernel_quaternion.cpp)
 add_library(gimbal::batch ALIAS gimbal_batch)
+# SLEEF's AVX2 and AVX-512 sincos behind plain pointers, in files compiled with those ISAs as
+# a whole (sleef_calls.hpp: clang passes a 256/512-bit vector to an external function in
+# memory unless the whole file has AVX). tests/batch_math links these objects too.
+add_library(gimbal_batch_sleef OBJECT sleef_avx2.cpp sleef_avx512.cpp)
+set_source_files_properties(sleef_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(sleef_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+target_compile_features(gimbal_batch_sleef PRIVATE cxx_std_17)
+target_link_libraries(gimbal_batch_sleef PRIVATE SLEEF::sleef)
+set_target_properties(gimbal_batch_sleef PROPERTIES POSITION_INDEPENDENT_CODE ON)
+gimbal_set_warnings(gimbal_batch_sleef)
+target_sources(gimbal_batch PRIVATE $<TARGET_OBJECTS:gimbal_batch_sleef>)
 target_link_libraries(gimbal_batch PUBLIC gimbal::gimbal)
 # Private, but a static library's private links reach its users: gimbalConfig.cmake finds
 # hwy, SLEEF and Threads again for them (find_dependency).

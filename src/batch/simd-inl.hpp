@@ -20,6 +20,7 @@
 #include "hwy/highway.h"
 #include "kernel_params.hpp"
 #include "sincos-inl.hpp"
+#include "sleef_calls.hpp"
 #include "sleef_x86.hpp"
 
 // GIMBAL_BATCH_SIMD is 1 for the targets that have SLEEF code (SSE4, AVX2, AVX3) and 0 for the
@@ -41,31 +42,41 @@ namespace hn = hwy::HWY_NAMESPACE;
 using VD = hn::Vec<hn::ScalableTag<double>>;
 using VF = hn::Vec<hn::ScalableTag<float>>;
 
-#if HWY_TARGET == HWY_AVX3
-#define GIMBAL_SLEEF_D(name) Sleef_##name##d8_u10avx512f
-#define GIMBAL_SLEEF_F(name) Sleef_##name##f16_u10avx512f
-#elif HWY_TARGET == HWY_AVX2
-#define GIMBAL_SLEEF_D(name) Sleef_##name##d4_u10avx2
-#define GIMBAL_SLEEF_F(name) Sleef_##name##f8_u10avx2
-#else
-#define GIMBAL_SLEEF_D(name) Sleef_##name##d2_u10sse4
-#define GIMBAL_SLEEF_F(name) Sleef_##name##f4_u10sse4
-#endif
+// The widest vector of any target (AVX-512), for the stack buffers below.
+inline constexpr std::size_t kMaxVectorBytes = 64;
 
 /// atan2(y, x) per lane, within 1 ulp of the correctly rounded value (atan2-inl.hpp).
 HWY_INLINE VD Atan2(VD y, VD x) { return Atan2(hn::ScalableTag<double>(), y, x); }
 HWY_INLINE VF Atan2(VF y, VF x) { return Atan2(hn::ScalableTag<float>(), y, x); }
 
-/// sin and cos per lane, SLEEF 1.0 ulp, any argument.
-HWY_INLINE void SleefSinCos(VD a, VD& s, VD& c) {
-  const auto r = GIMBAL_SLEEF_D(sincos)(a.raw);
-  s = VD{r.x};
-  c = VD{r.y};
-}
-HWY_INLINE void SleefSinCos(VF a, VF& s, VF& c) {
-  const auto r = GIMBAL_SLEEF_F(sincos)(a.raw);
-  s = VF{r.x};
-  c = VF{r.y};
+/// sin and cos per lane, SLEEF 1.0 ulp, any argument. AVX2 and AVX3 call SLEEF through
+/// memory (sleef_calls.hpp: clang would pass the vector in the wrong place); SSE4 directly.
+template <class V>
+HWY_INLINE void SleefSinCos(V a, V& s, V& c) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX2
+  const hn::DFromV<V> d;
+  using T = hn::TFromV<V>;
+  HWY_ALIGN T a_buf[kMaxVectorBytes / sizeof(T)], s_buf[kMaxVectorBytes / sizeof(T)],
+      c_buf[kMaxVectorBytes / sizeof(T)];
+  hn::Store(a, d, a_buf);
+#if HWY_TARGET == HWY_AVX3
+  detail::SleefSinCosAvx512(a_buf, s_buf, c_buf);
+#else
+  detail::SleefSinCosAvx2(a_buf, s_buf, c_buf);
+#endif
+  s = hn::Load(d, s_buf);
+  c = hn::Load(d, c_buf);
+#else
+  if constexpr (sizeof(hn::TFromV<V>) == 8) {
+    const auto r = Sleef_sincosd2_u10sse4(a.raw);
+    s = V{r.x};
+    c = V{r.y};
+  } else {
+    const auto r = Sleef_sincosf4_u10sse4(a.raw);
+    s = V{r.x};
+    c = V{r.y};
+  }
+#endif
 }
 
 /// sin and cos per lane within 1 ulp of the correctly rounded values, any argument: the
@@ -102,9 +113,6 @@ HWY_INLINE void SinCos3(const V (&a)[3], V (&s)[3], V (&c)[3]) {
 #endif
   for (int k = 0; k < 3; ++k) SinCos(a[k], s[k], c[k]);
 }
-
-#undef GIMBAL_SLEEF_D
-#undef GIMBAL_SLEEF_F
 
 /// detail::no_minus_pi lane-wise: -pi becomes +pi, everything else (NaN included) stays.
 template <class D, class V>
@@ -259,7 +267,6 @@ HWY_INLINE void QuatToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
 // calls, 3 L triples) gives, per column c, entry c of every triple t; those 3 L values,
 // stored in order, deinterleave once more by 3 into rows r = 0, 1, 2. Two stride-3 steps
 // make the stride 9; the stores are the same steps backwards.
-inline constexpr std::size_t kMaxVectorBytes = 64;
 
 /// Loads Lanes(d) row-major matrices (n x 9) as 9 entry vectors r[3 row + col].
 template <class D, class V>

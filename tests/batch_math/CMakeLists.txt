@@ -16,6 +16,8 @@ if(NOT GIMBAL_MPFR_INCLUDE_DIR OR NOT GIMBAL_MPFR_LIBRARY)
 endif()
 gimbal_add_test(test_batch_math SOURCES test_atan2.cpp test_sincos.cpp
                 LIBS hwy::hwy SLEEF::sleef ${GIMBAL_MPFR_LIBRARY})
+# The AVX2 / AVX-512 SLEEF calls are compiled apart, with their ISA (src/batch/sleef_calls.hpp).
+target_sources(test_batch_math PRIVATE $<TARGET_OBJECTS:gimbal_batch_sleef>)
 target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_MPFR_INCLUDE_DIR})
 # hwy::hwy brings HWY_SHARED_DEFINE; SSSE3 is left out as in the library (src/batch).
