@@ -97,8 +97,9 @@ TYPED_TEST(GuaranteesAccuracy, QuaternionToMatrixOrthogonal) {
   std::normal_distribution<double> n;
   LD worst_entry = 0, worst_orth = 0;
   for (int i = 0; i < 100000; ++i) {
-    const auto q =
-        Quaternion<T>::from_wxyz(T(n(rng)), T(n(rng)), T(n(rng)), T(n(rng))).normalized();
+    // One draw per statement (argument order is unspecified): z, y, x, w as GCC 12 drew them.
+    const T z = T(n(rng)), y = T(n(rng)), x = T(n(rng)), w = T(n(rng));
+    const auto q = Quaternion<T>::from_wxyz(w, x, y, z).normalized();
     const Mat3<T> M = to_matrix(q);
     const Mat3<LD> ref = to_matrix(widen(q));
     for (std::size_t k = 0; k < 9; ++k)

@@ -252,7 +252,9 @@ TEST(IdentifyNoMatch, RandomUnrelatedPairs) {
   std::uniform_real_distribution<double> u(-1, 1), a(-3, 3);
   double smallest = 1e9;
   for (int k = 0; k < 200; ++k) {
-    Eigen::Quaterniond q(u(rng), u(rng), u(rng), u(rng));
+    // One draw per statement (argument order is unspecified): z, y, x, w as GCC 12 drew them.
+    const double z = u(rng), y = u(rng), x = u(rng), w = u(rng);
+    Eigen::Quaterniond q(w, x, y, z);
     q.normalize();
     const std::array<double, 3> angles{a(rng), a(rng), a(rng)};
     for (SampleKind kind : {SampleKind::matrix, SampleKind::quaternion}) {

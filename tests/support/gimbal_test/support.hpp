@@ -72,17 +72,27 @@ double frobenius_ld(const Mat3<A>& a, const Mat3<B>& b) {
 
 /// A rotation uniform on SO(3): a normalised 4D Gaussian quaternion (Shoemake), made in long
 /// double and rounded entry by entry, so the entries are (nearly) correctly rounded.
+/// The four components of a 4D Gaussian, drawn one statement at a time: the order in which a
+/// call's arguments are evaluated is unspecified (GCC goes right to left, clang left to right),
+/// and written as from_wxyz(n(rng), n(rng), ...) the two compilers tested different inputs.
+/// z first, then y, x, w: the order GCC 12 took, so the inputs stay those the tests' figures
+/// were measured on.
+template <class Rng>
+Quaternion<LD> gaussian_quaternion(Rng& rng) {
+  std::normal_distribution<double> n;
+  const LD z = n(rng), y = n(rng), x = n(rng), w = n(rng);
+  return Quaternion<LD>::from_wxyz(w, x, y, z);
+}
+
 template <class T, class Rng>
 Mat3<T> random_rotation(Rng& rng) {
-  std::normal_distribution<double> n;
-  const auto q = Quaternion<LD>::from_wxyz(n(rng), n(rng), n(rng), n(rng)).normalized();
+  const auto q = gaussian_quaternion(rng).normalized();
   return cast_matrix<T>(to_matrix(q));
 }
 
 template <class T, class Rng>
 Quaternion<T> random_quaternion(Rng& rng) {
-  std::normal_distribution<double> n;
-  const auto q = Quaternion<LD>::from_wxyz(n(rng), n(rng), n(rng), n(rng)).normalized().canonical();
+  const auto q = gaussian_quaternion(rng).normalized().canonical();
   return Quaternion<T>::from_wxyz(static_cast<T>(q.w()), static_cast<T>(q.x()),
                                   static_cast<T>(q.y()), static_cast<T>(q.z()));
 }
