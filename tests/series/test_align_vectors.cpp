@@ -47,9 +47,12 @@ struct SvdReference {
 };
 
 // GCC 12 sees Eigen's fixed-size singular values as maybe uninitialised after the copy
-// (a false positive inside Eigen's headers).
+// (a false positive inside Eigen's headers). clang has no such warning (and would warn about
+// the unknown name).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 SvdReference svd_reference(const Pairs& p, bool weighted) {
   Eigen::Matrix3d B = Eigen::Matrix3d::Zero();
   double wsum = 0, sq = 0;
@@ -84,7 +87,9 @@ SvdReference svd_reference(const Pairs& p, bool weighted) {
                   (kappa * Eigen::Matrix3d::Identity() + B * B.transpose());
   return r;
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 double max_abs_diff(const Mat3d& m, const Eigen::Matrix3d& e) {
   double d = 0;
