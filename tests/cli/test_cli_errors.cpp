@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "cli_model.hpp"
 #include "cli_runner.hpp"
 
@@ -185,9 +187,15 @@ TEST(Orthonormalize, NearestRotationReplacesDriftedMatrix) {
   const auto got = csv_numbers(lines(fixed.out).at(0));
   const Mat3d N = nearest_rotation(M);
   for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(got[k], N.m[k]);
-  const Mat3d G =
-      Mat3d::from_rows(got[0], got[1], got[2], got[3], got[4], got[5], got[6], got[7], got[8]);
-  EXPECT_SAME_MATRIX(G.transpose() * G, Mat3d::identity(), 1e-15);
+  // G^T G in long double, so the check adds no rounding of its own. The bound is the one the
+  // library documents for nearest_rotation (docs/guarantees.md: a rotation to 16 eps; it is
+  // to_matrix of a normalised quaternion, measured worst 12.3 eps in
+  // GuaranteesAccuracy.QuaternionToMatrixOrthogonal). 1e-15 (4.5 eps) held for this seed only:
+  // over 1e5 drifted matrices like M, 21% exceed it and the worst reaches 3.2e-15 (14 eps).
+  const Mat3<LD> G =
+      Mat3<LD>::from_rows(got[0], got[1], got[2], got[3], got[4], got[5], got[6], got[7], got[8]);
+  EXPECT_SAME_MATRIX(G.transpose() * G, Mat3<LD>::identity(),
+                     16 * std::numeric_limits<double>::epsilon());
 
   // stream mode: one summary line with the count and the largest change; a reflection is
   // refused even with --orthonormalize
