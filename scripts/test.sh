@@ -15,6 +15,7 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 bash scripts/test_python.sh
 bash scripts/test_web.sh
+bash scripts/test_clang.sh  # GIMBAL_SKIP_CLANG=1 skips it
 
 if [ "${GIMBAL_SKIP_SANITIZERS:-0}" != 1 ]; then
   # The Debug checks and the sanitizers in one build: no NDEBUG (GIMBAL_ASSERT on; -O1 keeps
