@@ -267,7 +267,6 @@ HWY_INLINE void QuatToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
 // calls, 3 L triples) gives, per column c, entry c of every triple t; those 3 L values,
 // stored in order, deinterleave once more by 3 into rows r = 0, 1, 2. Two stride-3 steps
 // make the stride 9; the stores are the same steps backwards.
-
 /// Loads Lanes(d) row-major matrices (n x 9) as 9 entry vectors r[3 row + col].
 template <class D, class V>
 HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
