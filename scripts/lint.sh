@@ -35,5 +35,32 @@ for f in "${tidy_sources[@]}"; do
     status=1
   }
 done
+# [[nodiscard]] on every value-returning function of the public headers (clang-query; the
+# matcher and its self-test fixture are in scripts/lint/).
+query_for() { sed "s#FILES#$1#" scripts/lint/nodiscard.query.in; }
+fixture_hits=$(clang-query-14 -f <(query_for "scripts/lint/nodiscard_fixture.cpp") \
+  scripts/lint/nodiscard_fixture.cpp -- -std=c++17 2>&1 | grep -c '"root" binds here' || true)
+if [ "$fixture_hits" != 2 ]; then
+  echo "lint: the [[nodiscard]] query found $fixture_hits of the fixture's 2 missing attributes" >&2
+  status=1
+fi
+echo "lint: [[nodiscard]] query on ${#units[@]} public headers"
+missing=""
+for f in "${units[@]}"; do
+  out=$(clang-query-14 -p "$build" -f <(query_for "include/gimbal/") --extra-arg=-std=c++17 \
+    --extra-arg=-Wno-gnu-zero-variadic-macro-arguments "$f" 2>&1) || true
+  if ! grep -qE '^[0-9]+ match(es)?\.$' <<<"$out"; then
+    echo "lint: clang-query did not run the [[nodiscard]] query on $f:" >&2
+    head -20 <<<"$out" >&2
+    status=1
+  fi
+  missing+=$(sed -n 's/: note: "root" binds here$//p' <<<"$out")
+done
+missing=$(sort -u <<<"$missing" | sed '/^$/d')
+if [ -n "$missing" ]; then
+  echo "lint: value-returning functions without [[nodiscard]]:" >&2
+  echo "$missing" >&2
+  status=1
+fi
 [ "$status" -eq 0 ] && echo "lint: clean"
 exit "$status"

@@ -94,7 +94,8 @@ constexpr const char* kModuleDoc =
     "w, x, y, z). Matrices and quaternions given as input are checked to tol=1e-5 (float64).\n"
     "\n"
     "Conversions: euler_to_matrix, matrix_to_euler, euler_to_quaternion, quaternion_to_euler,\n"
-    "matrix_to_quaternion, quaternion_to_matrix, rotvec_to_matrix, matrix_to_rotvec, rotvec_to_quaternion,\n"
+    "matrix_to_quaternion, quaternion_to_matrix, rotvec_to_matrix, matrix_to_rotvec, "
+    "rotvec_to_quaternion,\n"
     "quaternion_to_rotvec, axis_angle_to_matrix, matrix_to_axis_angle, axis_angle_to_quaternion,\n"
     "quaternion_to_axis_angle. Toolkit: compose, inverse, apply, slerp, geodesic_distance, mean,\n"
     "euler_rate_matrix, euler_rates_to_angular_velocity, angular_velocity_to_euler_rates,\n"
@@ -182,8 +183,8 @@ constexpr const char* kMatrixToQuaternionDoc =
     "R : array_like, shape (3, 3) or (..., 3, 3)\n"
     "    Rotation matrices, checked under the tolerance policy.\n" GIMBAL_QUAT_DOC
     "continuous : bool\n"
-    "    Sign continuity for time series (as euler_to_quaternion) instead of w >= 0.\n" GIMBAL_POLICY_DOC
-        GIMBAL_OUT_DOC
+    "    Sign continuity for time series (as euler_to_quaternion) instead of w >= "
+    "0.\n" GIMBAL_POLICY_DOC GIMBAL_OUT_DOC
     "\n"
     "Returns: shape (4,) or (..., 4), normalised, canonical sign w >= 0 (SciPy 1.10's\n"
     "from_matrix does not fix the sign).\n"

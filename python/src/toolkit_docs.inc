@@ -22,7 +22,8 @@ constexpr const char* kRotvecToMatrixDoc =
     "degrees if degrees=True), as SciPy's Rotation.from_rotvec(...).as_matrix(). Exact near\n"
     "zero (series for sin(t/2)/t); the zero vector is the identity.\n";
 constexpr const char* kRotvecToQuaternionDoc =
-    "rotvec_to_quaternion(rotvec, degrees=False, scalar_first=False, *, continuous=False) -> ndarray\n\n"
+    "rotvec_to_quaternion(rotvec, degrees=False, scalar_first=False, *, continuous=False) -> "
+    "ndarray\n\n"
     "Unit quaternions (..., 4), (x, y, z, w) unless scalar_first=True, of rotation vectors,\n"
     "canonical sign w >= 0, or with continuous=True each one nearest in sign to its\n"
     "predecessor (flattened C order).\n";
@@ -32,7 +33,8 @@ constexpr const char* kMatrixToRotvecDoc =
     "Rotation vectors (..., 3), norm in [0, pi], of rotation matrices (..., 3, 3), as SciPy's\n"
     "as_rotvec(). At 180 degrees either of the two opposite vectors is correct.\n" GIMBAL_TK_ROT;
 constexpr const char* kQuaternionToRotvecDoc =
-    "quaternion_to_rotvec(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
+    "quaternion_to_rotvec(q, degrees=False, scalar_first=False, *, tol=None, "
+    "orthonormalize=False,\n"
     "               check=True) -> ndarray\n\n"
     "Rotation vectors (..., 3), norm in [0, pi], of quaternions (..., 4).\n" GIMBAL_TK_ROT;
 constexpr const char* kAxisAngleToMatrixDoc =
@@ -40,7 +42,8 @@ constexpr const char* kAxisAngleToMatrixDoc =
     "Rotation matrices of the right-handed rotations by `angle` (...) about `axis` (..., 3),\n"
     "which need not be unit (a zero axis raises ValueError). axis and angle broadcast.\n";
 constexpr const char* kAxisAngleToQuaternionDoc =
-    "axis_angle_to_quaternion(axis, angle, degrees=False, scalar_first=False, *, continuous=False)\n"
+    "axis_angle_to_quaternion(axis, angle, degrees=False, scalar_first=False, *, "
+    "continuous=False)\n"
     "    -> ndarray\n\n"
     "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n";
 constexpr const char* kMatrixToAxisAngleDoc =
@@ -50,7 +53,8 @@ constexpr const char* kMatrixToAxisAngleDoc =
     "axis +x and angle 0. The angle is 2 atan2(|v|, |w|), accurate near 0 and near "
     "pi.\n" GIMBAL_TK_ROT;
 constexpr const char* kQuaternionToAxisAngleDoc =
-    "quaternion_to_axis_angle(q, degrees=False, scalar_first=False, *, tol=None, orthonormalize=False,\n"
+    "quaternion_to_axis_angle(q, degrees=False, scalar_first=False, *, tol=None, "
+    "orthonormalize=False,\n"
     "                   check=True) -> (axis, angle)\n\n"
     "Unit axes (..., 3) and angles (...) in [0, pi] of quaternions.\n" GIMBAL_TK_ROT;
 constexpr const char* kComposeDoc =

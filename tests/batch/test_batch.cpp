@@ -218,7 +218,7 @@ void check_everything(std::mt19937_64& rng, std::size_t n, const std::string& wh
 class BatchOnTarget : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { ASSERT_TRUE(batch::force_target(GetParam())); }
-  void TearDown() override { batch::force_target(""); }
+  void TearDown() override { EXPECT_TRUE(batch::force_target("")); }
 };
 
 TEST_P(BatchOnTarget, ForcedTargetIsActive) { EXPECT_EQ(batch::active_target(), GetParam()); }

@@ -1,14 +1,11 @@
 // The API contract of docs/guarantees.md, "How failure is reported": which functions are
-// noexcept (checked at compile time), how RotationCheck converts to bool, and that every
-// value-returning function of core/ and convert/ is [[nodiscard]] (checked on the headers).
+// noexcept (checked at compile time) and how RotationCheck converts to bool. That every
+// value-returning function of the public headers is [[nodiscard]] is checked by
+// scripts/lint.sh (a clang-query matcher, with a self-test).
 
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#include <dirent.h>
 
 #if GIMBAL_TEST_BATCH
 #include "gimbal/batch/batch.hpp"
@@ -72,74 +69,6 @@ TEST(GuaranteesApi, RotationCheckConvertsToBool) {
   EXPECT_TRUE(static_cast<bool>(is_rotation(Mat3d::identity())));
   EXPECT_FALSE(static_cast<bool>(is_rotation(2.0 * Mat3d::identity())));
   EXPECT_TRUE(scalar_api_is_noexcept<double>());
-}
-
-// ---- [[nodiscard]] ----------------------------------------------------------------------------
-std::string strip_comments(const std::string& text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text.compare(i, 2, "//") == 0) {
-      while (i < text.size() && text[i] != '\n') ++i;
-      out += '\n';
-    } else {
-      out += text[i];
-    }
-  }
-  return out;
-}
-
-/// Each function declaration head (from the previous ';', '{' or '}' up to its `noexcept`)
-/// that has a parameter list, returns a value and is not a constructor or an out-of-class
-/// definition, without [[nodiscard]].
-std::vector<std::string> missing_nodiscard(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = strip_comments(ss.str());
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == ';' || ch == '{' || ch == '}') {
-      start = i + 1;
-      continue;
-    }
-    if (text.compare(i, 8, "noexcept") != 0) continue;
-    const std::string head = text.substr(start, i - start);
-    start = i + 8;
-    if (head.find('(') == std::string::npos) continue;
-    const bool exempt =
-        head.find("[[nodiscard]]") != std::string::npos ||
-        head.find("void ") != std::string::npos ||
-        head.find("::parse(") != std::string::npos ||  // definition; declared nodiscard
-        head.find("Quaternion() ") != std::string::npos ||
-        head.find("constexpr Quaternion(T") != std::string::npos ||
-        head.find("RotationVector() ") != std::string::npos ||  // constructors return nothing
-        head.find("explicit RotationVector(") != std::string::npos;
-    if (!exempt) out.push_back(path + ": " + head);
-  }
-  return out;
-}
-
-// Every value-returning noexcept function in core/ and convert/ is [[nodiscard]], so that
-// `to_euler(R, c);` or `is_rotation(M);` with the result dropped is a compiler warning
-// (an error under GIMBAL_WERROR). A compile-fail test would prove the same at more cost.
-TEST(GuaranteesApi, NodiscardOnResults) {
-  int headers = 0;
-  for (const char* dir : {"/include/gimbal/core", "/include/gimbal/convert"}) {
-    const std::string root = std::string(GIMBAL_SOURCE_DIR) + dir;
-    DIR* d = opendir(root.c_str());
-    ASSERT_NE(d, nullptr) << root;
-    while (dirent* entry = readdir(d)) {
-      const std::string name = entry->d_name;
-      if (name.size() < 5 || name.compare(name.size() - 4, 4, ".hpp") != 0) continue;
-      ++headers;
-      for (const std::string& m : missing_nodiscard(root + "/" + name))
-        ADD_FAILURE() << "no [[nodiscard]]: " << m;
-    }
-    closedir(d);
-  }
-  EXPECT_GE(headers, 14);
 }
 
 }  // namespace

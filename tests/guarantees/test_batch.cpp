@@ -152,7 +152,7 @@ TYPED_TEST(GuaranteesBatch, SpecialInputsMatchScalar) {
     ASSERT_TRUE(batch::force_target(target)) << target;
     run_all<T>(target);
   }
-  batch::force_target("");
+  EXPECT_TRUE(batch::force_target(""));
 }
 
 }  // namespace

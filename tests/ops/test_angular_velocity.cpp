@@ -113,7 +113,8 @@ TEST(AngularVelocity, BlocksAreExactAcrossBoundariesAndWideSteps) {
   constexpr std::size_t B = detail::kRateBlock;
   const Vec3d c{{0.7, -1.9, 2.3}};  // |c| = 3.06 rad/s
   const Motion constant{{{0, 0, 0}}, c, test::random_quaternion<double>(rng)};
-  const Motion coning{{{0, 0, 2.0}}, {{0, 0, -2.0}}, to_quaternion(RotationVector(Vec3d{{0.3, 0, 0}}))};
+  const Motion coning{
+      {{0, 0, 2.0}}, {{0, 0, -2.0}}, to_quaternion(RotationVector(Vec3d{{0.3, 0, 0}}))};
   std::uniform_real_distribution<double> u(0.5, 1.5);
   for (std::size_t n :
        {std::size_t{2}, std::size_t{3}, B - 1, B, B + 1, 2 * B + 1, std::size_t{1000}}) {
@@ -225,8 +226,8 @@ TEST(AngularVelocity, BadInputNamesTheIndex) {
 namespace gimbal {
 namespace {
 
-// The series log used for small relative rotations agrees with to_rotation_vector (atan2) on both sides
-// of its range, at the identity, for either sign and for non-unit scale.
+// The series log used for small relative rotations agrees with to_rotation_vector (atan2) on both
+// sides of its range, at the identity, for either sign and for non-unit scale.
 TEST(AngularVelocity, SeriesLogMatchesAtan2Log) {
   std::mt19937_64 rng(test::test_seed() + 12);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -125,6 +125,6 @@ struct EulerBatchOptions : BatchOptions {
 [[nodiscard]] std::vector<std::string> available_targets();
 /// Forces one of available_targets() (for tests and benchmarks); "" restores the automatic
 /// choice. Returns false, changing nothing, for a name not in the list.
-bool force_target(const std::string& name);
+[[nodiscard]] bool force_target(const std::string& name);
 
 }  // namespace gimbal::batch

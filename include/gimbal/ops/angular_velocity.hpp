@@ -13,9 +13,9 @@
 // and one-sided differences at the ends, omega_0 = phi_+ / h_+, omega_{n-1} = -phi_- / h_-,
 // error O(h). omega_world = R_i omega_body. Both are exact (to rounding) for a rotation at
 // constant rate about a fixed axis. log(R_i^T R_{i-1}) = -log(R_{i-1}^T R_i), so each
-// interval's log is taken once. The log is to_rotation_vector of the relative quaternion in canonical
-// sign, so q and -q give the same rate (sign-robust); it returns the rotation of angle <= pi,
-// so the samples must be dense enough that the body turns less than pi between two of them.
+// interval's log is taken once. The log is to_rotation_vector of the relative quaternion in
+// canonical sign, so q and -q give the same rate (sign-robust); it returns the rotation of angle <=
+// pi, so the samples must be dense enough that the body turns less than pi between two of them.
 //
 // Two passes over the data implement it: angular_velocity_from, one sample at a time from any
 // source, which names the first bad input; and angular_velocity_blocks, blocks of 256 samples
@@ -60,13 +60,13 @@ template <class T>
   // P(z2) = sum_{k<13} c_k (-z2)^k, c_k = 1/(2k + 1) (rounded once, at compile time: a
   // division in the loop would cost more than the rest of the series), by Estrin's scheme
   // (short dependency chain).
-  constexpr T c1 = T(1) / T(3), c2 = T(1) / T(5), c3 = T(1) / T(7), c4 = T(1) / T(9),
-              c5 = T(1) / T(11), c6 = T(1) / T(13), c7 = T(1) / T(15), c8 = T(1) / T(17),
-              c9 = T(1) / T(19), c10 = T(1) / T(21), c11 = T(1) / T(23), c12 = T(1) / T(25);
+  constexpr T kC1 = T(1) / T(3), kC2 = T(1) / T(5), kC3 = T(1) / T(7), kC4 = T(1) / T(9),
+              kC5 = T(1) / T(11), kC6 = T(1) / T(13), kC7 = T(1) / T(15), kC8 = T(1) / T(17),
+              kC9 = T(1) / T(19), kC10 = T(1) / T(21), kC11 = T(1) / T(23), kC12 = T(1) / T(25);
   const T x = -z2, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-  const T e0 = T(1) + c1 * x, e1 = c2 + c3 * x, e2 = c4 + c5 * x;
-  const T e3 = c6 + c7 * x, e4 = c8 + c9 * x, e5 = c10 + c11 * x;
-  const T p = (e0 + e1 * x2) + (e2 + e3 * x2) * x4 + ((e4 + e5 * x2) + c12 * x4) * x8;
+  const T e0 = T(1) + kC1 * x, e1 = kC2 + kC3 * x, e2 = kC4 + kC5 * x;
+  const T e3 = kC6 + kC7 * x, e4 = kC8 + kC9 * x, e5 = kC10 + kC11 * x;
+  const T p = (e0 + e1 * x2) + (e2 + e3 * x2) * x4 + ((e4 + e5 * x2) + kC12 * x4) * x8;
   return T(4) * p / d;
 }
 
@@ -150,19 +150,19 @@ template <class T, class Loader, class Sink>
 [[nodiscard]] GIMBAL_SERIES_INLINE bool angular_velocity_blocks(const T* times, std::size_t n,
                                                                 VelocityFrame frame, Loader&& load,
                                                                 Sink&& sink) noexcept {
-  constexpr std::size_t B = detail::kRateBlock;
+  constexpr std::size_t kBlock = detail::kRateBlock;
   if (n < 2 || !(times[0] - times[0] == T(0)) || !(times[n - 1] - times[n - 1] == T(0)))
     return false;
   // Slot j of a block starting at sample i0: quaternion of sample i0 + j (slots 0..c), the
   // log d and the step h of the interval from sample i0 + j - 1 to i0 + j (slots 0..c; slot 0
   // is carried over from the previous block).
-  alignas(64) T qw[B + 1], qx[B + 1], qy[B + 1], qz[B + 1];
-  alignas(64) T dx[B + 1], dy[B + 1], dz[B + 1], hs[B + 1];
-  alignas(64) T ox[B], oy[B], oz[B];
+  alignas(64) T qw[kBlock + 1], qx[kBlock + 1], qy[kBlock + 1], qz[kBlock + 1];
+  alignas(64) T dx[kBlock + 1], dy[kBlock + 1], dz[kBlock + 1], hs[kBlock + 1];
+  alignas(64) T ox[kBlock], oy[kBlock], oz[kBlock];
   if (!load(std::size_t{0}, std::size_t{1}, qw, qx, qy, qz)) return false;
   dx[0] = dy[0] = dz[0] = hs[0] = T(0);
-  for (std::size_t i0 = 0; i0 < n; i0 += B) {
-    const std::size_t c = std::min(B, n - i0);       // samples in this block
+  for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+    const std::size_t c = std::min(kBlock, n - i0);  // samples in this block
     const std::size_t ci = std::min(c, n - 1 - i0);  // intervals starting in it
     if (!load(i0 + 1, ci, qw + 1, qx + 1, qy + 1, qz + 1)) return false;
     // d = log(R_a^T R_b) for a = slot j, b = slot j + 1 (as log_relative), h = t_b - t_a.

@@ -60,19 +60,19 @@ using SplineSeries = std::array<long double, kSplineSeriesTerms>;
 
 /// Coefficient k of a series sum_k sign_k num_k / d_k! v^k, built in long double.
 template <class F>
-constexpr SplineSeries make_series(F coefficient) {
+[[nodiscard]] constexpr SplineSeries make_series(F coefficient) {
   SplineSeries c{};
   for (int k = 0; k < kSplineSeriesTerms; ++k) c[static_cast<std::size_t>(k)] = coefficient(k);
   return c;
 }
 
-constexpr long double inverse_factorial(int n) {
+[[nodiscard]] constexpr long double inverse_factorial(int n) {
   long double f = 1;
   for (int i = 2; i <= n; ++i) f /= static_cast<long double>(i);
   return f;
 }
 
-constexpr long double alternating(int k) { return k % 2 ? -1.0L : 1.0L; }
+[[nodiscard]] constexpr long double alternating(int k) { return k % 2 ? -1.0L : 1.0L; }
 
 // exp: cos(x) and sin(x)/x with x = t/2, in u = x^2 (u <= 3 on the series range).
 inline constexpr SplineSeries kCosSeries =
@@ -102,7 +102,7 @@ struct SeriesT {
 };
 
 template <class T>
-constexpr SeriesT<T> to_type(const SplineSeries& s) {
+[[nodiscard]] constexpr SeriesT<T> to_type(const SplineSeries& s) {
   SeriesT<T> out{};
   for (std::size_t k = 0; k < s.size(); ++k) out.c[k] = static_cast<T>(s[k]);
   return out;
