@@ -235,6 +235,29 @@ TEST(AlignVectors, PrimaryPairAlignedExactlyAndRestOptimal) {
   EXPECT_LE(worst_dir, 4e-15);  // angle between two rounded unit vectors: a few eps
 }
 
+// The hard case of the primary pair: b nearly opposite to a (rotation angle pi - t), where the
+// half-angle arc alone misses by about eps / sin(t / 2). Within 4e-15 rad for t down to 1e-12.
+TEST(AlignVectors, PrimaryPairNearlyAntiparallelAlignedToRounding) {
+  const auto normalized = [](const Vec3d& v) { return (1 / norm(v)) * v; };
+  std::mt19937_64 rng(test::test_seed() + 5);
+  double worst = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3d k = normalized(gaussian_vec(rng));
+    // A unit m perpendicular to k; b = -k turned by t towards m.
+    const Vec3d m = normalized(cross(k, gaussian_vec(rng)));
+    const double t = std::pow(10.0, -1.0 - 11.0 * (trial % 12) / 11.0);
+    Vec3d a[3] = {2.5 * k, gaussian_vec(rng), gaussian_vec(rng)};
+    const Vec3d b[3] = {(-std::cos(t)) * k + std::sin(t) * m, gaussian_vec(rng), gaussian_vec(rng)};
+    const double w[3] = {std::numeric_limits<double>::infinity(), 1.0, 0.5};
+    const auto got = align_vectors(a, b, w, 3);
+    ASSERT_TRUE(got.status) << got.status.reason();
+    const Vec3d u = normalized(rotate(got.a_from_b, b[0]));
+    worst = std::fmax(worst, std::atan2(norm(cross(u, k)), dot(u, k)));
+  }
+  std::printf("primary pair near antiparallel: worst direction error %.2e rad\n", worst);
+  EXPECT_LE(worst, 4e-15);
+}
+
 TEST(AlignVectors, PrimaryPairAntiparallel) {
   const Vec3d a[] = {{{1, 0, 0}}, {{0, 1, 0}}}, b[] = {{{-2, 0, 0}}, {{0, -1, 0}}};
   const double w[] = {std::numeric_limits<double>::infinity(), 1.0};

@@ -153,7 +153,12 @@ template <class T>
   if (out.primary != n) {
     const std::size_t p = out.primary;
     const Vec3<T> k = (T(1) / norm(a[p])) * a[p];
-    const Quaternion<T> r1 = detail::shortest_arc((T(1) / norm(b[p])) * b[p], k);
+    const Vec3<T> u = (T(1) / norm(b[p])) * b[p];
+    // Near u = -k, 1 + u.k cancels and the half-angle arc leaves u off k by about
+    // eps / cos(angle / 2); a second arc from the rotated u (now that close to k, where the
+    // form is well conditioned) takes the error back to rounding.
+    const Quaternion<T> r0 = detail::shortest_arc(u, k);
+    const Quaternion<T> r1 = (detail::shortest_arc(rotate(r0, u), k) * r0).normalized();
     T C = 0, S = 0, scale = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (i == p) continue;
