@@ -97,6 +97,38 @@ void BM_MatrixToZYX_GimbalBatch(benchmark::State& state) {
   finish(state, d.out3);
 }
 
+// The same calls on the first kHot matrices only (L2-resident, 192 KiB of double input and
+// output), kN / kHot times: the kernel's arithmetic without the memory traffic. Its time
+// against the streaming run's tells how much of that run waits on memory.
+constexpr std::size_t kHot = 2048;
+
+template <class T>
+void hot(benchmark::State& state, const std::vector<T>& in, std::size_t in_per, std::vector<T>& out,
+         std::size_t out_per, void (*call)(const T*, std::size_t, T*)) {
+  for (auto _ : state)
+    for (std::size_t r = 0; r < kN / kHot; ++r)
+      call(in.data() + in_per * kHot * (r % 2), kHot, out.data() + out_per * kHot * (r % 2));
+  benchmark::DoNotOptimize(out.data());
+  benchmark::ClobberMemory();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * (kN / kHot) * kHot));
+}
+
+template <class T>
+void BM_MatrixToZYX_GimbalHot(benchmark::State& state) {
+  hot<T>(state, data<T>().matrices, 9, data<T>().out3, 3, [](const T* m, std::size_t n, T* a) {
+    benchmark::DoNotOptimize(
+        gimbal::batch::matrix_to_euler(m, n, gimbal::Convention::zyx_intrinsic(), a));
+  });
+}
+
+template <class T>
+void BM_MatrixToQuaternion_GimbalHot(benchmark::State& state) {
+  hot<T>(state, data<T>().matrices, 9, data<T>().out4, 4, [](const T* m, std::size_t n, T* q) {
+    benchmark::DoNotOptimize(
+        gimbal::batch::matrix_to_quaternion(m, n, gimbal::QuaternionOrder::wxyz, q));
+  });
+}
+
 template <class T>
 void BM_MatrixToZYX_GimbalChecked(benchmark::State& state) {
   auto& d = data<T>();
@@ -450,6 +482,8 @@ void BM_MatrixToZXZ_EigenModule(benchmark::State& state) {
 
 GIMBAL_BENCH_THREADS(BM_MatrixToZYX_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalChecked)
+GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalHot)
+GIMBAL_BENCH_BOTH(BM_MatrixToQuaternion_GimbalHot)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenEulerAngles)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_EigenModule)

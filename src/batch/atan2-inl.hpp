@@ -62,6 +62,19 @@ HWY_INLINE V Horner(D d, V x, const T* c) {
   }
 }
 
+/// The same Horner steps on M polynomials side by side: p[k] = p[k] x[k] + c[J], then
+/// c[J-1], ..., c[0], unrolled at compile time (as nested loops GCC kept the outer one rolled,
+/// a broadcast and a loop branch per step, and the polynomials' FMA chains, 4 cycles per
+/// step, set the pace of the matrix -> Euler kernel).
+template <int J, std::size_t M, class D, class V, class T>
+HWY_INLINE void HornerSteps(D d, const V (&x)[M], const T* c, V (&p)[M]) {
+  if constexpr (J >= 0) {
+    const V cj = hn::Set(d, c[J]);
+    for (std::size_t k = 0; k < M; ++k) p[k] = hn::MulAdd(p[k], x[k], cj);
+    HornerSteps<J - 1>(d, x, c, p);
+  }
+}
+
 template <class T>
 struct Atan2Constants;
 
@@ -153,6 +166,38 @@ HWY_INLINE V ProductError(D d, V a, V b, V p) {
 #endif
 }
 
+/// Whether ReciprocalInRange below avoids the divider for lanes of type T on this target:
+/// AVX-512 double only. There the divider takes 16 cycles per vector, and three atan2 and a
+/// square root per block of matrices kept it busier than the FMA units (matrix -> ZYX on
+/// L2-resident data: 113 -> 123 M rotations/s, Xeon VM). vdivps is cheaper per lane, and
+/// float kernels and the quaternion kernel (two divisions per block) measured no faster with
+/// the estimate; AVX2 has no double estimate.
+template <class T>
+inline constexpr bool kFastReciprocal = HWY_TARGET == HWY_AVX3 && sizeof(T) == 8;
+
+/// 1 / x for kTiny <= x <= kHuge (Atan2Constants: both the estimate and the result normal),
+/// within about 1 ulp of the correctly rounded value: where kFastReciprocal, the hardware
+/// estimate (vrcp14pd, relative error below 2^-14) refined by two Newton steps
+/// y' = y + y (1 - x y), each squaring the relative error (2^-28, then 2^-56 plus the
+/// rounding); elsewhere a division. Its caller needs only a few ulps: it corrects the
+/// quotient with its exact remainder (Atan2Core).
+template <class D, class V>
+HWY_INLINE V ReciprocalInRange(D d, V x) {
+  using T = hn::TFromD<D>;
+  const V one = hn::Set(d, T(1));
+  if constexpr (kFastReciprocal<T>) {
+#if HWY_TARGET == HWY_AVX3
+    // The zero-masking form: GCC 12's plain one reads an undefined vector
+    // (-Wmaybe-uninitialized).
+    V y = x;
+    y.raw = _mm512_maskz_rcp14_pd(0xFF, x.raw);
+    for (int k = 0; k < 2; ++k) y = hn::MulAdd(y, hn::NegMulAdd(x, y, one), y);
+    return y;
+#endif
+  }
+  return hn::Div(one, x);
+}
+
 /// n - t d for t d within a few ulps of n: exact, or within a relative 2^-53 of itself
 /// (all t_lo needs), provided it is a normal number (n >= kTiny sees to that).
 template <class D, class V>
@@ -171,7 +216,7 @@ HWY_INLINE V RemainderOfQuotient(D d, V n, V t, V den) {
 /// without y's sign, in [0, pi]. Works on M independent vectors in lockstep, so that their
 /// long dependency chains (division, Horner's rule) overlap: one vector's chain alone left the
 /// matrix -> Euler kernel waiting on the polynomial's FMAs.
-template <std::size_t M, class D, class V>
+template <bool kDenInRange, std::size_t M, class D, class V>
 HWY_INLINE void Atan2Core(D d, const V (&x)[M], const V (&n)[M], const V (&den)[M],
                           const hn::Mask<D> (&swap)[M], V (&out)[M]) {
   using T = hn::TFromD<D>;
@@ -181,7 +226,10 @@ HWY_INLINE void Atan2Core(D d, const V (&x)[M], const V (&n)[M], const V (&den)[
   V t[M], t_lo[M], u[M], t3[M], t3_lo[M], p[M], rcp[M];
   for (std::size_t k = 0; k < M; ++k) {
     // t + t_lo = n / den, t in [0, 1].
-    const V inv = hn::Div(one, den[k]);
+    // 1/den within a few ulps is enough: t_lo below takes up t's error (see ReciprocalInRange).
+    V inv = ReciprocalInRange(d, den[k]);
+    if constexpr (!kDenInRange && kFastReciprocal<T>)
+      inv = hn::IfThenElse(hn::Le(den[k], hn::Set(d, K::kHuge)), inv, hn::Div(one, den[k]));
     t[k] = hn::Mul(n[k], inv);
     t_lo[k] = hn::Mul(RemainderOfQuotient(d, n[k], t[k], den[k]), inv);
   }
@@ -196,10 +244,8 @@ HWY_INLINE void Atan2Core(D d, const V (&x)[M], const V (&n)[M], const V (&den)[
     rcp[k] = hn::Set(d, K::kRcp[3]);
   }
   // Horner's rule, the M polynomials side by side.
-  for (int j = K::kTerms - 2; j >= 0; --j)
-    for (std::size_t k = 0; k < M; ++k) p[k] = hn::MulAdd(p[k], u[k], hn::Set(d, K::kP[j]));
-  for (int j = 2; j >= 0; --j)
-    for (std::size_t k = 0; k < M; ++k) rcp[k] = hn::MulAdd(rcp[k], u[k], hn::Set(d, K::kRcp[j]));
+  HornerSteps<K::kTerms - 2>(d, u, K::kP, p);
+  HornerSteps<2>(d, u, K::kRcp, rcp);
   const V sign_bit = hn::SignBit(d);
   for (std::size_t k = 0; k < M; ++k) {
     // atan(t + t_lo) - t.
@@ -229,13 +275,16 @@ HWY_INLINE void Atan2(D d, const V (&y)[M], const V (&x)[M], V (&out)[M]) {
   using K = Atan2Constants<T>;
   const V one = hn::Set(d, T(1)), tiny = hn::Set(d, K::kTiny);
   const V inf = hn::Set(d, std::numeric_limits<T>::infinity());
-  // Ordinary: no NaN or Inf (the sum compares false then; a finite sum that overflows only
-  // takes the slower path), den below kHuge without FMA, and n >= kTiny, or n == 0 with
-  // den >= kTiny. (Min and Max do not propagate a NaN in y on every target.)
-  const V limit = GIMBAL_BATCH_HAVE_FMA ? inf : hn::Set(d, K::kHuge);
+  // Ordinary: no NaN or Inf (the sum of every |x| and |y| compares false then; a finite sum
+  // that overflows only takes the slower path), den below kHuge where ReciprocalInRange or
+  // Dekker's product needs it, and n >= kTiny, or n == 0 with den >= kTiny, i.e.
+  // (n == 0 ? den : n) >= kTiny, tested once on the least of those over the M vectors. (Min and Max
+  // do not propagate a NaN in y on every target: the sum does.) Every lane that passes would get
+  // the same result from the slower path, so a lane's result does not depend on its neighbours.
+  const V limit = (GIMBAL_BATCH_HAVE_FMA && !kFastReciprocal<T>) ? inf : hn::Set(d, K::kHuge);
   V ax[M], ay[M], n[M], den[M], sign_y[M];
   hn::Mask<D> swap[M];
-  auto ordinary = hn::Eq(one, one);
+  V sum = hn::Zero(d), least = inf;
   for (std::size_t k = 0; k < M; ++k) {
     ay[k] = hn::Abs(y[k]);
     ax[k] = hn::Abs(x[k]);
@@ -243,12 +292,12 @@ HWY_INLINE void Atan2(D d, const V (&y)[M], const V (&x)[M], V (&out)[M]) {
     n[k] = hn::Min(ay[k], ax[k]);
     den[k] = hn::Max(ay[k], ax[k]);
     sign_y[k] = hn::And(y[k], hn::SignBit(d));
-    ordinary = hn::And(ordinary, hn::Lt(hn::Add(ax[k], ay[k]), limit));
-    ordinary = hn::And(ordinary, hn::Or(hn::Ge(n[k], tiny),
-                                        hn::And(hn::Eq(n[k], hn::Zero(d)), hn::Ge(den[k], tiny))));
+    sum = hn::Add(sum, hn::Add(ax[k], ay[k]));
+    least = hn::Min(least, hn::IfThenElse(hn::Eq(n[k], hn::Zero(d)), den[k], n[k]));
   }
+  const auto ordinary = hn::And(hn::Lt(sum, limit), hn::Ge(least, tiny));
   if (HWY_LIKELY(hn::AllTrue(d, ordinary))) {
-    Atan2Core(d, x, n, den, swap, out);
+    Atan2Core<true>(d, x, n, den, swap, out);
     for (std::size_t k = 0; k < M; ++k) out[k] = hn::Xor(out[k], sign_y[k]);
     return;
   }
@@ -265,7 +314,7 @@ HWY_INLINE void Atan2(D d, const V (&y)[M], const V (&x)[M], V (&out)[M]) {
     n[k] = hn::Mul(n[k], scale);
     den[k] = hn::Min(hn::Max(hn::Mul(den[k], scale), tiny), hn::Set(d, K::kClamp));
   }
-  Atan2Core(d, x, n, den, swap, out);
+  Atan2Core<false>(d, x, n, den, swap, out);
   for (std::size_t k = 0; k < M; ++k) {
     // The core's result is >= 0; the sign is y's (+-0 included).
     const V r = hn::Xor(out[k], sign_y[k]);

@@ -80,8 +80,11 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
 
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   const V A = hn::IfThenElse(bad, nan, NoMinusPi(d, a));
-  const V B =
-      hn::IfThenElse(bad, nan, NoMinusPi(d, hn::Mul(hn::Set(d, p.middle_sign), NoMinusPi(d, b))));
+  // The primary solution's b is atan2(y, h) (Tait-Bryan) or atan2(h, x) (proper) with
+  // h = sqrt(...) >= +0: in [-pi/2, pi/2] or [0, pi], never -pi, nor is middle_sign b
+  // (middle_sign is -1 only for Tait-Bryan conventions): no_minus_pi is the identity there.
+  const V sb = hn::Mul(hn::Set(d, p.middle_sign), p.alternate ? NoMinusPi(d, b) : b);
+  const V B = hn::IfThenElse(bad, nan, p.alternate ? NoMinusPi(d, sb) : sb);
   const V C = hn::IfThenElse(bad, nan, NoMinusPi(d, c));
   if (p.reversed)
     hn::StoreInterleaved3(C, B, A, d, out);

@@ -121,24 +121,30 @@ HWY_INLINE V NoMinusPi(D d, V a) {
   return hn::IfThenElse(hn::Eq(a, hn::Set(d, -kPi<T>)), hn::Set(d, kPi<T>), a);
 }
 
-/// Lanes where any of the vectors `v...` holds a NaN or Inf: v * 0 is NaN exactly for those,
-/// and NaN survives the sum. The kernels' bad-input masks, and the count they return where
-/// finite input can overflow (batch.hpp).
+/// Lanes where any of the vectors `v...` holds a NaN or Inf: the sum of the v / 16 is finite
+/// exactly for the others (at most 16 finite values of magnitude at most DBL_MAX / 16 cannot
+/// overflow; an Inf stays Inf or meets -Inf and gives NaN, a NaN stays NaN), one FMA per
+/// vector. The kernels' bad-input masks, and the count they return where finite input can
+/// overflow (batch.hpp).
 template <class D, class V, class... Vs>
 HWY_INLINE hn::Mask<D> NonFinite(D d, V v, Vs... vs) {
-  const V zero = hn::Zero(d);
-  V acc = hn::Mul(v, zero);
-  ((acc = hn::Add(acc, hn::Mul(vs, zero))), ...);
-  return hn::IsNaN(acc);
+  static_assert(sizeof...(Vs) < 16, "more than 16 vectors could overflow the sum");
+  using T = hn::TFromD<D>;
+  const V sixteenth = hn::Set(d, T(0.0625));
+  V acc = hn::Mul(v, sixteenth);
+  ((acc = hn::MulAdd(vs, sixteenth, acc)), ...);
+  return hn::Not(hn::IsFinite(acc));
 }
 
 /// The same over an array of K vectors (matrix entries, angle triples).
 template <class D, class V, std::size_t K>
 HWY_INLINE hn::Mask<D> NonFinite(D d, const V (&v)[K]) {
-  const V zero = hn::Zero(d);
-  V acc = hn::Mul(v[0], zero);
-  for (std::size_t k = 1; k < K; ++k) acc = hn::Add(acc, hn::Mul(v[k], zero));
-  return hn::IsNaN(acc);
+  static_assert(K <= 16, "more than 16 vectors could overflow the sum");
+  using T = hn::TFromD<D>;
+  const V sixteenth = hn::Set(d, T(0.0625));
+  V acc = hn::Mul(v[0], sixteenth);
+  for (std::size_t k = 1; k < K; ++k) acc = hn::MulAdd(v[k], sixteenth, acc);
+  return hn::Not(hn::IsFinite(acc));
 }
 
 /// Lanes where | |q|^2 - 1 | > tolerance (or |q|^2 is NaN), |q|^2 summed left to right as
