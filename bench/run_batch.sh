@@ -88,6 +88,13 @@ for dt in ["double", "float"]:
     if all(v):
         print(f"  {dt}: u35 {1e9 / v[0]:.2f}, u10 {1e9 / v[1]:.2f}, own {1e9 / v[2]:.2f} "
               f"(own speed / u10 {v[2] / v[1]:.2f}x, own speed / u35 {v[2] / v[0]:.2f}x)")
+print("\nThe same kernels on L2-resident data (the first 2048 rotations, again and again: the")
+print("arithmetic without the memory traffic), 1 thread, CPU time, M rotations/s (hot / streamed):")
+for op in ["MatrixToZYX", "MatrixToQuaternion"]:
+    for dt in ["double", "float"]:
+        h, b = cpu[(op, "GimbalHot", dt, 1)], cpu[(op, "GimbalBatch", dt, 1)]
+        if h and b:
+            print(f"  {op} {dt}: {M(h).strip()} / {M(b).strip()} = {h / b:4.2f}x")
 print("\nInput checks on (rotation_tolerance for matrices, unit_tolerance for quaternions, at")
 print("kInputTolerance) / off, batch 1 thread, CPU time:")
 for op in ["MatrixToZYX", "MatrixToQuaternion", "QuaternionToMatrix"]:

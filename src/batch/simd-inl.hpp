@@ -195,13 +195,18 @@ HWY_INLINE void StoreFlags(D d, M m, std::uint8_t* flags) {
 
 /// Quaternion::canonical() lane-wise: flips the sign where w < 0, or w == 0 and the first
 /// non-zero of x, y, z is negative.
+/// Without a lane at w == 0 (a half-turn: rare) the rule is w < 0 alone, tested first.
 template <class D, class V>
 HWY_INLINE void Canonicalize(D d, V& w, V& x, V& y, V& z) {
   const V zero = hn::Zero(d);
-  const auto w0 = hn::Eq(w, zero), x0 = hn::Eq(x, zero), y0 = hn::Eq(y, zero);
-  const auto inner_y = hn::Or(hn::Lt(y, zero), hn::And(y0, hn::Lt(z, zero)));
-  const auto inner_x = hn::Or(hn::Lt(x, zero), hn::And(x0, inner_y));
-  const auto flip = hn::Or(hn::Lt(w, zero), hn::And(w0, inner_x));
+  const auto w0 = hn::Eq(w, zero);
+  auto flip = hn::Lt(w, zero);
+  if (HWY_UNLIKELY(!hn::AllFalse(d, w0))) {
+    const auto x0 = hn::Eq(x, zero), y0 = hn::Eq(y, zero);
+    const auto inner_y = hn::Or(hn::Lt(y, zero), hn::And(y0, hn::Lt(z, zero)));
+    const auto inner_x = hn::Or(hn::Lt(x, zero), hn::And(x0, inner_y));
+    flip = hn::Or(flip, hn::And(w0, inner_x));
+  }
   w = hn::IfThenElse(flip, hn::Neg(w), w);
   x = hn::IfThenElse(flip, hn::Neg(x), x);
   y = hn::IfThenElse(flip, hn::Neg(y), y);
@@ -212,8 +217,10 @@ HWY_INLINE void Canonicalize(D d, V& w, V& x, V& y, V& z) {
 // prefetcher alone left the matrix -> Euler kernel at about compute time + streaming time
 // (18.5 ns/rot against 11 on L1-resident data and 8.3 for streaming alone, Xeon VM);
 // 2 KiB ahead (3-4 AVX-512 blocks of matrices) measured 13-14 ns/rot, 1 KiB and 4 KiB
-// slower. Prefetching past the end of the array is harmless (a hint, never a fault).
-inline constexpr std::size_t kPrefetchBytes = 2048;
+// slower. Once the kernels' arithmetic got shorter, 3 KiB beat 2 KiB by 5-10 % in matrix ->
+// Euler and matrix -> quaternion (same session, best of 5; 1 KiB was 10 % slower, 4 KiB
+// level with 2 KiB). Prefetching past the end of the array is harmless (a hint, never a fault).
+inline constexpr std::size_t kPrefetchBytes = 3072;
 
 /// Prefetches the `bytes` bytes that start kPrefetchBytes after p, one hint per cache line.
 template <class T>
