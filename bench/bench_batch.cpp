@@ -12,7 +12,7 @@
 // for quaternion input, at kInputTolerance), to price them against the batch without,
 // and, per operation, its two floors (floors.hpp): StreamFloor (the same bytes in and out,
 // nothing computed; 1 and 2 threads) and ComputeFloor (its atan2 / sincos calls alone, SLEEF
-// u35, L1-resident data).
+// u35, L1-resident data), and matrix -> ZYX / quaternion on L2-resident data (GimbalHot).
 // Run bench/run_batch.sh for the side-by-side table (docs/benchmarks.md).
 
 #include <Eigen/Geometry>
