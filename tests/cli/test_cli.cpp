@@ -8,6 +8,7 @@
 
 #include "cli_model.hpp"
 #include "cli_runner.hpp"
+#include "gimbal_test/closed_forms.hpp"
 
 namespace gimbal::test {
 namespace {
@@ -20,17 +21,7 @@ TEST(ConvertDegrees, SeedZyxClosedForm) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto got = csv_numbers(lines(r.out).at(0));
   const LD d = 3.141592653589793238462643383279502884L / 180;
-  const LD cs = std::cos(30 * d), ss = std::sin(30 * d), ct = std::cos(20 * d),
-           st = std::sin(20 * d), cp = std::cos(10 * d), sp = std::sin(10 * d);
-  const LD want[9] = {cs * ct,
-                      cs * st * sp - ss * cp,
-                      cs * st * cp + ss * sp,
-                      ss * ct,
-                      ss * st * sp + cs * cp,
-                      ss * st * cp - cs * sp,
-                      -st,
-                      ct * sp,
-                      ct * cp};
+  const auto want = test::tutorial_zyx_matrix<LD>(30 * d, 20 * d, 10 * d);
   ASSERT_EQ(got.size(), 9u);
   for (int k = 0; k < 9; ++k)
     EXPECT_NEAR(got[k], static_cast<double>(want[k]), 4e-16) << "entry " << k;

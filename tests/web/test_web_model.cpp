@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gimbal/gimbal.hpp"
+#include "gimbal_test/closed_forms.hpp"
 #include "page.hpp"
 #include "paste.hpp"
 
@@ -84,19 +85,9 @@ TEST(WebPaste, ErrorsSayWhatAndWhere) {
 TEST(WebModel, ZyxMatrixIsTheTutorialsClosedForm) {
   const std::string a = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "30, 20, 10"}});
   ASSERT_NE(a.find("\"ok\":true"), std::string::npos) << a;
-  const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
-  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
-               cph = std::cos(phi), sph = std::sin(phi);
+  const double d = M_PI / 180;
   // The tutorial's ZYX = Rz(psi) Ry(theta) Rx(phi), entry by entry.
-  const double want[9] = {cps * ct,
-                          cps * st * sph - sps * cph,
-                          cps * st * cph + sps * sph,
-                          sps * ct,
-                          sps * st * sph + cps * cph,
-                          sps * st * cph - cps * sph,
-                          -st,
-                          ct * sph,
-                          ct * cph};
+  const auto want = gimbal::test::tutorial_zyx_matrix(30 * d, 20 * d, 10 * d);
   const auto m = values_after(a, "\"rep\":\"matrix\"");
   ASSERT_EQ(m.size(), 9u);
   for (int i = 0; i < 9; ++i) EXPECT_NEAR(m[i], want[i], 4e-16) << i;
@@ -183,18 +174,8 @@ TEST(WebModel, DefaultToleranceIsTheInputTolerance) {
 TEST(WebModel, RotationPrintedToSixDecimalsIsAccepted) {
   // ZYX (30, 20, 10) degrees from the tutorial's closed form, printed with 6 decimals: off by
   // up to 5e-7 per entry, so max |M^T M - I| is about 1e-6, inside 1e-5 and outside 1e-9.
-  const double d = M_PI / 180, psi = 30 * d, theta = 20 * d, phi = 10 * d;
-  const double cps = std::cos(psi), sps = std::sin(psi), ct = std::cos(theta), st = std::sin(theta),
-               cph = std::cos(phi), sph = std::sin(phi);
-  const double exact[9] = {cps * ct,
-                           cps * st * sph - sps * cph,
-                           cps * st * cph + sps * sph,
-                           sps * ct,
-                           sps * st * sph + cps * cph,
-                           sps * st * cph - cps * sph,
-                           -st,
-                           ct * sph,
-                           ct * cph};
+  const double d = M_PI / 180;
+  const auto exact = gimbal::test::tutorial_zyx_matrix(30 * d, 20 * d, 10 * d);
   std::string printed;
   for (double x : exact) {
     char buf[32];
