@@ -34,3 +34,6 @@ gtest_discover_tests(test_quaternion_roundtrip_million DISCOVERY_TIMEOUT 60 TEST
 
 # Axis-angle and rotation vectors against Eigen's AngleAxis, and the gimbal/eigen.hpp conversions.
 gimbal_add_test(test_axis_angle_eigen SOURCES test_axis_angle_eigen.cpp LIBS Eigen3::Eigen)
+
+# Poses: Eigen's Isometry3d and Matrix4 storage as the independent implementation.
+gimbal_add_test(test_pose SOURCES test_pose.cpp LIBS Eigen3::Eigen)

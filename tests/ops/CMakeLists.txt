@@ -11,3 +11,10 @@ gimbal_add_test(test_ops_matrix_ops SOURCES test_matrix_ops.cpp LIBS Eigen3::Eig
 gimbal_add_test(test_identify SOURCES test_identify.cpp LIBS Eigen3::Eigen)
 gimbal_add_test(test_series SOURCES test_align_vectors.cpp test_angular_velocity.cpp
                 test_rotation_spline.cpp LIBS Eigen3::Eigen)
+
+# SO(3) and SE(3) Lie calculus: MPFR for the coefficient functions, Eigen's MatrixFunctions
+# (exp, log of the 4x4 hat) in long double, finite differences in long double.
+find_path(GIMBAL_MPFR_INCLUDE_DIR mpfr.h)
+find_library(GIMBAL_MPFR_LIBRARY NAMES mpfr)
+gimbal_add_test(test_ops_lie SOURCES test_lie.cpp LIBS Eigen3::Eigen ${GIMBAL_MPFR_LIBRARY})
+target_include_directories(test_ops_lie PRIVATE ${GIMBAL_MPFR_INCLUDE_DIR})
