@@ -84,9 +84,10 @@ void raise(const Failure& f, const char* name, const Input& in) {
   switch (f.problem) {
     case Problem::non_finite: {
       std::vector<py::ssize_t> full = in.batch_shape;
-      if (in.width == 9) {
-        full.push_back(3);
-        full.push_back(3);
+      if (in.width == 9 || in.width == 16) {
+        const py::ssize_t side = in.width == 9 ? 3 : 4;
+        full.push_back(side);
+        full.push_back(side);
       } else {
         full.push_back(static_cast<py::ssize_t>(in.width));
       }
@@ -126,6 +127,17 @@ void raise(const Failure& f, const char* name, const Input& in) {
       s << name << ": not a unit quaternion" << where << ": " << dev.str()
         << " to accept it (it is then normalised), orthonormalize=True to normalise it, or "
            "check=False to skip the check";
+      break;
+    case Problem::bottom_row:
+      dev << f.value << " (beyond tol = " << f.tol << ")";
+      s << name << ": not a rigid transform" << where << ": bottom row entry (3, " << f.component
+        << ") is off by " << dev.str()
+        << "; a 4x4 pose ends in 0 0 0 1 (is it transposed, column-major, or projective?)";
+      break;
+    case Problem::not_unit_dual:
+      dev << "|q_r . q_d| = " << f.value << ", beyond tol = " << f.tol;
+      s << name << ": not a unit dual quaternion" << where << ": " << dev.str()
+        << " (real and dual parts must be orthogonal); orthonormalize=True projects it";
       break;
     case Problem::none:
       s << name << ": internal error";

@@ -172,6 +172,8 @@ enum class Problem : std::uint8_t {
   not_unit,         ///< a quaternion whose | |q| - 1 | exceeds tol
   overflow_matrix,  ///< finite entries so large that the conversion overflows
   out_of_range,     ///< other finite input whose result overflows
+  bottom_row,       ///< a 4x4 pose whose bottom row is not 0 0 0 1 (component: its column)
+  not_unit_dual,    ///< a dual quaternion whose parts are not orthogonal (value: q_r . q_d)
 };
 
 /// The first problem found, as the flat index of the rotation it is in.

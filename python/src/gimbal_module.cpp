@@ -578,6 +578,7 @@ void bind_toolkit(pybind11::module_& m);   // bind_toolkit.cpp
 void bind_identify(pybind11::module_& m);  // bind_identify.cpp
 namespace gimbal::python {
 void bind_series(py::module_& m);  // bind_series.cpp
+void bind_pose(py::module_& m);    // bind_pose.cpp
 }  // namespace gimbal::python
 
 PYBIND11_MODULE(_gimbal, m) {
@@ -590,6 +591,7 @@ PYBIND11_MODULE(_gimbal, m) {
   lock_info_type().attr("__module__") = "gimbal";
   m.attr("__version__") = GIMBAL_VERSION;
   bind_series(m);
+  bind_pose(m);
   m.def("euler_to_matrix", &euler_to_matrix_py, kEulerToMatrixDoc, py::arg("angles"),
         py::arg("seq"), py::arg("degrees") = false, py::kw_only(), py::arg("out") = py::none());
   m.def("euler_to_quaternion", &euler_to_quaternion_py, kEulerToQuaternionDoc, py::arg("angles"),

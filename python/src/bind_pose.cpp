@@ -1,0 +1,528 @@
+// Poses in NumPy form: (..., 4, 4) row-major rigid transforms [R t; 0 0 0 1] built from and
+// taken to components, dual quaternions, exponential coordinates and screw parameters;
+// composition, inverse, application to points and directions, interpolation, and the SO(3) /
+// SE(3) adjoints and Jacobians. Each function is a loop over the scalar core (core/pose.hpp,
+// convert/pose_*.hpp, ops/se3.hpp, ops/so3.hpp) run without the GIL; the batch axes broadcast as
+// NumPy's (broadcast.hpp). A pose given as input is checked: every entry finite, the bottom row
+// 0 0 0 1 within `tol`, the rotation block under the module's rotation policy
+// (rotation_input.hpp). docs/poses.md, "Python".
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arrays.hpp"
+#include "broadcast.hpp"
+#include "gimbal/convert/pose_dual_quaternion.hpp"
+#include "gimbal/convert/pose_matrix4.hpp"
+#include "gimbal/core/mat6.hpp"
+#include "gimbal/core/pose.hpp"
+#include "gimbal/core/twist.hpp"
+#include "gimbal/ops/pose_interpolation.hpp"
+#include "gimbal/ops/pose_screw.hpp"
+#include "gimbal/ops/se3.hpp"
+#include "gimbal/ops/so3.hpp"
+#include "pose_docs.inc"
+#include "rotation_input.hpp"
+
+namespace gimbal::python {
+namespace {
+
+Arg pose_arg(const py::object& obj, const char* name) {
+  return {take_array(obj, name, {4, 4}, "(4, 4) or (..., 4, 4)"), name, 0, {4, 4}};
+}
+Arg sized_arg(const py::object& obj, const char* name, py::ssize_t width, const char* expected) {
+  return {take_array(obj, name, {width}, expected), name, 0, {width}};
+}
+
+/// One 4x4 pose under the policy: finite, bottom row 0 0 0 1 within tol (check=True), the
+/// rotation block through take_matrix (tolerance, orthonormalize).
+template <class T>
+bool take_pose(const T* p, std::size_t index, const RotationPolicy& pol, Pose<T>& out, Failure& f) {
+  for (std::size_t k = 0; k < 16; ++k)
+    if (!std::isfinite(p[k])) {
+      f = {Problem::non_finite, index, k, static_cast<double>(p[k]), 0, 0};
+      return false;
+    }
+  const T tol = pol.tolerance<T>();
+  if (pol.check)
+    for (std::size_t j = 0; j < 4; ++j) {
+      const T e = std::abs(p[12 + j] - (j == 3 ? T(1) : T(0)));
+      if (!(e <= tol)) {
+        f = {Problem::bottom_row, index, j, static_cast<double>(e), 0, static_cast<double>(tol)};
+        return false;
+      }
+    }
+  const T block[9] = {p[0], p[1], p[2], p[4], p[5], p[6], p[8], p[9], p[10]};
+  Mat3<T> R;
+  if (!take_matrix(block, index, pol, R, f)) return false;
+  out = Pose<T>(R, Vec3<T>{{p[3], p[7], p[11]}});
+  return true;
+}
+
+template <class T>
+void store_pose(const Pose<T>& pose, T* out) {
+  const std::array<T, 16> a = to_matrix4(pose, MatrixLayout::row_major);
+  std::copy(a.begin(), a.end(), out);
+}
+
+template <class T>
+void store6(const Mat6<T>& m, T* out) {
+  std::copy(m.m.begin(), m.m.end(), out);
+}
+
+/// Runs `fn` with T = double or float as the plan's dtype.
+template <class Fn>
+py::object dispatch(const Plan& p, Fn&& fn) {
+  if (p.dtype == DType::f64) return fn(double{});
+  return fn(float{});
+}
+
+TwistOrder take_twist_order(const std::string& order) {
+  if (order == "omega_v") return TwistOrder::omega_v;
+  if (order == "v_omega") return TwistOrder::v_omega;
+  throw py::value_error("order: '" + order +
+                        "' is not a twist order; valid: 'omega_v' (SciPy, GTSAM, pytransform3d) "
+                        "or 'v_omega' (Sophus, manif)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Components
+
+py::object from_components_py(const py::object& translation, const py::object& rotation,
+                              bool scalar_first, const py::object& tol, bool orthonormalize,
+                              bool check) {
+  Rep rep{};
+  Arg R = rotation_arg(rotation, "rotation", rep);
+  const Plan p = make_plan({vector_arg(translation, "translation"), std::move(R)});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    const RotationReader<T> rd = make_reader<T>(p, rep, order(scalar_first), pol, {1});
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      failed = 0;
+      const T* t = p.at<T>(0, i);
+      if (!finite_vector(t, i, f)) return false;
+      failed = 1;
+      Mat3<T> m;
+      if (!rd.matrix(p, 1, i, m, f)) return false;
+      store_pose(Pose<T>(m, load3(t)), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object to_components_py(const py::object& pose, const std::string& rotation, bool scalar_first,
+                            const py::object& tol, bool orthonormalize, bool check) {
+  if (rotation != "matrix" && rotation != "quat")
+    throw py::value_error("rotation: '" + rotation + "' is not 'matrix' or 'quat'");
+  const bool as_quat = rotation == "quat";
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> t_out(p.out_shape({3}));
+    py::array_t<T> r_out(as_quat ? p.out_shape({4}) : p.out_shape({3, 3}));
+    T* to = t_out.mutable_data();
+    T* ro = r_out.mutable_data();
+    const auto qo = order(scalar_first);
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      store(x.translation(), to + 3 * i);
+      if (as_quat)
+        store(to_quaternion(x.rotation()), qo, ro + 4 * i);
+      else
+        store(x.rotation(), ro + 9 * i);
+      return true;
+    });
+    return py::make_tuple(t_out, r_out);
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Algebra
+
+py::object compose_py(const py::object& a, const py::object& b, const py::object& tol,
+                      bool orthonormalize, bool check) {
+  const Plan p = make_plan({pose_arg(a, "a"), pose_arg(b, "b")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      Pose<T> x, y;
+      failed = 0;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      failed = 1;
+      if (!take_pose(p.at<T>(1, i), i, pol, y, f)) return false;
+      store_pose(x * y, o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object inverse_py(const py::object& pose, const py::object& tol, bool orthonormalize,
+                      bool check) {
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      store_pose(x.inverse(), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object apply_py(const py::object& pose, const py::object& points, bool direction,
+                    bool inverse_pose, const py::object& tol, bool orthonormalize, bool check) {
+  const Plan p = make_plan({pose_arg(pose, "pose"), vector_arg(points, "points")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({3}));
+    T* o = out.mutable_data();
+    // One pose for all points (the common case): checked once, then a plain loop.
+    const bool one_pose = p.args[0].stride == 0;
+    Pose<T> fixed;
+    if (one_pose) {
+      Failure f;
+      if (!take_pose(p.at<T>(0, 0), 0, pol, fixed, f)) raise(f, "pose", p.view(0));
+      if (inverse_pose) fixed = fixed.inverse();
+    }
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      Pose<T> x = fixed;
+      failed = 0;
+      if (!one_pose) {
+        if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+        if (inverse_pose) x = x.inverse();
+      }
+      failed = 1;
+      const T* v = p.at<T>(1, i);
+      if (!finite_vector(v, i, f)) return false;
+      store(direction ? x.apply_direction(load3(v)) : x.apply_point(load3(v)), o + 3 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object interpolate_py(const py::object& a, const py::object& b, const py::object& s,
+                          const std::string& method, const py::object& tol, bool orthonormalize,
+                          bool check) {
+  if (method != "sclerp" && method != "decoupled")
+    throw py::value_error("method: '" + method + "' is not 'sclerp' or 'decoupled'");
+  const bool screw = method == "sclerp";
+  const Plan p = make_plan({pose_arg(a, "a"), pose_arg(b, "b"), scalar_arg(s, "s")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      Pose<T> x, y;
+      failed = 0;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      failed = 1;
+      if (!take_pose(p.at<T>(1, i), i, pol, y, f)) return false;
+      failed = 2;
+      const T* t = p.at<T>(2, i);
+      if (!finite_vector(t, i, f, 1)) return false;
+      store_pose(screw ? sclerp(x, y, t[0]) : interpolate_decoupled(x, y, t[0]), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dual quaternions, exponential coordinates, screw parameters
+
+py::object to_dual_quaternion_py(const py::object& pose, bool scalar_first, const py::object& tol,
+                                 bool orthonormalize, bool check) {
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({8}));
+    T* o = out.mutable_data();
+    const auto qo = order(scalar_first);
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      to_dual_quaternion(x).store(qo, o + 8 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object from_dual_quaternion_py(const py::object& dq, bool scalar_first, const py::object& tol,
+                                   bool orthonormalize, bool check) {
+  const Plan p = make_plan({sized_arg(dq, "dual_quaternion", 8, "(8,) or (..., 8)")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    const auto qo = order(scalar_first);
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      const T* x = p.at<T>(0, i);
+      Quaternion<T> real;
+      if (!take_quat(x, i, qo, pol, real, f)) return false;  // | |q_r| - 1 | under the policy
+      if (!finite_vector(x + 4, i, f, 4)) return false;
+      const T n = detail::scaled_norm(Quaternion<T>::from(qo, x).to_wxyz());
+      DualQuaternion<T> d = DualQuaternion<T>::from(qo, x);
+      // Divide both parts by |q_r| (to_pose does) and measure q_r . q_d relative to |t| / 2.
+      const T dot_rd = dual_orthogonality_error(d) / (n * n);
+      const T half_t = detail::scaled_norm(d.dual.to_wxyz()) / n;
+      const T tol_d = pol.tolerance<T>() * (T(1) + half_t);
+      if (pol.check && !pol.orthonormalize && !(std::abs(dot_rd) <= tol_d)) {
+        f = {Problem::not_unit_dual,      i, 0,
+             static_cast<double>(dot_rd), 0, static_cast<double>(tol_d)};
+        return false;
+      }
+      // The dual part's component along q_r is not a translation: drop it (projection).
+      const Quaternion<T> r = d.real;
+      const T k = dual_orthogonality_error(d) / (n * n);
+      d.dual = Quaternion<T>::from_wxyz(d.dual.w() - k * r.w(), d.dual.x() - k * r.x(),
+                                        d.dual.y() - k * r.y(), d.dual.z() - k * r.z());
+      store_pose(to_pose(d), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object to_exp_coords_py(const py::object& pose, const std::string& order_name,
+                            const py::object& tol, bool orthonormalize, bool check) {
+  const TwistOrder to = take_twist_order(order_name);
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({6}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      se3_log(x).store(to, o + 6 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object from_exp_coords_py(const py::object& xi, const std::string& order_name) {
+  const TwistOrder from = take_twist_order(order_name);
+  const Plan p = make_plan({sized_arg(xi, "exp_coords", 6, "(6,) or (..., 6)")});
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      const T* x = p.at<T>(0, i);
+      if (!finite_vector(x, i, f, 6)) return false;
+      store_pose(se3_exp(Twist<T>::from(from, x)), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object to_screw_py(const py::object& pose, const py::object& tol, bool orthonormalize,
+                       bool check) {
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> point(p.out_shape({3})), dir(p.out_shape({3}));
+    py::array_t<T> pitch(p.shape), angle(p.shape);
+    T *po = point.mutable_data(), *d = dir.mutable_data(), *h = pitch.mutable_data(),
+      *a = angle.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      const ScrewParameters<T> s = to_screw(x);
+      store(s.point, po + 3 * i);
+      store(s.direction, d + 3 * i);
+      h[i] = s.pitch;
+      a[i] = s.angle;
+      return true;
+    });
+    return py::make_tuple(point, dir, pitch, angle);
+  });
+}
+
+py::object from_screw_py(const py::object& point, const py::object& direction,
+                         const py::object& pitch, const py::object& angle) {
+  const Plan p = make_plan({vector_arg(point, "point"), vector_arg(direction, "direction"),
+                            scalar_arg(pitch, "pitch"), scalar_arg(angle, "angle")});
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({4, 4}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      failed = 0;
+      if (!finite_vector(p.at<T>(0, i), i, f)) return false;
+      failed = 1;
+      if (!finite_vector(p.at<T>(1, i), i, f)) return false;
+      const T h = *p.at<T>(2, i);
+      const T a = *p.at<T>(3, i);
+      failed = 3;
+      if (!finite_vector(&a, i, f, 1)) return false;
+      failed = 2;
+      // +inf is a pure translation; NaN and -inf are refused.
+      if (std::isnan(h) || h == -std::numeric_limits<T>::infinity())
+        return finite_vector(&h, i, f, 1);
+      ScrewParameters<T> s;
+      s.point = load3(p.at<T>(0, i));
+      const Vec3<T> u = load3(p.at<T>(1, i));
+      s.direction = (T(1) / norm(u)) * u;  // any non-zero length, as an axis
+      s.pitch = h;
+      s.angle = a;
+      store_pose(to_pose(s), o + 16 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Adjoint and Jacobians
+
+py::object adjoint_py(const py::object& pose, const std::string& order_name, const py::object& tol,
+                      bool orthonormalize, bool check) {
+  const TwistOrder to = take_twist_order(order_name);
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({6, 6}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      store6(se3_adjoint(x).reordered(to), o + 36 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+enum class JacobianKind : std::uint8_t { left, right, left_inverse, right_inverse };
+
+py::object se3_jacobian_py(const py::object& xi, const std::string& order_name, JacobianKind kind) {
+  const TwistOrder ord = take_twist_order(order_name);
+  const Plan p = make_plan({sized_arg(xi, "exp_coords", 6, "(6,) or (..., 6)")});
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({6, 6}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      const T* x = p.at<T>(0, i);
+      if (!finite_vector(x, i, f, 6)) return false;
+      const Twist<T> t = Twist<T>::from(ord, x);
+      const Mat6<T> J = kind == JacobianKind::left           ? se3_left_jacobian(t)
+                        : kind == JacobianKind::right        ? se3_right_jacobian(t)
+                        : kind == JacobianKind::left_inverse ? se3_left_jacobian_inverse(t)
+                                                             : se3_right_jacobian_inverse(t);
+      store6(J.reordered(ord), o + 36 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+py::object so3_jacobian_py(const py::object& rotvec, JacobianKind kind) {
+  const Plan p = make_plan({vector_arg(rotvec, "rotvec")});
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T> out(p.out_shape({3, 3}));
+    T* o = out.mutable_data();
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      const T* x = p.at<T>(0, i);
+      if (!finite_vector(x, i, f)) return false;
+      const RotationVector<T> w(load3(x));
+      const Mat3<T> J = kind == JacobianKind::left           ? so3_left_jacobian(w)
+                        : kind == JacobianKind::right        ? so3_right_jacobian(w)
+                        : kind == JacobianKind::left_inverse ? so3_left_jacobian_inverse(w)
+                                                             : so3_right_jacobian_inverse(w);
+      store(J, o + 9 * i);
+      return true;
+    });
+    return std::move(out);
+  });
+}
+
+}  // namespace
+
+void bind_pose(py::module_& m) {
+  const auto tol = py::arg("tol") = py::none();
+  const auto ortho = py::arg("orthonormalize") = false;
+  const auto check = py::arg("check") = true;
+  m.def("pose_from_components", &from_components_py, kPoseFromComponentsDoc, py::arg("translation"),
+        py::arg("rotation"), py::kw_only(), py::arg("scalar_first") = false, tol, ortho, check);
+  m.def("pose_to_components", &to_components_py, kPoseToComponentsDoc, py::arg("pose"),
+        py::kw_only(), py::arg("rotation") = "matrix", py::arg("scalar_first") = false, tol, ortho,
+        check);
+  m.def("pose_compose", &compose_py, kPoseComposeDoc, py::arg("a"), py::arg("b"), py::kw_only(),
+        tol, ortho, check);
+  m.def("pose_inverse", &inverse_py, kPoseInverseDoc, py::arg("pose"), py::kw_only(), tol, ortho,
+        check);
+  m.def("pose_apply", &apply_py, kPoseApplyDoc, py::arg("pose"), py::arg("points"), py::kw_only(),
+        py::arg("direction") = false, py::arg("inverse") = false, tol, ortho, check);
+  m.def("pose_interpolate", &interpolate_py, kPoseInterpolateDoc, py::arg("a"), py::arg("b"),
+        py::arg("s"), py::kw_only(), py::arg("method") = "sclerp", tol, ortho, check);
+  m.def("pose_to_dual_quaternion", &to_dual_quaternion_py, kPoseToDualQuaternionDoc,
+        py::arg("pose"), py::kw_only(), py::arg("scalar_first") = false, tol, ortho, check);
+  m.def("dual_quaternion_to_pose", &from_dual_quaternion_py, kDualQuaternionToPoseDoc,
+        py::arg("dual_quaternion"), py::kw_only(), py::arg("scalar_first") = false, tol, ortho,
+        check);
+  m.def("pose_to_exp_coords", &to_exp_coords_py, kPoseToExpCoordsDoc, py::arg("pose"),
+        py::kw_only(), py::arg("order") = "omega_v", tol, ortho, check);
+  m.def("exp_coords_to_pose", &from_exp_coords_py, kExpCoordsToPoseDoc, py::arg("exp_coords"),
+        py::kw_only(), py::arg("order") = "omega_v");
+  m.def("pose_to_screw", &to_screw_py, kPoseToScrewDoc, py::arg("pose"), py::kw_only(), tol, ortho,
+        check);
+  m.def("screw_to_pose", &from_screw_py, kScrewToPoseDoc, py::arg("point"), py::arg("direction"),
+        py::arg("pitch"), py::arg("angle"));
+  m.def("se3_adjoint", &adjoint_py, kSe3AdjointDoc, py::arg("pose"), py::kw_only(),
+        py::arg("order") = "omega_v", tol, ortho, check);
+  const std::pair<const char*, JacobianKind> kinds[] = {
+      {"left_jacobian", JacobianKind::left},
+      {"right_jacobian", JacobianKind::right},
+      {"left_jacobian_inverse", JacobianKind::left_inverse},
+      {"right_jacobian_inverse", JacobianKind::right_inverse}};
+  for (const auto& [name, kind] : kinds) {
+    const JacobianKind k = kind;
+    m.def(("se3_" + std::string(name)).c_str(),
+          [k](const py::object& xi, const std::string& order) {
+            return se3_jacobian_py(xi, order, k);
+          },
+          kSe3JacobianDoc, py::arg("exp_coords"), py::kw_only(), py::arg("order") = "omega_v");
+    m.def(("so3_" + std::string(name)).c_str(),
+          [k](const py::object& rotvec) { return so3_jacobian_py(rotvec, k); }, kSo3JacobianDoc,
+          py::arg("rotvec"));
+  }
+}
+
+}  // namespace gimbal::python
