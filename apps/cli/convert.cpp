@@ -11,6 +11,8 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "line_reader.hpp"
+#include "pose_commands.hpp"
+#include "pose_rep.hpp"
 #include "row_parser.hpp"
 
 namespace gimbal::cli {
@@ -666,6 +668,8 @@ bool report_unknown_rep(const char* option, const std::string& text) {
 }  // namespace
 
 int run_convert(const ConvertArgs& args) {
+  if (looks_like_pose_rep(args.from) || looks_like_pose_rep(args.to))
+    return run_pose_convert(args);  // pose_commands.cpp
   Context ctx{args, {}, {}, args.format};
   const auto from = parse_rep(args.from);
   if (!from) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "pose_commands.hpp"
 #include "series_log.hpp"
 
 namespace {
@@ -51,7 +52,7 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
   static const char* const kTakesValue[] = {"--from", "--to",         "--format", "--on-error",
                                             "--tol",  "--lock-split", "--digits", "--columns",
                                             "--keep", "--noise",      "--time",   "--at",
-                                            "--rate", "--method",     "--frame"};
+                                            "--rate", "--method",     "--frame",  "--pose"};
   std::vector<std::string> kept, values;
   bool have_command = false;
   for (int i = 1; i < argc; ++i) {
@@ -299,6 +300,9 @@ int main(int argc, char** argv) {
       "  gimbal rates --from matrix --frame world --deg < log.txt\n"
       "Exit status: 0 ok, 1 bad input (row and column named), 2 usage error.\n");
 
+  PoseCommandArgs poses;  // apply, compose, inverse (pose_commands.cpp)
+  add_pose_commands(app, poses);
+
   auto* conventions =
       app.add_subcommand("conventions", "List the 24 Euler conventions and the presets.");
   auto* demo = app.add_subcommand("demo", "A guided tour of the seed document's worked example.");
@@ -358,6 +362,7 @@ int main(int argc, char** argv) {
     return run_resample(rs);
   }
   if (*rates) return run_rates(rt);
+  if (const auto status = run_pose_commands(poses)) return *status;
   if (*convert) return run_convert(c);
   if (*check) return run_check(k);
   if (*conventions) return run_conventions();

@@ -23,6 +23,11 @@ if(TARGET gimbal_cli)
   target_compile_definitions(test_cli_identify PRIVATE ${_cli_defs})
   add_dependencies(test_cli_identify gimbal_cli)
 
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  gimbal_add_test(test_cli_poses SOURCES test_cli_poses.cpp LIBS Eigen3::Eigen)
+  target_compile_definitions(test_cli_poses PRIVATE ${_cli_defs})
+  add_dependencies(test_cli_poses gimbal_cli)
+
   gimbal_add_test(test_cli_series SOURCES test_cli_series.cpp)
   target_compile_definitions(test_cli_series PRIVATE ${_cli_defs})
   add_dependencies(test_cli_series gimbal_cli)
