@@ -21,6 +21,11 @@ set_source_files_properties(floors.cpp PROPERTIES COMPILE_DEFINITIONS
 gimbal_set_warnings(bench_batch)
 # The Eigen peers are compiled as their users would: -O3 (Release), no -march, no fast-math.
 
+# Poses: one pose applied to 10^7 points, beside Eigen's Isometry3d and a memcpy floor.
+add_executable(bench_pose bench_pose.cpp)
+target_link_libraries(bench_pose PRIVATE gimbal::batch benchmark::benchmark Eigen3::Eigen)
+gimbal_set_warnings(bench_pose)
+
 # identify(): one sample against the whole hypothesis space, beside an Eigen brute force.
 add_executable(bench_identify bench_identify.cpp)
 target_link_libraries(bench_identify PRIVATE gimbal::gimbal benchmark::benchmark Eigen3::Eigen)

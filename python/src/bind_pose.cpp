@@ -20,6 +20,7 @@
 
 #include "arrays.hpp"
 #include "broadcast.hpp"
+#include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/pose_dual_quaternion.hpp"
 #include "gimbal/convert/pose_matrix4.hpp"
 #include "gimbal/core/mat6.hpp"
@@ -67,6 +68,23 @@ bool take_pose(const T* p, std::size_t index, const RotationPolicy& pol, Pose<T>
   return true;
 }
 
+/// True when every pose of argument k passes the policy in one vectorised pass
+/// (count_non_poses), so that a batch function can take the array as it is; false sends the
+/// caller to the per-element path (messages, orthonormalize).
+template <class T>
+bool poses_clean(const Plan& p, std::size_t k, const RotationPolicy& pol) {
+  if (pol.orthonormalize) return false;
+  const T* x = static_cast<const T*>(p.args[k].in.array.data());
+  const std::size_t n = p.args[k].in.count;
+  py::gil_scoped_release release;
+  if (!pol.check) {
+    T s = T(0);
+    for (std::size_t i = 0; i < 16 * n; ++i) s += x[i] * T(0);
+    return s == s;
+  }
+  return count_non_poses(x, n, pol.tolerance<T>()) == 0;
+}
+
 template <class T>
 void store_pose(const Pose<T>& pose, T* out) {
   const std::array<T, 16> a = to_matrix4(pose, MatrixLayout::row_major);
@@ -108,6 +126,14 @@ py::object from_components_py(const py::object& translation, const py::object& r
     const RotationReader<T> rd = make_reader<T>(p, rep, order(scalar_first), pol, {1});
     py::array_t<T> out(p.out_shape({4, 4}));
     T* o = out.mutable_data();
+    if (rep == Rep::matrix && rd.clean[1] && p.args[0].stride == 3 && p.args[1].stride == 9) {
+      std::size_t bad;
+      {
+        py::gil_scoped_release release;
+        bad = batch::poses_from_matrices(p.at<T>(0, 0), p.at<T>(1, 0), p.count, o);
+      }
+      if (bad == 0) return std::move(out);  // else a NaN translation: the loop names it
+    }
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       failed = 0;
       const T* t = p.at<T>(0, i);
@@ -161,6 +187,12 @@ py::object compose_py(const py::object& a, const py::object& b, const py::object
     using T = decltype(zero);
     py::array_t<T> out(p.out_shape({4, 4}));
     T* o = out.mutable_data();
+    if (poses_clean<T>(p, 0, pol) && poses_clean<T>(p, 1, pol)) {
+      py::gil_scoped_release release;
+      const std::size_t na = p.args[0].stride ? p.count : 1, nb = p.args[1].stride ? p.count : 1;
+      static_cast<void>(batch::compose_poses(p.at<T>(0, 0), na, p.at<T>(1, 0), nb, p.count, o));
+      return std::move(out);
+    }
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       Pose<T> x, y;
       failed = 0;
@@ -182,6 +214,11 @@ py::object inverse_py(const py::object& pose, const py::object& tol, bool orthon
     using T = decltype(zero);
     py::array_t<T> out(p.out_shape({4, 4}));
     T* o = out.mutable_data();
+    if (poses_clean<T>(p, 0, pol)) {
+      py::gil_scoped_release release;
+      static_cast<void>(batch::inverse_poses(p.at<T>(0, 0), p.count, o));
+      return std::move(out);
+    }
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       Pose<T> x;
       if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
@@ -200,7 +237,21 @@ py::object apply_py(const py::object& pose, const py::object& points, bool direc
     using T = decltype(zero);
     py::array_t<T> out(p.out_shape({3}));
     T* o = out.mutable_data();
-    // One pose for all points (the common case): checked once, then a plain loop.
+    // The batch kernels when the poses pass the policy as they are and the points are not
+    // broadcast (the common cases: one pose for many points, one pose per point).
+    const bool points_full = p.args[1].stride == 3 || p.count <= 1;
+    if (!inverse_pose && points_full && poses_clean<T>(p, 0, pol)) {
+      const T* x = p.at<T>(1, 0);
+      std::size_t bad;
+      {
+        py::gil_scoped_release release;
+        bad = p.args[0].stride == 0 ? batch::apply_pose(p.at<T>(0, 0), x, p.count, o, direction)
+                                    : batch::apply_poses(p.at<T>(0, 0), x, p.count, o, direction);
+      }
+      if (bad == 0) return std::move(out);
+      // A NaN or Inf point: found and reported by the loop below.
+    }
+    // One pose for all points: checked once, then a plain loop.
     const bool one_pose = p.args[0].stride == 0;
     Pose<T> fixed;
     if (one_pose) {

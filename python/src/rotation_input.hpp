@@ -45,6 +45,10 @@ constexpr T kQuaternionUnitTolerance = 8 * std::numeric_limits<T>::epsilon();
 /// rounding at the edge; a matrix it counts is judged again by take_matrix (is_rotation).
 std::size_t count_non_rotations(const double* p, std::size_t n, double tol);
 std::size_t count_non_rotations(const float* p, std::size_t n, float tol);
+/// The same test on n 4x4 poses (16 numbers each, row-major): the rotation block as above,
+/// and the translation finite and the bottom row 0 0 0 1 within tol.
+std::size_t count_non_poses(const double* p, std::size_t n, double tol);
+std::size_t count_non_poses(const float* p, std::size_t n, float tol);
 
 /// One matrix (9 numbers at `p`, element `index`) under the policy: true with `out` the matrix
 /// to use (the input, or its nearest rotation under orthonormalize), else false with `f` set.

@@ -110,6 +110,10 @@ struct TypedKernels {
                                       T* q) = nullptr;
   KernelCount (*quaternion_to_matrix)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
                                       T* m) = nullptr;
+  /// One pose (16 numbers, row-major) applied to n points (n x 3): o = R p + t (t = 0 for a
+  /// direction), the arithmetic of core/pose.hpp lane by lane (kernel_pose.cpp).
+  KernelCount (*apply_pose)(const T* pose, const T* points, std::size_t n, bool direction,
+                            T* out) = nullptr;
 };
 
 struct KernelTable {
@@ -135,6 +139,7 @@ void fill_euler_kernels(std::int64_t target, KernelTable& table);
 void fill_euler_to_matrix_kernels(std::int64_t target, KernelTable& table);
 void fill_euler_to_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_quaternion_kernels(std::int64_t target, KernelTable& table);
+void fill_pose_kernels(std::int64_t target, KernelTable& table);
 
 /// The table the batch functions use now (forced or automatic); null means scalar.
 [[nodiscard]] const KernelTable* current_kernels();

@@ -1,0 +1,59 @@
+#pragma once
+// Many poses at once: flat arrays of 4x4 row-major rigid transforms [R t; 0 0 0 1] (16
+// numbers each) and of 3-vectors, in and out. The scalar functions of gimbal/core/pose.hpp are
+// the reference: each element is the same arithmetic (R x + t, products of the blocks),
+// written as loops the compiler vectorises; memory-bound, so they run at the speed of reading
+// the input and writing the output once (docs/benchmarks.md, "Poses"). The poses are taken as
+// rigid transforms (check them first: gimbal/convert/pose_matrix4.hpp's check_matrix4); the
+// bottom row is not read, and written as 0 0 0 1.
+// Like gimbal/batch/batch.hpp: any alignment; `out` may alias the input of the same layout
+// (points -> points); every function returns how many elements have a NaN or Inf among their
+// outputs; BatchOptions::threads splits the array (results do not depend on the count).
+
+#include <cstddef>
+
+#include "gimbal/batch/batch.hpp"
+
+namespace gimbal::batch {
+
+/// out[i] = R p[i] + t for one pose (16 numbers) and n points (n x 3); with `direction`,
+/// out[i] = R p[i] (the translation ignored).
+[[nodiscard]] std::size_t apply_pose(const double* pose, const double* points, std::size_t n,
+                                     double* out, bool direction = false,
+                                     const BatchOptions& options = {});
+[[nodiscard]] std::size_t apply_pose(const float* pose, const float* points, std::size_t n,
+                                     float* out, bool direction = false,
+                                     const BatchOptions& options = {});
+
+/// out[i] = R_i p[i] + t_i for n poses (n x 16) and n points (n x 3); `direction` as above.
+[[nodiscard]] std::size_t apply_poses(const double* poses, const double* points, std::size_t n,
+                                      double* out, bool direction = false,
+                                      const BatchOptions& options = {});
+[[nodiscard]] std::size_t apply_poses(const float* poses, const float* points, std::size_t n,
+                                      float* out, bool direction = false,
+                                      const BatchOptions& options = {});
+
+/// out[i] = a[i] * b[i] (b first): n x 16 each; a or b may hold one pose (a_count or b_count
+/// = 1) used for every i.
+[[nodiscard]] std::size_t compose_poses(const double* a, std::size_t a_count, const double* b,
+                                        std::size_t b_count, std::size_t n, double* out,
+                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t compose_poses(const float* a, std::size_t a_count, const float* b,
+                                        std::size_t b_count, std::size_t n, float* out,
+                                        const BatchOptions& options = {});
+
+/// out[i] = [R^T, -R^T t] of poses[i] (n x 16).
+[[nodiscard]] std::size_t inverse_poses(const double* poses, std::size_t n, double* out,
+                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t inverse_poses(const float* poses, std::size_t n, float* out,
+                                        const BatchOptions& options = {});
+
+/// n translations (n x 3) and rotation matrices (n x 9) -> n poses (n x 16).
+[[nodiscard]] std::size_t poses_from_matrices(const double* translations, const double* matrices,
+                                              std::size_t n, double* out,
+                                              const BatchOptions& options = {});
+[[nodiscard]] std::size_t poses_from_matrices(const float* translations, const float* matrices,
+                                              std::size_t n, float* out,
+                                              const BatchOptions& options = {});
+
+}  // namespace gimbal::batch
