@@ -2,7 +2,8 @@
 # test_web.sh: the web page's tests. Installs what is missing (scripts/setup.sh, npm ci),
 # builds the native CLI (build/, target gimbal_cli) and the page (scripts/web.sh --build-only,
 # once), then runs the WebAssembly module against the CLI under Node's test runner, the page
-# in headless Chromium (playwright-core, one browser session) and the pytest file that executes
+# in headless Chromium (playwright-core, one browser session: the outputs against the CLI, the
+# layout at 360 to 1920 px, an axe-core wcag2a/wcag2aa audit) and the pytest file that executes
 # the SciPy and transforms3d "copy as" snippets. Screenshots go to build/web-test/.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)

@@ -20,12 +20,18 @@ const REP_GROUPS = [
 const VALUE_NAMES = { matrix: "r11 r12 r13 r21 r22 r23 r31 r32 r33", quat: "w x y z", "quat:xyzw": "x y z w", axisangle: "x y z angle", rotvec: "x y z" };
 const SNIPPETS = [["cpp", "gimbal C++"], ["python", "gimbal Python"], ["cli", "CLI"], ["scipy", "SciPy"], ["eigen", "Eigen"], ["transforms3d", "transforms3d"], ["tf2", "ROS tf2"]];
 // tol is replaced at start by the core's default (kInputTolerance, the CLI's --tol default).
-const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "0", tol: "1e-5", ortho: "0", ida: "" };
+// digits: significant digits shown (docs/web.md, "Display precision"); full: shortest round-trip.
+// euler: the Euler output's convention when neither the input nor `to` is Euler angles (the last
+// one shown, else the tutorial's ZYX). copy: the "Copy as" snippet shown.
+const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "10", full: "0", tol: "1e-5", ortho: "0",
+  ida: "", euler: "ZYX", copy: "scipy" };
+const DIGITS = [3, 4, 5, 6, 8, 10, 12, 15, 17];
 
 let gimbal = null;
 let view = null;
 let answer = null; // the last successful answer
 let snippet = "scipy";
+let lastEuler = "ZYX"; // the Euler convention shown last (SEQ, the core's spelling)
 const timings = [];
 
 function fillSelect(select, groups, withNone) {
@@ -45,11 +51,13 @@ function selectValue(select, value) {
   select.value = value;
 }
 
+const isEuler = (rep) => rep.startsWith("euler:");
+
 function controls() {
   return {
     from: $("from").value, deg: $("deg").checked ? "1" : "0", values: $("values").value, to: $("to").value,
-    split: $("split").value, digits: $("digits").value, tol: $("tol").value.trim() || DEFAULTS.tol, ortho: $("ortho").checked ? "1" : "0",
-    ida: $("identify-angles").value,
+    split: $("split").value, digits: $("digits").value, full: $("full").checked ? "1" : "0", tol: $("tol").value.trim() || DEFAULTS.tol,
+    ortho: $("ortho").checked ? "1" : "0", ida: $("identify-angles").value, euler: lastEuler, copy: snippet,
   };
 }
 
@@ -59,10 +67,14 @@ function applyState(state) {
   $("values").value = state.values;
   selectValue($("to"), state.to);
   $("split").value = state.split === "first" ? "first" : "third";
-  $("digits").value = [...$("digits").options].some((o) => o.value === state.digits) ? state.digits : "0";
+  // digits=0 (links written before the full-precision toggle) means full precision.
+  $("full").checked = state.full === "1" || state.digits === "0";
+  $("digits").value = DIGITS.includes(Number(state.digits)) ? String(Number(state.digits)) : DEFAULTS.digits;
   $("tol").value = state.tol;
   $("ortho").checked = state.ortho === "1";
   $("identify-angles").value = state.ida;
+  lastEuler = /^[A-Za-z]{3}$/.test(state.euler) ? state.euler : DEFAULTS.euler;
+  snippet = SNIPPETS.some(([key]) => key === state.copy) ? state.copy : DEFAULTS.copy;
 }
 
 function stateFromFragment() {
@@ -74,31 +86,154 @@ function stateFromFragment() {
   return state;
 }
 
+/// The fragment keeps every choice that is not the default. `euler` only where it decides the
+/// Euler output (neither the input nor `to` is Euler angles).
 function writeFragment(state) {
   const params = new URLSearchParams();
   params.set("from", state.from);
   params.set("deg", state.deg);
   params.set("values", state.values);
-  for (const key of ["to", "split", "digits", "tol", "ortho", "ida"]) if (state[key] !== DEFAULTS[key]) params.set(key, state[key]);
+  for (const key of ["to", "split", "digits", "full", "tol", "ortho", "ida", "euler", "copy"]) {
+    if (key === "euler" && (isEuler(state.from) || isEuler(state.to))) continue;
+    if (state[key] !== DEFAULTS[key]) params.set(key, state[key]);
+  }
   const hash = "#" + params.toString().replace(/%2C/g, ",").replace(/%3A/g, ":");
   if (location.hash !== hash) history.replaceState(null, "", hash);
 }
 
 // ---- writing numbers as text -----------------------------------------------------------
 
-function numbers(target, cells, perRow) {
+/// One number as the core wrote it; data-full keeps the full-precision text that copying gives.
+function numberSpan(shown, full) {
+  const span = document.createElement("span");
+  span.className = "num";
+  span.dataset.full = full;
+  span.textContent = shown;
+  return span;
+}
+
+/// Characters from the decimal point (or the exponent) to the end: "-0.25" 3, "30" 0.
+const fractionLength = (t) => { const k = t.search(/[.e]/); return k < 0 ? 0 : t.length - k; };
+
+/// Lines the decimal points of a grid's columns up: the numbers are right-aligned in a monospace
+/// font, each padded on the right by the characters its fraction is shorter than the longest of
+/// its column (of the whole grid when stacked in one column). CSSOM, which the CSP allows.
+function alignDecimals(grid) {
+  const rows = [...grid.querySelectorAll(".mrow")].map((r) => [...r.querySelectorAll(".num")]);
+  const stacked = grid.classList.contains("stacked");
+  const width = [];
+  for (const row of rows) row.forEach((n, c) => { const k = stacked ? 0 : c; width[k] = Math.max(width[k] || 0, fractionLength(n.textContent)); });
+  for (const row of rows) row.forEach((n, c) => { n.style.paddingRight = `${width[stacked ? 0 : c] - fractionLength(n.textContent)}ch`; });
+}
+
+/// Writes the numbers into `target`: with `perRow`, in rows (span.mrow, labelled by `labels`
+/// for the narrow layout and the Euler solutions), separated by newlines; else in one line.
+/// The element's text is only the numbers, separated by white space (docs/web.md).
+function numbers(target, cells, full, perRow = 0, labels = null) {
   const parts = [];
-  cells.forEach((c, i) => {
-    const span = document.createElement("span");
-    span.textContent = c;
-    parts.push(span, document.createTextNode(perRow && (i + 1) % perRow === 0 ? "\n" : " "));
-  });
+  if (!perRow) {
+    cells.forEach((c, i) => { if (i) parts.push(" "); parts.push(numberSpan(c, full[i])); });
+  } else {
+    for (let r = 0; r * perRow < cells.length; ++r) {
+      const row = document.createElement("span");
+      row.className = "mrow";
+      if (labels) row.dataset.label = labels[r];
+      for (let c = 0; c < perRow; ++c) {
+        if (c) row.append(" ");
+        row.append(numberSpan(cells[r * perRow + c], full[r * perRow + c]));
+      }
+      if (r) parts.push("\n");
+      parts.push(row);
+    }
+  }
+  target.replaceChildren(...parts);
+  if (perRow) alignDecimals(target);
+}
+
+const ROWS = ["row 1", "row 2", "row 3"];
+function matrixInto(target, member) { numbers(target, member.cells, member.cells_full, 3, ROWS); }
+
+/// Numbers inline in a sentence (each still carries its full text for copying).
+function inlineNumbers(target, cells, full, suffix = "") {
+  const parts = [];
+  cells.forEach((c, i) => { if (i) parts.push(", "); parts.push(numberSpan(c, full[i])); });
+  if (suffix) parts.push(suffix);
   target.replaceChildren(...parts);
 }
 
-function matrixInto(target, member) { numbers(target, member.cells, 3); }
+/// Sets an element's text; unchanged text is not rewritten (a live region then stays quiet).
+function text(id, value) {
+  const el = typeof id === "string" ? $(id) : id;
+  if (el.textContent !== value) el.textContent = value;
+}
 
-function text(id, value) { $(id).textContent = value; }
+/// A matrix or the Euler angles too wide for their box (full precision on a narrow screen)
+/// switch to one value a line. Measured on the next animation frame after every update and
+/// resize (the browser lays the page out then anyway; update() itself forces no layout).
+let fitting = 0;
+function scheduleFit() {
+  cancelAnimationFrame(fitting);
+  fitting = requestAnimationFrame(fitGrids);
+}
+function fitGrids() {
+  const overflows = (g) => g.offsetParent !== null && g.scrollWidth > g.clientWidth;
+  const grids = [...document.querySelectorAll(".matrix, .euler-values")];
+  const was = grids.filter((g) => g.classList.contains("stacked") || g.classList.contains("wrapped"));
+  for (const g of was) { g.classList.remove("stacked", "wrapped"); alignDecimals(g); }
+  const wide = grids.filter(overflows);
+  // The Euler angles first try their solution labels above the rows (three columns left).
+  const euler = wide.filter((g) => g.classList.contains("euler-values"));
+  for (const g of euler) g.classList.add("wrapped");
+  const still = [...wide.filter((g) => !euler.includes(g)), ...euler.filter(overflows)];
+  for (const g of still) { g.classList.remove("wrapped"); g.classList.add("stacked"); alignDecimals(g); }
+}
+
+/// The full-precision text of the numbers in `el`, rows on lines (what the Copy buttons copy).
+function fullText(el) {
+  const rows = el.querySelectorAll(".mrow");
+  const line = (node) => [...node.querySelectorAll(".num")].map((n) => n.dataset.full).join(" ");
+  return rows.length ? [...rows].map(line).join("\n") : line(el);
+}
+
+/// Copying a selection that holds numbers gives them at full precision: the selected text with
+/// each number (even part of one) replaced by its full text.
+function copySelection(event) {
+  const selection = document.getSelection();
+  if (!selection || selection.rangeCount === 0 || selection.isCollapsed) return;
+  const range = selection.getRangeAt(0);
+  const root = range.commonAncestorContainer.nodeType === Node.ELEMENT_NODE ? range.commonAncestorContainer : range.commonAncestorContainer.parentElement;
+  const single = root.closest(".num");
+  const nums = single ? [single] : [...root.querySelectorAll(".num")].filter((n) => range.intersectsNode(n));
+  if (!nums.length) return;
+  let out = "";
+  if (single) {
+    out = single.dataset.full;
+  } else {
+    const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+    let lastBlock = null;
+    let lastNum = null;
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      if (!range.intersectsNode(node)) continue;
+      const num = node.parentElement.closest(".num");
+      let block = node.parentElement;
+      while (block !== root && getComputedStyle(block).display.match(/^(inline|contents)/)) block = block.parentElement;
+      if (lastBlock && block !== lastBlock && !out.endsWith("\n")) out += "\n";
+      lastBlock = block;
+      if (num) {
+        if (num !== lastNum) out += num.dataset.full;
+        lastNum = num;
+        continue;
+      }
+      lastNum = null;
+      let t = node.data;
+      if (node === range.endContainer) t = t.slice(0, range.endOffset);
+      if (node === range.startContainer) t = t.slice(range.startOffset);
+      out += t;
+    }
+  }
+  event.clipboardData.setData("text/plain", out);
+  event.preventDefault();
+}
 
 /// The message goes next to the input; the field it is about is marked invalid.
 function showError(message, field = "values") {
@@ -113,13 +248,13 @@ function showCheck(check) {
   if (!check) { box.hidden = true; return; }
   box.hidden = false;
   box.classList.toggle("ok", check.rotation);
-  const fmt = (x) => (x === null ? "not finite" : String(x));
+  const measured = `max |M^T M - I| = ${check.orthogonality_error_text}, det = ${check.determinant_text} (tolerance ${check.tolerance_text})`;
   text("check-verdict", check.rotation
-    ? `A rotation: max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance_text}).`
-    : `Not a rotation: ${check.reason.replace(/, not a rotation$/, "")}; max |M^T M - I| = ${fmt(check.orthogonality_error)}, det = ${fmt(check.determinant)} (tolerance ${check.tolerance_text}).`);
+    ? `A rotation: ${measured}.`
+    : `Not a rotation: ${check.reason.replace(/, not a rotation$/, "")}; ${measured}.`);
   if (check.nearest) {
     matrixInto($("check-nearest"), check.nearest);
-    text("check-distance", String(check.distance) + (check.nearest_usable ? ""
+    text("check-distance", check.distance_text + (check.nearest_usable ? ""
       : "; for information only: a matrix with det <= 0 is never replaced by it"));
   } else {
     $("check-nearest").replaceChildren();
@@ -127,22 +262,29 @@ function showCheck(check) {
   }
 }
 
-function showOutputs(a) {
+function showOutputs(a, state) {
   for (const out of a.outputs) {
-    if (out.rep.startsWith("euler:")) continue;
+    if (isEuler(out.rep)) continue;
     text(`label-${out.rep}`, out.label);
-    numbers(document.querySelector(`[data-output="${out.rep}"]`), out.cells, out.rep === "matrix" ? 3 : 0);
+    const target = document.querySelector(`[data-output="${out.rep}"]`);
+    if (out.rep === "matrix") matrixInto(target, out);
+    else numbers(target, out.cells, out.cells_full);
   }
-  const e = a.outputs.find((o) => o.rep.startsWith("euler:"));
+  const e = a.outputs.find((o) => isEuler(o.rep));
   const target = $("euler-output");
   target.setAttribute("data-output", e.rep);
   target.setAttribute("data-lock", e.lock);
   target.closest(".card").setAttribute("data-lock-state", e.lock);
   text("label-euler", e.label);
-  numbers(target, e.gimbal_lock ? e.cells : [...e.cells, ...e.alt_cells], 3);
-  const names = e.gimbal_lock ? ["solution (at lock)"] : ["solution 1", "solution 2"];
-  $("solution-names").replaceChildren(...names.map((n) => { const d = document.createElement("div"); d.textContent = n; return d; }));
+  if (e.gimbal_lock) numbers(target, e.cells, e.cells_full, 3, ["solution (at lock)"]);
+  else numbers(target, [...e.cells, ...e.alt_cells], [...e.cells_full, ...e.alt_cells_full], 3, ["solution 1", "solution 2"]);
   text("euler-note", e.note);
+  const seq = e.rep.slice("euler:".length);
+  text("euler-source", isEuler(state.to) ? "Convention chosen under Options (\"Emphasise / Euler output in\")."
+    : isEuler(state.from) ? "Convention: the input's (another can be chosen under Options)."
+      : seq === "ZYX" && state.euler === "ZYX" ? "Convention: ZYX, the tutorial's (the input has none; another can be chosen under Options)."
+        : "Convention: the last one shown (the input has none; another can be chosen under Options).");
+  lastEuler = seq;
   for (const card of document.querySelectorAll("[data-card]")) {
     const rep = card.getAttribute("data-card");
     card.classList.toggle("emphasis", !!a.emphasis && (rep === a.emphasis || (rep === "euler" && a.emphasis.startsWith("euler:"))));
@@ -162,19 +304,22 @@ function showPanels(p, units) {
     box.append(h, m);
     return box;
   }));
-  text("p-elementary-distance", String(p.elementary.distance));
-  text("p-order-angles", p.order.psi_theta_phi.join(", ") + " " + units);
+  text("p-elementary-distance", p.elementary.distance_text);
+  inlineNumbers($("p-order-angles"), p.order.psi_theta_phi, p.order.psi_theta_phi_full, " " + units);
   matrixInto($("p-order-zyx"), p.order.zyx);
   matrixInto($("p-order-xyz"), p.order.xyz);
-  text("p-order-distance", String(p.order.distance));
+  text("p-order-distance", p.order.distance_text);
   $("p-inverse").replaceChildren(...p.inverse.solutions.map((s, i) => {
     const tr = document.createElement("tr");
-    for (const [value, cls] of [[i ? "2 (alternate)" : "1 (primary)", ""], [s.cells.join("  ") + " " + units, "n"], [String(s.round_trip), "n"]]) {
-      const td = document.createElement("td");
-      td.textContent = value;
-      if (cls) td.className = cls;
-      tr.append(td);
-    }
+    const name = document.createElement("td");
+    name.textContent = i ? "2 (alternate)" : "1 (primary)";
+    const angles = document.createElement("td");
+    angles.className = "n";
+    inlineNumbers(angles, s.cells, s.cells_full, " " + units);
+    const distance = document.createElement("td");
+    distance.className = "n";
+    distance.textContent = s.round_trip_text;
+    tr.append(name, angles, distance);
     return tr;
   }));
   text("p-inverse-note", p.inverse.gimbal_lock
@@ -184,15 +329,15 @@ function showPanels(p, units) {
   text("p-lock-combination", `${p.lock.determined} = ${p.lock.determined_angle} ${units}`);
   matrixInto($("p-lock-matrix"), p.lock.matrix);
   text("p-lock-splitname", $("split").value === "first" ? "a1 = 0" : "a3 = 0");
-  text("p-lock-split", p.lock.split.join(", ") + " " + units + (p.lock.flag ? " (gimbal lock flagged)" : ""));
-  text("p-lock-other", p.lock.other.join(", ") + " " + units);
-  text("p-lock-other-distance", String(p.lock.other_distance));
-  text("p-small-angles", p.small.angles_rad.join(", "));
+  inlineNumbers($("p-lock-split"), p.lock.split, p.lock.split_full, " " + units + (p.lock.flag ? " (gimbal lock flagged)" : ""));
+  inlineNumbers($("p-lock-other"), p.lock.other, p.lock.other_full, " " + units);
+  text("p-lock-other-distance", p.lock.other_distance_text);
+  inlineNumbers($("p-small-angles"), p.small.angles_rad, p.small.angles_rad_full);
   matrixInto($("p-small-exact"), p.small.exact);
   matrixInto($("p-small-first"), p.small.first);
   matrixInto($("p-small-second"), p.small.second);
-  text("p-small-first-error", `error ${p.small.first_error} <= bound ${p.small.first_bound}`);
-  text("p-small-second-error", `error ${p.small.second_error} <= bound ${p.small.second_bound}`);
+  text("p-small-first-error", `error ${p.small.first_error_text} <= bound ${p.small.first_bound_text}`);
+  text("p-small-second-error", `error ${p.small.second_error_text} <= bound ${p.small.second_bound_text}`);
   text("p-small-note", p.small.not_small ? "These angles are not small (some is over 0.1 rad): the dropped terms are large, so both forms are far from the exact matrix." : "");
 }
 
@@ -235,7 +380,7 @@ function showIdentify(state) {
     li.setAttribute("data-convention", g.text);
     const head = document.createElement("b");
     head.textContent = g.text;
-    li.append(head, document.createTextNode(` (residual ${g.residual} rad)`));
+    li.append(head, document.createTextNode(` (residual ${g.residual_text} rad)`));
     for (const m of g.members) {
       const d = document.createElement("div");
       d.textContent = "= " + m;
@@ -286,18 +431,24 @@ function update() {
     return a;
   }
   showError("");
+  text("copied", "");
   answer = a;
-  showOutputs(a);
+  showOutputs(a, state);
   showPanels(a.panels, a.units);
   showSnippet();
   showIdentify(state);
+  text("view-words", a.scene.words);
+  text("display-hint", state.full === "1"
+    ? "Every number in the shortest form that reads back as the same double."
+    : `${state.digits} significant digits, counted from the largest value of each matrix, vector or set of angles; below that, 0. Copying gives full precision.`);
   view.setScene(a.scene);
   showStep();
+  scheduleFit();
   timings.push(performance.now() - t0);
   window.gimbalPage.lastUpdateMs = timings[timings.length - 1];
   // The fragment is rewritten on every change too, after the outputs (history.replaceState
   // can take long when the browser throttles it).
-  writeFragment(state);
+  writeFragment({ ...state, euler: lastEuler });
   return a;
 }
 
@@ -330,6 +481,14 @@ function play() {
   playing = requestAnimationFrame(tick);
 }
 
+/// Puts `value` on the clipboard and says so (politely) next to the results.
+function copyText(value, what) {
+  window.gimbalPage.copied = value;
+  const done = () => text("copied", `Copied ${what}.`);
+  if (navigator.clipboard) navigator.clipboard.writeText(value).then(done, () => text("copied", `Could not copy ${what}: the browser refused.`));
+  else done();
+}
+
 function drag(dx, dy, cameraQuaternion) {
   const a = gimbal.request({ ...controls(), op: "drag", dx, dy, cam: cameraQuaternion.join(",") });
   if (!a.ok) return;
@@ -340,26 +499,39 @@ function drag(dx, dy, cameraQuaternion) {
 async function main() {
   fillSelect($("from"), REP_GROUPS, false);
   fillSelect($("to"), REP_GROUPS, true);
+  for (const d of DIGITS) $("digits").append(new Option(d === 10 ? "10 (default)" : String(d), String(d)));
   const buttons = SNIPPETS.map(([key, name]) => {
     const b = document.createElement("button");
     b.type = "button";
     b.textContent = name;
     b.dataset.snippet = key;
+    b.setAttribute("aria-label", `${name}: show and copy the snippet`);
     b.addEventListener("click", () => {
       snippet = key;
       showSnippet();
-      if (navigator.clipboard) navigator.clipboard.writeText(answer ? answer.snippets[key] : "").catch(() => {});
+      writeFragment(controls());
+      copyText(answer ? answer.snippets[key] : "", `${name} snippet`);
     });
     return b;
   });
   $("copy-buttons").replaceChildren(...buttons);
+  for (const b of document.querySelectorAll("button[data-copy]")) {
+    const rep = b.dataset.copy;
+    const target = () => (rep === "euler" ? $("euler-output") : document.querySelector(`[data-output="${rep}"]`));
+    const name = { matrix: "the matrix", quat: "the quaternion (w x y z)", "quat:xyzw": "the quaternion (x y z w)", axisangle: "the axis-angle",
+      rotvec: "the rotation vector", euler: "the Euler angles" }[rep];
+    b.setAttribute("aria-label", `Copy ${name} at full precision`);
+    b.addEventListener("click", () => copyText(fullText(target()), `${name} at full precision`));
+  }
+  document.addEventListener("copy", copySelection);
+  window.addEventListener("resize", scheduleFit);
   const bytes = await (await fetch("gimbal.wasm")).arrayBuffer();
   gimbal = await instantiateGimbal(bytes);
   DEFAULTS.tol = gimbal.request({ op: "defaults" }).tolerance.toExponential();  // "1e-5"
   view = createView($("canvas"), { onDrag: drag });
   window.gimbalPage = { request: (f) => gimbal.request(f), update, timings, lastUpdateMs: 0, view };
   applyState(stateFromFragment());
-  for (const id of ["from", "deg", "values", "to", "split", "digits", "tol", "ortho", "identify-angles"]) {
+  for (const id of ["from", "deg", "values", "to", "split", "digits", "full", "tol", "ortho", "identify-angles"]) {
     $(id).addEventListener(["values", "tol", "identify-angles"].includes(id) ? "input" : "change", update);
   }
   $("step").addEventListener("input", showStep);

@@ -17,7 +17,8 @@ double half_ulp(const std::vector<std::string>& tokens) {
   return h;
 }
 
-void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, SampleKind kind) {
+void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, SampleKind kind,
+            const Display& display) {
   j.key(name).open('[');
   for (const IdentifyGroup& g : list) {
     j.open('{');
@@ -26,6 +27,7 @@ void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, S
     for (std::size_t k = 1; k < g.members.size(); ++k) j.v(describe(g.members[k], kind));
     j.close(']');
     j.key("residual").v(g.residual);
+    j.key("residual_text").v(measure(g.residual, display));
     j.key("fits").v(g.fits);
     j.key("software").open('[');
     for (const std::string& s : named_software(g, kind)) j.v(s);
@@ -42,7 +44,8 @@ void groups(Json& j, const char* name, const std::vector<IdentifyGroup>& list, S
 }  // namespace
 
 void write_identify(Json& j, const cli::Rep& from, const double* v, const PasteResult& typed,
-                    cli::Rotation& rotation, const std::string& angles_text) {
+                    cli::Rotation& rotation, const std::string& angles_text,
+                    const Display& display) {
   j.key("identify").open('{');
   double a[3];
   const PasteResult angles =
@@ -74,8 +77,8 @@ void write_identify(Json& j, const cli::Rep& from, const double* v, const PasteR
     return;
   }
   j.key("ok").v(true);
-  groups(j, "groups", r.groups, r.kind);
-  groups(j, "nearest", r.nearest, r.kind);
+  groups(j, "groups", r.groups, r.kind, display);
+  groups(j, "nearest", r.nearest, r.kind, display);
   j.key("advice").open('[');
   for (const std::string& line : r.advice) j.v(line);
   j.close(']');

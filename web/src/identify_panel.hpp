@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "display.hpp"
 #include "json.hpp"
 #include "paste.hpp"
 #include "rep.hpp"
@@ -17,6 +18,7 @@ namespace gimbal::web {
 /// representative's description), members (the equivalent readings), residual (rad), fits,
 /// software (programs documented to print it), calls ({library, code}).
 void write_identify(Json& j, const cli::Rep& from, const double* values, const PasteResult& typed,
-                    cli::Rotation& rotation, const std::string& angles_text);
+                    cli::Rotation& rotation, const std::string& angles_text,
+                    const Display& display);
 
 }  // namespace gimbal::web

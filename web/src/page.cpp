@@ -1,5 +1,6 @@
 #include "page.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -8,7 +9,8 @@
 #include <string_view>
 #include <utility>
 
-#include "format.hpp"  // apps/cli: format_double, the CLI's text numbers
+#include "display.hpp"  // the page's number formatting (shown, measure)
+#include "format.hpp"   // apps/cli: format_double, the CLI's text numbers
 #include "identify_panel.hpp"
 #include "json.hpp"
 #include "paste.hpp"
@@ -60,7 +62,10 @@ struct State {
   bool degrees = false;
   cli::InputOptions input;
   cli::EulerOutputOptions euler;
-  int digits = 0;
+  Display display;
+  /// The Euler output's convention when neither `to` nor the input is Euler angles: the last
+  /// one the page showed (the fragment's `euler`), else the tutorial's ZYX.
+  Convention fallback = Convention::zyx_intrinsic();
   std::string values;
 };
 
@@ -70,25 +75,42 @@ double shown_angle(const State& st, double radians) {
   return st.degrees ? rad_to_deg(radians) : radians;
 }
 
-std::string cell(const State& st, double v) { return cli::format_double(v, st.digits); }
+/// One value alone (an angle in a sentence), as displayed.
+std::string cell(const State& st, double v) { return shown(v, st.display); }
 
-void cells(Json& j, const State& st, const double* v, std::size_t n) {
-  j.open('[');
-  for (std::size_t i = 0; i < n; ++i) j.v(cell(st, v[i]));
+/// The members `key` (the values as displayed, a group of scale `scale`) and `key_full` (at
+/// full precision: what the page copies).
+void texts(Json& j, std::string_view key, const State& st, const double* v, std::size_t n,
+           double scale) {
+  j.key(key).open('[');
+  for (std::size_t i = 0; i < n; ++i) j.v(shown(v[i], scale, st.display));
   j.close(']');
+  j.key(std::string(key) + "_full").open('[');
+  for (std::size_t i = 0; i < n; ++i) j.v(cli::format_double(v[i], 0));
+  j.close(']');
+}
+
+/// A group of its own.
+void texts(Json& j, std::string_view key, const State& st, const double* v, std::size_t n) {
+  texts(j, key, st, v, n, group_scale(v, n));
+}
+
+/// A measure (distance, error, bound): `key` the number, `key_text` as displayed.
+void measure_member(Json& j, std::string_view key, const State& st, double v) {
+  j.key(key).v(v);
+  j.key(std::string(key) + "_text").v(measure(v, st.display));
 }
 
 void matrix_member(Json& j, std::string_view name, const State& st, const Mat3d& M) {
   j.key(name).open('{');
   j.key("values").nums(M.m.data(), 9);
-  j.key("cells");
-  cells(j, st, M.m.data(), 9);
+  texts(j, "cells", st, M.m.data(), 9);
   j.close('}');
 }
 
 Convention shown_convention(const State& st) {
   if (st.to && st.to->kind == RepKind::euler) return st.to->convention;
-  return st.from.kind == RepKind::euler ? st.from.convention : Convention::rpy();
+  return st.from.kind == RepKind::euler ? st.from.convention : st.fallback;
 }
 
 std::string rep_name(const Rep& r) {
@@ -161,7 +183,7 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
     const bool third = st.euler.split == LockSplit::third_zero;
     const std::string value = cell(st, shown_angle(st, sol.determined_angle)) + " " + u;
     note = "Gimbal lock: a2 = " + cell(st, v[1]) + " " + u + " (lock distance " + dist + " = " +
-           cli::format_double(sol.lock_distance, 3) +
+           measure(sol.lock_distance, st.display) +
            " <= " + cli::format_double(kLockTolerance<double>, 3) + "). The matrix fixes only " +
            comb + " (first " + (c == LockCombination::sum ? "plus" : "minus") +
            " third angle) = " + value +
@@ -172,7 +194,7 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
         wrap_angle(c == LockCombination::sum ? sol.angles.first + sol.angles.third
                                              : sol.angles.first - sol.angles.third);
     note = "Near gimbal lock: lock distance " + dist + " = " +
-           cli::format_double(sol.lock_distance, 3) + " < " +
+           measure(sol.lock_distance, st.display) + " < " +
            cli::format_double(cli::kNearLockDistance, 3) +
            ", so a1 and a3 are ill-conditioned (a change of 1e-16 in the matrix can move them by "
            "about " +
@@ -181,12 +203,13 @@ void euler_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
   }
   j.key("rep").v("euler:" + conv.name());
   j.key("label").v(label(rep, st));
+  // Both solutions are one group (one column layout), at lock only the one shown.
+  const double scale =
+      sol.gimbal_lock ? group_scale(v, 3) : std::max(group_scale(v, 3), group_scale(alt, 3));
   j.key("values").nums(v, 3);
-  j.key("cells");
-  cells(j, st, v, 3);
+  texts(j, "cells", st, v, 3, scale);
   j.key("alternate").nums(alt, 3);
-  j.key("alt_cells");
-  cells(j, st, alt, 3);
+  texts(j, "alt_cells", st, alt, 3, scale);
   j.key("gimbal_lock").v(sol.gimbal_lock);
   j.key("lock").v(!sol.gimbal_lock                         ? "none"
                   : sol.determined == LockCombination::sum ? "sum"
@@ -209,13 +232,18 @@ void check_member(Json& j, const State& st, const Mat3d& M) {
                     : check.determinant < 0 ? "a reflection (determinant < 0), not a rotation"
                                             : "singular (determinant 0), not a rotation");
   j.key("orthogonality_error").v(check.orthogonality_error);
+  j.key("orthogonality_error_text")
+      .v(std::isfinite(check.orthogonality_error) ? measure(check.orthogonality_error, st.display)
+                                                  : "not finite");
   j.key("determinant").v(check.determinant);
+  j.key("determinant_text")
+      .v(std::isfinite(check.determinant) ? cell(st, check.determinant) : "not finite");
   j.key("tolerance").v(st.input.tolerance);
   j.key("tolerance_text").v(cli::format_double(st.input.tolerance, 3));  // as in the CLI's messages
   if (check.defect != RotationDefect::non_finite) {
     const Mat3d N = nearest_rotation(M);
     matrix_member(j, "nearest", st, N);
-    j.key("distance").v(frobenius_distance(M, N));
+    measure_member(j, "distance", st, frobenius_distance(M, N));
     // "Use the nearest rotation" never replaces a matrix with det <= 0: N is information only.
     j.key("nearest_usable").v(check.determinant > 0);
   }
@@ -285,6 +313,51 @@ void rings_member(Json& j, const EulerAnglesd& e, double s) {
   j.close(']');
 }
 
+/// Where a unit vector of the reference frame points, in words and to 3 digits: "along +x"
+/// (within about 2 degrees), "between +x and -y" (two components within 0.05), else "mostly +x,
+/// tilted toward -z".
+std::string direction_words(const Vec3d& v, const Display& d) {
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int a, int b) { return std::abs(v[a]) > std::abs(v[b]); });
+  const auto axis = [&](int i) { return std::string(v[i] < 0 ? "-" : "+") + "xyz"[i]; };
+  const double a = std::abs(v[order[0]]), b = std::abs(v[order[1]]);
+  std::string s = a >= 0.9995    ? "along " + axis(order[0])
+                  : a - b < 0.05 ? "between " + axis(order[0]) + " and " + axis(order[1])
+                                 : "mostly " + axis(order[0]) + ", tilted toward " + axis(order[1]);
+  const double scale = group_scale(v.v.data(), 3);
+  return s + " (" + shown(v[0], scale, d) + ", " + shown(v[1], scale, d) + ", " +
+         shown(v[2], scale, d) + ")";
+}
+
+/// The 3D view's text alternative: the rotation as an angle about an axis, where the body's
+/// axes n, o, a point, and the gimbal's angles and lock state. Numbers to 3 digits (fewer
+/// when the page shows fewer): a description of a picture.
+std::string view_words(const State& st, cli::Rotation& rotation, const Convention& conv,
+                       const EulerSolution<double>& sol) {
+  const Display d{std::min(st.display.digits, 3), false};
+  const std::string u = st.degrees ? " degrees" : " rad";
+  const AxisAngled aa = to_axis_angle(rotation.quaternion());
+  const Mat3d& R = rotation.matrix();
+  std::string s = "3D view in words: ";
+  const std::string turn = shown(shown_angle(st, aa.angle), d);
+  if (turn == "0") {
+    s += "the body is not turned: its axes n, o, a lie on the reference axes x, y, z.";
+  } else {
+    s += "the body is turned " + turn + u + " about the axis " + direction_words(aa.axis, d) +
+         ". Its axis n (body x) points " + direction_words(R.col(0), d) + "; o (body y) " +
+         direction_words(R.col(1), d) + "; a (body z) " + direction_words(R.col(2), d) + ".";
+  }
+  const double t[3] = {shown_angle(st, sol.angles.first), shown_angle(st, sol.angles.second),
+                       shown_angle(st, sol.angles.third)};
+  const double scale = group_scale(t, 3);
+  s += " Gimbal (" + conv.name() + (conv.is_intrinsic() ? ", intrinsic" : ", extrinsic") +
+       "): a1 = " + shown(t[0], scale, d) + ", a2 = " + shown(t[1], scale, d) +
+       ", a3 = " + shown(t[2], scale, d) + u + ".";
+  if (sol.gimbal_lock)
+    s += " Two of its rings lie in one plane: gimbal lock, one degree of freedom lost.";
+  return s;
+}
+
 /// The 3D view: the body, the frames after each elementary rotation, and the gimbal's three
 /// rings (nested in the intrinsic form's order, ring k turned by the first k rotations; ring
 /// k's plane holds its pivot axis b_k and the next pivot b_{k+1}, so at lock two rings lie in
@@ -292,8 +365,10 @@ void rings_member(Json& j, const EulerAnglesd& e, double s) {
 void scene_member(Json& j, const State& st, cli::Rotation& rotation, const Convention& conv) {
   EulerOptions<double> o;
   o.split = st.euler.split;
-  const EulerAnglesd e = to_euler(rotation.matrix(), conv, o).angles;
+  const EulerSolution<double> sol = to_euler(rotation.matrix(), conv, o);
+  const EulerAnglesd& e = sol.angles;
   j.key("scene").open('{');
+  j.key("words").v(view_words(st, rotation, conv, sol));
   j.key("body");
   quat_xyzw(j, rotation.quaternion());
   j.key("angles_rad").open('[').v(e.first).v(e.second).v(e.third).close(']');
@@ -398,7 +473,7 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
   }
   j.close(']');
   matrix_member(j, "product", st, product);
-  j.key("distance").v(frobenius_distance(product, R));
+  measure_member(j, "distance", st, frobenius_distance(product, R));
   j.close('}');
 
   // Order matters: the seed's ZYX and XYZ with the same yaw psi, pitch theta, roll phi.
@@ -411,11 +486,10 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     j.key("order").open('{');
     const double angles[3] = {shown_angle(st, zyx.first), shown_angle(st, zyx.second),
                               shown_angle(st, zyx.third)};
-    j.key("psi_theta_phi");
-    cells(j, st, angles, 3);
+    texts(j, "psi_theta_phi", st, angles, 3);
     matrix_member(j, "zyx", st, R);
     matrix_member(j, "xyz", st, Rxyz);
-    j.key("distance").v(frobenius_distance(R, Rxyz));
+    measure_member(j, "distance", st, frobenius_distance(R, Rxyz));
     j.close('}');
   }
 
@@ -424,13 +498,18 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     j.key("inverse").open('{');
     j.key("convention").v(conv.name());
     const EulerAnglesd* both[2] = {&sol.angles, &sol.alternate};
+    double a[2][3];
+    for (std::size_t k = 0; k < 2; ++k) {
+      a[k][0] = shown_angle(st, both[k]->first);
+      a[k][1] = shown_angle(st, both[k]->second);
+      a[k][2] = shown_angle(st, both[k]->third);
+    }
+    const double scale = std::max(group_scale(a[0], 3), group_scale(a[1], 3));  // one table
     j.key("solutions").open('[');
-    for (const EulerAnglesd* s : both) {
-      const double a[3] = {shown_angle(st, s->first), shown_angle(st, s->second),
-                           shown_angle(st, s->third)};
-      j.open('{').key("cells");
-      cells(j, st, a, 3);
-      j.key("round_trip").v(frobenius_distance(to_matrix(*s), R));
+    for (std::size_t k = 0; k < 2; ++k) {
+      j.open('{');
+      texts(j, "cells", st, a[k], 3, scale);
+      measure_member(j, "round_trip", st, frobenius_distance(to_matrix(*both[k]), R));
       j.close('}');
     }
     j.close(']');
@@ -453,13 +532,11 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
     j.key("determined_angle").v(cell(st, shown_angle(st, ls.determined_angle)));
     const double split[3] = {shown_angle(st, ls.angles.first), shown_angle(st, ls.angles.second),
                              shown_angle(st, ls.angles.third)};
-    j.key("split");
-    cells(j, st, split, 3);
+    texts(j, "split", st, split, 3);
     const double moved[3] = {shown_angle(st, other.first), shown_angle(st, other.second),
                              shown_angle(st, other.third)};
-    j.key("other");
-    cells(j, st, moved, 3);
-    j.key("other_distance").v(frobenius_distance(to_matrix(other), L));
+    texts(j, "other", st, moved, 3);
+    measure_member(j, "other_distance", st, frobenius_distance(to_matrix(other), L));
     matrix_member(j, "matrix", st, L);
     j.close('}');
   }
@@ -468,15 +545,14 @@ void panels_member(Json& j, const State& st, cli::Rotation& rotation, const Conv
   {
     j.key("small").open('{');
     const double rad[3] = {e.first, e.second, e.third};
-    j.key("angles_rad");
-    cells(j, st, rad, 3);
+    texts(j, "angles_rad", st, rad, 3);
     matrix_member(j, "exact", st, R);
     matrix_member(j, "first", st, small_angle_matrix_first_order(e));
     matrix_member(j, "second", st, small_angle_matrix_second_order(e));
-    j.key("first_error").v(small_angle_error(e, 1));
-    j.key("second_error").v(small_angle_error(e, 2));
-    j.key("first_bound").v(small_angle_error_bound(e, 1));
-    j.key("second_bound").v(small_angle_error_bound(e, 2));
+    measure_member(j, "first_error", st, small_angle_error(e, 1));
+    measure_member(j, "second_error", st, small_angle_error(e, 2));
+    measure_member(j, "first_bound", st, small_angle_error_bound(e, 1));
+    measure_member(j, "second_bound", st, small_angle_error_bound(e, 2));
     // Above 0.1 rad the O(angle^2) terms the forms drop are over 1e-2: not small any more.
     j.key("not_small")
         .v(std::abs(e.first) > 0.1 || std::abs(e.second) > 0.1 || std::abs(e.third) > 0.1);
@@ -548,9 +624,14 @@ std::string handle_request(std::string_view request) {
   }
   st.input.orthonormalize = get(f, "ortho") == "1";
   st.euler.split = get(f, "split") == "first" ? LockSplit::first_zero : LockSplit::third_zero;
-  const double digits = number(f, "digits", 0);
-  st.digits =
-      digits >= 1 && digits <= 17 ? static_cast<int>(digits) : 0;  // else shortest round-trip
+  // digits: 1..17 significant digits (default 10); full=1 (or the older digits=0): shortest
+  // round-trip.
+  const double digits = number(f, "digits", 10);
+  st.display.digits = digits >= 1 && digits <= 17 ? static_cast<int>(digits) : 10;
+  st.display.full = get(f, "full") == "1" || get(f, "digits") == "0";
+  if (const auto fallback = cli::parse_rep("euler:" + get(f, "euler", "ZYX"));
+      fallback && fallback->kind == RepKind::euler)
+    st.fallback = fallback->convention;
   st.values = get(f, "values");
 
   double v[9];
@@ -568,7 +649,7 @@ std::string handle_request(std::string_view request) {
                            st.from.kind == RepKind::quat_xyzw)) {
     // A matrix or quaternion as another program printed it: identify judges it against its
     // printed precision, not the converter's tolerance.
-    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"));
+    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"), st.display);
     j.key("ok").v(true);
     return j.close('}').text();
   }
@@ -582,7 +663,7 @@ std::string handle_request(std::string_view request) {
     return j.close('}').text();
   }
   if (op == "identify") {
-    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"));
+    write_identify(j, st.from, v, pasted, rotation, get(f, "ida"), st.display);
     j.key("ok").v(true);
     return j.close('}').text();
   }
@@ -606,9 +687,9 @@ std::string handle_request(std::string_view request) {
         .v(st.from.kind == RepKind::matrix
                ? "The input matrix is not a rotation; using the nearest rotation (Frobenius "
                  "distance " +
-                     cli::format_double(problem.replaced_by, 3) + ")."
+                     measure(problem.replaced_by, st.display) + ")."
                : "The input quaternion is not unit (| |q| - 1 | = " +
-                     cli::format_double(problem.replaced_by, 3) + "); using it normalised.");
+                     measure(problem.replaced_by, st.display) + "); using it normalised.");
   const Convention conv = shown_convention(st);
   const Rep plain[] = {Rep{RepKind::matrix, {}, {}}, Rep{RepKind::quat_wxyz, {}, {}},
                        Rep{RepKind::quat_xyzw, {}, {}}, Rep{RepKind::axisangle, {}, {}},
@@ -621,8 +702,20 @@ std::string handle_request(std::string_view request) {
     j.key("rep").v(rep_name(r));
     j.key("label").v(label(r, st));
     j.key("values").nums(w, n);
-    j.key("cells");
-    cells(j, st, w, n);
+    // Axis-angle: the unit axis and the angle are read apart (two groups).
+    if (r.kind == RepKind::axisangle) {
+      double cells_scale[4];
+      for (std::size_t i = 0; i < 3; ++i) cells_scale[i] = group_scale(w, 3);
+      cells_scale[3] = group_scale(w + 3, 1);
+      j.key("cells").open('[');
+      for (std::size_t i = 0; i < n; ++i) j.v(shown(w[i], cells_scale[i], st.display));
+      j.close(']');
+      j.key("cells_full").open('[');
+      for (std::size_t i = 0; i < n; ++i) j.v(cli::format_double(w[i], 0));
+      j.close(']');
+    } else {
+      texts(j, "cells", st, w, n);
+    }
     j.close('}');
   }
   j.open('{');
@@ -634,7 +727,7 @@ std::string handle_request(std::string_view request) {
   panels_member(j, st, rotation, conv);
   j.key("snippets");
   write_snippets(j, st.from, v, st.degrees, rotation.quaternion(), rotation.matrix(),
-                 st.to ? rep_name(*st.to) : "", st.input);
+                 st.to ? rep_name(*st.to) : "", conv.name(), st.input);
   return j.close('}').text();
 }
 

@@ -16,7 +16,10 @@ namespace gimbal::web {
 ///   values  the input text (any paste format, see paste.hpp)
 ///   to      optional REP to emphasise; euler:SEQ also picks the Euler output's convention
 ///   split   third (default) | first: which angle is set to 0 at gimbal lock
-///   digits  0 (default): shortest round-trip; 1..17 significant digits
+///   digits  1..17 significant digits of each group's largest value (default 10; display.hpp)
+///   full    1: every number at full precision (shortest round-trip; also the older digits=0)
+///   euler   SEQ: the Euler output's convention when neither `to` nor `from` is Euler angles
+///           (the page's last one shown; default ZYX, the tutorial's)
 ///   tol     the input tolerance on max |M^T M - I|, |det M - 1| or | |q| - 1 | (default
 ///           kInputTolerance<double> = 1e-5, the CLI's --tol; docs/guarantees.md, "Input
 ///           tolerance")

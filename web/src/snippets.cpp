@@ -9,8 +9,10 @@ namespace {
 
 using cli::RepKind;
 
-/// Shortest round-trip form, always with a '.', 'e' or "inf" so C++ and Python read a double.
+/// Shortest round-trip form, always with a '.', 'e' or "inf" so C++ and Python read a double;
+/// -0 written 0.0 (the same rotation, and the page never shows -0).
 std::string n(double v) {
+  if (v == 0) v = 0;
   char buf[40];
   std::string s(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
@@ -86,8 +88,7 @@ std::string python(const cli::Rep& from, const double* v, bool deg,
       return s + "world_from_body = gimbal.euler_to_matrix([[" + list(v, 3) + "]], \"" +
              from.convention.name() + "\"" + (deg ? ", degrees=True" : "") + ")[0]\n";
     case RepKind::matrix:
-      return s + "world_from_body = np.array([" +
-             rows(v, "[", "]", ",\n                            ") + "])\n";
+      return s + "world_from_body = np.array([\n    " + rows(v, "[", "]", ",\n    ") + "])\n";
     // The module's quaternions are x y z w, as SciPy's, unless scalar_first=True.
     case RepKind::quat_wxyz:
       return s + "world_from_body = gimbal.quaternion_to_matrix([[" + list(v, 4) +
@@ -121,6 +122,17 @@ std::string cli_command(const cli::Rep& from, const double* v, bool deg, const s
   return s + " " + list(v, cli::value_count(from.kind), " ") + "\n";
 }
 
+/// The CLI command, and where the page's Euler output is not the CLI's (a non-Euler input
+/// without `to`: the CLI shows rpy, the page `euler`), the command that prints the page's.
+std::string cli_commands(const cli::Rep& from, const double* v, bool deg, const std::string& to,
+                         const std::string& euler, const cli::InputOptions& input) {
+  std::string s = cli_command(from, v, deg, to, input);
+  if (to.empty() && from.kind != RepKind::euler && euler != "xyz")
+    s += "# the Euler angles as the page shows them (the command above prints rpy):\n" +
+         cli_command(from, v, deg, "euler:" + euler, input);
+  return s;
+}
+
 std::string scipy(const cli::Rep& from, const double* v, bool deg) {
   std::string s = "import numpy as np\nfrom scipy.spatial.transform import Rotation\n";
   const std::string degrees = deg ? ", degrees=True" : "";
@@ -129,8 +141,7 @@ std::string scipy(const cli::Rep& from, const double* v, bool deg) {
       return s + "rotation = Rotation.from_euler(\"" + from.convention.name() + "\", [" +
              list(v, 3) + "]" + degrees + ")\n";
     case RepKind::matrix:
-      return s + "rotation = Rotation.from_matrix([" +
-             rows(v, "[", "]", ",\n                                 ") + "])\n";
+      return s + "rotation = Rotation.from_matrix([\n    " + rows(v, "[", "]", ",\n    ") + "])\n";
     case RepKind::quat_wxyz:
       return s + "rotation = Rotation.from_quat([" + n(v[1]) + ", " + n(v[2]) + ", " + n(v[3]) +
              ", " + n(v[0]) + "])  # SciPy takes x y z w\n";
@@ -164,8 +175,8 @@ std::string eigen(const cli::Rep& from, const double* v, bool deg) {
              f[1] + " *\n     " + (in ? f[2] : f[0]) + ").toRotationMatrix();\n";
     }
     case RepKind::matrix:
-      return s + "Eigen::Matrix3d world_from_body;\nworld_from_body << " +
-             rows(v, "", "", ",\n                   ") + ";\n";
+      return s + "Eigen::Matrix3d world_from_body;\nworld_from_body <<\n    " +
+             rows(v, "", "", ",\n    ") + ";\n";
     case RepKind::quat_wxyz:
       return s + "const Eigen::Quaterniond world_from_body = Eigen::Quaterniond(" + list(v, 4) +
              ").normalized();  // w x y z\n";
@@ -195,8 +206,7 @@ std::string transforms3d(const cli::Rep& from, const double* v, bool deg) {
              ", axes=\"" + axes + "\")\n";
     }
     case RepKind::matrix:
-      return s + "world_from_body = np.array([" +
-             rows(v, "[", "]", ",\n                            ") + "])\n";
+      return s + "world_from_body = np.array([\n    " + rows(v, "[", "]", ",\n    ") + "])\n";
     case RepKind::quat_wxyz:
       return s + "from transforms3d.quaternions import quat2mat\nworld_from_body = quat2mat([" +
              list(v, 4) + "])  # w x y z\n";
@@ -227,8 +237,8 @@ std::string tf2(const cli::Rep& from, const double* v, bool deg, const Quatd& q,
              ", " + rad(v[1]) + ", " + rad(v[2]) + ");  // yaw, pitch, roll\n";
   }
   if (from.kind == RepKind::matrix)
-    return s + "const tf2::Matrix3x3 world_from_body(" +
-           rows(R.m.data(), "", "", ",\n                                     ") + ");\n";
+    return s + "const tf2::Matrix3x3 world_from_body(\n    " + rows(R.m.data(), "", "", ",\n    ") +
+           ");\n";
   const auto xyzw = q.to_xyzw();
   std::string why =
       "// tf2 has no constructor for this input; its quaternion (x y z w), from gimbal:\n";
@@ -240,12 +250,12 @@ std::string tf2(const cli::Rep& from, const double* v, bool deg, const Quatd& q,
 }  // namespace
 
 void write_snippets(Json& j, const cli::Rep& from, const double* values, bool degrees,
-                    const Quatd& q, const Mat3d& R, const std::string& to,
+                    const Quatd& q, const Mat3d& R, const std::string& to, const std::string& euler,
                     const cli::InputOptions& input) {
   j.open('{');
   j.key("cpp").v(cpp(from, values, degrees));
   j.key("python").v(python(from, values, degrees, input));
-  j.key("cli").v(cli_command(from, values, degrees, to, input));
+  j.key("cli").v(cli_commands(from, values, degrees, to, euler, input));
   j.key("scipy").v(scipy(from, values, degrees));
   j.key("eigen").v(eigen(from, values, degrees));
   j.key("transforms3d").v(transforms3d(from, values, degrees));

@@ -12,6 +12,12 @@ import pixelmatch from "pixelmatch";
 import { PNG } from "pngjs";
 import { serve, cli, outDir, repo, CHROMIUM_ARGS, CONVENTIONS } from "./support.mjs";
 
+// axe-core (npm, pinned in web/package-lock.json), evaluated in the page through the DevTools
+// protocol: the page's Content-Security-Policy admits no injected script tag, and stays as it is.
+const AXE = readFileSync(join(repo, "web/node_modules/axe-core/axe.min.js"), "utf8");
+const WIDTHS = [360, 768, 1400, 1920];
+const SIX = "0.813798 -0.440970 0.378522\n0.469846 0.882564 0.018028\n-0.342020 0.163176 0.925417";
+
 let server, base, context, page;
 const dialogs = [];
 const pageErrors = [];
@@ -23,7 +29,7 @@ before(async () => {
   ({ server, url: base } = await serve());
   context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), "gimbal-chromium-")), {
     executablePath: process.env.GIMBAL_CHROMIUM || "/usr/bin/chromium", headless: true, args: CHROMIUM_ARGS,
-    viewport: { width: 1500, height: 1000 }, deviceScaleFactor: 1,
+    viewport: { width: 1500, height: 1000 }, deviceScaleFactor: 1, permissions: ["clipboard-read", "clipboard-write"],
   });
   page = await context.newPage();
   page.on("dialog", (d) => { dialogs.push(d.message()); d.dismiss().catch(() => {}); });
@@ -44,12 +50,14 @@ async function open(fragment, target = page) {
   loadTimes.push(Date.now() - t0);
 }
 
-/// Every data-output's numbers, read from the page's text.
+/// Every data-output's numbers: `numbers` at full precision (each number's data-full, what
+/// copying gives), `shown` the text as displayed, `lock` its data-lock.
 async function pageOutputs(target = page) {
   return target.evaluate(() => {
     const out = {};
     for (const el of document.querySelectorAll("[data-output]")) {
-      out[el.getAttribute("data-output")] = { numbers: el.textContent.trim().split(/\s+/).map(Number), lock: el.getAttribute("data-lock") };
+      out[el.getAttribute("data-output")] = { numbers: [...el.querySelectorAll(".num")].map((n) => Number(n.dataset.full)),
+        shown: el.textContent.trim().split(/\s+/), lock: el.getAttribute("data-lock") };
     }
     out.error = document.querySelector("[data-error]").getAttribute("data-error");
     return out;
@@ -73,11 +81,14 @@ async function setInput({ from, deg = false, values, to = "", split = "third" },
 
 const SEQ_OF = (rep) => rep.slice("euler:".length);
 
-/// The CLI's answer for the same input: {matrix, quat, quat:xyzw, axisangle, rotvec, euler}.
-function nativeOutputs({ from, deg = false, plain, to = "", split = "third" }) {
+/// The CLI's answer for the same input: {matrix, quat, quat:xyzw, axisangle, rotvec, euler}. The
+/// Euler output is the page's: `to` when it is Euler angles, else the input's convention, else
+/// `fallback` (the page's last one; ZYX on a fresh page).
+function nativeOutputs({ from, deg = false, plain, to = "", split = "third" }, fallback = "ZYX") {
   const common = ["--format", "json", ...(deg ? ["--deg"] : []), ...(split === "first" ? ["--lock-split", "first"] : [])];
   const all = JSON.parse(cli(["--from", from, ...common, plain]));
-  const euler = to.startsWith("euler:") ? JSON.parse(cli(["--from", from, "--to", to, ...common, plain])).euler : all.euler;
+  const eulerTo = to.startsWith("euler:") ? to : from.startsWith("euler:") ? "" : `euler:${fallback}`;
+  const euler = eulerTo ? JSON.parse(cli(["--from", from, "--to", eulerTo, ...common, plain])).euler : all.euler;
   const q = all.quat_wxyz;
   return {
     matrix: all.matrix.flat(), quat: q, "quat:xyzw": [q[1], q[2], q[3], q[0]],
@@ -85,10 +96,14 @@ function nativeOutputs({ from, deg = false, plain, to = "", split = "third" }) {
   };
 }
 
+/// Within 1e-15 of the output's size, max(1, largest |value|) (the module and the CLI are within 4
+/// ulp, wasm.test.mjs; in degrees a vector's small component carries the error of its largest),
+/// times scale(i) (1 / lock_distance for the outer Euler angles).
 function close(got, want, where, scale = () => 1) {
   assert.equal(got.length, want.length, `${where}: ${got} vs ${want}`);
+  const size = Math.max(1, ...want.map(Math.abs));
   got.forEach((g, i) => {
-    const tol = 1e-12 * Math.max(Math.abs(g), Math.abs(want[i]), 1) * scale(i);
+    const tol = 1e-15 * size * scale(i);
     assert.ok(Math.abs(g - want[i]) <= tol, `${where}[${i}]: page ${g} vs CLI ${want[i]}`);
   });
 }
@@ -158,9 +173,12 @@ test("the page renders with WebGL through SwiftShader, under the strict CSP, wit
 
 test("typed input, all 24 conventions, at and near lock, 180 degrees, every paste format: every data-output equals the CLI", async () => {
   const list = cases();
+  let fallback = await page.evaluate(() => document.querySelector("#euler-output").getAttribute("data-output").slice(6));
   for (const [i, c] of list.entries()) {
     await setInput(c, { type: i % 10 === 0 });
-    compare(await pageOutputs(), nativeOutputs(c), `${c.from} ${JSON.stringify(c.values)}${c.to ? " to " + c.to : ""}`);
+    const native = nativeOutputs(c, fallback);
+    compare(await pageOutputs(), native, `${c.from} ${JSON.stringify(c.values)}${c.to ? " to " + c.to : ""}`);
+    fallback = native.euler.convention;
   }
   const t = await page.evaluate(() => window.gimbalPage.timings.slice());
   t.sort((a, b) => a - b);
@@ -218,14 +236,14 @@ test("bad input: a message that says what and where, and nothing else on the pag
     assert.deepEqual((await page.textContent("#check-nearest")).trim().split(/\s+/).map(Number), [1, 0, 0, 0, 1, 0, 0, 0, 1]);
     assert.match(await page.textContent("#check-distance"), /^2; for information only: a matrix with det <= 0 is never replaced by it$/);
   }
-  await page.locator("section.input").screenshot({ path: join(outDir, "input-reflection.png") });
+  await page.locator("main").screenshot({ path: join(outDir, "input-reflection.png") });
   await page.setChecked("#ortho", false);
   await page.fill("#tol", "1e-5");
   // 0.02 off (diag(1, 1, 1.01)): refused with the measured deviation 1.01^2 - 1 = 0.0201 and the
   // tolerance that accepts it; accepted as it is with that tolerance; replaced with the nearest rotation.
   await page.fill("#values", "1 0 0 0 1 0 0 0 1.01");
   assert.match((await pageOutputs()).error, /max \|M\^T M - I\| = 0\.0201, \|det M - 1\| = 0\.01 > tolerance 1e-05; "Rotation tolerance" 0\.021 accepts it as it is, "Use the nearest rotation" replaces it/);
-  await page.locator("section.input").screenshot({ path: join(outDir, "input-refused.png") });
+  await page.locator("main").screenshot({ path: join(outDir, "input-refused.png") });
   await page.fill("#tol", "0.02");
   assert.match((await pageOutputs()).error, /> tolerance 0\.02;/);
   await page.fill("#tol", "0.021");
@@ -239,7 +257,7 @@ test("bad input: a message that says what and where, and nothing else on the pag
   assert.equal(replaced.error, "");
   assert.deepEqual(replaced.matrix.numbers, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
   assert.match(await page.textContent("#replaced"), /using the nearest rotation \(Frobenius distance 0\.01\)/);
-  await page.locator("section.input").screenshot({ path: join(outDir, "input-nearest.png") });
+  await page.locator("main").screenshot({ path: join(outDir, "input-nearest.png") });
   await page.setChecked("#ortho", false);
   assert.doesNotMatch(await page.evaluate(() => location.hash), /tol=|ortho=/);
 });
@@ -249,14 +267,22 @@ test("display precision: the outputs show the chosen digits and agree with the C
   await page.selectOption("#digits", "6");
   const out = await pageOutputs();
   const native = nativeOutputs({ from: "euler:yxz", deg: true, plain: "12.5 -33.25 101" });
+  // Digits count from each group's largest value (at least 0.1): the axis and the angle of the
+  // axis-angle are two groups.
   for (const rep of ["matrix", "quat", "axisangle", "rotvec"]) {
-    const cells = await page.evaluate((r) => [...document.querySelector(`[data-output="${r}"]`).querySelectorAll("span")].map((x) => x.textContent), rep);
-    for (const c of cells) assert.ok(c.replace(/^-/, "").replace(/e.*$/, "").replace(".", "").replace(/^0+/, "").length <= 6, `${rep}: ${c}`);
-    out[rep].numbers.forEach((v, i) => assert.ok(Math.abs(v - native[rep][i]) <= 5e-6 * Math.max(Math.abs(native[rep][i]), 1e-300) + 1e-300,
-      `${rep}[${i}]: ${v} vs ${native[rep][i]} to 6 digits`));
+    const groups = rep === "axisangle" ? [[0, 3], [3, 4]] : [[0, native[rep].length]];
+    for (const [from, to] of groups) {
+      const lead = Math.floor(Math.log10(Math.max(0.1, ...native[rep].slice(from, to).map(Math.abs))));
+      for (let i = from; i < to; ++i) {
+        const shown = out[rep].shown[i];
+        assert.ok(Math.abs(Number(shown) - native[rep][i]) <= 0.5 * 10 ** (lead - 5) * (1 + 1e-9), `${rep}[${i}]: ${shown} vs ${native[rep][i]} to 6 digits`);
+        assert.ok((shown.split(".")[1] || "").length <= 5 - lead, `${rep}[${i}]: ${shown} has more than 6 digits`);
+      }
+    }
   }
   assert.match(await page.evaluate(() => location.hash), /&digits=6/);
-  await page.selectOption("#digits", "0");
+  await page.selectOption("#digits", "10");
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /digits=/);
 });
 
 test("URL fragment: set on every change, and a link reproduces the view", async () => {
@@ -386,6 +412,271 @@ test("copy as: the buttons show each peer's snippet for the page's rotation", as
   await open("#from=quat:xyzw&values=0,1,0,0");
   await page.click('#copy-buttons button:text-is("gimbal Python")');
   assert.match(await page.textContent("#snippet"), /gimbal\.quaternion_to_matrix\(\[\[0\.0, 1\.0, 0\.0, 0\.0\]\]\)\[0\]/);
+});
+
+/// Two animation frames: the page has fitted its matrices (main.js, fitGrids) and drawn the view.
+const settle = (target = page) => target.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+
+/// The numbers of a text (white space, commas, newlines).
+const numbersOf = (text) => text.trim().split(/[\s,]+/).map(Number);
+
+test("formatting: the worked example reads 30 20 10, the lock 25 deg, rounding noise 0, never -0", async () => {
+  await open("#from=euler:ZYX&deg=1&values=30,20,10");
+  const worked = await pageOutputs();
+  assert.equal(worked["euler:ZYX"].shown.join(" "), "30 20 10 -150 160 -170");
+  assert.notDeepEqual(worked["euler:ZYX"].numbers.slice(0, 3), [30, 20, 10], "the full-precision values are the doubles the core computed");
+  assert.equal(worked.matrix.shown.slice(0, 3).join(" "), "0.8137976813 -0.4409696105 0.3785223064");
+  assert.equal(await page.inputValue("#digits"), "10");
+  assert.equal(await page.isChecked("#full"), false);
+  await open("#from=euler:ZYX&deg=1&values=40,90,15");
+  const lock = await pageOutputs();
+  assert.equal(lock["euler:ZYX"].shown.join(" "), "25 90 0");
+  const note = await page.textContent("#euler-note");
+  assert.match(note, /^Gimbal lock: a2 = 90 deg /);
+  assert.match(note, /fixes only a1 - a3 \(first minus third angle\) = 25 deg\./);
+  assert.match(await page.textContent("#p-lock-combination"), /^a1 - a3 = 25 deg$/);
+  lock.matrix.numbers.forEach((v, i) => { if (Math.abs(v) < 1e-15) assert.equal(lock.matrix.shown[i], "0", `matrix[${i}] ${v}`); });
+  assert.ok(lock.matrix.numbers.some((v) => v !== 0 && Math.abs(v) < 1e-15));
+  for (const fragment of ["#from=euler:ZYX&deg=1&values=40,90,15", "#from=euler:xyz&deg=1&values=-0,-1e-20,180", "#from=matrix&values=1,0,0,0,-1,0,0,0,-1&to=euler:zxz"]) {
+    await open(fragment);
+    await page.evaluate(() => document.querySelectorAll("details").forEach((d) => { d.open = true; }));
+    const body = await page.evaluate(() => document.body.innerText);
+    assert.doesNotMatch(body, /(^|[\s(,=[])-0(\.0*)?(?![.\d])/m, `${fragment}: a -0 on the page`);
+  }
+});
+
+test("full precision, copied values and copy-as keep the exact digits: the native CLI's numbers to 1e-15", async () => {
+  const input = { from: "euler:ZYX", deg: true, plain: "30 20 10" };
+  await open("#from=euler:ZYX&deg=1&values=30,20,10");
+  const native = nativeOutputs(input);
+  await page.check("#full");
+  const full = await pageOutputs();
+  assert.match(await page.evaluate(() => location.hash), /&full=1/);
+  for (const [key, o] of Object.entries(full)) if (key !== "error") assert.deepEqual(o.shown.map(Number), o.numbers, `${key}: the text is the full precision`);
+  assert.ok(full["euler:ZYX"].shown[0] !== "30", "at full precision 30 is the double the core computed");
+  compare(full, native, "full precision text");
+  const asText = (o) => ({ ...o, numbers: o.shown.map(Number) });
+  compare(Object.fromEntries(Object.entries(full).map(([k, o]) => [k, k === "error" ? o : asText(o)])), native, "full precision, read from the text");
+  await page.uncheck("#full");
+  assert.doesNotMatch(await page.evaluate(() => location.hash), /full=/);
+  // The Copy buttons copy full precision, rows on lines, whatever the display.
+  const clipboard = () => page.evaluate(() => navigator.clipboard.readText());
+  const wants = { matrix: native.matrix, quat: native.quat, "quat:xyzw": native["quat:xyzw"], axisangle: native.axisangle, rotvec: native.rotvec,
+    euler: [...native.euler.angles, ...native.euler.alternate] };
+  for (const [rep, want] of Object.entries(wants)) {
+    await page.click(`button[data-copy="${rep}"]`);
+    const copied = await clipboard();
+    close(numbersOf(copied), want, `copied ${rep}`);
+    if (rep === "matrix") assert.equal(copied.split("\n").length, 3, copied);
+    assert.match(await page.textContent("#copied"), /^Copied .* at full precision\.$/);
+  }
+  // A selection copied with the keyboard gives its numbers at full precision too.
+  await page.evaluate(() => {
+    const range = document.createRange();
+    range.selectNodeContents(document.querySelector('[data-output="matrix"]'));
+    document.getSelection().removeAllRanges();
+    document.getSelection().addRange(range);
+  });
+  await page.keyboard.press("Control+C");
+  close(numbersOf(await clipboard()), native.matrix, "selected matrix copied");
+  await page.evaluate(() => document.getSelection().removeAllRanges());
+  // Copy as: the CLI snippet, run natively, gives the page's numbers (full precision) to 1e-15;
+  // for a matrix input its second command prints the page's Euler convention.
+  for (const fragment of ["#from=euler:ZYX&deg=1&values=30,20,10", `#from=matrix&deg=1&values=${SIX.replace(/\s+/g, ",")}`]) {
+    await open(fragment);
+    await page.click('#copy-buttons button:text-is("CLI")');
+    const snippet = await page.textContent("#snippet");
+    assert.equal(await clipboard(), snippet);
+    const commands = snippet.trim().split("\n").filter((l) => l.startsWith("gimbal convert"));
+    const runs = commands.map((c) => JSON.parse(cli([...c.split(" ").slice(2), "--format", "json"])));
+    const all = runs[0];
+    const q = all.quat_wxyz;
+    const want = { matrix: all.matrix.flat(), quat: q, "quat:xyzw": [q[1], q[2], q[3], q[0]], axisangle: [...all.axis_angle.axis, all.axis_angle.angle],
+      rotvec: all.rotvec, euler: runs[runs.length - 1].euler };
+    compare(await pageOutputs(), want, `copy as CLI ${fragment}`);
+    assert.equal(commands.length, fragment.includes("matrix") ? 2 : 1, snippet);
+  }
+});
+
+test("the Euler output follows the input's convention, else the last one shown, else ZYX; the choice is kept in the URL", async () => {
+  const shownEuler = () => page.getAttribute("#euler-output", "data-output");
+  await open(`#from=matrix&values=${SIX.replace(/\s+/g, ",")}`);
+  assert.equal(await shownEuler(), "euler:ZYX");
+  assert.match(await page.textContent("#euler-source"), /ZYX, the tutorial's/);
+  await open("#from=euler:zxz&deg=1&values=10,120,-35");
+  assert.equal(await shownEuler(), "euler:zxz");
+  await page.selectOption("#from", "matrix");
+  await page.fill("#values", SIX);
+  assert.equal((await pageOutputs()).error, "");
+  assert.equal(await shownEuler(), "euler:zxz", "a matrix after zxz input keeps zxz");
+  assert.match(await page.textContent("#euler-source"), /the last one shown/);
+  const hash = await page.evaluate(() => location.hash);
+  assert.match(hash, /&euler=zxz/);
+  const other = await context.newPage();
+  await open(hash, other);
+  assert.equal(await other.getAttribute("#euler-output", "data-output"), "euler:zxz");
+  await other.close();
+  // Options' "Emphasise / Euler output in" wins, and is kept as `to`.
+  if (!(await page.evaluate(() => document.querySelector("details.options").open))) await page.click("details.options summary");
+  await page.selectOption("#to", "euler:XYZ");
+  assert.equal(await shownEuler(), "euler:XYZ");
+  assert.match(await page.evaluate(() => location.hash), /&to=euler:XYZ/);
+  await page.selectOption("#to", "");
+  assert.equal(await shownEuler(), "euler:XYZ", "the last one shown");
+});
+
+/// What overflows: a box whose content is wider than it ([data-output], panels, sections,
+/// cards, matrices, snippets, tables), an element outside the viewport horizontally, a page that
+/// scrolls sideways.
+function layoutProblems() {
+  return page.evaluate(() => {
+    const problems = [];
+    const name = (el) => `${el.tagName.toLowerCase()}${el.id ? "#" + el.id : ""}${el.dataset.output ? `[data-output=${el.dataset.output}]` : ""}${el.dataset.panel ? `[data-panel=${el.dataset.panel}]` : ""}.${el.className}`;
+    const vw = document.documentElement.clientWidth;
+    if (document.documentElement.scrollWidth > vw) problems.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${vw}`);
+    for (const el of document.querySelectorAll("[data-output], details[data-panel], main > section, .card, .matrix, .euler-values, .numbers, pre, table, .check, header, footer")) {
+      if (el.getClientRects().length === 0) continue; // not shown
+      if (el.scrollWidth > el.clientWidth) problems.push(`${name(el)}: scrollWidth ${el.scrollWidth} > clientWidth ${el.clientWidth}`);
+    }
+    for (const el of document.body.querySelectorAll("*")) {
+      const r = el.getBoundingClientRect();
+      if (r.width === 0 && r.height === 0) continue;
+      if (r.left < -0.5 || r.right > vw + 0.5) problems.push(`${name(el)}: outside the viewport, x ${r.left.toFixed(1)} to ${r.right.toFixed(1)} of ${vw}`);
+    }
+    return problems;
+  });
+}
+
+/// For each matrix laid out in columns: the decimal points of a column line up.
+function misalignedColumns() {
+  return page.evaluate(() => {
+    const bad = [];
+    for (const m of document.querySelectorAll(".matrix:not(.stacked)")) {
+      if (m.getClientRects().length === 0) continue;
+      // Where each number's fraction starts (its decimal point or exponent; the end of an integer).
+      const point = (n) => {
+        const t = n.firstChild;
+        const k = t.data.search(/[.e]/);
+        const range = document.createRange();
+        range.setStart(t, k < 0 ? 0 : k);
+        range.setEnd(t, k < 0 ? t.data.length : k + 1);
+        const r = range.getBoundingClientRect();
+        return k < 0 ? r.right : r.left;
+      };
+      const rows = [...m.querySelectorAll(".mrow")].map((r) => [...r.querySelectorAll(".num")].map(point));
+      for (let c = 0; c < 3; ++c) {
+        const xs = rows.map((r) => r[c]);
+        if (Math.max(...xs) - Math.min(...xs) > 0.5) bad.push(`${m.id || m.dataset.output || m.parentElement.textContent.slice(0, 20)} column ${c + 1}: ${xs.map((x) => x.toFixed(1))}`);
+      }
+    }
+    return bad;
+  });
+}
+
+test("layout at 360, 768, 1400 and 1920 px: nothing overflows its box or the viewport, matrices in aligned columns, columns stack input, results, view", async () => {
+  const states = [
+    ["worked", "#from=euler:ZYX&deg=1&values=30,20,10"],
+    ["matrix", `#from=matrix&values=${SIX.replace(/\s+/g, ",")}`],
+    ["matrix-full", `#from=matrix&values=${SIX.replace(/\s+/g, ",")}&full=1`],
+    ["lock-full", "#from=euler:ZYX&deg=1&values=40,90,15&full=1&ida=40,90,15"],
+  ];
+  for (const width of WIDTHS) {
+    await page.setViewportSize({ width, height: 1000 });
+    for (const [state, fragment] of states) {
+      await open(fragment);
+      await page.evaluate(() => document.querySelectorAll("details").forEach((d) => { d.open = true; }));
+      await page.evaluate(() => window.gimbalPage.update());
+      await settle();
+      const where = `${width} px, ${state}`;
+      assert.deepEqual(await layoutProblems(), [], where);
+      assert.deepEqual(await misalignedColumns(), [], where);
+      if (!state.endsWith("full")) {
+        // (The Euler angles may put their solution labels above the rows: still in columns.)
+        assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll(".stacked")].map((e) => e.id || e.dataset.output)), [],
+          `${where}: 10 digits keep every matrix in columns`);
+      }
+      await page.screenshot({ path: join(outDir, `layout-${width}-${state}.png`), fullPage: true });
+    }
+    const box = (sel) => page.locator(sel).boundingBox();
+    const [input, outputs, view3d] = [await box("section.input"), await box("section.outputs"), await box("section.view")];
+    if (width <= 768) {
+      assert.ok(input.y + input.height <= outputs.y && outputs.y + outputs.height <= view3d.y, `${width} px: input, results, view stacked in that order`);
+    } else if (width >= 1400) {
+      assert.ok(Math.abs(input.y - outputs.y) < 1 && Math.abs(outputs.y - view3d.y) < 1 && input.x < outputs.x && outputs.x < view3d.x, `${width} px: three columns`);
+    }
+  }
+  await page.setViewportSize({ width: 1500, height: 1000 });
+});
+
+/// axe-core's wcag2a and wcag2aa rules on the page as it is now; the violations, in words.
+async function axeViolations() {
+  if (!(await page.evaluate(() => typeof window.axe === "object"))) await page.evaluate(AXE);
+  const result = await page.evaluate(() => window.axe.run(document, { runOnly: { type: "tag", values: ["wcag2a", "wcag2aa"] }, resultTypes: ["violations"] }));
+  return result.violations.map((v) => `${v.id} (${v.impact}): ${v.help}: ${v.nodes.map((n) => n.target.join(" ")).slice(0, 5).join(", ")}`);
+}
+
+test("accessibility: axe-core finds no wcag2a/wcag2aa violation on the page and in each panel state; labels, keyboard order, visible focus, polite live regions, the 3D view in words", async () => {
+  const audited = [];
+  const audit = async (state) => {
+    await settle();
+    assert.deepEqual(await axeViolations(), [], state);
+    audited.push(state);
+  };
+  await open("#from=euler:ZYX&deg=1&values=30,20,10");
+  await audit("main page");
+  await page.click("details.options summary");
+  await audit("options open");
+  for (const panel of ["elementary", "order", "inverse", "lock", "small", "identify"]) {
+    await page.evaluate((p) => document.querySelectorAll("details[data-panel]").forEach((d) => { d.open = d.dataset.panel === p; }), panel);
+    if (panel === "identify") await page.fill("#identify-angles", "30 20 10");
+    await audit(`panel ${panel}`);
+  }
+  await page.evaluate(() => document.querySelectorAll("details[data-panel]").forEach((d) => { d.open = true; }));
+  await audit("every panel open");
+  await open("#from=euler:ZYX&deg=1&values=40,90,15&full=1");
+  await audit("gimbal lock, full precision");
+  await open(`#from=matrix&values=${SIX.replace(/\s+/g, ",")}`);
+  await audit("matrix input: is it a rotation?");
+  await page.fill("#values", "1 0 0 0 1 0 0 0 -1");
+  assert.notEqual((await pageOutputs()).error, "");
+  await audit("refused input (error message, invalid field)");
+  await page.setViewportSize({ width: 360, height: 1000 });
+  await open("#from=euler:ZYX&deg=1&values=40,90,15&full=1");
+  await audit("360 px, full precision");
+  await page.setViewportSize({ width: 1500, height: 1000 });
+  console.log(`# axe-core ${await page.evaluate(() => window.axe.version)}: no wcag2a/wcag2aa violation in ${audited.length} states (${audited.join("; ")})`);
+
+  // Keyboard: Tab reaches the controls in reading order (input, results, view, panels), each
+  // with a visible focus ring.
+  await open("#from=euler:ZYX&deg=1&values=30,20,10");
+  await page.reload();
+  await page.waitForSelector("body[data-ready]", { timeout: 20000 });
+  const order = [];
+  for (let k = 0; k < 80; ++k) {
+    await page.keyboard.press("Tab");
+    const focused = await page.evaluate(() => {
+      const el = document.activeElement;
+      if (el === document.body) return null;
+      const style = getComputedStyle(el);
+      return { id: el.id || el.dataset.copy && `copy-${el.dataset.copy}` || el.dataset.snippet && `snippet-${el.dataset.snippet}` || el.tagName.toLowerCase() + ":" + el.textContent.trim().slice(0, 24),
+        ring: style.outlineStyle !== "none" && parseFloat(style.outlineWidth) >= 2 };
+    });
+    if (!focused) break; // past the last control
+    order.push(focused.id);
+    assert.ok(focused.ring, `${focused.id}: no visible focus ring`);
+  }
+  const expected = ["from", "deg", "values", "digits", "full", "copy-matrix", "copy-euler", "snippet-cpp", "snippet-tf2", "canvas", "step", "play", "show-gimbal", "show-frames"];
+  const at = expected.map((id) => order.indexOf(id));
+  assert.ok(at.every((i) => i >= 0), `not reached by Tab: ${expected.filter((id, k) => at[k] < 0)} (order: ${order.join(", ")})`);
+  assert.deepEqual([...at].sort((a, b) => a - b), at, `Tab order: ${order.join(", ")}`);
+  assert.ok(order.some((id) => id.startsWith("summary:1. Elementary")), "the panels are reached");
+  // Results are announced politely; the 3D view has its orientation in words.
+  assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll("[data-output]")].filter((el) => el.closest('[aria-live="polite"]') === null).map((el) => el.dataset.output)), []);
+  for (const id of ["error", "view-words", "step-text", "copied", "identify-summary"]) assert.equal(await page.getAttribute(`#${id}`, "aria-live"), "polite", id);
+  assert.equal(await page.getAttribute("#canvas", "aria-describedby"), "view-words");
+  assert.match(await page.textContent("#view-words"), /^3D view in words: the body is turned 35\.8 degrees about the axis mostly \+z, tilted toward \+y \(0\.124, 0\.616, 0\.778\)\. Its axis n \(body x\) points mostly \+x.* a1 = 30, a2 = 20, a3 = 10 degrees\.$/);
+  await open("#from=euler:ZYX&deg=1&values=40,90,15");
+  assert.match(await page.textContent("#view-words"), /gimbal lock, one degree of freedom lost\.$/);
 });
 
 test("golden screenshot of the 3D view (pixelmatch, tolerance)", async () => {

@@ -18,6 +18,9 @@ import { instantiateGimbal } from "../src/gimbal_wasm.mjs";
 import { cli, cliPath, webDir, CONVENTIONS } from "./support.mjs";
 
 const gimbal = await instantiateGimbal(readFileSync(join(webDir, "gimbal.wasm")));
+/// The module's request, compared with the CLI: for a non-Euler input without an Euler `to`, the
+/// Euler output in rpy (= xyz), the CLI's choice (the page's own default, ZYX, is tested below).
+const request = (f) => gimbal.request(String(f.from || "").startsWith("euler:") || String(f.to || "").startsWith("euler:") ? f : { euler: "xyz", ...f });
 const EPS = 2 ** -52;
 
 function mulberry32(seed) {
@@ -99,7 +102,7 @@ test("Euler input, all 24 conventions: every output equals the native CLI's with
       .trim().split("\n").map((l) => JSON.parse(l));
     assert.equal(native.length, rows.length);
     rows.forEach((r, i) => {
-      const a = gimbal.request({ from: `euler:${conv}`, values: r.join(" ") });
+      const a = request({ from: `euler:${conv}`, values: r.join(" ") });
       assert.ok(a.ok, JSON.stringify(a.error));
       compareAnswer(a, native[i], `euler:${conv} ${r.join(",")}`);
       cases++;
@@ -118,7 +121,7 @@ test("matrix input to every convention (the CLI's matrices, 17 digits): same ang
     const native = cli(["--from", "matrix", "--to", `euler:${conv}`, "--format", "json"], matrices.join("\n") + "\n")
       .trim().split("\n").map((l) => JSON.parse(l));
     matrices.forEach((m, i) => {
-      const a = gimbal.request({ from: "matrix", to: `euler:${conv}`, values: m });
+      const a = request({ from: "matrix", to: `euler:${conv}`, values: m });
       assert.ok(a.ok, `${m}: ${JSON.stringify(a.error)}`);
       compareEuler(byRep(a).euler, native[i].euler, `matrix ${m} -> ${conv}`);
       cases++;
@@ -145,7 +148,7 @@ test("quaternion, axis-angle and rotation-vector input, with 180-degree rotation
     const native = cli(["--from", rep, "--format", "json"], rows.map((r) => r.join(" ")).join("\n") + "\n")
       .trim().split("\n").map((l) => JSON.parse(l));
     rows.forEach((r, i) => {
-      const a = gimbal.request({ from: rep, values: r.join(" ") });
+      const a = request({ from: rep, values: r.join(" ") });
       assert.ok(a.ok, JSON.stringify(a.error));
       compareAnswer(a, native[i], `${rep} ${r.join(",")}`);
     });
@@ -153,7 +156,7 @@ test("quaternion, axis-angle and rotation-vector input, with 180-degree rotation
   for (const deg of ["0", "1"]) {
     const v = "10 -20 95";
     const native = JSON.parse(cli(["--from", "euler:zxy", "--format", "json", ...(deg === "1" ? ["--deg"] : []), ...v.split(" ")]));
-    compareAnswer(gimbal.request({ from: "euler:zxy", deg, values: v }), native, `degrees=${deg}`);
+    compareAnswer(request({ from: "euler:zxy", deg, values: v }), native, `degrees=${deg}`);
   }
   console.log(`# worst difference over the golden set: ${worst.ulps.toFixed(2)} ulp (scaled) at ${worst.where}`);
 });
@@ -163,10 +166,10 @@ test("round trips in the module: matrix -> both Euler solutions -> matrix within
   let max = 0;
   for (const conv of CONVENTIONS) {
     for (const r of goldenAngles(conv, random)) {
-      const R = byRep(gimbal.request({ from: `euler:${conv}`, values: r.join(" ") })).matrix.values;
-      const e = byRep(gimbal.request({ from: "matrix", to: `euler:${conv}`, values: R.join(" ") })).euler;
+      const R = byRep(request({ from: `euler:${conv}`, values: r.join(" ") })).matrix.values;
+      const e = byRep(request({ from: "matrix", to: `euler:${conv}`, values: R.join(" ") })).euler;
       for (const angles of [e.values, e.alternate]) {
-        const back = byRep(gimbal.request({ from: `euler:${conv}`, values: angles.join(" ") })).matrix.values;
+        const back = byRep(request({ from: `euler:${conv}`, values: angles.join(" ") })).matrix.values;
         const d = frobenius(back, R);
         max = Math.max(max, d);
         assert.ok(d <= 1e-15, `${conv} ${r}: round trip ${d}`);
@@ -190,13 +193,13 @@ test("bad input is an error with what and where, and the CLI rejects the same ro
     ["euler:ZYX", "1 2 3 4", /too many numbers/],
   ];
   for (const [rep, values, message] of cases) {
-    const a = gimbal.request({ from: rep, values });
+    const a = request({ from: rep, values });
     assert.equal(a.ok, false, `${rep} ${values}`);
     assert.match(a.error.message, message);
     assert.throws(() => cli(["--from", rep, "--format", "json", values], ""),
       undefined, `the CLI also rejects ${rep} ${values}`);
   }
-  assert.match(gimbal.request({ from: "euler:ZZY", values: "1 2 3" }).error.message, /unknown Euler convention "ZZY"/);
+  assert.match(request({ from: "euler:ZZY", values: "1 2 3" }).error.message, /unknown Euler convention "ZZY"/);
 });
 
 /// The CLI's message for VALUES on the command line (stderr without "gimbal: "), or null when it accepts them.
@@ -213,7 +216,7 @@ const pageWords = (m) => m.replaceAll("--tol", '"Rotation tolerance"').replaceAl
 
 test("input tolerance policy: the module's default is the CLI's, and it accepts and refuses what the CLI does, in the CLI's words", () => {
   // The default tolerance is kInputTolerance = 1e-5: the CLI's message for a 0.02-off matrix names it.
-  const tolerance = gimbal.request({ op: "defaults" }).tolerance;
+  const tolerance = request({ op: "defaults" }).tolerance;
   assert.equal(tolerance, 1e-5);
   assert.match(cliMessage(["--from", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "1.01"]), /> tolerance 1e-05;/);
   // A rotation printed with 6 decimals (the CLI's own 17-digit matrix rounded): accepted by both,
@@ -223,11 +226,11 @@ test("input tolerance policy: the module's default is the CLI's, and it accepts 
   for (let i = 0; i < 20; ++i) {
     const angles = [random() * 360 - 180, random() * 170 - 85, random() * 360 - 180];
     const m = cli(["--from", "euler:ZYX", "--to", "matrix", "--format", "csv", "--deg", ...angles.map(String)]).trim().split(",").map((x) => Number(x).toFixed(6));
-    const a = gimbal.request({ from: "matrix", values: m.join(" ") });
+    const a = request({ from: "matrix", values: m.join(" ") });
     assert.ok(a.ok && a.check.rotation && !a.replaced, `${m}: ${JSON.stringify(a.error)}`);
     worstDefect = Math.max(worstDefect, a.check.orthogonality_error, Math.abs(a.check.determinant - 1));
     compareAnswer(a, JSON.parse(cli(["--from", "matrix", "--format", "json", ...m])), `6 decimals ${m}`);
-    const strict = gimbal.request({ from: "matrix", values: m.join(" "), tol: "1e-9" });
+    const strict = request({ from: "matrix", values: m.join(" "), tol: "1e-9" });
     if (a.check.orthogonality_error > 1e-9) {
       assert.equal(strict.ok, false);
       assert.equal(strict.error.message, pageWords(cliMessage(["--from", "matrix", "--tol", "1e-9", ...m])));
@@ -245,7 +248,7 @@ test("input tolerance policy: the module's default is the CLI's, and it accepts 
   ];
   for (const [values, options] of cases) {
     const args = [...(options.tol ? ["--tol", options.tol] : []), ...(options.ortho ? ["--orthonormalize"] : [])];
-    const a = gimbal.request({ from: "matrix", values, ...options });
+    const a = request({ from: "matrix", values, ...options });
     const native = cliMessage(["--from", "matrix", ...args, ...values.split(" ")]);
     const where = `${values} ${JSON.stringify(options)}`;
     assert.equal(a.ok, native === null, `${where}: module ${JSON.stringify(a.error)}, CLI ${native}`);
@@ -254,20 +257,20 @@ test("input tolerance policy: the module's default is the CLI's, and it accepts 
   }
   // A reflection is refused with and without the nearest rotation, at any tolerance, and says so.
   for (const ortho of ["0", "1"]) {
-    const a = gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 -1", ortho, tol: "100" });
+    const a = request({ from: "matrix", values: "1 0 0 0 1 0 0 0 -1", ortho, tol: "100" });
     assert.match(a.error.message, /neither "Rotation tolerance" nor "Use the nearest rotation" accepts a matrix with det <= 0/);
     assert.equal(a.check.rotation, false);
     assert.deepEqual(a.check.nearest.values, [1, 0, 0, 0, 1, 0, 0, 0, 1]);
   }
   // 0.02 off: refused with the measured deviation (1.01^2 - 1 = 0.0201) and the tolerance that accepts it.
-  const off = gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01" });
+  const off = request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01" });
   assert.ok(Math.abs(off.check.orthogonality_error - (1.01 ** 2 - 1)) < 1e-15);
   assert.match(off.error.message, /"Rotation tolerance" 0\.021 accepts it as it is/);
-  assert.deepEqual(byRep(gimbal.request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01", tol: "0.021" })).matrix.values, [1, 0, 0, 0, 1, 0, 0, 0, 1.01]);
+  assert.deepEqual(byRep(request({ from: "matrix", values: "1 0 0 0 1 0 0 0 1.01", tol: "0.021" })).matrix.values, [1, 0, 0, 0, 1, 0, 0, 0, 1.01]);
   // Quaternions: the same policy on | |q| - 1 |.
   for (const [values, options] of [["1 0 0 0.1", {}], ["1 0 0 0.1", { tol: "0.005" }], ["1 0 0 0.1", { ortho: "1" }], ["0.5 0.5 0.5 0.500001", {}]]) {
     const args = [...(options.tol ? ["--tol", options.tol] : []), ...(options.ortho ? ["--orthonormalize"] : [])];
-    const a = gimbal.request({ from: "quat", values, ...options });
+    const a = request({ from: "quat", values, ...options });
     const native = cliMessage(["--from", "quat", ...args, ...values.split(" ")]);
     assert.equal(a.ok, native === null, `quat ${values} ${JSON.stringify(options)}`);
     if (!a.ok) assert.equal(a.error.message, pageWords(native));
@@ -287,13 +290,13 @@ test("paste formats: plain, commas, NumPy repr, MATLAB, JSON all read the same n
     "  [ [0, -1, 0],\r\n [1, 0, 0], [0, 0, 1] ]  ",
   ];
   for (const t of texts) {
-    const a = gimbal.request({ from: "matrix", values: t });
+    const a = request({ from: "matrix", values: t });
     assert.ok(a.ok, `${JSON.stringify(t)}: ${JSON.stringify(a.error)}`);
     assert.deepEqual(a.input, R, JSON.stringify(t));
   }
   for (const [t, message] of [["[[0,-1,0],[1,0,0],[0,0,1]", /'\[' is never closed/], ["0 -1 0] 1 0 0 0 0 1", /']' without/],
     ["[0 -1 0; 1 0 0;\n 0 0 x]", /value 9 \("x"\), line 2, column 6: not a number/], ["0x1p0 0 0 0 1 0 0 0 1", /not a number/]]) {
-    assert.match(gimbal.request({ from: "matrix", values: t }).error.message, message, t);
+    assert.match(request({ from: "matrix", values: t }).error.message, message, t);
   }
 });
 
@@ -306,7 +309,7 @@ test("which convention is this: the module's identify answers as the CLI's gimba
     // Another program prints the matrix with 6 decimals and the angles with 3, in degrees.
     const m = cli(["--from", `euler:${conv}`, "--to", "matrix", "--format", "csv", "--deg", angles.join(" ")]).trim().split(",").map((x) => Number(x).toFixed(6));
     const printed = angles.map((a) => a.toFixed(3));
-    const a = gimbal.request({ from: "matrix", values: m.join(" "), op: "identify", ida: printed.join(", ") });
+    const a = request({ from: "matrix", values: m.join(" "), op: "identify", ida: printed.join(", ") });
     assert.ok(a.identify && a.identify.ok, JSON.stringify(a));
     const native = JSON.parse(execFileSync(cliPath, ["identify", "--rotation", "matrix", ...m, "--angles", ...printed, "--format", "json"], { encoding: "utf8" }));
     assert.deepEqual(descriptions(a.identify.groups), native.groups.map((g) => g.members.map((x) => x.description).sort().join(" | ")).sort(), conv);
@@ -316,10 +319,83 @@ test("which convention is this: the module's identify answers as the CLI's gimba
     checked++;
   }
   // A quaternion in the page's scalar-last REP, and angles that fit nothing.
-  const q = gimbal.request({ from: "quat:xyzw", values: "0.0381 0.1893 0.2393 0.9515", op: "identify", ida: "0.1745 0.3491 0.5236" }).identify;
+  const q = request({ from: "quat:xyzw", values: "0.0381 0.1893 0.2393 0.9515", op: "identify", ida: "0.1745 0.3491 0.5236" }).identify;
   assert.ok(q.ok && q.groups.length > 0 && q.groups.every((g) => g.text.includes("quaternion x y z w")), JSON.stringify(q).slice(0, 400));
-  const none = gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", op: "identify", ida: "1.5, 2.5, -0.5" }).identify;
+  const none = request({ from: "euler:ZYX", deg: "1", values: "30 20 10", op: "identify", ida: "1.5, 2.5, -0.5" }).identify;
   assert.ok(none.ok && none.groups.length === 0 && none.nearest.length > 0);
-  assert.match(gimbal.request({ from: "euler:ZYX", values: "1 2 3", op: "identify", ida: "1 2" }).identify.message, /too few numbers/);
+  assert.match(request({ from: "euler:ZYX", values: "1 2 3", op: "identify", ida: "1 2" }).identify.message, /too few numbers/);
   assert.equal(checked, 6);
+});
+
+test("display precision: 10 significant digits by default, rounding noise reads 0 (never -0), integers as integers, full precision on request", () => {
+  const decimals = (t) => (t.includes(".") ? t.length - t.indexOf(".") - 1 : 0);
+  // The tutorial's worked example: 30 20 10, not 29.999999999999993 20 9.999999999999998.
+  const worked = gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10" });
+  const e = byRep(worked).euler;
+  assert.deepEqual(e.cells, ["30", "20", "10"]);
+  assert.deepEqual(e.alt_cells, ["-150", "160", "-170"]);
+  assert.notDeepEqual(e.cells_full, e.cells, "the full-precision text keeps the double the core computed");
+  e.cells_full.forEach((t, i) => assert.equal(Number(t), e.values[i]));
+  // Every entry of a group rounded at the 10th significant digit of its largest value.
+  for (const out of worked.outputs) {
+    const groups = out.rep === "axisangle" ? [[0, 3], [3, 4]] : [[0, out.values.length]];
+    for (const [from, to] of groups) {
+      const part = out.values.slice(from, to);
+      const lead = Math.floor(Math.log10(Math.max(0.1, ...part.map(Math.abs))));
+      for (let i = from; i < to; ++i) {
+        assert.ok(Math.abs(Number(out.cells[i]) - out.values[i]) <= 0.5 * 10 ** (lead - 9) * (1 + 1e-9), `${out.rep}[${i}] ${out.cells[i]} vs ${out.values[i]}`);
+        assert.ok(decimals(out.cells[i]) <= 9 - lead, `${out.rep}[${i}] ${out.cells[i]}: more digits than asked`);
+        assert.equal(Number(out.cells_full[i]), out.values[i], `${out.rep}[${i}] full precision`);
+      }
+    }
+  }
+  assert.deepEqual(byRep(worked).matrix.cells.slice(0, 3), ["0.8137976813", "-0.4409696105", "0.3785223064"]);
+  // At gimbal lock: 25 deg in the outputs, the note and the lock panel; the matrix's tiny entries read 0.
+  const lock = gimbal.request({ from: "euler:ZYX", deg: "1", values: "40 90 15" });
+  const le = byRep(lock).euler;
+  assert.deepEqual(le.cells, ["25", "90", "0"]);
+  assert.match(le.note, /^Gimbal lock: a2 = 90 deg .* a1 - a3 \(first minus third angle\) = 25 deg\. .* a1 - a3 = 25 deg gives this matrix\.$/);
+  assert.equal(lock.panels.lock.determined_angle, "25");
+  const m = byRep(lock).matrix;
+  assert.ok(m.values.some((v) => v !== 0 && Math.abs(v) < 1e-15), "the lock matrix has rounding noise");
+  m.values.forEach((v, i) => { if (Math.abs(v) < 1e-15) assert.equal(m.cells[i], "0", `matrix[${i}] = ${v}`); });
+  // Never -0, in any output or panel text, over many rotations.
+  const random = mulberry32(21);
+  for (let k = 0; k < 200; ++k) {
+    const conv = CONVENTIONS[k % 24];
+    const special = [[0, 0, 0], [-0, -1e-20, 180], [90, -90, -1e-17], [-180, 1e-12, -0.0]][k % 4];
+    const angles = k < 24 ? special : [random() * 360 - 180, random() * 180 - 90, random() * 360 - 180];
+    const text = JSON.stringify(gimbal.request({ from: `euler:${conv}`, deg: "1", values: angles.join(" ") }));
+    assert.doesNotMatch(text, /"-0(\.0*)?"|[ (=]-0(\.0*)?[ ,);]/, `${conv} ${angles}`);
+  }
+  // Fewer digits, more digits, full precision (also the older digits=0).
+  assert.deepEqual(byRep(gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", digits: "3" })).matrix.cells.slice(0, 3), ["0.814", "-0.441", "0.379"]);
+  for (const f of [{ full: "1" }, { digits: "0" }]) {
+    const a = byRep(gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", ...f }));
+    assert.deepEqual(a.euler.cells, a.euler.cells_full);
+    assert.deepEqual(a.matrix.cells, a.matrix.cells_full);
+  }
+  // Measures (distances, errors) with 3 significant digits.
+  assert.match(worked.panels.inverse.solutions[0].round_trip_text, /^\d\.\d\de-\d\d$|^0$/);
+});
+
+test("the Euler output's convention: the input's, else the page's last one (`euler`), else ZYX; an Euler `to` wins", () => {
+  const shown = (f) => byRep(gimbal.request(f)).euler.rep;
+  assert.equal(shown({ from: "matrix", values: "1 0 0 0 1 0 0 0 1" }), "euler:ZYX");
+  assert.equal(shown({ from: "quat", values: "1 0 0 0" }), "euler:ZYX");
+  assert.equal(shown({ from: "quat", values: "1 0 0 0", euler: "zxz" }), "euler:zxz");
+  assert.equal(shown({ from: "quat", values: "1 0 0 0", euler: "nonsense" }), "euler:ZYX");
+  assert.equal(shown({ from: "euler:yxy", values: "1 2 3", euler: "zxz" }), "euler:yxy");
+  assert.equal(shown({ from: "euler:rpy", values: "1 2 3" }), "euler:xyz");
+  assert.equal(shown({ from: "matrix", values: "1 0 0 0 1 0 0 0 1", to: "euler:XYZ", euler: "zxz" }), "euler:XYZ");
+  // The CLI snippet of such an input adds the command that prints the page's Euler angles (the
+  // CLI's own default there is rpy); run natively, it gives the module's angles.
+  const values = "0.813798 -0.440970 0.378522 0.469846 0.882564 0.018028 -0.342020 0.163176 0.925417";
+  const a = gimbal.request({ from: "matrix", values, deg: "1" });
+  const lines = a.snippets.cli.trim().split("\n");
+  assert.equal(lines.length, 3, a.snippets.cli);
+  assert.match(lines[2], /^gimbal convert --from matrix --to euler:ZYX --deg /);
+  const native = JSON.parse(cli([...lines[2].split(" ").slice(2), "--format", "json"]));
+  compareEuler(byRep(a).euler, native.euler, "CLI snippet");
+  assert.equal(gimbal.request({ from: "euler:ZYX", values: "1 2 3" }).snippets.cli.trim().split("\n").length, 1);
 });
