@@ -4,12 +4,12 @@
 namespace gimbal::python {
 namespace {
 
-#define GIMBAL_POSE_IN                                                                          \
+#define GIMBAL_POSE_IN                                                                           \
   "Poses are (..., 4, 4) row-major rigid transforms [R t; 0 0 0 1] (x_parent = R x_child + t,\n" \
-  "as SciPy's RigidTransform.as_matrix()); batch axes broadcast as NumPy's. Input poses are\n"  \
-  "checked (keyword-only tol=None: 1e-5 float64 / 1e-4 float32): every entry finite, the\n"     \
-  "bottom row 0 0 0 1 within tol, the rotation block under the rotation policy (det <= 0\n"     \
-  "always raises; orthonormalize=True projects the block; check=False skips the bottom row\n"   \
+  "as SciPy's RigidTransform.as_matrix()); batch axes broadcast as NumPy's. Input poses are\n"   \
+  "checked (keyword-only tol=None: 1e-5 float64 / 1e-4 float32): every entry finite, the\n"      \
+  "bottom row 0 0 0 1 within tol, the rotation block under the rotation policy (det <= 0\n"      \
+  "always raises; orthonormalize=True projects the block; check=False skips the bottom row\n"    \
   "and the block's tolerance). A bad pose raises ValueError with its index and the entry.\n"
 
 constexpr const char* kPoseFromComponentsDoc =
@@ -25,7 +25,8 @@ constexpr const char* kPoseToComponentsDoc =
     "rotation='quat' (..., 4) quaternions in canonical sign (w >= 0). " GIMBAL_POSE_IN;
 constexpr const char* kPoseComposeDoc =
     "pose_compose(a, b, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
-    "a @ b: b first, then a (a_from_c = a_from_b @ b_from_c), [Ra Rb, Ra tb + ta].\n" GIMBAL_POSE_IN;
+    "a @ b: b first, then a (a_from_c = a_from_b @ b_from_c), [Ra Rb, Ra tb + "
+    "ta].\n" GIMBAL_POSE_IN;
 constexpr const char* kPoseInverseDoc =
     "pose_inverse(pose, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
     "child_from_parent of parent_from_child: [R^T, -R^T t].\n" GIMBAL_POSE_IN;
@@ -33,8 +34,8 @@ constexpr const char* kPoseApplyDoc =
     "pose_apply(pose, points, *, direction=False, inverse=False, tol=None,\n"
     "           orthonormalize=False, check=True) -> ndarray\n\n"
     "R x + t for points (..., 3); with direction=True R x (directions ignore the translation);\n"
-    "with inverse=True the inverse pose is applied. One pose for many points is checked once.\n"
-    GIMBAL_POSE_IN;
+    "with inverse=True the inverse pose is applied. One pose for many points is checked "
+    "once.\n" GIMBAL_POSE_IN;
 constexpr const char* kPoseInterpolateDoc =
     "pose_interpolate(a, b, s, *, method='sclerp', tol=None, orthonormalize=False, check=True)\n"
     "    -> ndarray\n\n"
@@ -76,7 +77,8 @@ constexpr const char* kScrewToPoseDoc =
     "direction (normalised here) and slide pitch * angle along it; pitch=inf: translate by\n"
     "angle * direction.\n";
 constexpr const char* kSe3AdjointDoc =
-    "se3_adjoint(pose, *, order='omega_v', tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
+    "se3_adjoint(pose, *, order='omega_v', tol=None, orthonormalize=False, check=True) -> "
+    "ndarray\n\n"
     "(..., 6, 6) adjoints Ad_T with exp(Ad_T xi) = T exp(xi) T^-1: [[R, 0], [[t]x R, R]] in\n"
     "(omega, v) order, [[R, [t]x R], [0, R]] with order='v_omega'.\n" GIMBAL_POSE_IN;
 constexpr const char* kSe3JacobianDoc =
