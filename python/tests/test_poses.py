@@ -330,3 +330,45 @@ def test_float32_and_large_translations():
     out = gimbal.pose_inverse(T32)
     assert out.dtype == np.float32
     np.testing.assert_allclose(out.astype(float) @ T32.astype(float), np.eye(4), atol=2e-6)
+
+
+def test_batch_path_equals_checked_path(rng):
+    """The compiled batch path (clean input) and the per-element path (taken with
+    orthonormalize=True, which projects nothing here) compute the same numbers bit for bit."""
+    T = random_poses(rng, 3000, scale=10.0)
+    x = rng.normal(size=(3000, 3))
+    for direction in [False, True]:
+        np.testing.assert_array_equal(
+            gimbal.pose_apply(T[0], x, direction=direction),
+            gimbal.pose_apply(T[0], x, direction=direction, orthonormalize=True))
+        np.testing.assert_array_equal(
+            gimbal.pose_apply(T, x, direction=direction),
+            gimbal.pose_apply(T, x, direction=direction, orthonormalize=True))
+    np.testing.assert_array_equal(gimbal.pose_compose(T, T[::-1]),
+                                  gimbal.pose_compose(T, T[::-1], orthonormalize=True))
+    np.testing.assert_array_equal(gimbal.pose_compose(T[5], T),
+                                  gimbal.pose_compose(T[5], T, orthonormalize=True))
+    np.testing.assert_array_equal(gimbal.pose_inverse(T), gimbal.pose_inverse(T, orthonormalize=True))
+    t, R = gimbal.pose_to_components(T)
+    np.testing.assert_array_equal(gimbal.pose_from_components(t, R), T)
+    # float32 through the batch path as well.
+    T32, x32 = T.astype(np.float32), x.astype(np.float32)
+    out = gimbal.pose_apply(T32[0], x32)
+    assert out.dtype == np.float32
+    ref = x.astype(np.float64) @ T32[0, :3, :3].astype(np.float64).T + T32[0, :3, 3]
+    np.testing.assert_allclose(out, ref, rtol=0, atol=2e-5 * (1 + np.abs(ref)).max())
+
+
+def test_batch_path_reports_bad_points_and_poses(rng):
+    T = random_poses(rng, 10)
+    x = rng.normal(size=(10, 3))
+    x[7, 2] = np.inf
+    with pytest.raises(ValueError, match=r"points: non-finite value inf at index \(7, 2\)"):
+        gimbal.pose_apply(T[0], x)
+    with pytest.raises(ValueError, match=r"points: non-finite value inf at index \(7, 2\)"):
+        gimbal.pose_apply(T, x)
+    T[4, 3, 0] = 1e-3
+    with pytest.raises(ValueError, match=r"pose: not a rigid transform at index \(4,\)"):
+        gimbal.pose_apply(T, np.zeros((10, 3)))
+    with pytest.raises(ValueError, match=r"b: not a rigid transform at index \(4,\)"):
+        gimbal.pose_compose(T[0], T)
