@@ -26,7 +26,7 @@ std::optional<Rep> parse_rep(std::string_view text) {
     rep.kind = RepKind::euler;
     rep.convention = *conv;
     const std::string_view seq = text.substr(6);
-    rep.preset = seq == "rpy" || seq == "ypr" || seq == "seed_zyx" || seq == "seed_xyz";
+    rep.preset = seq == "rpy" || seq == "ypr";
   } else {
     return std::nullopt;
   }

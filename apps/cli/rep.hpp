@@ -20,7 +20,7 @@ struct Rep {
   RepKind kind = RepKind::matrix;
   Convention convention{};  ///< euler only
   std::string spelling;     ///< as the user wrote it, for messages
-  bool preset = false;      ///< euler:rpy, ypr, seed_zyx, seed_xyz: angles named roll, pitch, yaw
+  bool preset = false;      ///< euler:rpy, euler:ypr: angles named roll, pitch, yaw
 };
 
 /// Parses a REP; nothing for an unknown one (rep_help() lists the valid ones).

@@ -107,6 +107,13 @@ TEST(BadInput, UnknownRep) {
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "unknown Euler convention for --to: \"ZZY\"")) << r.err;
   EXPECT_TRUE(contains(r.err, "XYZ XZY YXZ")) << r.err;
+  // The tutorial's names are a document's, not conventions: refused like any unknown one.
+  for (const std::string name : {"seed_zyx", "seed_xyz"}) {
+    r = run_cli({"convert", "--from", "euler:" + name, "--to", "quat", "0", "0", "0"});
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_TRUE(contains(r.err, "unknown Euler convention for --from: \"" + name + "\"")) << r.err;
+    EXPECT_EQ(r.out, "") << name;
+  }
 }
 
 // Usage errors: status 2.
