@@ -85,6 +85,21 @@ if(GIMBAL_INSTALL)
   endforeach()
 endif()
 
+# A wheel: the notices of the libraries the module links, which scripts/wheels.sh's `auditwheel
+# repair` copies into the wheel (gimbal.libs/): Highway (Apache-2.0) and SLEEF (BSL-1.0), from
+# Debian's copyright files when present. They go into the wheel's .dist-info/licenses/.
+if(SKBUILD AND DEFINED SKBUILD_METADATA_DIR)
+  foreach(_lib hwy1:highway sleef3:sleef)
+    string(REPLACE ":" ";" _lib ${_lib})
+    list(GET _lib 0 _deb)
+    list(GET _lib 1 _name)
+    if(EXISTS /usr/share/doc/lib${_deb}/copyright)
+      install(FILES /usr/share/doc/lib${_deb}/copyright DESTINATION ${SKBUILD_METADATA_DIR}/licenses
+              RENAME ${_name}-copyright.txt COMPONENT python)
+    endif()
+  endforeach()
+endif()
+
 if(GIMBAL_BUILD_TESTS)
   # pytest exits with 5 when it collects no test, so an empty or unimportable suite fails.
   add_test(NAME python_tests

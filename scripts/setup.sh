@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libhwy-dev libsleef-dev libcli11-dev libmpfr-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-transforms3d
