@@ -11,6 +11,8 @@ packages=(
   python3-venv
   python3-dev
   clang libclang-rt-14-dev clang-format-14 clang-tidy-14
+  # the C++ API reference (scripts/docs.sh)
+  doxygen
   # web page (scripts/web.sh, scripts/test_web.sh): clang's wasm32-wasi target, headless Chromium
   lld-14 wasi-libc libc++-14-dev-wasm32 libc++abi-14-dev-wasm32 libclang-rt-14-dev-wasm32 binaryen
   chromium fonts-dejavu-core

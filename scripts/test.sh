@@ -14,6 +14,7 @@ bash scripts/configure.sh build -DGIMBAL_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 bash scripts/test_python.sh
+bash scripts/docs.sh        # the API reference (Doxygen, Sphinx), warnings as errors, link check
 bash scripts/test_web.sh
 bash scripts/test_clang.sh  # GIMBAL_SKIP_CLANG=1 skips it
 

@@ -34,7 +34,7 @@ template <class T>
 /// (only -pi moves, to +pi). Up to 4 pi, std::remainder by the rounded 2 pi (exact, so the
 /// error is how 2 pi rounds: at most 2 * 2.4e-16 double); beyond, atan2(sin x, cos x), whose
 /// sin and cos reduce the argument exactly (a remainder by the rounded 2 pi would be off by
-/// |x| / (2 pi) * 2.4e-16: order 1 at 1e16). The same angle as std::sin/std::cos see, to a
+/// |x| / (2 pi) * 2.4e-16: order 1 at 1e16). The same angle as std::sin and std::cos see, to a
 /// few ulp, for every finite x; NaN for NaN and +-Inf.
 template <class T>
 [[nodiscard]] inline T wrap_angle(T radians) noexcept {
