@@ -28,7 +28,7 @@ wheels_done=$SECONDS
 #    covered by an empty file, so that loading one fails ("file too short").
 empty=$work/empty-lib
 : >"$empty"
-mapfile -t hidden < <(ldconfig -p | awk '/lib(hwy|sleef)[^ ]*\.so/ {print $NF}' | xargs -r readlink -f | sort -u)
+mapfile -t hidden < <({ command -v ldconfig >/dev/null && ldconfig -p || /sbin/ldconfig -p; } | awk '/lib(hwy|sleef)[^ ]*\.so/ {print $NF}' | xargs -r readlink -f | sort -u)
 hide_and_run() {
   if [ "${GIMBAL_PY_NO_HIDE:-0}" = 1 ]; then
     "$@"
