@@ -4,13 +4,15 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libhwy-dev libsleef-dev libcli11-dev libmpfr-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-transforms3d
   python3-venv
   python3-dev
   clang libclang-rt-14-dev clang-format-14 clang-tidy-14
+  # the C++ API reference (scripts/docs.sh)
+  doxygen
   # web page (scripts/web.sh, scripts/test_web.sh): clang's wasm32-wasi target, headless Chromium
   lld-14 wasi-libc libc++-14-dev-wasm32 libc++abi-14-dev-wasm32 libclang-rt-14-dev-wasm32 binaryen
   chromium fonts-dejavu-core
