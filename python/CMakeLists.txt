@@ -48,7 +48,7 @@ set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 
 pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/rotation_input.cpp
                     src/bind_toolkit.cpp src/bind_identify.cpp
-                    src/bind_series.cpp)
+                    src/bind_series.cpp src/bind_rotation.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)
 # -fno-math-errno for the series loops: sqrt then vectorises (errno is never read there).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -61,7 +61,8 @@ set_target_properties(gimbal_python PROPERTIES
 gimbal_set_warnings(gimbal_python)
 
 # The pure-Python part of the package, copied next to the extension.
-set(_gimbal_py_files __init__.py __init__.pyi py.typed)
+set(_gimbal_py_files __init__.py __init__.pyi py.typed
+    _rotation.py _rotation_groups.py _davenport.py _align.py _slerp.py)
 foreach(f ${_gimbal_py_files})
   configure_file(gimbal/${f} ${_gimbal_pkg_dir}/${f} COPYONLY)
 endforeach()

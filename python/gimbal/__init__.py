@@ -15,7 +15,6 @@ runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/pyt
 from ._gimbal import (
     LockInfo,
     __version__,
-    RotationSpline,
     align_vectors,
     angular_velocity,
     angular_velocity_to_euler_rates,
@@ -92,6 +91,13 @@ __all__ = [
     "small_angle_matrix",
     "valid_convention_names",
 ]
+
+# SciPy's classes: `from gimbal import Rotation, Slerp, RotationSpline` runs SciPy code
+# (docs/python.md, "Switching from SciPy"). RotationSpline also takes gimbal's arrays.
+from ._rotation import Rotation  # noqa: E402
+from ._slerp import RotationSpline, Slerp  # noqa: E402
+
+__all__ += ["Rotation", "Slerp"]
 
 # Which convention is this? (docs/identify.md)
 from ._gimbal import (  # noqa: E402

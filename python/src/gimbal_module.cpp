@@ -577,7 +577,8 @@ std::vector<std::string> convention_names() {
 void bind_toolkit(pybind11::module_& m);   // bind_toolkit.cpp
 void bind_identify(pybind11::module_& m);  // bind_identify.cpp
 namespace gimbal::python {
-void bind_series(py::module_& m);  // bind_series.cpp
+void bind_series(py::module_& m);    // bind_series.cpp
+void bind_rotation(py::module_& m);  // bind_rotation.cpp
 }  // namespace gimbal::python
 
 PYBIND11_MODULE(_gimbal, m) {
@@ -642,4 +643,5 @@ PYBIND11_MODULE(_gimbal, m) {
       py::arg("scalar_first") = false, py::arg("fresh_output") = false, py::arg("clock") = "wall",
       py::arg("checked") = true, py::arg("out") = py::none());
   bind_toolkit(m);
+  bind_rotation(m);
 }
