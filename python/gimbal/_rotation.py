@@ -313,7 +313,8 @@ class Rotation:
 
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors (..., 3), norm (the angle) in [0, pi]."""
-        return _gimbal.quaternion_to_rotvec(self._quat, degrees, check=False)
+        quat = self._quat
+        return _gimbal._rot_as_rotvec(_rows(quat), bool(degrees)).reshape(quat.shape[:-1] + (3,))
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False,
                  return_lock: bool = False):
@@ -336,9 +337,10 @@ class Rotation:
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues parameters (..., 3), norm <= 1 (the shorter rotation)."""
+        # p = s v / (1 + s w) with s = sign(w) (the shorter of the two), written v / (s + w)
         quat = self._quat
-        sign = np.where(quat[..., 3:] < 0, -1.0, 1.0)
-        return sign * quat[..., :3] / (1.0 + sign * quat[..., 3:])
+        w = quat[..., 3:]
+        return quat[..., :3] / (np.where(w < 0, -1.0, 1.0) + w)
 
     # ------------------------------------------------------------------------------------------
     # Operations
@@ -409,8 +411,8 @@ class Rotation:
 
     def magnitude(self):
         """The rotation angles in [0, pi] (a float for a single rotation)."""
-        angle = _gimbal.geodesic_distance(self._quat, _IDENTITY, check=False)
-        return np.float64(angle) if self.single else np.asarray(angle, dtype=np.float64)
+        angle = _gimbal._rot_magnitude(_rows(self._quat))
+        return angle[0] if self.single else angle.reshape(self._quat.shape[:-1])
 
     def approx_equal(self, other: "Rotation", atol: float | None = None, degrees: bool = False):
         """Whether the angle between the rotations is below atol (default 1e-8 rad)."""

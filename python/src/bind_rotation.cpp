@@ -14,7 +14,9 @@
 
 #include "gimbal/core/quaternion.hpp"
 #include "gimbal/ops/align_vectors.hpp"
+#include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/ops/compose.hpp"
+#include "gimbal/ops/distance.hpp"
 
 namespace gimbal::python {
 namespace {
@@ -112,6 +114,38 @@ QArray canonical_py(const QArray& q) {
   return out;
 }
 
+/// The rotation angles in [0, pi] (ops/distance.hpp rotation_angle): Rotation.magnitude without
+/// the toolkit's broadcasting against the identity.
+py::array_t<double> magnitude_py(const QArray& q) {
+  const std::size_t n = rows(q, "quat");
+  py::array_t<double> out(static_cast<py::ssize_t>(n));
+  const double* in = q.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) o[i] = rotation_angle(load(in + 4 * i));
+  }
+  return out;
+}
+
+/// Rotation vectors, norm in [0, pi] (convert/axis_angle.hpp to_rotation_vector), radians or
+/// degrees (the factor applied once at the edge): Rotation.as_rotvec for stored unit
+/// quaternions, without the toolkit's argument plan and input check.
+QArray rotvec_py(const QArray& q, bool degrees) {
+  const std::size_t n = rows(q, "quat");
+  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  const double* in = q.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3d r = to_rotation_vector(load(in + 4 * i)).vector();
+      for (int c = 0; c < 3; ++c) o[3 * i + c] = degrees ? rad_to_deg(r[c]) : r[c];
+    }
+  }
+  return out;
+}
+
 /// The shortest-arc rotation taking the direction of b onto that of a (SciPy's align_vectors
 /// with one pair), as gimbal's align_vectors aligns a primary pair: the half-angle arc, then a
 /// second arc from the rotated b to a, which takes the error back to rounding near a half turn.
@@ -148,6 +182,14 @@ void bind_rotation(py::module_& m) {
         "_rot_canonical(q) -> ndarray\n\nPrivate (gimbal.Rotation.as_quat(canonical=True)): "
         "w >= 0, at w == 0 the first non-zero of x, y, z positive.",
         py::arg("q"));
+  m.def("_rot_magnitude", &magnitude_py,
+        "_rot_magnitude(q) -> ndarray\n\nPrivate (gimbal.Rotation.magnitude): the angles of "
+        "(N, 4) unit quaternions, in [0, pi].",
+        py::arg("q"));
+  m.def("_rot_as_rotvec", &rotvec_py,
+        "_rot_as_rotvec(q, degrees) -> ndarray\n\nPrivate (gimbal.Rotation.as_rotvec): rotation "
+        "vectors (N, 3) of (N, 4) unit quaternions, norm in [0, pi].",
+        py::arg("q"), py::arg("degrees"));
   m.def("_rot_shortest_arc", &shortest_arc_py,
         "_rot_shortest_arc(a, b) -> ndarray\n\nPrivate (gimbal.Rotation.align_vectors with one "
         "pair): the shortest-arc quaternion taking the direction of b onto that of a.",
