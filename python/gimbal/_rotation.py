@@ -37,8 +37,14 @@ def _rows(q: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(q, dtype=np.float64).reshape(-1, 4)
 
 
+_VALID_SEQS: dict = {}  # (seq, max_axes, exact) -> intrinsic, for sequences already checked
+
+
 def _check_seq(seq: str, max_axes: int, exact: bool) -> bool:
     """SciPy's validation of an Euler sequence and its messages; returns True for intrinsic."""
+    known = _VALID_SEQS.get((seq, max_axes, exact)) if isinstance(seq, str) else None
+    if known is not None:
+        return known
     if not isinstance(seq, str):
         raise ValueError(f"Expected `seq` to be a string, got {type(seq).__name__}")
     num_axes = len(seq)
@@ -58,6 +64,7 @@ def _check_seq(seq: str, max_axes: int, exact: bool) -> bool:
         )
     if any(seq[i] == seq[i + 1] for i in range(num_axes - 1)):
         raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    _VALID_SEQS[(seq, max_axes, exact)] = intrinsic
     return intrinsic
 
 
@@ -339,6 +346,10 @@ class Rotation:
         """Modified Rodrigues parameters (..., 3), norm <= 1 (the shorter rotation)."""
         # p = s v / (1 + s w) with s = sign(w) (the shorter of the two), written v / (s + w)
         quat = self._quat
+        if quat.ndim == 1:  # one rotation: Python floats cost less than NumPy's calls
+            x, y, z, w = quat.tolist()
+            d = (-1.0 if w < 0 else 1.0) + w
+            return np.array([x / d, y / d, z / d])
         w = quat[..., 3:]
         return quat[..., :3] / (np.where(w < 0, -1.0, 1.0) + w)
 
