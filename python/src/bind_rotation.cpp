@@ -12,9 +12,9 @@
 #include <cstddef>
 #include <string>
 
+#include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/core/quaternion.hpp"
 #include "gimbal/ops/align_vectors.hpp"
-#include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/ops/compose.hpp"
 #include "gimbal/ops/distance.hpp"
 
@@ -81,8 +81,9 @@ QArray compose_py(const QArray& p, const QArray& q) {
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < n; ++i)
-      compose(load(a + sp * i), load(b + sq * i)).normalized().store(QuaternionOrder::xyzw,
-                                                                       o + 4 * i);
+      compose(load(a + sp * i), load(b + sq * i))
+          .normalized()
+          .store(QuaternionOrder::xyzw, o + 4 * i);
   }
   return out;
 }
@@ -95,7 +96,8 @@ QArray inverse_py(const QArray& q) {
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
-    for (std::size_t i = 0; i < n; ++i) inverse(load(in + 4 * i)).store(QuaternionOrder::xyzw, o + 4 * i);
+    for (std::size_t i = 0; i < n; ++i)
+      inverse(load(in + 4 * i)).store(QuaternionOrder::xyzw, o + 4 * i);
   }
   return out;
 }
@@ -109,7 +111,8 @@ QArray canonical_py(const QArray& q) {
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
-    for (std::size_t i = 0; i < n; ++i) load(in + 4 * i).canonical().store(QuaternionOrder::xyzw, o + 4 * i);
+    for (std::size_t i = 0; i < n; ++i)
+      load(in + 4 * i).canonical().store(QuaternionOrder::xyzw, o + 4 * i);
   }
   return out;
 }
@@ -149,8 +152,9 @@ QArray rotvec_py(const QArray& q, bool degrees) {
 /// The shortest-arc rotation taking the direction of b onto that of a (SciPy's align_vectors
 /// with one pair), as gimbal's align_vectors aligns a primary pair: the half-angle arc, then a
 /// second arc from the rotated b to a, which takes the error back to rounding near a half turn.
-py::array_t<double> shortest_arc_py(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
-                                    const py::array_t<double, py::array::c_style | py::array::forcecast>& b) {
+py::array_t<double> shortest_arc_py(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& b) {
   if (a.size() != 3 || b.size() != 3) throw py::value_error("a, b: expected shape (3,)");
   const Vec3d va{{a.data()[0], a.data()[1], a.data()[2]}};
   const Vec3d vb{{b.data()[0], b.data()[1], b.data()[2]}};
