@@ -512,9 +512,11 @@ class Rotation:
             raise TypeError("Single rotation is not subscriptable.")
         if not isinstance(value, Rotation):
             raise TypeError("value must be a Rotation object")
-        quat = self._quat.copy()
-        quat[indexer, ...] = value._quat
-        self._quat = quat
+        # In place, as SciPy's NumPy backend (a read-only array, e.g. a broadcast view, is copied
+        # first); rotations iterated out of this one share its memory, as in SciPy.
+        if not self._quat.flags.writeable:
+            self._quat = self._quat.copy()
+        self._quat[indexer, ...] = value._quat
 
     def __getstate__(self):
         return (self._quat, self.single)
