@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _gimbal
 
 # SciPy's test of orthogonal consecutive axes: |a_i . a_{i+1}| <= 1e-7 after normalising.
 _ORTHOGONAL_TOL = 1e-7
