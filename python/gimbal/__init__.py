@@ -15,7 +15,6 @@ runs underneath, without the GIL). See help(gimbal.matrix_to_euler) and docs/pyt
 from ._gimbal import (
     LockInfo,
     __version__,
-    RotationSpline,
     align_vectors,
     angular_velocity,
     angular_velocity_to_euler_rates,
@@ -134,6 +133,13 @@ __all__ = [
     "se3_right_jacobian_inverse",
     "so3_right_jacobian_inverse",
 ]
+
+# SciPy's classes: `from gimbal import Rotation, Slerp, RotationSpline` runs SciPy code
+# (docs/python.md, "Switching from SciPy"). RotationSpline also takes gimbal's arrays.
+from ._rotation import Rotation  # noqa: E402
+from ._slerp import RotationSpline, Slerp  # noqa: E402
+
+__all__ += ["Rotation", "Slerp"]
 
 # Which convention is this? (docs/identify.md)
 from ._gimbal import (  # noqa: E402
