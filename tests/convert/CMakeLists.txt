@@ -37,3 +37,7 @@ gimbal_add_test(test_axis_angle_eigen SOURCES test_axis_angle_eigen.cpp LIBS Eig
 
 # Poses: Eigen's Isometry3d and Matrix4 storage as the independent implementation.
 gimbal_add_test(test_pose SOURCES test_pose.cpp LIBS Eigen3::Eigen)
+
+# Change of frame conventions (convert/frame_change.hpp): basis changes, the published maps of
+# Unity's ROS-TCP-Connector, mavros, OpenCV/OpenGL and Blender's glTF exporter, ecosystem presets.
+gimbal_add_test(test_frame_change SOURCES test_frame_change.cpp)
