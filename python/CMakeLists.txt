@@ -48,7 +48,8 @@ set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 
 pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/rotation_input.cpp
                     src/bind_toolkit.cpp src/bind_identify.cpp
-                    src/bind_series.cpp src/bind_pose.cpp)
+                    src/bind_series.cpp src/bind_pose.cpp
+                    src/bind_frames.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)
 # -fno-math-errno for the series loops: sqrt then vectorises (errno is never read there).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

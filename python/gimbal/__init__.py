@@ -146,3 +146,14 @@ from ._gimbal import (  # noqa: E402
 
 # The result classes are importable from gimbal; __all__ lists the functions.
 __all__ += ["identify"]
+
+# Named coordinate frames: ROS, PX4, OpenCV, OpenGL, Unity, Unreal, Blender (docs/frames.md)
+from ._gimbal import (  # noqa: E402
+    basis_change,
+    change_frame,
+    change_frame_euler,
+    ecosystems,
+    frames,
+)
+
+__all__ += ["basis_change", "change_frame", "change_frame_euler", "ecosystems", "frames"]

@@ -579,6 +579,7 @@ void bind_identify(pybind11::module_& m);  // bind_identify.cpp
 namespace gimbal::python {
 void bind_series(py::module_& m);  // bind_series.cpp
 void bind_pose(py::module_& m);    // bind_pose.cpp
+void bind_frames(py::module_& m);  // bind_frames.cpp
 }  // namespace gimbal::python
 
 PYBIND11_MODULE(_gimbal, m) {
@@ -592,6 +593,7 @@ PYBIND11_MODULE(_gimbal, m) {
   m.attr("__version__") = GIMBAL_VERSION;
   bind_series(m);
   bind_pose(m);
+  bind_frames(m);
   m.def("euler_to_matrix", &euler_to_matrix_py, kEulerToMatrixDoc, py::arg("angles"),
         py::arg("seq"), py::arg("degrees") = false, py::kw_only(), py::arg("out") = py::none());
   m.def("euler_to_quaternion", &euler_to_quaternion_py, kEulerToQuaternionDoc, py::arg("angles"),
