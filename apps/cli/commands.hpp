@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "frame_options.hpp"
 #include "rep.hpp"
 #include "table.hpp"
 
@@ -49,6 +50,7 @@ struct ConvertArgs {
       false;  ///< --continuous: Euler angles nearest the previous row's, quaternion sign too
   std::vector<double> previous;  ///< --previous A B C, in the output unit
   double noise = -1;             ///< --noise: ContinuityOptions::noise (negative: estimated)
+  FrameOptions frames;           ///< --from-frame, --to-frame (frame_options.hpp)
 };
 
 struct CheckArgs {

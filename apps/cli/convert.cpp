@@ -45,6 +45,7 @@ struct Context {
   Rep from;
   std::optional<Rep> to;
   Format format;
+  FrameHook frames;  ///< --from-frame / --to-frame (frame_options.hpp)
 };
 
 const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
@@ -433,6 +434,7 @@ int convert_one(const Context& ctx) {
     return kExitBadInput;
   }
   if (problem.replaced) report_replaced(problem, ctx.from);
+  ctx.frames.apply(rotation);
   radians_hint(a, ctx.from, v);
   std::string s;
   if (ctx.format == Format::json) {
@@ -605,6 +607,7 @@ int convert_stream(const Context& ctx) {
       continue;
     }
     ++converted;
+    ctx.frames.apply(rotation);
     if (problem.replaced) {
       ++replaced;
       if (problem.replaced_by >= replaced_max) {
@@ -666,13 +669,14 @@ bool report_unknown_rep(const char* option, const std::string& text) {
 }  // namespace
 
 int run_convert(const ConvertArgs& args) {
-  Context ctx{args, {}, {}, args.format};
+  Context ctx{args, {}, {}, args.format, {}};
   const auto from = parse_rep(args.from);
   if (!from) {
     report_unknown_rep("--from", args.from);
     return kExitUsage;
   }
   ctx.from = *from;
+  if (!ctx.frames.init(args.frames)) return kExitUsage;
   if (!args.to.empty()) {
     ctx.to = parse_rep(args.to);
     if (!ctx.to) {

@@ -61,7 +61,8 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
       break;
     }
     const bool takes_value =
-        std::find(std::begin(kTakesValue), std::end(kTakesValue), a) != std::end(kTakesValue);
+        std::find(std::begin(kTakesValue), std::end(kTakesValue), a) != std::end(kTakesValue) ||
+        is_frame_option(a);
     if (a == "--previous") {  // three angles, which may be negative
       kept.push_back(a);
       for (int k = 0; k < 3 && i + 1 < argc; ++k) kept.push_back(argv[++i]);
@@ -213,6 +214,7 @@ int main(int argc, char** argv) {
           "from each matrix's own defect; give it for quaternion logs, whose noise the\n"
           "normalisation hides: 6-10x the components' noise)")
       ->check(CLI::NonNegativeNumber);
+  add_frame_options(*convert, c.frames);
   convert->add_option("VALUES", c.values, "Numbers of one rotation; none: read rows from stdin");
   convert->footer("\n" + rep_help() + "\n" + kConvertExamples);
 
@@ -302,6 +304,8 @@ int main(int argc, char** argv) {
   auto* conventions =
       app.add_subcommand("conventions", "List the 24 Euler conventions and the presets.");
   auto* demo = app.add_subcommand("demo", "A guided tour of the seed document's worked example.");
+  auto* frames =
+      app.add_subcommand("frames", "List the frame presets (ENU, FLU, Unity, ...) and ecosystems.");
   app.add_subcommand(
       "identify",
       "Which convention is this? The conventions that turn a rotation into the printed angles.");
@@ -362,5 +366,6 @@ int main(int argc, char** argv) {
   if (*check) return run_check(k);
   if (*conventions) return run_conventions();
   if (*demo) return run_demo();
+  if (*frames) return run_frames();
   return kExitUsage;
 }

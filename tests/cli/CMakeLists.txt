@@ -27,6 +27,11 @@ if(TARGET gimbal_cli)
   target_compile_definitions(test_cli_series PRIVATE ${_cli_defs})
   add_dependencies(test_cli_series gimbal_cli)
 
+  # --from-frame / --to-frame and `gimbal frames` (docs/frames.md).
+  gimbal_add_test(test_cli_frames SOURCES test_cli_frames.cpp)
+  target_compile_definitions(test_cli_frames PRIVATE ${_cli_defs})
+  add_dependencies(test_cli_frames gimbal_cli)
+
   gimbal_add_test(test_cli_rows SOURCES test_row_parser.cpp LIBS gimbal_cli_rows)
   gimbal_add_test(test_cli_table SOURCES test_table.cpp LIBS gimbal_cli_table)
 endif()
