@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "gimbal/ops/identify_calls.hpp"
+#include "gimbal/ops/identify_frames.hpp"
 #include "row_parser.hpp"
 
 namespace gimbal::cli {
@@ -273,6 +274,42 @@ std::string result_text(const IdentifyResult& r) {
   return s;
 }
 
+/// --frames: the changes of frames under which something fits, after the plain answer.
+std::string frames_text(const IdentifyFramesResult& fr) {
+  std::string s = "\nframe changes: " + std::to_string(fr.changes_tried) + " tried, " +
+                  std::to_string(fr.matches.size()) + " fit" +
+                  (fr.matches.empty() ? "" : ", best first") + " (docs/frames.md)\n";
+  for (std::size_t i = 0; i < fr.matches.size() && i < kTextGroups; ++i) {
+    const IdentifyFrameMatch& m = fr.matches[i];
+    const IdentifyGroup& g = m.result.groups.front();
+    s += "  " + std::to_string(i + 1) + ". after " + m.change.from + " -> " + m.change.to +
+         ": residual " + format_double(g.residual, 3) + " rad, " +
+         describe(g.members.front(), m.result.kind) +
+         (m.result.groups.size() > 1
+              ? " (and " + std::to_string(m.result.groups.size() - 1) + " more groups)"
+              : "") +
+         "\n";
+  }
+  if (fr.matches.size() > kTextGroups)
+    s += "  ... and " + std::to_string(fr.matches.size() - kTextGroups) +
+         " more (--format json lists all)\n";
+  return s;
+}
+
+std::string frames_json(const IdentifyFramesResult& fr) {
+  const auto strip = [](std::string j) {
+    if (!j.empty() && j.back() == '\n') j.pop_back();
+    return j;
+  };
+  std::string s = "{\"plain\":" + strip(result_json(fr.plain)) +
+                  ",\"changes_tried\":" + std::to_string(fr.changes_tried) + ",\"frames\":[";
+  for (std::size_t i = 0; i < fr.matches.size(); ++i)
+    s += std::string(i ? "," : "") + "{\"from\":" + json_string(fr.matches[i].change.from) +
+         ",\"to\":" + json_string(fr.matches[i].change.to) +
+         ",\"result\":" + strip(result_json(fr.matches[i].result)) + "}";
+  return s + "]}\n";
+}
+
 }  // namespace
 
 int run_identify(int argc, char** argv) {
@@ -325,6 +362,12 @@ int run_identify(int argc, char** argv) {
       ->check(CLI::IsMember({"any", "hamilton", "jpl"}));
   app.add_flag("--letter-order", a.letter_order,
                "the angles are printed in the order of the convention's letters");
+  bool frames = false, all_frames = false;
+  app.add_flag("--frames", frames,
+               "also try the rotation rewritten between frame presets before it was printed "
+               "(ENU:FLU, NED:FRD, Unity, Unreal, ...; docs/frames.md)");
+  app.add_flag("--all-frames", all_frames,
+               "as --frames, with every signed axis permutation of world and body (1151 changes)");
   app.add_option("--tol", a.tolerance,
                  "tolerance in radians (default: from the digits printed, at least 1e-9)")
       ->check(CLI::NonNegativeNumber);
@@ -419,6 +462,17 @@ int run_identify(int argc, char** argv) {
       std::fprintf(stderr, "gimbal: no samples on standard input\n");
       return kExitBadInput;
     }
+  }
+  if (frames || all_frames) {
+    const IdentifyFramesResult fr = identify_frames(samples, o, all_frames);
+    if (fr.plain.status != IdentifyStatus::ok) {
+      std::fprintf(stderr, "gimbal: %s\n", fr.plain.message.c_str());
+      return kExitBadInput;
+    }
+    const std::string out =
+        format == "json" ? frames_json(fr) : result_text(fr.plain) + frames_text(fr);
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    return fr.matched() ? kExitOk : kExitNoMatch;
   }
   const IdentifyResult r = identify(samples, o);
   if (r.status != IdentifyStatus::ok) {

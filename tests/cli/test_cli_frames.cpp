@@ -186,4 +186,47 @@ TEST(CliFrames, FramesListsThePresets) {
   EXPECT_TRUE(contains(r.out, "references [19]")) << r.out;
 }
 
+TEST(CliFrames, IdentifyFramesFindsRosRpyAfterEnuNedFluFrd) {
+  // The rotation as given is ENU:FLU; the printed numbers are roll, pitch, yaw of the NED:FRD
+  // attitude, computed here with the textbook ZYX formulas (roll = atan2(r32, r33), pitch =
+  // -asin(r31), yaw = atan2(r21, r11)), three samples.
+  const std::vector<double> Cw = {0, 1, 0, 1, 0, 0, 0, 0, -1};
+  const std::vector<double> Cb = {1, 0, 0, 0, -1, 0, 0, 0, -1};
+  std::string input;
+  const auto g17 = [](double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return std::string(buf);
+  };
+  for (int k = 0; k < 3; ++k) {
+    // About (1, k, 1) / |.| by 2 h.
+    const double n = std::sqrt(2.0 + k * k), h = 0.4 + 0.5 * k, sh = std::sin(h);
+    const std::vector<double> qu = {sh / n, sh * k / n, sh / n, std::cos(h)};
+    const auto R = quat_matrix(qu);
+    const auto P = mul(mul(Cw, R), transpose(Cb));
+    for (double x : R) input += g17(x) + " ";
+    input += g17(std::atan2(P[7], P[8])) + " " + g17(-std::asin(P[6])) + " " +
+             g17(std::atan2(P[3], P[0])) + "\n";
+  }
+  const CliResult r =
+      run_cli({"identify", "--rotation", "matrix", "--frames", "--format", "json"}, input);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto first = r.out.find("\"frames\":[{\"from\":\"ENU:FLU\",\"to\":\"NED:FRD\"");
+  EXPECT_NE(first, std::string::npos) << r.out.substr(0, 400);
+  // Without --frames nothing fits these samples.
+  const CliResult plain = run_cli({"identify", "--rotation", "matrix"}, input);
+  EXPECT_EQ(plain.status, 4) << plain.out;
+  // Unrelated numbers: nothing fits with --all-frames either (exit 4).
+  std::string junk;
+  for (int k = 0; k < 3; ++k) {
+    const auto R = quat_matrix(kQ);
+    for (double x : R) junk += g17(x) + " ";
+    junk += std::to_string(0.3 + k) + " " + std::to_string(-1.1 + 0.2 * k) + " " +
+            std::to_string(2.0 - k) + "\n";
+  }
+  const CliResult none = run_cli({"identify", "--rotation", "matrix", "--all-frames"}, junk);
+  EXPECT_EQ(none.status, 4) << none.out;
+  EXPECT_TRUE(contains(none.out, "frame changes: 1151 tried, 0 fit")) << none.out;
+}
+
 }  // namespace gimbal::test

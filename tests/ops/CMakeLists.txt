@@ -18,3 +18,6 @@ find_path(GIMBAL_MPFR_INCLUDE_DIR mpfr.h)
 find_library(GIMBAL_MPFR_LIBRARY NAMES mpfr)
 gimbal_add_test(test_ops_lie SOURCES test_lie.cpp LIBS Eigen3::Eigen ${GIMBAL_MPFR_LIBRARY})
 target_include_directories(test_ops_lie PRIVATE ${GIMBAL_MPFR_INCLUDE_DIR})
+
+# identify_frames (ops/identify_frames.hpp): hidden frame changes made with Eigen.
+gimbal_add_test(test_identify_frames SOURCES test_identify_frames.cpp LIBS Eigen3::Eigen)
