@@ -321,6 +321,29 @@ TEST(EcosystemRules, UnityRosTcpConnectorVectorsAndQuaternions) {
   }
 }
 
+TEST(EcosystemRules, UnityRosTcpConnectorWorldFrames) {
+  // ROS-TCP-Connector ROSGeometry (references [23]) with GeometryCompass.UnityZAxisDirection =
+  // North (Unity z is north):
+  //   ENU.ConvertToRUF(v) = (v.x, v.z, v.y);  ENU.ConvertToRUF(q) = k_NinetyYaw * (-q.y, q.z, q.x,
+  //   -q.w) NED.ConvertToRUF(v) = (v.y, -v.z, v.x); NED.ConvertToRUF(q) = (q.y, -q.z, q.x, -q.w)
+  // with k_NinetyYaw = Quaternion.Euler(0, 90, 0) = (0, sin 45, 0, cos 45) (x y z w). The
+  // connector's ENU and NED classes are world:body pairs ENU:FLU and NED:FRD, Unity RUF:RUF.
+  const auto ros = frame_change<double>(pair("enu:flu"), pair("unity"));
+  const auto px4 = frame_change<double>(pair("ned:frd"), pair("unity"));
+  const Quatd ninety_yaw = Quatd::from_xyzw(0, kHalf, 0, kHalf);
+  std::mt19937_64 rng(test::test_seed() + 15);
+  for (int k = 0; k < 50; ++k) {
+    const Vec3d v{{0.5 * k - 3, 2.0 - 0.25 * k, 1.0 + 0.125 * k}};
+    EXPECT_EQ(change_frame_vector(ros, v), (Vec3d{{v[0], v[2], v[1]}}));
+    EXPECT_EQ(change_frame_vector(px4, v), (Vec3d{{v[1], -v[2], v[0]}}));
+    const Quatd q = test::random_quaternion<double>(rng);
+    const Quatd enu_connector = ninety_yaw * Quatd::from_xyzw(-q.y(), q.z(), q.x(), -q.w());
+    EXPECT_LE(quat_distance(change_frame(ros, q), enu_connector), 4e-16);
+    EXPECT_LE(quat_distance(change_frame(px4, q), Quatd::from_xyzw(q.y(), -q.z(), q.x(), -q.w())),
+              1e-16);
+  }
+}
+
 TEST(EcosystemRules, MavrosEnuNedAndBaselinkAircraft) {
   // mavros frame_tf.cpp (references [24]):
   //   NED_ENU_Q = quaternion_from_rpy(pi, 0, pi/2); AIRCRAFT_BASELINK_Q = quaternion_from_rpy(pi,

@@ -214,17 +214,21 @@ namespace detail {
 }
 
 inline std::optional<FramePair> FramePair::parse(std::string_view text) noexcept {
-  if (const Ecosystem* e = find_ecosystem(text)) return ecosystem_frames(*e);
-  const std::size_t colon = text.find(':');
-  if (colon == std::string_view::npos) {
-    const auto f = FrameConvention::parse(text);
-    if (!f) return std::nullopt;
-    return FramePair{*f, *f};
+  try {
+    if (const Ecosystem* e = find_ecosystem(text)) return ecosystem_frames(*e);
+    const std::size_t colon = text.find(':');
+    if (colon == std::string_view::npos) {
+      const auto f = FrameConvention::parse(text);
+      if (!f) return std::nullopt;
+      return FramePair{*f, *f};
+    }
+    const auto w = FrameConvention::parse(text.substr(0, colon));
+    const auto b = FrameConvention::parse(text.substr(colon + 1));
+    if (!w || !b) return std::nullopt;
+    return FramePair{*w, *b};
+  } catch (...) {  // std::bad_alloc building the preset tables: no pair then
+    return std::nullopt;
   }
-  const auto w = FrameConvention::parse(text.substr(0, colon));
-  const auto b = FrameConvention::parse(text.substr(colon + 1));
-  if (!w || !b) return std::nullopt;
-  return FramePair{*w, *b};
 }
 
 /// Why a change of frames cannot be made.

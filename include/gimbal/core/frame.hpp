@@ -27,8 +27,9 @@ enum class Direction : std::uint8_t { forward, back, left, right, up, down };
 /// (N S W E U D, for local tangent planes). U and D belong to both.
 enum class FrameLetters : std::uint8_t { body, world };
 
-/// The directions of +x, +y, +z. Build with parse() or one of the presets; the letters decide
-/// the name and, when every axis is U or D, which family is printed.
+/// The directions of +x, +y, +z. Build with parse() or one of the presets. `letters` only
+/// records the family the frame was written in, for letters_name(): ENU and RFU are the same
+/// frame (operator== compares the directions).
 struct FrameConvention {
   std::array<Direction, 3> axes{Direction::forward, Direction::left, Direction::up};
   FrameLetters letters = FrameLetters::body;
