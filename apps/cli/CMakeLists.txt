@@ -15,8 +15,9 @@ target_link_libraries(gimbal_cli_table PUBLIC gimbal_cli_rows)
 gimbal_set_warnings(gimbal_cli_table)
 
 add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp identify.cpp rep.cpp line_reader.cpp
-               series_log.cpp resample.cpp rates.cpp
-               frame_options.cpp frames.cpp)
+               series_log.cpp resample.cpp rates.cpp)
+# Named coordinate frames: --from-frame / --to-frame and `gimbal frames` (docs/frames.md).
+target_sources(gimbal_cli PRIVATE frame_options.cpp frames.cpp)
 set_target_properties(gimbal_cli PROPERTIES OUTPUT_NAME gimbal)
 target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_table gimbal_cli_rows CLI11::CLI11)
 gimbal_set_warnings(gimbal_cli)

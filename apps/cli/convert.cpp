@@ -45,7 +45,7 @@ struct Context {
   Rep from;
   std::optional<Rep> to;
   Format format;
-  FrameHook frames;  ///< --from-frame / --to-frame (frame_options.hpp)
+  FrameHook frames{};  ///< --from-frame / --to-frame (frame_options.hpp)
 };
 
 const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
@@ -669,7 +669,7 @@ bool report_unknown_rep(const char* option, const std::string& text) {
 }  // namespace
 
 int run_convert(const ConvertArgs& args) {
-  Context ctx{args, {}, {}, args.format, {}};
+  Context ctx{args, {}, {}, args.format};
   const auto from = parse_rep(args.from);
   if (!from) {
     report_unknown_rep("--from", args.from);
