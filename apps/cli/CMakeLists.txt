@@ -16,12 +16,12 @@ gimbal_set_warnings(gimbal_cli_table)
 
 add_executable(gimbal_cli main.cpp convert.cpp check.cpp info.cpp identify.cpp rep.cpp line_reader.cpp
                series_log.cpp resample.cpp rates.cpp)
-# Named coordinate frames: --from-frame / --to-frame and `gimbal frames` (docs/frames.md).
-target_sources(gimbal_cli PRIVATE frame_options.cpp frames.cpp)
 set_target_properties(gimbal_cli PROPERTIES OUTPUT_NAME gimbal)
 target_link_libraries(gimbal_cli PRIVATE gimbal::gimbal gimbal_cli_table gimbal_cli_rows CLI11::CLI11)
 gimbal_set_warnings(gimbal_cli)
 target_compile_definitions(gimbal_cli PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
+# Named coordinate frames: --from-frame / --to-frame and `gimbal frames` (docs/frames.md).
+target_sources(gimbal_cli PRIVATE frame_options.cpp frames.cpp)
 if(GIMBAL_INSTALL)
   install(TARGETS gimbal_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
