@@ -47,6 +47,7 @@ struct Context {
   Rep from;
   std::optional<Rep> to;
   Format format;
+  FrameHook frames{};  ///< --from-frame / --to-frame (frame_options.hpp)
 };
 
 const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
@@ -435,6 +436,7 @@ int convert_one(const Context& ctx) {
     return kExitBadInput;
   }
   if (problem.replaced) report_replaced(problem, ctx.from);
+  ctx.frames.apply(rotation);
   radians_hint(a, ctx.from, v);
   std::string s;
   if (ctx.format == Format::json) {
@@ -607,6 +609,7 @@ int convert_stream(const Context& ctx) {
       continue;
     }
     ++converted;
+    ctx.frames.apply(rotation);
     if (problem.replaced) {
       ++replaced;
       if (problem.replaced_by >= replaced_max) {
@@ -677,6 +680,7 @@ int run_convert(const ConvertArgs& args) {
     return kExitUsage;
   }
   ctx.from = *from;
+  if (!ctx.frames.init(args.frames)) return kExitUsage;
   if (!args.to.empty()) {
     ctx.to = parse_rep(args.to);
     if (!ctx.to) {
