@@ -60,6 +60,7 @@ for lib in ("libhwy.so.1", "libsleef.so.3"):
   fi
   "$py" -m venv "$fresh"
   "$fresh/bin/pip" install -q "$wheel" -r "$req"
+  "$fresh/bin/pip" install -q --no-deps -r "$(dirname "$req")/requirements-nodeps.txt"
   "$fresh/bin/python" - <<'PY'
 import glob, os, subprocess, sys
 import gimbal, numpy, scipy

@@ -54,6 +54,10 @@ bool FrameHook::init(const FrameOptions& options) {
   return true;
 }
 
+void FrameHook::apply(Posed& pose) const {
+  if (change_) pose = change_frame(*change_, pose);
+}
+
 void FrameHook::apply(Rotation& rotation) const {
   if (!change_) return;
   const bool quat_input =

@@ -39,6 +39,8 @@ class FrameHook {
   /// Rewrites `rotation` (world_from_body in the --from-frame pair) for the --to-frame pair:
   /// R' = C_w R C_b^T; a quaternion input keeps its quaternion path (the sign rule).
   void apply(Rotation& rotation) const;
+  /// Rewrites a pose the same way: R' = C_w R C_b^T, t' = C_w t.
+  void apply(Posed& pose) const;
   [[nodiscard]] bool active() const noexcept { return change_.has_value(); }
 
  private:

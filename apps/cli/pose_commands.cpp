@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "format.hpp"
+#include "frame_options.hpp"
 #include "line_reader.hpp"
 #include "pose_rep.hpp"
 #include "row_parser.hpp"
@@ -144,6 +145,8 @@ std::string describe(const Posed& pose, const std::optional<PoseRep>& only, bool
 }  // namespace
 
 int run_pose_convert(const ConvertArgs& a) {
+  FrameHook frames;  // --from-frame / --to-frame: R' = C_w R C_b^T, t' = C_w t
+  if (!frames.init(a.frames)) return kExitUsage;
   const auto from = parse_side(a.from);
   if (!from) return unknown("--from", a.from);
   std::optional<Side> to;
@@ -173,6 +176,7 @@ int run_pose_convert(const ConvertArgs& a) {
       std::fprintf(stderr, "gimbal: %s\n", problem.message.c_str());
       return kExitBadInput;
     }
+    frames.apply(pose);
     if (a.format == Format::csv && to) {
       double w[16];
       Output out(1);
@@ -258,6 +262,7 @@ int run_pose_convert(const ConvertArgs& a) {
       continue;
     }
     ++converted;
+    frames.apply(pose);
     table.write_kept(*out, sep);
     write_row(*out, w, write_side(*to, pose, a.degrees, w), sep, digits);
   }

@@ -155,6 +155,17 @@ TEST(CliPoses, ComposeAndInverseOnPosesAndRotations) {
   EXPECT_NEAR(v[3], 180, 1e-12);
 }
 
+TEST(CliPoses, FramesChangeRotationAndTranslation) {
+  // A body at (1, 2, 3) east-north-up facing east (FLU aligned with ENU), written in NED/FRD:
+  // t' = C_w t = (2, 1, -3); R' = C_w C_b^T = Rz(90 deg) in NED (facing east).
+  const std::vector<double> pose = {1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1};
+  const CliResult r = run_cli({"convert", "--from", "matrix4", "--to", "matrix4", "--format", "csv",
+                               "--from-frame", "enu:flu", "--to-frame", "ned:frd", exact(pose)});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<double> expect = {0, -1, 0, 2, 1, 0, 0, 1, 0, 0, 1, -3, 0, 0, 0, 1};
+  EXPECT_EQ(csv_numbers(r.out), expect);
+}
+
 TEST(CliPoses, BadInputNamesTheEntryAndExitsOne) {
   std::vector<double> bad = kMatrix4;
   bad[14] = 0.5;
