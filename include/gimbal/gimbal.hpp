@@ -6,6 +6,7 @@
 #include "gimbal/convert/elementary.hpp"
 #include "gimbal/convert/euler_continuity.hpp"
 #include "gimbal/convert/euler_quaternion.hpp"
+#include "gimbal/convert/euler_series.hpp"
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"

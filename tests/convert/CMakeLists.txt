@@ -7,7 +7,8 @@ set(_gimbal_euler_data_dir "${PROJECT_SOURCE_DIR}/tests/data")
 
 gimbal_add_test(test_euler
   SOURCES test_euler_forward.cpp test_euler_inverse.cpp test_euler_near_singular.cpp
-          test_euler_peers.cpp test_euler_continuity.cpp test_seed_errata.cpp
+          test_euler_peers.cpp test_euler_continuity.cpp test_euler_series.cpp
+          test_seed_errata.cpp
           test_inverse_methods.cpp
   LIBS Eigen3::Eigen)
 target_compile_definitions(test_euler PRIVATE GIMBAL_TEST_DATA_DIR="${_gimbal_euler_data_dir}")

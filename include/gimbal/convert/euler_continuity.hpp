@@ -24,6 +24,15 @@ struct ContinuityOptions : EulerOptions<T> {
   /// a computed matrix decides it there). 0: the input is exact; the split follows the matrix
   /// down to lock_tolerance.
   T noise = T(-1);
+  /// The input tolerance the caller states (a rotation angle, radians; the front ends pass
+  /// their `--tol` / `tol=` when it is given): every output then reproduces its input to
+  /// within it, and within it, near the pole, the split nearest to the previous sample is
+  /// taken wherever the split's freedom exceeds detail::tolerance_give_up (see
+  /// detail::hold_reach). It composes with `noise`: the larger reach of the two is used, so the
+  /// output is within max(noise, tolerance). With it, to_euler_series anchors a whole series at
+  /// its first sample that determines the split (euler_series.hpp). Negative (the default): not
+  /// stated, no such hold, the causal rule.
+  T tolerance = T(-1);
 };
 
 namespace detail {
@@ -114,7 +123,29 @@ template <class T>
   return noise >= r ? kTwoPi<T> : T(2) * std::asin(noise / r);
 }
 
-/// e with its split moved toward previous's as far as the noise allows.
+/// The reach given up under a stated tolerance eps (ContinuityOptions::tolerance):
+/// sqrt(eps), at least kSplitSlack. kSplitSlack is this rule at eps = machine epsilon (the
+/// rounding an exact input carries): 2^-26 = sqrt(2^-52). The freedom of the split within eps,
+/// 2 asin(eps / r), falls below sqrt(eps) at r = 2 sqrt(eps) (6.3e-3 rad for eps = 1e-5, 2e-3
+/// for 1e-6): farther from the pole the output is the exact solution of the input to the last
+/// bit, nearer the hold fades in continuously, and its lag behind the exact solution (in the
+/// undetermined combination) is at most 2 asin(eps / r) - sqrt(eps).
+template <class T>
+[[nodiscard]] inline T tolerance_give_up(T eps) noexcept {
+  return std::fmax(kSplitSlack<T>, std::sqrt(eps));
+}
+
+/// The noise level to_euler_nearest uses for R at distance r from the pole (radians): `noise`
+/// or the estimate from R's defect (input_noise), and within kRoundingLockBand of the pole in
+/// the estimated mode the band itself (the split is held in full there).
+template <class T>
+[[nodiscard]] inline T effective_noise(const Mat3<T>& R, T r, T noise) noexcept {
+  if (noise < 0 && r <= kRoundingLockBand<T>) return kRoundingLockBand<T>;
+  return input_noise(R, noise);
+}
+
+/// e with its split moved toward previous's by at most `reach` (radians, in the undetermined
+/// combination; hold_reach says how far the noise or the stated tolerance allows).
 ///
 /// Geometry. Near a pole, with s = lock_sign(e) and u = first - s third the undetermined
 /// combination, the rotations of one determined combination form to first order a plane in
@@ -128,23 +159,63 @@ template <class T>
 /// the disc (every ray once r <= noise), at the point of that ray nearest to the input,
 /// radius r cos(du / 2) (the middle angle pulled toward the pole, onto it when the cosine is
 /// negative); otherwise the ray at the disc's edge, |du| = split_reach(r, noise). The reach
-/// used is split_reach less kSplitSlack (none where that is negative: the exact solution). The
-/// result is within `noise` of the input (to first order in r) and the determined combination
-/// is the input's.
+/// used is split_reach less a give-up (hold_reach; none where that is negative: the exact
+/// solution). The result is within `noise` of the input (to first order in r) and the
+/// determined combination is the input's.
 template <class T>
-[[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e,
-                                               const EulerAngles<T>& previous, T r,
-                                               T noise) noexcept {
+[[nodiscard]] inline EulerAngles<T> hold_split_within(const EulerAngles<T>& e,
+                                                      const EulerAngles<T>& previous,
+                                                      T reach) noexcept {
+  if (!(reach > 0)) return e;
   const T s = lock_sign(e);
   const T gap = (previous.first - s * previous.third) - (e.first - s * e.third);
-  const T reach = noise >= r ? kTwoPi<T> : split_reach(r, noise) - kSplitSlack<T>;
-  if (!(reach > 0)) return e;
   const T du = std::clamp(gap, -reach, reach);
   if (du == T(0)) return e;
   const T pull = std::fmax(T(0), std::cos(du / T(2)));
   const T pole = nearest_pole(e.convention, e.second);
   const T middle = pull == T(1) ? e.second : pole + (e.second - pole) * pull;
   return {e.convention, e.first + du / T(2), middle, e.third - s * du / T(2)};
+}
+
+/// hold_split_within with the reach of the noise alone: split_reach(r, noise) less
+/// kSplitSlack, the whole turn once noise >= r.
+template <class T>
+[[nodiscard]] inline EulerAngles<T> hold_split(const EulerAngles<T>& e,
+                                               const EulerAngles<T>& previous, T r,
+                                               T noise) noexcept {
+  return hold_split_within(e, previous,
+                           noise >= r ? kTwoPi<T> : split_reach(r, noise) - kSplitSlack<T>);
+}
+
+/// How far (radians, in the undetermined combination u) to_euler_nearest moves the split of
+/// R's exact solution toward the previous sample's, for R at distance r from the pole: the
+/// larger of
+///   noise:     split_reach(r, n) - kSplitSlack, n = effective_noise(R, r, options.noise);
+///   tolerance: split_reach(r, eps) - tolerance_give_up(eps), eps = options.tolerance if > 0;
+/// each the whole turn where r <= its level. 0 or less: the exact solution.
+///
+/// The rule under a stated tolerance eps. By the geometry of hold_split_within, the splits
+/// whose rotation lies within eps of R are those with |du| <= split_reach(r, eps) =
+/// 2 asin(eps / r) (all of them once r <= eps): the first and third angles individually are
+/// determined by R only to asin(eps / r) ~ eps / r, while their combination is determined to
+/// eps. Among those splits the one nearest to the previous sample moves u by the gap clamped to
+/// the reach: the previous split itself where it is reachable, the reachable split closest to
+/// it where it is not (so the output never jumps at the edge of the reach). Where that freedom
+/// is small the choice is worth nothing but a lag behind the exact solution, and the give-up
+/// returns the exact solution (the angles are determined to better than sqrt(eps) there,
+/// r >= 2 sqrt(eps)), fading the hold in continuously nearer the pole. Every output is then
+/// within eps of R (rotation angle; first order in r, which the give-up keeps below
+/// 2 sqrt(eps): measured <= 0.99995 eps for eps from 1e-3 to 1e-12, plus to_euler's rounding).
+template <class T>
+[[nodiscard]] inline T hold_reach(const Mat3<T>& R, T r, const ContinuityOptions<T>& o) noexcept {
+  const T noise = effective_noise(R, r, o.noise);
+  T reach = 0;
+  if (noise > 0) reach = noise >= r ? kTwoPi<T> : split_reach(r, noise) - kSplitSlack<T>;
+  if (o.tolerance > 0) {
+    const T eps = o.tolerance;
+    reach = std::fmax(reach, eps >= r ? kTwoPi<T> : split_reach(r, eps) - tolerance_give_up(eps));
+  }
+  return reach;
 }
 
 }  // namespace detail
@@ -157,14 +228,18 @@ template <class T>
 ///
 /// Near gimbal lock the outer angles of a noisy matrix are ill-determined: noise of angle n
 /// moves their undetermined combination by up to ~2 n / lock_distance, which on sensor data
-/// is radians. Within that reach (detail::hold_split, with n from options.noise or the
+/// is radians. Within that reach (detail::hold_split_within, with n from options.noise or the
 /// matrix's own defect) the previous sample's value of the undetermined combination is kept
 /// and the determined combination is taken from R; within n of the pole, the middle angle is
 /// pulled toward it as far as the held split needs. The reach shrinks smoothly to 0 away from
 /// the pole, so there is no band edge to jump at. The result reproduces R to within the
 /// rotation angle n (plus to_euler's rounding); wherever the reach is under kSplitSlack (for
 /// exact input: farther than 1.2e-7 rad from the pole in double) and with noise = 0 it is
-/// to_euler's exact solution.
+/// to_euler's exact solution. An orthonormal matrix or a normalised quaternion shows no
+/// defect, whatever its noise: for estimator output state the input's tolerance
+/// (options.tolerance), within which the split nearest to `previous` is taken the same way
+/// and every result stays (detail::hold_reach; exact farther than 2 sqrt(tolerance) from the
+/// pole).
 ///
 /// Same preconditions as to_euler; `previous` must be finite. Same accuracy, plus the rounding
 /// of the unwrapped angles themselves (up to eps * |angle| / 2 each once they leave [-pi, pi]).
@@ -177,12 +252,10 @@ template <class T>
     EulerAngles<T> a = detail::unwrap_all(s.angles, previous);
     EulerAngles<T> b = detail::unwrap_all(s.alternate, previous);
     const T r = std::asin(std::fmin(s.lock_distance, T(1)));  // h = sin r
-    T noise = detail::input_noise(R, options.noise);
-    if (options.noise < 0 && r <= detail::kRoundingLockBand<T>)
-      noise = detail::kRoundingLockBand<T>;  // hold in full
-    if (noise > 0) {
-      a = detail::hold_split(a, previous, r, noise);
-      b = detail::hold_split(b, previous, r, noise);
+    const T reach = detail::hold_reach(R, r, options);
+    if (reach > 0) {
+      a = detail::hold_split_within(a, previous, reach);
+      b = detail::hold_split_within(b, previous, reach);
     }
     return detail::squared_distance(b, previous) < detail::squared_distance(a, previous) ? b : a;
   }
