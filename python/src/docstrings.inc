@@ -66,8 +66,13 @@ namespace {
   "    i, the one nearest to element i-1's angles (primary or alternate solution, each angle\n"   \
   "    moved by multiples of 2*pi, lock split evenly); angles are NOT wrapped, so a turning\n"    \
   "    series stays smooth across +-pi. The series runs along the flattened (C-order) batch\n"    \
-  "    axes; element 0 is the primary solution (alternate=True: the alternate one), or the\n"     \
-  "    one nearest to `previous`. Runs on one thread.\n"                                          \
+  "    axes; element 0 is the one nearest to `previous`, or without it the primary solution\n"    \
+  "    (alternate=True: the alternate one); with `tol` given the array is one series, and\n"      \
+  "    elements at lock at its start take the split of the first that determines one.\n"          \
+  "    With `tol` given, every output reproduces its input within tol (rotation angle) and,\n"    \
+  "    near the pole, keeps within it the split nearest the previous element's: give it for\n"    \
+  "    estimator output (orthonormal matrices, normalised quaternions), whose noise no\n"         \
+  "    defect shows. Runs on one thread.\n"                                                       \
   "previous : array_like of shape (3,), optional\n"                                               \
   "    continuous=True only: angles (degrees if degrees=True) the series continues from.\n"       \
   "lock_split : 'third' or 'first'\n"                                                             \

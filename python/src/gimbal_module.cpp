@@ -213,7 +213,11 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
   // NumPy's bool is one byte holding 0 or 1: the batch engine's flag layout.
   static_assert(sizeof(bool) == sizeof(std::uint8_t));
   auto* flags = k.return_lock ? reinterpret_cast<std::uint8_t*>(lock.mutable_data()) : nullptr;
-  const std::size_t n = in.count, w = in.width, chunk = chunk_size<T>(w);
+  // Continuity mode takes the array as one series in one call (the engine's whole-series rule:
+  // the samples at lock at its start follow the first one that determines a split, wherever
+  // it is); otherwise chunks of ~256 KiB.
+  const std::size_t n = in.count, w = in.width;
+  const std::size_t chunk = k.continuous ? std::max<std::size_t>(1, n) : chunk_size<T>(w);
   std::vector<T> scratch;
   Failure f;
   {
@@ -223,6 +227,9 @@ py::object to_euler_impl(const Input& in, const Convention& conv, EulerSource so
     o.lock_tolerance = k.lock_tolerance;
     o.alternate = k.alternate;
     o.continuous = k.continuous;
+    // A stated tol= is the input precision the caller vouches for: the continuity mode keeps
+    // every output within it and, within it, the split nearest to the neighbour's.
+    if (k.continuous && pol.tol >= 0) o.continuity_tolerance = pol.tol;
     double prev[3] = {0, 0, 0};
     if (k.previous) {
       std::copy(k.previous->begin(), k.previous->end(), prev);

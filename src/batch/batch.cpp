@@ -15,6 +15,7 @@
 
 #include "gimbal/convert/euler_continuity.hpp"
 #include "gimbal/convert/euler_quaternion.hpp"
+#include "gimbal/convert/euler_series.hpp"
 #include "gimbal/convert/euler_to_matrix.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/convert/rotation_check.hpp"
@@ -134,39 +135,36 @@ std::size_t to_euler_scalar(const Load& load, const Valid& valid, std::size_t be
   return nonfinite;
 }
 
-/// Continuity mode: sequential by nature (element i depends on element i - 1's output).
-/// An invalid element gives NaN and the next one continues from the last finite output.
+/// Continuity mode: sequential by nature (element i depends on its neighbour's output), the
+/// whole-series rule of detail::euler_series (gimbal/convert/euler_series.hpp): causal from
+/// `previous` when given, else anchored at the first element that determines its split. An
+/// invalid element gives NaN, and its neighbour continues from the last finite output.
 template <class T, class Load, class Valid>
 std::size_t to_euler_continuous(const Load& load, const Valid& valid, std::size_t n,
                                 const Convention& conv, T* out, const EulerBatchOptions& o) {
-  const EulerOptions<T> so = scalar_options<T>(o);
-  EulerAngles<T> prev{conv};
-  bool have_prev = o.previous != nullptr;
-  if (have_prev)
-    prev = {conv, static_cast<T>(o.previous[0]), static_cast<T>(o.previous[1]),
+  ContinuityOptions<T> co;
+  static_cast<EulerOptions<T>&>(co) = scalar_options<T>(o);
+  if (o.continuity_tolerance) co.tolerance = static_cast<T>(*o.continuity_tolerance);
+  EulerAngles<T> seed{conv};
+  if (o.previous)
+    seed = {conv, static_cast<T>(o.previous[0]), static_cast<T>(o.previous[1]),
             static_cast<T>(o.previous[2])};
   std::size_t nonfinite = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint8_t flag = 0;
-    if (!valid(i)) {
+  const auto emit = [&](std::size_t i, const EulerAngles<T>* e, bool lock) {
+    if (o.lock_flags) o.lock_flags[i] = e && lock ? 1 : 0;
+    if (!e) {
       fill_nan(out + 3 * i, 3);
       ++nonfinite;
-    } else {
-      const Mat3<T> m = load(i);
-      const EulerSolution<T> s = to_euler(m, conv, so);
-      EulerAngles<T> e = o.alternate ? s.alternate : s.angles;
-      if (have_prev) e = to_euler_nearest(m, prev, so);
-      e.store(out + 3 * i);
-      flag = s.gimbal_lock ? 1 : 0;
-      if (all_finite(out + 3 * i, 3)) {
-        prev = e;
-        have_prev = true;
-      } else {
-        ++nonfinite;  // finite entries too large for the arithmetic: no anchor for the next one
-      }
+      return false;
     }
-    if (o.lock_flags) o.lock_flags[i] = flag;
-  }
+    e->store(out + 3 * i);
+    // Finite entries too large for the arithmetic: no anchor for the next one.
+    const bool finite = all_finite(out + 3 * i, 3);
+    nonfinite += finite ? 0 : 1;
+    return finite;
+  };
+  gimbal::detail::euler_series<T>(n, conv, co, o.alternate, o.previous ? &seed : nullptr, load,
+                                  valid, emit);
   return nonfinite;
 }
 

@@ -60,11 +60,19 @@ struct EulerBatchOptions : BatchOptions {
   std::optional<double> lock_tolerance;
   /// Write the alternate solution instead of the primary one.
   bool alternate = false;
-  /// Element i is the solution nearest to element i-1's output (to_euler_nearest); element 0
-  /// is the primary solution, or nearest to `*previous` when given. Runs on one thread.
+  /// Element i is the solution nearest to element i-1's output (to_euler_nearest), from
+  /// `*previous` when given, else from element 0's primary solution; with
+  /// `continuity_tolerance` and no `previous` the whole array is a series anchored at its first
+  /// element that determines its split (to_euler's solution there, usually element 0), the
+  /// elements before it following it backward (gimbal/convert/euler_series.hpp). Runs on one
+  /// thread.
   bool continuous = false;
   /// 3 angles, optional seed of the continuity mode.
   const double* previous = nullptr;
+  /// Continuity mode: the input tolerance the caller states (ContinuityOptions::tolerance):
+  /// every output within it of its input, and within it the split nearest to the neighbour's
+  /// near the pole (unset: not stated, the split follows the input's noise estimate alone).
+  std::optional<double> continuity_tolerance;
   /// Optional n flags: 1 where the element is at gimbal lock, else 0.
   std::uint8_t* lock_flags = nullptr;
 };
