@@ -49,6 +49,7 @@ struct ConvertArgs {
       false;  ///< --continuous: Euler angles nearest the previous row's, quaternion sign too
   std::vector<double> previous;  ///< --previous A B C, in the output unit
   double noise = -1;             ///< --noise: ContinuityOptions::noise (negative: estimated)
+  bool tol_given = false;  ///< --tol was given: --continuous keeps outputs within it (tolerance)
 };
 
 struct CheckArgs {

@@ -3,10 +3,15 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "format.hpp"
@@ -452,17 +457,92 @@ int convert_one(const Context& ctx) {
 }
 
 /// The state of --continuous across rows: the last output's Euler angles (radians) or
-/// quaternion, once there is one.
+/// quaternion, once there is one; the angles of the file's first rows when they were worked
+/// out ahead (whole_file_start), and, for a stream, the row whose split the series started
+/// from when that row did not determine it (0: none).
 struct Continuity {
   bool have_euler = false, have_quat = false;
   EulerAnglesd euler{};
   Quatd quat = Quatd::identity();
+  std::vector<EulerAnglesd> start;
+  std::size_t next_start = 0;
+  bool file = false;
+  std::size_t undetermined_start_row = 0;
 };
+
+/// --continuous: to_euler_nearest's options from --lock-split, --noise and a given --tol.
+ContinuityOptions<double> continuity_options(const ConvertArgs& a) {
+  ContinuityOptions<double> o;
+  o.split = a.euler.split;
+  o.noise = a.noise;
+  if (a.tol_given) o.tolerance = a.input.tolerance;
+  return o;
+}
+
+/// --continuous with Euler output, --tol or --noise given, no --previous, stdin a regular file:
+/// the file is one series (docs/cli.md, "Time series"). Reads ahead, as the stream will, the rows
+/// that convert, up to the first that determines its split (split_is_determined) or to the end, and
+/// rewinds. Returns the angles of those rows by the whole-series rule (detail::euler_series: the
+/// rows before the anchor follow it backward), or nothing where that is the stream's answer anyway
+/// (the first row is the anchor, or every row is at lock). Rows that will be rejected are skipped
+/// here; the stream reports them.
+std::vector<EulerAnglesd> whole_file_start(const Context& ctx, const ContinuityOptions<double>& o,
+                                           bool& file) {
+  struct stat st {};
+  file = false;
+  if (fstat(0, &st) != 0 || !S_ISREG(st.st_mode)) return {};
+  const off_t at = lseek(0, 0, SEEK_CUR);
+  if (at < 0) return {};
+  file = true;
+  const ConvertArgs& a = ctx.args;
+  const Convention conv = ctx.to->convention;
+  std::vector<Mat3d> rows;
+  {
+    auto sink = std::make_unique<Output>(1);  // the reader flushes it; nothing is written to it
+    auto reader = std::make_unique<LineReader>(0, *sink);
+    Table table(a.table, value_count(ctx.from.kind));
+    double v[9];
+    Rotation rotation;
+    InputProblem problem;
+    RowProblem row_problem;
+    std::string error;
+    std::string_view line;
+    for (;;) {
+      const auto next = reader->next(line);
+      if (next == LineReader::Next::end) break;
+      if (next == LineReader::Next::too_long || table.skips(line)) continue;
+      if (!table.started()) {
+        const bool header = table.start(line, error);
+        if (!table.started()) break;  // the stream reports it
+        if (header) continue;
+      }
+      if (!table.read(line, v, row_problem)) continue;
+      if (!read_rotation(ctx.from, v, a.input, rotation, problem)) continue;
+      rows.push_back(rotation.matrix());
+      if (split_is_determined(rows.back(), conv, o)) break;
+    }
+  }
+  if (lseek(0, at, SEEK_SET) != at) {
+    std::perror("gimbal: cannot rewind standard input");
+    std::exit(kExitBadInput);
+  }
+  const auto load = [&rows](std::size_t i) { return rows[i]; };
+  const auto valid = [](std::size_t) { return true; };
+  const std::size_t anchor = detail::series_anchor(rows.size(), conv, o, load, valid);
+  if (anchor == 0 || anchor >= rows.size()) return {};
+  std::vector<EulerAnglesd> angles(rows.size(), EulerAnglesd{conv});
+  detail::euler_series<double>(rows.size(), conv, o, a.euler.alternate, nullptr, load, valid,
+                               [&angles](std::size_t i, const EulerAnglesd* e, bool) {
+                                 angles[i] = *e;
+                                 return true;
+                               });
+  return angles;
+}
 
 /// The numbers of the output row for `rotation` (Euler angles and quaternions following the
 /// previous row under --continuous). Sets `at_lock` for Euler output at gimbal lock.
 std::size_t convert_row(const Context& ctx, Rotation& rotation, Continuity& cont, double* w,
-                        bool& at_lock) {
+                        bool& at_lock, std::size_t row) {
   const ConvertArgs& a = ctx.args;
   const Rep& to = *ctx.to;
   at_lock = false;
@@ -470,11 +550,13 @@ std::size_t convert_row(const Context& ctx, Rotation& rotation, Continuity& cont
     const EulerSolution<double> sol = euler_solution(rotation, to.convention, a.euler);
     at_lock = sol.gimbal_lock;
     EulerAnglesd e = a.euler.alternate ? sol.alternate : sol.angles;
-    if (cont.have_euler) {
-      ContinuityOptions<double> o;
-      o.split = a.euler.split;
-      o.noise = a.noise;
-      e = to_euler_nearest(rotation.matrix(), cont.euler, o);
+    if (cont.next_start < cont.start.size()) {
+      e = cont.start[cont.next_start++];  // worked out ahead: the file's start
+    } else if (cont.have_euler) {
+      e = to_euler_nearest(rotation.matrix(), cont.euler, continuity_options(a));
+    } else if ((a.tol_given || a.noise >= 0) && !cont.file &&
+               split_is_free(rotation.matrix(), to.convention, continuity_options(a))) {
+      cont.undetermined_start_row = row;  // a stream starting where the split is open
     }
     cont.euler = e;
     cont.have_euler = true;
@@ -529,6 +611,8 @@ int convert_stream(const Context& ctx) {
     cont.euler = EulerAnglesd{ctx.to->convention, angle(a.previous[0]), angle(a.previous[1]),
                               angle(a.previous[2])};
     cont.have_euler = true;
+  } else if (a.continuous && ctx.to->kind == RepKind::euler && (a.tol_given || a.noise >= 0)) {
+    cont.start = whole_file_start(ctx, continuity_options(a), cont.file);
   }
   std::string text;
 
@@ -619,7 +703,7 @@ int convert_stream(const Context& ctx) {
       continue;
     }
     bool lock = false;
-    const std::size_t n = convert_row(ctx, rotation, cont, w, lock);
+    const std::size_t n = convert_row(ctx, rotation, cont, w, lock, row);
     at_lock += lock;
     table.write_kept(*out, sep);
     row_numbers(*out, w, n, sep, digits);
@@ -643,6 +727,14 @@ int convert_stream(const Context& ctx) {
                  "third is determined and %s\n",
                  at_lock, converted, "+/-", split);
   }
+  if (cont.undetermined_start_row)
+    std::fprintf(stderr,
+                 "gimbal: note: --continuous on a stream: row %zu, where the series starts, does "
+                 "not determine the split of its outer angles (at or near gimbal lock), and the "
+                 "rows after it keep that split as far as they allow (the causal rule); give the "
+                 "log as a file on standard input (< FILE) to start them from the first row that "
+                 "determines it, or --previous\n",
+                 cont.undetermined_start_row);
   if (rejected)
     std::fprintf(stderr, "gimbal: %s %zu of %zu rows (reported above)\n",
                  a.on_error == OnError::nan ? "wrote NaN for" : "skipped", rejected, rows_read);

@@ -156,13 +156,15 @@ int main(int argc, char** argv) {
   convert->add_flag("--orthonormalize", c.input.orthonormalize,
                     "Replace an input beyond --tol (det > 0) by the nearest rotation, a non-unit\n"
                     "quaternion by its normalisation, saying so on stderr; never a reflection");
-  convert
-      ->add_option(
-          "--tol", c.input.tolerance,
-          "Input tolerance: max |M^T M - I| and |det M - 1| of a matrix, | |q| - 1 | of a\n"
-          "quaternion; within it the input is used (a quaternion normalised)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  auto* tol =
+      convert
+          ->add_option(
+              "--tol", c.input.tolerance,
+              "Input tolerance: max |M^T M - I| and |det M - 1| of a matrix, | |q| - 1 | of a\n"
+              "quaternion; within it the input is used (a quaternion normalised); with\n"
+              "--continuous every output reproduces its input within it (rotation angle)")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
   convert
       ->add_option("--lock-split", split,
                    "At gimbal lock set the third angle (default) or the first angle to 0")
@@ -199,7 +201,10 @@ int main(int argc, char** argv) {
   convert->add_flag(
       "--continuous", c.continuous,
       "Stream mode: Euler angles nearest to the previous row's (no jumps at +-180 deg or\n"
-      "through gimbal lock, also on noisy data), quaternions with the previous row's sign");
+      "through gimbal lock, also on noisy data: near the pole the split nearest the previous\n"
+      "row's within --noise and a given --tol), quaternions with the previous row's sign.\n"
+      "With --tol or --noise a file on stdin (< FILE) is one series: rows at lock before the\n"
+      "first row that determines the split take it from it; a pipe is streamed (causal rule)");
   convert
       ->add_option("--previous", c.previous,
                    "With --continuous: the Euler angles the series starts from")
@@ -334,6 +339,7 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitUsage;
   }
   c.format_given = fmt->count() > 0;
+  c.tol_given = tol->count() > 0;
   c.digits_given = digits->count() > 0;
   c.input.degrees = c.degrees;
   c.format = format == "csv" ? Format::csv : format == "json" ? Format::json : Format::text;

@@ -8,7 +8,8 @@ if(TARGET gimbal_cli)
   set(_cli_defs GIMBAL_CLI_BINARY="$<TARGET_FILE:gimbal_cli>" GIMBAL_PYTHON3="${Python3_EXECUTABLE}")
 
   gimbal_add_test(test_cli SOURCES test_cli.cpp test_cli_convert_all.cpp test_cli_errors.cpp
-                  test_cli_commands.cpp test_cli_guarantees.cpp test_cli_logs.cpp)
+                  test_cli_commands.cpp test_cli_guarantees.cpp test_cli_logs.cpp
+                  test_cli_continuity.cpp)
   target_compile_definitions(test_cli PRIVATE ${_cli_defs})
   add_dependencies(test_cli gimbal_cli)
 
@@ -18,6 +19,15 @@ if(TARGET gimbal_cli)
   gimbal_set_warnings(test_cli_degrees)
   add_dependencies(test_cli_degrees gimbal_cli)
   gtest_discover_tests(test_cli_degrees DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+
+  # The CLI bar of issue 25 (continuity on estimator logs): 288 runs of the tool, ~9 s; slow.
+  add_executable(test_cli_continuity_bars test_cli_continuity_bars.cpp)
+  target_link_libraries(test_cli_continuity_bars PRIVATE gimbal_test_support)
+  target_compile_definitions(test_cli_continuity_bars PRIVATE ${_cli_defs})
+  gimbal_set_warnings(test_cli_continuity_bars)
+  add_dependencies(test_cli_continuity_bars gimbal_cli)
+  gtest_discover_tests(test_cli_continuity_bars DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "slow;test_cli_continuity_bars")
 
   gimbal_add_test(test_cli_identify SOURCES test_cli_identify.cpp)
   target_compile_definitions(test_cli_identify PRIVATE ${_cli_defs})
