@@ -51,6 +51,7 @@ struct ConvertArgs {
   std::vector<double> previous;  ///< --previous A B C, in the output unit
   double noise = -1;             ///< --noise: ContinuityOptions::noise (negative: estimated)
   FrameOptions frames;           ///< --from-frame, --to-frame (frame_options.hpp)
+  bool tol_given = false;  ///< --tol was given: --continuous keeps outputs within it (tolerance)
 };
 
 struct CheckArgs {
