@@ -63,7 +63,7 @@ gimbal_set_warnings(gimbal_python)
 
 # The pure-Python part of the package, copied next to the extension.
 set(_gimbal_py_files __init__.py __init__.pyi py.typed
-    _rotation.py _rotation_groups.py _davenport.py _align.py _slerp.py)
+    _rotation.py _rotation_groups.py _davenport.py _align.py _slerp.py _rigid_transform.py)
 foreach(f ${_gimbal_py_files})
   configure_file(gimbal/${f} ${_gimbal_pkg_dir}/${f} COPYONLY)
 endforeach()

@@ -138,8 +138,9 @@ __all__ = [
 # (docs/python.md, "Switching from SciPy"). RotationSpline also takes gimbal's arrays.
 from ._rotation import Rotation  # noqa: E402
 from ._slerp import RotationSpline, Slerp  # noqa: E402
+from ._rigid_transform import RigidTransform  # noqa: E402
 
-__all__ += ["Rotation", "Slerp"]
+__all__ += ["Rotation", "Slerp", "RigidTransform"]
 
 # Which convention is this? (docs/identify.md)
 from ._gimbal import (  # noqa: E402

@@ -1,4 +1,5 @@
-"""SciPy's own test files for Rotation, Slerp and RotationSpline, run against gimbal's classes.
+"""SciPy's own test files for Rotation, Slerp, RotationSpline and RigidTransform, run against
+gimbal's classes.
 
 The files ship inside SciPy's wheel (scipy/spatial/transform/tests/). This test copies them
 from the installed SciPy into a temporary folder, swaps the import of the classes
@@ -6,8 +7,8 @@ from the installed SciPy into a temporary folder, swaps the import of the classe
 in a separate pytest with a small conftest: an `xp` fixture that is NumPy (SciPy's array-API
 backends are SciPy's business), tests of SciPy internals skipped with a reason, and the
 deliberate differences (docs/python.md, "Switching from SciPy") marked as strict expected
-failures, so a new failure and a fixed one both fail this test. RigidTransform's file is not
-run (gimbal has no RigidTransform yet).
+failures, so a new failure and a fixed one both fail this test. test_rigid_transform.py runs
+whole, with no expected failure (SciPy 1.17.1 and 1.18.1).
 
 Only SciPy 1.17 and 1.18 have a list here (the N-d API arrived in 1.17); other versions skip
 with the reason. The counts of the last run are printed (pytest -s) and kept in docs/python.md.
@@ -25,7 +26,8 @@ import pytest
 
 scipy = pytest.importorskip("scipy")
 
-SUITE_FILES = ("test_rotation.py", "test_rotation_spline.py", "test_rotation_groups.py")
+SUITE_FILES = ("test_rotation.py", "test_rotation_spline.py", "test_rotation_groups.py",
+               "test_rigid_transform.py")
 SUPPORTED = ("1.17", "1.18")
 
 # Tests of SciPy's internals, not of the classes' behaviour: skipped, with the reason.
