@@ -48,17 +48,45 @@ py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bo
                                                    : std::vector<py::ssize_t>{4}));
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    const T* r = p.at<T>(0, i);
-    failed = 0;
-    if (!finite_vector(r, i, f)) return false;
-    const Vec3<T> v{{r[0] * k, r[1] * k, r[2] * k}};
-    if (to == Rep::matrix)
-      store(to_matrix(RotationVector(v)), o + 9 * i);
-    else
-      store(to_quaternion(RotationVector(v)), qo, o + 4 * i);
-    return true;
-  });
+  // The batch kernels (kernel_rotvec.cpp, then quaternion -> matrix): in degrees through a
+  // scaled copy, to a matrix through the quaternions. A non-finite input makes the count
+  // non-zero; the loop below then finds it and raises.
+  // Blocks of kBlock elements, so that the scaled copy and the quaternions stay in L1/L2.
+  std::size_t bad = 0;
+  {
+    py::gil_scoped_release release;
+    constexpr std::size_t kBlock = 2048;
+    std::vector<T> scaled(degrees ? 3 * kBlock : 0), quats(to == Rep::matrix ? 4 * kBlock : 0);
+    for (std::size_t b = 0; b < p.count && bad == 0; b += kBlock) {
+      const std::size_t m = std::min(kBlock, p.count - b);
+      const T* r = p.at<T>(0, 0) + 3 * b;
+      if (degrees) {
+        std::copy(r, r + 3 * m, scaled.begin());
+        scale_in_place(scaled.data(), 3 * m, k);
+        r = scaled.data();
+      }
+      if (to == Rep::matrix) {
+        bad = batch::rotvec_to_quaternion(r, m, batch::QuaternionOrder::wxyz, quats.data());
+        if (bad == 0)
+          bad =
+              batch::quaternion_to_matrix(quats.data(), m, batch::QuaternionOrder::wxyz, o + 9 * b);
+      } else {
+        bad = batch::rotvec_to_quaternion(r, m, qo, o + 4 * b);
+      }
+    }
+  }
+  if (bad != 0)
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      const T* r = p.at<T>(0, i);
+      failed = 0;
+      if (!finite_vector(r, i, f)) return false;
+      const Vec3<T> v{{r[0] * k, r[1] * k, r[2] * k}};
+      if (to == Rep::matrix)
+        store(to_matrix(RotationVector(v)), o + 9 * i);
+      else
+        store(to_quaternion(RotationVector(v)), qo, o + 4 * i);
+      return true;
+    });
   if (continuous && to == Rep::quat)
     make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
@@ -77,6 +105,30 @@ py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degre
   py::array_t<T> out(p.out_shape({3}));
   T* o = out.mutable_data();
   const T k = degrees ? kRadToDeg<T> : T(1);
+  if (rd.clean[0]) {
+    // Input that passed the policy as it is: the batch kernels (matrix -> quaternion, then
+    // kernel_rotvec.cpp), the scale to degrees after.
+    std::size_t bad = 0;
+    {
+      py::gil_scoped_release release;
+      constexpr std::size_t kBlock = 2048;
+      std::vector<T> quats(rd.rep == Rep::matrix ? 4 * kBlock : 0);
+      for (std::size_t b = 0; b < p.count && bad == 0; b += kBlock) {
+        const std::size_t m = std::min(kBlock, p.count - b);
+        if (rd.rep == Rep::matrix) {
+          bad = batch::matrix_to_quaternion(p.at<T>(0, 0) + 9 * b, m, batch::QuaternionOrder::wxyz,
+                                            quats.data());
+          if (bad == 0)
+            bad = batch::quaternion_to_rotvec(quats.data(), m, batch::QuaternionOrder::wxyz,
+                                              o + 3 * b);
+        } else {
+          bad = batch::quaternion_to_rotvec(p.at<T>(0, 0) + 4 * b, m, rd.qo, o + 3 * b);
+        }
+        if (degrees) scale_in_place(o + 3 * b, 3 * m, k);
+      }
+    }
+    if (bad == 0) return std::move(out);
+  }
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 0;
     Quaternion<T> q;

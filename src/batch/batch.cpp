@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/convert/euler_continuity.hpp"
 #include "gimbal/convert/euler_quaternion.hpp"
 #include "gimbal/convert/euler_series.hpp"
@@ -276,6 +277,42 @@ std::size_t quaternion_to_matrix_impl(const T* q, std::size_t n, QuaternionOrder
       });
 }
 
+template <class T>
+std::size_t rotvec_to_quaternion_impl(const T* r, std::size_t n, QuaternionOrder order, T* q,
+                                      const BatchOptions& o) {
+  const detail::KernelTable* k = detail::current_kernels();
+  const auto kernel = k ? detail::typed<T>(*k).rotvec_to_quaternion : nullptr;
+  const bool xyzw = order == QuaternionOrder::xyzw;
+  return run_elementwise(
+      r, 3, q, 4, n, thread_count(o),
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(r + 3 * b, e - b, xyzw, q + 4 * b) : detail::KernelCount{};
+      },
+      [&](std::size_t i) {
+        to_quaternion(RotationVector<T>(Vec3<T>{{r[3 * i], r[3 * i + 1], r[3 * i + 2]}}))
+            .store(order, q + 4 * i);
+        return true;
+      });
+}
+
+template <class T>
+std::size_t quaternion_to_rotvec_impl(const T* q, std::size_t n, QuaternionOrder order, T* r,
+                                      const BatchOptions& o) {
+  const detail::KernelTable* k = detail::current_kernels();
+  const auto kernel = k ? detail::typed<T>(*k).quaternion_to_rotvec : nullptr;
+  const bool xyzw = order == QuaternionOrder::xyzw;
+  return run_elementwise(
+      q, 4, r, 3, n, thread_count(o),
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(q + 4 * b, e - b, xyzw, r + 3 * b) : detail::KernelCount{};
+      },
+      [&](std::size_t i) {
+        const Vec3<T> v = to_rotation_vector(Quaternion<T>::from(order, q + 4 * i)).vector();
+        for (int c = 0; c < 3; ++c) r[3 * i + static_cast<std::size_t>(c)] = v[c];
+        return true;
+      });
+}
+
 }  // namespace
 
 #define GIMBAL_BATCH_DEFINE(T)                                                                     \
@@ -303,6 +340,14 @@ std::size_t quaternion_to_matrix_impl(const T* q, std::size_t n, QuaternionOrder
   std::size_t euler_to_quaternion(const T* angles, std::size_t n, const Convention& conv,          \
                                   QuaternionOrder order, T* quats, const BatchOptions& options) {  \
     return euler_to_quaternion_impl<T>(angles, n, conv, order, quats, options);                    \
+  }                                                                                                \
+  std::size_t rotvec_to_quaternion(const T* rotvecs, std::size_t n, QuaternionOrder order,         \
+                                   T* quats, const BatchOptions& options) {                        \
+    return rotvec_to_quaternion_impl<T>(rotvecs, n, order, quats, options);                        \
+  }                                                                                                \
+  std::size_t quaternion_to_rotvec(const T* quats, std::size_t n, QuaternionOrder order,           \
+                                   T* rotvecs, const BatchOptions& options) {                      \
+    return quaternion_to_rotvec_impl<T>(quats, n, order, rotvecs, options);                        \
   }
 
 GIMBAL_BATCH_DEFINE(double)

@@ -54,6 +54,7 @@ struct Registry {
       fill_euler_to_quaternion_kernels(t, tables[i]);
       fill_quaternion_kernels(t, tables[i]);
       fill_pose_kernels(t, tables[i]);
+      fill_rotvec_kernels(t, tables[i]);
     }
   }
   const KernelTable* find(std::int64_t target) const {

@@ -114,6 +114,10 @@ struct TypedKernels {
   /// direction), the arithmetic of core/pose.hpp lane by lane (kernel_pose.cpp).
   KernelCount (*apply_pose)(const T* pose, const T* points, std::size_t n, bool direction,
                             T* out) = nullptr;
+  /// Rotation vectors (n x 3) <-> quaternions (n x 4), as convert/axis_angle.hpp
+  /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
+  KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;
+  KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw, T* r) = nullptr;
 };
 
 struct KernelTable {
@@ -140,6 +144,7 @@ void fill_euler_to_matrix_kernels(std::int64_t target, KernelTable& table);
 void fill_euler_to_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_pose_kernels(std::int64_t target, KernelTable& table);
+void fill_rotvec_kernels(std::int64_t target, KernelTable& table);
 
 /// The table the batch functions use now (forced or automatic); null means scalar.
 [[nodiscard]] const KernelTable* current_kernels();

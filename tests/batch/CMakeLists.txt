@@ -6,6 +6,7 @@ if(NOT TARGET gimbal::batch)
   return()
 endif()
 gimbal_add_test(test_batch SOURCES test_batch.cpp test_batch_targets.cpp test_batch_pose.cpp
+                test_batch_rotvec.cpp
                 LIBS gimbal::batch)
 
 # Imported targets are local to the folder that finds them: find the engine's again here.

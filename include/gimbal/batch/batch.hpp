@@ -127,6 +127,24 @@ struct EulerBatchOptions : BatchOptions {
                                                QuaternionOrder order, float* matrices,
                                                const BatchOptions& options = {});
 
+/// rotation vectors (n x 3, axis * angle in radians) -> quats (n x 4, `order`), as
+/// to_quaternion(RotationVector); canonical sign; returns the non-finite count.
+[[nodiscard]] std::size_t rotvec_to_quaternion(const double* rotvecs, std::size_t n,
+                                               QuaternionOrder order, double* quats,
+                                               const BatchOptions& options = {});
+[[nodiscard]] std::size_t rotvec_to_quaternion(const float* rotvecs, std::size_t n,
+                                               QuaternionOrder order, float* quats,
+                                               const BatchOptions& options = {});
+
+/// quats (n x 4, `order`, any non-zero norm) -> rotation vectors (n x 3, norm in [0, pi]), as
+/// to_rotation_vector(Quaternion); returns the non-finite count.
+[[nodiscard]] std::size_t quaternion_to_rotvec(const double* quats, std::size_t n,
+                                               QuaternionOrder order, double* rotvecs,
+                                               const BatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_rotvec(const float* quats, std::size_t n,
+                                               QuaternionOrder order, float* rotvecs,
+                                               const BatchOptions& options = {});
+
 /// The SIMD target the batch functions use now ("scalar", "SSE4", "AVX2", "AVX3", ...).
 [[nodiscard]] std::string active_target();
 /// Every target this build has code for and this CPU can run.
