@@ -214,7 +214,7 @@ namespace detail {
 }
 
 inline std::optional<FramePair> FramePair::parse(std::string_view text) noexcept {
-  try {
+  GIMBAL_DETAIL_TRY {
     if (const Ecosystem* e = find_ecosystem(text)) return ecosystem_frames(*e);
     const std::size_t colon = text.find(':');
     if (colon == std::string_view::npos) {
@@ -226,7 +226,8 @@ inline std::optional<FramePair> FramePair::parse(std::string_view text) noexcept
     const auto b = FrameConvention::parse(text.substr(colon + 1));
     if (!w || !b) return std::nullopt;
     return FramePair{*w, *b};
-  } catch (...) {  // std::bad_alloc building the preset tables: no pair then
+  }
+  GIMBAL_DETAIL_CATCH_ALL {  // std::bad_alloc building the preset tables: no pair then
     return std::nullopt;
   }
 }

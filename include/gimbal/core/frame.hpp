@@ -15,6 +15,17 @@
 
 #include "gimbal/core/mat3.hpp"
 
+// The parsers catch std::bad_alloc (a message string, a preset table) and answer "no frame".
+// A build without exceptions (the web page's WebAssembly module, -fno-exceptions) has nothing
+// to catch: an allocation failure aborts there, as every other allocation does.
+#if defined(__cpp_exceptions)
+#define GIMBAL_DETAIL_TRY try
+#define GIMBAL_DETAIL_CATCH_ALL catch (...)
+#else
+#define GIMBAL_DETAIL_TRY if (true)
+#define GIMBAL_DETAIL_CATCH_ALL else
+#endif
+
 namespace gimbal {
 
 /// A physical direction, on one of three lines: forward/back, left/right, up/down. Local world
@@ -221,13 +232,14 @@ struct LetterValue {
 }
 
 inline std::optional<FrameConvention> FrameConvention::parse(std::string_view text) noexcept {
-  try {
+  GIMBAL_DETAIL_TRY {
     for (const FramePreset& p : frame_presets())
       if (detail::same_name(text, p.name)) text = p.letters;
     FrameConvention f;
     if (!detail::parse_frame_letters(text, f).empty()) return std::nullopt;
     return f;
-  } catch (...) {  // std::bad_alloc from a message string: no frame then
+  }
+  GIMBAL_DETAIL_CATCH_ALL {  // std::bad_alloc from a message string: no frame then
     return std::nullopt;
   }
 }
