@@ -33,8 +33,8 @@ mkdir -p "$out/vendor"
 clang++-14 --target=wasm32-wasi -std=c++17 -Oz -DNDEBUG -flto -fno-exceptions -fno-rtti -mexec-model=reactor \
   -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Werror \
   -Iinclude -Iapps/cli -Iweb/src \
-  web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/identify_panel.cpp web/src/exports.cpp \
-  apps/cli/rep.cpp \
+  web/src/page.cpp web/src/paste.cpp web/src/snippets.cpp web/src/identify_panel.cpp web/src/pose_frames.cpp web/src/exports.cpp \
+  apps/cli/rep.cpp apps/cli/pose_rep.cpp \
   -Wl,--strip-all -Wl,--gc-sections -o "$out/gimbal.wasm"
 # Binaryen's size optimiser (IEEE semantics kept: it does no fast-math) takes off about 13 %.
 wasm-opt -Oz --enable-bulk-memory --enable-sign-ext --enable-mutable-globals --enable-nontrapping-float-to-int \

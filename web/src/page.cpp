@@ -14,6 +14,7 @@
 #include "identify_panel.hpp"
 #include "json.hpp"
 #include "paste.hpp"
+#include "pose_frames.hpp"
 #include "rep.hpp"  // apps/cli: parse_rep, read_rotation, output_values
 #include "snippets.hpp"
 
@@ -67,6 +68,10 @@ struct State {
   /// one the page showed (the fragment's `euler`), else the tutorial's ZYX.
   Convention fallback = Convention::zyx_intrinsic();
   std::string values;
+  /// The pose shown (the input rotation with the translation p, in the output frames) and the
+  /// change of frames (none without `ff` and `tf`).
+  Posed pose;
+  PageFrames frames;
 };
 
 const char* units(bool degrees) { return degrees ? "deg" : "rad"; }
@@ -368,7 +373,8 @@ void scene_member(Json& j, const State& st, cli::Rotation& rotation, const Conve
   const EulerSolution<double> sol = to_euler(rotation.matrix(), conv, o);
   const EulerAnglesd& e = sol.angles;
   j.key("scene").open('{');
-  j.key("words").v(view_words(st, rotation, conv, sol));
+  j.key("words").v(view_words(st, rotation, conv, sol) + pose_words(st.pose, st.frames));
+  pose_scene_members(j, st.pose, st.frames);
   j.key("body");
   quat_xyzw(j, rotation.quaternion());
   j.key("angles_rad").open('[').v(e.first).v(e.second).v(e.third).close(']');
@@ -434,6 +440,8 @@ void drag_answer(Json& j, const State& st, cli::Rotation& rotation, const Fields
   turned.source = RepKind::quat_wxyz;
   turned.q = world_from_body;
   turned.has_quaternion = true;
+  // The view shows the output frames: the turned rotation goes back to the input's.
+  if (st.frames.back) change_rotation(*st.frames.back, turned);
   double v[9];
   const std::size_t n = cli::output_values(st.from, turned, st.degrees, st.euler, v);
   std::string text;
@@ -662,6 +670,33 @@ std::string handle_request(std::string_view request) {
     error_answer(j, "values", page_words(problem.message));
     return j.close('}').text();
   }
+  if (op != "identify") {
+    // The translation p (optional: empty is 0) and the change of frames.
+    double t[3] = {0, 0, 0};
+    if (const std::string text = get(f, "t");
+        text.find_first_not_of(" \t\r\n") != std::string::npos) {
+      const PasteResult tp = parse_pasted(text, 3, "x y z", t);
+      if (!tp.ok) {
+        error_answer(j, "t", "translation: " + tp.message);
+        j.key("offset").v(static_cast<double>(tp.offset));
+        return j.close('}').text();
+      }
+    }
+    std::string field;
+    const std::string message = read_frames(get(f, "ff"), get(f, "tf"), st.frames, field);
+    if (!message.empty()) {
+      error_answer(j, field, message);
+      return j.close('}').text();
+    }
+    // As `gimbal convert --from pose:xyz+REP --from-frame A --to-frame B`: the pose is read
+    // with the input rotation's matrix, then changed as a whole; the rotation outputs change
+    // as `convert --from REP` changes them (a quaternion keeps its quaternion path).
+    st.pose = Posed(rotation.matrix(), Vec3d{{t[0], t[1], t[2]}});
+    if (st.frames.change) {
+      st.pose = change_frame(*st.frames.change, st.pose);
+      change_rotation(*st.frames.change, rotation);
+    }
+  }
   if (op == "identify") {
     write_identify(j, st.from, v, pasted, rotation, get(f, "ida"), st.display);
     j.key("ok").v(true);
@@ -722,6 +757,9 @@ std::string handle_request(std::string_view request) {
   euler_member(j, st, rotation, conv);
   j.close('}');
   j.close(']');
+  pose_outputs_member(j, st.display, st.pose, st.degrees, st.euler);
+  j.key("frames").v(st.frames.change ? st.frames.from->name() + " to " + st.frames.to->name()
+                                     : std::string());
   j.key("emphasis").v(st.to ? rep_name(*st.to) : std::string());
   scene_member(j, st, rotation, conv);
   panels_member(j, st, rotation, conv);
