@@ -23,8 +23,14 @@ const SNIPPETS = [["cpp", "gimbal C++"], ["python", "gimbal Python"], ["cli", "C
 // digits: significant digits shown (docs/web.md, "Display precision"); full: shortest round-trip.
 // euler: the Euler output's convention when neither the input nor `to` is Euler angles (the last
 // one shown, else the tutorial's ZYX). copy: the "Copy as" snippet shown.
-const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", to: "", split: "third", digits: "10", full: "0", tol: "1e-5", ortho: "0",
+// t: the translation p (empty: 0); ff, tf: the input's and the output's frames (world:body, as
+// gimbal convert --from-frame / --to-frame; empty: none).
+const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", t: "", ff: "", tf: "", to: "", split: "third", digits: "10", full: "0", tol: "1e-5", ortho: "0",
   ida: "", euler: "ZYX", copy: "scipy" };
+// The frame selectors' presets (any other world:body pair from a link is added as it comes).
+const FRAMES = [["", "(none)"], ["enu:flu", "enu:flu (ROS: world ENU, body FLU)"], ["ned:frd", "ned:frd (PX4: world NED, body FRD)"],
+  ["unity", "unity (Unity: RUF, left-handed)"], ["unreal", "unreal (Unreal: FRU, left-handed)"], ["blender", "blender (Blender: LBU)"],
+  ["gltf", "gltf (glTF: LUF)"], ["rdf", "rdf (OpenCV camera: RDF)"], ["rub", "rub (OpenGL camera: RUB)"]];
 const DIGITS = [3, 4, 5, 6, 8, 10, 12, 15, 17];
 
 let gimbal = null;
@@ -55,7 +61,8 @@ const isEuler = (rep) => rep.startsWith("euler:");
 
 function controls() {
   return {
-    from: $("from").value, deg: $("deg").checked ? "1" : "0", values: $("values").value, to: $("to").value,
+    from: $("from").value, deg: $("deg").checked ? "1" : "0", values: $("values").value, t: $("translation").value,
+    ff: $("from-frame").value, tf: $("to-frame").value, to: $("to").value,
     split: $("split").value, digits: $("digits").value, full: $("full").checked ? "1" : "0", tol: $("tol").value.trim() || DEFAULTS.tol,
     ortho: $("ortho").checked ? "1" : "0", ida: $("identify-angles").value, euler: lastEuler, copy: snippet,
   };
@@ -65,6 +72,9 @@ function applyState(state) {
   selectValue($("from"), state.from);
   $("deg").checked = state.deg === "1";
   $("values").value = state.values;
+  $("translation").value = state.t;
+  selectValue($("from-frame"), state.ff);
+  selectValue($("to-frame"), state.tf);
   selectValue($("to"), state.to);
   $("split").value = state.split === "first" ? "first" : "third";
   // digits=0 (links written before the full-precision toggle) means full precision.
@@ -93,7 +103,7 @@ function writeFragment(state) {
   params.set("from", state.from);
   params.set("deg", state.deg);
   params.set("values", state.values);
-  for (const key of ["to", "split", "digits", "full", "tol", "ortho", "ida", "euler", "copy"]) {
+  for (const key of ["t", "ff", "tf", "to", "split", "digits", "full", "tol", "ortho", "ida", "euler", "copy"]) {
     if (key === "euler" && (isEuler(state.from) || isEuler(state.to))) continue;
     if (state[key] !== DEFAULTS[key]) params.set(key, state[key]);
   }
@@ -151,6 +161,7 @@ function numbers(target, cells, full, perRow = 0, labels = null) {
 }
 
 const ROWS = ["row 1", "row 2", "row 3"];
+const ROWS4 = ["row 1", "row 2", "row 3", "row 4"];
 function matrixInto(target, member) { numbers(target, member.cells, member.cells_full, 3, ROWS); }
 
 /// Numbers inline in a sentence (each still carries its full text for copying).
@@ -239,7 +250,7 @@ function copySelection(event) {
 function showError(message, field = "values") {
   $("error").textContent = message;
   $("error").setAttribute("data-error", message);
-  const ids = { values: "values", tol: "tol", from: "from", to: "to" };
+  const ids = { values: "values", tol: "tol", from: "from", to: "to", t: "translation", ff: "from-frame", tf: "to-frame" };
   for (const id of Object.values(ids)) $(id).setAttribute("aria-invalid", message && ids[field] === id ? "true" : "false");
 }
 
@@ -268,6 +279,12 @@ function showOutputs(a, state) {
     text(`label-${out.rep}`, out.label);
     const target = document.querySelector(`[data-output="${out.rep}"]`);
     if (out.rep === "matrix") matrixInto(target, out);
+    else numbers(target, out.cells, out.cells_full);
+  }
+  for (const out of a.pose_outputs) {
+    text(`label-${out.rep}`, out.label);
+    const target = document.querySelector(`[data-output="${out.rep}"]`);
+    if (out.rep === "matrix4") numbers(target, out.cells, out.cells_full, 4, ROWS4);
     else numbers(target, out.cells, out.cells_full);
   }
   const e = a.outputs.find((o) => isEuler(o.rep));
@@ -499,6 +516,7 @@ function drag(dx, dy, cameraQuaternion) {
 async function main() {
   fillSelect($("from"), REP_GROUPS, false);
   fillSelect($("to"), REP_GROUPS, true);
+  for (const id of ["from-frame", "to-frame"]) for (const [value, name] of FRAMES) $(id).append(new Option(name, value));
   for (const d of DIGITS) $("digits").append(new Option(d === 10 ? "10 (default)" : String(d), String(d)));
   const buttons = SNIPPETS.map(([key, name]) => {
     const b = document.createElement("button");
@@ -519,7 +537,8 @@ async function main() {
     const rep = b.dataset.copy;
     const target = () => (rep === "euler" ? $("euler-output") : document.querySelector(`[data-output="${rep}"]`));
     const name = { matrix: "the matrix", quat: "the quaternion (w x y z)", "quat:xyzw": "the quaternion (x y z w)", axisangle: "the axis-angle",
-      rotvec: "the rotation vector", euler: "the Euler angles" }[rep];
+      rotvec: "the rotation vector", euler: "the Euler angles", matrix4: "the 4x4 matrix", "pose:xyz+quat": "the translation and quaternion",
+      dualquat: "the dual quaternion", twist: "the twist" }[rep];
     b.setAttribute("aria-label", `Copy ${name} at full precision`);
     b.addEventListener("click", () => copyText(fullText(target()), `${name} at full precision`));
   }
@@ -531,8 +550,8 @@ async function main() {
   view = createView($("canvas"), { onDrag: drag });
   window.gimbalPage = { request: (f) => gimbal.request(f), update, timings, lastUpdateMs: 0, view };
   applyState(stateFromFragment());
-  for (const id of ["from", "deg", "values", "to", "split", "digits", "full", "tol", "ortho", "identify-angles"]) {
-    $(id).addEventListener(["values", "tol", "identify-angles"].includes(id) ? "input" : "change", update);
+  for (const id of ["from", "deg", "values", "translation", "from-frame", "to-frame", "to", "split", "digits", "full", "tol", "ortho", "identify-angles"]) {
+    $(id).addEventListener(["values", "translation", "tol", "identify-angles"].includes(id) ? "input" : "change", update);
   }
   $("step").addEventListener("input", showStep);
   $("play").addEventListener("click", play);

@@ -10,7 +10,8 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 import pixelmatch from "pixelmatch";
 import { PNG } from "pngjs";
-import { serve, cli, outDir, repo, CHROMIUM_ARGS, CONVENTIONS } from "./support.mjs";
+import { execFileSync } from "node:child_process";
+import { serve, cli, cliPath, outDir, repo, CHROMIUM_ARGS, CONVENTIONS } from "./support.mjs";
 
 // axe-core (npm, pinned in web/package-lock.json), evaluated in the page through the DevTools
 // protocol: the page's Content-Security-Policy admits no injected script tag, and stays as it is.
@@ -84,8 +85,8 @@ const SEQ_OF = (rep) => rep.slice("euler:".length);
 /// The CLI's answer for the same input: {matrix, quat, quat:xyzw, axisangle, rotvec, euler}. The
 /// Euler output is the page's: `to` when it is Euler angles, else the input's convention, else
 /// `fallback` (the page's last one; ZYX on a fresh page).
-function nativeOutputs({ from, deg = false, plain, to = "", split = "third" }, fallback = "ZYX") {
-  const common = ["--format", "json", ...(deg ? ["--deg"] : []), ...(split === "first" ? ["--lock-split", "first"] : [])];
+function nativeOutputs({ from, deg = false, plain, to = "", split = "third", frames = [] }, fallback = "ZYX") {
+  const common = ["--format", "json", ...(deg ? ["--deg"] : []), ...(split === "first" ? ["--lock-split", "first"] : []), ...frames];
   const all = JSON.parse(cli(["--from", from, ...common, plain]));
   const eulerTo = to.startsWith("euler:") ? to : from.startsWith("euler:") ? "" : `euler:${fallback}`;
   const euler = eulerTo ? JSON.parse(cli(["--from", from, "--to", eulerTo, ...common, plain])).euler : all.euler;
@@ -300,6 +301,139 @@ test("URL fragment: set on every change, and a link reproduces the view", async 
   await open("#from=euler:ZYX&deg=1&values=30,20,10");
   compare(await pageOutputs(), nativeOutputs({ from: "euler:ZYX", deg: true, plain: "30 20 10" }), "fragment example");
 });
+
+/// The CLI's pose outputs for a rotation REP input with the translation `t` (x y z):
+/// `gimbal convert --from pose:xyz+REP --to POSE --format csv` (full precision), each of the
+/// page's four pose outputs.
+function nativePose({ from, deg = false, plain, t, frames = [] }) {
+  const out = {};
+  for (const to of ["matrix4", "pose:xyz+quat", "dualquat", "twist"]) {
+    // (The row on standard input: a value such as -0.25 is not taken for an option.)
+    const text = cli(["--from", `pose:xyz+${from}`, "--to", to, "--format", "csv", ...(deg ? ["--deg"] : []), ...frames], `${t} ${plain}\n`);
+    out[to] = text.trim().split(",").map(Number);
+  }
+  return out;
+}
+
+test("poses and frames: a translation and the frame selectors give the CLI's pose and rotation outputs; the URL keeps them; the view moves the body by p and labels the frames' axes", async () => {
+  const cases = [
+    { from: "quat", values: "0.9515485246437885 0.03813457647485015 0.18930785741199999 0.2392983377447303", t: "1, 2, 3" },
+    { from: "euler:ZYX", deg: true, values: "30 20 10", t: "1 2 3", ff: "enu:flu", tf: "ned:frd" },
+    { from: "quat:xyzw", values: "0.1 -0.2 0.3 0.927361849549570", t: "1e6, -2e6, 0.5", ff: "unity", tf: "enu:flu" },
+    { from: "matrix", values: "1 0 0 0 -1 0 0 0 -1", t: "", ff: "rdf", tf: "rub" },
+    { from: "euler:xyz", deg: true, values: "180 0 0", t: "-0.25 0 4", ff: "ned:frd", tf: "enu:flu" },
+    { from: "rotvec", values: "0 0 0", t: "1 2 3" },
+  ];
+  let last = "ZYX";  // the page's Euler output for a non-Euler input: the last convention shown
+  for (const c of cases) {
+    await setInput({ from: c.from, deg: !!c.deg, values: c.values });
+    await page.fill("#translation", c.t);
+    await page.selectOption("#from-frame", c.ff || "");
+    await page.selectOption("#to-frame", c.tf || "");
+    const where = `${c.from} ${c.values} t=${c.t} ${c.ff || ""}->${c.tf || ""}`;
+    const frames = c.ff ? ["--from-frame", c.ff, "--to-frame", c.tf] : [];
+    const plain = c.values.replace(/,/g, " ");
+    const t = c.t ? c.t.replace(/,/g, " ").trim().split(/\s+/).join(" ") : "0 0 0";
+    const got = await pageOutputs();
+    compare(got, nativeOutputs({ from: c.from, deg: !!c.deg, plain, frames }, last), where);
+    if (c.from.startsWith("euler:")) last = c.from.slice("euler:".length);
+    const native = nativePose({ from: c.from, deg: !!c.deg, plain, t, frames });
+    for (const rep of ["matrix4", "pose:xyz+quat", "dualquat", "twist"]) close(got[rep].numbers, native[rep], `${where} ${rep}`);
+    // Displayed like every other output: 10 digits of each group, full text in data-full.
+    assert.equal(got.matrix4.shown.length, 16, where);
+    assert.deepEqual(got.matrix4.shown.slice(12), ["0", "0", "0", "1"], where);
+    // The view: the body frame at p (scaled to at most 1.2), the arrow p drawn; the frames' letters.
+    const view = await page.evaluate(() => {
+      const v = window.gimbalPage.view;
+      return { carrier: v.carrier.position.toArray(), arrow: v.pArrow.visible, world: v.referenceLabels.map((l) => l.userData.text),
+        body: v.bodyLabels.map((l) => l.userData.text), q: v.body.quaternion.toArray() };
+    });
+    const p = native.matrix4.filter((_, i) => i % 4 === 3).slice(0, 3);  // the CLI's translation column
+    const length = Math.hypot(...p);
+    const k = length > 1.2 ? 1.2 / length : 1;
+    view.carrier.forEach((v, i) => assert.ok(Math.abs(v - k * p[i]) < 1e-12, `${where}: carrier ${view.carrier} vs ${p} scaled`));
+    assert.equal(view.arrow, length > 0, `${where}: arrow p`);
+    close(view.q, got["quat:xyzw"].numbers, `${where}: body quaternion`);
+    if (c.ff) {
+      const letters = (pair) => { const [w, b] = nativeFrames(pair); return [w, b]; };
+      const [w, b] = letters(c.tf);
+      assert.deepEqual(view.world, ["x", "y", "z"].map((a, i) => `${a} ${w[i]}`), where);
+      assert.deepEqual(view.body, ["n", "o", "a"].map((a, i) => `${a} ${b[i]}`), where);
+    } else {
+      assert.deepEqual(view.world, ["x", "y", "z"], where);
+      assert.deepEqual(view.body, ["n", "o", "a"], where);
+    }
+  }
+  // Closed forms: the identity rotation with p = (1, 2, 3): matrix4 [I p; 0 0 0 1], twist (0, 0, 0, 1, 2, 3),
+  // dual part p q_r / 2 = (0, 0.5, 1, 1.5).
+  const id = await pageOutputs();
+  assert.deepEqual(id.matrix4.numbers, [1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1]);
+  assert.deepEqual(id.twist.numbers, [0, 0, 0, 1, 2, 3]);
+  assert.deepEqual(id.dualquat.numbers, [1, 0, 0, 0, 0, 0.5, 1, 1.5]);
+  assert.deepEqual(id["pose:xyz+quat"].numbers, [1, 2, 3, 1, 0, 0, 0]);
+
+  // The URL keeps the translation and the frames; a second tab on it shows the same numbers.
+  await setInput({ from: "euler:ZYX", deg: true, values: "30, 20, 10" });
+  await page.fill("#translation", "1, 2, 3");
+  await page.selectOption("#from-frame", "enu:flu");
+  await page.selectOption("#to-frame", "ned:frd");
+  const hash = await page.evaluate(() => location.hash);
+  assert.equal(hash, "#from=euler:ZYX&deg=1&values=30,+20,+10&t=1,+2,+3&ff=enu:flu&tf=ned:frd");
+  const before = await pageOutputs();
+  const other = await context.newPage();
+  await open(hash, other);
+  assert.deepEqual(await pageOutputs(other), before);
+  assert.equal(await other.inputValue("#translation"), "1, 2, 3");
+  assert.equal(await other.inputValue("#from-frame"), "enu:flu");
+  assert.equal(await other.inputValue("#to-frame"), "ned:frd");
+  const words = await other.textContent("#view-words");
+  assert.match(words, /Frames: input ENU:FLU, shown in NED:FRD/);
+  assert.match(words, /moved by p = \(2, 1, -3\)/);
+  await other.close();
+  // A pair from a link that the selector does not list is added as it comes.
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&ff=enu:rdf&tf=ned:frd");
+  assert.equal(await page.inputValue("#from-frame"), "enu:rdf");
+  compare(await pageOutputs(), nativeOutputs({ from: "euler:ZYX", deg: true, plain: "30 20 10", frames: ["--from-frame", "enu:rdf", "--to-frame", "ned:frd"] }), "enu:rdf");
+
+  // Bad input: a message, the field marked, nothing else changes.
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&t=1,2,3");
+  const good = await pageOutputs();
+  await page.fill("#translation", "1 2");
+  let bad = await pageOutputs();
+  assert.match(bad.error, /^translation: .*too few numbers, found 2/);
+  assert.equal(await page.getAttribute("#translation", "aria-invalid"), "true");
+  assert.deepEqual({ ...bad, error: "" }, good);
+  await page.fill("#translation", "1 2 3");
+  await page.selectOption("#from-frame", "unity");
+  bad = await pageOutputs();
+  assert.match(bad.error, /"Input frames" needs "Output frames" too/);
+  assert.equal(await page.getAttribute("#to-frame", "aria-invalid"), "true");
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&ff=enu:unity&tf=ned:frd");
+  bad = await pageOutputs();
+  assert.match(bad.error, /mix handedness/);
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&ff=enu:xyz&tf=ned:frd");
+  assert.match((await pageOutputs()).error, /^input frames: /);
+  // The drag in the output frames writes the input frames' rotation back: the page's output
+  // after the drag is the CLI's change of frames of the new input.
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&ff=enu:flu&tf=ned:frd");
+  await page.focus("#canvas");
+  await page.keyboard.press("ArrowRight");
+  const dragged = await page.inputValue("#values");
+  assert.notEqual(dragged, "30,20,10");
+  compare(await pageOutputs(), nativeOutputs({ from: "euler:ZYX", deg: true, plain: dragged.replace(/,/g, " "), frames: ["--from-frame", "enu:flu", "--to-frame", "ned:frd"] }), "after a drag with frames");
+});
+
+/// The world and body letters of a frame pair, from `gimbal frames`' table of presets (an
+/// independent source for the labels): [world letters, body letters].
+function nativeFrames(pair) {
+  const table = execFileSync(cliPath, ["frames"], { encoding: "utf8" });
+  const letters = {};
+  for (const m of table.matchAll(/^  ([a-z0-9]+) +([A-Z]{3}) +(left|right) /gm)) letters[m[1]] = m[2];
+  for (const m of table.matchAll(/^  ([a-z0-9]+) +([A-Z]{3}):([A-Z]{3}) /gm)) letters[`eco:${m[1]}`] = [m[2], m[3]];
+  if (letters[`eco:${pair}`]) return letters[`eco:${pair}`];
+  const [w, b] = pair.includes(":") ? pair.split(":") : [pair, pair];
+  return [letters[w], letters[b]];
+}
 
 test("a fragment carrying markup or script shows an input error and runs nothing", async () => {
   for (const fragment of ["#from=euler:ZYX&deg=1&values=<img src=x onerror=alert(1)>",
@@ -579,6 +713,8 @@ test("layout at 360, 768, 1400 and 1920 px: nothing overflows its box or the vie
     ["matrix", `#from=matrix&values=${SIX.replace(/\s+/g, ",")}`],
     ["matrix-full", `#from=matrix&values=${SIX.replace(/\s+/g, ",")}&full=1`],
     ["lock-full", "#from=euler:ZYX&deg=1&values=40,90,15&full=1&ida=40,90,15"],
+    ["pose", "#from=euler:ZYX&deg=1&values=30,20,10&t=1,2,3&ff=enu:flu&tf=ned:frd"],
+    ["pose-full", "#from=quat:xyzw&values=0.1,-0.2,0.3,0.927361849549570&t=1e6,-2e6,0.5&ff=unity&tf=enu:flu&full=1"],
   ];
   for (const width of WIDTHS) {
     await page.setViewportSize({ width, height: 1000 });
@@ -643,6 +779,10 @@ test("accessibility: axe-core finds no wcag2a/wcag2aa violation on the page and 
   await page.setViewportSize({ width: 360, height: 1000 });
   await open("#from=euler:ZYX&deg=1&values=40,90,15&full=1");
   await audit("360 px, full precision");
+  await open("#from=euler:ZYX&deg=1&values=30,20,10&t=1,2,3&ff=enu:flu&tf=ned:frd");
+  await audit("360 px, translation and frames");
+  await page.fill("#translation", "1 2");
+  await audit("360 px, refused translation");
   await page.setViewportSize({ width: 1500, height: 1000 });
   console.log(`# axe-core ${await page.evaluate(() => window.axe.version)}: no wcag2a/wcag2aa violation in ${audited.length} states (${audited.join("; ")})`);
 

@@ -399,3 +399,62 @@ test("the Euler output's convention: the input's, else the page's last one (`eul
   compareEuler(byRep(a).euler, native.euler, "CLI snippet");
   assert.equal(gimbal.request({ from: "euler:ZYX", values: "1 2 3" }).snippets.cli.trim().split("\n").length, 1);
 });
+
+test("poses and frames: the module's pose outputs and changed rotations equal gimbal convert's (--from pose:xyz+REP, --from-frame/--to-frame) within 4 ulp of each output's size", () => {
+  const random = mulberry32(27);
+  const rows = [[0, 0, 0, 0, 0, 0], [1, 2, 3, 0, 0, 0], [0, 0, 0, 180, 0, 0], [1e6, -2e6, 0.5, 1e-7, 2e-7, -1e-7], [-0.25, 0, 4, 40, 90, 15]];
+  for (let i = 0; i < 10; ++i) rows.push([10 * random() - 5, 10 * random() - 5, 10 * random() - 5, 360 * random() - 180, 180 * random() - 90, 360 * random() - 180]);
+  const pairs = [[], ["enu:flu", "ned:frd"], ["unity", "ros"], ["rdf", "rub"], ["ned:frd", "enu:flu"], ["blender", "gltf"]];
+  const input = rows.map((r) => r.join(" ")).join("\n");
+  const near = (wasm, native, where) => {
+    assert.equal(wasm.length, native.length, where);
+    const unit = ulp(Math.max(...native.map(Math.abs), 1));
+    wasm.forEach((v, i) => assert.ok(Math.abs(v - native[i]) <= 4 * unit, `${where}[${i}]: wasm ${v} vs native ${native[i]}`));
+  };
+  for (const pair of pairs) {
+    const frames = pair.length ? ["--from-frame", pair[0], "--to-frame", pair[1]] : [];
+    const native = {};
+    for (const to of ["matrix4", "pose:xyz+quat", "dualquat", "twist"]) {
+      native[to] = cli(["--from", "pose:xyz+euler:ZYX", "--deg", "--to", to, "--format", "csv", ...frames], input).trim().split("\n").map((l) => l.split(",").map(Number));
+    }
+    const rotations = cli(["--from", "euler:ZYX", "--deg", "--format", "json", ...frames], rows.map((r) => r.slice(3).join(" ")).join("\n")).trim().split("\n").map((l) => JSON.parse(l));
+    rows.forEach((r, k) => {
+      const where = `${r} ${pair.join("->")}`;
+      const a = gimbal.request({ from: "euler:ZYX", deg: "1", values: r.slice(3).join(" "), t: r.slice(0, 3).join(", "), ff: pair[0] || "", tf: pair[1] || "" });
+      assert.ok(a.ok, `${where}: ${a.error && a.error.message}`);
+      for (const o of a.pose_outputs) {
+        near(o.values, native[o.rep][k], `${where} ${o.rep}`);
+        o.cells_full.forEach((t, i) => assert.ok(Number(t) === o.values[i], `${where} ${o.rep} full text ${t}`));
+      }
+      // (In degrees a vector's small component carries the error of its largest: each output's size.)
+      const out = byRep(a), row = rotations[k];
+      near(out.matrix.values, row.matrix.flat(), `${where} matrix`);
+      near(out.quat.values, row.quat_wxyz, `${where} quat`);
+      near(out.axisangle.values, [...row.axis_angle.axis, row.axis_angle.angle], `${where} axisangle`);
+      near(out.rotvec.values, row.rotvec, `${where} rotvec`);
+      compareEuler(out.euler, row.euler, where);
+      assert.equal(a.frames, pair.length ? a.frames : "", where);
+    });
+  }
+  // The translation: a translation-only pose is [I p], twist (0, 0, 0, p), dual part (0, p / 2).
+  const t = gimbal.request({ from: "rotvec", values: "0 0 0", t: "[1, -2, 3]" });
+  assert.deepEqual(t.pose_outputs.map((o) => o.values), [[1, 0, 0, 1, 0, 1, 0, -2, 0, 0, 1, 3, 0, 0, 0, 1], [1, -2, 3, 1, 0, 0, 0],
+    [1, 0, 0, 0, 0, 0.5, -1, 1.5], [0, 0, 0, 1, -2, 3]]);
+  assert.deepEqual(t.scene.p, [1, -2, 3]);
+  const k = 1.2 / Math.hypot(1, 2, 3);
+  t.scene.p_shown.forEach((v, i) => assert.ok(Math.abs(v - k * [1, -2, 3][i]) < 1e-15));
+  // Display: each group rounded on its own (the translation column of 1e6 does not zero the rotation block).
+  const big = gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", t: "1e6 0 0" });
+  assert.deepEqual(big.pose_outputs[0].cells.slice(0, 4), ["0.8137976813", "-0.4409696105", "0.3785223064", "1000000"]);
+  // Bad input: the translation's and the frames' errors name their field.
+  const bad = [[{ t: "1 2" }, "t", /^translation: .*too few numbers, found 2/], [{ t: "1 2 x" }, "t", /^translation: value 3/], [{ ff: "enu:flu" }, "tf", /needs "Input frames"|needs "Output frames"/],
+    [{ ff: "enu:unity", tf: "ned:frd" }, "ff", /mix handedness/], [{ ff: "enu:flu", tf: "ned:unity" }, "tf", /mix handedness/], [{ ff: "abc", tf: "ned:frd" }, "ff", /^input frames: /]];
+  for (const [fields, field, message] of bad) {
+    const a = gimbal.request({ from: "euler:ZYX", deg: "1", values: "30 20 10", ...fields });
+    assert.equal(a.ok, false, JSON.stringify(fields));
+    assert.equal(a.error.field, field, JSON.stringify(fields));
+    assert.match(a.error.message, message);
+  }
+  // The CLI refuses the same frame pairs (exit 2, a usage error).
+  assert.throws(() => cli(["--from", "euler:ZYX", "--deg", "--from-frame", "enu:unity", "--to-frame", "ned:frd", "30", "20", "10"]), (e) => e.status === 2);
+});
