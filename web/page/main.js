@@ -28,9 +28,9 @@ const SNIPPETS = [["cpp", "gimbal C++"], ["python", "gimbal Python"], ["cli", "C
 const DEFAULTS = { from: "euler:ZYX", deg: "1", values: "30, 20, 10", t: "", ff: "", tf: "", to: "", split: "third", digits: "10", full: "0", tol: "1e-5", ortho: "0",
   ida: "", euler: "ZYX", copy: "scipy" };
 // The frame selectors' presets (any other world:body pair from a link is added as it comes).
-const FRAMES = [["", "(none)"], ["enu:flu", "enu:flu (ROS: world ENU, body FLU)"], ["ned:frd", "ned:frd (PX4: world NED, body FRD)"],
-  ["unity", "unity (Unity: RUF, left-handed)"], ["unreal", "unreal (Unreal: FRU, left-handed)"], ["blender", "blender (Blender: LBU)"],
-  ["gltf", "gltf (glTF: LUF)"], ["rdf", "rdf (OpenCV camera: RDF)"], ["rub", "rub (OpenGL camera: RUB)"]];
+const FRAMES = [["", "(none)"], ["enu:flu", "enu:flu (ROS)"], ["ned:frd", "ned:frd (PX4)"], ["unity", "unity (RUF:RUF)"],
+  ["unreal", "unreal (FRU:FRU)"], ["blender", "blender (LBU:LBU)"], ["gltf", "gltf (LUF:LUF)"], ["rdf", "rdf (OpenCV camera)"],
+  ["rub", "rub (OpenGL camera)"]];
 const DIGITS = [3, 4, 5, 6, 8, 10, 12, 15, 17];
 
 let gimbal = null;

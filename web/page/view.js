@@ -135,8 +135,8 @@ export function createView(canvas, { onDrag }) {
 
   // The translation p: an arrow from the reference origin to the body origin.
   const PURPLE = 0x7b2d8e;
-  const pArrow = new THREE.ArrowHelper(UNIT.x, new THREE.Vector3(), 1, PURPLE, 0.12, 0.07);
-  const pLabel = label("p", hex(PURPLE), 0.18);
+  const pArrow = new THREE.ArrowHelper(UNIT.x, new THREE.Vector3(), 1, PURPLE, 0.16, 0.09);
+  const pLabel = label("p", hex(PURPLE), 0.22);
   pArrow.visible = pLabel.visible = false;
   scene.add(pArrow, pLabel);
   const cameraOffset = camera.position.clone();
@@ -181,7 +181,7 @@ export function createView(canvas, { onDrag }) {
       if (moved) {
         const length = p.length();
         pArrow.setDirection(p.clone().divideScalar(length));
-        pArrow.setLength(length, Math.min(0.12, 0.4 * length), Math.min(0.07, 0.25 * length));
+        pArrow.setLength(length, Math.min(0.16, 0.4 * length), Math.min(0.09, 0.25 * length));
         pLabel.position.copy(p).multiplyScalar(0.5).add(new THREE.Vector3(0, 0, 0.16));
       }
       // The camera looks at the middle of p, from farther when the body is moved.

@@ -390,6 +390,22 @@ test("poses and frames: a translation and the frame selectors give the CLI's pos
   assert.match(words, /Frames: input ENU:FLU, shown in NED:FRD/);
   assert.match(words, /moved by p = \(2, 1, -3\)/);
   await other.close();
+  // What a user sees (looked at): the page at 1400 and 360 px with a translation and frames, the 3D view.
+  for (const width of [1400, 360]) {
+    await page.setViewportSize({ width, height: 1000 });
+    await open("#from=euler:ZYX&deg=1&values=30,20,10&t=1,2,3&ff=enu:flu&tf=ned:frd");
+    await settle();
+    assert.deepEqual(await layoutProblems(), [], `${width} px, pose`);
+    await page.screenshot({ path: join(outDir, `pose-${width}.png`) });
+    await page.locator("section.outputs").screenshot({ path: join(outDir, `pose-results-${width}.png`) });
+  }
+  await page.locator("#canvas").screenshot({ path: join(outDir, "pose-view.png") });
+  // docs/web.png: the page as a user sees it on load, 1400 x 1000.
+  await page.setViewportSize({ width: 1400, height: 1000 });
+  await open("");
+  await settle();
+  await page.screenshot({ path: join(outDir, "web-1400.png") });
+  await page.setViewportSize({ width: 1500, height: 1000 });
   // A pair from a link that the selector does not list is added as it comes.
   await open("#from=euler:ZYX&deg=1&values=30,20,10&ff=enu:rdf&tf=ned:frd");
   assert.equal(await page.inputValue("#from-frame"), "enu:rdf");
