@@ -98,6 +98,60 @@ TEST(WebModel, ZyxMatrixIsTheTutorialsClosedForm) {
   EXPECT_NEAR(e[2], 10, 1e-13);
 }
 
+// Poses and frames (docs/web.md, "Poses and frames"): the closed forms of the pose outputs and of
+// the ENU:FLU -> NED:FRD change, C_w = [0 1 0; 1 0 0; 0 0 -1], C_b = diag(1, -1, -1).
+TEST(WebModel, PoseOutputsAndFrameChangeAreTheClosedForms) {
+  const std::string a = request({{"from", "euler:ZYX"},
+                                 {"deg", "1"},
+                                 {"values", "30, 20, 10"},
+                                 {"t", "1, 2, 3"},
+                                 {"ff", "enu:flu"},
+                                 {"tf", "ned:frd"}});
+  ASSERT_NE(a.find("\"ok\":true"), std::string::npos) << a;
+  const double d = M_PI / 180;
+  const auto R = gimbal::test::tutorial_zyx_matrix(30 * d, 20 * d, 10 * d);  // row-major
+  const double Cw[9] = {0, 1, 0, 1, 0, 0, 0, 0, -1};
+  const double Cb[9] = {1, 0, 0, 0, -1, 0, 0, 0, -1};
+  double want[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) s += Cw[3 * i + k] * R[3 * k + l] * Cb[3 * j + l];
+      want[3 * i + j] = s;
+    }
+  const auto m = values_after(a, "\"rep\":\"matrix\"");
+  ASSERT_EQ(m.size(), 9u);
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(m[i], want[i], 4e-16) << i;
+  const auto m4 = values_after(a, "\"rep\":\"matrix4\"");
+  ASSERT_EQ(m4.size(), 16u);
+  const double t[3] = {2, 1, -3};  // C_w (1, 2, 3)
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(m4[4 * i + j], want[3 * i + j], 4e-16);
+    EXPECT_EQ(m4[4 * i + 3], t[i]);
+    EXPECT_EQ(m4[12 + i], 0);
+  }
+  EXPECT_EQ(m4[15], 1);
+  const auto xyzq = values_after(a, "\"rep\":\"pose:xyz+quat\"");
+  ASSERT_EQ(xyzq.size(), 7u);
+  EXPECT_EQ(xyzq[0], 2);
+  EXPECT_EQ(xyzq[1], 1);
+  EXPECT_EQ(xyzq[2], -3);
+  // A pure translation: twist (0, 0, 0, p), dual quaternion (1, 0, 0, 0; 0, p / 2).
+  const std::string b = request({{"from", "rotvec"}, {"values", "0 0 0"}, {"t", "1 -2 3"}});
+  EXPECT_EQ(values_after(b, "\"rep\":\"twist\""), (std::vector<double>{0, 0, 0, 1, -2, 3}));
+  EXPECT_EQ(values_after(b, "\"rep\":\"dualquat\""),
+            (std::vector<double>{1, 0, 0, 0, 0, 0.5, -1, 1.5}));
+  // Errors name their field.
+  EXPECT_NE(
+      request({{"from", "rotvec"}, {"values", "0 0 0"}, {"t", "1 2"}}).find("\"field\":\"t\""),
+      std::string::npos);
+  EXPECT_NE(
+      request({{"from", "rotvec"}, {"values", "0 0 0"}, {"ff", "enu:unity"}, {"tf", "ned:frd"}})
+          .find("mix handedness"),
+      std::string::npos);
+}
+
 TEST(WebModel, LockIsReportedWithTheDeterminedCombination) {
   const std::string a = request({{"from", "euler:ZYX"}, {"deg", "1"}, {"values", "40 90 15"}});
   EXPECT_NE(a.find("\"gimbal_lock\":true,\"lock\":\"difference\""), std::string::npos) << a;

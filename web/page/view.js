@@ -137,6 +137,9 @@ export function createView(canvas, { onDrag }) {
   const PURPLE = 0x7b2d8e;
   const pArrow = new THREE.ArrowHelper(UNIT.x, new THREE.Vector3(), 1, PURPLE, 0.16, 0.09);
   const pLabel = label("p", hex(PURPLE), 0.22);
+  // Drawn over the body and the rings, so p stays visible where it passes behind them.
+  for (const m of [pArrow.line.material, pArrow.cone.material]) m.depthTest = false;
+  pArrow.line.renderOrder = pArrow.cone.renderOrder = 9;
   pArrow.visible = pLabel.visible = false;
   scene.add(pArrow, pLabel);
   const cameraOffset = camera.position.clone();
