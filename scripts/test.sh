@@ -14,6 +14,7 @@ bash scripts/configure.sh build -DGIMBAL_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 bash scripts/test_deb.sh    # the .deb (cpack), unpacked into a scratch root, used by a consumer; GIMBAL_SKIP_DEB=1 skips it
+bash scripts/test_docs_examples.sh  # every example in README.md and docs/*.md; GIMBAL_SKIP_DOC_EXAMPLES=1 skips it
 bash scripts/test_python.sh
 bash scripts/docs.sh        # the API reference (Doxygen, Sphinx), warnings as errors, link check
 bash scripts/test_web.sh
