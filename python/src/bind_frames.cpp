@@ -20,6 +20,7 @@
 #include "gimbal/convert/pose_matrix4.hpp"
 #include "gimbal/core/frame.hpp"
 #include "gimbal/core/pose.hpp"
+#include "pose_input.hpp"
 #include "rotation_input.hpp"
 
 namespace gimbal::python {
@@ -55,37 +56,6 @@ const Ecosystem& take_ecosystem(const std::string& text, const char* name) {
     names += std::string(names.empty() ? "" : ", ") + e.name;
   throw py::value_error(std::string(name) + ": '" + text +
                         "' is not an ecosystem preset; valid: " + names);
-}
-
-template <class Fn>
-py::object dispatch(const Plan& p, Fn&& fn) {
-  if (p.dtype == DType::f64) return fn(double{});
-  return fn(float{});
-}
-
-/// One 4x4 pose: finite, bottom row 0 0 0 1 within tol (check=True), the rotation block under
-/// the rotation policy (as bind_pose.cpp's reader).
-template <class T>
-bool read_pose(const T* p, std::size_t index, const RotationPolicy& pol, Pose<T>& out, Failure& f) {
-  for (std::size_t k = 0; k < 16; ++k)
-    if (!std::isfinite(p[k])) {
-      f = {Problem::non_finite, index, k, static_cast<double>(p[k]), 0, 0};
-      return false;
-    }
-  const T tol = pol.tolerance<T>();
-  if (pol.check)
-    for (std::size_t j = 0; j < 4; ++j) {
-      const T e = std::abs(p[12 + j] - (j == 3 ? T(1) : T(0)));
-      if (!(e <= tol)) {
-        f = {Problem::bottom_row, index, j, static_cast<double>(e), 0, static_cast<double>(tol)};
-        return false;
-      }
-    }
-  const T block[9] = {p[0], p[1], p[2], p[4], p[5], p[6], p[8], p[9], p[10]};
-  Mat3<T> R;
-  if (!take_matrix(block, index, pol, R, f)) return false;
-  out = Pose<T>(R, Vec3<T>{{p[3], p[7], p[11]}});
-  return true;
 }
 
 enum class Kind : std::uint8_t { matrix, quat, pose };
@@ -131,7 +101,7 @@ py::object change_frame_py(const py::object& x, const std::string& from, const s
       T* o = out.mutable_data();
       run(p, [&](std::size_t i, Failure& f, std::size_t&) {
         Pose<T> P;
-        if (!read_pose(p.at<T>(0, i), i, pol, P, f)) return false;
+        if (!take_pose(p.at<T>(0, i), i, pol, P, f)) return false;
         const std::array<T, 16> m = to_matrix4(change_frame(c, P), MatrixLayout::row_major);
         std::copy(m.begin(), m.end(), o + 16 * i);
         return true;

@@ -31,6 +31,7 @@
 #include "gimbal/ops/se3.hpp"
 #include "gimbal/ops/so3.hpp"
 #include "pose_docs.inc"
+#include "pose_input.hpp"
 #include "rotation_input.hpp"
 
 namespace gimbal::python {
@@ -41,31 +42,6 @@ Arg pose_arg(const py::object& obj, const char* name) {
 }
 Arg sized_arg(const py::object& obj, const char* name, py::ssize_t width, const char* expected) {
   return {take_array(obj, name, {width}, expected), name, 0, {width}};
-}
-
-/// One 4x4 pose under the policy: finite, bottom row 0 0 0 1 within tol (check=True), the
-/// rotation block through take_matrix (tolerance, orthonormalize).
-template <class T>
-bool take_pose(const T* p, std::size_t index, const RotationPolicy& pol, Pose<T>& out, Failure& f) {
-  for (std::size_t k = 0; k < 16; ++k)
-    if (!std::isfinite(p[k])) {
-      f = {Problem::non_finite, index, k, static_cast<double>(p[k]), 0, 0};
-      return false;
-    }
-  const T tol = pol.tolerance<T>();
-  if (pol.check)
-    for (std::size_t j = 0; j < 4; ++j) {
-      const T e = std::abs(p[12 + j] - (j == 3 ? T(1) : T(0)));
-      if (!(e <= tol)) {
-        f = {Problem::bottom_row, index, j, static_cast<double>(e), 0, static_cast<double>(tol)};
-        return false;
-      }
-    }
-  const T block[9] = {p[0], p[1], p[2], p[4], p[5], p[6], p[8], p[9], p[10]};
-  Mat3<T> R;
-  if (!take_matrix(block, index, pol, R, f)) return false;
-  out = Pose<T>(R, Vec3<T>{{p[3], p[7], p[11]}});
-  return true;
 }
 
 /// True when every pose of argument k passes the policy in one vectorised pass
@@ -94,13 +70,6 @@ void store_pose(const Pose<T>& pose, T* out) {
 template <class T>
 void store6(const Mat6<T>& m, T* out) {
   std::copy(m.m.begin(), m.m.end(), out);
-}
-
-/// Runs `fn` with T = double or float as the plan's dtype.
-template <class Fn>
-py::object dispatch(const Plan& p, Fn&& fn) {
-  if (p.dtype == DType::f64) return fn(double{});
-  return fn(float{});
 }
 
 TwistOrder take_twist_order(const std::string& order) {
