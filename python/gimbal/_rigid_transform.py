@@ -271,6 +271,12 @@ class RigidTransform:
             return RigidTransform._from_raw_matrix(self._matrix.copy())
         return RigidTransform._from_raw_matrix(_gimbal.exp_coords_to_pose(self.as_exp_coords() * n))
 
+    def change_frame(self, from_frame: str, to_frame: str) -> "RigidTransform":
+        """gimbal's extra (not in SciPy): the same physical poses written for other named
+        frames, R' = C_w R C_b^T, t' = C_w t (``gimbal.change_frame``; docs/frames.md)."""
+        m = _gimbal.change_frame(self._matrix, from_frame, to_frame, rep="pose", check=False)
+        return RigidTransform._from_raw_matrix(m)
+
     def inv(self) -> "RigidTransform":
         return RigidTransform._from_raw_matrix(_gimbal.pose_inverse(self._matrix, check=False))
 

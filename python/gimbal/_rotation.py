@@ -416,6 +416,14 @@ class Rotation:
             return Rotation._from_raw_quat(self._quat.copy())
         return Rotation.from_rotvec(n * self.as_rotvec())
 
+    def change_frame(self, from_frame: str, to_frame: str) -> "Rotation":
+        """gimbal's extra (not in SciPy): the same physical rotations written for other named
+        frames, R' = C_w R C_b^T (``gimbal.change_frame``; docs/frames.md), e.g.
+        ``r.change_frame("enu:flu", "ned:frd")`` or ``r.change_frame("ros", "unity")``. A change
+        that mixes handedness between world and body raises ValueError."""
+        quat = _gimbal.change_frame(self._quat, from_frame, to_frame, rep="quat", check=False)
+        return Rotation._from_raw_quat(quat)
+
     def inv(self) -> "Rotation":
         """The inverse rotations (the conjugate quaternions)."""
         return Rotation._from_raw_quat(_gimbal._rot_inverse(_rows(self._quat)).reshape(self._quat.shape))

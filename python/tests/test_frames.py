@@ -194,3 +194,25 @@ def test_bad_input_shapes_and_values():
         gimbal.basis_change("enu", "xyz")
     with pytest.raises(ValueError, match="ecosystem"):
         gimbal.change_frame_euler([0, 0, 0], "ros", "gazebo")
+
+
+def test_class_change_frame_matches_the_function():
+    """Rotation.change_frame and RigidTransform.change_frame (gimbal's extra on the SciPy
+    classes) give what gimbal.change_frame gives on the arrays, and ENU:FLU -> NED:FRD of a
+    body at (1, 2, 3) facing east is the closed form: t' = (2, 1, -3), R' = Rz(90 deg)."""
+    from gimbal import RigidTransform, Rotation
+
+    rng = np.random.default_rng(7)
+    r = Rotation.random(20, rng=rng)
+    got = r.change_frame("enu:flu", "ned:frd").as_matrix()
+    ref = gimbal.change_frame(r.as_matrix(), "enu:flu", "ned:frd")
+    np.testing.assert_allclose(got, ref, atol=1e-15)
+    tf = RigidTransform.from_components([1.0, 2.0, 3.0], Rotation.identity())
+    out = tf.change_frame("enu:flu", "ned:frd").as_matrix()
+    expect = np.array([[0, -1, 0, 2], [1, 0, 0, 1], [0, 0, 1, -3], [0, 0, 0, 1]], dtype=float)
+    np.testing.assert_allclose(out, expect, atol=1e-15)
+    # Back again is the identity change.
+    back = tf.change_frame("enu:flu", "ned:frd").change_frame("ned:frd", "enu:flu")
+    np.testing.assert_allclose(back.as_matrix(), tf.as_matrix(), atol=1e-15)
+    with pytest.raises(ValueError):
+        r.change_frame("enu:flu", "enu:fru")  # a left-handed body in a right-handed world
