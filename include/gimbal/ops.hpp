@@ -10,6 +10,7 @@
 #include "gimbal/ops/kinematics.hpp"
 #include "gimbal/ops/pose_interpolation.hpp"
 #include "gimbal/ops/pose_screw.hpp"
+#include "gimbal/ops/pose_series.hpp"
 #include "gimbal/ops/rotation_spline.hpp"
 #include "gimbal/ops/se3.hpp"
 #include "gimbal/ops/series_status.hpp"

@@ -367,6 +367,10 @@ def pose_apply(pose: _ArrayIn, points: _ArrayIn, *, direction: bool = False, inv
 def pose_interpolate(a: _ArrayIn, b: _ArrayIn, s: _ArrayIn, *,
                      method: Literal["sclerp", "decoupled"] = "sclerp", tol: Optional[float] = None,
                      orthonormalize: bool = False, check: bool = True) -> _FloatArray: ...
+def pose_interpolate_series(times: _ArrayIn, poses: _ArrayIn, new_times: _ArrayIn, *,
+                            method: Literal["sclerp", "decoupled"] = "sclerp",
+                            tol: Optional[float] = None, orthonormalize: bool = False,
+                            check: bool = True) -> _FloatArray: ...
 def pose_to_dual_quaternion(pose: _ArrayIn, *, scalar_first: bool = False,
                             tol: Optional[float] = None, orthonormalize: bool = False,
                             check: bool = True) -> _FloatArray: ...

@@ -28,6 +28,7 @@
 #include "gimbal/core/twist.hpp"
 #include "gimbal/ops/pose_interpolation.hpp"
 #include "gimbal/ops/pose_screw.hpp"
+#include "gimbal/ops/pose_series.hpp"
 #include "gimbal/ops/se3.hpp"
 #include "gimbal/ops/so3.hpp"
 #include "pose_docs.inc"
@@ -273,6 +274,58 @@ py::object interpolate_py(const py::object& a, const py::object& b, const py::ob
   });
 }
 
+/// pose_interpolate_series: the series' poses read once under the policy, then one binary
+/// search and one interpolation per query.
+py::object interpolate_series_py(const py::object& times, const py::object& poses,
+                                 const py::object& new_times, const std::string& method,
+                                 const py::object& tol, bool orthonormalize, bool check) {
+  if (method != "sclerp" && method != "decoupled")
+    throw py::value_error("method: '" + method + "' is not 'sclerp' or 'decoupled'");
+  const auto how = method == "sclerp" ? PoseInterpolation::sclerp : PoseInterpolation::decoupled;
+  const py::array_t<double, py::array::c_style | py::array::forcecast> tt =
+      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(times);
+  const Input P = take_array(poses, "poses", {4, 4}, "(N, 4, 4)");
+  const py::array_t<double, py::array::c_style | py::array::forcecast> q =
+      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(new_times);
+  if (!tt || tt.ndim() != 1 || P.batch_shape.size() != 1 ||
+      static_cast<std::size_t>(tt.shape(0)) != P.count || P.count == 0)
+    throw py::value_error("times and poses: expected shapes (N,) and (N, 4, 4) with N >= 1");
+  if (!q) throw py::value_error("new_times: cannot be read as a NumPy array of numbers");
+  const std::size_t n = P.count;
+  const double* t = tt.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(t[i]))
+      throw py::value_error("times: non-finite value at index (" + std::to_string(i) + ",)");
+    if (i > 0 && !(t[i] > t[i - 1]))
+      throw py::value_error("times: must be strictly increasing; times[" + std::to_string(i) +
+                            "] <= times[" + std::to_string(i - 1) + "]");
+  }
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  const auto P64 = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(P.array);
+  const double* pp = P64.data();
+  std::vector<Posed> series(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Failure f;
+    if (!take_pose(pp + 16 * i, i, pol, series[i], f)) raise(f, "poses", P);
+  }
+  std::vector<py::ssize_t> shape(q.shape(), q.shape() + q.ndim());
+  py::array_t<double> out(with_core(shape, {4, 4}));
+  const double* qt = q.data();
+  double* o = out.mutable_data();
+  const auto count = static_cast<std::size_t>(q.size());
+  for (std::size_t k = 0; k < count; ++k)
+    if (!(qt[k] >= t[0] && qt[k] <= t[n - 1]))
+      throw py::value_error("new_times: " + std::to_string(qt[k]) + " at flat index " +
+                            std::to_string(k) + " is outside [times[0], times[-1]] = [" +
+                            std::to_string(t[0]) + ", " + std::to_string(t[n - 1]) + "]");
+  {
+    py::gil_scoped_release release;
+    for (std::size_t k = 0; k < count; ++k)
+      store_pose(interpolate_pose_series(t, series.data(), n, qt[k], how), o + 16 * k);
+  }
+  return std::move(out);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Dual quaternions, exponential coordinates, screw parameters
 
@@ -512,6 +565,9 @@ void bind_pose(py::module_& m) {
         py::arg("direction") = false, py::arg("inverse") = false, tol, ortho, check);
   m.def("pose_interpolate", &interpolate_py, kPoseInterpolateDoc, py::arg("a"), py::arg("b"),
         py::arg("s"), py::kw_only(), py::arg("method") = "sclerp", tol, ortho, check);
+  m.def("pose_interpolate_series", &interpolate_series_py, kPoseInterpolateSeriesDoc,
+        py::arg("times"), py::arg("poses"), py::arg("new_times"), py::kw_only(),
+        py::arg("method") = "sclerp", tol, ortho, check);
   m.def("pose_to_dual_quaternion", &to_dual_quaternion_py, kPoseToDualQuaternionDoc,
         py::arg("pose"), py::kw_only(), py::arg("scalar_first") = false, tol, ortho, check);
   m.def("dual_quaternion_to_pose", &from_dual_quaternion_py, kDualQuaternionToPoseDoc,

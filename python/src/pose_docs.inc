@@ -42,6 +42,13 @@ constexpr const char* kPoseInterpolateDoc =
     "Poses between a (s = 0) and b (s = 1), exact at both ends. method='sclerp': the screw\n"
     "motion a exp(s log(a^-1 b)) (dual-quaternion ScLERP, pytransform3d's transform_sclerp);\n"
     "'decoupled': slerp of the rotation, straight line of the translation.\n" GIMBAL_POSE_IN;
+constexpr const char* kPoseInterpolateSeriesDoc =
+    "pose_interpolate_series(times, poses, new_times, *, method='sclerp', tol=None,\n"
+    "                        orthonormalize=False, check=True) -> ndarray\n\n"
+    "Poses (..., 4, 4) at new_times (any shape) of the series (times (N,), strictly increasing;\n"
+    "poses (N, 4, 4)), interpolated between the two samples that bracket each time (method as\n"
+    "pose_interpolate); a sample's own time gives the sample exactly. Times outside\n"
+    "[times[0], times[-1]] raise ValueError (no extrapolation). float64.\n";
 constexpr const char* kPoseToDualQuaternionDoc =
     "pose_to_dual_quaternion(pose, *, scalar_first=False, tol=None, orthonormalize=False,\n"
     "                        check=True) -> ndarray\n\n"

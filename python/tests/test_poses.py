@@ -372,3 +372,27 @@ def test_batch_path_reports_bad_points_and_poses(rng):
         gimbal.pose_apply(T, np.zeros((10, 3)))
     with pytest.raises(ValueError, match=r"b: not a rigid transform at index \(4,\)"):
         gimbal.pose_compose(T[0], T)
+
+
+def test_pose_series_interpolation(rng):
+    """pose_interpolate_series: the samples exactly at their times, pose_interpolate between
+    the bracketing pair elsewhere (both methods), any shape of new times, bad input refused."""
+    T = random_poses(rng, 6, scale=3.0)
+    times = np.array([0.0, 0.5, 1.0, 2.5, 3.0, 4.0])
+    np.testing.assert_array_equal(gimbal.pose_interpolate_series(times, T, times), T)
+    q = rng.uniform(0, 4, size=(5, 7))
+    for method in ["sclerp", "decoupled"]:
+        got = gimbal.pose_interpolate_series(times, T, q, method=method)
+        assert got.shape == (5, 7, 4, 4)
+        j = np.clip(np.searchsorted(times, q.ravel()), 1, len(times) - 1)
+        s = (q.ravel() - times[j - 1]) / (times[j] - times[j - 1])
+        ref = gimbal.pose_interpolate(T[j - 1], T[j], s, method=method)
+        np.testing.assert_allclose(got.reshape(-1, 4, 4), ref, atol=1e-15 * 10)
+    with pytest.raises(ValueError, match="outside"):
+        gimbal.pose_interpolate_series(times, T, [4.5])
+    with pytest.raises(ValueError, match="strictly increasing"):
+        gimbal.pose_interpolate_series(times[::-1].copy(), T, [1.0])
+    bad = T.copy()
+    bad[2, 3, 0] = 0.5
+    with pytest.raises(ValueError, match=r"poses: not a rigid transform at index \(2,\)"):
+        gimbal.pose_interpolate_series(times, bad, [1.0])

@@ -16,6 +16,7 @@
 #include "gimbal/convert/pose_rotation.hpp"
 #include "gimbal/ops/pose_interpolation.hpp"
 #include "gimbal/ops/pose_screw.hpp"
+#include "gimbal/ops/pose_series.hpp"
 #include "gimbal/ops/se3.hpp"
 #include "gimbal_test/support.hpp"
 
@@ -233,6 +234,25 @@ TEST(PoseInterpolation, EndsExactAndScrewMidpoint) {
   EXPECT_NEAR(rotation_angle(mid.rotation()), kPi<double> / 2, 1e-15);
   const Posed smid = sclerp(Posed::identity(), flip, 0.5);
   EXPECT_NEAR(rotation_angle(smid.rotation()), kPi<double> / 2, 1e-15);
+}
+
+TEST(PoseSeries, SamplesExactAndBracketingPairBetween) {
+  std::mt19937_64 rng(test::test_seed() + 5);
+  std::normal_distribution<double> n;
+  std::vector<Posed> poses;
+  const std::vector<double> times = {0.0, 0.5, 1.0, 2.5};
+  for (std::size_t i = 0; i < times.size(); ++i)
+    poses.emplace_back(test::random_rotation<double>(rng), Vec3d{{n(rng), n(rng), n(rng)}});
+  for (std::size_t i = 0; i < times.size(); ++i)
+    EXPECT_EQ(interpolate_pose_series(times.data(), poses.data(), times.size(), times[i],
+                                      PoseInterpolation::sclerp),
+              poses[i]);
+  // t = 1.75 lies halfway between samples 2 and 3.
+  const Posed mid = interpolate_pose_series(times.data(), poses.data(), times.size(), 1.75,
+                                            PoseInterpolation::decoupled);
+  EXPECT_EQ(mid, interpolate_decoupled(poses[2], poses[3], 0.5));
+  EXPECT_EQ(interpolate_pose_series(times.data(), poses.data(), 1, 7.0, PoseInterpolation::sclerp),
+            poses[0]);
 }
 
 TEST(Pose, FloatInstantiation) {
