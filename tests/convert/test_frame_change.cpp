@@ -11,6 +11,7 @@
 #include "gimbal/convert/euler_quaternion.hpp"
 #include "gimbal/convert/frame_change.hpp"
 #include "gimbal/convert/rotation_check.hpp"
+#include "gimbal_test/frames.hpp"
 #include "gimbal_test/support.hpp"
 
 using namespace gimbal;
@@ -32,28 +33,7 @@ FramePair pair(const char* s) {
   return p.value_or(FramePair{});
 }
 
-/// Each letter as a vector in east-north-up coordinates (forward = north, left = west):
-/// an independent construction, not to_reference()'s forward-left-up basis.
-Vec3d enu_vector(char c) {
-  switch (c) {
-    case 'E':
-    case 'R':
-      return {{1, 0, 0}};
-    case 'W':
-    case 'L':
-      return {{-1, 0, 0}};
-    case 'N':
-    case 'F':
-      return {{0, 1, 0}};
-    case 'S':
-    case 'B':
-      return {{0, -1, 0}};
-    case 'U':
-      return {{0, 0, 1}};
-    default:
-      return {{0, 0, -1}};
-  }
-}
+using gimbal::test::enu_vector;
 
 /// C(i, j) = (axis i of `to`) . (axis j of `from`): the coordinates in `to` of from's axes.
 Mat3d basis_from_letters(const std::string& from, const std::string& to) {

@@ -6,6 +6,7 @@
 
 #include "gimbal/core/frame.hpp"
 #include "gimbal/core/vec3.hpp"
+#include "gimbal_test/frames.hpp"
 
 using namespace gimbal;
 
@@ -17,30 +18,10 @@ FrameConvention must_parse(const char* s) {
   return f.value_or(FrameConvention{});
 }
 
-/// Handedness from the letters alone, without to_reference(): write each axis as a vector in
-/// east-north-up coordinates (forward = north, left = west, as the header says) and take the
-/// sign of (x cross y) . z.
-Vec3d enu_vector(char c) {
-  switch (c) {
-    case 'E':
-    case 'R':
-      return {{1, 0, 0}};
-    case 'W':
-    case 'L':
-      return {{-1, 0, 0}};
-    case 'N':
-    case 'F':
-      return {{0, 1, 0}};
-    case 'S':
-    case 'B':
-      return {{0, -1, 0}};
-    case 'U':
-      return {{0, 0, 1}};
-    default:
-      return {{0, 0, -1}};
-  }
-}
+using gimbal::test::enu_vector;
 
+/// Handedness from the letters alone, without to_reference(): the sign of (x cross y) . z of
+/// the axes written in east-north-up coordinates.
 int handedness_from_letters(const std::string& l) {
   const double t = dot(cross(enu_vector(l[0]), enu_vector(l[1])), enu_vector(l[2]));
   return t > 0 ? 1 : -1;
