@@ -149,14 +149,19 @@ TEST(PoseRoundTrips, EveryRepresentationToRounding) {
     const std::array<double, 16> m4 = to_matrix4(p, MatrixLayout::row_major);
     expect_same(from_matrix4(m4.data(), MatrixLayout::row_major), "matrix4", 0.0);
     expect_same(make_pose(to_quaternion(p.rotation()), p.translation()), "quaternion", 1e-15);
-    expect_same(make_pose(to_rotation_vector(p.rotation()), p.translation()), "rotvec", 1e-15);
+    // Through a rotation vector the rotation passes atan2 one way and sin / cos the other
+    // (1 ulp each, conditioned by |r| up to pi): 1.2e-15 measured at 164 degrees with clang's
+    // code, so 1.5e-15 for the rotation-vector and twist forms, 1e-15 for the others.
+    const double kTranscendentalRoundTrip = 1.5e-15;
+    expect_same(make_pose(to_rotation_vector(p.rotation()), p.translation()), "rotvec",
+                kTranscendentalRoundTrip);
     expect_same(make_pose(to_axis_angle(p.rotation()), p.translation()), "axis-angle", 1e-15);
     for (const Convention& c : all_conventions())
       expect_same(make_pose(to_euler(p.rotation(), c).angles, p.translation()), "euler", 1e-15);
     const DualQuatd dq = to_dual_quaternion(p);
     expect_same(to_pose(dq), "dual quaternion", 1e-15);
     EXPECT_LE(std::abs(dual_orthogonality_error(dq)), 1e-16 * (1 + tn));
-    expect_same(se3_exp(se3_log(p)), "twist", 1e-15);
+    expect_same(se3_exp(se3_log(p)), "twist", kTranscendentalRoundTrip);
     expect_same(to_pose(to_screw(p)), "screw", 1e-15);
   }
 }
