@@ -2,11 +2,12 @@
 # test_clang.sh: the second compiler and the run-time checks in one build. The C++ library, the
 # CLI and their tests built again with clang 14 (Debian's clang++-14, scripts/setup.sh installs
 # it) beside the GCC 12 Release build: warnings as errors, Debug (no NDEBUG: GIMBAL_ASSERT on;
-# -O1 and line tables only keep it fast), AddressSanitizer (leak checks on) + UndefinedBehaviorSanitizer, and every
-# ctest test but the `slow` ones run on it. The batch engine's dispatch targets (SSE4, AVX2,
-# AVX3 as the CPU has them) are all exercised, each against the scalar reference and MPFR. The
-# Python module is left out: a sanitized extension cannot be loaded by an uninstrumented
-# python3, and the C++ tests cover what it calls.
+# -O1 and line tables only keep it fast), AddressSanitizer (leak checks on) +
+# UndefinedBehaviorSanitizer, and every ctest test but the `slow` ones run on it. The batch
+# engine's dispatch targets (SSE4, AVX2, AVX3 as the CPU has them) are all exercised, each
+# against the scalar reference and MPFR. The Python module is left out: a sanitized extension
+# cannot be loaded by an uninstrumented python3, and the C++ tests cover what it calls. (GCC's
+# ASan build of the same sources compiles about 2x slower than clang's, hence clang here.)
 #   bash scripts/test_clang.sh [cmake args]   (called by scripts/test.sh; GIMBAL_SKIP_CLANG=1 or
 #                                              GIMBAL_SKIP_SANITIZERS=1 skips it)
 # Environment: GIMBAL_CLANG_BUILD (default build-clang) is the build folder; GIMBAL_CLANG_MODE=
