@@ -51,9 +51,10 @@ pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp sr
                     src/bind_series.cpp src/bind_pose.cpp src/bind_rotation.cpp
                     src/bind_frames.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)
-# -fno-math-errno for the series loops: sqrt then vectorises (errno is never read there).
+# -fno-math-errno for the series loops and the classes' normalisation: sqrt then vectorises
+# (errno is never read there).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/bind_series.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  set_source_files_properties(src/bind_series.cpp src/bind_rotation.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()
 target_compile_definitions(gimbal_python PRIVATE GIMBAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(gimbal_python PROPERTIES

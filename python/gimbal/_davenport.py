@@ -2,16 +2,21 @@
 
 gimbal's compiled core covers the 24 Euler conventions (the coordinate axes), which
 Rotation.as_euler uses; Davenport axes (any axes with the first and second, and the second and
-third, orthogonal) have no compiled path, so they are computed here in NumPy with the general
+third, orthogonal) are not in the core, so they are computed with the general
 quaternion method of Bernardes and Viollet, "Quaternion to Euler angles conversion: A direct,
 general and computationally efficient method", PLoS ONE 17(11), 2022 (the method SciPy uses;
-the same steps as SciPy's _rotation_xp.py, BSD-3-Clause). The product with the lambda rotation
-is gimbal's (bind_rotation.cpp).
+the same steps as SciPy's _rotation_xp.py, BSD-3-Clause): one compiled pass in
+python/src/bind_rotation.cpp for one set of axes, these NumPy steps for axes given per rotation.
+The product with the lambda rotation is gimbal's (bind_rotation.cpp).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from . import _gimbal
 
 
 # SciPy's test of orthogonal consecutive axes: |a_i . a_{i+1}| <= 1e-7 after normalising.
@@ -40,6 +45,23 @@ def check_davenport_axes(axes: np.ndarray) -> np.ndarray:
     return axes
 
 
+def _unit_axes(axes: np.ndarray):
+    """The rows of a (3, 3) array divided by their lengths, as Python floats (cheaper than
+    NumPy's calls for three vectors); None if one is zero or not finite (the NumPy path then
+    gives SciPy's behaviour)."""
+    out = []
+    for v in axes.tolist():
+        n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        if not 0 < n < math.inf:
+            return None
+        out.append([v[0] / n, v[1] / n, v[2] / n])
+    return out
+
+
+def _dot(a, b) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def _compose(p, q):
     from ._rotation import _compose
 
@@ -60,6 +82,14 @@ def as_davenport(quat: np.ndarray, axes: np.ndarray, order: str, degrees: bool) 
             f"Expected `axes` to match number of rotations, got {axes.shape} axes "
             f"and {quat.shape} rotations."
         ) from None
+    if axes.shape == (3, 3):  # one set of axes for all: one compiled pass (bind_rotation.cpp)
+        unit = _unit_axes(axes)
+        if unit is not None:
+            if _dot(unit[0], unit[1]) >= _ORTHOGONAL_TOL or _dot(unit[1], unit[2]) >= _ORTHOGONAL_TOL:
+                raise ValueError("Consecutive axes must be orthogonal.")
+            angles = _gimbal._rot_as_davenport(quat.reshape(-1, 4), np.array(unit), extrinsic,
+                                               bool(degrees))
+            return angles.reshape(quat.shape[:-1] + (3,))
     axes = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
     d01 = np.einsum("...i,...i->...", axes[..., 0, :], axes[..., 1, :])
     d12 = np.einsum("...i,...i->...", axes[..., 1, :], axes[..., 2, :])

@@ -20,6 +20,10 @@ from . import _gimbal
 from ._rotation import Rotation
 
 
+_IDENTITY_QUAT = np.array([0.0, 0.0, 0.0, 1.0])
+_EYE4 = np.eye(4)
+
+
 def _as_float(x) -> np.ndarray:
     return np.asarray(x, dtype=np.float64)
 
@@ -97,8 +101,9 @@ class RigidTransform:
             raise TypeError(
                 f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
             )
-        R = rotation.as_matrix()
-        return RigidTransform._from_raw_matrix(_make(np.zeros(R.shape[:-2] + (3,)), R))
+        quat = rotation._quat
+        return RigidTransform._from_raw_matrix(
+            _gimbal.pose_from_components(np.zeros(quat.shape[:-1] + (3,)), quat, check=False))
 
     @staticmethod
     def from_translation(translation) -> "RigidTransform":
@@ -107,10 +112,19 @@ class RigidTransform:
             raise ValueError(
                 f"Expected `translation` to have shape (..., 3), got {t.shape}."
             )
-        return RigidTransform._from_raw_matrix(_make(t, np.eye(3)))
+        return RigidTransform._from_raw_matrix(
+            _gimbal.pose_from_components(t, _IDENTITY_QUAT, check=False))
 
     @staticmethod
     def from_components(translation, rotation: Rotation) -> "RigidTransform":
+        """[R t; 0 0 0 1] (SciPy's from_translation(t) * from_rotation(r), the same numbers),
+        in one call of gimbal.pose_from_components."""
+        t = _as_float(translation)
+        if (isinstance(rotation, Rotation) and t.ndim and t.shape[-1] == 3
+                and _broadcastable(t.shape[:-1], rotation._quat.shape[:-1])):
+            return RigidTransform._from_raw_matrix(
+                _gimbal.pose_from_components(t, rotation._quat, check=False))
+        # SciPy's checks and messages
         return RigidTransform.from_translation(translation) * RigidTransform.from_rotation(rotation)
 
     @staticmethod
@@ -150,7 +164,7 @@ class RigidTransform:
             shape = (int(shape),)
         elif not isinstance(shape, tuple):
             raise ValueError("`shape` must be an int or a tuple of ints or None.")
-        return RigidTransform._from_raw_matrix(np.tile(np.eye(4), tuple(shape) + (1, 1)))
+        return RigidTransform._from_raw_matrix(np.tile(_EYE4, tuple(shape) + (1, 1)))
 
     @staticmethod
     def concatenate(transforms) -> "RigidTransform":
@@ -316,6 +330,14 @@ class RigidTransform:
                              f"{self.shape}.")
         axes = tuple(sorted(set(a % nb for a in axes))) if nb else ()
         t = self._matrix[..., :3, 3]
+        if axes == tuple(range(nb)):
+            # over every axis: gimbal.mean of the rotation blocks themselves (the chordal mean,
+            # Rotation.mean's), with no conversion to quaternions first
+            r_block = _gimbal.mean(self._matrix[..., :3, :3], None if weights is None else w,
+                                   check=False)
+            t_mean = np.mean(t, axis=axes) if weights is None else \
+                np.sum(t * w[..., None], axis=axes) / np.sum(w)
+            return RigidTransform._from_raw_matrix(_make(t_mean, r_block))
         if weights is None:
             r_mean = self.rotation.mean(axis=axes)
             t_mean = np.mean(t, axis=axes) if axes else t

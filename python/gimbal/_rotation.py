@@ -13,6 +13,7 @@ differ (gimbal lock, NaN input, quaternion signs of some constructors, ...) docs
 
 from __future__ import annotations
 
+import math
 import re
 from types import GenericAlias
 
@@ -21,6 +22,7 @@ import numpy as np
 from . import _gimbal
 
 _IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+_FROM_SCALAR_FIRST = np.array([1, 2, 3, 0])
 # SciPy's from_matrix treats a matrix within 1e-12 of orthogonal as a rotation and replaces any
 # other (det > 0) by its nearest rotation (SVD); gimbal's policy with this tol and
 # orthonormalize=True does the same (nearest_rotation is the Frobenius-nearest, SVD's answer).
@@ -120,22 +122,26 @@ class Rotation:
     __class_getitem__ = classmethod(GenericAlias)
 
     def __init__(self, quat, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
-        quat = _as_float(quat)
-        if quat.ndim == 0 or quat.shape[-1] != 4:
-            raise ValueError(f"Expected `quat` to have shape (..., 4), got {quat.shape}.")
-        if scalar_first:
-            quat = np.roll(quat, -1, axis=-1)
+        quat = np.asarray(quat, dtype=np.float64)
+        shape = quat.shape
+        if not shape or shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (..., 4), got {shape}.")
         if normalize:
-            quat = _gimbal._rot_normalize(_rows(quat)).reshape(quat.shape)
+            # One compiled pass: (w first or last) in, unit x, y, z, w out, a new array.
+            quat = _gimbal._rot_normalize(quat.reshape(-1, 4), scalar_first).reshape(shape)
+        elif scalar_first:
+            quat = quat[..., _FROM_SCALAR_FIRST]  # a copy
         elif copy:
             quat = quat.copy()
         self._quat = quat
+        self._views_out = False
 
     @classmethod
     def _from_raw_quat(cls, quat: np.ndarray) -> "Rotation":
         """Wraps unit quaternions without a copy or a check (gimbal's outputs)."""
         rot = cls.__new__(cls)
         rot._quat = quat
+        rot._views_out = False
         return rot
 
     # ------------------------------------------------------------------------------------------
@@ -227,6 +233,10 @@ class Rotation:
                 f"Expected `angles` to match number of axes, got {angles.shape} angles "
                 f"and {axes.shape} axes."
             ) from None
+        if axes.ndim == 2:  # one set of axes for all: one compiled pass
+            quat = _gimbal._rot_from_davenport(axes, angles.reshape(-1, num_axes), extrinsic,
+                                               bool(degrees))
+            return Rotation._from_raw_quat(quat.reshape(angles.shape[:-1] + (4,)))
         quat = np.broadcast_to(_IDENTITY, angles.shape[:-1] + (4,))
         for i in range(num_axes):
             qi = _gimbal.axis_angle_to_quaternion(axes[..., i, :], angles[..., i], degrees)
@@ -240,18 +250,16 @@ class Rotation:
         if mrp.ndim == 0 or mrp.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (3,) or (..., 3), got {mrp.shape}")
         # q = (2 p, 1 - |p|^2) / (1 + |p|^2) (Shuster, "A survey of attitude representations",
-        # eq. 253); no compiled form exists in gimbal, so NumPy computes it here.
-        p2 = np.einsum("...i,...i->...", mrp, mrp)[..., None]
-        quat = np.concatenate([2 * mrp, 1 - p2], axis=-1) / (1 + p2)
-        return Rotation._from_raw_quat(quat)
+        # eq. 253), one compiled pass (python/src/bind_rotation.cpp).
+        quat = _gimbal._rot_from_mrp(mrp.reshape(-1, 3))
+        return Rotation._from_raw_quat(quat.reshape(mrp.shape[:-1] + (4,)))
 
     @staticmethod
     def identity(num: int | None = None, *, shape=None) -> "Rotation":
         """The identity: one (num=None, shape=None), num of them, or an array of `shape`."""
         shape = _check_shape_arg(num, shape)
-        quat = np.zeros(shape + (4,))
-        quat[..., 3] = 1
-        return Rotation._from_raw_quat(quat)
+        # np.tile writes the rows in one pass (at the speed of np.full, measured)
+        return Rotation._from_raw_quat(np.tile(_IDENTITY, shape + (1,)))
 
     @staticmethod
     def random(num: int | None = None, rng=None, *, shape=None, random_state=None) -> "Rotation":
@@ -308,11 +316,11 @@ class Rotation:
         """The quaternions (..., 4), x, y, z, w (w first with scalar_first=True); canonical=True
         chooses w >= 0 (at w == 0 the first non-zero component positive), as SciPy."""
         quat = self._quat
-        if canonical:
-            quat = _gimbal._rot_canonical(_rows(quat)).reshape(quat.shape)
-        if scalar_first:
-            return np.roll(quat, 1, axis=-1)
-        return quat.copy() if not canonical else quat
+        if not (canonical or scalar_first):
+            return quat.copy()
+        # the sign and the order in one compiled pass
+        return _gimbal._rot_as_quat(quat.reshape(-1, 4), bool(canonical),
+                                    bool(scalar_first)).reshape(quat.shape)
 
     def as_matrix(self) -> np.ndarray:
         """The rotation matrices (..., 3, 3), acting on column vectors."""
@@ -321,7 +329,8 @@ class Rotation:
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors (..., 3), norm (the angle) in [0, pi]."""
         quat = self._quat
-        return _gimbal._rot_as_rotvec(_rows(quat), bool(degrees)).reshape(quat.shape[:-1] + (3,))
+        return _gimbal._rot_as_rotvec(quat.reshape(-1, 4), bool(degrees)).reshape(
+            quat.shape[:-1] + (3,))
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False,
                  return_lock: bool = False):
@@ -344,14 +353,9 @@ class Rotation:
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues parameters (..., 3), norm <= 1 (the shorter rotation)."""
-        # p = s v / (1 + s w) with s = sign(w) (the shorter of the two), written v / (s + w)
+        # p = s v / (1 + s w) with s = sign(w) (the shorter of the two), one compiled pass
         quat = self._quat
-        if quat.ndim == 1:  # one rotation: Python floats cost less than NumPy's calls
-            x, y, z, w = quat.tolist()
-            d = (-1.0 if w < 0 else 1.0) + w
-            return np.array([x / d, y / d, z / d])
-        w = quat[..., 3:]
-        return quat[..., :3] / (np.where(w < 0, -1.0, 1.0) + w)
+        return _gimbal._rot_as_mrp(quat.reshape(-1, 4)).reshape(quat.shape[:-1] + (3,))
 
     # ------------------------------------------------------------------------------------------
     # Operations
@@ -426,12 +430,19 @@ class Rotation:
 
     def inv(self) -> "Rotation":
         """The inverse rotations (the conjugate quaternions)."""
-        return Rotation._from_raw_quat(_gimbal._rot_inverse(_rows(self._quat)).reshape(self._quat.shape))
+        quat = self._quat
+        return Rotation._from_raw_quat(_gimbal._rot_inverse(quat.reshape(-1, 4)).reshape(quat.shape))
 
     def magnitude(self):
         """The rotation angles in [0, pi] (a float for a single rotation)."""
-        angle = _gimbal._rot_magnitude(_rows(self._quat))
-        return angle[0] if self.single else angle.reshape(self._quat.shape[:-1])
+        quat = self._quat
+        if quat.ndim == 1:
+            # one rotation: the same formula as the core's rotation_angle, 2 atan2(|v|, |w|),
+            # in Python floats (a NumPy call costs more than the arithmetic)
+            x, y, z, w = quat.tolist()
+            return np.float64(2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w)))
+        # the angle of identity^-1 q: gimbal.geodesic_distance, the identity broadcast
+        return _gimbal.geodesic_distance(_IDENTITY, quat, check=False)
 
     def approx_equal(self, other: "Rotation", atol: float | None = None, degrees: bool = False):
         """Whether the angle between the rotations is below atol (default 1e-8 rad)."""
@@ -507,13 +518,22 @@ class Rotation:
     def __getitem__(self, indexer) -> "Rotation":
         if self.single:
             raise TypeError("Single rotation is not subscriptable.")
-        if isinstance(indexer, np.ndarray) and indexer.dtype == bool:
-            return Rotation._from_raw_quat(self._quat[indexer])
-        if isinstance(indexer, np.ndarray) and np.issubdtype(indexer.dtype, np.integer):
-            if self._quat.shape[0] == 0:
-                raise IndexError("cannot do a non-empty take from an empty axes.")
-            return Rotation._from_raw_quat(np.take(self._quat, indexer, axis=0))
-        return Rotation._from_raw_quat(np.array(self._quat[indexer, ...]))
+        if isinstance(indexer, np.ndarray):
+            if indexer.dtype == bool:
+                return Rotation._from_raw_quat(self._quat[indexer])
+            if np.issubdtype(indexer.dtype, np.integer):
+                if self._quat.shape[0] == 0:
+                    raise IndexError("cannot do a non-empty take from an empty axes.")
+                return Rotation._from_raw_quat(np.take(self._quat, indexer, axis=0))
+        quat = self._quat[indexer, ...]
+        if quat.base is None or not np.may_share_memory(quat, self._quat):  # a copy already
+            return Rotation._from_raw_quat(quat)
+        # A basic index (int, slice, Ellipsis): a read-only view instead of SciPy's copy, the
+        # same numbers at no cost; copy on write keeps SciPy's semantics (the view's own
+        # __setitem__ copies it first, this one's copies before writing while views are out).
+        quat.flags.writeable = False
+        self._views_out = True
+        return Rotation._from_raw_quat(quat)
 
     def __setitem__(self, indexer, value: "Rotation"):
         if self.single:
@@ -522,8 +542,9 @@ class Rotation:
             raise TypeError("value must be a Rotation object")
         # In place, as SciPy's NumPy backend (a read-only array, e.g. a broadcast view, is copied
         # first); rotations iterated out of this one share its memory, as in SciPy.
-        if not self._quat.flags.writeable:
+        if not self._quat.flags.writeable or self._views_out:
             self._quat = self._quat.copy()
+            self._views_out = False
         self._quat[indexer, ...] = value._quat
 
     def __getstate__(self):
@@ -532,6 +553,7 @@ class Rotation:
     def __setstate__(self, state):
         quat, _single = state
         self._quat = np.array(quat, dtype=np.float64)
+        self._views_out = False
 
     def __repr__(self) -> str:
         m = f"{self.as_matrix()!r}".splitlines()

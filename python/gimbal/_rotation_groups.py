@@ -10,6 +10,7 @@ along the next coordinate axis (x -> y, y -> z, z -> x), as SciPy.
 
 from __future__ import annotations
 
+import functools
 import itertools
 
 import numpy as np
@@ -20,13 +21,14 @@ _PHI = (1 + np.sqrt(5)) / 2
 
 
 def _unique_rotations(quats) -> np.ndarray:
-    """One of each +-q pair, in the order first seen."""
-    out = []
-    for q in quats:
-        q = np.asarray(q, dtype=np.float64)
-        if not any(np.allclose(q, p) or np.allclose(q, -p) for p in out):
-            out.append(q)
-    return np.array(out)
+    """One of each +-q pair, in the order first seen: each q with its first non-zero component
+    made positive, the entries rounded (the tables are exact to a few ulps, their distinct
+    entries differ by more than 0.1), then the first index of each distinct row."""
+    q = np.asarray(quats, dtype=np.float64)
+    first = np.argmax(np.abs(q) > 1e-12, axis=1)
+    signed = q * np.sign(q[np.arange(len(q)), first])[:, None]
+    _, index = np.unique(np.round(signed, 9), axis=0, return_index=True)
+    return q[np.sort(index)]
 
 
 def _signed(v):
@@ -85,13 +87,27 @@ def _dihedral(n: int, axis: int) -> np.ndarray:
     return np.concatenate([_cyclic(n, axis), _gimbal.rotvec_to_quaternion(rotvec)])
 
 
+_AXES = ("x", "y", "z", "X", "Y", "Z")
+_POLYHEDRAL = {"T": _tetrahedral, "O": _octahedral, "I": _icosahedral}
+
+
+@functools.lru_cache(maxsize=None)
+def _polyhedral(symbol: str) -> np.ndarray:
+    """The table of T, O or I, made once (read-only; create_group returns copies)."""
+    table = _unique_rotations(_POLYHEDRAL[symbol]())
+    table.flags.writeable = False
+    return table
+
+
 def create_group(group, axis="Z") -> np.ndarray:
-    """Quaternions (order, 4) of the group; SciPy's argument checks and messages."""
+    """Quaternions (order, 4) of the group (a new array); SciPy's argument checks and
+    messages."""
+    if isinstance(group, str) and axis in _AXES and group in _POLYHEDRAL:
+        return _polyhedral(group).copy()
     if not isinstance(group, str):
         raise ValueError("`group` argument must be a string")
-    permitted_axes = ["x", "y", "z", "X", "Y", "Z"]
-    if axis not in permitted_axes:
-        raise ValueError("`axis` must be one of " + ", ".join(permitted_axes))
+    if axis not in _AXES:
+        raise ValueError("`axis` must be one of " + ", ".join(_AXES))
     if group in ("I", "O", "T"):
         symbol, order = group, 1
     elif group[:1] in ("C", "D") and group[1:].isdigit():
@@ -101,12 +117,8 @@ def create_group(group, axis="Z") -> np.ndarray:
     if order < 1:
         raise ValueError("Group order must be positive")
     k = "xyz".index(axis.lower())
-    if symbol == "T":
-        return _unique_rotations(_tetrahedral())
-    if symbol == "O":
-        return _unique_rotations(_octahedral())
-    if symbol == "I":
-        return _unique_rotations(_icosahedral())
+    if symbol in _POLYHEDRAL:
+        return _polyhedral(symbol).copy()
     if symbol == "D":
         return _dihedral(order, k)
     return _cyclic(order, k)

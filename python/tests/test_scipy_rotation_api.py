@@ -175,10 +175,42 @@ def test_slerp_and_spline_match_scipy():
     for order in (1, 2):
         np.testing.assert_allclose(spline(tq, order), ref(tq, order), rtol=0,
                                    atol=1e-12 * np.abs(ref(tq, order)).max())
-    # gimbal's array form is unchanged: quaternions out
+    # gimbal's array form is unchanged: quaternions out, no extrapolation
     assert RotationSpline(times, q)(tq).shape == (len(tq), 4)
     with pytest.raises(ValueError, match="extrapolate"):
-        spline(times[-1] + 1)
+        RotationSpline(times, q)(times[-1] + 1)
+
+
+def test_slerp_and_spline_at_and_beyond_the_ends_as_scipy():
+    """At the knots both interpolate exactly; beyond them SciPy's Slerp raises ValueError and
+    its RotationSpline extrapolates the end segments' cubics (PPoly's default), for rotations,
+    rates and accelerations, in both frames: gimbal's classes do the same."""
+    rng = np.random.default_rng(11)
+    times = np.cumsum(rng.uniform(0.2, 1.0, size=6))
+    q = unit_quats(rng, (6,))
+    s, sref = Slerp(times, Rotation.from_quat(q)), scipy_transform.Slerp(times, SR.from_quat(q))
+    for t in (times[0], times[-1]):
+        assert_same_rotation(s(t).as_quat(), q[0 if t == times[0] else -1])
+    for t in (times[0] - 1e-12, times[-1] + 1e-12, [times[0], times[-1] + 1.0]):
+        with pytest.raises(ValueError):
+            sref(t)
+        with pytest.raises(ValueError, match="within the range"):
+            s(t)
+    spline = RotationSpline(times, Rotation.from_quat(q))
+    ref = scipy_transform.RotationSpline(times, SR.from_quat(q))
+    span = times[-1] - times[0]
+    tq = np.concatenate([times[0] - span * np.array([1.0, 0.3, 1e-9]), times[[0, -1]],
+                         times[-1] + span * np.array([1e-9, 0.3, 1.0]),
+                         rng.uniform(times[0], times[-1], size=5)])
+    assert_same_rotation(spline(tq).as_quat(), ref(tq).as_quat(), 1e-12)
+    assert_same_rotation(spline(tq[0]).as_quat(), ref(tq[0]).as_quat(), 1e-12)
+    assert spline(tq[0]).single and spline(tq[-6], 1).shape == (3,)
+    for order in (1, 2):
+        want = ref(tq, order)
+        np.testing.assert_allclose(spline(tq, order), want, rtol=0, atol=1e-11 * np.abs(want).max())
+        # the world frame: R omega_body (SciPy has only the body frame)
+        np.testing.assert_allclose(spline(tq, order, frame="world"), ref(tq).apply(want), rtol=0,
+                                   atol=1e-11 * np.abs(want).max())
 
 
 def test_align_vectors_and_groups_match_scipy():

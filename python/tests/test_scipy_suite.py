@@ -48,8 +48,9 @@ _ULP = ("as_matrix: gimbal writes the diagonal as 1 - 2 (y^2 + z^2), so where Sc
 _SIGN = ("quaternion sign: gimbal's constructors from matrices, Euler angles, rotation vectors "
          "and align_vectors return the canonical sign (w >= 0); SciPy's depend on the algorithm "
          "(same rotation, the same as_quat(canonical=True))")
-_EXTRAPOLATE = ("RotationSpline does not extrapolate: a time outside [times[0], times[-1]] "
-                "raises ValueError (SciPy extrapolates the end cubics)")
+_ULP_SPLINE = ("RotationSpline of equal rotations: gimbal's compiled spline gives a rate of "
+               "5.6e-17 (one rounding of q_k^-1 q_(k+1) for equal q) where SciPy's is exactly 0; "
+               "the test asks atol=1e-17")
 EXPECTED_FAILURES: dict[str, str] = {
     r"test_as_euler_degenerate_(a?symmetric)_axes\[numpy-False-.*\]": _NO_WARNING,
     r"test_as_davenport_degenerate\[numpy-False\]": _NO_WARNING,
@@ -59,9 +60,7 @@ EXPECTED_FAILURES: dict[str, str] = {
     r"test_repr_rotation_sequence": _ULP + " (the repr prints it)",
     r"test_align_vectors_no_noise": _SIGN,
     r"test_compare_from_davenport_from_euler": _SIGN,
-    r"test_spline_2_rotations": _EXTRAPOLATE,
-    r"test_constant_attitude": _EXTRAPOLATE,
-    r"test_spline_properties": _EXTRAPOLATE + " (it differentiates at times[0] - h)",
+    r"test_constant_attitude": _ULP_SPLINE,
 }
 
 CONFTEST = '''
