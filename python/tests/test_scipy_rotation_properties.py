@@ -18,7 +18,7 @@ from test_scipy_rotation_api import ND, SCIPY, SR, TOL, assert_same_rotation, ne
 SETTINGS = settings(derandomize=True, max_examples=60, deadline=None)
 
 batch_shapes = hnp.array_shapes(min_dims=1, max_dims=3, min_side=0, max_side=4) if ND else \
-    hnp.array_shapes(min_dims=1, max_dims=1, min_side=0, max_side=5)
+    hnp.array_shapes(min_dims=1, max_dims=1, min_side=1, max_side=5)  # SciPy 1.10: no empty batch
 seeds = st.integers(0, 2**32 - 1)
 
 
@@ -63,12 +63,15 @@ def test_products_and_apply_broadcast_as_scipy(shapes, seed):
     a, b = Rotation.from_quat(qa), Rotation.from_quat(qb)
     ra, rb = SR.from_quat(qa), SR.from_quat(qb)
     np.testing.assert_allclose((a * b).as_quat(), (ra * rb).as_quat(), rtol=0, atol=TOL)
-    np.testing.assert_allclose(a.inv().as_quat(), ra.inv().as_quat(), rtol=0, atol=TOL)
+    if ND:  # SciPy's inv keeps w and negates x, y, z since 1.11 (1.10 negated w)
+        np.testing.assert_allclose(a.inv().as_quat(), ra.inv().as_quat(), rtol=0, atol=TOL)
+    assert_same_rotation(a.inv().as_quat(), ra.inv().as_quat())
     v = rng.normal(size=tuple(sb) + (3,))
     for inverse in (False, True):
         np.testing.assert_allclose(a.apply(v, inverse=inverse), ra.apply(v, inverse=inverse),
                                    rtol=0, atol=1e-13 * np.abs(v).max())
-    np.testing.assert_array_equal(a.approx_equal(b), ra.approx_equal(rb))
+    if hasattr(ra, "approx_equal"):  # SciPy >= 1.12
+        np.testing.assert_array_equal(a.approx_equal(b), ra.approx_equal(rb))
     np.testing.assert_array_equal((a * b).approx_equal((a * b) * Rotation.from_rotvec([1e-10, 0, 0])),
                                   np.ones(np.broadcast_shapes(sa, sb), dtype=bool))
 
@@ -126,3 +129,70 @@ def test_nd_indexing_mean_and_concatenate_as_scipy(shape, seed):
         assert_same_rotation(ours.mean(w, axis=axis).as_quat(), ref.mean(w, axis=axis).as_quat(), 1e-12)
     cat = Rotation.concatenate([ours, ours[:1]])
     np.testing.assert_allclose(cat.as_quat(), SR.concatenate([ref, ref[:1]]).as_quat(), rtol=0, atol=TOL)
+
+
+@SETTINGS
+@given(shape=st.one_of(st.just(()), batch_shapes), seed=seeds,
+       n=st.sampled_from([-2, -1, 0, 1, 2, 0.5, -1.5, 3.25]))
+def test_pow_inv_and_round_trips_as_scipy(shape, seed, n):
+    rng = np.random.default_rng(seed)
+    q = unit_quats(rng, shape)
+    ours, ref = Rotation.from_quat(q), SR.from_quat(q)
+    if hasattr(SR, "__pow__"):  # SciPy >= 1.11
+        assert_same_rotation((ours ** n).as_quat(), (ref ** n).as_quat(), 1e-12)
+        assert (ours ** n).single == (ref ** n).single
+    # r ** n is the rotation about the same axis by n times the angle
+    assert_same_rotation((ours ** n).as_quat(), Rotation.from_rotvec(n * ref.as_rotvec()).as_quat(), 1e-12)
+    assert_same_rotation(ours.inv().inv().as_quat(), q)
+    assert_same_rotation((ours * ours.inv()).as_quat(), np.broadcast_to([0, 0, 0, 1.0], q.shape), 1e-15)
+    # every representation there and back, and SciPy's reading of gimbal's output
+    assert_same_rotation(Rotation.from_matrix(ours.as_matrix()).as_quat(), q)
+    assert_same_rotation(SR.from_matrix(ours.as_matrix()).as_quat(), q)
+    assert_same_rotation(Rotation.from_rotvec(ours.as_rotvec()).as_quat(), q, 1e-13)
+    assert_same_rotation(Rotation.from_rotvec(ours.as_rotvec(degrees=True), degrees=True).as_quat(), q, 1e-13)
+    assert_same_rotation(Rotation.from_mrp(ours.as_mrp()).as_quat(), q, 1e-13)
+    np.testing.assert_allclose(Rotation.from_mrp(ours.as_mrp()).as_quat(), SR.from_mrp(ref.as_mrp()).as_quat(),
+                               rtol=0, atol=1e-13)
+    for sf in (False, True):
+        if SCIPY >= (1, 14):  # scalar_first came with SciPy 1.14
+            np.testing.assert_allclose(ours.as_quat(scalar_first=sf), ref.as_quat(scalar_first=sf),
+                                       rtol=0, atol=TOL)
+        np.testing.assert_array_equal(ours.as_quat(scalar_first=sf),
+                                      np.roll(ours.as_quat(), 1, axis=-1) if sf else ours.as_quat())
+        assert_same_rotation(Rotation.from_quat(ours.as_quat(scalar_first=sf), scalar_first=sf).as_quat(), q)
+    axes = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    if SCIPY >= (1, 14):  # Davenport angles came with SciPy 1.14
+        for order in ("extrinsic", "intrinsic"):
+            ang = ours.as_davenport(axes, order)
+            np.testing.assert_allclose(np.cos(ang), np.cos(ref.as_davenport(axes, order)), rtol=0, atol=1e-9)
+            assert_same_rotation(Rotation.from_davenport(axes, order, ang).as_quat(), q, 1e-13)
+
+
+@SETTINGS
+@given(data=st.data(), n=st.integers(1, 5), seed=seeds)
+def test_slices_are_copies_in_effect_and_ellipsis_as_scipy(data, n, seed):
+    """gimbal hands out a read-only view for a basic index (no copy); writing to either side
+    afterwards must still behave as SciPy's copy does."""
+    rng = np.random.default_rng(seed)
+    q = unit_quats(rng, (n,))
+    ours, ref = Rotation.from_quat(q), SR.from_quat(q)
+    # r[...] raises IndexError in SciPy >= 1.17 (quat[..., ...]); SciPy 1.10 returned a copy
+    index = data.draw(_index_strategy(n) | st.just(Ellipsis) if ND else _index_strategy(n))
+    if isinstance(index, np.ndarray) and index.dtype != bool:
+        index = index.astype(np.intp)
+    try:
+        want = ref[index]
+    except (IndexError, TypeError, ValueError) as err:
+        with pytest.raises(type(err)):
+            ours[index]
+        return
+    got = ours[index]
+    before = got.as_quat()
+    new = unit_quats(rng, (n,))
+    ours[:], ref[:] = Rotation.from_quat(new), SR.from_quat(new)   # the parent changes...
+    np.testing.assert_array_equal(got.as_quat(), before)           # ...the slice does not
+    np.testing.assert_allclose(got.as_quat(), want.as_quat(), rtol=0, atol=TOL)
+    if not got.single and len(got):
+        got[0], want[0] = Rotation.from_quat(new[0]), SR.from_quat(new[0])  # the slice changes...
+        np.testing.assert_allclose(ours.as_quat(), new, rtol=0, atol=TOL)  # ...the parent does not
+        np.testing.assert_allclose(got.as_quat(), want.as_quat(), rtol=0, atol=TOL)
