@@ -51,7 +51,7 @@ def cpu_model() -> str:
 # 10^6 (NumPy, the same for both): the memory traffic any implementation of that row pays (a
 # copy of the data it returns), for the rows where SciPy is itself near it.
 ROTATION_CASES = [
-    ("from_quat", "", "R.from_quat(q)"),
+    ("from_quat", "", "R.from_quat(q)", "np.copy(q)"),
     ("from_quat scalar_first", "", "R.from_quat(q, scalar_first=True)"),
     ("from_matrix", "", "R.from_matrix(m)"),
     ("from_matrix assume_valid", "", "R.from_matrix(m, assume_valid=True)"),
@@ -70,11 +70,11 @@ ROTATION_CASES = [
     ("as_quat", "r = R.from_quat(q)", "r.as_quat()", "np.copy(q)"),
     ("as_quat canonical", "r = R.from_quat(q)", "r.as_quat(canonical=True)"),
     ("as_quat scalar_first", "r = R.from_quat(q)", "r.as_quat(scalar_first=True)"),
-    ("as_matrix", "r = R.from_quat(q)", "r.as_matrix()"),
+    ("as_matrix", "r = R.from_quat(q)", "r.as_matrix()", "np.full((n_or_none, 3, 3), 0.5)"),
     ("as_euler ZYX", "r = R.from_quat(q)", "r.as_euler('ZYX')"),
     ("as_euler zxz deg", "r = R.from_quat(q)", "r.as_euler('zxz', degrees=True)"),
     ("as_rotvec", "r = R.from_quat(q)", "r.as_rotvec()"),
-    ("as_mrp", "r = R.from_quat(q)", "r.as_mrp()"),
+    ("as_mrp", "r = R.from_quat(q)", "r.as_mrp()", "np.copy(q)"),
     ("as_davenport", "r = R.from_quat(q)", "r.as_davenport(dav_axes, 'extrinsic')"),
     ("apply", "r = R.from_quat(q)", "r.apply(p)"),
     ("apply inverse", "r = R.from_quat(q)", "r.apply(p, inverse=True)"),
@@ -83,7 +83,7 @@ ROTATION_CASES = [
     ("r ** 0.5", "r = R.from_quat(q)", "r ** 0.5"),
     ("magnitude", "r = R.from_quat(q)", "r.magnitude()"),
     ("approx_equal", "r = R.from_quat(q); r2 = R.from_quat(q2)", "r.approx_equal(r2)"),
-    ("mean", "r = R.from_quat(q)", "r.mean()"),
+    ("mean", "r = R.from_quat(q)", "r.mean()", "q.sum()"),
     ("mean weights", "r = R.from_quat(q)", "r.mean(wts)"),
     ("reduce (group of 12)", "r = R.from_quat(q); g = R.create_group('T')", "r.reduce(g)"),
     ("r[::2]", "r = R.from_quat(q2d)", "r[::2]", "np.copy(q2d[::2])"),

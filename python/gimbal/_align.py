@@ -29,7 +29,7 @@ def align_vectors(a, b, weights, return_sensitivity: bool):
         )
     n = a2.shape[0]
     if weights is None:
-        w = np.ones(n)
+        w = np.ones(1) if n == 1 else None  # n > 1: the compiled call's own unit weights
     else:
         w = np.asarray(weights, dtype=np.float64)
         if w.ndim != 1:
@@ -41,7 +41,9 @@ def align_vectors(a, b, weights, return_sensitivity: bool):
             )
         if np.any(w < 0):
             raise ValueError("`weights` may not contain negative values")
-    n_inf = 1 if n == 1 else int(np.sum(w == np.inf))
+    # no weights: all 1, no infinite one, and None tells the compiled call so (no array of ones)
+    n_inf = 1 if n == 1 else (0 if weights is None else int(np.sum(w == np.inf)))
+    w_arg = None if weights is None else w
     if n_inf > 1:
         raise ValueError("Only one infinite weight is allowed")
     if n_inf == 1 and return_sensitivity:
@@ -77,9 +79,9 @@ def align_vectors(a, b, weights, return_sensitivity: bool):
             return quat, float(np.sqrt(np.sum(w[others] * np.sum(miss * miss, axis=-1)))), None
         return _gimbal.matrix_to_quaternion(matrix, check=False), float(rssd), None
     if return_sensitivity:
-        matrix, rssd, sens = _gimbal.align_vectors(a2, b2, w, return_sensitivity=True)
+        matrix, rssd, sens = _gimbal.align_vectors(a2, b2, w_arg, return_sensitivity=True)
     else:
-        matrix, rssd = _gimbal.align_vectors(a2, b2, w)
+        matrix, rssd = _gimbal.align_vectors(a2, b2, w_arg)
         sens = None
     # gimbal.align_vectors returns the matrix of its quaternion; back to the quaternion exactly
     # to rounding.

@@ -112,8 +112,11 @@ class RigidTransform:
             raise ValueError(
                 f"Expected `translation` to have shape (..., 3), got {t.shape}."
             )
-        return RigidTransform._from_raw_matrix(
-            _gimbal.pose_from_components(t, _IDENTITY_QUAT, check=False))
+        # no rotation to convert: the identity rows written by np.tile (one pass, at the speed
+        # of np.full) and the translation column placed in them
+        m = np.tile(_EYE4, t.shape[:-1] + (1, 1))
+        m[..., :3, 3] = t
+        return RigidTransform._from_raw_matrix(m)
 
     @staticmethod
     def from_components(translation, rotation: Rotation) -> "RigidTransform":
@@ -231,15 +234,23 @@ class RigidTransform:
             if self._matrix.shape[0] == 0:
                 raise IndexError("cannot take from an empty array")
             return RigidTransform._from_raw_matrix(np.take(self._matrix, indexer, axis=0))
-        return RigidTransform._from_raw_matrix(np.array(self._matrix[indexer, ...]))
+        m = self._matrix[indexer, ...]
+        if m.base is None or not np.may_share_memory(m, self._matrix):  # a copy already
+            return RigidTransform._from_raw_matrix(m)
+        # A basic index: a read-only view instead of SciPy's copy, with copy on write on both
+        # sides (as gimbal.Rotation): the same numbers and semantics at no cost.
+        m.flags.writeable = False
+        self._views_out = True
+        return RigidTransform._from_raw_matrix(m)
 
     def __setitem__(self, indexer, value: "RigidTransform"):
         if self.single:
             raise TypeError("Single transform is not subscriptable.")
         if not isinstance(value, RigidTransform):
             raise TypeError("value must be a RigidTransform object")
-        if not self._matrix.flags.writeable:
+        if not self._matrix.flags.writeable or getattr(self, "_views_out", False):
             self._matrix = self._matrix.copy()
+            self._views_out = False
         if indexer is Ellipsis or (isinstance(indexer, np.ndarray) and indexer.dtype == bool):
             self._matrix[indexer] = value._matrix
         else:
