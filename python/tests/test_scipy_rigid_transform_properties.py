@@ -116,8 +116,12 @@ def test_products_apply_inv_and_pow_broadcast_as_scipy(shapes, seed):
     # a Rotation on either side is the pure rotation transform
     q = rng.normal(size=tuple(sb) + (4,))
     rot, srot = Rotation.from_quat(q), SR.from_quat(q)
-    assert_close((a * rot).as_matrix(), (ra * srot).as_matrix())
-    assert_close((rot * a).as_matrix(), (srot * ra).as_matrix())
+    as_transform = ST.from_rotation(srot)
+    assert_close((a * rot).as_matrix(), (ra * as_transform).as_matrix())
+    assert_close((rot * a).as_matrix(), (as_transform * ra).as_matrix())
+    if SCIPY >= (1, 18):  # SciPy 1.17 has no RigidTransform * Rotation
+        assert_close((a * rot).as_matrix(), (ra * srot).as_matrix())
+        assert_close((rot * a).as_matrix(), (srot * ra).as_matrix())
     v = rng.normal(size=tuple(sb) + (3,))
     for inverse in (False, True):
         assert_close(a.apply(v, inverse=inverse), ra.apply(v, inverse=inverse), 1e-11)
