@@ -87,7 +87,7 @@ ROTATION_CASES = [
     ("mean weights", "r = R.from_quat(q)", "r.mean(wts)"),
     ("reduce (group of 12)", "r = R.from_quat(q); g = R.create_group('T')", "r.reduce(g)"),
     ("r[::2]", "r = R.from_quat(q2d)", "r[::2]", "np.copy(q2d[::2])"),
-    ("r[idx] (int array)", "r = R.from_quat(q2d)", "r[idx]", "q2d[idx]"),
+    ("r[idx] (int array)", "r = R.from_quat(q2d)", "r[idx]", "np.take(q2d, idx, axis=0)"),
     ("r[::2] = r2[::2]", "r = R.from_quat(q2d); r2 = R.from_quat(q2d)[::2]", "r.__setitem__(np.s_[::2], r2)",
      "q2d.__setitem__(np.s_[::2], q2d[1::2])"),
     ("iteration, 10^4 (list(r))", "r = R.from_quat(q1e4)", "list(r)"),
