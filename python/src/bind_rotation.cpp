@@ -101,9 +101,9 @@ QArray normalize_py(const QArray& q, bool scalar_first) {
 }
 
 /// Modified Rodrigues parameters p (N, 3) -> unit quaternions (N, 4), x, y, z, w:
-/// q = (2 p, 1 - |p|^2) / (1 + |p|^2) (Shuster, "A survey of attitude representations", 1993,
-/// eq. 253; docs/references.md), SciPy's Rotation.from_mrp. Any finite p is a rotation (|p| > 1
-/// the longer way round, w < 0, as SciPy); NaN and Inf raise ValueError.
+/// q = (2 p, 1 - |p|^2) / (1 + |p|^2) (M. D. Shuster, "A survey of attitude representations",
+/// J. Astronautical Sciences 41(4), 1993, eq. 253), SciPy's Rotation.from_mrp. Any finite p is a
+/// rotation (|p| > 1 the longer way round, w < 0, as SciPy); NaN and Inf raise ValueError.
 QArray from_mrp_py(const QArray& mrp) {
   if (mrp.ndim() != 2 || mrp.shape(1) != 3) throw py::value_error("mrp: expected shape (N, 3)");
   const std::size_t n = static_cast<std::size_t>(mrp.shape(0));
@@ -279,7 +279,7 @@ double python_mod(double a, double b) {
 /// as_davenport for unit quaternions (N, 4) and three unit axes (3, 3), the first and second
 /// and the second and third orthogonal: Bernardes and Viollet, "Quaternion to Euler angles
 /// conversion: A direct, general and computationally efficient method", PLoS ONE 17(11), 2022
-/// (docs/references.md), the steps of python/gimbal/_davenport.py (SciPy's) for one row at a
+/// (docs/references.md [8]), the steps of python/gimbal/_davenport.py (SciPy's) for one row at a
 /// time. Angles (N, 3) in (-pi, pi], radians or degrees; at a singular middle angle (within
 /// 1e-7 rad of 0 or pi, SciPy's threshold) the third angle is 0 and the first carries the
 /// combination.
