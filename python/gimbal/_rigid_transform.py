@@ -112,11 +112,9 @@ class RigidTransform:
             raise ValueError(
                 f"Expected `translation` to have shape (..., 3), got {t.shape}."
             )
-        # no rotation to convert: the identity rows written by np.tile (one pass, at the speed
-        # of np.full) and the translation column placed in them
-        m = np.tile(_EYE4, t.shape[:-1] + (1, 1))
-        m[..., :3, 3] = t
-        return RigidTransform._from_raw_matrix(m)
+        # no rotation to convert: one compiled pass writes [I t; 0 0 0 1] (bind_rotation.cpp)
+        m = _gimbal._rt_from_translation(t.reshape(-1, 3))
+        return RigidTransform._from_raw_matrix(m.reshape(t.shape[:-1] + (4, 4)))
 
     @staticmethod
     def from_components(translation, rotation: Rotation) -> "RigidTransform":

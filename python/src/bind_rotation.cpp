@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -366,6 +367,31 @@ QArray spline_end_py(const QArray& coeff, const QArray& s, int order) {
   return out;
 }
 
+/// The rigid transforms [I t; 0 0 0 1] (N, 4, 4) of translations t (N, 3), written in one pass
+/// over the new memory (RigidTransform.from_translation: no rotation to convert, so no call of
+/// the pose functions; NumPy's fill and column assignment are two passes).
+QArray pose_of_translation_py(const QArray& t) {
+  static constexpr std::array<double, 16> kIdentity4{1, 0, 0, 0, 0, 1, 0, 0,
+                                                     0, 0, 1, 0, 0, 0, 0, 1};
+  if (t.ndim() != 2 || t.shape(1) != 3) throw py::value_error("t: expected shape (N, 3)");
+  const std::size_t n = static_cast<std::size_t>(t.shape(0));
+  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
+  const double* in = t.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* p = in + 3 * i;
+      double* m = o + 16 * i;
+      std::copy(kIdentity4.begin(), kIdentity4.end(), m);
+      m[3] = p[0];
+      m[7] = p[1];
+      m[11] = p[2];
+    }
+  }
+  return out;
+}
+
 /// The shortest-arc rotation taking the direction of b onto that of a (SciPy's align_vectors
 /// with one pair), as gimbal's align_vectors aligns a primary pair: the half-angle arc, then a
 /// second arc from the rotated b to a, which takes the error back to rounding near a half turn.
@@ -430,6 +456,10 @@ void bind_rotation(py::module_& m) {
         "its knots): the rotation vector (order 0), body rate (1) or acceleration (2), (M, 3), "
         "of the cubic with rows a, b, c of coeff at offsets s.",
         py::arg("coeff"), py::arg("s"), py::arg("order"));
+  m.def("_rt_from_translation", &pose_of_translation_py,
+        "_rt_from_translation(t) -> ndarray\n\nPrivate (gimbal.RigidTransform.from_translation): "
+        "[I t; 0 0 0 1] (N, 4, 4) of translations (N, 3).",
+        py::arg("t"));
   m.def("_rot_shortest_arc", &shortest_arc_py,
         "_rot_shortest_arc(a, b) -> ndarray\n\nPrivate (gimbal.Rotation.align_vectors with one "
         "pair): the shortest-arc quaternion taking the direction of b onto that of a.",
