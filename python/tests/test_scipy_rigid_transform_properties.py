@@ -33,7 +33,7 @@ ND = SCIPY >= (1, 17)
 needs_nd = pytest.mark.skipif(not ND, reason=f"SciPy {scipy.__version__} has no N-d RigidTransform (1.17+)")
 
 TOL = 1e-12
-SETTINGS = settings(derandomize=True, max_examples=40, deadline=None)
+SETTINGS = settings(derandomize=True, max_examples=40, deadline=None, database=None)
 
 batch_shapes = hnp.array_shapes(min_dims=1, max_dims=3, min_side=0, max_side=4) if ND else \
     hnp.array_shapes(min_dims=1, max_dims=1, min_side=0, max_side=5)

@@ -15,7 +15,7 @@ from hypothesis.extra import numpy as hnp  # noqa: E402
 from gimbal import Rotation  # noqa: E402
 from test_scipy_rotation_api import ND, SCIPY, SR, TOL, assert_same_rotation, needs_nd, unit_quats  # noqa: E402
 
-SETTINGS = settings(derandomize=True, max_examples=60, deadline=None)
+SETTINGS = settings(derandomize=True, max_examples=60, deadline=None, database=None)
 
 batch_shapes = hnp.array_shapes(min_dims=1, max_dims=3, min_side=0, max_side=4) if ND else \
     hnp.array_shapes(min_dims=1, max_dims=1, min_side=1, max_side=5)  # SciPy 1.10: no empty batch
