@@ -96,7 +96,7 @@ ROTATION_CASES = [
 TRANSFORM_CASES = [
     ("T.from_matrix", "", "T.from_matrix(tm)"),
     ("T.from_rotation", "r = R.from_quat(q)", "T.from_rotation(r)"),
-    ("T.from_translation", "", "T.from_translation(p)"),
+    ("T.from_translation", "", "T.from_translation(p)", "np.full((n_or_none, 4, 4), 0.5)"),
     ("T.from_components", "r = R.from_quat(q)", "T.from_components(p, r)"),
     ("T.from_exp_coords", "", "T.from_exp_coords(xi)"),
     ("T.from_dual_quat", "", "T.from_dual_quat(dq)"),
