@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libhwy-dev libsleef-dev libcli11-dev libmpfr-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-transforms3d
+  python3-hypothesis
   python3-venv
   python3-dev
   clang libclang-rt-14-dev clang-format-14 clang-tidy-14
