@@ -15,6 +15,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;     ///< unreadable or rejected input, unknown REP
 inline constexpr int kExitUsage = 2;        ///< malformed command line
 inline constexpr int kExitNotRotation = 3;  ///< `gimbal check`: well-formed input, not a rotation
+                                            ///< (or, --from POSE, not a rigid transform)
 inline constexpr int kExitNoMatch = 4;      ///< `gimbal identify`: no hypothesis fits
 
 enum class Format { text, csv, json };
@@ -59,6 +60,9 @@ struct CheckArgs {
   Format format = Format::text;
   std::vector<std::string> values;
   int digits = kTextDigits;
+  std::string from = "matrix";       ///< --from: matrix (3x3) or a POSE (pose_rep.hpp)
+  TableOptions table;                ///< --header, --no-header, --columns, --keep, --keep-rest
+  OnError on_error = OnError::stop;  ///< an unreadable row (a defect is a report, not an error)
 };
 
 /// `gimbal resample` and `gimbal rates` (resample.cpp, rates.cpp, series_log.hpp).

@@ -817,4 +817,17 @@ int run_convert(const ConvertArgs& args) {
   return stream ? convert_stream(ctx) : convert_one(ctx);
 }
 
+// The json writers above, for the pose output of pose_commands.cpp and check.cpp
+// (declared in pose_commands.hpp).
+void append_json_number(std::string& s, double v, int digits) { json_number(s, v, digits); }
+void append_json_array(std::string& s, const double* v, std::size_t n, int digits) {
+  json_array(s, v, n, digits);
+}
+void append_json_string(std::string& s, std::string_view text) { json_string(s, text); }
+void append_json_kept(std::string& s, const Table* table) { json_kept(s, table); }
+void append_json_rotation(std::string& s, const Rep& rep, Rotation& rotation,
+                          const ConvertArgs& a) {
+  json_member(s, rep, rotation, a);
+}
+
 }  // namespace gimbal::cli

@@ -225,22 +225,52 @@ int main(int argc, char** argv) {
   convert->footer("\n" + rep_help() + "\n" + kConvertExamples);
 
   CheckArgs k;
+  std::string check_on_error = "stop";
+  bool check_header = false, check_no_header = false;
   auto* check = app.add_subcommand(
-      "check", "Is this 3x3 matrix a rotation? If not, why not; the nearest rotation.");
+      "check",
+      "Is this 3x3 matrix a rotation (--from POSE: this pose a rigid transform)? If not, why "
+      "not; the nearest one.");
+  check
+      ->add_option("--from", k.from,
+                   "matrix (default: 9 numbers, a 3x3 matrix) or a POSE: matrix4, pose:xyz+REP,\n"
+                   "dualquat, twist (docs/cli.md, \"Poses\")")
+      ->type_name("REP");
   check->add_option("--tol", k.tolerance, "Tolerance on max |M^T M - I| and |det M - 1|")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  check
+      ->add_option("--on-error", check_on_error,
+                   "An unreadable row: stop (default), skip it, or nan (report it as unreadable\n"
+                   "in the output too); a row that is read is always reported")
+      ->check(CLI::IsMember({"stop", "skip", "nan"}));
+  auto* check_header_flag =
+      check->add_flag("--header", check_header, "The first line is a header (default: detected)");
+  check->add_flag("--no-header", check_no_header, "The first line is data")
+      ->excludes(check_header_flag);
+  check->add_option("--columns", k.table.columns, "The input columns, by header name or index")
+      ->delimiter(',')
+      ->type_name("COLS");
+  check
+      ->add_option("--keep", k.table.keep,
+                   "Columns shown with each report (text: row 3 (t=0.5): ...; json: keep)")
+      ->delimiter(',')
+      ->type_name("COLS");
+  check->add_flag("--keep-rest", k.table.keep_rest, "Keep every column not in --columns");
   check->add_option("--format", check_format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
   check->add_option("--digits", k.digits, "Significant digits of text output")
       ->capture_default_str()
       ->check(CLI::Range(1, 17));
   check->add_option("VALUES", k.values,
-                    "r11 r12 r13 r21 r22 r23 r31 r32 r33; none: rows from stdin");
+                    "r11 r12 r13 r21 r22 r23 r31 r32 r33 (or the POSE's numbers); none: rows "
+                    "from stdin");
   check->footer(
       "\nExamples:\n  gimbal check 1 0 0 0 1 0 0 0 -1\n  gimbal check --tol 1e-6 < matrices.txt\n"
-      "Exit status: 0 every matrix is a rotation, 3 some matrix is not, 1 bad input, 2 usage "
-      "error.\n"
+      "  gimbal check --from matrix4 0 -1 0 1 1 0 0 2 0 0 1 3 0 0 0 1\n"
+      "  gimbal check --from matrix4 --keep t --format json < transforms.csv\n"
+      "Exit status: 0 every matrix is a rotation (every pose a rigid transform), 3 some is not,\n"
+      "1 bad input (unreadable: row and column named), 2 usage error.\n"
       "NaN and infinite entries are read here and reported as the defect.\n");
 
   // The series commands (resample.cpp, rates.cpp): a log with a time column.
@@ -357,6 +387,12 @@ int main(int argc, char** argv) {
   c.table.header = header ? HeaderMode::yes : no_header ? HeaderMode::no : HeaderMode::detect;
   c.euler.split = split == "first" ? gimbal::LockSplit::first_zero : gimbal::LockSplit::third_zero;
   k.format = check_format == "json" ? Format::json : Format::text;
+  k.on_error = check_on_error == "skip"  ? OnError::skip
+               : check_on_error == "nan" ? OnError::nan
+                                         : OnError::stop;
+  k.table.header = check_header      ? HeaderMode::yes
+                   : check_no_header ? HeaderMode::no
+                                     : HeaderMode::detect;
   for (int i = 0; i < 2; ++i) {
     SeriesLogArgs& l = i == 0 ? rs.log : rt.log;
     l.format = series_format[i] == "text" ? Format::text : Format::csv;

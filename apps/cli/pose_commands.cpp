@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -136,10 +137,122 @@ std::string describe(const Posed& pose, const std::optional<PoseRep>& only, bool
   section("Twist (exp coordinates): omega (rad), v", rep("twist"));
   const ScrewParameters<double> sc = to_screw(pose);
   s += "Screw: point " + numbers(sc.point.v.data(), 3, digits) + "  direction " +
-       numbers(sc.direction.v.data(), 3, digits) + "  pitch " + format_double(sc.pitch, digits) +
-       "  angle " + format_double(degrees ? rad_to_deg(sc.angle) : sc.angle, digits) +
-       (degrees ? " deg" : " rad") + "\n";
+       numbers(sc.direction.v.data(), 3, digits);
+  if (std::isfinite(sc.pitch))
+    s += "  pitch " + format_double(sc.pitch, digits) + "  angle " +
+         format_double(degrees ? rad_to_deg(sc.angle) : sc.angle, digits) +
+         (degrees ? " deg" : " rad") + "\n";
+  else  // a pure translation: infinite pitch, the "angle" is the distance moved
+    s += "  pitch inf (a pure translation)  distance " + format_double(sc.angle, digits) + "\n";
   return s;
+}
+
+// ---- json ---------------------------------------------------------------------------------
+
+int json_digits(const ConvertArgs& a) { return a.digits_given ? a.digits : 0; }
+
+/// `rows` arrays of `cols` numbers: [[...],[...]].
+void json_rows(std::string& s, const double* v, std::size_t rows, std::size_t cols, int digits) {
+  s += '[';
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (i) s += ',';
+    append_json_array(s, v + cols * i, cols, digits);
+  }
+  s += ']';
+}
+
+Rotation rotation_of(const Posed& pose) {
+  Rotation r;
+  r.source = RepKind::matrix;
+  r.R = pose.rotation();
+  r.has_matrix = true;
+  return r;
+}
+
+bool rep_has_angles(const Rep& rep) {
+  return rep.kind == RepKind::euler || rep.kind == RepKind::axisangle ||
+         rep.kind == RepKind::rotvec;
+}
+
+/// Whether the json of this output holds angles in the --deg unit (then "units" says which).
+bool side_has_angles(const std::optional<Side>& to) {
+  if (!to) return true;  // every representation: the rotation vector, the screw angle
+  if (to->rotation) return rep_has_angles(*to->rotation);
+  return to->pose->kind == PoseKind::translation_rotation && rep_has_angles(to->pose->rotation);
+}
+
+/// The member of one POSE: "matrix4":[[4 rows]], "translation":[x,y,z] and the rotation's
+/// member as convert writes it ("quat_wxyz":[...], "euler":{...}), "dualquat_wxyz":[8],
+/// "twist_omega_v":[6] (the order in the name).
+void json_pose_member(std::string& s, const PoseRep& rep, const Posed& pose, const ConvertArgs& a) {
+  const int nd = json_digits(a);
+  double v[16];
+  const std::size_t n = pose_output_values(rep, pose, a.degrees, a.euler, v);
+  switch (rep.kind) {
+    case PoseKind::matrix4:
+      s += "\"matrix4\":";
+      json_rows(s, v, 4, 4, nd);
+      return;
+    case PoseKind::translation_rotation: {
+      s += "\"translation\":";
+      append_json_array(s, v, 3, nd);
+      s += ',';
+      Rotation r = rotation_of(pose);
+      append_json_rotation(s, rep.rotation, r, a);
+      return;
+    }
+    case PoseKind::dualquat:
+      s += rep.order == QuaternionOrder::wxyz ? "\"dualquat_wxyz\":" : "\"dualquat_xyzw\":";
+      append_json_array(s, v, n, nd);
+      return;
+    default:
+      s += rep.twist_order == TwistOrder::omega_v ? "\"twist_omega_v\":" : "\"twist_v_omega\":";
+      append_json_array(s, v, n, nd);
+      return;
+  }
+}
+
+/// One json object for one pose: the requested representation, or every one (4x4 matrix,
+/// translation + quaternion, rotation vector, dual quaternion, twist, screw).
+void json_pose_object(std::string& s, const std::optional<Side>& to, const Posed& pose,
+                      const ConvertArgs& a, std::size_t row, const Table* table) {
+  s += '{';
+  if (row) s += "\"row\":" + std::to_string(row) + ',';
+  append_json_kept(s, table);
+  if (side_has_angles(to)) s += std::string("\"units\":\"") + (a.degrees ? "deg" : "rad") + "\",";
+  if (to && to->pose) {
+    json_pose_member(s, *to->pose, pose, a);
+  } else if (to) {
+    Rotation r = rotation_of(pose);
+    append_json_rotation(s, *to->rotation, r, a);
+  } else {
+    for (const char* rep : {"matrix4", "pose:xyz+quat", "pose:xyz+rotvec", "dualquat", "twist"}) {
+      const PoseRep p = *parse_pose_rep(rep);
+      if (p.kind == PoseKind::translation_rotation && p.rotation.kind == RepKind::rotvec) {
+        s += ',';
+        Rotation r = rotation_of(pose);
+        append_json_rotation(s, p.rotation, r, a);  // the translation is written once
+        continue;
+      }
+      if (p.kind != PoseKind::matrix4) s += ',';
+      json_pose_member(s, p, pose, a);
+    }
+    const ScrewParameters<double> sc = to_screw(pose);
+    const int nd = json_digits(a);
+    s += ",\"screw\":{\"point\":";
+    append_json_array(s, sc.point.v.data(), 3, nd);
+    s += ",\"direction\":";
+    append_json_array(s, sc.direction.v.data(), 3, nd);
+    s += ",\"pitch\":";
+    if (std::isfinite(sc.pitch))  // a pure translation: infinite pitch, null in json
+      append_json_number(s, sc.pitch, nd);
+    else
+      s += "null";
+    s += ",\"angle\":";
+    append_json_number(s, a.degrees ? rad_to_deg(sc.angle) : sc.angle, nd);
+    s += '}';
+  }
+  s += "}\n";
 }
 
 }  // namespace
@@ -183,31 +296,40 @@ int run_pose_convert(const ConvertArgs& a) {
       write_row(out, w, write_side(*to, pose, a.degrees, w), ',', digits);
       return kExitOk;
     }
-    if (a.format != Format::text) {
-      std::fprintf(stderr, "gimbal: poses are written as text or csv (--format json: not yet)\n");
+    if (a.format == Format::csv) {
+      std::fprintf(stderr, "gimbal: --format csv needs --to POSE (without --to: text or json)\n");
       return kExitUsage;
+    }
+    if (a.format == Format::json) {
+      std::string s;
+      json_pose_object(s, to, pose, a, 0, nullptr);
+      std::fwrite(s.data(), 1, s.size(), stdout);
+      return kExitOk;
     }
     const std::string s = describe(pose, to ? to->pose : std::nullopt, a.degrees, a.digits);
     std::fwrite(s.data(), 1, s.size(), stdout);
     return kExitOk;
   }
-  if (!to) {
-    std::fprintf(stderr, "gimbal: a stream of poses needs --to POSE\n");
-    return kExitUsage;
-  }
-  if (a.format == Format::json) {
+  // A stream: csv with --to, json (every representation) without, as for rotations.
+  const Format format = a.format_given ? a.format : to ? Format::csv : Format::json;
+  const bool json = format == Format::json;
+  if (!to && !json) {
     std::fprintf(stderr,
-                 "gimbal: poses are written as csv or text rows (--format json: not yet)\n");
+                 "gimbal: a stream of poses as %s needs --to POSE (without --to: --format json)\n",
+                 format == Format::csv ? "csv" : "text");
     return kExitUsage;
   }
   auto out = std::make_unique<Output>(1);
   auto reader = std::make_unique<LineReader>(0, *out);
   const std::size_t n_in = from->count();
   Table table(a.table, n_in);
-  const char sep = a.format == Format::text ? ' ' : ',';
-  const std::vector<std::string> names =
-      to->pose ? pose_output_names(*to->pose, a.degrees) : output_names(*to->rotation, a.degrees);
+  const char sep = format == Format::text ? ' ' : ',';
+  std::vector<std::string> names;
+  if (to)
+    names =
+        to->pose ? pose_output_names(*to->pose, a.degrees) : output_names(*to->rotation, a.degrees);
   std::vector<double> nan_row(names.size(), NAN);
+  std::string text;
   std::size_t row = 0, read = 0, rejected = 0, converted = 0;
   double v[32], w[16];
   std::string_view line;
@@ -222,8 +344,17 @@ int run_pose_convert(const ConvertArgs& a) {
       std::fprintf(stderr, "gimbal: row %zu%s%s: %s%s\n", row, where.empty() ? "" : ", ",
                    where.c_str(), what.c_str(), tail);
     if (a.on_error == OnError::nan) {
-      table.write_kept(*out, sep);
-      write_row(*out, nan_row.data(), nan_row.size(), sep, 0);
+      if (json) {  // {"row":4,"keep":{...},"error":"..."}, as for rotations
+        text = "{\"row\":" + std::to_string(row) + ",";
+        append_json_kept(text, table.fielded() ? &table : nullptr);
+        text += "\"error\":";
+        append_json_string(text, where.empty() ? what : where + ": " + what);
+        text += "}\n";
+        out->write(text);
+      } else {
+        table.write_kept(*out, sep);
+        write_row(*out, nan_row.data(), nan_row.size(), sep, 0);
+      }
     }
     return a.on_error == OnError::stop;
   };
@@ -236,7 +367,14 @@ int run_pose_convert(const ConvertArgs& a) {
       if (fail("", "row too long")) return kExitBadInput;
       continue;
     }
-    if (table.skips(line)) continue;
+    if (table.skips(line)) {
+      if (a.on_error == OnError::nan && !json) {  // line N of the output is line N of the input
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        out->write(line.data(), line.size());
+        out->write("\n", 1);
+      }
+      continue;
+    }
     if (!table.started()) {
       std::string error;
       const bool header = table.start(line, error);
@@ -246,7 +384,7 @@ int run_pose_convert(const ConvertArgs& a) {
         return kExitUsage;
       }
       if (header) {
-        out->write(table.header_row(names, sep));
+        if (!json) out->write(table.header_row(names, sep));
         continue;
       }
     }
@@ -263,10 +401,20 @@ int run_pose_convert(const ConvertArgs& a) {
     }
     ++converted;
     frames.apply(pose);
+    if (json) {
+      text.clear();
+      json_pose_object(text, to, pose, a, row, table.fielded() ? &table : nullptr);
+      out->write(text);
+      continue;
+    }
     table.write_kept(*out, sep);
     write_row(*out, w, write_side(*to, pose, a.degrees, w), sep, digits);
   }
   out->flush();
+  if (rejected > kMessageCap && a.on_error != OnError::stop)
+    std::fprintf(stderr,
+                 "gimbal: ... and %zu more rejected rows not listed (the first %zu are above)\n",
+                 rejected - kMessageCap, kMessageCap);
   if (rejected)
     std::fprintf(stderr, "gimbal: %s %zu of %zu rows (reported above)\n",
                  a.on_error == OnError::nan ? "wrote NaN for" : "skipped", rejected, read);

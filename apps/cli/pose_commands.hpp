@@ -3,8 +3,10 @@
 // points or directions read from standard input), `gimbal compose` and `gimbal inverse`
 // (one-offs, on poses and on rotations). docs/cli.md, "Poses".
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
@@ -30,6 +32,17 @@ struct PoseCommandArgs {
   TableOptions table;
   int digits = 0;
 };
+
+/// The json writers of `gimbal convert` (defined in convert.cpp), shared with the pose
+/// output and `gimbal check`: a number as csv writes it (`digits` significant, 0: shortest
+/// round trip), an array of them, a quoted string, the `"keep":{...},` member of a stream row
+/// (nothing without kept columns or a table), and the member of one rotation REP
+/// (`"quat_wxyz":[...]`, ...) as convert writes it.
+void append_json_number(std::string& s, double v, int digits);
+void append_json_array(std::string& s, const double* v, std::size_t n, int digits);
+void append_json_string(std::string& s, std::string_view text);
+void append_json_kept(std::string& s, const Table* table);
+void append_json_rotation(std::string& s, const Rep& rep, Rotation& rotation, const ConvertArgs& a);
 
 /// Adds the three subcommands to `app`; their arguments land in `args`.
 void add_pose_commands(CLI::App& app, PoseCommandArgs& args);

@@ -105,14 +105,27 @@ namespace {
 
 std::string g(double v) { return format_double(v, 3); }
 
+/// The remedy for a 4x4 matrix whose bottom row is not 0 0 0 1: a transposed (column-major)
+/// pose has its translation there and zeros in the last column.
+std::string bottom_row_hint(const double* v, double tol) {
+  const bool last_column_zero =
+      std::abs(v[3]) <= tol && std::abs(v[7]) <= tol && std::abs(v[11]) <= tol;
+  if (last_column_zero && std::abs(v[15] - 1) <= tol)
+    return "it looks column-major (the translation in the bottom row, 0 0 0 in the last "
+           "column): transpose it (write it row by row)";
+  return "a 4x4 pose ends in 0 0 0 1: is it transposed (column-major) or projective?";
+}
+
 }  // namespace
 
 bool read_pose(const PoseRep& rep, const double* v, std::size_t n, const InputOptions& options,
                Posed& out, InputProblem& problem) {
   for (std::size_t k = 0; k < n; ++k)
     if (!std::isfinite(v[k])) {
-      problem.message = "value " + std::to_string(k + 1) + " is " + format_double(v[k]) +
-                        ": a pose has finite entries";
+      const std::vector<std::string> names = pose_output_names(rep, options.degrees);
+      problem.message = "value " + std::to_string(k + 1) +
+                        (k < names.size() ? " (" + names[k] + ")" : std::string()) + " is " +
+                        format_double(v[k]) + ": a pose has finite entries";
       return false;
     }
   Rotation rotation;
@@ -125,9 +138,7 @@ bool read_pose(const PoseRep& rep, const double* v, std::size_t n, const InputOp
             problem.message = "not a rigid transform: bottom row entry m4" + std::to_string(j + 1) +
                               " = " + format_double(v[12 + j], 6) + " should be " +
                               (j == 3 ? "1" : "0") + " (off by " + g(e) + " > tolerance " +
-                              g(options.tolerance) +
-                              "); a 4x4 pose ends in 0 0 0 1: is it transposed (column-major) "
-                              "or projective?";
+                              g(options.tolerance) + "); " + bottom_row_hint(v, options.tolerance);
             return false;
           }
         }

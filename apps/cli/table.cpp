@@ -185,7 +185,9 @@ bool Table::start(std::string_view line, std::string& error) {
 bool Table::read(std::string_view line, double* values, RowProblem& problem) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF: no column of its own
   if (!fielded_) {
-    const RowResult r = parse_row(line, value_count_, values);
+    const RowResult r = options_.allow_nonfinite
+                            ? parse_row_allow_nonfinite(line, value_count_, values)
+                            : parse_row(line, value_count_, values);
     if (r.status == RowStatus::values) return true;
     problem.column = r.column;
     problem.what = r.status == RowStatus::skip ? "no numbers" : std::string(r.problem);
@@ -201,7 +203,9 @@ bool Table::read(std::string_view line, double* values, RowProblem& problem) {
   }
   for (std::size_t i = 0; i < value_index_.size(); ++i) {
     const std::size_t k = value_index_[i];
-    const RowResult r = parse_row(fields_[k], 1, values + i);
+    const RowResult r = options_.allow_nonfinite
+                            ? parse_row_allow_nonfinite(fields_[k], 1, values + i)
+                            : parse_row(fields_[k], 1, values + i);
     if (r.status == RowStatus::values) continue;
     problem.column = k + 1;
     problem.what = r.status == RowStatus::skip       ? "empty field"

@@ -32,6 +32,7 @@ struct TableOptions {
   std::vector<std::string> columns;  ///< names or 1-based indices; empty: every column not kept
   std::vector<std::string> keep;     ///< columns passed through, by name or index
   bool keep_rest = false;            ///< pass through every column not in `columns`
+  bool allow_nonfinite = false;      ///< read NaN and infinity as numbers (`gimbal check`)
 };
 
 /// A problem with one data row: the 1-based column (a field index in table mode, a byte

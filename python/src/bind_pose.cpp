@@ -13,7 +13,9 @@
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,6 +62,69 @@ bool poses_clean(const Plan& p, std::size_t k, const RotationPolicy& pol) {
     return s == s;
   }
   return count_non_poses(x, n, pol.tolerance<T>()) == 0;
+}
+
+/// The options of a batch call that checks its pose arguments `pose_args` as the policy does,
+/// or nothing when the per-element loop must run (orthonormalize, or check=False with a
+/// non-finite entry): with check=True the check is fused into the batch pass
+/// (rotation_tolerance: a pose take_pose refuses gives NaN outputs, counted), and a non-zero
+/// count sends the caller to the loop, which names the element and the reason.
+template <class T>
+std::optional<batch::BatchOptions> batch_checks(const Plan& p,
+                                                std::initializer_list<std::size_t> pose_args,
+                                                const RotationPolicy& pol) {
+  if (pol.orthonormalize) return std::nullopt;
+  batch::BatchOptions o;
+  if (pol.check) {
+    o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
+    return o;
+  }
+  for (const std::size_t k : pose_args)
+    if (!poses_clean<T>(p, k, pol)) return std::nullopt;
+  return o;
+}
+
+/// Number of elements of argument k the batch call reads: p.count, or 1 when broadcast.
+std::size_t arg_count(const Plan& p, std::size_t k) { return p.args[k].stride ? p.count : 1; }
+
+/// Runs a batch call without the GIL; true when no element gave a NaN or Inf (else the
+/// caller's loop redoes the call element by element and reports the first bad input).
+template <class Call>
+bool batch_done(Call&& call) {
+  std::size_t bad;
+  {
+    py::gil_scoped_release release;
+    bad = call();
+  }
+  return bad == 0;
+}
+
+/// Reads poses k0 and k1 of element i under the policy, naming the argument that fails.
+template <class T>
+bool take_two_poses(const Plan& p, std::size_t i, const RotationPolicy& pol, Pose<T>& x, Pose<T>& y,
+                    Failure& f, std::size_t& failed) {
+  failed = 0;
+  if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+  failed = 1;
+  return take_pose(p.at<T>(1, i), i, pol, y, f);
+}
+
+/// The loop of the functions of one pose (argument 0): out element i, of core shape `core`,
+/// is written by fn(pose i, out + width i).
+template <class T, class Fn>
+py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::ssize_t> core,
+                     Fn&& fn) {
+  std::size_t width = 1;
+  for (const auto c : core) width *= static_cast<std::size_t>(c);
+  py::array_t<T> out(p.out_shape(std::move(core)));
+  T* o = out.mutable_data();
+  run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+    Pose<T> x;
+    if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+    fn(x, o + width * i);
+    return true;
+  });
+  return std::move(out);
 }
 
 template <class T>
@@ -157,18 +222,15 @@ py::object compose_py(const py::object& a, const py::object& b, const py::object
     using T = decltype(zero);
     py::array_t<T> out(p.out_shape({4, 4}));
     T* o = out.mutable_data();
-    if (poses_clean<T>(p, 0, pol) && poses_clean<T>(p, 1, pol)) {
-      py::gil_scoped_release release;
-      const std::size_t na = p.args[0].stride ? p.count : 1, nb = p.args[1].stride ? p.count : 1;
-      static_cast<void>(batch::compose_poses(p.at<T>(0, 0), na, p.at<T>(1, 0), nb, p.count, o));
-      return std::move(out);
-    }
+    if (const auto opt = batch_checks<T>(p, {0, 1}, pol))
+      if (batch_done([&] {
+            return batch::compose_poses(p.at<T>(0, 0), arg_count(p, 0), p.at<T>(1, 0),
+                                        arg_count(p, 1), p.count, o, *opt);
+          }))
+        return std::move(out);
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       Pose<T> x, y;
-      failed = 0;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      failed = 1;
-      if (!take_pose(p.at<T>(1, i), i, pol, y, f)) return false;
+      if (!take_two_poses(p, i, pol, x, y, f, failed)) return false;
       store_pose(x * y, o + 16 * i);
       return true;
     });
@@ -182,20 +244,13 @@ py::object inverse_py(const py::object& pose, const py::object& tol, bool orthon
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
-    T* o = out.mutable_data();
-    if (poses_clean<T>(p, 0, pol)) {
-      py::gil_scoped_release release;
-      static_cast<void>(batch::inverse_poses(p.at<T>(0, 0), p.count, o));
-      return std::move(out);
+    if (const auto opt = batch_checks<T>(p, {0}, pol)) {
+      py::array_t<T> out(p.out_shape({4, 4}));
+      T* o = out.mutable_data();
+      if (batch_done([&] { return batch::inverse_poses(p.at<T>(0, 0), p.count, o, *opt); }))
+        return std::move(out);
     }
-    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
-      Pose<T> x;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      store_pose(x.inverse(), o + 16 * i);
-      return true;
-    });
-    return std::move(out);
+    return map_poses<T>(p, pol, {4, 4}, [](const Pose<T>& x, T* o) { store_pose(x.inverse(), o); });
   });
 }
 
@@ -209,17 +264,21 @@ py::object apply_py(const py::object& pose, const py::object& points, bool direc
     T* o = out.mutable_data();
     // The batch kernels when the poses pass the policy as they are and the points are not
     // broadcast (the common cases: one pose for many points, one pose per point).
+    // One pose: checked here once (poses_clean), then applied unchecked; one pose per point:
+    // the check fused into the batch pass (batch_checks). A bad pose, or a NaN or Inf point,
+    // is found and reported by the loop below.
     const bool points_full = p.args[1].stride == 3 || p.count <= 1;
-    if (!inverse_pose && points_full && poses_clean<T>(p, 0, pol)) {
+    if (!inverse_pose && points_full) {
       const T* x = p.at<T>(1, 0);
-      std::size_t bad;
-      {
-        py::gil_scoped_release release;
-        bad = p.args[0].stride == 0 ? batch::apply_pose(p.at<T>(0, 0), x, p.count, o, direction)
-                                    : batch::apply_poses(p.at<T>(0, 0), x, p.count, o, direction);
+      if (p.args[0].stride == 0) {
+        if (poses_clean<T>(p, 0, pol) &&
+            batch_done([&] { return batch::apply_pose(p.at<T>(0, 0), x, p.count, o, direction); }))
+          return std::move(out);
+      } else if (const auto opt = batch_checks<T>(p, {0}, pol)) {
+        if (batch_done(
+                [&] { return batch::apply_poses(p.at<T>(0, 0), x, p.count, o, direction, *opt); }))
+          return std::move(out);
       }
-      if (bad == 0) return std::move(out);
-      // A NaN or Inf point: found and reported by the loop below.
     }
     // One pose for all points: checked once, then a plain loop.
     const bool one_pose = p.args[0].stride == 0;
@@ -260,10 +319,7 @@ py::object interpolate_py(const py::object& a, const py::object& b, const py::ob
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       Pose<T> x, y;
-      failed = 0;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      failed = 1;
-      if (!take_pose(p.at<T>(1, i), i, pol, y, f)) return false;
+      if (!take_two_poses(p, i, pol, x, y, f, failed)) return false;
       failed = 2;
       const T* t = p.at<T>(2, i);
       if (!finite_vector(t, i, f, 1)) return false;
@@ -333,18 +389,11 @@ py::object to_dual_quaternion_py(const py::object& pose, bool scalar_first, cons
                                  bool orthonormalize, bool check) {
   const Plan p = make_plan({pose_arg(pose, "pose")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  const auto qo = order(scalar_first);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({8}));
-    T* o = out.mutable_data();
-    const auto qo = order(scalar_first);
-    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
-      Pose<T> x;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      to_dual_quaternion(x).store(qo, o + 8 * i);
-      return true;
-    });
-    return std::move(out);
+    return map_poses<T>(p, pol, {8},
+                        [&](const Pose<T>& x, T* o) { to_dual_quaternion(x).store(qo, o); });
   });
 }
 
@@ -392,15 +441,7 @@ py::object to_exp_coords_py(const py::object& pose, const std::string& order_nam
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({6}));
-    T* o = out.mutable_data();
-    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
-      Pose<T> x;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      se3_log(x).store(to, o + 6 * i);
-      return true;
-    });
-    return std::move(out);
+    return map_poses<T>(p, pol, {6}, [&](const Pose<T>& x, T* o) { se3_log(x).store(to, o); });
   });
 }
 
@@ -489,15 +530,8 @@ py::object adjoint_py(const py::object& pose, const std::string& order_name, con
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({6, 6}));
-    T* o = out.mutable_data();
-    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
-      Pose<T> x;
-      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
-      store6(se3_adjoint(x).reordered(to), o + 36 * i);
-      return true;
-    });
-    return std::move(out);
+    return map_poses<T>(p, pol, {6, 6},
+                        [&](const Pose<T>& x, T* o) { store6(se3_adjoint(x).reordered(to), o); });
   });
 }
 

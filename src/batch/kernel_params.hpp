@@ -114,6 +114,15 @@ struct TypedKernels {
   /// direction), the arithmetic of core/pose.hpp lane by lane (kernel_pose.cpp).
   KernelCount (*apply_pose)(const T* pose, const T* points, std::size_t n, bool direction,
                             T* out) = nullptr;
+  /// n poses (n x 16): applied to n points, inverted, composed (a or b one pose when a_one /
+  /// b_one), as the scalar loops of pose.cpp; with c.rotation a pose that is not rigid within
+  /// c.rotation_tolerance gives NaN (kernel_pose.cpp, RigidMask).
+  KernelCount (*apply_poses)(const T* poses, const T* points, std::size_t n, bool direction,
+                             const InputChecks<T>& c, T* out) = nullptr;
+  KernelCount (*inverse_poses)(const T* poses, std::size_t n, const InputChecks<T>& c,
+                               T* out) = nullptr;
+  KernelCount (*compose_poses)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                               const InputChecks<T>& c, T* out) = nullptr;
   /// Rotation vectors (n x 3) <-> quaternions (n x 4), as convert/axis_angle.hpp
   /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
   KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;

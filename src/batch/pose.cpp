@@ -1,182 +1,228 @@
-// The entry points of gimbal/batch/pose.hpp: one pose applied to points through the SIMD
-// kernel of the dispatched target (kernel_pose.cpp) with the scalar point for the tail; the
-// other functions as plain loops over the elements (the arithmetic of core/pose.hpp written out
-// entry by entry). Split over threads by run_chunks. Memory-bound: a point is 24 bytes in and
-// 24 out for 9 multiplies.
+// The entry points of gimbal/batch/pose.hpp: the SIMD kernels of the dispatched target
+// (kernel_pose.cpp) on whole blocks, the scalar element below for the tail (and for
+// everything on the scalar target): the arithmetic of core/pose.hpp written out entry by
+// entry, in the kernels' order, so both give the same bits. Split over threads by run_chunks.
+// Memory-bound: a point is 24 bytes in and 24 out for 9 multiplies, a pose 128 bytes.
 
 #include "gimbal/batch/pose.hpp"
 
+#include <cmath>
 #include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <utility>
 
+#include "gimbal/convert/rotation_check.hpp"
 #include "kernel_params.hpp"
 #include "run_chunks.hpp"
 
 namespace gimbal::batch {
 namespace {
 
-/// 1 when any of the three values is NaN or Inf: x * 0 is NaN exactly then (no branch, so
+using detail::InputChecks;
+using detail::KernelCount;
+using detail::TypedKernels;
+
+/// 1 when any of the `count` values is NaN or Inf: x * 0 is NaN exactly then (no branch, so
 /// the loops stay vectorised).
 template <class T>
-inline std::size_t non_finite3(T a, T b, T c) {
-  const T s = a * T(0) + b * T(0) + c * T(0);
+inline std::size_t non_finite(const T* v, std::size_t count) {
+  T s = v[0] * T(0);
+  for (std::size_t k = 1; k < count; ++k) s += v[k] * T(0);
   return s != s ? 1 : 0;
 }
 
-/// One point of apply_one: o[3i..3i+3) = R p[3i..3i+3) (+ t unless direction).
+/// The rotation_tolerance test on one pose (16 numbers), as the kernels' RigidMask: true when
+/// the check is off, or the rotation block passes it as for matrices (batch.cpp), the
+/// translation is finite and the bottom row is 0 0 0 1 within the tolerance.
 template <class T>
-std::size_t apply_one_scalar_point(const T* m, const T* p, std::size_t i, T* o, bool direction) {
-  const T x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-  const T a = m[0] * x + m[1] * y + m[2] * z + (direction ? T(0) : m[3]);
-  const T b = m[4] * x + m[5] * y + m[6] * z + (direction ? T(0) : m[7]);
-  const T c = m[8] * x + m[9] * y + m[10] * z + (direction ? T(0) : m[11]);
-  o[3 * i] = a;
-  o[3 * i + 1] = b;
-  o[3 * i + 2] = c;
-  return non_finite3(a, b, c);
+bool rigid(const InputChecks<T>& c, const T* m) {
+  if (!c.rotation) return true;
+  const T tol = c.rotation_tolerance;
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(m[4 * k + 3] * T(0) + m[12 + k]) <= tol)) return false;
+  if (!(std::abs(m[15] - T(1)) <= tol)) return false;
+  const Mat3<T> R = Mat3<T>::from_rows(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]);
+  const RotationCheck<T> r = is_rotation(R, tol);
+  return r && r.determinant > 0;
 }
 
-/// One pose for points [begin, end): the target's SIMD kernel (kernel_pose.cpp) on whole
-/// vectors, the scalar point for the rest (and for everything on the scalar target).
+/// Writes `count` outputs (NaN for all of them when `ok` is false) and returns non_finite.
 template <class T>
-std::size_t apply_one(const T* m, const T* p, std::size_t begin, std::size_t end, T* o,
-                      bool direction) {
-  std::size_t bad = 0, i = begin;
-  const detail::KernelTable* k = detail::current_kernels();
-  if (k && detail::typed<T>(*k).apply_pose) {
-    const detail::KernelCount c =
-        detail::typed<T>(*k).apply_pose(m, p + 3 * begin, end - begin, direction, o + 3 * begin);
-    i += c.done;
-    bad += c.nonfinite;
-  }
-  for (; i < end; ++i) bad += apply_one_scalar_point(m, p, i, o, direction);
-  return bad;
+std::size_t finish(const T* c, std::size_t count, bool ok, T* o) {
+  for (std::size_t k = 0; k < count; ++k) o[k] = ok ? c[k] : std::numeric_limits<T>::quiet_NaN();
+  return ok ? non_finite(c, count) : 1;
 }
 
+/// One point: o = R p + t, ((r0 x + r1 y) + r2 z) + t; for a direction with one pose t = 0
+/// is added (one_pose), with many k t = 0 t (as the kernels: ApplyPoseKernel, ApplyPosesKernel).
 template <class T>
-std::size_t apply_many(const T* m, const T* p, std::size_t begin, std::size_t end, T* o,
-                       bool direction) {
+std::size_t apply_point(const T* m, const T* p, bool direction, bool one_pose, bool ok, T* o) {
+  const T x = p[0], y = p[1], z = p[2];
   const T k = direction ? T(0) : T(1);
-  std::size_t bad = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    const T* r = m + 16 * i;
-    const T x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-    const T a = r[0] * x + r[1] * y + r[2] * z + k * r[3];
-    const T b = r[4] * x + r[5] * y + r[6] * z + k * r[7];
-    const T c = r[8] * x + r[9] * y + r[10] * z + k * r[11];
-    o[3 * i] = a;
-    o[3 * i + 1] = b;
-    o[3 * i + 2] = c;
-    bad += non_finite3(a, b, c);
-  }
-  return bad;
+  T c[3];
+  for (int i = 0; i < 3; ++i)
+    c[i] = m[4 * i] * x + m[4 * i + 1] * y + m[4 * i + 2] * z +
+           (one_pose ? (direction ? T(0) : m[4 * i + 3]) : k * m[4 * i + 3]);
+  return finish(c, 3, ok, o);
 }
 
 /// [Ra Rb, Ra tb + ta] and the bottom row 0 0 0 1, for one element.
 template <class T>
-std::size_t compose_one(const T* a, const T* b, T* o) {
-  T c[16];
+std::size_t compose_one(const T* a, const T* b, bool ok, T* o) {
+  T c[12];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 4; ++j)
       c[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j];
     c[4 * i + 3] += a[4 * i + 3];
   }
-  c[12] = c[13] = c[14] = T(0);
-  c[15] = T(1);
-  T s = T(0);
-  for (int k = 0; k < 12; ++k) s += c[k] * T(0);
-  for (int k = 0; k < 16; ++k) o[k] = c[k];
-  return s != s ? 1 : 0;
+  o[12] = o[13] = o[14] = T(0);
+  o[15] = T(1);
+  return finish(c, 12, ok, o);
 }
 
+/// [R^T, -R^T t] and the bottom row 0 0 0 1, for one element.
 template <class T>
-std::size_t inverse_one(const T* m, T* o) {
-  T c[16];
+std::size_t inverse_one(const T* m, bool ok, T* o) {
+  T c[12];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) c[4 * i + j] = m[4 * j + i];
     c[4 * i + 3] = -(m[i] * m[3] + m[4 + i] * m[7] + m[8 + i] * m[11]);
   }
-  c[12] = c[13] = c[14] = T(0);
-  c[15] = T(1);
-  T s = T(0);
-  for (int k = 0; k < 12; ++k) s += c[k] * T(0);
-  for (int k = 0; k < 16; ++k) o[k] = c[k];
-  return s != s ? 1 : 0;
+  o[12] = o[13] = o[14] = T(0);
+  o[15] = T(1);
+  return finish(c, 12, ok, o);
 }
 
-unsigned threads_of(const BatchOptions& o) { return o.threads.value_or(1u); }
+/// The kernel table's entries of type T, or null on the scalar target.
+template <class T>
+const TypedKernels<T>* kernels() {
+  const detail::KernelTable* k = detail::current_kernels();
+  return k ? &detail::typed<T>(*k) : nullptr;
+}
+
+/// Threads for an output of out_bytes that may alias inputs: one when a range overlaps the
+/// output other than exactly (in place), so that every block is read before it is written.
+unsigned threads_for(const BatchOptions& o, const void* out, std::size_t out_bytes,
+                     std::initializer_list<std::pair<const void*, std::size_t>> inputs) {
+  for (const auto& [p, bytes] : inputs)
+    if (p != out && detail::overlaps(p, bytes, out, out_bytes)) return 1u;
+  return o.threads.value_or(1u);
+}
+
+/// Runs `kernel(begin, end) -> KernelCount` (may be null: none) and then `scalar(i)` for the
+/// elements it left, chunk by chunk over the threads; returns the non-finite count.
+template <class K, class S>
+std::size_t run(std::size_t n, unsigned threads, const K& kernel, const S& scalar) {
+  return detail::run_chunks(n, threads, [&](std::size_t begin, std::size_t end) {
+    const KernelCount c = kernel(begin, end);
+    std::size_t bad = c.nonfinite;
+    for (std::size_t i = begin + c.done; i < end; ++i) bad += scalar(i);
+    return bad;
+  });
+}
 
 template <class T>
 std::size_t apply_pose_t(const T* pose, const T* points, std::size_t n, T* out, bool direction,
                          const BatchOptions& options) {
-  const unsigned t =
-      detail::overlaps(points, 3 * n * sizeof(T), out, 3 * n * sizeof(T)) && points != out
-          ? 1u
-          : threads_of(options);
-  return detail::run_chunks(n, t, [&](std::size_t b, std::size_t e) {
-    return apply_one(pose, points, b, e, out, direction);
-  });
+  const InputChecks<T> checks = detail::make_input_checks<T>(options);
+  if (!rigid(checks, pose)) {  // checked once: every output NaN
+    for (std::size_t i = 0; i < 3 * n; ++i) out[i] = std::numeric_limits<T>::quiet_NaN();
+    return n;
+  }
+  const TypedKernels<T>* k = kernels<T>();
+  return run(
+      n, threads_for(options, out, 3 * n * sizeof(T), {{points, 3 * n * sizeof(T)}}),
+      [&](std::size_t b, std::size_t e) {
+        return k && k->apply_pose
+                   ? k->apply_pose(pose, points + 3 * b, e - b, direction, out + 3 * b)
+                   : KernelCount{};
+      },
+      [&](std::size_t i) {
+        return apply_point(pose, points + 3 * i, direction, true, true, out + 3 * i);
+      });
 }
 
 template <class T>
 std::size_t apply_poses_t(const T* poses, const T* points, std::size_t n, T* out, bool direction,
                           const BatchOptions& options) {
-  const unsigned t =
-      detail::overlaps(points, 3 * n * sizeof(T), out, 3 * n * sizeof(T)) && points != out
-          ? 1u
-          : threads_of(options);
-  return detail::run_chunks(n, t, [&](std::size_t b, std::size_t e) {
-    return apply_many(poses, points, b, e, out, direction);
-  });
+  const InputChecks<T> checks = detail::make_input_checks<T>(options);
+  const TypedKernels<T>* k = kernels<T>();
+  return run(
+      n, threads_for(options, out, 3 * n * sizeof(T), {{points, 3 * n * sizeof(T)}}),
+      [&](std::size_t b, std::size_t e) {
+        return k && k->apply_poses ? k->apply_poses(poses + 16 * b, points + 3 * b, e - b,
+                                                    direction, checks, out + 3 * b)
+                                   : KernelCount{};
+      },
+      [&](std::size_t i) {
+        const T* m = poses + 16 * i;
+        return apply_point(m, points + 3 * i, direction, false, rigid(checks, m), out + 3 * i);
+      });
 }
 
 template <class T>
 std::size_t compose_t(const T* a, std::size_t na, const T* b, std::size_t nb, std::size_t n, T* out,
                       const BatchOptions& options) {
+  const InputChecks<T> checks = detail::make_input_checks<T>(options);
+  const TypedKernels<T>* k = kernels<T>();
   const std::size_t sa = na == 1 ? 0 : 16, sb = nb == 1 ? 0 : 16;
-  const bool alias = detail::overlaps(a, 16 * na * sizeof(T), out, 16 * n * sizeof(T)) ||
-                     detail::overlaps(b, 16 * nb * sizeof(T), out, 16 * n * sizeof(T));
-  return detail::run_chunks(n, alias ? 1u : threads_of(options),
-                            [&](std::size_t begin, std::size_t end) {
-                              std::size_t bad = 0;
-                              for (std::size_t i = begin; i < end; ++i)
-                                bad += compose_one(a + sa * i, b + sb * i, out + 16 * i);
-                              return bad;
-                            });
+  const bool a_ok = rigid(checks, a), b_ok = rigid(checks, b);  // a broadcast pose: once
+  return run(
+      n,
+      threads_for(options, out, 16 * n * sizeof(T),
+                  {{a, 16 * na * sizeof(T)}, {b, 16 * nb * sizeof(T)}}),
+      [&](std::size_t begin, std::size_t end) {
+        return k && k->compose_poses
+                   ? k->compose_poses(a + sa * begin, sa == 0, b + sb * begin, sb == 0, end - begin,
+                                      checks, out + 16 * begin)
+                   : KernelCount{};
+      },
+      [&](std::size_t i) {
+        const T* x = a + sa * i;
+        const T* y = b + sb * i;
+        const bool ok = (sa ? rigid(checks, x) : a_ok) && (sb ? rigid(checks, y) : b_ok);
+        return compose_one(x, y, ok, out + 16 * i);
+      });
 }
 
 template <class T>
 std::size_t inverse_t(const T* poses, std::size_t n, T* out, const BatchOptions& options) {
-  const bool alias = detail::overlaps(poses, 16 * n * sizeof(T), out, 16 * n * sizeof(T));
-  return detail::run_chunks(n, alias ? 1u : threads_of(options),
-                            [&](std::size_t begin, std::size_t end) {
-                              std::size_t bad = 0;
-                              for (std::size_t i = begin; i < end; ++i)
-                                bad += inverse_one(poses + 16 * i, out + 16 * i);
-                              return bad;
-                            });
+  const InputChecks<T> checks = detail::make_input_checks<T>(options);
+  const TypedKernels<T>* k = kernels<T>();
+  return run(
+      n, threads_for(options, out, 16 * n * sizeof(T), {{poses, 16 * n * sizeof(T)}}),
+      [&](std::size_t b, std::size_t e) {
+        return k && k->inverse_poses ? k->inverse_poses(poses + 16 * b, e - b, checks, out + 16 * b)
+                                     : KernelCount{};
+      },
+      [&](std::size_t i) {
+        const T* m = poses + 16 * i;
+        return inverse_one(m, rigid(checks, m), out + 16 * i);
+      });
 }
 
 template <class T>
 std::size_t from_matrices_t(const T* t, const T* R, std::size_t n, T* out,
                             const BatchOptions& options) {
-  return detail::run_chunks(n, threads_of(options), [&](std::size_t begin, std::size_t end) {
-    std::size_t bad = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const T* r = R + 9 * i;
-      const T* v = t + 3 * i;
-      T* o = out + 16 * i;
-      T s = T(0);
-      for (int row = 0; row < 3; ++row) {
-        for (int j = 0; j < 3; ++j) o[4 * row + j] = r[3 * row + j];
-        o[4 * row + 3] = v[row];
-      }
-      for (int k = 0; k < 12; ++k) s += o[k] * T(0);
-      o[12] = o[13] = o[14] = T(0);
-      o[15] = T(1);
-      bad += s != s ? 1 : 0;
-    }
-    return bad;
-  });
+  return detail::run_chunks(n, options.threads.value_or(1u),
+                            [&](std::size_t begin, std::size_t end) {
+                              std::size_t bad = 0;
+                              for (std::size_t i = begin; i < end; ++i) {
+                                const T* r = R + 9 * i;
+                                const T* v = t + 3 * i;
+                                T c[12];
+                                for (int row = 0; row < 3; ++row) {
+                                  for (int j = 0; j < 3; ++j) c[4 * row + j] = r[3 * row + j];
+                                  c[4 * row + 3] = v[row];
+                                }
+                                T* o = out + 16 * i;
+                                o[12] = o[13] = o[14] = T(0);
+                                o[15] = T(1);
+                                bad += finish(c, 12, true, o);
+                              }
+                              return bad;
+                            });
 }
 
 }  // namespace

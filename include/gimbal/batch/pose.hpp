@@ -1,14 +1,20 @@
 #pragma once
 // Many poses at once: flat arrays of 4x4 row-major rigid transforms [R t; 0 0 0 1] (16
 // numbers each) and of 3-vectors, in and out. The scalar functions of gimbal/core/pose.hpp are
-// the reference: each element is the same arithmetic (R x + t, products of the blocks),
-// written as loops the compiler vectorises; memory-bound, so they run at the speed of reading
-// the input and writing the output once (docs/benchmarks.md, "Poses"). The poses are taken as
-// rigid transforms (check them first: gimbal/convert/pose_matrix4.hpp's check_matrix4); the
-// bottom row is not read, and written as 0 0 0 1.
+// the reference: each element is the same arithmetic (R x + t, products of the blocks), on
+// the SIMD target the CPU has (src/batch/kernel_pose.cpp) and bit for bit the scalar loop's;
+// memory-bound, so they run at about the speed of reading the input and writing the output
+// once (docs/benchmarks.md, "Poses"). Without a check the poses are taken as rigid transforms
+// (gimbal/convert/pose_matrix4.hpp's check_matrix4 tells); the bottom row is not read, and
+// written as 0 0 0 1.
+// BatchOptions::rotation_tolerance checks every input pose in the same pass: a pose whose
+// rotation block fails it as a matrix does (is_rotation, det > 0), whose translation is not
+// finite or whose bottom row differs from 0 0 0 1 by more than it gives NaN for its element's
+// outputs (counted); a broadcast pose is checked once. unit_tolerance is not read.
 // Like gimbal/batch/batch.hpp: any alignment; `out` may alias the input of the same layout
-// (points -> points); every function returns how many elements have a NaN or Inf among their
-// outputs; BatchOptions::threads splits the array (results do not depend on the count).
+// (points -> points, poses -> poses) exactly; every function returns how many elements have a
+// NaN or Inf among their outputs; BatchOptions::threads splits the array (results do not depend
+// on the count).
 
 #include <cstddef>
 
