@@ -248,8 +248,9 @@ void json_pose_object(std::string& s, const std::optional<Side>& to, const Posed
       append_json_number(s, sc.pitch, nd);
     else
       s += "null";
-    s += ",\"angle\":";
-    append_json_number(s, a.degrees ? rad_to_deg(sc.angle) : sc.angle, nd);
+    s += ",\"angle\":";  // a pure translation: the distance |t|, a length in any unit
+    append_json_number(s, a.degrees && std::isfinite(sc.pitch) ? rad_to_deg(sc.angle) : sc.angle,
+                       nd);
     s += '}';
   }
   s += "}\n";

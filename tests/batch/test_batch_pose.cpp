@@ -3,13 +3,16 @@
 // tails, unaligned pointers, in-place use, threads, one pose broadcast, NaN counting, float.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gimbal/batch/pose.hpp"
+#include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/convert/pose_matrix4.hpp"
 #include "gimbal_test/support.hpp"
 
@@ -140,6 +143,204 @@ TEST(BatchPose, NonFiniteElementsAreCounted) {
   std::vector<double> o16(16 * n);
   EXPECT_EQ(batch::inverse_poses(bad.data(), n, o16.data()), 1u);
 }
+
+// ---- n poses: apply_poses, inverse_poses, compose_poses, with and without the fused check --
+
+/// A pose array with the hard cases in it: exactly 180 deg about x, y and a skew axis,
+/// 180 deg - 1e-9, rotations of 1e-9 and 1e-12 with translations of 1e6, the identity, a pure
+/// translation; the rest random.
+template <class T>
+std::vector<T> hard_pose_array(std::mt19937_64& rng, std::size_t n) {
+  std::vector<T> out = random_pose_array<T>(rng, n);
+  const double pi = kPi<double>;
+  const auto put = [&](std::size_t i, const Vec3d& axis, double angle, const Vec3d& t) {
+    if (i >= n) return;
+    const Mat3d R = to_matrix(AxisAngled{(1 / norm(axis)) * axis, angle});
+    Mat3<T> Rt;
+    for (int k = 0; k < 9; ++k)
+      Rt.m[static_cast<std::size_t>(k)] = T(R.m[static_cast<std::size_t>(k)]);
+    const auto m =
+        to_matrix4(Pose<T>(Rt, Vec3<T>{{T(t[0]), T(t[1]), T(t[2])}}), MatrixLayout::row_major);
+    std::copy(m.begin(), m.end(), out.begin() + static_cast<std::ptrdiff_t>(16 * i));
+  };
+  put(0, Vec3d{{1, 0, 0}}, pi, Vec3d{{1, 2, 3}});
+  put(1, Vec3d{{0, 1, 0}}, pi, Vec3d{{-1e6, 0, 1e6}});
+  put(2, Vec3d{{1, 2, 3}}, pi, Vec3d{{0, 0, 0}});
+  put(3, Vec3d{{1, -1, 0.5}}, pi - 1e-9, Vec3d{{5, 6, 7}});
+  put(4, Vec3d{{0, 0, 1}}, 1e-9, Vec3d{{1e6, -1e6, 1e6}});
+  put(5, Vec3d{{3, 1, 2}}, 1e-12, Vec3d{{1e6, 1e6, -1e6}});
+  put(6, Vec3d{{0, 0, 1}}, 0, Vec3d{{0, 0, 0}});
+  put(7, Vec3d{{0, 0, 1}}, 0, Vec3d{{1e6, 2, -3}});
+  return out;
+}
+
+template <class T>
+Pose<T> pose_at(const T* p, std::size_t i) {
+  return from_matrix4(p + 16 * i, MatrixLayout::row_major);
+}
+
+/// out[16 i ..] is `ref` as a 4x4 matrix, bit for bit (the same arithmetic).
+template <class T>
+void expect_pose_bits(const T* out, const Pose<T>& ref, std::size_t i) {
+  const auto m = to_matrix4(ref, MatrixLayout::row_major);
+  for (std::size_t k = 0; k < 16; ++k)
+    ASSERT_EQ(out[16 * i + k], m[k]) << "element " << i << " entry " << k;
+}
+
+template <class T>
+void run_many_pose_cases() {
+  std::mt19937_64 rng(test::test_seed() + 10);
+  const T tol = static_cast<T>(std::is_same_v<T, float> ? 1e-5 : 1e-9);
+  for (std::size_t n : {0u, 1u, 5u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u, 40001u}) {
+    SCOPED_TRACE(n);
+    const std::vector<T> a = hard_pose_array<T>(rng, n + 1);
+    const std::vector<T> b = random_pose_array<T>(rng, n + 1);
+    const std::vector<T> pts = random_points<T>(rng, n + 1);
+    const T* A = a.data() + 16;  // one element in: not aligned to a vector
+    const T* x = pts.data() + 3;
+    std::vector<T> out(16 * n + 1), ref_threads(16 * n + 1);
+    for (const bool checked : {false, true})
+      for (const unsigned threads : {1u, 3u}) {
+        batch::BatchOptions o;
+        o.threads = threads;
+        if (checked) o.rotation_tolerance = static_cast<double>(tol);
+        for (const bool direction : {false, true}) {
+          ASSERT_EQ(batch::apply_poses(A, x, n, out.data() + 1, direction, o), 0u);
+          for (std::size_t i = 0; i < n; ++i) {
+            const Vec3<T> xi{{x[3 * i], x[3 * i + 1], x[3 * i + 2]}};
+            expect_same3(out.data() + 1 + 3 * i, direction ? pose_at(A, i).apply_direction(xi)
+                                                           : pose_at(A, i).apply_point(xi));
+          }
+        }
+        ASSERT_EQ(batch::inverse_poses(A, n, out.data() + 1, o), 0u);
+        for (std::size_t i = 0; i < n; ++i)
+          expect_pose_bits(out.data() + 1, pose_at(A, i).inverse(), i);
+        ASSERT_EQ(batch::compose_poses(A, n, b.data(), n, n, out.data() + 1, o), 0u);
+        for (std::size_t i = 0; i < n; ++i)
+          expect_pose_bits(out.data() + 1, pose_at(A, i) * pose_at(b.data(), i), i);
+        if (threads == 1) ref_threads = out;
+        if (threads == 3) {
+          EXPECT_EQ(out, ref_threads);  // the thread count changes nothing
+        }
+        // One pose broadcast on either side.
+        ASSERT_EQ(batch::compose_poses(b.data(), 1, A, n, n, out.data() + 1, o), 0u);
+        for (std::size_t i = 0; i < n; ++i)
+          expect_pose_bits(out.data() + 1, pose_at(b.data(), 0) * pose_at(A, i), i);
+        ASSERT_EQ(batch::compose_poses(A, n, b.data(), 1, n, out.data() + 1, o), 0u);
+        for (std::size_t i = 0; i < n; ++i)
+          expect_pose_bits(out.data() + 1, pose_at(A, i) * pose_at(b.data(), 0), i);
+      }
+    // In place: poses -> poses, points -> points.
+    std::vector<T> inv(a.begin() + 16, a.end());
+    ASSERT_EQ(batch::inverse_poses(inv.data(), n, inv.data()), 0u);
+    for (std::size_t i = 0; i < n; ++i) expect_pose_bits(inv.data(), pose_at(A, i).inverse(), i);
+    std::vector<T> comp(a.begin() + 16, a.end());
+    ASSERT_EQ(batch::compose_poses(comp.data(), n, b.data(), n, n, comp.data()), 0u);
+    for (std::size_t i = 0; i < n; ++i)
+      expect_pose_bits(comp.data(), pose_at(A, i) * pose_at(b.data(), i), i);
+    std::vector<T> moved(pts.begin() + 3, pts.end());
+    ASSERT_EQ(batch::apply_poses(A, moved.data(), n, moved.data()), 0u);
+    for (std::size_t i = 0; i < n; ++i)
+      expect_same3(moved.data() + 3 * i,
+                   pose_at(A, i).apply_point(Vec3<T>{{x[3 * i], x[3 * i + 1], x[3 * i + 2]}}));
+  }
+}
+
+/// The hard cases against closed forms, not only against the scalar core: a half turn about x
+/// inverts to itself with t' = -R^T t; 1e6 translations under 1e-9 rotations keep their digits.
+TEST(BatchPose, HardCasesAgainstClosedForms) {
+  std::mt19937_64 rng(test::test_seed() + 11);
+  const std::vector<double> a = hard_pose_array<double>(rng, 64);
+  std::vector<double> inv(16 * 64);
+  ASSERT_EQ(batch::inverse_poses(a.data(), 64, inv.data()), 0u);
+  // Rx(pi) = diag(1, -1, -1) up to the rounding of cos(pi) and sin(pi) ~ 1.2e-16; t = (1,2,3):
+  // the inverse is diag(1, -1, -1) with t' = -(1, -2, -3) = (-1, 2, 3).
+  const double half_x[16] = {1, 0, 0, -1, 0, -1, 0, 2, 0, 0, -1, 3, 0, 0, 0, 1};
+  for (int k = 0; k < 16; ++k)  // 1.2e-16 times |t| <= 3.7 in the translation, plus its rounding
+    EXPECT_NEAR(inv[static_cast<std::size_t>(k)], half_x[k], 1.5e-15) << k;
+  // A pose composed with its inverse is the identity, to rounding relative to |t| = 1.7e6.
+  std::vector<double> id(16 * 64);
+  ASSERT_EQ(batch::compose_poses(a.data(), 64, inv.data(), 64, 64, id.data()), 0u);
+  for (std::size_t i = 0; i < 8; ++i)
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(id[16 * i + 4 * r + c], r == c ? 1.0 : 0.0, 4e-16) << i;
+      EXPECT_NEAR(id[16 * i + 4 * r + 3], 0.0, 4e-16 * 2e6) << i;
+    }
+  // Rz(1e-9) with t = (1e6, -1e6, 1e6) applied to the origin is t exactly; to e_x it is
+  // t + (cos 1e-9, sin 1e-9, 0) = t + (1, 1e-9, 0) to rounding of 1e6.
+  const double pts[6] = {0, 0, 0, 1, 0, 0};
+  double o[6];
+  const double* p4 = a.data() + 16 * 4;
+  std::vector<double> P(32);
+  std::copy(p4, p4 + 16, P.begin());
+  std::copy(p4, p4 + 16, P.begin() + 16);
+  ASSERT_EQ(batch::apply_poses(P.data(), pts, 2, o), 0u);
+  EXPECT_EQ(o[0], 1e6);
+  EXPECT_EQ(o[1], -1e6);
+  EXPECT_EQ(o[2], 1e6);
+  EXPECT_NEAR(o[3], 1e6 + 1, 1.2e-10);
+  EXPECT_NEAR(o[4], -1e6 + 1e-9, 1.2e-10);
+}
+
+template <class T>
+void run_checked_rejections() {
+  std::mt19937_64 rng(test::test_seed() + 12);
+  const std::size_t n = 100;  // bad poses in the SIMD blocks and in the scalar tail
+  std::vector<T> poses = random_pose_array<T>(rng, n);
+  const std::vector<T> pts = random_points<T>(rng, n);
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const T inf = std::numeric_limits<T>::infinity();
+  // 3: bottom row m43 = 0.5; 17: a reflection block; 40: a NaN rotation entry; 41: an
+  // infinite translation; 42: a NaN bottom row entry; 50: not orthogonal (2e-3 off); 99 (in
+  // the tail): a reflection; 98: off by less than the tolerance (accepted).
+  poses[16 * 3 + 14] = T(0.5);
+  for (int k = 8; k < 11; ++k) poses[16 * 17 + static_cast<std::size_t>(k)] *= T(-1);
+  poses[16 * 40 + 5] = nan;
+  poses[16 * 41 + 7] = inf;
+  poses[16 * 42 + 15] = nan;
+  poses[16 * 50 + 0] += T(2e-3);
+  for (int k = 0; k < 3; ++k) poses[16 * 99 + static_cast<std::size_t>(k)] *= T(-1);
+  poses[16 * 98 + 13] = T(1e-7);
+  const std::vector<std::size_t> bad = {3, 17, 40, 41, 42, 50, 99};
+  const auto is_bad = [&](std::size_t i) {
+    return std::find(bad.begin(), bad.end(), i) != bad.end();
+  };
+  batch::BatchOptions o;
+  o.rotation_tolerance = 1e-4;
+  std::vector<T> out3(3 * n), out16(16 * n);
+  EXPECT_EQ(batch::apply_poses(poses.data(), pts.data(), n, out3.data(), false, o), bad.size());
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(std::isnan(out3[3 * i]), is_bad(i)) << i;
+  EXPECT_EQ(batch::inverse_poses(poses.data(), n, out16.data(), o), bad.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(std::isnan(out16[16 * i]), is_bad(i)) << i;
+    EXPECT_EQ(out16[16 * i + 15], T(1)) << i;  // the bottom row is written either way
+  }
+  const std::vector<T> good = random_pose_array<T>(rng, n);
+  EXPECT_EQ(batch::compose_poses(good.data(), n, poses.data(), n, n, out16.data(), o), bad.size());
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(std::isnan(out16[16 * i + 3]), is_bad(i)) << i;
+  EXPECT_EQ(batch::compose_poses(poses.data(), n, good.data(), 1, n, out16.data(), o), bad.size());
+  // A broadcast pose that fails spoils every element; unchecked, only the NaN and Inf count.
+  EXPECT_EQ(batch::compose_poses(poses.data() + 16 * 17, 1, good.data(), n, n, out16.data(), o), n);
+  EXPECT_EQ(batch::apply_pose(poses.data() + 16 * 3, pts.data(), n, out3.data(), false, o), n);
+  EXPECT_EQ(batch::inverse_poses(poses.data(), n, out16.data()), 2u);  // 40 (NaN), 41 (Inf)
+  // Without the check the bottom row is not read (42 is finite out).
+  EXPECT_EQ(batch::apply_poses(poses.data(), pts.data(), n, out3.data()), 2u);
+}
+
+template <class T>
+void on_every_target_many() {
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    run_many_pose_cases<T>();
+    run_checked_rejections<T>();
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+TEST(BatchPose, ManyPosesMatchScalarDouble) { on_every_target_many<double>(); }
+TEST(BatchPose, ManyPosesMatchScalarFloat) { on_every_target_many<float>(); }
 
 }  // namespace
 }  // namespace gimbal
