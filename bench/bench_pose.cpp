@@ -1,14 +1,22 @@
 // One pose applied to 10^7 points (24 bytes in, 24 out each): gimbal's batch::apply_pose
-// beside an Eigen Isometry3d loop over the same arrays and the streaming floor (a memcpy of
-// the same bytes: read 240 MB, write 240 MB). Output into memory written once before (warm
-// pages), so that the page faults of a fresh array do not hide the loop. docs/benchmarks.md,
-// "Poses", prints the ratios of one run.
+// beside an Eigen Isometry3d loop over the same arrays and the streaming floors of the same
+// bytes (read 240 MB, write 240 MB), one for each kind of store: glibc's memcpy (at this size
+// it writes with non-temporal stores, as apply_pose does above kStreamingPoints), a copy loop
+// with non-temporal stores (SSE2 _mm_stream_pd, the same store kind as gimbal's kernel) and one
+// with plain stores (which, like Eigen's loop and gimbal's plain path, first read each output
+// line: read for ownership). Output into memory written once before (warm pages), so that the
+// page faults of a fresh array do not hide the loop. docs/benchmarks.md, "Poses", prints the
+// ratios of one run.
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
+
+#include <emmintrin.h>
 
 #include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/pose_matrix4.hpp"
@@ -47,6 +55,35 @@ void BM_Floor_Memcpy(benchmark::State& state) {
   Data& d = data();
   for (auto _ : state) {
     std::memcpy(d.out.data(), d.points.data(), d.points.size() * sizeof(double));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
+}
+
+// The same bytes through a loop of 16-byte loads and non-temporal 16-byte stores (the output
+// of std::vector<double> is 16-byte aligned): the floor for a kernel that streams its output.
+void BM_Floor_StreamCopy(benchmark::State& state) {
+  Data& d = data();
+  const std::size_t n = d.points.size();
+  for (auto _ : state) {
+    const double* in = d.points.data();
+    double* out = d.out.data();
+    for (std::size_t i = 0; i + 2 <= n; i += 2) _mm_stream_pd(out + i, _mm_loadu_pd(in + i));
+    _mm_sfence();
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
+}
+
+// The same bytes through plain stores (x + 0.0 keeps the compiler from calling memcpy): the
+// floor for a kernel whose output goes through the cache.
+void BM_Floor_PlainCopy(benchmark::State& state) {
+  Data& d = data();
+  const std::size_t n = d.points.size();
+  for (auto _ : state) {
+    const double* in = d.points.data();
+    double* out = d.out.data();
+    for (std::size_t i = 0; i < n; ++i) out[i] = in[i] + 0.0;
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
@@ -92,15 +129,125 @@ void BM_Eigen_Isometry3d(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
 }
 
-// The three in turns, twice, so drift of a noisy machine shows as disagreement between runs.
+// ---- 10^6 poses (128 MB): inverse, compose, apply to 10^6 points, the input check on ----
+
+constexpr std::size_t kPoses = 1'000'000;
+
+struct PoseData {
+  std::vector<double> a, b, out, points, out3;
+  PoseData()
+      : a(16 * kPoses),
+        b(16 * kPoses),
+        out(16 * kPoses, 0.0),
+        points(3 * kPoses),
+        out3(3 * kPoses, 0.0) {
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> n;
+    for (std::size_t i = 0; i < kPoses; ++i)
+      for (auto* v : {&a, &b}) {
+        const Eigen::Quaterniond q =
+            Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized();
+        const Eigen::Matrix3d R = q.toRotationMatrix();
+        double* m = v->data() + 16 * i;
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) m[4 * r + c] = R(r, c);
+          m[4 * r + 3] = n(rng);
+        }
+        m[12] = m[13] = m[14] = 0;
+        m[15] = 1;
+      }
+    for (double& v : points) v = n(rng);
+  }
+};
+
+PoseData& poses() {
+  static PoseData d;
+  return d;
+}
+
+gimbal::batch::BatchOptions checked() {
+  gimbal::batch::BatchOptions o;
+  o.rotation_tolerance = 1e-5;  // gimbal::kInputTolerance, the Python default
+  return o;
+}
+
+// memcpy of one pose array (128 MB in, 128 MB out): the floor of inverse exactly; compose reads
+// twice as much (floor 1.5x this), apply N to N reads 128 + 24 MB and writes 24 (floor 0.69x).
+void BM_Floor_Memcpy_Poses(benchmark::State& state) {
+  PoseData& d = poses();
+  for (auto _ : state) {
+    std::memcpy(d.out.data(), d.a.data(), d.a.size() * sizeof(double));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoses));
+}
+
+void BM_Gimbal_InversePoses(benchmark::State& state) {
+  PoseData& d = poses();
+  const auto o = checked();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gimbal::batch::inverse_poses(d.a.data(), kPoses, d.out.data(), o));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoses));
+}
+
+void BM_Gimbal_ComposePoses(benchmark::State& state) {
+  PoseData& d = poses();
+  const auto o = checked();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gimbal::batch::compose_poses(d.a.data(), kPoses, d.b.data(), kPoses,
+                                                          kPoses, d.out.data(), o));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoses));
+}
+
+void BM_Gimbal_ApplyPoses(benchmark::State& state) {
+  PoseData& d = poses();
+  const auto o = checked();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        gimbal::batch::apply_poses(d.a.data(), d.points.data(), kPoses, d.out3.data(), false, o));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoses));
+}
+
+// The Eigen loop a C++ user writes for the inverse: Isometry3d::inverse(Isometry) per pose.
+void BM_Eigen_InverseIsometry3d(benchmark::State& state) {
+  PoseData& d = poses();
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kPoses; ++i) {
+      Eigen::Isometry3d T;
+      T.matrix() =
+          Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(d.a.data() + 16 * i);
+      Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(d.out.data() + 16 * i) =
+          T.inverse(Eigen::Isometry).matrix();
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoses));
+}
+
+// All in turns, twice, so drift of a noisy machine shows as disagreement between the passes.
 BENCHMARK(BM_Floor_Memcpy)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Floor_StreamCopy)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Gimbal_ApplyPose)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Floor_PlainCopy)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Gimbal_ApplyPose_PlainStores)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Eigen_Isometry3d)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Floor_Memcpy)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Floor_StreamCopy)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Gimbal_ApplyPose)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Floor_PlainCopy)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Gimbal_ApplyPose_PlainStores)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Eigen_Isometry3d)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Floor_Memcpy_Poses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Gimbal_InversePoses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Gimbal_ComposePoses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Gimbal_ApplyPoses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Eigen_InverseIsometry3d)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

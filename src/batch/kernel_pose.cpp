@@ -79,95 +79,120 @@ detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool 
 
 // ---- n poses: apply to n points, inverse, compose --------------------------------------
 //
-// A pose is 16 numbers in a row, so the lanes of one vector are 16 numbers apart: each block of
-// kPoseBlock poses is transposed into one small array per entry (e[k][i] = entry k of pose i,
-// in L1), computed on whole vectors with the scalar loops' products and sums in their order
-// (pose.cpp: bit for bit), and transposed back. The optional input check (rotation_tolerance)
-// is fused into the same pass: the rotation block as NotRotation (simd-inl.hpp) decides it for
-// matrices, the translation finite, the bottom row 0 0 0 1 within the tolerance; a pose that
-// fails gives NaN outputs (counted), so one read of the poses checks and computes.
+// Four poses at a time in 4-lane vectors (a full AVX2 vector of doubles, a 128-bit one of
+// floats): the rows of the four poses are loaded whole and transposed in registers (4x4
+// transposes), so that vector k holds entry k of the four poses; the arithmetic runs on those
+// with the scalar loops' products and sums in their order (pose.cpp: bit for bit), and the
+// outputs are transposed back into rows. (Transposing through memory, scalar stores then
+// vector loads, stalls on store forwarding, and hardware gathers are slower still: 2-2.5x the
+// time of this, measured.) The optional input check (rotation_tolerance) is fused into the
+// same pass: the rotation block as NotRotation (simd-inl.hpp) decides it for matrices, the
+// translation finite, the bottom row 0 0 0 1 within the tolerance; a pose that fails gives NaN
+// outputs (counted), so one read of the poses checks and computes. Targets whose vectors hold
+// fewer than 4 lanes of T (SSE4 for double) have no kernel: the scalar loop runs there.
 
-/// Poses per block: a multiple of every lane count (double 2-8, float 4-16) that divides
-/// kBlock, so the kernel / scalar-tail split is the same on every thread count.
-constexpr std::size_t kPoseBlock = 16;
+#if HWY_MAX_BYTES >= 32
+#define GIMBAL_POSE4_DOUBLE 1
+#else
+#define GIMBAL_POSE4_DOUBLE 0
+#endif
 
-template <class T>
-using PoseEntries = T[16][kPoseBlock];
-
-/// e[k][i] = p[stride i + k] for k < entries: stride 16 reads kPoseBlock poses, stride 0 one
-/// pose for every lane.
-template <class T>
-HWY_INLINE void GatherPoses(const T* HWY_RESTRICT p, std::size_t stride, std::size_t entries,
-                            PoseEntries<T>& e) {
-  for (std::size_t i = 0; i < kPoseBlock; ++i)
-    for (std::size_t k = 0; k < entries; ++k) e[k][i] = p[stride * i + k];
-}
-
-/// out[16 i + k] = r[k][i] for k < 12 and the bottom row 0 0 0 1.
-template <class T>
-HWY_INLINE void ScatterPoses(const PoseEntries<T>& r, T* HWY_RESTRICT out) {
-  for (std::size_t i = 0; i < kPoseBlock; ++i) {
-    T* o = out + 16 * i;
-    for (std::size_t k = 0; k < 12; ++k) o[k] = r[k][i];
-    o[12] = o[13] = o[14] = T(0);
-    o[15] = T(1);
+/// The columns of the 4x4 matrix whose rows are a, b, c, e (4-lane vectors).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void Transpose4(D d, V a, V b, V c, V e, V* col) {
+  const V t0 = hn::InterleaveLower(a, b), t1 = hn::InterleaveUpper(d, a, b);
+  const V t2 = hn::InterleaveLower(c, e), t3 = hn::InterleaveUpper(d, c, e);
+  if constexpr (sizeof(hn::TFromD<D>) == 8) {  // two 128-bit blocks: t0 = [a0 b0 | a2 b2]
+    col[0] = hn::ConcatLowerLower(d, t2, t0);
+    col[1] = hn::ConcatLowerLower(d, t3, t1);
+    col[2] = hn::ConcatUpperUpper(d, t2, t0);
+    col[3] = hn::ConcatUpperUpper(d, t3, t1);
+  } else {  // one block: t0 = [a0 b0 a1 b1]
+    col[0] = hn::ConcatLowerLower(d, t2, t0);
+    col[1] = hn::ConcatUpperUpper(d, t2, t0);
+    col[2] = hn::ConcatLowerLower(d, t3, t1);
+    col[3] = hn::ConcatUpperUpper(d, t3, t1);
   }
 }
 
-/// Lanes j.. of a gathered block that are rigid transforms within `tol`: the rotation block a
-/// rotation (NotRotation), the translation finite, |bottom row - (0 0 0 1)| <= tol entry-wise
-/// (needs entries 12..15 gathered).
-template <class D, class T = hn::TFromD<D>>
-HWY_INLINE hn::Mask<D> RigidMask(D d, const PoseEntries<T>& e, std::size_t j, T tol) {
-  using V = hn::Vec<D>;
-  V r[9];
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) r[3 * a + b] = hn::Load(d, e[4 * a + b] + j);
+/// e[k] = entry k of the four poses at p (stride 16), k < 4 rows; one pose for every lane when
+/// `one` (stride 0).
+template <class D, class V = hn::Vec<D>, class T = hn::TFromD<D>>
+HWY_INLINE void LoadPoses4(D d, const T* HWY_RESTRICT p, bool one, int rows, V (&e)[16]) {
+  for (int r = 0; r < rows; ++r) {
+    if (one) {
+      for (int c = 0; c < 4; ++c) e[4 * r + c] = hn::Set(d, p[4 * r + c]);
+      continue;
+    }
+    Transpose4(d, hn::LoadU(d, p + 4 * r), hn::LoadU(d, p + 16 + 4 * r),
+               hn::LoadU(d, p + 32 + 4 * r), hn::LoadU(d, p + 48 + 4 * r), e + 4 * r);
+  }
+}
+
+/// The four poses of out[0..12) (entry k of each lane) as rows at o, with 0 0 0 1 below.
+template <class D, class V = hn::Vec<D>, class T = hn::TFromD<D>>
+HWY_INLINE void StorePoses4(D d, const V (&out)[12], T* HWY_RESTRICT o) {
+  const T unit[4] = {T(0), T(0), T(0), T(1)};
+  const V bottom = hn::LoadU(d, unit);
+  for (int r = 0; r < 3; ++r) {
+    V rows[4];
+    Transpose4(d, out[4 * r], out[4 * r + 1], out[4 * r + 2], out[4 * r + 3], rows);
+    for (int q = 0; q < 4; ++q) hn::StoreU(rows[q], d, o + 16 * q + 4 * r);
+  }
+  for (int q = 0; q < 4; ++q) hn::StoreU(bottom, d, o + 16 * q + 12);
+}
+
+/// Lanes that are rigid transforms within `tol`: the rotation block a rotation (NotRotation),
+/// the translation finite, |bottom row - (0 0 0 1)| <= tol entry-wise (all 16 entries loaded).
+template <class D, class V = hn::Vec<D>, class T = hn::TFromD<D>>
+HWY_INLINE hn::Mask<D> RigidMask(D d, const V (&e)[16], T tol) {
+  const V r[9] = {e[0], e[1], e[2], e[4], e[5], e[6], e[8], e[9], e[10]};
   const V vt = hn::Set(d, tol), zero = hn::Zero(d);
   const auto within = [&](V v) { return hn::Le(hn::Abs(v), vt); };  // false for NaN
   auto ok = hn::Not(NotRotation(d, r, tol));
   for (int k = 0; k < 3; ++k)  // t_k * 0 is NaN for a non-finite t_k
-    ok = hn::And(ok, within(hn::Add(hn::Mul(hn::Load(d, e[4 * k + 3] + j), zero),
-                                    hn::Load(d, e[12 + k] + j))));
-  return hn::And(ok, within(hn::Sub(hn::Load(d, e[15] + j), hn::Set(d, T(1)))));
+    ok = hn::And(ok, within(hn::Add(hn::Mul(e[4 * k + 3], zero), e[12 + k])));
+  return hn::And(ok, within(hn::Sub(e[15], hn::Set(d, T(1)))));
 }
 
-/// 1 per lane where a NaN or Inf is among the `count` vectors (v * 0 is NaN exactly then).
+/// With the check: NaN in every output of the lanes that fail. Returns how many lanes have a
+/// NaN or Inf among the `count` outputs (v * 0 is NaN exactly then).
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE std::size_t CountNonFinite(D d, const V* v, std::size_t count) {
+HWY_INLINE std::size_t Finish(D d, const hn::Mask<D>* ok, V* out, std::size_t count) {
+  if (ok)
+    for (std::size_t k = 0; k < count; ++k) out[k] = hn::IfThenElse(*ok, out[k], hn::NaN(d));
   const V zero = hn::Zero(d);
-  V s = hn::Mul(v[0], zero);
-  for (std::size_t k = 1; k < count; ++k) s = hn::Add(s, hn::Mul(v[k], zero));
+  V s = hn::Mul(out[0], zero);
+  for (std::size_t k = 1; k < count; ++k) s = hn::Add(s, hn::Mul(out[k], zero));
   return hn::CountTrue(d, hn::IsNaN(s));
+}
+
+/// The checks' rows to load: the bottom row only when checking.
+template <class T>
+int rows_to_load(const detail::InputChecks<T>& c) {
+  return c.rotation ? 4 : 3;
 }
 
 template <class T>
 detail::KernelCount ApplyPosesKernel(const T* poses, const T* p, std::size_t n, bool direction,
                                      const detail::InputChecks<T>& c, T* o) {
-  const hn::ScalableTag<T> d;
+  const hn::FixedTag<T, 4> d;
   using V = hn::Vec<decltype(d)>;
-  const std::size_t N = hn::Lanes(d);
-  HWY_ALIGN PoseEntries<T> e;
-  const V k = hn::Set(d, direction ? T(0) : T(1)), nan = hn::NaN(d);
+  const V k = hn::Set(d, direction ? T(0) : T(1));
   std::size_t i = 0, bad = 0;
-  for (; i + kPoseBlock <= n; i += kPoseBlock) {
-    GatherPoses(poses + 16 * i, 16, c.rotation ? 16 : 12, e);
-    for (std::size_t j = 0; j < kPoseBlock; j += N) {
-      V x, y, z;
-      hn::LoadInterleaved3(d, p + 3 * (i + j), x, y, z);
-      V r[3];
-      for (int row = 0; row < 3; ++row) {  // ((r0 x + r1 y) + r2 z) + k t, as apply_many
-        const auto L = [&](int col) { return hn::Load(d, e[4 * row + col] + j); };
-        r[row] = hn::Add(hn::Add(hn::Add(hn::Mul(L(0), x), hn::Mul(L(1), y)), hn::Mul(L(2), z)),
-                         hn::Mul(k, L(3)));
-      }
-      if (c.rotation) {
-        const auto ok = RigidMask(d, e, j, c.rotation_tolerance);
-        for (V& v : r) v = hn::IfThenElse(ok, v, nan);
-      }
-      hn::StoreInterleaved3(r[0], r[1], r[2], d, o + 3 * (i + j));
-      bad += CountNonFinite(d, r, 3);
-    }
+  for (; i + 4 <= n; i += 4) {
+    V e[16];
+    LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
+    V x, y, z;
+    hn::LoadInterleaved3(d, p + 3 * i, x, y, z);
+    V r[3];
+    for (int row = 0; row < 3; ++row)  // ((r0 x + r1 y) + r2 z) + k t, as apply_point
+      r[row] = hn::Add(hn::Add(hn::Add(hn::Mul(e[4 * row], x), hn::Mul(e[4 * row + 1], y)),
+                               hn::Mul(e[4 * row + 2], z)),
+                       hn::Mul(k, e[4 * row + 3]));
+    const auto ok = RigidMask(d, e, c.rotation_tolerance);  // (unused when not checking)
+    bad += Finish(d, c.rotation ? &ok : nullptr, r, 3);
+    hn::StoreInterleaved3(r[0], r[1], r[2], d, o + 3 * i);
   }
   return {i, bad};
 }
@@ -175,31 +200,21 @@ detail::KernelCount ApplyPosesKernel(const T* poses, const T* p, std::size_t n, 
 template <class T>
 detail::KernelCount InversePosesKernel(const T* poses, std::size_t n,
                                        const detail::InputChecks<T>& c, T* o) {
-  const hn::ScalableTag<T> d;
+  const hn::FixedTag<T, 4> d;
   using V = hn::Vec<decltype(d)>;
-  const std::size_t N = hn::Lanes(d);
-  HWY_ALIGN PoseEntries<T> e;
-  HWY_ALIGN PoseEntries<T> r;
-  const V nan = hn::NaN(d);
   std::size_t i = 0, bad = 0;
-  for (; i + kPoseBlock <= n; i += kPoseBlock) {
-    GatherPoses(poses + 16 * i, 16, c.rotation ? 16 : 12, e);
-    for (std::size_t j = 0; j < kPoseBlock; j += N) {
-      const auto L = [&](int k) { return hn::Load(d, e[k] + j); };
-      V out[12];
-      for (int a = 0; a < 3; ++a) {  // [R^T, -R^T t], as inverse_one
-        for (int b = 0; b < 3; ++b) out[4 * a + b] = L(4 * b + a);
-        out[4 * a + 3] = hn::Neg(hn::Add(hn::Add(hn::Mul(L(a), L(3)), hn::Mul(L(4 + a), L(7))),
-                                         hn::Mul(L(8 + a), L(11))));
-      }
-      if (c.rotation) {
-        const auto ok = RigidMask(d, e, j, c.rotation_tolerance);
-        for (V& v : out) v = hn::IfThenElse(ok, v, nan);
-      }
-      for (int k = 0; k < 12; ++k) hn::Store(out[k], d, r[k] + j);
-      bad += CountNonFinite(d, out, 12);
+  for (; i + 4 <= n; i += 4) {
+    V e[16];
+    LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
+    V out[12];
+    for (int a = 0; a < 3; ++a) {  // [R^T, -R^T t], as inverse_one
+      for (int b = 0; b < 3; ++b) out[4 * a + b] = e[4 * b + a];
+      out[4 * a + 3] = hn::Neg(
+          hn::Add(hn::Add(hn::Mul(e[a], e[3]), hn::Mul(e[4 + a], e[7])), hn::Mul(e[8 + a], e[11])));
     }
-    ScatterPoses(r, o + 16 * i);
+    const auto ok = RigidMask(d, e, c.rotation_tolerance);
+    bad += Finish(d, c.rotation ? &ok : nullptr, out, 12);
+    StorePoses4(d, out, o + 16 * i);
   }
   return {i, bad};
 }
@@ -207,40 +222,28 @@ detail::KernelCount InversePosesKernel(const T* poses, std::size_t n,
 template <class T>
 detail::KernelCount ComposePosesKernel(const T* a, bool a_one, const T* b, bool b_one,
                                        std::size_t n, const detail::InputChecks<T>& c, T* o) {
-  const hn::ScalableTag<T> d;
+  const hn::FixedTag<T, 4> d;
   using V = hn::Vec<decltype(d)>;
-  const std::size_t N = hn::Lanes(d);
-  const std::size_t entries = c.rotation ? 16 : 12;
-  HWY_ALIGN PoseEntries<T> ea;
-  HWY_ALIGN PoseEntries<T> eb;
-  HWY_ALIGN PoseEntries<T> r;
-  if (a_one) GatherPoses(a, 0, entries, ea);  // one pose for every lane, gathered once
-  if (b_one) GatherPoses(b, 0, entries, eb);
-  const V nan = hn::NaN(d);
+  const int rows = rows_to_load(c);
+  V ea[16], eb[16];
+  if (a_one) LoadPoses4(d, a, true, rows, ea);  // one pose for every lane, loaded once
+  if (b_one) LoadPoses4(d, b, true, rows, eb);
   std::size_t i = 0, bad = 0;
-  for (; i + kPoseBlock <= n; i += kPoseBlock) {
-    if (!a_one) GatherPoses(a + 16 * i, 16, entries, ea);
-    if (!b_one) GatherPoses(b + 16 * i, 16, entries, eb);
-    for (std::size_t j = 0; j < kPoseBlock; j += N) {
-      const auto A = [&](int k) { return hn::Load(d, ea[k] + j); };
-      const auto B = [&](int k) { return hn::Load(d, eb[k] + j); };
-      V out[12];
-      for (int row = 0; row < 3; ++row) {  // [Ra Rb, Ra tb + ta], as compose_one
-        for (int col = 0; col < 4; ++col)
-          out[4 * row + col] =
-              hn::Add(hn::Add(hn::Mul(A(4 * row), B(col)), hn::Mul(A(4 * row + 1), B(4 + col))),
-                      hn::Mul(A(4 * row + 2), B(8 + col)));
-        out[4 * row + 3] = hn::Add(out[4 * row + 3], A(4 * row + 3));
-      }
-      if (c.rotation) {
-        const auto ok = hn::And(RigidMask(d, ea, j, c.rotation_tolerance),
-                                RigidMask(d, eb, j, c.rotation_tolerance));
-        for (V& v : out) v = hn::IfThenElse(ok, v, nan);
-      }
-      for (int k = 0; k < 12; ++k) hn::Store(out[k], d, r[k] + j);
-      bad += CountNonFinite(d, out, 12);
+  for (; i + 4 <= n; i += 4) {
+    if (!a_one) LoadPoses4(d, a + 16 * i, false, rows, ea);
+    if (!b_one) LoadPoses4(d, b + 16 * i, false, rows, eb);
+    V out[12];
+    for (int row = 0; row < 3; ++row) {  // [Ra Rb, Ra tb + ta], as compose_one
+      for (int col = 0; col < 4; ++col)
+        out[4 * row + col] =
+            hn::Add(hn::Add(hn::Mul(ea[4 * row], eb[col]), hn::Mul(ea[4 * row + 1], eb[4 + col])),
+                    hn::Mul(ea[4 * row + 2], eb[8 + col]));
+      out[4 * row + 3] = hn::Add(out[4 * row + 3], ea[4 * row + 3]);
     }
-    ScatterPoses(r, o + 16 * i);
+    const auto ok =
+        hn::And(RigidMask(d, ea, c.rotation_tolerance), RigidMask(d, eb, c.rotation_tolerance));
+    bad += Finish(d, c.rotation ? &ok : nullptr, out, 12);
+    StorePoses4(d, out, o + 16 * i);
   }
   return {i, bad};
 }
@@ -248,11 +251,13 @@ detail::KernelCount ComposePosesKernel(const T* a, bool a_one, const T* b, bool 
 void FillPose(detail::KernelTable& t) {
   t.d.apply_pose = &ApplyPoseKernel<double>;
   t.f.apply_pose = &ApplyPoseKernel<float>;
+#if GIMBAL_POSE4_DOUBLE
   t.d.apply_poses = &ApplyPosesKernel<double>;
-  t.f.apply_poses = &ApplyPosesKernel<float>;
   t.d.inverse_poses = &InversePosesKernel<double>;
-  t.f.inverse_poses = &InversePosesKernel<float>;
   t.d.compose_poses = &ComposePosesKernel<double>;
+#endif
+  t.f.apply_poses = &ApplyPosesKernel<float>;
+  t.f.inverse_poses = &InversePosesKernel<float>;
   t.f.compose_poses = &ComposePosesKernel<float>;
 }
 

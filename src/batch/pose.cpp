@@ -12,7 +12,6 @@
 #include <limits>
 #include <utility>
 
-#include "gimbal/convert/rotation_check.hpp"
 #include "kernel_params.hpp"
 #include "run_chunks.hpp"
 
@@ -32,19 +31,27 @@ inline std::size_t non_finite(const T* v, std::size_t count) {
   return s != s ? 1 : 0;
 }
 
-/// The rotation_tolerance test on one pose (16 numbers), as the kernels' RigidMask: true when
-/// the check is off, or the rotation block passes it as for matrices (batch.cpp), the
-/// translation is finite and the bottom row is 0 0 0 1 within the tolerance.
+/// The rotation_tolerance test on one pose (16 numbers), in the kernels' arithmetic
+/// (RigidMask and NotRotation in kernel_pose.cpp / simd-inl.hpp, so that the SIMD blocks and
+/// the scalar tail refuse the same poses): true when the check is off, or the rotation block R
+/// has max |R^T R - I| and |det R - 1| within the tolerance and det R > 0, the translation is
+/// finite and the bottom row is 0 0 0 1 within the tolerance.
 template <class T>
 bool rigid(const InputChecks<T>& c, const T* m) {
   if (!c.rotation) return true;
   const T tol = c.rotation_tolerance;
-  for (int k = 0; k < 3; ++k)
-    if (!(std::abs(m[4 * k + 3] * T(0) + m[12 + k]) <= tol)) return false;
-  if (!(std::abs(m[15] - T(1)) <= tol)) return false;
-  const Mat3<T> R = Mat3<T>::from_rows(m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]);
-  const RotationCheck<T> r = is_rotation(R, tol);
-  return r && r.determinant > 0;
+  const auto within = [tol](T v) { return std::abs(v) <= tol; };  // false for NaN
+  const T r[9] = {m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]};
+  // g(i, j) = column i . column j of R, summed down the rows.
+  const auto g = [&r](int i, int j) {
+    return r[i] * r[j] + r[3 + i] * r[3 + j] + r[6 + i] * r[6 + j];
+  };
+  const T det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
+                r[2] * (r[3] * r[7] - r[4] * r[6]);
+  bool ok = within(g(0, 0) - T(1)) & within(g(1, 1) - T(1)) & within(g(2, 2) - T(1)) &
+            within(g(0, 1)) & within(g(0, 2)) & within(g(1, 2)) & within(det - T(1)) & (det > T(0));
+  for (int k = 0; k < 3; ++k) ok = ok & within(m[4 * k + 3] * T(0) + m[12 + k]);
+  return ok & within(m[15] - T(1));
 }
 
 /// Writes `count` outputs (NaN for all of them when `ok` is false) and returns non_finite.
