@@ -130,8 +130,8 @@ bool report_rotation(std::string& s, const double* v, const Report& r) {
 /// The report for one pose in `rep` (n numbers); returns whether it is a rigid transform.
 /// The verdict and its reason are read_pose's, the one convert and apply give (with the entry
 /// named and the remedy); a 4x4 matrix also gets the measures of check_matrix4 and, when it is
-/// not rigid, the nearest rigid transform [nearest_rotation(R) t; 0 0 0 1] (json: always); a
-/// valid pose in another POSE is shown as a 4x4 matrix.
+/// not rigid, the nearest rigid transform [nearest_rotation(R) t; 0 0 0 1]; a valid pose in
+/// another POSE is shown as a 4x4 matrix.
 bool report_pose(std::string& s, const double* v, std::size_t n, const Report& r) {
   const CheckArgs& a = r.a;
   const PoseRep& rep = *r.pose;
@@ -185,7 +185,7 @@ bool report_pose(std::string& s, const double* v, std::size_t n, const Report& r
     }
     s += ",\"tolerance\":";
     json_measure(s, a.tolerance);
-    if (show_matrix) {
+    if (show_matrix && !(measured && rigid)) {  // as the text: the remedy, or the pose
       s += measured ? ",\"nearest\":[" : ",\"matrix4\":[";
       for (std::size_t i = 0; i < 4; ++i) {
         if (i) s += ',';

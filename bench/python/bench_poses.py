@@ -1,9 +1,13 @@
 """Pose functions against SciPy's RigidTransform at N = 10^6 (and one pose applied to 10^7
-points), side by side with the streaming floor measured in the same run: the time of
-np.copyto over the bytes a function must read and write, at the bandwidth of a large copy.
+points), side by side with two streaming floors measured in the same run: "floor" is the time
+of np.copyto over the bytes a function must read and write, at the bandwidth of a large copy
+into memory written before; "fresh floor" adds what writing the output into a fresh array
+costs beyond that (its page faults: np.empty(...).fill(0) against the same fill of memory
+written before), which every function that returns a new array pays, SciPy's as well. So
+SciPy / fresh floor is the largest ratio any implementation can show on this machine.
 Prints ratios (machines are noisy; same-run ratios are what to compare).
 
-    python3 bench/python/bench_poses.py [--n 1000000] [--repeat 5]
+    python3 bench/python/bench_poses.py [--n 1000000] [--repeat 5] [--clock cpu|wall]
 
 Needs SciPy >= 1.16 (RigidTransform) in the interpreter that runs it, and gimbal importable.
 The table goes into docs/benchmarks.md, "Poses"."""
@@ -24,13 +28,16 @@ except ImportError as e:  # pragma: no cover
     raise SystemExit(f"bench_poses needs SciPy >= 1.16 (RigidTransform): {e}")
 
 
+CLOCK = time.perf_counter
+
+
 def best(f, repeat):
     f()  # untimed: warm caches, allocate
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         f()
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return min(times)
 
 
@@ -41,6 +48,16 @@ def floor_seconds(nbytes_in, nbytes_out, repeat):
     t = best(lambda: np.copyto(dst, big), repeat)
     per_byte = t / (2 * big.nbytes)  # a copy reads and writes each byte
     return (nbytes_in + nbytes_out) * per_byte
+
+
+def fresh_output_seconds(nbytes_out, repeat):
+    """What writing nbytes_out into a new array costs beyond writing it into old memory."""
+    k = max(nbytes_out, 1 << 20) // 8
+    old = np.empty(k)
+    old.fill(1.0)
+    fresh = best(lambda: np.empty(k).fill(0.0), repeat)
+    warm = best(lambda: old.fill(0.0), repeat)
+    return max(fresh - warm, 0.0)
 
 
 def cpu_model():
@@ -59,7 +76,11 @@ def main():
     ap.add_argument("--n", type=int, default=1_000_000)
     ap.add_argument("--points", type=int, default=10_000_000)
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--clock", choices=("cpu", "wall"), default="cpu",
+                    help="cpu: this thread's CPU time (steadier on a shared machine); wall")
     a = ap.parse_args()
+    global CLOCK
+    CLOCK = time.thread_time if a.clock == "cpu" else time.perf_counter
     rng = np.random.default_rng(1)
     n = a.n
     q = rng.normal(size=(n, 4))
@@ -83,26 +104,36 @@ def main():
          T.nbytes + x.nbytes, x.nbytes),
         ("compose N x N", lambda: gimbal.pose_compose(T, T2), lambda: tf * tf2,
          2 * T.nbytes, T.nbytes),
+        ("compose 1 x N", lambda: gimbal.pose_compose(one_T, T2), lambda: one_tf * tf2,
+         T.nbytes, T.nbytes),
         ("inverse", lambda: gimbal.pose_inverse(T), lambda: tf.inv(), T.nbytes, T.nbytes),
         ("from_components (matrix) -> 4x4", lambda: gimbal.pose_from_components(t, R),
          lambda: RigidTransform.from_components(t, rot).as_matrix(), t.nbytes + R.nbytes,
          T.nbytes),
         ("4x4 -> components (quat)", lambda: gimbal.pose_to_components(T, rotation="quat"),
          lambda: RigidTransform.from_matrix(T).as_components(), T.nbytes, t.nbytes + q.nbytes),
+        ("4x4 -> components (matrix)", lambda: gimbal.pose_to_components(T),
+         lambda: (lambda r: (r.translation, r.rotation.as_matrix()))(RigidTransform.from_matrix(T)),
+         T.nbytes, t.nbytes + R.nbytes),
         ("4x4 -> exp coords", lambda: gimbal.pose_to_exp_coords(T),
          lambda: RigidTransform.from_matrix(T).as_exp_coords(), T.nbytes, n * 48),
         ("4x4 -> dual quaternion", lambda: gimbal.pose_to_dual_quaternion(T),
          lambda: RigidTransform.from_matrix(T).as_dual_quat(), T.nbytes, n * 64),
     ]
     print(f"gimbal {gimbal.__version__} ({gimbal.batch_target()}), SciPy {scipy.__version__}, "
-          f"NumPy {np.__version__}; N = {n}; CPU: {cpu_model()}; load {os.getloadavg()[0]:.1f}")
-    print(f"{'function':40s} {'SciPy ms':>9s} {'gimbal ms':>9s} {'floor ms':>9s} "
-          f"{'SciPy/gimbal':>12s} {'gimbal/floor':>12s}")
+          f"NumPy {np.__version__}, Python {platform.python_version()}; N = {n}; "
+          f"clock {a.clock}; CPU: {cpu_model()} x {os.cpu_count()}; "
+          f"load {os.getloadavg()[0]:.1f}")
+    print(f"{'function':40s} {'SciPy ms':>9s} {'gimbal ms':>9s} {'floor':>7s} {'fresh':>7s} "
+          f"{'SciPy/gimbal':>12s} {'gimbal/floor':>12s} {'gimbal/fresh':>12s} "
+          f"{'SciPy/fresh':>11s}")
     for name, g, s, bin_, bout in rows:
         tg, ts = best(g, a.repeat), best(s, a.repeat)
         fl = floor_seconds(bin_, bout, a.repeat)
-        print(f"{name:40s} {ts * 1e3:9.1f} {tg * 1e3:9.1f} {fl * 1e3:9.1f} {ts / tg:12.1f} "
-              f"{tg / fl:12.2f}")
+        ff = fl + fresh_output_seconds(bout, a.repeat)
+        print(f"{name:40s} {ts * 1e3:9.1f} {tg * 1e3:9.1f} {fl * 1e3:7.1f} {ff * 1e3:7.1f} "
+              f"{ts / tg:12.1f} {tg / fl:12.2f} {tg / ff:12.2f} {ts / ff:11.1f}")
+    print(f"load at the end {os.getloadavg()[0]:.1f}")
     # N = 1: object creation plus the call, as a user writes it.
     one = T[0]
     p = x[0]

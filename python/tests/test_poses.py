@@ -374,6 +374,52 @@ def test_batch_path_reports_bad_points_and_poses(rng):
         gimbal.pose_compose(T[0], T)
 
 
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_fused_check_names_the_first_bad_pose(rng, dtype):
+    """N poses go through the batch kernels with the check fused into their pass
+    (docs/batch.md, "Poses"); a bad pose anywhere (in a SIMD block of four or in the tail) sends
+    the call to the element loop, which names the first one; what is within tol is accepted."""
+    n = 1003  # 250 blocks of four and a tail of three
+    T = random_poses(rng, n, scale=1e3).astype(dtype)
+    x = rng.normal(size=(n, 3)).astype(dtype)
+    ref_inv = gimbal.pose_inverse(T)
+    for i, j, value, message in [
+            (513, (3, 2), 0.5, r"not a rigid transform at index \(513,\): bottom row entry \(3, 2\)"),
+            (1001, (2, 3), np.nan, r"non-finite value nan at index \(1001, 2, 3\)"),
+            (40, (0, 0), -1.0, r"not a rotation matrix at index \(40,\)"),
+            (7, (1, 3), np.inf, r"non-finite value inf at index \(7, 1, 3\)")]:
+        bad = T.copy()
+        if value == -1.0:
+            bad[i][:3, 0] *= -1  # a reflection: orthogonal, det -1
+        else:
+            bad[i][j] = value
+        with pytest.raises(ValueError, match=r"pose: " + message):
+            gimbal.pose_inverse(bad)
+        with pytest.raises(ValueError, match=r"pose: " + message):
+            gimbal.pose_apply(bad, x)
+        with pytest.raises(ValueError, match=r"b: " + message):
+            gimbal.pose_compose(T, bad)
+        with pytest.raises(ValueError, match=r"a: " + message):
+            gimbal.pose_compose(bad, T[0])
+    # Off by less than tol: accepted, and the same numbers as the element loop.
+    near = T.copy()
+    near[500, 3, 1] = dtype(1e-7)
+    np.testing.assert_array_equal(gimbal.pose_inverse(near), ref_inv)
+    np.testing.assert_array_equal(gimbal.pose_inverse(near),
+                                  gimbal.pose_inverse(near, orthonormalize=True))
+    np.testing.assert_array_equal(gimbal.pose_apply(near, x),
+                                  gimbal.pose_apply(near, x, orthonormalize=True))
+    # check=False reads any finite block as it is; a non-finite entry is still refused.
+    skew = T.copy()
+    skew[3, 0, 1] += dtype(0.5)
+    out = gimbal.pose_compose(skew, T, check=False)
+    np.testing.assert_allclose(out[3].astype(float), skew[3].astype(float) @ T[3].astype(float),
+                               rtol=1e-5 if dtype == np.float32 else 1e-14, atol=1e-3)
+    skew[9, 3, 3] = np.nan
+    with pytest.raises(ValueError, match=r"non-finite value nan at index \(9, 3, 3\)"):
+        gimbal.pose_inverse(skew, check=False)
+
+
 def test_pose_series_interpolation(rng):
     """pose_interpolate_series: the samples exactly at their times, pose_interpolate between
     the bracketing pair elsewhere (both methods), any shape of new times, bad input refused."""
