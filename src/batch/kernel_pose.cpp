@@ -29,52 +29,87 @@ namespace gimbal::batch::HWY_NAMESPACE {
 /// input and the output. The streaming floor (memcpy, which streams too) has two.
 constexpr std::size_t kStreamingPoints = std::size_t{1} << 17;
 
-/// R p + t for the points of one vector (any lane count): ((r0 x + r1 y) + r2 z) + t, as the
-/// scalar's left-to-right sums; stores the three rows interleaved at `out` and returns how many
-/// points have a non-finite output (x * 0 is NaN exactly for NaN and Inf).
+/// The pose's twelve numbers as vectors, set once per call (the translation zero for a
+/// direction: R p + 0, as the scalar adds).
 template <class D, class T = hn::TFromD<D>>
-HWY_INLINE std::size_t TransformPoints(D d, const T* m, bool direction, const T* in, T* out) {
+struct PoseVectors {
+  hn::Vec<D> r[12];
+  PoseVectors(D d, const T* m, bool direction) {
+    for (int k = 0; k < 12; ++k) r[k] = hn::Set(d, (k % 4 == 3 && direction) ? T(0) : m[k]);
+  }
+};
+
+/// R p + t for the points of one vector (any lane count): ((r0 x + r1 y) + r2 z) + t, as the
+/// scalar's left-to-right sums; stores the three rows interleaved at `out`. `flag` gathers the
+/// check of the outputs: ((a + b) + c) * 0 is NaN when a, b or c is NaN or Inf (and for finite
+/// rows whose sum overflows: ApplyPoseKernel counts exactly only when a flag is raised).
+template <class D, class T = hn::TFromD<D>>
+HWY_INLINE void TransformPoints(D d, const PoseVectors<D>& m, const T* in, T* out,
+                                hn::Vec<D>& flag) {
   using V = hn::Vec<D>;
   V x, y, z;
   hn::LoadInterleaved3(d, in, x, y, z);
   V rows[3];
-  for (int k = 0; k < 3; ++k) {
-    const T* r = m + 4 * k;
-    rows[k] = hn::Add(hn::Add(hn::Add(hn::Mul(hn::Set(d, r[0]), x), hn::Mul(hn::Set(d, r[1]), y)),
-                              hn::Mul(hn::Set(d, r[2]), z)),
-                      hn::Set(d, direction ? T(0) : r[3]));
-  }
+  for (int k = 0; k < 3; ++k)
+    rows[k] = hn::Add(hn::Add(hn::Add(hn::Mul(m.r[4 * k], x), hn::Mul(m.r[4 * k + 1], y)),
+                              hn::Mul(m.r[4 * k + 2], z)),
+                      m.r[4 * k + 3]);
   hn::StoreInterleaved3(rows[0], rows[1], rows[2], d, out);
-  const V zero = hn::Zero(d);
-  const V s =
-      hn::Add(hn::Add(hn::Mul(rows[0], zero), hn::Mul(rows[1], zero)), hn::Mul(rows[2], zero));
-  return hn::CountTrue(d, hn::IsNaN(s));
+  flag = hn::Add(flag, hn::Mul(hn::Add(hn::Add(rows[0], rows[1]), rows[2]), hn::Zero(d)));
+}
+
+/// Points [0, done) of `o` with a NaN or Inf among their three outputs (the exact count, read
+/// back only when the kernel's flag says there may be one).
+template <class T>
+std::size_t CountNonFinitePoints(const T* o, std::size_t done) {
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < done; ++i) {
+    const T s = o[3 * i] * T(0) + o[3 * i + 1] * T(0) + o[3 * i + 2] * T(0);
+    bad += s != s ? 1 : 0;
+  }
+  return bad;
 }
 
 template <class T>
 detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool direction, T* o) {
-  const hn::ScalableTag<T> d;
+  using D = hn::ScalableTag<T>;
+  const D d;
   const std::size_t N = hn::Lanes(d);
-  std::size_t i = 0, nonfinite = 0;
+  const PoseVectors<D> pose(d, m, direction);
+  auto flag = hn::Zero(d);
+  std::size_t i = 0;
   // Streaming needs o + 3 i aligned to a vector: 3 N numbers are 3 whole vectors, so once the
   // first is aligned they all are. A point is 3 sizeof(T) bytes, so some i < N aligns any o
   // that is aligned to sizeof(T); the points before it go through one-lane vectors.
   const std::size_t vbytes = N * sizeof(T);
   if (n >= kStreamingPoints && reinterpret_cast<std::uintptr_t>(o) % sizeof(T) == 0) {
-    const hn::CappedTag<T, 1> d1;
+    using D1 = hn::CappedTag<T, 1>;
+    const D1 d1;
+    const PoseVectors<D1> pose1(d1, m, direction);
+    auto flag1 = hn::Zero(d1);
     for (; reinterpret_cast<std::uintptr_t>(o + 3 * i) % vbytes != 0; ++i)
-      nonfinite += TransformPoints(d1, m, direction, p + 3 * i, o + 3 * i);
-    HWY_ALIGN T buf[3 * hn::MaxLanes(d)];
+      TransformPoints(d1, pose1, p + 3 * i, o + 3 * i, flag1);
+    if (!hn::AllFalse(d1, hn::IsNaN(flag1))) flag = hn::Set(d, hn::GetLane(flag1));
+    // 4 N points a round: interleaved in L1, then 12 whole vectors (whole cache lines for
+    // AVX2 and AVX-512) streamed out.
+    HWY_ALIGN T buf[12 * hn::MaxLanes(d)];
+    for (; i + 4 * N <= n; i += 4 * N) {
+      for (std::size_t q = 0; q < 4; ++q)
+        TransformPoints(d, pose, p + 3 * (i + q * N), buf + 3 * q * N, flag);
+      for (std::size_t k = 0; k < 12; ++k)
+        hn::Stream(hn::Load(d, buf + k * N), d, o + 3 * i + k * N);
+    }
     for (; i + N <= n; i += N) {
-      nonfinite += TransformPoints(d, m, direction, p + 3 * i, buf);  // interleaved in L1,
-      for (std::size_t k = 0; k < 3; ++k)                             // then streamed out
+      TransformPoints(d, pose, p + 3 * i, buf, flag);
+      for (std::size_t k = 0; k < 3; ++k)
         hn::Stream(hn::Load(d, buf + k * N), d, o + 3 * i + k * N);
     }
     hwy::FlushStream();
-    return {i, nonfinite};
+  } else {
+    for (; i + N <= n; i += N) TransformPoints(d, pose, p + 3 * i, o + 3 * i, flag);
   }
-  for (; i + N <= n; i += N) nonfinite += TransformPoints(d, m, direction, p + 3 * i, o + 3 * i);
-  return {i, nonfinite};
+  const bool maybe = !hn::AllFalse(d, hn::IsNaN(flag));
+  return {i, maybe ? CountNonFinitePoints(o, i) : 0};
 }
 
 // ---- n poses: apply to n points, inverse, compose --------------------------------------

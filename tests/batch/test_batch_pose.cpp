@@ -144,6 +144,41 @@ TEST(BatchPose, NonFiniteElementsAreCounted) {
   EXPECT_EQ(batch::inverse_poses(bad.data(), n, o16.data()), 1u);
 }
 
+/// The streaming path of apply_pose (beyond 2^17 points, non-temporal stores after a one-lane
+/// prologue that aligns the output) counts exactly: NaN and Inf points in the prologue, the
+/// rounds and the tail; finite outputs whose sum overflows (1e308 + 1e308) are not counted.
+TEST(BatchPose, StreamingApplyCountsExactly) {
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    std::mt19937_64 rng(test::test_seed() + 3);
+    const std::size_t n = (std::size_t{1} << 17) + 37;
+    std::vector<double> pts = random_points<double>(rng, n);
+    const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    std::vector<double> out(3 * n + 1);
+    double* o = out.data() + 1;  // 8 bytes off a vector: the prologue runs
+    for (std::size_t i : {std::size_t{0}, std::size_t{5}, n / 2})
+      for (int k = 0; k < 3; ++k) pts[3 * i + static_cast<std::size_t>(k)] = 1e308;
+    EXPECT_EQ(batch::apply_pose(identity, pts.data(), n, o), 0u);  // sums overflow, outputs not
+    EXPECT_EQ(o[0], 1e308);
+    pts[1] = std::numeric_limits<double>::quiet_NaN();            // point 0: in the prologue
+    pts[3 * 1000 + 2] = std::numeric_limits<double>::infinity();  // a round
+    pts[3 * (n - 2)] = -std::numeric_limits<double>::infinity();  // the tail
+    EXPECT_EQ(batch::apply_pose(identity, pts.data(), n, o), 3u);
+    EXPECT_EQ(batch::apply_pose(identity, pts.data(), n, o, true), 3u);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* x = pts.data() + 3 * i;
+      if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])) {
+        for (int k = 0; k < 3; ++k) ASSERT_EQ(o[3 * i + static_cast<std::size_t>(k)], x[k]) << i;
+      } else {  // 0 * NaN and 0 * Inf are NaN: no output of the point is finite
+        for (int k = 0; k < 3; ++k)
+          EXPECT_FALSE(std::isfinite(o[3 * i + static_cast<std::size_t>(k)])) << i;
+      }
+    }
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
 // ---- n poses: apply_poses, inverse_poses, compose_poses, with and without the fused check --
 
 /// A pose array with the hard cases in it: exactly 180 deg about x, y and a skew axis,
