@@ -48,10 +48,11 @@ bool rigid(const InputChecks<T>& c, const T* m) {
   };
   const T det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
                 r[2] * (r[3] * r[7] - r[4] * r[6]);
-  bool ok = within(g(0, 0) - T(1)) & within(g(1, 1) - T(1)) & within(g(2, 2) - T(1)) &
-            within(g(0, 1)) & within(g(0, 2)) & within(g(1, 2)) & within(det - T(1)) & (det > T(0));
-  for (int k = 0; k < 3; ++k) ok = ok & within(m[4 * k + 3] * T(0) + m[12 + k]);
-  return ok & within(m[15] - T(1));
+  bool ok = within(g(0, 0) - T(1)) && within(g(1, 1) - T(1)) && within(g(2, 2) - T(1)) &&
+            within(g(0, 1)) && within(g(0, 2)) && within(g(1, 2)) && within(det - T(1)) &&
+            det > T(0);
+  for (int k = 0; k < 3; ++k) ok = ok && within(m[4 * k + 3] * T(0) + m[12 + k]);
+  return ok && within(m[15] - T(1));
 }
 
 /// Writes `count` outputs (NaN for all of them when `ok` is false) and returns non_finite.
