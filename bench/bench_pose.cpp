@@ -2,10 +2,10 @@
 // beside an Eigen Isometry3d loop over the same arrays and the streaming floors of the same
 // bytes (read 240 MB, write 240 MB), one for each kind of store: glibc's memcpy (at this size
 // it writes with non-temporal stores, as apply_pose does above kStreamingPoints), a copy loop
-// with non-temporal stores (SSE2 _mm_stream_pd, the same store kind as gimbal's kernel) and one
-// with plain stores (which, like Eigen's loop and gimbal's plain path, first read each output
-// line: read for ownership). Output into memory written once before (warm pages), so that the
-// page faults of a fresh array do not hide the loop. docs/benchmarks.md, "Poses", prints the
+// with non-temporal stores (AVX2 where the CPU has it, the same store kind as gimbal's kernel)
+// and one with plain stores (which, like Eigen's loop and gimbal's plain path, first read each
+// output line: read for ownership). Output into memory written once before (warm pages), so that
+// the page faults of a fresh array do not hide the loop. docs/benchmarks.md, "Poses", prints the
 // ratios of one run.
 #include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
@@ -16,7 +16,7 @@
 #include <random>
 #include <vector>
 
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/pose_matrix4.hpp"
@@ -60,18 +60,54 @@ void BM_Floor_Memcpy(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
 }
 
-// The same bytes through a loop of 16-byte loads and non-temporal 16-byte stores (the output
-// of std::vector<double> is 16-byte aligned): the floor for a kernel that streams its output.
+// The same bytes through a loop of loads and non-temporal stores, two cache lines a round, at
+// the widest width the CPU has of AVX2 (32 bytes) or SSE2 (16): the floor for a kernel that
+// streams its output, as apply_pose does beyond 2^17 points. (glibc's memcpy, above, streams
+// too, with more tricks: copying four pages at a time, prefetching.)
+__attribute__((target("avx2"))) void stream_copy_avx2(const double* in, double* out,
+                                                      std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m256d a = _mm256_loadu_pd(in + i), b = _mm256_loadu_pd(in + i + 4),
+                  c = _mm256_loadu_pd(in + i + 8), e = _mm256_loadu_pd(in + i + 12);
+    _mm256_stream_pd(out + i, a);
+    _mm256_stream_pd(out + i + 4, b);
+    _mm256_stream_pd(out + i + 8, c);
+    _mm256_stream_pd(out + i + 12, e);
+  }
+  for (; i < n; ++i) out[i] = in[i];
+  _mm_sfence();
+}
+
+void stream_copy_sse2(const double* in, double* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (std::size_t k = 0; k < 8; k += 2) _mm_stream_pd(out + i + k, _mm_loadu_pd(in + i + k));
+  for (; i < n; ++i) out[i] = in[i];
+  _mm_sfence();
+}
+
 void BM_Floor_StreamCopy(benchmark::State& state) {
   Data& d = data();
   const std::size_t n = d.points.size();
+  // The stores need the output aligned to their width: a 64-byte aligned copy of the arrays.
+  static std::vector<double> in(n + 8), out(n + 8);
+  const auto aligned = [](std::vector<double>& v) {
+    const auto a = reinterpret_cast<std::uintptr_t>(v.data());
+    return v.data() + ((64 - a % 64) % 64) / sizeof(double);
+  };
+  double* src = aligned(in);
+  double* dst = aligned(out);
+  std::memcpy(src, d.points.data(), n * sizeof(double));
+  const bool avx2 = __builtin_cpu_supports("avx2");
   for (auto _ : state) {
-    const double* in = d.points.data();
-    double* out = d.out.data();
-    for (std::size_t i = 0; i + 2 <= n; i += 2) _mm_stream_pd(out + i, _mm_loadu_pd(in + i));
-    _mm_sfence();
+    if (avx2)
+      stream_copy_avx2(src, dst, n);
+    else
+      stream_copy_sse2(src, dst, n);
     benchmark::ClobberMemory();
   }
+  state.SetLabel(avx2 ? "AVX2" : "SSE2");
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kPoints));
 }
 

@@ -1,11 +1,13 @@
 // Poses in NumPy form: (..., 4, 4) row-major rigid transforms [R t; 0 0 0 1] built from and
 // taken to components, dual quaternions, exponential coordinates and screw parameters;
 // composition, inverse, application to points and directions, interpolation, and the SO(3) /
-// SE(3) adjoints and Jacobians. Each function is a loop over the scalar core (core/pose.hpp,
-// convert/pose_*.hpp, ops/se3.hpp, ops/so3.hpp) run without the GIL; the batch axes broadcast as
-// NumPy's (broadcast.hpp). A pose given as input is checked: every entry finite, the bottom row
-// 0 0 0 1 within `tol`, the rotation block under the module's rotation policy
-// (rotation_input.hpp). docs/poses.md, "Python".
+// SE(3) adjoints and Jacobians. Compose, inverse, apply and 4x4 from components run the batch
+// kernels of gimbal/batch/pose.hpp with the input check fused into their pass (batch_checks);
+// the others, and those on a bad input (to name it), are loops over the scalar core
+// (core/pose.hpp, convert/pose_*.hpp, ops/se3.hpp, ops/so3.hpp: map_poses), all run without the
+// GIL; the batch axes broadcast as NumPy's (broadcast.hpp). A pose given as input is checked:
+// every entry finite, the bottom row 0 0 0 1 within `tol`, the rotation block under the
+// module's rotation policy (rotation_input.hpp). docs/poses.md, "Python".
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
