@@ -175,7 +175,8 @@ std::size_t compose_t(const T* a, std::size_t na, const T* b, std::size_t nb, st
   const InputChecks<T> checks = detail::make_input_checks<T>(options);
   const TypedKernels<T>* k = kernels<T>();
   const std::size_t sa = na == 1 ? 0 : 16, sb = nb == 1 ? 0 : 16;
-  const bool a_ok = rigid(checks, a), b_ok = rigid(checks, b);  // a broadcast pose: once
+  // A broadcast pose is checked once (the others element by element below).
+  const bool a_ok = sa != 0 || rigid(checks, a), b_ok = sb != 0 || rigid(checks, b);
   return run(
       n,
       threads_for(options, out, 16 * n * sizeof(T),
