@@ -373,6 +373,25 @@ TEST(CliPoses, CheckLogKeepsEveryRow) {
   EXPECT_EQ(run_cli({"check", "--from", "matrix4", "--on-error", "skip"}, "1 2 3\n").status, 1);
 }
 
+TEST(CliPoses, CheckOfMatricesHasTheLogMachineryToo) {
+  // The 3x3 check reads a log the same way: a header, --keep, NaN read as the defect.
+  const std::string log =
+      "t,r11,r12,r13,r21,r22,r23,r31,r32,r33\n1,1,0,0,0,1,0,0,0,1\n"
+      "2,1,0,0,0,1,0,0,0,-1\n3,1,0,0,0,nan,0,0,0,1\n4,1,0,0,0,1,0,0,0,?\n";
+  CliResult r = run_cli({"check", "--keep", "t", "--format", "json", "--on-error", "nan"}, log);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_EQ(python_json(r.out, "row,keep,rotation,defect,error"),
+            "2 {'t': '1'} True none None\n3 {'t': '2'} False reflection None\n"
+            "4 {'t': '3'} False non_finite None\n5 {'t': '4'} None None column 10 (r33): not a "
+            "number\n");
+  r = run_cli({"check", "--columns", "r11,r12,r13,r21,r22,r23,r31,r32,r33", "--keep", "t"},
+              "t,r11,r12,r13,r21,r22,r23,r31,r32,r33\n1,1,0,0,0,1,0,0,0,1\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "row 2 (t=1): a rotation")) << r.out;
+  // --columns and friends are for a log: a usage error with VALUES.
+  EXPECT_EQ(run_cli({"check", "--keep", "t", "1 0 0 0 1 0 0 0 1"}).status, 2);
+}
+
 TEST(CliPoses, ConvertWritesPosesAsJson) {
   // One pose, --to pose:xyz+quat: t and (cos 45, 0, 0, sin 45).
   CliResult r = run_cli({"convert", "--from", "matrix4", "--to", "pose:xyz+quat", "--format",
