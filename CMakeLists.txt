@@ -41,6 +41,9 @@ target_include_directories(gimbal INTERFACE
 set(GIMBAL_EXPORT_TARGETS gimbal)
 
 if(GIMBAL_BUILD_BATCH)
+  # Highway and SLEEF: the system's, or the copies in third_party/ built here
+  # (GIMBAL_DEPENDENCIES=AUTO|SYSTEM|BUNDLED, cmake/GimbalDependencies.cmake).
+  include(GimbalDependencies)
   add_subdirectory(src/batch)
 endif()
 

@@ -18,4 +18,42 @@ if(GIMBAL_BUILD_BATCH)
   # gimbal::batch is static: its users link Highway and SLEEF (gimbalConfig.cmake finds them).
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "libhwy-dev, libsleef-dev")
 endif()
+
+# /usr/share/doc/gimbal/copyright, in Debian's machine-readable format (cmake/debian-copyright.in):
+# gimbal's LICENSE (Expat, i.e. MIT) for the whole source, the licences of the Highway and SLEEF
+# tarballs in third_party/, and which of them the package's binaries contain: Debian's shared
+# libraries when this build found them (the package then depends on them), else the bundled
+# ones, linked in statically (cmake/GimbalDependencies.cmake). scripts/test_deb.sh checks it.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE _gimbal_license)
+set(GIMBAL_LICENSE_TEXT "")
+set(GIMBAL_COPYRIGHT_LINE "")
+set(_gimbal_in_grant OFF)
+foreach(_line IN LISTS _gimbal_license)
+  if(_line MATCHES "^Copyright \\(c\\) (.*)$")
+    set(GIMBAL_COPYRIGHT_LINE "${CMAKE_MATCH_1}")
+  elseif(_line MATCHES "^Permission is hereby granted")
+    set(_gimbal_in_grant ON)
+  endif()
+  if(_gimbal_in_grant)
+    if(_line STREQUAL "")
+      string(APPEND GIMBAL_LICENSE_TEXT " .\n")
+    else()
+      string(APPEND GIMBAL_LICENSE_TEXT " ${_line}\n")
+    endif()
+  endif()
+endforeach()
+string(REGEX REPLACE "\n$" "" GIMBAL_LICENSE_TEXT "${GIMBAL_LICENSE_TEXT}")
+if(NOT GIMBAL_COPYRIGHT_LINE OR NOT GIMBAL_LICENSE_TEXT)
+  message(FATAL_ERROR "cmake/GimbalCPack.cmake: no copyright line or licence text in LICENSE")
+endif()
+if(NOT GIMBAL_BUILD_BATCH)
+  set(GIMBAL_DEB_DEPENDENCY_NOTE "Built without the batch engine: the binaries contain gimbal's code only.")
+elseif(GIMBAL_HWY_SOURCE_DIR OR GIMBAL_SLEEF_SOURCE_DIR)
+  set(GIMBAL_DEB_DEPENDENCY_NOTE "The binaries (usr/bin/gimbal) contain Highway (${GIMBAL_HWY_ORIGIN}, Apache-2.0)\n and SLEEF (${GIMBAL_SLEEF_ORIGIN}, BSL-1.0), linked statically from third_party/.")
+else()
+  set(GIMBAL_DEB_DEPENDENCY_NOTE "The binaries (usr/bin/gimbal, usr/lib/libgimbal_batch.a) contain code compiled from\n Google Highway's headers (Apache-2.0) and link Debian's libhwy1 and libsleef3, which\n the package depends on; the Highway and SLEEF tarballs below are part of gimbal's\n source (third_party/), not of this package.")
+endif()
+configure_file(${CMAKE_CURRENT_LIST_DIR}/debian-copyright.in ${CMAKE_CURRENT_BINARY_DIR}/copyright @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 include(CPack)

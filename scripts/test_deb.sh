@@ -4,12 +4,13 @@
 # with `dpkg -x` into a scratch root (nothing is installed into the system), its contents and
 # control fields are checked, tests/install/consumer is configured and built against the
 # unpacked root (find_package(gimbal) with CMAKE_PREFIX_PATH, and pkg-config), and the unpacked
-# `gimbal demo` runs. GIMBAL_SKIP_DEB=1 skips it. About 15 s on 2 cores.
+# `gimbal demo` runs; the copyright file and the lintian basics are checked (below).
+# GIMBAL_SKIP_DEB=1 skips it. About 15 s on 2 cores.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
 if [ "${GIMBAL_SKIP_DEB:-0}" = 1 ]; then echo "== .deb package: skipped (GIMBAL_SKIP_DEB=1)"; exit 0; fi
-echo "== .deb package (cpack, dpkg -x into a scratch root, consumer project, gimbal demo)"
+echo "== .deb package (cpack, dpkg -x into a scratch root, copyright, consumer project, gimbal demo)"
 start=$(date +%s)
 scratch=$build/deb-test
 rm -rf "$scratch"
@@ -42,6 +43,44 @@ for f in "${expect[@]}"; do [ -e "$root/$f" ] || { cat "$scratch/contents.txt"; 
 if grep -E "python|_gimbal" "$scratch/contents.txt"; then fail "the Python module is in the .deb"; fi
 if awk '{print $6}' "$scratch/contents.txt" | grep -vE '^\./(usr/.*)?$'; then fail "files outside /usr"; fi
 if grep -rl "$here" "$root/usr/lib" "$root/usr/include"; then fail "build paths in the package"; fi
+
+# /usr/share/doc/gimbal/copyright: Debian's machine-readable format, gimbal's licence (Expat,
+# the text of LICENSE) and a stand-alone licence paragraph for every licence a Files paragraph
+# names; and the lintian basics that are cheap to check by hand: root-owned files, 0755 folders
+# and programs, 0644 otherwise, md5sums in the control archive, the fields a package needs.
+copyright=$root/usr/share/doc/gimbal/copyright
+[ -f "$copyright" ] || { cat "$scratch/contents.txt"; fail "no /usr/share/doc/gimbal/copyright"; }
+grep -qE '^-rw-r--r-- root/root .* \./usr/share/doc/gimbal/copyright$' "$scratch/contents.txt" ||
+  fail "copyright: not a 0644 root-owned file"
+[ "$(head -1 "$copyright")" = "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" ] ||
+  fail "copyright: the first line is not the format URL"
+awk '/^Files: \*$/ {f = 1; next} f && /^License: / {print $2; exit}' "$copyright" | grep -qx Expat ||
+  fail "copyright: Files: * is not under License: Expat"
+grep -qF "$(grep -m1 '^Permission is hereby granted' "$here/LICENSE")" "$copyright" ||
+  fail "copyright: LICENSE's text is not in it"
+bad=$(grep -nvE '^$|^[A-Z][A-Za-z-]*: |^[A-Z][A-Za-z-]*:$|^ ' "$copyright" || true)
+[ -z "$bad" ] || fail "copyright: lines that are neither fields nor continuations: $bad"
+# Every licence named in a Files paragraph has its own License paragraph with the text.
+used=$(awk '/^Files:/ {f = 1} /^$/ {f = 0} f && /^License: / {print $2}' "$copyright" | sort -u)
+for lic in $used; do
+  awk -v l="$lic" 'prev == "" && $0 == "License: " l {getline; if ($0 ~ /^ /) ok = 1} {prev = $0}
+    END {exit !ok}' "$copyright" || fail "copyright: no License: $lic paragraph with its text"
+done
+echo "   copyright: $(wc -l <"$copyright") lines, licences $(echo $used)"
+if awk '{print $2}' "$scratch/contents.txt" | grep -v '^root/root$' | head -1 | grep .; then fail "files not owned by root"; fi
+while read -r mode _ _ _ _ path; do
+  case $mode in
+    d*) [ "$mode" = drwxr-xr-x ] || fail "$path: $mode, not 0755" ;;
+    -*) case $path in
+          ./usr/bin/*) [ "$mode" = -rwxr-xr-x ] || fail "$path: $mode, not 0755" ;;
+          *) [ "$mode" = -rw-r--r-- ] || fail "$path: $mode, not 0644" ;;
+        esac ;;
+  esac
+done <"$scratch/contents.txt"
+dpkg-deb --ctrl-tarfile "$deb" | tar -t | grep -qx './md5sums' || fail "no md5sums in the control archive"
+for field in Maintainer Description Section Priority Installed-Size; do
+  grep -q "^ $field: ." "$scratch/info.txt" || { cat "$scratch/info.txt"; fail "control field $field missing"; }
+done
 
 # The consumer project against the unpacked root only (the source tree is not on any path).
 cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")

@@ -6,6 +6,10 @@
 # (python/requirements-py3.X.txt: SciPy 1.18 on 3.12+, 1.17 on 3.11), a check that `ldd` of the
 # installed module names no system libhwy/libsleef and that the hidden ones really cannot be
 # loaded, and the pytest suite run there against the installed package (not the build tree).
+# Then, in the CPython 3.12 venv (GIMBAL_DASK_PYTHON), inside the same namespace: the Dask pins
+# (python/requirements-dask.txt) and python/tests/test_dask.py, 10^7 rotations on a LocalCluster
+# whose workers have less memory than the data (docs/python.md, "Millions of poses on a
+# cluster"); GIMBAL_SKIP_DASK=1 skips that step.
 # The ctest `python_tests` covers Debian's python3 / NumPy 1.24 / SciPy 1.10 route.
 #   bash scripts/test_python.sh          (called by scripts/test.sh)
 # Environment: GIMBAL_PY_WORK (default build/py) holds the wheels and the venvs;
@@ -105,6 +109,22 @@ for line in "${pythons[@]}"; do
     "$py" "$fresh" "$wheel" "$here/python/requirements-py$minor.txt" "$here/python/tests" "$quick" "$hidden_flag")
   echo "   python $minor: $((SECONDS - t0)) s"
 done
+# 5. Dask: gimbal's functions on Dask arrays past the workers' memory, in one venv of the above.
+dask_py=${GIMBAL_DASK_PYTHON:-3.12}
+dask_venv=$work/venv-test-$dask_py
+if [ "${GIMBAL_SKIP_DASK:-0}" = 1 ]; then
+  echo "== dask: skipped (GIMBAL_SKIP_DASK=1)"
+elif [ ! -x "$dask_venv/bin/python" ]; then
+  echo "== dask: skipped (no CPython $dask_py venv tested above)"
+else
+  t0=$SECONDS
+  echo "== dask on CPython $dask_py: python/requirements-dask.txt into $(basename "$dask_venv"), python/tests/test_dask.py"
+  (cd "$work" && PYTHONDONTWRITEBYTECODE=1 hide_and_run bash -c '
+    "$1/bin/pip" install -q -r "$2" && "$1/bin/python" -m pytest -q -s -p no:cacheprovider "$3"' dask \
+    "$dask_venv" "$here/python/requirements-dask.txt" "$here/python/tests/test_dask.py")
+  echo "   dask: $((SECONDS - t0)) s"
+fi
+
 # bench/python/run.sh runs in build/py/venv-test: the first one tested.
 ln -sfn "venv-test-${pythons[0]%% *}" "$work/venv-test"
 echo "== python stage: $((SECONDS - start)) s (wheels $((wheels_done - start)) s, venvs and suites $((SECONDS - wheels_done)) s)"
