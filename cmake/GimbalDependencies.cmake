@@ -144,7 +144,7 @@ if(NOT GIMBAL_DEPENDENCIES STREQUAL BUNDLED)
   find_package(hwy CONFIG QUIET)
 endif()
 if(hwy_FOUND)
-  set(GIMBAL_HWY_ORIGIN "system (${hwy_DIR})")
+  set(GIMBAL_HWY_ORIGIN "system ${hwy_VERSION} (${hwy_DIR})")
 elseif(GIMBAL_DEPENDENCIES STREQUAL SYSTEM)
   message(FATAL_ERROR "gimbal::batch needs Google Highway (Debian: libhwy-dev; scripts/setup.sh "
                       "installs it): GIMBAL_DEPENDENCIES=AUTO builds the copy in third_party/, "
