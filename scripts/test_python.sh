@@ -114,7 +114,7 @@ dask_py=${GIMBAL_DASK_PYTHON:-3.12}
 dask_venv=$work/venv-test-$dask_py
 if [ "${GIMBAL_SKIP_DASK:-0}" = 1 ]; then
   echo "== dask: skipped (GIMBAL_SKIP_DASK=1)"
-elif [ ! -x "$dask_venv/bin/python" ]; then
+elif [[ " ${pythons[*]%% *} " != *" $dask_py "* ]] || [ ! -x "$dask_venv/bin/python" ]; then
   echo "== dask: skipped (no CPython $dask_py venv tested above)"
 else
   t0=$SECONDS

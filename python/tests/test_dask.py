@@ -45,7 +45,7 @@ CHUNK = int(os.environ.get("GIMBAL_DASK_CHUNK", 250_000))
 WORKERS = 2
 # Per worker: the interpreter with NumPy, SciPy, gimbal and distributed loaded is about 95 MiB,
 # and a block of 250 000 rows with all that is computed from it about 150 MiB; a worker holds two
-# such blocks at a time at most (measured peak 360 MiB). Both workers together have less memory
+# such blocks at a time at most (measured peaks 360-380 MiB). Both workers together have less memory
 # than the 10^7 poses, (N, 4, 4) float64, 1221 MiB.
 MEMORY_LIMIT = "512MiB"
 
