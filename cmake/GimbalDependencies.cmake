@@ -58,9 +58,10 @@ function(_gimbal_bundled_tarball name out_var)
 endfunction()
 
 # Unpacks <tarball> and configures (the -D options after ARGS, then the CMake code after INIT
-# as an initial cache, for values that are lists), builds and installs it into the prefix.
+# as an initial cache, for values that are lists), builds and installs it into the prefix,
+# unless the stamp says it was done with the same tarball and options and PRODUCT is there.
 function(_gimbal_bundled_build name tarball)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "INIT" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "INIT;PRODUCT" "ARGS")
   set(args ${arg_ARGS})
   get_filename_component(base ${tarball} NAME)
   file(SHA256 ${tarball} sha)
@@ -81,7 +82,7 @@ function(_gimbal_bundled_build name tarball)
   endif()
   set(stamp_text "${sha}\n${common}\n${args}\n${arg_INIT}\n")
   set(stamp ${_gimbal_deps_root}/${name}.stamp)
-  if(EXISTS ${stamp})
+  if(EXISTS ${stamp} AND EXISTS ${arg_PRODUCT})
     file(READ ${stamp} old)
     if(old STREQUAL stamp_text)
       message(STATUS "gimbal: ${name}: the bundled ${base}, built before (${_gimbal_deps_root})")
@@ -151,7 +152,7 @@ elseif(GIMBAL_DEPENDENCIES STREQUAL SYSTEM)
                       "-DGIMBAL_BUILD_BATCH=OFF builds the header-only core alone")
 else()
   _gimbal_bundled_tarball(highway _tarball)
-  _gimbal_bundled_build(highway ${_tarball} ARGS
+  _gimbal_bundled_build(highway ${_tarball} PRODUCT ${_gimbal_deps_prefix}/lib/libhwy.a ARGS
     -DHWY_ENABLE_CONTRIB=OFF -DHWY_ENABLE_EXAMPLES=OFF -DHWY_ENABLE_TESTS=OFF
     -DBUILD_TESTING=OFF -DHWY_FORCE_STATIC_LIBS=ON -DHWY_WARNINGS_ARE_ERRORS=OFF)
   # Highway 1.0.3 installs no CMake package (Debian patches one in): this one gives the
@@ -196,7 +197,7 @@ else()
   # SLEEF_SUPPORTED_EXTENSIONS is SLEEF's own list of instruction sets to build: gimbal calls
   # Sleef_sincos{d2,f4}_u10sse4, {d4,f8}_u10avx2 and {d8,f16}_u10avx512f only (src/batch/
   # sleef_*.cpp, simd-inl.hpp). The dispatchers of the others are left out with them.
-  _gimbal_bundled_build(sleef ${_tarball}
+  _gimbal_bundled_build(sleef ${_tarball} PRODUCT ${_gimbal_deps_prefix}/lib/libsleef.a
     INIT [=[set(SLEEF_SUPPORTED_EXTENSIONS AVX512F AVX2 SSE4 CACHE STRING "" FORCE)]=]
     ARGS -DBUILD_DFT=OFF -DBUILD_QUAD=OFF -DBUILD_GNUABI_LIBS=OFF -DBUILD_TESTS=OFF
     -DBUILD_INLINE_HEADERS=OFF -DSLEEF_SHOW_CONFIG=OFF
