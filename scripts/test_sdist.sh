@@ -13,6 +13,10 @@
 # that interpreter's pins. Only the library and the module are built (pyproject.toml), Release,
 # -j$(nproc), ccache when installed (its base_dir set to the work folder, so a second run hits).
 #   bash scripts/test_sdist.sh
+# Measured on the project machine (2 cores, load about 3): 84 s with ccache warm (the pip
+# install 64 s, most of it the module's LTO link and the three CMake configures); 4 min 13 s
+# with CCACHE_DISABLE=1 (pip install 217 s: Highway 11 s, SLEEF 24 s, the rest gimbal's batch
+# engine and module), 4 min 8 s of CPU.
 # Environment: GIMBAL_SKIP_SDIST=1 skips it; GIMBAL_SDIST_PYTHON (default 3.12, else the first
 # interpreter scripts/wheels.sh finds) picks the CPython; GIMBAL_SDIST_NO_HIDE=1 runs without
 # the namespace (needs root and overlayfs otherwise); GIMBAL_SDIST_WORK (default build/sdist-test).
