@@ -46,6 +46,13 @@ endif()
 
 set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 
+# No link-time optimisation unless asked (-DCMAKE_INTERPROCEDURAL_OPTIMIZATION=ON):
+# pybind11_add_module adds it whenever the variable is undefined, and its serial link-time code
+# generation cost ~33 s per build (five builds in the test command) for binding code whose hot
+# loops live in the batch library.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/rotation_input.cpp
                     src/bind_toolkit.cpp src/bind_identify.cpp
                     src/bind_series.cpp src/bind_pose.cpp src/bind_rotation.cpp

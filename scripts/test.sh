@@ -40,6 +40,8 @@ stage ".deb" bash scripts/test_deb.sh
 # Every example in README.md and docs/*.md; GIMBAL_SKIP_DOC_EXAMPLES=1 skips it.
 stage "doc examples" bash scripts/test_docs_examples.sh
 stage "Python wheels and suites" bash scripts/test_python.sh
+# The sdist, pip-installed with Debian's Highway/SLEEF/pybind11 hidden; GIMBAL_SKIP_SDIST=1 skips it.
+stage "sdist" bash scripts/test_sdist.sh
 # The API reference (Doxygen, Sphinx), warnings as errors, link check.
 stage "API reference" bash scripts/docs.sh
 stage "web page" bash scripts/test_web.sh
