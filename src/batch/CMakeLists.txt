@@ -18,7 +18,9 @@ add_library(gimbal_batch STATIC
   kernel_quaternion.cpp
   pose.cpp
   kernel_pose.cpp
-  kernel_rotvec.cpp)
+  kernel_rotvec.cpp
+  kernel_rotation_ops.cpp
+  rotation_ops.cpp)
 add_library(gimbal::batch ALIAS gimbal_batch)
 # SLEEF's AVX2 and AVX-512 sincos behind plain pointers, in files compiled with those ISAs as
 # a whole (sleef_calls.hpp: clang passes a 256/512-bit vector to an external function in

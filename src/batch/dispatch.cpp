@@ -55,6 +55,7 @@ struct Registry {
       fill_quaternion_kernels(t, tables[i]);
       fill_pose_kernels(t, tables[i]);
       fill_rotvec_kernels(t, tables[i]);
+      fill_rotation_ops_kernels(t, tables[i]);
     }
   }
   const KernelTable* find(std::int64_t target) const {

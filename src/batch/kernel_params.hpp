@@ -118,12 +118,42 @@ struct TypedKernels {
   /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
   KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;
   KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw, T* r) = nullptr;
+  /// Rotation vectors (n x 3) -> matrices (n x 9) and back, fused (kernel_rotvec.cpp).
+  KernelCount (*rotvec_to_matrix)(const T* r, std::size_t n, T* m) = nullptr;
+  KernelCount (*matrix_to_rotvec)(const T* m, std::size_t n, const InputChecks<T>& c,
+                                  T* r) = nullptr;
+  /// Rotation operations (kernel_rotation_ops.cpp). An operand flagged `one` is a single
+  /// element used in every lane (a broadcast), else one per element.
+  KernelCount (*apply_quaternion)(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,
+                                  bool xyzw, bool inverse, const InputChecks<T>& c,
+                                  T* out) = nullptr;
+  KernelCount (*apply_matrix)(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
+                              bool inverse, const InputChecks<T>& c, T* out) = nullptr;
+  KernelCount (*inverse_quaternion)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                    T* out) = nullptr;
+  KernelCount (*inverse_matrix)(const T* m, std::size_t n, const InputChecks<T>& c,
+                                T* out) = nullptr;
+  KernelCount (*compose_quaternion)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                    bool xyzw, const InputChecks<T>& c, T* out) = nullptr;
+  KernelCount (*compose_matrix)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                const InputChecks<T>& c, T* out) = nullptr;
+  KernelCount (*geodesic_quaternion)(const T* a, bool a_one, const T* b, bool b_one,
+                                     std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                     T* out) = nullptr;
 };
 
 struct KernelTable {
   std::int64_t target = 0;  ///< Highway target bit; 0 = scalar
   TypedKernels<double> d;
   TypedKernels<float> f;
+  /// Mean accumulation over one block of double quaternions (n x 4) or matrices (n x 9), with
+  /// optional weights: adds the lane sums of w q q^T (10 entries: ww wx wy wz xx xy xz yy yz zz)
+  /// or of w R (9 entries), then of w, to acc (11 or 10 doubles); `nonfinite` counts the
+  /// refused elements (non-finite, bad weight, failed check). kernel_rotation_ops.cpp.
+  KernelCount (*quaternion_moments)(const double* q, const double* w, std::size_t n, bool xyzw,
+                                    const InputChecks<double>& c, double* acc) = nullptr;
+  KernelCount (*matrix_sums)(const double* m, const double* w, std::size_t n,
+                             const InputChecks<double>& c, double* acc) = nullptr;
 };
 
 template <class T>
@@ -145,6 +175,7 @@ void fill_euler_to_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_quaternion_kernels(std::int64_t target, KernelTable& table);
 void fill_pose_kernels(std::int64_t target, KernelTable& table);
 void fill_rotvec_kernels(std::int64_t target, KernelTable& table);
+void fill_rotation_ops_kernels(std::int64_t target, KernelTable& table);
 
 /// The table the batch functions use now (forced or automatic); null means scalar.
 [[nodiscard]] const KernelTable* current_kernels();

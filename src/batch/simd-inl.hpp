@@ -12,7 +12,9 @@
 #endif
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "atan2-inl.hpp"
 #include "gimbal/core/scalar.hpp"
@@ -306,6 +308,172 @@ HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
   for (std::size_t b = 0; b < 3; ++b)
     hn::StoreInterleaved3(hn::Load(d, buf[0] + N * b), hn::Load(d, buf[1] + N * b),
                           hn::Load(d, buf[2] + N * b), d, p + 3 * N * b);
+}
+
+/// Lanes whose norm the plain sqrt of the sum of squares gives as scaled_norm does: zero, or
+/// at least 2 sqrt(min) and finite (core/scalar.hpp).
+template <class D, class V>
+HWY_INLINE hn::Mask<D> PlainNorm(D d, V ss, V n) {
+  using T = hn::TFromD<D>;
+  const V lo = hn::Set(d, T(2) * std::sqrt(std::numeric_limits<T>::min()));
+  const V hi = hn::Set(d, std::numeric_limits<T>::max());
+  return hn::Or(hn::Eq(ss, hn::Zero(d)), hn::And(hn::Ge(n, lo), hn::Le(n, hi)));
+}
+
+/// PlainNorm where the norm itself is the result (quaternion -> rotation vector, rotation
+/// angles): a zero sum of squares counts only when x, y and z are all zero, since components
+/// below sqrt(min) square to 0 and the scalar's scaled_norm still finds their norm. (Where the
+/// norm only feeds a series that is exact at 0, as in rotvec -> quaternion, PlainNorm will do.)
+template <class D, class V>
+HWY_INLINE hn::Mask<D> PlainNorm3(D d, V x, V y, V z, V ss, V n) {
+  using T = hn::TFromD<D>;
+  const V zero = hn::Zero(d);
+  const V lo = hn::Set(d, T(2) * std::sqrt(std::numeric_limits<T>::min()));
+  const V hi = hn::Set(d, std::numeric_limits<T>::max());
+  const auto null = hn::And(hn::And(hn::Eq(x, zero), hn::Eq(y, zero)), hn::Eq(z, zero));
+  return hn::Or(null, hn::And(hn::Ge(n, lo), hn::Le(n, hi)));
+}
+
+/// n / s from 1/s: n (1/s) plus the exact remainder (FMA) times 1/s. Without FMA (SSE4) the
+/// remainder would not be exact: a plain division there.
+template <class V>
+HWY_INLINE V QuotientByReciprocal(V n, V s, V inv_s) {
+#if GIMBAL_BATCH_HAVE_FMA
+  const V x = hn::Mul(n, inv_s);
+  return hn::MulAdd(hn::NegMulAdd(x, s, n), inv_s, x);
+#else
+  (void)inv_s;
+  return hn::Div(n, s);
+#endif
+}
+
+/// gimbal::to_quaternion(Mat3) lane-wise in the working type (Shepperd's method, the four
+/// cases chosen by the scalar's comparisons, then normalized() and canonical()); see
+/// kernel_quaternion.cpp for the divisions through one reciprocal each.
+template <class D, class V>
+HWY_INLINE void MatrixToQuaternionLanes(D d, const V (&R)[9], V& w, V& x, V& y, V& z) {
+  using T = hn::TFromD<D>;
+  const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
+  const V quarter = hn::Set(d, T(0.25));  // s / 4 == s * 0.25 exactly
+  const V r00 = R[0], r11 = R[4], r22 = R[8];
+  const V t = hn::Add(hn::Add(r00, r11), r22);
+  // Shepperd's case: the scalar's if / else if chain as disjoint masks.
+  const auto c0 = hn::And(hn::And(hn::Ge(t, r00), hn::Ge(t, r11)), hn::Ge(t, r22));
+  const auto c1 = hn::AndNot(c0, hn::And(hn::Ge(r00, r11), hn::Ge(r00, r22)));
+  const auto c2 = hn::AndNot(hn::Or(c0, c1), hn::Ge(r11, r22));
+  const auto c3 = hn::Not(hn::Or(hn::Or(c0, c1), c2));
+  // Radicand per case: 1 + t, 1 + r00 - r11 - r22, 1 + r11 - r00 - r22, 1 + r22 - r00 - r11.
+  V rad = hn::Add(one, t);
+  rad = hn::IfThenElse(c1, hn::Sub(hn::Sub(hn::Add(one, r00), r11), r22), rad);
+  rad = hn::IfThenElse(c2, hn::Sub(hn::Sub(hn::Add(one, r11), r00), r22), rad);
+  rad = hn::IfThenElse(c3, hn::Sub(hn::Sub(hn::Add(one, r22), r00), r11), rad);
+  const V s = hn::Mul(two, hn::Sqrt(rad));
+  const V d21 = hn::Sub(R[7], R[5]), d02 = hn::Sub(R[2], R[6]), d10 = hn::Sub(R[3], R[1]);
+  const V s01 = hn::Add(R[1], R[3]), s02 = hn::Add(R[2], R[6]), s12 = hn::Add(R[5], R[7]);
+  // Numerators per component and case (case k puts s / 4 in its own component).
+  const V wn = hn::IfThenElse(c0, zero, hn::IfThenElse(c1, d21, hn::IfThenElse(c2, d02, d10)));
+  const V xn = hn::IfThenElse(c0, d21, hn::IfThenElse(c1, zero, hn::IfThenElse(c2, s01, s02)));
+  const V yn = hn::IfThenElse(c0, d02, hn::IfThenElse(c1, s01, hn::IfThenElse(c2, zero, s12)));
+  const V zn = hn::IfThenElse(c0, d10, hn::IfThenElse(c1, s02, hn::IfThenElse(c2, s12, zero)));
+  const V s4 = hn::Mul(s, quarter);
+  // numerator / s for the four components with one division: x = n (1/s), corrected by
+  // the exact remainder n - x s (FMA), is the quotient to about 2^-104 relative, i.e. the
+  // correctly rounded one but for the rarest near-halfway cases (the AVX-512 divider takes
+  // 16 cycles per vector; the eight divisions of this kernel held it to twice its streaming
+  // time).
+  const V inv_s = hn::Div(one, s);
+  w = hn::IfThenElse(c0, s4, QuotientByReciprocal(wn, s, inv_s));
+  x = hn::IfThenElse(c1, s4, QuotientByReciprocal(xn, s, inv_s));
+  y = hn::IfThenElse(c2, s4, QuotientByReciprocal(yn, s, inv_s));
+  z = hn::IfThenElse(c3, s4, QuotientByReciprocal(zn, s, inv_s));
+  // normalized(): each component / n, n = sqrt(w w + x x + y y + z z), through one
+  // reciprocal as above. (A series for 1/n near 1 would save the square root too, but rounds
+  // differently from the scalar's division where sqrt(n^2) rounds to 1.)
+  const V nrm = hn::Sqrt(
+      hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z)));
+  const V inv_n = hn::Div(one, nrm);
+  w = QuotientByReciprocal(w, nrm, inv_n);
+  x = QuotientByReciprocal(x, nrm, inv_n);
+  y = QuotientByReciprocal(y, nrm, inv_n);
+  z = QuotientByReciprocal(z, nrm, inv_n);
+  Canonicalize(d, w, x, y, z);
+}
+
+// ---- Broadcast operands and streamed output (the rotation-operation kernels) ----
+
+/// The quaternions of the lanes of element block i: Lanes(d) of them from p + 4 i, or, for a
+/// broadcast operand (`one`), the single quaternion at p in every lane.
+template <class D, class V>
+HWY_INLINE void LoadQuatsAt(D d, const hn::TFromD<D>* p, bool one, std::size_t i, bool xyzw, V& w,
+                            V& x, V& y, V& z) {
+  if (one) {
+    w = hn::Set(d, p[xyzw ? 3 : 0]);
+    x = hn::Set(d, p[xyzw ? 0 : 1]);
+    y = hn::Set(d, p[xyzw ? 1 : 2]);
+    z = hn::Set(d, p[xyzw ? 2 : 3]);
+  } else {
+    LoadQuats(d, p + 4 * i, xyzw, w, x, y, z);
+  }
+}
+
+/// The 3-vectors of the lanes of block i (n x 3), or the single one at p (`one`).
+template <class D, class V>
+HWY_INLINE void LoadVectorsAt(D d, const hn::TFromD<D>* p, bool one, std::size_t i, V& x, V& y,
+                              V& z) {
+  if (one) {
+    x = hn::Set(d, p[0]);
+    y = hn::Set(d, p[1]);
+    z = hn::Set(d, p[2]);
+  } else {
+    PrefetchAhead(p + 3 * i, 3 * hn::Lanes(d) * sizeof(hn::TFromD<D>));
+    hn::LoadInterleaved3(d, p + 3 * i, x, y, z);
+  }
+}
+
+/// The matrices of the lanes of block i (n x 9), or the single one at p (`one`).
+template <class D, class V>
+HWY_INLINE void LoadMatricesAt(D d, const hn::TFromD<D>* p, bool one, std::size_t i, V (&r)[9]) {
+  if (one) {
+    for (int k = 0; k < 9; ++k) r[k] = hn::Set(d, p[k]);
+  } else {
+    LoadMatrices(d, p + 9 * i, r);
+  }
+}
+
+/// Output of at least this many bytes is written with non-temporal stores (hn::Stream): it is
+/// not read again soon, and a plain store first reads each output line into the cache (read for
+/// ownership), a third stream of memory traffic beside the input and the output; np.copyto's
+/// memcpy, which the streaming floor measures, streams too. 4 MiB: beyond the L2 of one core.
+inline constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
+
+/// Runs `block(i, dst)` for the element blocks of [0, done), done the largest multiple of
+/// Lanes(d) not above n: `block` computes elements i .. i + Lanes(d), writes them interleaved,
+/// W numbers each, at dst and returns how many got a non-finite output. Small outputs are
+/// written in place. One of kStreamingBytes or more, 16-byte aligned (NumPy's and malloc's
+/// arrays are), goes through an aligned L1 buffer and 128-bit non-temporal stores: a block of
+/// Lanes(d) elements is a whole number of 16-byte units, so every block starts aligned (also
+/// in every thread's chunk, which starts on a multiple of 64 elements). The blocks and their
+/// lanes are the same either way: only the kind of store differs.
+template <std::size_t W, class D, class F>
+HWY_INLINE detail::KernelCount StreamBlocks(D d, std::size_t n, hn::TFromD<D>* out,
+                                            const F& block) {
+  using T = hn::TFromD<D>;
+  const std::size_t N = hn::Lanes(d);
+  std::size_t i = 0, nonfinite = 0;
+  if (n * W * sizeof(T) >= kStreamingBytes && reinterpret_cast<std::uintptr_t>(out) % 16 == 0) {
+    const hn::Full128<T> d16;
+    const std::size_t N16 = hn::Lanes(d16);
+    HWY_ALIGN T buf[W * hn::MaxLanes(d)];
+    for (; i + N <= n; i += N) {
+      nonfinite += block(i, buf);
+      T* o = out + W * i;
+      for (std::size_t k = 0; k < W * N; k += N16) hn::Stream(hn::Load(d16, buf + k), d16, o + k);
+    }
+    hwy::FlushStream();
+    return {i, nonfinite};
+  }
+  for (; i + N <= n; i += N) nonfinite += block(i, out + W * i);
+  return {i, nonfinite};
 }
 
 #endif  // GIMBAL_BATCH_SIMD

@@ -9,6 +9,15 @@ gimbal_add_test(test_batch SOURCES test_batch.cpp test_batch_targets.cpp test_ba
                 test_batch_rotvec.cpp
                 LIBS gimbal::batch)
 
+# The rotation operations (apply, inverse, compose, geodesic distance, the fused rotation-vector
+# kernels, the means; the means against Eigen when it is found).
+gimbal_add_test(test_batch_rotation_ops SOURCES test_batch_rotation_ops.cpp LIBS gimbal::batch)
+find_package(Eigen3 3.4 NO_MODULE QUIET)
+if(TARGET Eigen3::Eigen)
+  target_link_libraries(test_batch_rotation_ops PRIVATE Eigen3::Eigen)
+  target_compile_definitions(test_batch_rotation_ops PRIVATE GIMBAL_TEST_HAVE_EIGEN)
+endif()
+
 # Imported targets are local to the folder that finds them: find the engine's again here.
 find_package(hwy CONFIG REQUIRED)
 find_package(SLEEF REQUIRED)

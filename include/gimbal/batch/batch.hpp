@@ -145,6 +145,122 @@ struct EulerBatchOptions : BatchOptions {
                                                QuaternionOrder order, float* rotvecs,
                                                const BatchOptions& options = {});
 
+// ---- Rotation operations (kernel_rotation_ops.cpp, kernel_rotvec.cpp; docs/batch.md) ----
+// Two-operand functions take each operand with a count: n (one per element) or 1 (the same
+// one for every element, a NumPy broadcast). Quaternion input is read as it is (not
+// normalised); `unit_tolerance` refuses non-unit quaternions, `rotation_tolerance` non-rotation
+// matrices (NaN out, counted), as for the conversions. Each element repeats the scalar
+// reference named beside it; every function but geodesic_distance and the means is the scalar's
+// arithmetic bit for bit (no transcendental function). Output may alias an input of the same
+// layout and count n exactly.
+
+/// Options of apply_quaternions / apply_matrices: BatchOptions and the direction.
+struct ApplyOptions : BatchOptions {
+  /// Rotate by the inverse (rotate(inverse(q), v), R^T v).
+  bool inverse = false;
+};
+
+/// out_i = rotate(q_i, v_i) (core/quaternion.hpp), n x 3; quat_count and vector_count are n
+/// or 1. Returns the non-finite count.
+[[nodiscard]] std::size_t apply_quaternions(const double* quats, std::size_t quat_count,
+                                            const double* vectors, std::size_t vector_count,
+                                            std::size_t n, QuaternionOrder order, double* out,
+                                            const ApplyOptions& options = {});
+[[nodiscard]] std::size_t apply_quaternions(const float* quats, std::size_t quat_count,
+                                            const float* vectors, std::size_t vector_count,
+                                            std::size_t n, QuaternionOrder order, float* out,
+                                            const ApplyOptions& options = {});
+/// out_i = R_i v_i (or R_i^T v_i), n x 3; matrix_count and vector_count are n or 1.
+[[nodiscard]] std::size_t apply_matrices(const double* matrices, std::size_t matrix_count,
+                                         const double* vectors, std::size_t vector_count,
+                                         std::size_t n, double* out,
+                                         const ApplyOptions& options = {});
+[[nodiscard]] std::size_t apply_matrices(const float* matrices, std::size_t matrix_count,
+                                         const float* vectors, std::size_t vector_count,
+                                         std::size_t n, float* out,
+                                         const ApplyOptions& options = {});
+
+/// out_i = inverse(q_i).canonical() (the conjugate, canonical sign), n x 4.
+[[nodiscard]] std::size_t inverse_quaternions(const double* quats, std::size_t n,
+                                              QuaternionOrder order, double* out,
+                                              const BatchOptions& options = {});
+[[nodiscard]] std::size_t inverse_quaternions(const float* quats, std::size_t n,
+                                              QuaternionOrder order, float* out,
+                                              const BatchOptions& options = {});
+/// out_i = R_i^T, n x 9.
+[[nodiscard]] std::size_t inverse_matrices(const double* matrices, std::size_t n, double* out,
+                                           const BatchOptions& options = {});
+[[nodiscard]] std::size_t inverse_matrices(const float* matrices, std::size_t n, float* out,
+                                           const BatchOptions& options = {});
+
+/// out_i = compose(a_i, b_i).canonical() (Hamilton product a_i b_i, ops/compose.hpp), n x 4;
+/// a_count and b_count are n or 1.
+[[nodiscard]] std::size_t compose_quaternions(const double* a, std::size_t a_count,
+                                              const double* b, std::size_t b_count, std::size_t n,
+                                              QuaternionOrder order, double* out,
+                                              const BatchOptions& options = {});
+[[nodiscard]] std::size_t compose_quaternions(const float* a, std::size_t a_count, const float* b,
+                                              std::size_t b_count, std::size_t n,
+                                              QuaternionOrder order, float* out,
+                                              const BatchOptions& options = {});
+/// out_i = a_i b_i (matrix product), n x 9; a_count and b_count are n or 1.
+[[nodiscard]] std::size_t compose_matrices(const double* a, std::size_t a_count, const double* b,
+                                           std::size_t b_count, std::size_t n, double* out,
+                                           const BatchOptions& options = {});
+[[nodiscard]] std::size_t compose_matrices(const float* a, std::size_t a_count, const float* b,
+                                           std::size_t b_count, std::size_t n, float* out,
+                                           const BatchOptions& options = {});
+
+/// out_i = geodesic_distance(a_i, b_i) (ops/distance.hpp: 2 atan2(|v|, |w|) of a_i^* b_i), n
+/// angles in [0, pi]; a_count and b_count are n or 1. Within kBatchUlpBudget ulp of the scalar.
+[[nodiscard]] std::size_t geodesic_distance_quaternions(const double* a, std::size_t a_count,
+                                                        const double* b, std::size_t b_count,
+                                                        std::size_t n, QuaternionOrder order,
+                                                        double* out,
+                                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t geodesic_distance_quaternions(const float* a, std::size_t a_count,
+                                                        const float* b, std::size_t b_count,
+                                                        std::size_t n, QuaternionOrder order,
+                                                        float* out,
+                                                        const BatchOptions& options = {});
+
+/// rotation vectors (n x 3) -> matrices (n x 9), as to_matrix(RotationVector) (through the
+/// quaternion, in registers): rotvec_to_quaternion then quaternion_to_matrix, bit for bit.
+[[nodiscard]] std::size_t rotvec_to_matrix(const double* rotvecs, std::size_t n, double* matrices,
+                                           const BatchOptions& options = {});
+[[nodiscard]] std::size_t rotvec_to_matrix(const float* rotvecs, std::size_t n, float* matrices,
+                                           const BatchOptions& options = {});
+/// matrices (n x 9) -> rotation vectors (n x 3), as to_rotation_vector(Mat3): matrix_to_quaternion
+/// then quaternion_to_rotvec, in registers. In place allowed.
+[[nodiscard]] std::size_t matrix_to_rotvec(const double* matrices, std::size_t n, double* rotvecs,
+                                           const BatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_rotvec(const float* matrices, std::size_t n, float* rotvecs,
+                                           const BatchOptions& options = {});
+
+/// The weighted chordal L2 mean of n unit quaternions (SciPy's Rotation.mean, Markley et al.):
+/// the dominant eigenvector of K = sum_i w_i q_i q_i^T, canonical sign, written to out[0..4) in
+/// `order`. K is summed in double (float input too) in vector lanes over fixed blocks of 1024
+/// elements, the block sums in long double, so the result does not depend on the thread count;
+/// the 4x4 eigenproblem is solved once. `weights`: n numbers, or null for all 1. Returns how
+/// many elements were refused (a non-finite component, a weight that is negative or not
+/// finite, or a failed unit_tolerance check); out is NaN when that is not 0, when n == 0 or
+/// when the weights sum to 0.
+[[nodiscard]] std::size_t mean_quaternions(const double* quats, std::size_t n,
+                                           QuaternionOrder order, const double* weights,
+                                           double* out, const BatchOptions& options = {});
+[[nodiscard]] std::size_t mean_quaternions(const float* quats, std::size_t n,
+                                           QuaternionOrder order, const float* weights, float* out,
+                                           const BatchOptions& options = {});
+/// The weighted chordal L2 mean of n rotation matrices: nearest_rotation(sum_i w_i R_i / sum_i
+/// w_i) (convert/rotation_check.hpp, the 4x4 eigenproblem once), the sum as in
+/// mean_quaternions; out[0..9) row-major. rotation_tolerance refuses as elsewhere; the count and
+/// NaN output as mean_quaternions.
+[[nodiscard]] std::size_t mean_matrices(const double* matrices, std::size_t n,
+                                        const double* weights, double* out,
+                                        const BatchOptions& options = {});
+[[nodiscard]] std::size_t mean_matrices(const float* matrices, std::size_t n, const float* weights,
+                                        float* out, const BatchOptions& options = {});
+
 /// The SIMD target the batch functions use now ("scalar", "SSE4", "AVX2", "AVX3", ...).
 [[nodiscard]] std::string active_target();
 /// Every target this build has code for and this CPU can run.

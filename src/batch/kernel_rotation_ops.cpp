@@ -1,0 +1,347 @@
+// SIMD kernels: the rotation operations. Each lane repeats the scalar reference operation by
+// operation (compiled with -ffp-contract=off), so apply, inverse and compose equal the scalar
+// bit for bit:
+//   apply (quaternion)  rotate(q, v) = v + w t + u x t, t = 2 u x v (core/quaternion.hpp),
+//                       u negated for the inverse (the conjugate);
+//   apply (matrix)      R v or R^T v, ((r0 x + r1 y) + r2 z) per row (core/mat3.hpp);
+//   inverse             the conjugate, canonical sign; the transpose;
+//   compose             the Hamilton product (core/quaternion.hpp), canonical sign; the
+//                       matrix product (core/mat3.hpp);
+//   geodesic distance   2 atan2(|v|, |w|) of a^* b (ops/distance.hpp), with the engine's
+//                       1-ulp atan2: within kBatchUlpBudget; a block with a lane whose norm the
+//                       scalar rescales (or a non-finite one) goes lane by lane through the
+//                       scalar reference;
+//   mean accumulation   lane sums of w q q^T (10 entries) or of w R (9), double.
+// An operand flagged `one` is a single element broadcast to every lane. Non-finite input and
+// failed input checks give NaN in all outputs of the element and count (batch.hpp).
+
+// foreach_target.h comes first (Highway's per-target re-inclusion of this file).
+// clang-format off
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernel_rotation_ops.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+// clang-format on
+
+#include <cstddef>
+#include <limits>
+
+#include "hwy/highway.h"
+#include "rotation_ops_scalar.hpp"
+#include "simd-inl.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace gimbal::batch::HWY_NAMESPACE {
+
+#if GIMBAL_BATCH_SIMD
+
+/// Lanes that fail the quaternion input checks (non-finite, or unit_tolerance).
+template <class D, class V, class T = hn::TFromD<D>>
+HWY_INLINE hn::Mask<D> BadQuat(D d, V w, V x, V y, V z, const detail::InputChecks<T>& c) {
+  auto bad = NonFinite(d, w, x, y, z);
+  if (c.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, c.unit_tolerance));
+  return bad;
+}
+
+/// Lanes that fail the matrix input checks (non-finite, or rotation_tolerance).
+template <class D, class V, class T = hn::TFromD<D>>
+HWY_INLINE hn::Mask<D> BadMatrix(D d, const V (&R)[9], const detail::InputChecks<T>& c) {
+  auto bad = NonFinite(d, R);
+  if (c.rotation) bad = hn::Or(bad, NotRotation(d, R, c.rotation_tolerance));
+  return bad;
+}
+
+/// The Hamilton product a * b lane-wise, the scalar's sums left to right.
+template <class V>
+HWY_INLINE void HamiltonProduct(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, V& w, V& x, V& y,
+                                V& z) {
+  w = hn::Sub(hn::Sub(hn::Sub(hn::Mul(aw, bw), hn::Mul(ax, bx)), hn::Mul(ay, by)), hn::Mul(az, bz));
+  x = hn::Sub(hn::Add(hn::Add(hn::Mul(aw, bx), hn::Mul(ax, bw)), hn::Mul(ay, bz)), hn::Mul(az, by));
+  y = hn::Add(hn::Add(hn::Sub(hn::Mul(aw, by), hn::Mul(ax, bz)), hn::Mul(ay, bw)), hn::Mul(az, bx));
+  z = hn::Add(hn::Sub(hn::Add(hn::Mul(aw, bz), hn::Mul(ax, by)), hn::Mul(ay, bx)), hn::Mul(az, bw));
+}
+
+template <class T>
+detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,
+                                    bool xyzw, bool inverse, const detail::InputChecks<T>& c,
+                                    T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) {
+    V w, x, y, z, a, b, e;
+    LoadQuatsAt(d, q, q_one, i, xyzw, w, x, y, z);
+    LoadVectorsAt(d, v, v_one, i, a, b, e);
+    const auto bad = hn::Or(BadQuat(d, w, x, y, z, c), NonFinite(d, a, b, e));
+    if (inverse) {  // the conjugate: exact
+      x = hn::Neg(x);
+      y = hn::Neg(y);
+      z = hn::Neg(z);
+    }
+    // t = 2 (u x v); out = (v + w t) + u x t.
+    const V t0 = hn::Mul(two, hn::Sub(hn::Mul(y, e), hn::Mul(z, b)));
+    const V t1 = hn::Mul(two, hn::Sub(hn::Mul(z, a), hn::Mul(x, e)));
+    const V t2 = hn::Mul(two, hn::Sub(hn::Mul(x, b), hn::Mul(y, a)));
+    V o0 = hn::Add(hn::Add(a, hn::Mul(w, t0)), hn::Sub(hn::Mul(y, t2), hn::Mul(z, t1)));
+    V o1 = hn::Add(hn::Add(b, hn::Mul(w, t1)), hn::Sub(hn::Mul(z, t0), hn::Mul(x, t2)));
+    V o2 = hn::Add(hn::Add(e, hn::Mul(w, t2)), hn::Sub(hn::Mul(x, t1), hn::Mul(y, t0)));
+    o0 = hn::IfThenElse(bad, nan, o0);
+    o1 = hn::IfThenElse(bad, nan, o1);
+    o2 = hn::IfThenElse(bad, nan, o2);
+    hn::StoreInterleaved3(o0, o1, o2, d, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o0, o1, o2)));
+  });
+}
+
+template <class T>
+detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
+                                bool inverse, const detail::InputChecks<T>& c, T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) {
+    V R[9], a, b, e;
+    LoadMatricesAt(d, m, m_one, i, R);
+    LoadVectorsAt(d, v, v_one, i, a, b, e);
+    const auto bad = hn::Or(BadMatrix(d, R, c), NonFinite(d, a, b, e));
+    V o[3];
+    for (int r = 0; r < 3; ++r) {
+      // Row r of R, or of R^T (column r of R).
+      const V m0 = inverse ? R[r] : R[3 * r], m1 = inverse ? R[3 + r] : R[3 * r + 1],
+              m2 = inverse ? R[6 + r] : R[3 * r + 2];
+      o[r] = hn::IfThenElse(bad, nan,
+                            hn::Add(hn::Add(hn::Mul(m0, a), hn::Mul(m1, b)), hn::Mul(m2, e)));
+    }
+    hn::StoreInterleaved3(o[0], o[1], o[2], d, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o[0], o[1], o[2])));
+  });
+}
+
+template <class T>
+detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw,
+                                      const detail::InputChecks<T>& c, T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) {
+    V w, x, y, z;
+    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    const auto bad = BadQuat(d, w, x, y, z, c);
+    x = hn::Neg(x);
+    y = hn::Neg(y);
+    z = hn::Neg(z);
+    Canonicalize(d, w, x, y, z);
+    w = hn::IfThenElse(bad, nan, w);
+    x = hn::IfThenElse(bad, nan, x);
+    y = hn::IfThenElse(bad, nan, y);
+    z = hn::IfThenElse(bad, nan, z);
+    StoreQuats(d, w, x, y, z, xyzw, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, bad));  // finite in, finite out
+  });
+}
+
+template <class T>
+detail::KernelCount InverseMatrix(const T* m, std::size_t n, const detail::InputChecks<T>& c,
+                                  T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) {
+    V R[9];
+    LoadMatrices(d, m + 9 * i, R);
+    const auto bad = BadMatrix(d, R, c);
+    V t[9];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) t[3 * r + k] = hn::IfThenElse(bad, nan, R[3 * k + r]);
+    StoreMatrices(d, t, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, bad));
+  });
+}
+
+template <class T>
+detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b_one,
+                                      std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+                                      T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) {
+    V aw, ax, ay, az, bw, bx, by, bz;
+    LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
+    LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
+    const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
+    V w, x, y, z;
+    HamiltonProduct(aw, ax, ay, az, bw, bx, by, bz, w, x, y, z);
+    Canonicalize(d, w, x, y, z);
+    w = hn::IfThenElse(bad, nan, w);
+    x = hn::IfThenElse(bad, nan, x);
+    y = hn::IfThenElse(bad, nan, y);
+    z = hn::IfThenElse(bad, nan, z);
+    StoreQuats(d, w, x, y, z, xyzw, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
+  });
+}
+
+template <class T>
+detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                  const detail::InputChecks<T>& c, T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) {
+    V A[9], B[9];
+    LoadMatricesAt(d, a, a_one, i, A);
+    LoadMatricesAt(d, b, b_one, i, B);
+    const auto bad = hn::Or(BadMatrix(d, A, c), BadMatrix(d, B, c));
+    V C[9];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k)
+        C[3 * r + k] = hn::IfThenElse(
+            bad, nan,
+            hn::Add(hn::Add(hn::Mul(A[3 * r], B[k]), hn::Mul(A[3 * r + 1], B[3 + k])),
+                    hn::Mul(A[3 * r + 2], B[6 + k])));
+    StoreMatrices(d, C, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, C)));
+  });
+}
+
+template <class T>
+detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool b_one,
+                                       std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+                                       T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const V two = hn::Set(d, T(2));
+  return StreamBlocks<1>(d, n, out, [&](std::size_t i, T* dst) {
+    V aw, ax, ay, az, bw, bx, by, bz;
+    LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
+    LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
+    const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
+    if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // identities there; NaN out below
+      const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+      aw = hn::IfThenElse(bad, one, aw);
+      bw = hn::IfThenElse(bad, one, bw);
+      ax = hn::IfThenElse(bad, zero, ax);
+      ay = hn::IfThenElse(bad, zero, ay);
+      az = hn::IfThenElse(bad, zero, az);
+      bx = hn::IfThenElse(bad, zero, bx);
+      by = hn::IfThenElse(bad, zero, by);
+      bz = hn::IfThenElse(bad, zero, bz);
+    }
+    // a.conjugate() * b, then scaled_norm's ((0 + x x) + y y) + z z = (x x + y y) + z z.
+    V w, x, y, z;
+    HamiltonProduct(aw, hn::Neg(ax), hn::Neg(ay), hn::Neg(az), bw, bx, by, bz, w, x, y, z);
+    const V ss = hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z));
+    const V nrm = hn::Sqrt(ss);
+    if (HWY_UNLIKELY(!hn::AllTrue(d, PlainNorm3(d, x, y, z, ss, nrm)))) {
+      std::size_t count = 0;
+      for (std::size_t j = 0; j < N; ++j)
+        count += detail::geodesic_quaternion_one(a + (a_one ? 0 : 4 * (i + j)),
+                                                 b + (b_one ? 0 : 4 * (i + j)), xyzw, c, dst + j);
+      return count;
+    }
+    hn::StoreU(hn::IfThenElse(bad, hn::Set(d, std::numeric_limits<T>::quiet_NaN()),
+                              hn::Mul(two, Atan2(d, nrm, hn::Abs(w)))),
+               d, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, bad));
+  });
+}
+
+/// Adds the lane sums of `acc` (K vectors) to sums[0 .. K).
+template <class D, class V, std::size_t K>
+HWY_INLINE void AddLaneSums(D d, const V (&acc)[K], double* sums) {
+  HWY_ALIGN double lanes[kMaxVectorBytes / sizeof(double)];
+  for (std::size_t k = 0; k < K; ++k) {
+    hn::Store(acc[k], d, lanes);
+    double s = 0;
+    for (std::size_t j = 0; j < hn::Lanes(d); ++j) s += lanes[j];
+    sums[k] += s;
+  }
+}
+
+/// One block of the quaternion mean: acc[0 .. 10) += lane sums of w q_a q_b (ww wx wy wz xx xy
+/// xz yy yz zz), acc[10] += lane sums of w. Refused lanes add 0 and count.
+detail::KernelCount QuaternionMoments(const double* q, const double* wt, std::size_t n, bool xyzw,
+                                      const detail::InputChecks<double>& c, double* sums) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  V acc[11];
+  for (V& a : acc) a = zero;
+  std::size_t i = 0, refused = 0;
+  for (; i + N <= n; i += N) {
+    V w, x, y, z;
+    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    const V k = wt ? hn::LoadU(d, wt + i) : one;
+    auto bad = BadQuat(d, w, x, y, z, c);
+    if (wt) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(k), hn::Ge(k, zero))));
+    refused += hn::CountTrue(d, bad);
+    const V kk = hn::IfThenZeroElse(bad, k);
+    const V kw = hn::Mul(kk, w), kx = hn::Mul(kk, x), ky = hn::Mul(kk, y), kz = hn::Mul(kk, z);
+    // Refused lanes: k = 0, but a NaN component times 0 is NaN; zero those products too.
+    const V p[11] = {hn::Mul(kw, w), hn::Mul(kw, x), hn::Mul(kw, y), hn::Mul(kw, z),
+                     hn::Mul(kx, x), hn::Mul(kx, y), hn::Mul(kx, z), hn::Mul(ky, y),
+                     hn::Mul(ky, z), hn::Mul(kz, z), kk};
+    for (int e = 0; e < 11; ++e) acc[e] = hn::Add(acc[e], hn::IfThenZeroElse(bad, p[e]));
+  }
+  AddLaneSums(d, acc, sums);
+  return {i, refused};
+}
+
+/// One block of the matrix mean: acc[0 .. 9) += lane sums of w R, acc[9] += lane sums of w.
+detail::KernelCount MatrixSums(const double* m, const double* wt, std::size_t n,
+                               const detail::InputChecks<double>& c, double* sums) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  V acc[10];
+  for (V& a : acc) a = zero;
+  std::size_t i = 0, refused = 0;
+  for (; i + N <= n; i += N) {
+    V R[9];
+    LoadMatrices(d, m + 9 * i, R);
+    const V k = wt ? hn::LoadU(d, wt + i) : one;
+    auto bad = BadMatrix(d, R, c);
+    if (wt) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(k), hn::Ge(k, zero))));
+    refused += hn::CountTrue(d, bad);
+    const V kk = hn::IfThenZeroElse(bad, k);
+    for (int e = 0; e < 9; ++e)
+      acc[e] = hn::Add(acc[e], hn::IfThenZeroElse(bad, hn::Mul(kk, R[e])));
+    acc[9] = hn::Add(acc[9], kk);
+  }
+  AddLaneSums(d, acc, sums);
+  return {i, refused};
+}
+
+void FillRotationOps(detail::KernelTable& t) {
+  t.d.apply_quaternion = &ApplyQuaternion<double>;
+  t.f.apply_quaternion = &ApplyQuaternion<float>;
+  t.d.apply_matrix = &ApplyMatrix<double>;
+  t.f.apply_matrix = &ApplyMatrix<float>;
+  t.d.inverse_quaternion = &InverseQuaternion<double>;
+  t.f.inverse_quaternion = &InverseQuaternion<float>;
+  t.d.inverse_matrix = &InverseMatrix<double>;
+  t.f.inverse_matrix = &InverseMatrix<float>;
+  t.d.compose_quaternion = &ComposeQuaternion<double>;
+  t.f.compose_quaternion = &ComposeQuaternion<float>;
+  t.d.compose_matrix = &ComposeMatrix<double>;
+  t.f.compose_matrix = &ComposeMatrix<float>;
+  t.d.geodesic_quaternion = &GeodesicQuaternion<double>;
+  t.f.geodesic_quaternion = &GeodesicQuaternion<float>;
+  t.quaternion_moments = &QuaternionMoments;
+  t.matrix_sums = &MatrixSums;
+}
+
+#else
+void FillRotationOps(detail::KernelTable&) {}
+#endif  // GIMBAL_BATCH_SIMD
+
+}  // namespace gimbal::batch::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "fill_table.hpp"
+GIMBAL_BATCH_DEFINE_FILL(fill_rotation_ops_kernels, FillRotationOps)
+#endif
