@@ -118,12 +118,16 @@ inline std::vector<py::ssize_t> with_core(std::vector<py::ssize_t> batch,
 
 inline const char* dtype_name(DType d) { return d == DType::f64 ? "float64" : "float32"; }
 
-/// The output array: a new one, or `out` after checking dtype, shape, contiguity and overlap.
+/// The output array: a new one, or `out` after checking it as NumPy's out= is checked (the
+/// exact shape and dtype, C-contiguous, writeable; ValueError naming expected vs got) and that
+/// it shares no memory with any of the inputs `ins` (the arrays actually read).
 template <class T>
 py::array_t<T> make_output(const py::object& out, const std::vector<py::ssize_t>& shape,
-                           const Input& in) {
+                           const std::vector<const Input*>& ins) {
   if (out.is_none()) return py::array_t<T>(shape);
-  if (!py::isinstance<py::array>(out)) throw py::value_error("out: must be a NumPy array");
+  if (!py::isinstance<py::array>(out))
+    throw py::value_error(std::string("out: must be a NumPy array, got ") +
+                          py::str(py::type::of(out).attr("__name__")).cast<std::string>());
   auto a = py::reinterpret_borrow<py::array>(out);
   const DType want = std::is_same_v<T, double> ? DType::f64 : DType::f32;
   if (!py::isinstance<py::array_t<T>>(a) || a.dtype().kind() != 'f' ||
@@ -134,15 +138,24 @@ py::array_t<T> make_output(const py::object& out, const std::vector<py::ssize_t>
   if (got != shape)
     throw py::value_error("out: expected shape " + shape_string(shape) + ", got " +
                           shape_string(got));
-  if (!(a.flags() & py::array::c_style)) throw py::value_error("out: must be C-contiguous");
+  if (!(a.flags() & py::array::c_style))
+    throw py::value_error("out: must be C-contiguous (got a non-contiguous array)");
   if (!a.writeable()) throw py::value_error("out: is read-only");
   const auto* o0 = static_cast<const char*>(a.data());
   const auto* o1 = o0 + a.nbytes();
-  const auto* i0 = static_cast<const char*>(in.array.data());
-  const auto* i1 = i0 + in.array.nbytes();
-  if (a.nbytes() > 0 && in.array.nbytes() > 0 && o0 < i1 && i0 < o1)
-    throw py::value_error("out: overlaps the input array");
+  for (const Input* in : ins) {
+    const auto* i0 = static_cast<const char*>(in->array.data());
+    const auto* i1 = i0 + in->array.nbytes();
+    if (a.nbytes() > 0 && in->array.nbytes() > 0 && o0 < i1 && i0 < o1)
+      throw py::value_error("out: overlaps the input array (out= must be a separate array)");
+  }
   return py::reinterpret_borrow<py::array_t<T>>(a);
+}
+
+template <class T>
+py::array_t<T> make_output(const py::object& out, const std::vector<py::ssize_t>& shape,
+                           const Input& in) {
+  return make_output<T>(out, shape, std::vector<const Input*>{&in});
 }
 
 // ---------------------------------------------------------------------------------------------

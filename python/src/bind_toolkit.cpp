@@ -1,7 +1,11 @@
 // The toolkit in NumPy form: rotation vectors and axis-angle, composition, inverse, applying to
 // vectors, slerp, geodesic distance, the chordal mean, Euler-rate kinematics and small-angle
-// matrices. Each function is a loop over the scalar C++ core (gimbal/convert, gimbal/ops), run
-// with the GIL released; no mathematics is written here, only the walk over the arrays.
+// matrices. Rotation vectors, compose, inverse, apply, geodesic distance and mean call the batch
+// engine (gimbal/batch/batch.hpp: SIMD kernels, the policy's input test inside them, validated
+// by the count they return); a call whose count is not 0 takes the checked path, a loop over
+// the scalar C++ core (gimbal/convert, gimbal/ops) that names the problem or normalises. The
+// others are such loops throughout. All run with the GIL released; no mathematics is written
+// here, only the walk over the arrays.
 //
 // Every function takes arrays with trailing axes that hold one item ((3,) vector or angles,
 // (4,) quaternion, (3, 3) matrix, () scalar) and any leading batch axes; the batch axes of the
@@ -19,6 +23,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -38,40 +43,68 @@
 namespace gimbal::python {
 namespace {
 
+/// The output of a toolkit function: a new array of the plan's batch shape + `core`, or `out`
+/// checked as NumPy's out= (docs/python.md, "out="), sharing no memory with any argument.
+template <class T>
+py::array_t<T> output_for(const py::object& out, const Plan& p, std::vector<py::ssize_t> core) {
+  std::vector<const Input*> ins;
+  for (const auto& a : p.args) ins.push_back(&a.in);
+  return make_output<T>(out, p.out_shape(std::move(core)), ins);
+}
+
+/// Argument k's element count for the batch calls: n, or 1 when it is broadcast (stride 0).
+std::size_t count_of(const Plan& p, std::size_t k) {
+  return p.args[k].stride == 0 ? 1 : p.count;
+}
+
+/// The engine's input check for rotations in the form `rep` under the policy: matrices by
+/// rotation_tolerance (when the policy checks), quaternions unit to rounding (unit_tolerance,
+/// kQuaternionUnitTolerance: those are used as they are). A refused element makes the count
+/// non-zero, and the function then takes its checked path (messages, normalisation,
+/// orthonormalisation) for the whole call.
+template <class T, class O = batch::BatchOptions>
+O engine_checks(Rep rep, const RotationPolicy& pol) {
+  O o;
+  if (rep == Rep::matrix) {
+    if (pol.check) o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
+  } else {
+    o.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
+  }
+  return o;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Rotation vectors and axis-angle
 
 template <class T>
 py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
-                            bool continuous) {
-  py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
-                                                   : std::vector<py::ssize_t>{4}));
+                            bool continuous, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
+                                                          : std::vector<py::ssize_t>{4});
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
-  // The batch kernels (kernel_rotvec.cpp, then quaternion -> matrix): in degrees through a
-  // scaled copy, to a matrix through the quaternions. A non-finite input makes the count
-  // non-zero; the loop below then finds it and raises.
-  // Blocks of kBlock elements, so that the scaled copy and the quaternions stay in L1/L2.
+  // The batch kernels (kernel_rotvec.cpp: rotvec -> quaternion, or fused rotvec -> matrix) over
+  // the whole array in one call (large outputs streamed); in degrees through a scaled copy,
+  // a chunk at a time. A non-finite input makes the count non-zero; the loop below then finds
+  // it and raises.
   std::size_t bad = 0;
   {
     py::gil_scoped_release release;
-    constexpr std::size_t kBlock = 2048;
-    std::vector<T> scaled(degrees ? 3 * kBlock : 0), quats(to == Rep::matrix ? 4 * kBlock : 0);
-    for (std::size_t b = 0; b < p.count && bad == 0; b += kBlock) {
-      const std::size_t m = std::min(kBlock, p.count - b);
-      const T* r = p.at<T>(0, 0) + 3 * b;
-      if (degrees) {
-        std::copy(r, r + 3 * m, scaled.begin());
-        scale_in_place(scaled.data(), 3 * m, k);
-        r = scaled.data();
-      }
-      if (to == Rep::matrix) {
-        bad = batch::rotvec_to_quaternion(r, m, batch::QuaternionOrder::wxyz, quats.data());
-        if (bad == 0)
-          bad =
-              batch::quaternion_to_matrix(quats.data(), m, batch::QuaternionOrder::wxyz, o + 9 * b);
-      } else {
-        bad = batch::rotvec_to_quaternion(r, m, qo, o + 4 * b);
+    const T* src = p.at<T>(0, 0);
+    const std::size_t n = p.count;
+    const auto convert = [&](const T* r, std::size_t m, std::size_t s) {
+      return to == Rep::matrix ? batch::rotvec_to_matrix(r, m, o + 9 * s)
+                               : batch::rotvec_to_quaternion(r, m, qo, o + 4 * s);
+    };
+    if (!degrees) {
+      bad = convert(src, n, 0);
+    } else {
+      const std::size_t chunk = chunk_size<T>(3);
+      std::vector<T> scaled(3 * std::min(chunk, n));
+      for (std::size_t s = 0; s < n && bad == 0; s += chunk) {
+        const std::size_t m = std::min(chunk, n - s);
+        for (std::size_t i = 0; i < 3 * m; ++i) scaled[i] = src[3 * s + i] * k;
+        bad = convert(scaled.data(), m, s);
       }
     }
   }
@@ -93,42 +126,41 @@ py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bo
 }
 
 py::object from_rotvec_py(const py::object& rotvec, Rep to, bool degrees, bool scalar_first,
-                          bool continuous) {
+                          bool continuous, const py::object& out) {
   const Plan p = make_plan({vector_arg(rotvec, "rotvec")});
   return p.dtype == DType::f64
-             ? from_rotvec_impl<double>(p, to, order(scalar_first), degrees, continuous)
-             : from_rotvec_impl<float>(p, to, order(scalar_first), degrees, continuous);
+             ? from_rotvec_impl<double>(p, to, order(scalar_first), degrees, continuous, out)
+             : from_rotvec_impl<float>(p, to, order(scalar_first), degrees, continuous, out);
 }
 
 template <class T>
-py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
-  py::array_t<T> out(p.out_shape({3}));
+py::object to_rotvec_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
+                          const RotationPolicy& pol, bool degrees, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, {3});
   T* o = out.mutable_data();
   const T k = degrees ? kRadToDeg<T> : T(1);
-  if (rd.clean[0]) {
-    // Input that passed the policy as it is: the batch kernels (matrix -> quaternion, then
-    // kernel_rotvec.cpp), the scale to degrees after.
-    std::size_t bad = 0;
-    {
-      py::gil_scoped_release release;
-      constexpr std::size_t kBlock = 2048;
-      std::vector<T> quats(rd.rep == Rep::matrix ? 4 * kBlock : 0);
-      for (std::size_t b = 0; b < p.count && bad == 0; b += kBlock) {
-        const std::size_t m = std::min(kBlock, p.count - b);
-        if (rd.rep == Rep::matrix) {
-          bad = batch::matrix_to_quaternion(p.at<T>(0, 0) + 9 * b, m, batch::QuaternionOrder::wxyz,
-                                            quats.data());
-          if (bad == 0)
-            bad = batch::quaternion_to_rotvec(quats.data(), m, batch::QuaternionOrder::wxyz,
-                                              o + 3 * b);
-        } else {
-          bad = batch::quaternion_to_rotvec(p.at<T>(0, 0) + 4 * b, m, rd.qo, o + 3 * b);
-        }
-        if (degrees) scale_in_place(o + 3 * b, 3 * m, k);
-      }
+  // The policy's test in the engine (engine_checks): a count of 0 validates the whole call.
+  // One call over the array (matrices: the fused kernel, kernel_rotvec.cpp); in degrees a
+  // chunk at a time, each scaled while in cache.
+  std::size_t bad = 0;
+  {
+    py::gil_scoped_release release;
+    const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+    const T* src = p.at<T>(0, 0);
+    const std::size_t n = p.count;
+    const std::size_t chunk = degrees ? chunk_size<T>(rep == Rep::matrix ? 9 : 4)
+                                      : std::max<std::size_t>(1, n);
+    for (std::size_t s = 0; s < n && bad == 0; s += chunk) {
+      const std::size_t m = std::min(chunk, n - s);
+      bad = rep == Rep::matrix ? batch::matrix_to_rotvec(src + 9 * s, m, o + 3 * s, bo)
+                               : batch::quaternion_to_rotvec(src + 4 * s, m, qo, o + 3 * s, bo);
+      if (degrees) scale_in_place(o + 3 * s, 3 * m, k);
     }
-    if (bad == 0) return std::move(out);
   }
+  if (bad == 0) return std::move(out);
+  // The checked path: every element through the policy (messages, normalisation,
+  // orthonormalisation).
+  const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 0;
     Quaternion<T> q;
@@ -141,7 +173,7 @@ py::object to_rotvec_impl(const Plan& p, const RotationReader<T>& rd, bool degre
 }
 
 py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool degrees,
-                        bool scalar_first, const RotationPolicy& pol) {
+                        bool scalar_first, const RotationPolicy& pol, const py::object& out) {
   Rep rep{};
   const Plan p = make_plan({rotation_arg(rot, name, rep)});
   if (rep != want)
@@ -149,10 +181,8 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
                                                    ? ": expected shape (3, 3) or (..., 3, 3)"
                                                    : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_rotvec_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
-                                  degrees);
-  return to_rotvec_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
-                               degrees);
+    return to_rotvec_impl<double>(p, rep, order(scalar_first), pol, degrees, out);
+  return to_rotvec_impl<float>(p, rep, order(scalar_first), pol, degrees, out);
 }
 
 template <class T>
@@ -248,111 +278,123 @@ Plan two_rotations(const py::object& a, const char* na, const py::object& b, con
 }
 
 template <class T>
-py::object compose_impl(const Plan& p, const RotationReader<T>& rd, bool continuous) {
-  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+py::object compose_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
+                        const RotationPolicy& pol, bool continuous, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, rep_core(rep));
   T* o = out.mutable_data();
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    if (rd.rep == Rep::matrix) {
-      Mat3<T> a, b;
-      failed = 0;
-      if (!rd.matrix(p, 0, i, a, f)) return false;
-      failed = 1;
-      if (!rd.matrix(p, 1, i, b, f)) return false;
-      store(compose(a, b), o + 9 * i);
-    } else {
-      Quaternion<T> a, b;
-      failed = 0;
-      if (!rd.quat(p, 0, i, a, f)) return false;
-      failed = 1;
-      if (!rd.quat(p, 1, i, b, f)) return false;
-      // Canonical sign unless a continuous series is asked for (then the nearest sign below).
-      store(compose(a, b).canonical(), rd.qo, o + 4 * i);
-    }
-    return true;
-  });
-  if (continuous && rd.rep == Rep::quat)
+  std::size_t bad = 0;
+  {
+    // The batch kernels (kernel_rotation_ops.cpp) with the policy's test in the engine; a
+    // broadcast argument (one rotation for all) is passed once, with count 1.
+    py::gil_scoped_release release;
+    const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+    const T* a = p.at<T>(0, 0);
+    const T* b = p.at<T>(1, 0);
+    bad = rep == Rep::matrix
+              ? batch::compose_matrices(a, count_of(p, 0), b, count_of(p, 1), p.count, o, bo)
+              : batch::compose_quaternions(a, count_of(p, 0), b, count_of(p, 1), p.count, qo, o,
+                                           bo);
+  }
+  if (bad != 0) {
+    const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0, 1});
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      if (rd.rep == Rep::matrix) {
+        Mat3<T> ma, mb;
+        failed = 0;
+        if (!rd.matrix(p, 0, i, ma, f)) return false;
+        failed = 1;
+        if (!rd.matrix(p, 1, i, mb, f)) return false;
+        store(compose(ma, mb), o + 9 * i);
+      } else {
+        Quaternion<T> qa, qb;
+        failed = 0;
+        if (!rd.quat(p, 0, i, qa, f)) return false;
+        failed = 1;
+        if (!rd.quat(p, 1, i, qb, f)) return false;
+        // Canonical sign unless a continuous series is asked for (then the nearest sign below).
+        store(compose(qa, qb).canonical(), rd.qo, o + 4 * i);
+      }
+      return true;
+    });
+  }
+  if (continuous && rep == Rep::quat)
     make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
 py::object compose_py(const py::object& a, const py::object& b, bool scalar_first, bool continuous,
-                      const py::object& tol, bool orthonormalize, bool check) {
+                      const py::object& tol, bool orthonormalize, bool check,
+                      const py::object& out) {
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   if (p.dtype == DType::f64)
-    return compose_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}),
-                                continuous);
-  return compose_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}),
-                             continuous);
+    return compose_impl<double>(p, rep, order(scalar_first), pol, continuous, out);
+  return compose_impl<float>(p, rep, order(scalar_first), pol, continuous, out);
 }
 
 template <class T>
-py::object inverse_impl(const Plan& p, const RotationReader<T>& rd) {
-  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+py::object inverse_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
+                        const RotationPolicy& pol, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, rep_core(rep));
   T* o = out.mutable_data();
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    failed = 0;
-    if (rd.rep == Rep::matrix) {
-      Mat3<T> a;
-      if (!rd.matrix(p, 0, i, a, f)) return false;
-      store(inverse(a), o + 9 * i);
-    } else {
-      Quaternion<T> a;
-      if (!rd.quat(p, 0, i, a, f)) return false;
-      store(inverse(a).canonical(), rd.qo, o + 4 * i);
-    }
-    return true;
-  });
+  std::size_t bad = 0;
+  {
+    py::gil_scoped_release release;
+    const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+    bad = rep == Rep::matrix ? batch::inverse_matrices(p.at<T>(0, 0), p.count, o, bo)
+                             : batch::inverse_quaternions(p.at<T>(0, 0), p.count, qo, o, bo);
+  }
+  if (bad != 0) {
+    const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      failed = 0;
+      if (rd.rep == Rep::matrix) {
+        Mat3<T> a;
+        if (!rd.matrix(p, 0, i, a, f)) return false;
+        store(inverse(a), o + 9 * i);
+      } else {
+        Quaternion<T> a;
+        if (!rd.quat(p, 0, i, a, f)) return false;
+        store(inverse(a).canonical(), rd.qo, o + 4 * i);
+      }
+      return true;
+    });
+  }
   return std::move(out);
 }
 
 py::object inverse_py(const py::object& r, bool scalar_first, const py::object& tol,
-                      bool orthonormalize, bool check) {
+                      bool orthonormalize, bool check, const py::object& out) {
   Rep rep{};
   const Plan p = make_plan({rotation_arg(r, "r", rep)});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
-  if (p.dtype == DType::f64)
-    return inverse_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}));
-  return inverse_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}));
+  if (p.dtype == DType::f64) return inverse_impl<double>(p, rep, order(scalar_first), pol, out);
+  return inverse_impl<float>(p, rep, order(scalar_first), pol, out);
 }
 
 template <class T>
-py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_rotation) {
-  py::array_t<T> out(p.out_shape({3}));
+py::object apply_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo, const RotationPolicy& pol,
+                      bool inverse_rotation, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, {3});
   T* o = out.mutable_data();
-  if (rd.clean[0]) {
-    // The usual case, the rotations tested already: a plain loop (no per-element checks, the
-    // form and direction chosen outside it). A NaN or Inf vector component makes its output
-    // non-finite, which `bad` (0 * output, summed: NaN then) catches without a pass of its
-    // own; only then are the vectors searched for the message, below.
-    T bad = 0;
-    auto loop = [&](auto rotate_one) {
-      py::gil_scoped_release release;
-      for (std::size_t i = 0; i < p.count; ++i) {
-        const Vec3<T> r = rotate_one(p.at<T>(0, i), load3(p.at<T>(1, i)));
-        store(r, o + 3 * i);
-        bad += T(0) * (r[0] + r[1] + r[2]);
-      }
-    };
-    if (rd.rep == Rep::matrix) {
-      if (inverse_rotation)
-        loop([](const T* r, const Vec3<T>& v) {
-          return rotate(inverse(Mat3<T>::from_row_major(r)), v);
-        });
-      else
-        loop([](const T* r, const Vec3<T>& v) { return rotate(Mat3<T>::from_row_major(r), v); });
-    } else {
-      const auto qo = rd.qo;
-      if (inverse_rotation)
-        loop([qo](const T* r, const Vec3<T>& v) {
-          return rotate(inverse(Quaternion<T>::from(qo, r)), v);
-        });
-      else
-        loop([qo](const T* r, const Vec3<T>& v) { return rotate(Quaternion<T>::from(qo, r), v); });
-    }
-    if (bad == 0) return std::move(out);
+  std::size_t bad = 0;
+  {
+    // The batch kernels: N rotations with N vectors, one with N, N with one (count 1 for the
+    // broadcast argument); a NaN or Inf anywhere, or a rotation the policy's test refuses,
+    // makes the count non-zero and sends the call down the checked path below.
+    py::gil_scoped_release release;
+    auto bo = engine_checks<T, batch::ApplyOptions>(rep, pol);
+    bo.inverse = inverse_rotation;
+    const T* r = p.at<T>(0, 0);
+    const T* v = p.at<T>(1, 0);
+    bad = rep == Rep::matrix
+              ? batch::apply_matrices(r, count_of(p, 0), v, count_of(p, 1), p.count, o, bo)
+              : batch::apply_quaternions(r, count_of(p, 0), v, count_of(p, 1), p.count, qo, o,
+                                         bo);
   }
+  if (bad == 0) return std::move(out);
+  const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 1;
     const T* v = p.at<T>(1, i);
@@ -373,16 +415,15 @@ py::object apply_impl(const Plan& p, const RotationReader<T>& rd, bool inverse_r
 }
 
 py::object apply_py(const py::object& r, const py::object& vectors, bool scalar_first,
-                    bool inverse_rotation, const py::object& tol, bool orthonormalize, bool check) {
+                    bool inverse_rotation, const py::object& tol, bool orthonormalize, bool check,
+                    const py::object& out) {
   Rep rep{};
   Arg R = rotation_arg(r, "r", rep);
   const Plan p = make_plan({std::move(R), vector_arg(vectors, "vectors")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   if (p.dtype == DType::f64)
-    return apply_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
-                              inverse_rotation);
-  return apply_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
-                           inverse_rotation);
+    return apply_impl<double>(p, rep, order(scalar_first), pol, inverse_rotation, out);
+  return apply_impl<float>(p, rep, order(scalar_first), pol, inverse_rotation, out);
 }
 
 template <class T>
@@ -429,42 +470,98 @@ py::object slerp_py(const py::object& r0, const py::object& r1, const py::object
 }
 
 template <class T>
-py::object distance_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
-  py::array_t<T> out(p.shape);
+py::object distance_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
+                         const RotationPolicy& pol, bool degrees, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, {});
   T* o = out.mutable_data();
   const T k = degrees ? kRadToDeg<T> : T(1);
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    Quaternion<T> a, b;
-    failed = 0;
-    if (!rd.quat(p, 0, i, a, f)) return false;
-    failed = 1;
-    if (!rd.quat(p, 1, i, b, f)) return false;
-    o[i] = geodesic_distance(a, b) * k;
-    return true;
-  });
-  if (p.shape.empty()) return py::float_(o[0]);
+  std::size_t bad = 0;
+  {
+    // Quaternions: the batch kernel (2 atan2(|v|, |w|) of a^* b) over the whole array.
+    // Matrices: a chunk at a time, both arguments through the batch matrix -> quaternion
+    // (with the policy's test) into buffers in cache, then the same kernel. In degrees each
+    // chunk is scaled while in cache.
+    py::gil_scoped_release release;
+    const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+    const std::size_t n = p.count, na = count_of(p, 0), nb = count_of(p, 1);
+    const std::size_t chunk = rep == Rep::matrix || degrees ? std::size_t{4096}
+                                                             : std::max<std::size_t>(1, n);
+    std::vector<T> qa(rep == Rep::matrix ? 4 * std::min(chunk, na) : 0);
+    std::vector<T> qb(rep == Rep::matrix ? 4 * std::min(chunk, nb) : 0);
+    for (std::size_t s = 0; s < n && bad == 0; s += chunk) {
+      const std::size_t m = std::min(chunk, n - s);
+      const std::size_t ma = na == 1 ? 1 : m, mb = nb == 1 ? 1 : m;
+      const T* a = p.at<T>(0, na == 1 ? 0 : s);
+      const T* b = p.at<T>(1, nb == 1 ? 0 : s);
+      auto qord = qo;
+      if (rep == Rep::matrix) {
+        // A broadcast matrix is converted once per chunk (it is one element).
+        qord = batch::QuaternionOrder::wxyz;
+        bad = batch::matrix_to_quaternion(a, ma, qord, qa.data(), bo);
+        if (bad == 0) bad = batch::matrix_to_quaternion(b, mb, qord, qb.data(), bo);
+        if (bad != 0) break;
+        a = qa.data();
+        b = qb.data();
+      }
+      bad = batch::geodesic_distance_quaternions(a, ma, b, mb, m, qord, o + s,
+                                                 rep == Rep::matrix ? batch::BatchOptions{} : bo);
+      if (degrees) scale_in_place(o + s, m, k);
+    }
+  }
+  if (bad != 0) {
+    const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0, 1});
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      Quaternion<T> a, b;
+      failed = 0;
+      if (!rd.quat(p, 0, i, a, f)) return false;
+      failed = 1;
+      if (!rd.quat(p, 1, i, b, f)) return false;
+      o[i] = geodesic_distance(a, b) * k;
+      return true;
+    });
+  }
+  if (p.shape.empty() && out_obj.is_none()) return py::float_(o[0]);
   return std::move(out);
 }
 
 py::object distance_py(const py::object& a, const py::object& b, bool scalar_first, bool degrees,
-                       const py::object& tol, bool orthonormalize, bool check) {
+                       const py::object& tol, bool orthonormalize, bool check,
+                       const py::object& out) {
   Rep rep{};
   const Plan p = two_rotations(a, "a", b, "b", rep);
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   if (p.dtype == DType::f64)
-    return distance_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0, 1}),
-                                 degrees);
-  return distance_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0, 1}),
-                              degrees);
+    return distance_impl<double>(p, rep, order(scalar_first), pol, degrees, out);
+  return distance_impl<float>(p, rep, order(scalar_first), pol, degrees, out);
 }
 
 /// The chordal L2 mean: the rotation R minimising sum_i w_i |R - R_i|_F^2, which is the
-/// nearest rotation to M = sum_i w_i R_i (|R - R_i|^2 = 6 - 2 trace(R^T R_i)), computed by
-/// gimbal::nearest_rotation (Bar-Itzhack's eigenvector method, exact also when M is far from
-/// a rotation). This is SciPy's Rotation.mean (Markley et al., "Averaging quaternions", which
-/// maximises the same trace).
+/// nearest rotation to M = sum_i w_i R_i (|R - R_i|^2 = 6 - 2 trace(R^T R_i)). For quaternions
+/// the same rotation is the dominant eigenvector of K = sum_i w_i q_i q_i^T (Markley et al.,
+/// "Averaging quaternions", SciPy's Rotation.mean). The batch engine sums K (10 entries) or M
+/// (9) in vector lanes over blocks of 1024, the block sums in long double, and solves the 4x4
+/// eigenproblem once (batch::mean_quaternions / mean_matrices). A refused element (NaN, a bad
+/// weight, a rotation the policy's test refuses), no element or a zero weight sum sends the
+/// call down the checked loop below, which names the problem or normalises / orthonormalises.
 template <class T>
-py::object mean_impl(const Plan& p, const RotationReader<T>& rd, bool weighted) {
+py::object mean_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo, const RotationPolicy& pol,
+                     bool weighted, const py::object& out_obj) {
+  std::vector<const Input*> ins;
+  for (const auto& a : p.args) ins.push_back(&a.in);
+  auto out = make_output<T>(out_obj, rep_core(rep), ins);
+  T* o = out.mutable_data();
+  if (p.count > 0) {
+    std::size_t refused = 0;
+    {
+      py::gil_scoped_release release;
+      const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+      const T* w = weighted ? p.at<T>(1, 0) : nullptr;
+      refused = rep == Rep::matrix ? batch::mean_matrices(p.at<T>(0, 0), p.count, w, o, bo)
+                                   : batch::mean_quaternions(p.at<T>(0, 0), p.count, qo, w, o, bo);
+    }
+    if (refused == 0 && std::isfinite(o[0])) return std::move(out);
+  }
+  const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
   // Blocks of 1024 rotations are summed in double (T for float: double), the block sums in
   // long double: the rounding of the sum stays ~1024 eps relative per block instead of N eps,
   // at the speed of a double loop.
@@ -509,18 +606,15 @@ py::object mean_impl(const Plan& p, const RotationReader<T>& rd, bool weighted) 
   Mat3<T> M;
   for (std::size_t k = 0; k < 9; ++k) M.m[k] = static_cast<T>(sum[k] / weight_sum);
   const Mat3<T> R = nearest_rotation(M);
-  if (rd.rep == Rep::matrix) {
-    py::array_t<T> out(std::vector<py::ssize_t>{3, 3});
-    store(R, out.mutable_data());
-    return std::move(out);
-  }
-  py::array_t<T> out(std::vector<py::ssize_t>{4});
-  store(to_quaternion(R), rd.qo, out.mutable_data());
+  if (rd.rep == Rep::matrix)
+    store(R, o);
+  else
+    store(to_quaternion(R), rd.qo, o);
   return std::move(out);
 }
 
 py::object mean_py(const py::object& r, const py::object& weights, bool scalar_first,
-                   const py::object& tol, bool orthonormalize, bool check) {
+                   const py::object& tol, bool orthonormalize, bool check, const py::object& out) {
   Rep rep{};
   std::vector<Arg> args;
   args.push_back(rotation_arg(r, "r", rep));
@@ -534,9 +628,8 @@ py::object mean_py(const py::object& r, const py::object& weights, bool scalar_f
   const Plan p = make_plan(std::move(args));
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   if (p.dtype == DType::f64)
-    return mean_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
-                             weighted);
-  return mean_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}), weighted);
+    return mean_impl<double>(p, rep, order(scalar_first), pol, weighted, out);
+  return mean_impl<float>(p, rep, order(scalar_first), pol, weighted, out);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -680,33 +773,39 @@ void bind_toolkit(pybind11::module_& m) {
 
   m.def(
       "rotvec_to_matrix",
-      [](const py::object& r, bool degrees) {
-        return from_rotvec_py(r, Rep::matrix, degrees, false, false);
+      [](const py::object& r, bool degrees, const py::object& out) {
+        return from_rotvec_py(r, Rep::matrix, degrees, false, false, out);
       },
-      kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false);
+      kRotvecToMatrixDoc, py::arg("rotvec"), py::arg("degrees") = false, py::kw_only(),
+      py::arg("out") = py::none());
   m.def(
       "rotvec_to_quaternion",
-      [](const py::object& r, bool degrees, bool scalar_first, bool continuous) {
-        return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous);
+      [](const py::object& r, bool degrees, bool scalar_first, bool continuous,
+         const py::object& out) {
+        return from_rotvec_py(r, Rep::quat, degrees, scalar_first, continuous, out);
       },
       kRotvecToQuaternionDoc, py::arg("rotvec"), py::arg("degrees") = false,
-      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
+      py::arg("out") = py::none());
   m.def(
       "matrix_to_rotvec",
-      [policy](const py::object& R, bool degrees, const py::object& tol, bool orth, bool check) {
-        return to_rotvec_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check));
+      [policy](const py::object& R, bool degrees, const py::object& tol, bool orth, bool check,
+               const py::object& out) {
+        return to_rotvec_py(R, "R", Rep::matrix, degrees, false, policy(tol, orth, check), out);
       },
       kMatrixToRotvecDoc, py::arg("R"), py::arg("degrees") = false, py::kw_only(),
-      py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+      py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
+      py::arg("out") = py::none());
   m.def(
       "quaternion_to_rotvec",
       [policy](const py::object& q, bool degrees, bool scalar_first, const py::object& tol,
-               bool orth, bool check) {
-        return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check));
+               bool orth, bool check, const py::object& out) {
+        return to_rotvec_py(q, "q", Rep::quat, degrees, scalar_first, policy(tol, orth, check),
+                            out);
       },
       kQuaternionToRotvecDoc, py::arg("q"), py::arg("degrees") = false,
       py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
-      py::arg("orthonormalize") = false, py::arg("check") = true);
+      py::arg("orthonormalize") = false, py::arg("check") = true, py::arg("out") = py::none());
   m.def(
       "axis_angle_to_matrix",
       [](const py::object& axis, const py::object& angle, bool degrees) {
@@ -740,22 +839,25 @@ void bind_toolkit(pybind11::module_& m) {
 
   m.def("compose", &compose_py, kComposeDoc, py::arg("a"), py::arg("b"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
-        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
+        py::arg("out") = py::none());
   m.def("inverse", &inverse_py, kInverseDoc, py::arg("r"), py::arg("scalar_first") = false,
         py::kw_only(), py::arg("tol") = py::none(), py::arg("orthonormalize") = false,
-        py::arg("check") = true);
+        py::arg("check") = true, py::arg("out") = py::none());
   m.def("apply", &apply_py, kApplyDoc, py::arg("r"), py::arg("vectors"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("inverse") = false,
-        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
+        py::arg("out") = py::none());
   m.def("slerp", &slerp_py, kSlerpDoc, py::arg("r0"), py::arg("r1"), py::arg("t"),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
         py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
   m.def("geodesic_distance", &distance_py, kGeodesicDistanceDoc, py::arg("a"), py::arg("b"),
         py::arg("scalar_first") = false, py::arg("degrees") = false, py::kw_only(),
-        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true);
+        py::arg("tol") = py::none(), py::arg("orthonormalize") = false, py::arg("check") = true,
+        py::arg("out") = py::none());
   m.def("mean", &mean_py, kMeanDoc, py::arg("r"), py::arg("weights") = py::none(),
         py::arg("scalar_first") = false, py::kw_only(), py::arg("tol") = py::none(),
-        py::arg("orthonormalize") = false, py::arg("check") = true);
+        py::arg("orthonormalize") = false, py::arg("check") = true, py::arg("out") = py::none());
 
   m.def(
       "euler_rate_matrix",

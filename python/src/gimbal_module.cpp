@@ -371,13 +371,18 @@ py::array quaternion_to_matrix_impl(const Input& in, batch::QuaternionOrder qo,
   Failure f;
   {
     py::gil_scoped_release release;
-    for (std::size_t s = 0; s < n; s += chunk) {
+    batch::BatchOptions unit;
+    unit.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
+    // First the whole array in one call: the engine marks and counts non-finite and non-unit
+    // elements, so a count of 0 validates it, and an output of 4 MiB or more is written with
+    // non-temporal stores (src/batch/simd-inl.hpp, StreamBlocks), which chunked calls would not
+    // reach: 72 bytes out per 32 in make the stores' read for ownership the largest cost beside
+    // the page faults of a fresh array. Otherwise the chunks below.
+    const std::size_t whole = batch::quaternion_to_matrix(src, n, qo, dst, unit);
+    for (std::size_t s = 0; s < n && whole != 0; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
-      // As quaternion_to_euler: the engine marks and counts non-finite and non-unit elements, so a
-      // count of 0 validates the chunk; otherwise the checked path (exact messages, or
-      // normalisation into `scratch`) and the call again.
-      batch::BatchOptions unit;
-      unit.unit_tolerance = static_cast<double>(kQuaternionUnitTolerance<T>);
+      // As quaternion_to_euler: a count of 0 validates the chunk; otherwise the checked path
+      // (exact messages, or normalisation into `scratch`) and the call again.
       const std::size_t bad = batch::quaternion_to_matrix(src + 4 * s, m, qo, dst + 9 * s, unit);
       if (bad != 0) {
         const T* q = prepare_quats(src, s, m, qo, pol, scratch, f);
