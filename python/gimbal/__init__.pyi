@@ -126,9 +126,16 @@ def quaternion_to_matrix(
     check: bool = True,
     out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
-def rotvec_to_matrix(rotvec: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
+def rotvec_to_matrix(
+    rotvec: _ArrayIn, degrees: bool = False, *, out: Optional[_FloatArray] = None
+) -> _FloatArray: ...
 def rotvec_to_quaternion(
-    rotvec: _ArrayIn, degrees: bool = False, scalar_first: bool = False, *, continuous: bool = False
+    rotvec: _ArrayIn,
+    degrees: bool = False,
+    scalar_first: bool = False,
+    *,
+    continuous: bool = False,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def matrix_to_rotvec(
     R: _ArrayIn,
@@ -137,6 +144,7 @@ def matrix_to_rotvec(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def quaternion_to_rotvec(
     q: _ArrayIn,
@@ -146,8 +154,11 @@ def quaternion_to_rotvec(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
-def axis_angle_to_matrix(axis: _ArrayIn, angle: _ArrayIn, degrees: bool = False) -> _FloatArray: ...
+def axis_angle_to_matrix(
+    axis: _ArrayIn, angle: _ArrayIn, degrees: bool = False, *, out: Optional[_FloatArray] = None
+) -> _FloatArray: ...
 def axis_angle_to_quaternion(
     axis: _ArrayIn,
     angle: _ArrayIn,
@@ -155,6 +166,7 @@ def axis_angle_to_quaternion(
     scalar_first: bool = False,
     *,
     continuous: bool = False,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def matrix_to_axis_angle(
     R: _ArrayIn,
@@ -182,6 +194,7 @@ def compose(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def inverse(
     r: _ArrayIn,
@@ -190,6 +203,7 @@ def inverse(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def apply(
     r: _ArrayIn,
@@ -200,6 +214,7 @@ def apply(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def slerp(
     r0: _ArrayIn,
@@ -221,6 +236,7 @@ def geodesic_distance(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatOrArray: ...
 def mean(
     r: _ArrayIn,
@@ -230,6 +246,7 @@ def mean(
     tol: Optional[float] = None,
     orthonormalize: bool = False,
     check: bool = True,
+    out: Optional[_FloatArray] = None,
 ) -> _FloatArray: ...
 def euler_rate_matrix(
     angles: _ArrayIn, seq: str, frame: _Frame = "body", *, inverse: bool = False

@@ -1,6 +1,7 @@
 // The toolkit in NumPy form: rotation vectors and axis-angle, composition, inverse, applying to
 // vectors, slerp, geodesic distance, the chordal mean, Euler-rate kinematics and small-angle
-// matrices. Rotation vectors, compose, inverse, apply, geodesic distance and mean call the batch
+// matrices. Rotation vectors, axis-angle -> rotation, compose, inverse, apply, geodesic distance
+// and mean call the batch
 // engine (gimbal/batch/batch.hpp: SIMD kernels, the policy's input test inside them, validated
 // by the count they return); a call whose count is not 0 takes the checked path, a loop over
 // the scalar C++ core (gimbal/convert, gimbal/ops) that names the problem or normalises. The
@@ -187,40 +188,67 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
 
 template <class T>
 py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
-                                bool continuous) {
-  py::array_t<T> out(p.out_shape(to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
-                                                   : std::vector<py::ssize_t>{4}));
+                                bool continuous, const py::object& out_obj) {
+  auto out = output_for<T>(out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
+                                                          : std::vector<py::ssize_t>{4});
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    const T* ax = p.at<T>(0, i);
-    const T* an = p.at<T>(1, i);
-    failed = 0;
-    if (!finite_vector(ax, i, f)) return false;
-    if (!(std::max({std::abs(ax[0]), std::abs(ax[1]), std::abs(ax[2])}) > 0)) {
-      f = {Problem::zero_norm, i, 0, 0, 0, 0};
-      return false;
+  // The batch kernel (kernel_rotvec.cpp, AxisAngle) over the whole array, a broadcast axis or
+  // angle passed once; in degrees a chunk at a time through scaled angles. A non-finite input
+  // or a zero axis makes the count non-zero: the loop below then names it.
+  std::size_t bad = 0;
+  {
+    py::gil_scoped_release release;
+    const std::size_t n = p.count, nx = count_of(p, 0), na = count_of(p, 1);
+    const auto convert = [&](const T* ax, std::size_t mx, const T* an, std::size_t ma,
+                             std::size_t m, std::size_t s) {
+      return to == Rep::matrix
+                 ? batch::axis_angle_to_matrix(ax, mx, an, ma, m, o + 9 * s)
+                 : batch::axis_angle_to_quaternion(ax, mx, an, ma, m, qo, o + 4 * s);
+    };
+    if (!degrees) {
+      bad = convert(p.at<T>(0, 0), nx, p.at<T>(1, 0), na, n, 0);
+    } else {
+      const std::size_t chunk = chunk_size<T>(4);
+      std::vector<T> scaled(std::min(chunk, n));
+      for (std::size_t s = 0; s < n && bad == 0; s += chunk) {
+        const std::size_t m = std::min(chunk, n - s), ma = na == 1 ? 1 : m;
+        const T* an = p.at<T>(1, na == 1 ? 0 : s);
+        for (std::size_t i = 0; i < ma; ++i) scaled[i] = an[i] * k;
+        bad = convert(p.at<T>(0, nx == 1 ? 0 : s), nx == 1 ? 1 : m, scaled.data(), ma, m, s);
+      }
     }
-    failed = 1;
-    if (!finite_vector(an, i, f, 1)) return false;
-    const AxisAngle<T> aa{load3(ax), an[0] * k};
-    if (to == Rep::matrix)
-      store(to_matrix(aa), o + 9 * i);
-    else
-      store(to_quaternion(aa), qo, o + 4 * i);
-    return true;
-  });
+  }
+  if (bad != 0)
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      const T* ax = p.at<T>(0, i);
+      const T* an = p.at<T>(1, i);
+      failed = 0;
+      if (!finite_vector(ax, i, f)) return false;
+      if (!(std::max({std::abs(ax[0]), std::abs(ax[1]), std::abs(ax[2])}) > 0)) {
+        f = {Problem::zero_norm, i, 0, 0, 0, 0};
+        return false;
+      }
+      failed = 1;
+      if (!finite_vector(an, i, f, 1)) return false;
+      const AxisAngle<T> aa{load3(ax), an[0] * k};
+      if (to == Rep::matrix)
+        store(to_matrix(aa), o + 9 * i);
+      else
+        store(to_quaternion(aa), qo, o + 4 * i);
+      return true;
+    });
   if (continuous && to == Rep::quat)
     make_sign_continuous(o, p.count, static_cast<const T*>(nullptr));
   return std::move(out);
 }
 
 py::object from_axis_angle_py(const py::object& axis, const py::object& angle, Rep to, bool degrees,
-                              bool scalar_first, bool continuous) {
+                              bool scalar_first, bool continuous, const py::object& out) {
   const Plan p = make_plan({vector_arg(axis, "axis"), scalar_arg(angle, "angle")});
   return p.dtype == DType::f64
-             ? from_axis_angle_impl<double>(p, to, order(scalar_first), degrees, continuous)
-             : from_axis_angle_impl<float>(p, to, order(scalar_first), degrees, continuous);
+             ? from_axis_angle_impl<double>(p, to, order(scalar_first), degrees, continuous, out)
+             : from_axis_angle_impl<float>(p, to, order(scalar_first), degrees, continuous, out);
 }
 
 template <class T>
@@ -808,18 +836,20 @@ void bind_toolkit(pybind11::module_& m) {
       py::arg("orthonormalize") = false, py::arg("check") = true, py::arg("out") = py::none());
   m.def(
       "axis_angle_to_matrix",
-      [](const py::object& axis, const py::object& angle, bool degrees) {
-        return from_axis_angle_py(axis, angle, Rep::matrix, degrees, false, false);
+      [](const py::object& axis, const py::object& angle, bool degrees, const py::object& out) {
+        return from_axis_angle_py(axis, angle, Rep::matrix, degrees, false, false, out);
       },
-      kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false);
+      kAxisAngleToMatrixDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
+      py::kw_only(), py::arg("out") = py::none());
   m.def(
       "axis_angle_to_quaternion",
       [](const py::object& axis, const py::object& angle, bool degrees, bool scalar_first,
-         bool continuous) {
-        return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous);
+         bool continuous, const py::object& out) {
+        return from_axis_angle_py(axis, angle, Rep::quat, degrees, scalar_first, continuous, out);
       },
       kAxisAngleToQuaternionDoc, py::arg("axis"), py::arg("angle"), py::arg("degrees") = false,
-      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false);
+      py::arg("scalar_first") = false, py::kw_only(), py::arg("continuous") = false,
+      py::arg("out") = py::none());
   m.def(
       "matrix_to_axis_angle",
       [policy](const py::object& R, bool degrees, const py::object& tol, bool orth, bool check) {

@@ -12,40 +12,48 @@ namespace {
   "the zero quaternion always raise ValueError; orthonormalize=True projects; check=False\n"   \
   "skips). float32 only when every argument is float32, else float64.\n"
 
+#define GIMBAL_TK_OUT                                                                        \
+  "out=None: an array of the result's exact shape and dtype, C-contiguous, not overlapping\n" \
+  "an input, to write into; it is returned (docs/python.md, \"out=\").\n"
+
 #define GIMBAL_TK_ANGLES                                                                       \
   "angles : (..., 3) Euler angles in the order of the letters of `seq` (radians), in any of\n" \
   "    the 24 conventions (see help(gimbal.euler_to_matrix) for `seq`).\n"
 
 constexpr const char* kRotvecToMatrixDoc =
-    "rotvec_to_matrix(rotvec, degrees=False) -> ndarray\n\n"
+    "rotvec_to_matrix(rotvec, degrees=False, *, out=None) -> ndarray\n\n"
     "Rotation matrices (..., 3, 3) of rotation vectors (..., 3): axis times angle (radians, or\n"
     "degrees if degrees=True), as SciPy's Rotation.from_rotvec(...).as_matrix(). Exact near\n"
-    "zero (series for sin(t/2)/t); the zero vector is the identity.\n";
+    "zero (series for sin(t/2)/t); the zero vector is the identity.\n" GIMBAL_TK_OUT;
 constexpr const char* kRotvecToQuaternionDoc =
-    "rotvec_to_quaternion(rotvec, degrees=False, scalar_first=False, *, continuous=False) -> "
-    "ndarray\n\n"
+    "rotvec_to_quaternion(rotvec, degrees=False, scalar_first=False, *, continuous=False,\n"
+    "                     out=None) -> ndarray\n\n"
     "Unit quaternions (..., 4), (x, y, z, w) unless scalar_first=True, of rotation vectors,\n"
     "canonical sign w >= 0, or with continuous=True each one nearest in sign to its\n"
-    "predecessor (flattened C order).\n";
+    "predecessor (flattened C order).\n" GIMBAL_TK_OUT;
 constexpr const char* kMatrixToRotvecDoc =
-    "matrix_to_rotvec(R, degrees=False, *, tol=None, orthonormalize=False, check=True) -> "
-    "ndarray\n\n"
+    "matrix_to_rotvec(R, degrees=False, *, tol=None, orthonormalize=False, check=True,\n"
+    "                 out=None) -> ndarray\n\n"
     "Rotation vectors (..., 3), norm in [0, pi], of rotation matrices (..., 3, 3), as SciPy's\n"
-    "as_rotvec(). At 180 degrees either of the two opposite vectors is correct.\n" GIMBAL_TK_ROT;
+    "as_rotvec(). At 180 degrees either of the two opposite vectors is correct.\n" GIMBAL_TK_ROT
+        GIMBAL_TK_OUT;
 constexpr const char* kQuaternionToRotvecDoc =
     "quaternion_to_rotvec(q, degrees=False, scalar_first=False, *, tol=None, "
     "orthonormalize=False,\n"
-    "               check=True) -> ndarray\n\n"
-    "Rotation vectors (..., 3), norm in [0, pi], of quaternions (..., 4).\n" GIMBAL_TK_ROT;
+    "               check=True, out=None) -> ndarray\n\n"
+    "Rotation vectors (..., 3), norm in [0, pi], of quaternions (..., 4).\n" GIMBAL_TK_ROT
+        GIMBAL_TK_OUT;
 constexpr const char* kAxisAngleToMatrixDoc =
-    "axis_angle_to_matrix(axis, angle, degrees=False) -> ndarray\n\n"
+    "axis_angle_to_matrix(axis, angle, degrees=False, *, out=None) -> ndarray\n\n"
     "Rotation matrices of the right-handed rotations by `angle` (...) about `axis` (..., 3),\n"
-    "which need not be unit (a zero axis raises ValueError). axis and angle broadcast.\n";
+    "which need not be unit (a zero axis raises ValueError). axis and angle broadcast.\n"
+    GIMBAL_TK_OUT;
 constexpr const char* kAxisAngleToQuaternionDoc =
     "axis_angle_to_quaternion(axis, angle, degrees=False, scalar_first=False, *, "
-    "continuous=False)\n"
-    "    -> ndarray\n\n"
-    "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n";
+    "continuous=False,\n"
+    "                         out=None) -> ndarray\n\n"
+    "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n"
+    GIMBAL_TK_OUT;
 constexpr const char* kMatrixToAxisAngleDoc =
     "matrix_to_axis_angle(R, degrees=False, *, tol=None, orthonormalize=False, check=True)\n"
     "    -> (axis, angle)\n\n"
@@ -59,21 +67,23 @@ constexpr const char* kQuaternionToAxisAngleDoc =
     "Unit axes (..., 3) and angles (...) in [0, pi] of quaternions.\n" GIMBAL_TK_ROT;
 constexpr const char* kComposeDoc =
     "compose(a, b, scalar_first=False, *, continuous=False, tol=None, orthonormalize=False,\n"
-    "        check=True) -> ndarray\n\n"
+    "        check=True, out=None) -> ndarray\n\n"
     "a_from_c = compose(a_from_b, b_from_c): b applied first, then a; the matrix product a @ b\n"
     "or the Hamilton product a * b. SciPy: (Rotation(a) * Rotation(b)). Quaternion results\n"
-    "have w >= 0 (continuous=True: sign nearest to the predecessor's).\n" GIMBAL_TK_ROT;
+    "have w >= 0 (continuous=True: sign nearest to the predecessor's).\n" GIMBAL_TK_ROT
+        GIMBAL_TK_OUT;
 constexpr const char* kInverseDoc =
-    "inverse(r, scalar_first=False, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
+    "inverse(r, scalar_first=False, *, tol=None, orthonormalize=False, check=True, out=None)\n"
+    "    -> ndarray\n\n"
     "The inverse rotations: the transpose of a matrix, the conjugate of a quaternion (w >= 0).\n"
-    "SciPy: Rotation.inv().\n" GIMBAL_TK_ROT;
+    "SciPy: Rotation.inv().\n" GIMBAL_TK_ROT GIMBAL_TK_OUT;
 constexpr const char* kApplyDoc =
     "apply(r, vectors, scalar_first=False, *, inverse=False, tol=None, orthonormalize=False,\n"
-    "      check=True) -> ndarray\n\n"
+    "      check=True, out=None) -> ndarray\n\n"
     "The vectors (..., 3) rotated by r: v_to = R @ v_from (active; the same as the vector's\n"
     "coordinates in the frame R maps to). inverse=True applies r^-1. Rotations and vectors\n"
     "broadcast against each other: one rotation and many vectors, or many of each.\n"
-    "SciPy: Rotation.apply(vectors, inverse=...).\n" GIMBAL_TK_ROT;
+    "SciPy: Rotation.apply(vectors, inverse=...).\n" GIMBAL_TK_ROT GIMBAL_TK_OUT;
 constexpr const char* kSlerpDoc =
     "slerp(r0, r1, t, scalar_first=False, *, continuous=False, tol=None, orthonormalize=False,\n"
     "      check=True) -> ndarray\n\n"
@@ -83,17 +93,17 @@ constexpr const char* kSlerpDoc =
     "rotations).\n" GIMBAL_TK_ROT;
 constexpr const char* kGeodesicDistanceDoc =
     "geodesic_distance(a, b, scalar_first=False, degrees=False, *, tol=None,\n"
-    "                  orthonormalize=False, check=True) -> ndarray | float\n\n"
+    "                  orthonormalize=False, check=True, out=None) -> ndarray | float\n\n"
     "The angle in [0, pi] of the rotation a^-1 b taking a to b (the geodesic distance on SO(3);\n"
     "Eigen's angularDistance, SciPy's (a.inv() * b).magnitude()). Sign-independent for\n"
-    "quaternions; accurate near 0 and near pi (atan2, not acos).\n" GIMBAL_TK_ROT;
+    "quaternions; accurate near 0 and near pi (atan2, not acos).\n" GIMBAL_TK_ROT GIMBAL_TK_OUT;
 constexpr const char* kMeanDoc =
-    "mean(r, weights=None, scalar_first=False, *, tol=None, orthonormalize=False, check=True)\n"
-    "    -> ndarray\n\n"
+    "mean(r, weights=None, scalar_first=False, *, tol=None, orthonormalize=False, check=True,\n"
+    "     out=None) -> ndarray\n\n"
     "The chordal L2 mean of all rotations in r (over every batch axis): the rotation nearest\n"
     "in Frobenius norm to the weighted average of the matrices, which is what SciPy's\n"
     "Rotation.mean returns. weights: one non-negative number per rotation (shape of the batch\n"
-    "axes). Returns one (3, 3) matrix or (4,) quaternion (w >= 0).\n" GIMBAL_TK_ROT;
+    "axes). Returns one (3, 3) matrix or (4,) quaternion (w >= 0).\n" GIMBAL_TK_ROT GIMBAL_TK_OUT;
 constexpr const char* kEulerRateMatrixDoc =
     "euler_rate_matrix(angles, seq, frame='body', *, inverse=False) -> ndarray\n\n"
     "The matrix W (..., 3, 3) with omega = W @ (d a1/dt, d a2/dt, d a3/dt), omega in the body\n"

@@ -301,13 +301,16 @@ std::size_t quaternion_to_rotvec_impl(const T* q, std::size_t n, QuaternionOrder
   const detail::KernelTable* k = detail::current_kernels();
   const auto kernel = k ? detail::typed<T>(*k).quaternion_to_rotvec : nullptr;
   const bool xyzw = order == QuaternionOrder::xyzw;
+  const detail::InputChecks<T> checks = detail::make_input_checks<T>(o);
   return run_elementwise(
       q, 4, r, 3, n, thread_count(o),
       [&](std::size_t b, std::size_t e) {
-        return kernel ? kernel(q + 4 * b, e - b, xyzw, r + 3 * b) : detail::KernelCount{};
+        return kernel ? kernel(q + 4 * b, e - b, xyzw, checks, r + 3 * b) : detail::KernelCount{};
       },
       [&](std::size_t i) {
-        const Vec3<T> v = to_rotation_vector(Quaternion<T>::from(order, q + 4 * i)).vector();
+        const Quaternion<T> qi = Quaternion<T>::from(order, q + 4 * i);
+        if (!passes(checks, qi)) return false;
+        const Vec3<T> v = to_rotation_vector(qi).vector();
         for (int c = 0; c < 3; ++c) r[3 * i + static_cast<std::size_t>(c)] = v[c];
         return true;
       });

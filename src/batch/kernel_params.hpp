@@ -117,11 +117,16 @@ struct TypedKernels {
   /// Rotation vectors (n x 3) <-> quaternions (n x 4), as convert/axis_angle.hpp
   /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
   KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;
-  KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw, T* r) = nullptr;
+  KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw,
+                                      const InputChecks<T>& c, T* r) = nullptr;
   /// Rotation vectors (n x 3) -> matrices (n x 9) and back, fused (kernel_rotvec.cpp).
   KernelCount (*rotvec_to_matrix)(const T* r, std::size_t n, T* m) = nullptr;
   KernelCount (*matrix_to_rotvec)(const T* m, std::size_t n, const InputChecks<T>& c,
                                   T* r) = nullptr;
+  /// Axis-angle (n x 3 axes, any non-zero length, and n angles; `one`: broadcast) ->
+  /// quaternions (n x 4) or matrices (n x 9), as to_quaternion(AxisAngle) (kernel_rotvec.cpp).
+  KernelCount (*axis_angle)(const T* axes, bool axis_one, const T* angles, bool angle_one,
+                            std::size_t n, bool matrix, bool xyzw, T* out) = nullptr;
   /// Rotation operations (kernel_rotation_ops.cpp). An operand flagged `one` is a single
   /// element used in every lane (a broadcast), else one per element.
   KernelCount (*apply_quaternion)(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,

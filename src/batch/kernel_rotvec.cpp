@@ -43,15 +43,13 @@ std::size_t RotvecScalar(const T* r, std::size_t i, bool xyzw, T* q) {
 }
 
 template <class T>
-std::size_t QuatToRotvecScalar(const T* q, std::size_t i, bool xyzw, T* r) {
+std::size_t QuatToRotvecScalar(const T* q, std::size_t i, bool xyzw,
+                               const detail::InputChecks<T>& c, T* r) {
   const T* x = q + 4 * i;
   T* o = r + 3 * i;
-  if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]) && std::isfinite(x[3]))) {
-    for (int k = 0; k < 3; ++k) o[k] = std::numeric_limits<T>::quiet_NaN();
-    return 1;
-  }
   const Quaternion<T> qi =
       Quaternion<T>::from(xyzw ? QuaternionOrder::xyzw : QuaternionOrder::wxyz, x);
+  if (!detail::finite_values(x, 4) || !detail::passes_unit(c, qi)) return detail::nan_out(o, 3);
   const Vec3<T> v = to_rotation_vector(qi).vector();
   for (int k = 0; k < 3; ++k) o[k] = v[k];
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) ? 0 : 1;
@@ -64,30 +62,59 @@ std::size_t RotvecToMatrixScalar(const T* x, T* o) {
   return detail::rotvec_to_matrix_one(x, o);
 }
 
-/// rotvec -> quaternion lanes as to_quaternion(RotationVector) (canonical sign); false when a
-/// lane needs the scalar path (NaN, Inf, a norm where scaled_norm rescales), nothing written.
-template <class D, class V>
-HWY_INLINE bool RotvecLanes(D d, V x, V y, V z, V& w, V& qx, V& qy, V& qz) {
+/// rotvec -> quaternion lanes as to_quaternion(RotationVector) (canonical sign), for K vectors
+/// of lanes at once: their dependency chains (square root, sine and cosine polynomials,
+/// division) interleave, which the single-vector loop left latency-bound. False when a lane of
+/// any of them needs the scalar path (NaN, Inf, a norm where scaled_norm rescales), nothing
+/// written; every lane's value is the same for any K.
+template <std::size_t K, class D, class V>
+HWY_INLINE bool RotvecLanesK(D d, const V (&x)[K], const V (&y)[K], const V (&z)[K], V (&w)[K],
+                             V (&qx)[K], V (&qy)[K], V (&qz)[K]) {
   using T = hn::TFromD<D>;
   const V half = hn::Set(d, T(0.5)), cutoff = hn::Set(d, gimbal::detail::kHalfSincCutoff<T>);
   const V c48 = hn::Set(d, T(48)), c3840 = hn::Set(d, T(3840));
-  // ((x x + y y) + z z), as scaled_norm sums.
-  const V ss = hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z));
-  const V t = hn::Sqrt(ss);
-  if (HWY_UNLIKELY(!hn::AllTrue(d, PlainNorm(d, ss, t)))) return false;  // NaN, Inf, tiny
-  const V h = hn::Div(t, hn::Set(d, T(2)));  // t / 2, as the scalar writes it
-  V s, c;
-  SinCos(h, s, c);
-  // half_sinc: sin(t/2) / t, or 1/2 - t^2/48 + t^4/3840 below the cutoff.
-  const V t2 = hn::Mul(t, t);
-  const V series = hn::Add(hn::Sub(half, hn::Div(t2, c48)), hn::Div(hn::Mul(t2, t2), c3840));
-  const auto small = hn::Lt(t, cutoff);
-  const V k = hn::IfThenElse(small, series, hn::Div(s, hn::IfThenElse(small, half, t)));
-  w = c;
-  qx = hn::Mul(k, x);
-  qy = hn::Mul(k, y);
-  qz = hn::Mul(k, z);
-  Canonicalize(d, w, qx, qy, qz);
+  V t[K], h[K], s[K], c[K];
+  auto plain = hn::FirstN(d, hn::Lanes(d));
+  for (std::size_t j = 0; j < K; ++j) {
+    // ((x x + y y) + z z), as scaled_norm sums.
+    const V ss = hn::Add(hn::Add(hn::Mul(x[j], x[j]), hn::Mul(y[j], y[j])), hn::Mul(z[j], z[j]));
+    t[j] = hn::Sqrt(ss);
+    plain = hn::And(plain, PlainNorm(d, ss, t[j]));
+  }
+  if (HWY_UNLIKELY(!hn::AllTrue(d, plain))) return false;  // NaN, Inf, tiny
+  // t / 2 as the scalar writes it: t * 0.5 is the same number (both are t / 2 correctly
+  // rounded), without the division.
+  for (std::size_t j = 0; j < K; ++j) h[j] = hn::Mul(t[j], half);
+  SinCosK<K>(h, s, c);
+  for (std::size_t j = 0; j < K; ++j) {
+    // half_sinc: sin(t/2) / t, or 1/2 - t^2/48 + t^4/3840 below the cutoff (its two
+    // divisions only for a vector that has such a lane: rare but for vectors near zero).
+    const auto small = hn::Lt(t[j], cutoff);
+    V k = hn::Div(s[j], hn::IfThenElse(small, half, t[j]));
+    if (HWY_UNLIKELY(!hn::AllFalse(d, small))) {
+      const V t2 = hn::Mul(t[j], t[j]);
+      const V series =
+          hn::Add(hn::Sub(half, hn::Div(t2, c48)), hn::Div(hn::Mul(t2, t2), c3840));
+      k = hn::IfThenElse(small, series, k);
+    }
+    w[j] = c[j];
+    qx[j] = hn::Mul(k, x[j]);
+    qy[j] = hn::Mul(k, y[j]);
+    qz[j] = hn::Mul(k, z[j]);
+    Canonicalize(d, w[j], qx[j], qy[j], qz[j]);
+  }
+  return true;
+}
+
+/// RotvecLanesK for one vector.
+template <class D, class V>
+HWY_INLINE bool RotvecLanes(D d, V x, V y, V z, V& w, V& qx, V& qy, V& qz) {
+  V xs[1] = {x}, ys[1] = {y}, zs[1] = {z}, ws[1], as[1], bs[1], cs[1];
+  if (!RotvecLanesK<1>(d, xs, ys, zs, ws, as, bs, cs)) return false;
+  w = ws[0];
+  qx = as[0];
+  qy = bs[0];
+  qz = cs[0];
   return true;
 }
 
@@ -116,32 +143,61 @@ detail::KernelCount RotvecToQuaternion(const T* r, std::size_t n, bool xyzw, T* 
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0, nonfinite = 0;
-  for (; i + N <= n; i += N) {
+  // One vector of lanes; the scalar reference for all of them when one needs it.
+  const auto one = [&](std::size_t at) {
     V x, y, z, w, qx, qy, qz;
-    hn::LoadInterleaved3(d, r + 3 * i, x, y, z);
+    hn::LoadInterleaved3(d, r + 3 * at, x, y, z);
     if (HWY_UNLIKELY(!RotvecLanes(d, x, y, z, w, qx, qy, qz))) {
-      for (std::size_t j = i; j < i + N; ++j) nonfinite += RotvecScalar(r, j, xyzw, q);
+      for (std::size_t j = at; j < at + N; ++j) nonfinite += RotvecScalar(r, j, xyzw, q);
+      return;
+    }
+    StoreQuats(d, w, qx, qy, qz, xyzw, q + 4 * at);
+  };
+  // Two vectors per step (interleaved chains); a pair with a lane for the scalar path goes
+  // one vector at a time, so the lanes that take it are those of the one-vector loop.
+  for (; i + 2 * N <= n; i += 2 * N) {
+    PrefetchAhead(r + 3 * i, 6 * N * sizeof(T));
+    V x[2], y[2], z[2], w[2], qx[2], qy[2], qz[2];
+    for (std::size_t j = 0; j < 2; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    if (HWY_UNLIKELY(!RotvecLanesK<2>(d, x, y, z, w, qx, qy, qz))) {
+      one(i);
+      one(i + N);
       continue;
     }
-    StoreQuats(d, w, qx, qy, qz, xyzw, q + 4 * i);
+    for (std::size_t j = 0; j < 2; ++j) StoreQuats(d, w[j], qx[j], qy[j], qz[j], xyzw, q + 4 * (i + j * N));
   }
+  for (; i + N <= n; i += N) one(i);
   return {i, nonfinite};
 }
 
 template <class T>
-detail::KernelCount QuaternionToRotvec(const T* q, std::size_t n, bool xyzw, T* r) {
+detail::KernelCount QuaternionToRotvec(const T* q, std::size_t n, bool xyzw,
+                                       const detail::InputChecks<T>& c, T* r) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   std::size_t i = 0, nonfinite = 0;
   for (; i + N <= n; i += N) {
     V w, x, y, z, rx, ry, rz;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    if (HWY_UNLIKELY(!hn::AllFalse(d, NonFinite(d, w, x, y, z)) ||
-                     !QuatToRotvecLanes(d, w, x, y, z, rx, ry, rz))) {
-      for (std::size_t j = i; j < i + N; ++j) nonfinite += QuatToRotvecScalar(q, j, xyzw, r);
+    auto bad = NonFinite(d, w, x, y, z);
+    if (c.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, c.unit_tolerance));
+    if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // the identity there (neighbours unaffected)
+      w = hn::IfThenElse(bad, one, w);
+      x = hn::IfThenElse(bad, zero, x);
+      y = hn::IfThenElse(bad, zero, y);
+      z = hn::IfThenElse(bad, zero, z);
+    }
+    if (HWY_UNLIKELY(!QuatToRotvecLanes(d, w, x, y, z, rx, ry, rz))) {
+      for (std::size_t j = i; j < i + N; ++j) nonfinite += QuatToRotvecScalar(q, j, xyzw, c, r);
       continue;
     }
+    nonfinite += hn::CountTrue(d, bad);
+    rx = hn::IfThenElse(bad, nan, rx);
+    ry = hn::IfThenElse(bad, nan, ry);
+    rz = hn::IfThenElse(bad, nan, rz);
     hn::StoreInterleaved3(rx, ry, rz, d, r + 3 * i);
   }
   return {i, nonfinite};
@@ -154,7 +210,7 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  return StreamBlocks<9>(d, n, m, [&](std::size_t i, T* dst) {
+  const auto block = [&](std::size_t i, T* dst) {
     V x, y, z, w, qx, qy, qz;
     PrefetchAhead(r + 3 * i, 3 * N * sizeof(T));
     hn::LoadInterleaved3(d, r + 3 * i, x, y, z);
@@ -167,7 +223,23 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
     QuaternionToMatrix(d, w, qx, qy, qz, R);
     StoreMatrices(d, R, dst);
     return bad;
-  });
+  };
+  // Two vectors per step (RotvecLanesK: interleaved chains); a pair with a lane for the scalar
+  // path goes one vector at a time.
+  const auto wide = [&](std::size_t i, T* dst) {
+    V x[2], y[2], z[2], w[2], qx[2], qy[2], qz[2];
+    PrefetchAhead(r + 3 * i, 6 * N * sizeof(T));
+    for (std::size_t j = 0; j < 2; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    if (HWY_UNLIKELY(!RotvecLanesK<2>(d, x, y, z, w, qx, qy, qz)))
+      return block(i, dst) + block(i + N, dst + 9 * N);
+    for (std::size_t j = 0; j < 2; ++j) {
+      V R[9];
+      QuaternionToMatrix(d, w[j], qx[j], qy[j], qz[j], R);
+      StoreMatrices(d, R, dst + 9 * N * j);
+    }
+    return std::size_t{0};
+  };
+  return StreamBlocks<9, 2>(d, n, m, block, wide);
 }
 
 /// matrix -> rotvec, fused: MatrixToQuaternionLanes (the batch matrix_to_quaternion) into
@@ -196,7 +268,9 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
       HWY_ALIGN T qs[4 * hn::MaxLanes(d)];
       StoreQuats(d, w, x, y, z, false, qs);
       HWY_ALIGN T out[3 * hn::MaxLanes(d)];
-      for (std::size_t j = 0; j < N; ++j) static_cast<void>(QuatToRotvecScalar(qs, j, false, out));
+      const detail::InputChecks<T> none{};
+      for (std::size_t j = 0; j < N; ++j)
+        static_cast<void>(QuatToRotvecScalar(qs, j, false, none, out));
       hn::LoadInterleaved3(d, out, rx, ry, rz);
     }
     rx = hn::IfThenElse(bad, nan, rx);
@@ -205,6 +279,84 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
     hn::StoreInterleaved3(rx, ry, rz, d, dst);
     return static_cast<std::size_t>(hn::CountTrue(d, bad));
   });
+}
+
+/// Axis-angle -> quaternion lanes as to_quaternion(AxisAngle): u = axis / |axis| (three
+/// divisions, as the scalar), (cos(angle/2), sin(angle/2) u), canonical sign; K vectors at
+/// once (interleaved chains). False when a lane needs the scalar path (an axis not finite,
+/// zero or with a norm that scaled_norm rescales), nothing written. A non-finite angle gives
+/// NaN through sin and cos.
+template <std::size_t K, class D, class V>
+HWY_INLINE bool AxisAngleLanesK(D d, const V (&ax)[K], const V (&ay)[K], const V (&az)[K],
+                                const V (&angle)[K], V (&w)[K], V (&x)[K], V (&y)[K],
+                                V (&z)[K]) {
+  using T = hn::TFromD<D>;
+  const V half = hn::Set(d, T(0.5));
+  const V lo = hn::Set(d, T(2) * std::sqrt(std::numeric_limits<T>::min()));
+  const V hi = hn::Set(d, std::numeric_limits<T>::max());
+  V nrm[K], h[K], s[K], c[K];
+  auto plain = hn::FirstN(d, hn::Lanes(d));
+  for (std::size_t j = 0; j < K; ++j) {
+    const V ss =
+        hn::Add(hn::Add(hn::Mul(ax[j], ax[j]), hn::Mul(ay[j], ay[j])), hn::Mul(az[j], az[j]));
+    nrm[j] = hn::Sqrt(ss);
+    plain = hn::And(plain, hn::And(hn::Ge(nrm[j], lo), hn::Le(nrm[j], hi)));
+  }
+  if (HWY_UNLIKELY(!hn::AllTrue(d, plain))) return false;
+  for (std::size_t j = 0; j < K; ++j) h[j] = hn::Mul(angle[j], half);  // angle / 2, exactly
+  SinCosK<K>(h, s, c);
+  for (std::size_t j = 0; j < K; ++j) {
+    w[j] = c[j];
+    x[j] = hn::Mul(s[j], hn::Div(ax[j], nrm[j]));
+    y[j] = hn::Mul(s[j], hn::Div(ay[j], nrm[j]));
+    z[j] = hn::Mul(s[j], hn::Div(az[j], nrm[j]));
+    Canonicalize(d, w[j], x[j], y[j], z[j]);
+  }
+  return true;
+}
+
+template <class T>
+detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, bool angle_one,
+                              std::size_t n, bool matrix, bool xyzw, T* out) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const std::size_t W = matrix ? 9 : 4;
+  const auto load = [&](std::size_t at, V& x, V& y, V& z, V& a) {
+    LoadVectorsAt(d, axes, axis_one, at, x, y, z);
+    a = angle_one ? hn::Set(d, angles[0]) : hn::LoadU(d, angles + at);
+  };
+  const auto emit = [&](V w, V x, V y, V z, T* dst) {
+    if (matrix) {
+      V R[9];
+      QuaternionToMatrix(d, w, x, y, z, R);
+      StoreMatrices(d, R, dst);
+      return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, R)));
+    }
+    StoreQuats(d, w, x, y, z, xyzw, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
+  };
+  const auto block = [&](std::size_t i, T* dst) {
+    V x[1], y[1], z[1], a[1], qw[1], qx[1], qy[1], qz[1];
+    load(i, x[0], y[0], z[0], a[0]);
+    if (HWY_UNLIKELY(!AxisAngleLanesK<1>(d, x, y, z, a, qw, qx, qy, qz))) {
+      std::size_t bad = 0;
+      for (std::size_t j = 0; j < N; ++j)
+        bad += detail::axis_angle_one(axes + (axis_one ? 0 : 3 * (i + j)),
+                                      angles + (angle_one ? 0 : i + j), matrix, xyzw, dst + W * j);
+      return bad;
+    }
+    return emit(qw[0], qx[0], qy[0], qz[0], dst);
+  };
+  const auto wide = [&](std::size_t i, T* dst) {
+    V x[2], y[2], z[2], a[2], qw[2], qx[2], qy[2], qz[2];
+    for (std::size_t j = 0; j < 2; ++j) load(i + j * N, x[j], y[j], z[j], a[j]);
+    if (HWY_UNLIKELY(!AxisAngleLanesK<2>(d, x, y, z, a, qw, qx, qy, qz)))
+      return block(i, dst) + block(i + N, dst + W * N);
+    return emit(qw[0], qx[0], qy[0], qz[0], dst) + emit(qw[1], qx[1], qy[1], qz[1], dst + W * N);
+  };
+  return matrix ? StreamBlocks<9, 2>(d, n, out, block, wide)
+                : StreamBlocks<4, 2>(d, n, out, block, wide);
 }
 
 void FillRotvec(detail::KernelTable& t) {
@@ -216,6 +368,8 @@ void FillRotvec(detail::KernelTable& t) {
   t.f.rotvec_to_matrix = &RotvecToMatrix<float>;
   t.d.matrix_to_rotvec = &MatrixToRotvec<double>;
   t.f.matrix_to_rotvec = &MatrixToRotvec<float>;
+  t.d.axis_angle = &AxisAngle<double>;
+  t.f.axis_angle = &AxisAngle<float>;
 }
 
 #else

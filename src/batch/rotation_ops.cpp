@@ -208,6 +208,27 @@ std::size_t matrix_to_rotvec_t(const T* m, std::size_t n, T* r, const BatchOptio
       [&](std::size_t i) { return detail::matrix_to_rotvec_one(m + 9 * i, c, r + 3 * i); });
 }
 
+template <class T>
+std::size_t axis_angle_t(const T* axes, std::size_t nx, const T* angles, std::size_t na,
+                         std::size_t n, bool matrix, QuaternionOrder order, T* out,
+                         const BatchOptions& o) {
+  const auto* k = kernels<T>();
+  const auto kernel = k ? k->axis_angle : nullptr;
+  const bool xyzw = xyzw_of(order);
+  const std::size_t w = matrix ? 9 : 4;
+  return run_two(
+      axes, nx, 3, angles, na, 1, out, w, n, thread_count(o),
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(at(axes, nx, 3, b), nx == 1, at(angles, na, 1, b), na == 1, e - b,
+                               matrix, xyzw, out + w * b)
+                      : KernelCount{};
+      },
+      [&](std::size_t i) {
+        return detail::axis_angle_one(at(axes, nx, 3, i), at(angles, na, 1, i), matrix, xyzw,
+                                      out + w * i);
+      });
+}
+
 // ---- means ----
 
 /// Elements per accumulation block: each block is summed in double, in vector lanes, and the
@@ -392,6 +413,19 @@ std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out,
   std::size_t matrix_to_rotvec(const T* matrices, std::size_t n, T* rotvecs,                       \
                                const BatchOptions& options) {                                      \
     return matrix_to_rotvec_t<T>(matrices, n, rotvecs, options);                                   \
+  }                                                                                                \
+  std::size_t axis_angle_to_quaternion(const T* axes, std::size_t axis_count, const T* angles,     \
+                                       std::size_t angle_count, std::size_t n,                     \
+                                       QuaternionOrder order, T* quats,                            \
+                                       const BatchOptions& options) {                              \
+    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, false, order, quats,          \
+                           options);                                                               \
+  }                                                                                                \
+  std::size_t axis_angle_to_matrix(const T* axes, std::size_t axis_count, const T* angles,         \
+                                   std::size_t angle_count, std::size_t n, T* matrices,            \
+                                   const BatchOptions& options) {                                  \
+    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, true,                         \
+                           QuaternionOrder::wxyz, matrices, options);                              \
   }                                                                                                \
   std::size_t mean_quaternions(const T* quats, std::size_t n, QuaternionOrder order,               \
                                const T* weights, T* out, const BatchOptions& options) {            \

@@ -65,6 +65,21 @@ std::size_t rotvec_to_matrix_one(const T* x, T* o) {
   return count_out(o, 9);
 }
 
+/// to_quaternion(AxisAngle) (or its matrix) for one axis (3 numbers) and angle; a zero axis
+/// gives NaN x, y, z, as the scalar does, and counts.
+template <class T>
+std::size_t axis_angle_one(const T* axis, const T* angle, bool matrix, bool xyzw, T* o) {
+  const int w = matrix ? 9 : 4;
+  if (!finite_values(axis, 3) || !std::isfinite(angle[0])) return nan_out(o, w);
+  const AxisAngle<T> aa{Vec3<T>{{axis[0], axis[1], axis[2]}}, angle[0]};
+  const Quaternion<T> q = to_quaternion(aa);
+  if (matrix)
+    gimbal::detail::unchecked_to_matrix(q).to_row_major(o);
+  else
+    q.store(order_of(xyzw), o);
+  return count_out(o, w);
+}
+
 template <class T>
 std::size_t matrix_to_rotvec_one(const T* x, const InputChecks<T>& c, T* o) {
   const Mat3<T> m = Mat3<T>::from_row_major(x);

@@ -116,6 +116,23 @@ HWY_INLINE void SinCos3(const V (&a)[3], V (&s)[3], V (&c)[3]) {
   for (int k = 0; k < 3; ++k) SinCos(a[k], s[k], c[k]);
 }
 
+/// SinCos of K vectors at once: one range test for all of them (the common case), then the
+/// K reductions and polynomials side by side, so that their dependency chains interleave.
+/// Lane by lane the same values as SinCos.
+template <std::size_t K, class V>
+HWY_INLINE void SinCosK(const V (&a)[K], V (&s)[K], V (&c)[K]) {
+#if GIMBAL_BATCH_HAVE_FMA
+  const hn::DFromV<V> d;
+  V m = hn::Abs(a[0]);
+  for (std::size_t k = 1; k < K; ++k) m = hn::Max(m, hn::Abs(a[k]));
+  if (HWY_LIKELY(hn::AllTrue(d, SinCosInRange(d, m)))) {  // NaN anywhere fails the test
+    for (std::size_t k = 0; k < K; ++k) SinCosReduced(d, a[k], s[k], c[k]);
+    return;
+  }
+#endif
+  for (std::size_t k = 0; k < K; ++k) SinCos(a[k], s[k], c[k]);
+}
+
 /// detail::no_minus_pi lane-wise: -pi becomes +pi, everything else (NaN included) stays.
 template <class D, class V>
 HWY_INLINE V NoMinusPi(D d, V a) {
@@ -302,6 +319,33 @@ HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
 template <class D, class V>
 HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
   using T = hn::TFromD<D>;
+#if HWY_TARGET == HWY_AVX2
+  if constexpr (sizeof(T) == 8) {
+    // 4 doubles: two 4x4 transposes (entries 0-3 and 4-7 of the four matrices, 16 in-lane
+    // shuffles) and eight unaligned stores, the ninth entries one by one; the two stride-3
+    // passes below take about three times the shuffles, the bottleneck of quaternion ->
+    // matrix on Zen.
+    const auto transpose = [&](const V* a, V (&row)[4]) {
+      const V t0 = hn::InterleaveLower(d, a[0], a[1]), t1 = hn::InterleaveUpper(d, a[0], a[1]);
+      const V t2 = hn::InterleaveLower(d, a[2], a[3]), t3 = hn::InterleaveUpper(d, a[2], a[3]);
+      row[0] = hn::ConcatLowerLower(d, t2, t0);
+      row[1] = hn::ConcatLowerLower(d, t3, t1);
+      row[2] = hn::ConcatUpperUpper(d, t2, t0);
+      row[3] = hn::ConcatUpperUpper(d, t3, t1);
+    };
+    V lo[4], hi[4];
+    transpose(r, lo);
+    transpose(r + 4, hi);
+    HWY_ALIGN T last[4];
+    hn::Store(r[8], d, last);
+    for (std::size_t j = 0; j < 4; ++j) {
+      hn::StoreU(lo[j], d, p + 9 * j);
+      hn::StoreU(hi[j], d, p + 9 * j + 4);
+      p[9 * j + 8] = last[j];
+    }
+    return;
+  }
+#endif
   const std::size_t N = hn::Lanes(d);
   HWY_ALIGN T buf[3][3 * kMaxVectorBytes / sizeof(T)];
   for (int c = 0; c < 3; ++c) hn::StoreInterleaved3(r[c], r[3 + c], r[6 + c], d, buf[c]);
@@ -448,32 +492,53 @@ inline constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
 
 /// Runs `block(i, dst)` for the element blocks of [0, done), done the largest multiple of
 /// Lanes(d) not above n: `block` computes elements i .. i + Lanes(d), writes them interleaved,
-/// W numbers each, at dst and returns how many got a non-finite output. Small outputs are
-/// written in place. One of kStreamingBytes or more, 16-byte aligned (NumPy's and malloc's
-/// arrays are), goes through an aligned L1 buffer and 128-bit non-temporal stores: a block of
-/// Lanes(d) elements is a whole number of 16-byte units, so every block starts aligned (also
-/// in every thread's chunk, which starts on a multiple of 64 elements). The blocks and their
-/// lanes are the same either way: only the kind of store differs.
-template <std::size_t W, class D, class F>
+/// W numbers each, at dst and returns how many got a non-finite output. With U > 1, steps of
+/// U vectors go to `wide(i, dst)` first (elements i .. i + U Lanes(d)), the rest to `block`;
+/// `wide` must give every lane the value `block` would. Small outputs are written in place.
+/// One of kStreamingBytes or more, 16-byte aligned (NumPy's and malloc's arrays are), goes
+/// through an aligned L1 buffer and 128-bit non-temporal stores: a block of Lanes(d) elements
+/// is a whole number of 16-byte units, so every block starts aligned (also in every thread's
+/// chunk, which starts on a multiple of 64 elements). The blocks and their lanes are the same
+/// either way: only the kind of store differs.
+template <std::size_t W, std::size_t U, class D, class F, class G>
 HWY_INLINE detail::KernelCount StreamBlocks(D d, std::size_t n, hn::TFromD<D>* out,
-                                            const F& block) {
+                                            const F& block, const G& wide) {
   using T = hn::TFromD<D>;
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0, nonfinite = 0;
   if (n * W * sizeof(T) >= kStreamingBytes && reinterpret_cast<std::uintptr_t>(out) % 16 == 0) {
     const hn::Full128<T> d16;
     const std::size_t N16 = hn::Lanes(d16);
-    HWY_ALIGN T buf[W * hn::MaxLanes(d)];
+    HWY_ALIGN T buf[W * U * hn::MaxLanes(d)];
+    const auto stream = [&](std::size_t at, std::size_t count) {
+      T* o = out + W * at;
+      for (std::size_t k = 0; k < W * count; k += N16)
+        hn::Stream(hn::Load(d16, buf + k), d16, o + k);
+    };
+    if constexpr (U > 1) {
+      for (; i + U * N <= n; i += U * N) {
+        nonfinite += wide(i, buf);
+        stream(i, U * N);
+      }
+    }
     for (; i + N <= n; i += N) {
       nonfinite += block(i, buf);
-      T* o = out + W * i;
-      for (std::size_t k = 0; k < W * N; k += N16) hn::Stream(hn::Load(d16, buf + k), d16, o + k);
+      stream(i, N);
     }
     hwy::FlushStream();
     return {i, nonfinite};
   }
+  if constexpr (U > 1)
+    for (; i + U * N <= n; i += U * N) nonfinite += wide(i, out + W * i);
   for (; i + N <= n; i += N) nonfinite += block(i, out + W * i);
   return {i, nonfinite};
+}
+
+/// StreamBlocks one vector at a time.
+template <std::size_t W, class D, class F>
+HWY_INLINE detail::KernelCount StreamBlocks(D d, std::size_t n, hn::TFromD<D>* out,
+                                            const F& block) {
+  return StreamBlocks<W, 1>(d, n, out, block, block);
 }
 
 #endif  // GIMBAL_BATCH_SIMD

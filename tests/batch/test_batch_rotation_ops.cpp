@@ -359,6 +359,73 @@ void rotvec_matrix_fused() {
   ASSERT_TRUE(batch::force_target(""));
 }
 
+template <class T>
+void axis_angle_within_budget() {
+  std::mt19937_64 rng(test::test_seed() + 7);
+  std::uniform_real_distribution<double> u(-7, 7), len(0.01, 100);
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    for (std::size_t n : kSizes)
+      for (auto [nx, na] : shapes(n)) {
+        std::vector<T> axes = random_vectors<T>(rng, nx), angles(na);
+        for (std::size_t i = 0; i < nx; ++i) {
+          const T k = static_cast<T>(len(rng));
+          for (std::size_t c = 0; c < 3; ++c) axes[3 * i + c] *= k;
+        }
+        const double special[] = {0.0, kPi<double>, -kPi<double>, 1e-9, 2 * kPi<double>, 1e5};
+        for (std::size_t i = 0; i < na; ++i)
+          angles[i] = static_cast<T>(i % 4 == 1 ? special[(i / 4) % 6] : u(rng));
+        if (nx > 100) {
+          axes[3 * 30] = axes[3 * 30 + 1] = axes[3 * 30 + 2] = 0;  // zero axis
+          axes[3 * 31 + 2] = std::numeric_limits<T>::quiet_NaN();
+        }
+        if (na > 100) angles[50] = std::numeric_limits<T>::infinity();
+        for (bool matrix : {false, true})
+          for (QuaternionOrder order : kOrders) {
+            if (matrix && order == QuaternionOrder::xyzw) continue;
+            const std::size_t w = matrix ? 9 : 4;
+            std::vector<T> out(w * n);
+            const std::size_t bad =
+                matrix ? batch::axis_angle_to_matrix(axes.data(), nx, angles.data(), na, n,
+                                                     out.data())
+                       : batch::axis_angle_to_quaternion(axes.data(), nx, angles.data(), na, n,
+                                                         order, out.data());
+            std::size_t expected = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+              const T* ax = el(axes, nx, 3, i);
+              const T an = *el(angles, na, 1, i);
+              const bool zero = ax[0] == 0 && ax[1] == 0 && ax[2] == 0;
+              const bool b = !finite_all(ax, 3) || !std::isfinite(an) || zero;
+              expected += b ? 1 : 0;
+              const T* o = out.data() + w * i;
+              if (b) {
+                // NaN in all outputs, but a zero axis: NaN x, y, z as the scalar (w = cos).
+                std::size_t nan = 0;
+                for (std::size_t k = 0; k < w; ++k) nan += std::isnan(o[k]) ? 1 : 0;
+                EXPECT_GE(nan, zero && !matrix ? 3u : w) << i;
+                continue;
+              }
+              const AxisAngle<T> aa{Vec3<T>{{ax[0], ax[1], ax[2]}}, an};
+              T ref[9];
+              if (matrix)
+                to_matrix(aa).to_row_major(ref);
+              else
+                to_quaternion(aa).store(order, ref);
+              for (std::size_t k = 0; k < w; ++k)
+                EXPECT_LE(test::unit_ulp_distance(o[k], ref[k]), kBatchUlpBudget)
+                    << "axis-angle " << (matrix ? "matrix " : "quat ") << i << " angle " << an;
+            }
+            EXPECT_EQ(bad, expected);
+          }
+      }
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+TEST(BatchRotationOps, AxisAngleWithinBudgetDouble) { axis_angle_within_budget<double>(); }
+TEST(BatchRotationOps, AxisAngleWithinBudgetFloat) { axis_angle_within_budget<float>(); }
+
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitDouble) { apply_matches_scalar<double>(); }
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitFloat) { apply_matches_scalar<float>(); }
 TEST(BatchRotationOps, InverseComposeMatchScalarBitForBitDouble) {
@@ -462,6 +529,12 @@ TEST(BatchRotationOps, ThreadCountAndStorePathDoNotChangeResults) {
        }}},
       {"matrix -> rotvec", {3, [&](const batch::BatchOptions& o, double* out) {
          static_cast<void>(batch::matrix_to_rotvec(m.data(), n, out, o));
+       }}},
+      {"rotvec -> quat", {4, [&](const batch::BatchOptions& o, double* out) {
+         static_cast<void>(batch::rotvec_to_quaternion(r.data(), n, QuaternionOrder::xyzw, out, o));
+       }}},
+      {"axis-angle -> matrix", {9, [&](const batch::BatchOptions& o, double* out) {
+         static_cast<void>(batch::axis_angle_to_matrix(v.data(), n, r.data(), n, n, out, o));
        }}},
       {"quat -> matrix", {9, [&](const batch::BatchOptions& o, double* out) {
          static_cast<void>(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::xyzw, out, o));

@@ -237,6 +237,28 @@ struct ApplyOptions : BatchOptions {
 [[nodiscard]] std::size_t matrix_to_rotvec(const float* matrices, std::size_t n, float* rotvecs,
                                            const BatchOptions& options = {});
 
+/// axes (n x 3, any non-zero finite length) and angles (n, radians) -> quats (n x 4, `order`),
+/// as to_quaternion(AxisAngle), canonical sign; axis_count and angle_count are n or 1. A zero
+/// axis gives NaN x, y, z (as the scalar) and counts.
+[[nodiscard]] std::size_t axis_angle_to_quaternion(const double* axes, std::size_t axis_count,
+                                                   const double* angles, std::size_t angle_count,
+                                                   std::size_t n, QuaternionOrder order,
+                                                   double* quats,
+                                                   const BatchOptions& options = {});
+[[nodiscard]] std::size_t axis_angle_to_quaternion(const float* axes, std::size_t axis_count,
+                                                   const float* angles, std::size_t angle_count,
+                                                   std::size_t n, QuaternionOrder order,
+                                                   float* quats, const BatchOptions& options = {});
+/// The same -> matrices (n x 9), as to_matrix(AxisAngle) (through the quaternion, in registers).
+[[nodiscard]] std::size_t axis_angle_to_matrix(const double* axes, std::size_t axis_count,
+                                               const double* angles, std::size_t angle_count,
+                                               std::size_t n, double* matrices,
+                                               const BatchOptions& options = {});
+[[nodiscard]] std::size_t axis_angle_to_matrix(const float* axes, std::size_t axis_count,
+                                               const float* angles, std::size_t angle_count,
+                                               std::size_t n, float* matrices,
+                                               const BatchOptions& options = {});
+
 /// The weighted chordal L2 mean of n unit quaternions (SciPy's Rotation.mean, Markley et al.):
 /// the dominant eigenvector of K = sum_i w_i q_i q_i^T, canonical sign, written to out[0..4) in
 /// `order`. K is summed in double (float input too) in vector lanes over fixed blocks of 1024
