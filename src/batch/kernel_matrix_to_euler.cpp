@@ -25,13 +25,18 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
 
-/// detail::solve_canonical + the to_user step of to_euler, on Lanes(d) elements at once.
-/// M holds the signed canonical entries; `bad` marks lanes with a NaN input (all-NaN output).
-/// Returns how many lanes got a non-finite angle.
+/// What detail::solve_canonical computes before its three atan2 calls, for Lanes(d) elements:
+/// their arguments (b, a, c) and the lock mask. EulerFinish takes the angles from there.
+template <class D, class V = hn::Vec<D>>
+struct EulerSetup {
+  V ys[3], xs[3];
+  hn::Mask<D> lock;
+  bool any_lock;
+};
+
 template <bool kProper, class D, class V = hn::Vec<D>>
-HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
-                                     const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
-                                     hn::TFromD<D>* out, std::uint8_t* flags) {
+HWY_INLINE EulerSetup<D> EulerPrepare(D d, const V (&M)[detail::kNumCanonical],
+                                      const detail::EulerParams<hn::TFromD<D>>& p) {
   using namespace detail;
   using T = hn::TFromD<D>;
   const V zero = hn::Zero(d), one = hn::Set(d, T(1));
@@ -61,11 +66,22 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
     cy = hn::Add(hn::Mul(ca, M[kM10]), hn::Mul(sa, M[kM20]));  // n10
     cx = hn::Add(hn::Mul(ca, M[kM11]), hn::Mul(sa, M[kM21]));  // n11
   }
-  // The three angles' atan2 side by side: b, a, c.
-  const V ys[3] = {kProper ? bh : M[kM02], bya, cy};
-  const V xs[3] = {kProper ? M[kM00] : bh, bxa, cx};
-  V angles[3];
-  Atan2(d, ys, xs, angles);
+  // The three angles' atan2 arguments: b, a, c.
+  return {{kProper ? bh : M[kM02], bya, cy}, {kProper ? M[kM00] : bh, bxa, cx}, lock, any_lock};
+}
+
+/// The rest of solve_canonical and the to_user step of to_euler from the three atan2 results
+/// (b, a, c); stores the angles (and flags). Returns how many lanes got a non-finite angle.
+template <bool kProper, class D, class V = hn::Vec<D>>
+HWY_INLINE std::size_t EulerFinish(D d, const V (&M)[detail::kNumCanonical],
+                                   const detail::EulerParams<hn::TFromD<D>>& p,
+                                   const EulerSetup<D>& st, const V (&angles)[3], hn::Mask<D> bad,
+                                   hn::TFromD<D>* out, std::uint8_t* flags) {
+  using namespace detail;
+  using T = hn::TFromD<D>;
+  const V zero = hn::Zero(d);
+  const auto lock = st.lock;
+  const bool any_lock = st.any_lock;
   const V b = angles[0];
   V a = angles[1], c = angles[2];
   if (any_lock) {
@@ -95,6 +111,40 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
   return hn::CountTrue(d, hn::IsNaN(hn::Add(hn::Add(A, B), C)));
 }
 
+/// detail::solve_canonical + the to_user step of to_euler, on Lanes(d) elements at once.
+/// M holds the signed canonical entries; `bad` marks lanes with a NaN input (all-NaN output).
+/// Returns how many lanes got a non-finite angle.
+template <bool kProper, class D, class V = hn::Vec<D>>
+HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
+                                     const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad,
+                                     hn::TFromD<D>* out, std::uint8_t* flags) {
+  const EulerSetup<D> st = EulerPrepare<kProper>(d, M, p);
+  V angles[3];
+  Atan2(d, st.ys, st.xs, angles);
+  return EulerFinish<kProper>(d, M, p, st, angles, bad, out, flags);
+}
+
+/// SolveAndStore for two vectors of elements (at out and out + 3 Lanes(d)): their six atan2
+/// side by side, so that the chains interleave (the one-vector kernel is latency-bound). Every
+/// lane gets the value SolveAndStore gives it (Atan2's path never changes a lane's result).
+template <bool kProper, class D, class V = hn::Vec<D>>
+HWY_INLINE std::size_t SolveAndStore2(D d, const V (&M0)[detail::kNumCanonical],
+                                      const V (&M1)[detail::kNumCanonical],
+                                      const detail::EulerParams<hn::TFromD<D>>& p,
+                                      hn::Mask<D> bad0, hn::Mask<D> bad1, hn::TFromD<D>* out,
+                                      std::uint8_t* flags) {
+  const std::size_t N = hn::Lanes(d);
+  const EulerSetup<D> s0 = EulerPrepare<kProper>(d, M0, p);
+  const EulerSetup<D> s1 = EulerPrepare<kProper>(d, M1, p);
+  const V ys[6] = {s0.ys[0], s0.ys[1], s0.ys[2], s1.ys[0], s1.ys[1], s1.ys[2]};
+  const V xs[6] = {s0.xs[0], s0.xs[1], s0.xs[2], s1.xs[0], s1.xs[1], s1.xs[2]};
+  V angles[6];
+  Atan2(d, ys, xs, angles);
+  const V a0[3] = {angles[0], angles[1], angles[2]}, a1[3] = {angles[3], angles[4], angles[5]};
+  return EulerFinish<kProper>(d, M0, p, s0, a0, bad0, out, flags) +
+         EulerFinish<kProper>(d, M1, p, s1, a1, bad1, out + 3 * N, flags ? flags + N : nullptr);
+}
+
 template <class T, bool kProper>
 detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::EulerParams<T>& p,
                                       T* angles, std::uint8_t* flags) {
@@ -105,14 +155,27 @@ detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::E
   V sign[kNumCanonical];
   for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
   std::size_t i = 0, nonfinite = 0;
-  for (; i + N <= n; i += N) {
+  // The signed canonical entries of the block at `at` and its bad-input mask.
+  const auto load = [&](std::size_t at, V (&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9];
-    LoadMatrices(d, m + 9 * i, R);
+    LoadMatrices(d, m + 9 * at, R);
     // NaN (or Inf) in any of the 9 inputs -> NaN, also in the entries the solver never reads.
     auto bad = NonFinite(d, R);
     if (p.checks.rotation) bad = hn::Or(bad, NotRotation(d, R, p.checks.rotation_tolerance));
-    V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(sign[e], R[p.index[e]]);
+    return bad;
+  };
+  // Two vectors per step, their six atan2 side by side (SolveAndStore2).
+  for (; i + 2 * N <= n; i += 2 * N) {
+    V M0[kNumCanonical], M1[kNumCanonical];
+    const auto bad0 = load(i, M0);
+    const auto bad1 = load(i + N, M1);
+    nonfinite += SolveAndStore2<kProper>(d, M0, M1, p, bad0, bad1, angles + 3 * i,
+                                         flags ? flags + i : nullptr);
+  }
+  for (; i + N <= n; i += N) {
+    V M[kNumCanonical];
+    const auto bad = load(i, M);
     nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
   }
   return {i, nonfinite};
@@ -134,15 +197,27 @@ detail::KernelCount QuaternionToEulerImpl(const T* q, std::size_t n, bool xyzw,
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0, nonfinite = 0;
-  for (; i + N <= n; i += N) {
+  // The signed canonical entries of the block at `at` (through its matrix) and its bad mask.
+  const auto load = [&](std::size_t at, V (&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
-    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    LoadQuats(d, q + 4 * at, xyzw, w, x, y, z);
     auto bad = NonFinite(d, w, x, y, z);
     if (p.checks.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, p.checks.unit_tolerance));
     V r[9];
     QuaternionToMatrix(d, w, x, y, z, r);
-    V M[kNumCanonical];
     for (int e = 0; e < kNumCanonical; ++e) M[e] = hn::Mul(hn::Set(d, p.sign[e]), r[p.index[e]]);
+    return bad;
+  };
+  for (; i + 2 * N <= n; i += 2 * N) {
+    V M0[kNumCanonical], M1[kNumCanonical];
+    const auto bad0 = load(i, M0);
+    const auto bad1 = load(i + N, M1);
+    nonfinite += SolveAndStore2<kProper>(d, M0, M1, p, bad0, bad1, angles + 3 * i,
+                                         flags ? flags + i : nullptr);
+  }
+  for (; i + N <= n; i += N) {
+    V M[kNumCanonical];
+    const auto bad = load(i, M);
     nonfinite += SolveAndStore<kProper>(d, M, p, bad, angles + 3 * i, flags ? flags + i : nullptr);
   }
   return {i, nonfinite};

@@ -55,7 +55,7 @@ detail::KernelCount QuaternionToMatrixKernel(const T* q, std::size_t n, bool xyz
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   // 72 bytes out per 32 in: large outputs go out with non-temporal stores (StreamBlocks).
-  return StreamBlocks<9>(d, n, m, [&](std::size_t i, T* dst) {
+  return StreamBlocks<9>(d, n, m, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     auto bad = NonFinite(d, w, x, y, z);

@@ -11,7 +11,8 @@
 //                       1-ulp atan2: within kBatchUlpBudget; a block with a lane whose norm the
 //                       scalar rescales (or a non-finite one) goes lane by lane through the
 //                       scalar reference;
-//   mean accumulation   lane sums of w q q^T (10 entries) or of w R (9), double.
+//   mean accumulation   lane sums of w q q^T (10 entries) or of w R (9), double (fused
+//                       multiply-adds: the mean is not bit-compared with a scalar sum).
 // An operand flagged `one` is a single element broadcast to every lane. Non-finite input and
 // failed input checks give NaN in all outputs of the element and count (batch.hpp).
 
@@ -67,7 +68,7 @@ detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_o
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z, a, b, e;
     LoadQuatsAt(d, q, q_one, i, xyzw, w, x, y, z);
     LoadVectorsAt(d, v, v_one, i, a, b, e);
@@ -98,7 +99,7 @@ detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, 
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9], a, b, e;
     LoadMatricesAt(d, m, m_one, i, R);
     LoadVectorsAt(d, v, v_one, i, a, b, e);
@@ -122,7 +123,7 @@ detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw,
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     const auto bad = BadQuat(d, w, x, y, z, c);
@@ -145,7 +146,7 @@ detail::KernelCount InverseMatrix(const T* m, std::size_t n, const detail::Input
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
     const auto bad = BadMatrix(d, R, c);
@@ -164,7 +165,7 @@ detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V aw, ax, ay, az, bw, bx, by, bz;
     LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
     LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
@@ -187,7 +188,7 @@ detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V A[9], B[9];
     LoadMatricesAt(d, a, a_one, i, A);
     LoadMatricesAt(d, b, b_one, i, B);
@@ -212,7 +213,7 @@ detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool 
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const V two = hn::Set(d, T(2));
-  return StreamBlocks<1>(d, n, out, [&](std::size_t i, T* dst) {
+  return StreamBlocks<1>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V aw, ax, ay, az, bw, bx, by, bz;
     LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
     LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
@@ -273,17 +274,31 @@ detail::KernelCount QuaternionMoments(const double* q, const double* wt, std::si
   for (; i + N <= n; i += N) {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
-    const V k = wt ? hn::LoadU(d, wt + i) : one;
+    V k = wt ? hn::LoadU(d, wt + i) : one;
     auto bad = BadQuat(d, w, x, y, z, c);
     if (wt) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(k), hn::Ge(k, zero))));
-    refused += hn::CountTrue(d, bad);
-    const V kk = hn::IfThenZeroElse(bad, k);
-    const V kw = hn::Mul(kk, w), kx = hn::Mul(kk, x), ky = hn::Mul(kk, y), kz = hn::Mul(kk, z);
-    // Refused lanes: k = 0, but a NaN component times 0 is NaN; zero those products too.
-    const V p[11] = {hn::Mul(kw, w), hn::Mul(kw, x), hn::Mul(kw, y), hn::Mul(kw, z),
-                     hn::Mul(kx, x), hn::Mul(kx, y), hn::Mul(kx, z), hn::Mul(ky, y),
-                     hn::Mul(ky, z), hn::Mul(kz, z), kk};
-    for (int e = 0; e < 11; ++e) acc[e] = hn::Add(acc[e], hn::IfThenZeroElse(bad, p[e]));
+    if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {
+      // Refused lanes count and add nothing: their inputs become zeros (no NaN products).
+      refused += hn::CountTrue(d, bad);
+      w = hn::IfThenZeroElse(bad, w);
+      x = hn::IfThenZeroElse(bad, x);
+      y = hn::IfThenZeroElse(bad, y);
+      z = hn::IfThenZeroElse(bad, z);
+      k = hn::IfThenZeroElse(bad, k);
+    }
+    const V kw = wt ? hn::Mul(k, w) : w, kx = wt ? hn::Mul(k, x) : x;
+    const V ky = wt ? hn::Mul(k, y) : y, kz = wt ? hn::Mul(k, z) : z;
+    acc[0] = hn::MulAdd(kw, w, acc[0]);
+    acc[1] = hn::MulAdd(kw, x, acc[1]);
+    acc[2] = hn::MulAdd(kw, y, acc[2]);
+    acc[3] = hn::MulAdd(kw, z, acc[3]);
+    acc[4] = hn::MulAdd(kx, x, acc[4]);
+    acc[5] = hn::MulAdd(kx, y, acc[5]);
+    acc[6] = hn::MulAdd(kx, z, acc[6]);
+    acc[7] = hn::MulAdd(ky, y, acc[7]);
+    acc[8] = hn::MulAdd(ky, z, acc[8]);
+    acc[9] = hn::MulAdd(kz, z, acc[9]);
+    acc[10] = hn::Add(acc[10], k);
   }
   AddLaneSums(d, acc, sums);
   return {i, refused};
@@ -302,14 +317,16 @@ detail::KernelCount MatrixSums(const double* m, const double* wt, std::size_t n,
   for (; i + N <= n; i += N) {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
-    const V k = wt ? hn::LoadU(d, wt + i) : one;
+    V k = wt ? hn::LoadU(d, wt + i) : one;
     auto bad = BadMatrix(d, R, c);
     if (wt) bad = hn::Or(bad, hn::Not(hn::And(hn::IsFinite(k), hn::Ge(k, zero))));
-    refused += hn::CountTrue(d, bad);
-    const V kk = hn::IfThenZeroElse(bad, k);
-    for (int e = 0; e < 9; ++e)
-      acc[e] = hn::Add(acc[e], hn::IfThenZeroElse(bad, hn::Mul(kk, R[e])));
-    acc[9] = hn::Add(acc[9], kk);
+    if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // refused lanes: zeros, counted
+      refused += hn::CountTrue(d, bad);
+      for (V& e : R) e = hn::IfThenZeroElse(bad, e);
+      k = hn::IfThenZeroElse(bad, k);
+    }
+    for (int e = 0; e < 9; ++e) acc[e] = wt ? hn::MulAdd(k, R[e], acc[e]) : hn::Add(acc[e], R[e]);
+    acc[9] = hn::Add(acc[9], k);
   }
   AddLaneSums(d, acc, sums);
   return {i, refused};

@@ -22,6 +22,13 @@
 #include "hwy/highway.h"
 #include "simd-inl.hpp"
 
+#ifndef GIMBAL_MATRIX_STEP
+#define GIMBAL_MATRIX_STEP 4
+#endif
+#ifndef GIMBAL_ROTVEC_STEP
+#define GIMBAL_ROTVEC_STEP 4
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace gimbal::batch::HWY_NAMESPACE {
 
@@ -137,37 +144,44 @@ HWY_INLINE bool QuatToRotvecLanes(D d, V w, V x, V y, V z, V& rx, V& ry, V& rz) 
   return true;
 }
 
+/// Vectors of lanes per step in the rotation-vector and axis-angle kernels (RotvecLanesK).
+inline constexpr std::size_t kRotvecStep = GIMBAL_ROTVEC_STEP;
+/// The same for the kernels that go on to a matrix (more registers live per vector).
+inline constexpr std::size_t kMatrixStep = GIMBAL_MATRIX_STEP;
+
 template <class T>
 detail::KernelCount RotvecToQuaternion(const T* r, std::size_t n, bool xyzw, T* q) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  std::size_t i = 0, nonfinite = 0;
   // One vector of lanes; the scalar reference for all of them when one needs it.
-  const auto one = [&](std::size_t at) {
+  const auto block = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x, y, z, w, qx, qy, qz;
-    hn::LoadInterleaved3(d, r + 3 * at, x, y, z);
+    hn::LoadInterleaved3(d, r + 3 * i, x, y, z);
     if (HWY_UNLIKELY(!RotvecLanes(d, x, y, z, w, qx, qy, qz))) {
-      for (std::size_t j = at; j < at + N; ++j) nonfinite += RotvecScalar(r, j, xyzw, q);
-      return;
+      std::size_t bad = 0;
+      for (std::size_t j = 0; j < N; ++j) bad += RotvecScalar(r + 3 * (i + j), 0, xyzw, dst + 4 * j);
+      return bad;
     }
-    StoreQuats(d, w, qx, qy, qz, xyzw, q + 4 * at);
+    StoreQuats(d, w, qx, qy, qz, xyzw, dst);
+    return std::size_t{0};
   };
-  // Two vectors per step (interleaved chains); a pair with a lane for the scalar path goes
-  // one vector at a time, so the lanes that take it are those of the one-vector loop.
-  for (; i + 2 * N <= n; i += 2 * N) {
-    PrefetchAhead(r + 3 * i, 6 * N * sizeof(T));
-    V x[2], y[2], z[2], w[2], qx[2], qy[2], qz[2];
-    for (std::size_t j = 0; j < 2; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
-    if (HWY_UNLIKELY(!RotvecLanesK<2>(d, x, y, z, w, qx, qy, qz))) {
-      one(i);
-      one(i + N);
-      continue;
+  // kRotvecStep vectors per step (interleaved chains); a step with a lane for the scalar path
+  // goes one vector at a time, so the lanes that take it are those of the one-vector loop.
+  constexpr std::size_t K = kRotvecStep;
+  const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+    PrefetchAhead(r + 3 * i, 3 * K * N * sizeof(T));
+    V x[K], y[K], z[K], w[K], qx[K], qy[K], qz[K];
+    for (std::size_t j = 0; j < K; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    if (HWY_UNLIKELY(!RotvecLanesK<K>(d, x, y, z, w, qx, qy, qz))) {
+      std::size_t bad = 0;
+      for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + 4 * N * j);
+      return bad;
     }
-    for (std::size_t j = 0; j < 2; ++j) StoreQuats(d, w[j], qx[j], qy[j], qz[j], xyzw, q + 4 * (i + j * N));
-  }
-  for (; i + N <= n; i += N) one(i);
-  return {i, nonfinite};
+    for (std::size_t j = 0; j < K; ++j) StoreQuats(d, w[j], qx[j], qy[j], qz[j], xyzw, dst + 4 * N * j);
+    return std::size_t{0};
+  };
+  return StreamBlocks<4, K>(d, n, q, block, wide);
 }
 
 template <class T>
@@ -210,7 +224,7 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
-  const auto block = [&](std::size_t i, T* dst) {
+  const auto block = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x, y, z, w, qx, qy, qz;
     PrefetchAhead(r + 3 * i, 3 * N * sizeof(T));
     hn::LoadInterleaved3(d, r + 3 * i, x, y, z);
@@ -224,22 +238,26 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
     StoreMatrices(d, R, dst);
     return bad;
   };
-  // Two vectors per step (RotvecLanesK: interleaved chains); a pair with a lane for the scalar
-  // path goes one vector at a time.
-  const auto wide = [&](std::size_t i, T* dst) {
-    V x[2], y[2], z[2], w[2], qx[2], qy[2], qz[2];
-    PrefetchAhead(r + 3 * i, 6 * N * sizeof(T));
-    for (std::size_t j = 0; j < 2; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
-    if (HWY_UNLIKELY(!RotvecLanesK<2>(d, x, y, z, w, qx, qy, qz)))
-      return block(i, dst) + block(i + N, dst + 9 * N);
-    for (std::size_t j = 0; j < 2; ++j) {
+  // kMatrixStep vectors per step (RotvecLanesK: interleaved chains); a step with a lane for
+  // the scalar path goes one vector at a time.
+  constexpr std::size_t K = kMatrixStep;
+  const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+    V x[K], y[K], z[K], w[K], qx[K], qy[K], qz[K];
+    PrefetchAhead(r + 3 * i, 3 * K * N * sizeof(T));
+    for (std::size_t j = 0; j < K; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    if (HWY_UNLIKELY(!RotvecLanesK<K>(d, x, y, z, w, qx, qy, qz))) {
+      std::size_t bad = 0;
+      for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + 9 * N * j);
+      return bad;
+    }
+    for (std::size_t j = 0; j < K; ++j) {
       V R[9];
       QuaternionToMatrix(d, w[j], qx[j], qy[j], qz[j], R);
       StoreMatrices(d, R, dst + 9 * N * j);
     }
     return std::size_t{0};
   };
-  return StreamBlocks<9, 2>(d, n, m, block, wide);
+  return StreamBlocks<9, K>(d, n, m, block, wide);
 }
 
 /// matrix -> rotvec, fused: MatrixToQuaternionLanes (the batch matrix_to_quaternion) into
@@ -255,7 +273,7 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), one = hn::Set(d, T(1));
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<3>(d, n, r, [&](std::size_t i, T* dst) {
+  return StreamBlocks<3>(d, n, r, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
     auto bad = NonFinite(d, R);
@@ -322,11 +340,11 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
   const std::size_t W = matrix ? 9 : 4;
-  const auto load = [&](std::size_t at, V& x, V& y, V& z, V& a) {
+  const auto load = [&](std::size_t at, V& x, V& y, V& z, V& a) GIMBAL_BATCH_LAMBDA_INLINE {
     LoadVectorsAt(d, axes, axis_one, at, x, y, z);
     a = angle_one ? hn::Set(d, angles[0]) : hn::LoadU(d, angles + at);
   };
-  const auto emit = [&](V w, V x, V y, V z, T* dst) {
+  const auto emit = [&](V w, V x, V y, V z, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     if (matrix) {
       V R[9];
       QuaternionToMatrix(d, w, x, y, z, R);
@@ -336,7 +354,7 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
     StoreQuats(d, w, x, y, z, xyzw, dst);
     return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
   };
-  const auto block = [&](std::size_t i, T* dst) {
+  const auto block = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x[1], y[1], z[1], a[1], qw[1], qx[1], qy[1], qz[1];
     load(i, x[0], y[0], z[0], a[0]);
     if (HWY_UNLIKELY(!AxisAngleLanesK<1>(d, x, y, z, a, qw, qx, qy, qz))) {
@@ -348,15 +366,20 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
     }
     return emit(qw[0], qx[0], qy[0], qz[0], dst);
   };
-  const auto wide = [&](std::size_t i, T* dst) {
-    V x[2], y[2], z[2], a[2], qw[2], qx[2], qy[2], qz[2];
-    for (std::size_t j = 0; j < 2; ++j) load(i + j * N, x[j], y[j], z[j], a[j]);
-    if (HWY_UNLIKELY(!AxisAngleLanesK<2>(d, x, y, z, a, qw, qx, qy, qz)))
-      return block(i, dst) + block(i + N, dst + W * N);
-    return emit(qw[0], qx[0], qy[0], qz[0], dst) + emit(qw[1], qx[1], qy[1], qz[1], dst + W * N);
+  constexpr std::size_t K = kMatrixStep;
+  const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+    V x[K], y[K], z[K], a[K], qw[K], qx[K], qy[K], qz[K];
+    for (std::size_t j = 0; j < K; ++j) load(i + j * N, x[j], y[j], z[j], a[j]);
+    std::size_t bad = 0;
+    if (HWY_UNLIKELY(!AxisAngleLanesK<K>(d, x, y, z, a, qw, qx, qy, qz))) {
+      for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + W * N * j);
+      return bad;
+    }
+    for (std::size_t j = 0; j < K; ++j) bad += emit(qw[j], qx[j], qy[j], qz[j], dst + W * N * j);
+    return bad;
   };
-  return matrix ? StreamBlocks<9, 2>(d, n, out, block, wide)
-                : StreamBlocks<4, 2>(d, n, out, block, wide);
+  return matrix ? StreamBlocks<9, K>(d, n, out, block, wide)
+                : StreamBlocks<4, K>(d, n, out, block, wide);
 }
 
 void FillRotvec(detail::KernelTable& t) {

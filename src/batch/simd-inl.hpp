@@ -35,6 +35,13 @@
 #define GIMBAL_BATCH_SIMD 0
 #endif
 
+// Lambdas that StreamBlocks calls per block are inlined into its loop: as calls, the kernel's
+// constants were reloaded and its registers spilled on every block (rotvec -> quaternion ran
+// 25 % slower).
+#ifndef GIMBAL_BATCH_LAMBDA_INLINE
+#define GIMBAL_BATCH_LAMBDA_INLINE __attribute__((always_inline))
+#endif
+
 HWY_BEFORE_NAMESPACE();
 namespace gimbal::batch::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
