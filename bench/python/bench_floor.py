@@ -15,11 +15,12 @@ input check on):
   out=      the same writing into a preallocated array (out=), best of --repeats
   floor     the function's streaming floor: (bytes read + bytes written) / B, where B is the
             bandwidth of a large np.copyto (64 MiB to 64 MiB, preallocated, counted as bytes
-            read + bytes written) measured just before the row, best of 5
+            read + bytes written), timed --repeats times among the row's own calls, best
 
 and the ratios SciPy / gimbal, SciPy / out= and out= / floor. A row meets issue 24's bar when
 SciPy / gimbal >= 10 or out= / floor <= 1.5 ("bar" column). Every figure is wall time, the
-calls of a row interleaved round robin so that load from other processes hits them alike.
+calls of a row (the copy included) interleaved round robin so that load from other processes
+hits them alike; SciPy gets more repeats on its fast rows (up to 15, about 1 s).
 """
 
 import argparse
@@ -77,7 +78,7 @@ def timed(fn):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=1_000_000)
-    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--repeats", type=int, default=15)
     ap.add_argument("--scipy-repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--only", default="", help="comma-separated substrings of row names")
@@ -175,7 +176,8 @@ def main():
           f"{os.getloadavg()[0]:.2f}; N = {n}, float64, one thread, best of {args.repeats} "
           f"(SciPy: {args.scipy_repeats}), wall clock")
     bw_first = copy_bandwidth()
-    print(f"np.copyto bandwidth (64 MiB, read + written): {bw_first / 1e9:.1f} GB/s\n")
+    print(f"np.copyto bandwidth (64 MiB, read + written): {bw_first / 1e9:.1f} GB/s before the "
+          f"rows; each row's floor uses the best copy timed among its own calls\n")
     head = ["function", "SciPy ms", "gimbal ms", "out= ms", "floor ms", "SciPy/gimbal",
             "SciPy/out=", "out=/floor", "bar"]
     if args.markdown:
@@ -186,21 +188,34 @@ def main():
         print(fmt.format(*head))
         print("-" * 106)
     met = 0
+    n_copy = (64 << 20) // 8
+    csrc, cdst = np.ones(n_copy), np.empty(n_copy)
+    np.copyto(cdst, csrc)
+
+    def copy():
+        np.copyto(cdst, csrc)
+
     for name, g, s, bin_, bout, oshape in rows:
         out = np.empty(oshape) if oshape is not None else None
         g()  # warm-up: code, the input's pages
         if out is not None:
             g(out)
-        bw = copy_bandwidth()
-        floor = (bin_ + bout) * n / bw
-        t_s = t_g = t_o = float("inf")
-        for k in range(max(args.repeats, args.scipy_repeats)):
-            if k < args.scipy_repeats:
+        t_s = timed(s)
+        # SciPy: --scipy-repeats, more for the fast rows (up to 15, about 1 s of SciPy calls).
+        s_reps = max(args.scipy_repeats, min(15, int(1.0 / max(t_s, 1e-3))))
+        t_g = t_o = t_c = float("inf")
+        # Round robin, the copy that sets the floor among them: load from other processes
+        # (and their use of the memory bus) hits every figure of the row alike.
+        for k in range(max(args.repeats, s_reps)):
+            if k < s_reps - 1:
                 t_s = min(t_s, timed(s))
             if k < args.repeats:
+                t_c = min(t_c, timed(copy))
                 t_g = min(t_g, timed(g))
                 if out is not None:
                     t_o = min(t_o, timed(lambda: g(out)))
+        bw = 2 * csrc.nbytes / t_c
+        floor = (bin_ + bout) * n / bw
         r_g = t_s / t_g
         r_o = t_s / t_o if out is not None else float("nan")
         f_o = t_o / floor if out is not None else float("nan")

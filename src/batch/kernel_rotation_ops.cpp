@@ -61,8 +61,10 @@ HWY_INLINE void HamiltonProduct(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, 
   z = hn::Add(hn::Sub(hn::Add(hn::Mul(aw, bz), hn::Mul(ax, by)), hn::Mul(ay, bx)), hn::Mul(az, bw));
 }
 
-template <class T>
-detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,
+/// ApplyQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
+/// its input check are then loop-invariant, hoisted out of the loop.
+template <class T, bool kOne1, bool kOne2>
+detail::KernelCount ApplyQuaternionT(const T* q, const T* v, std::size_t n,
                                     bool xyzw, bool inverse, const detail::InputChecks<T>& c,
                                     T* out) {
   const hn::ScalableTag<T> d;
@@ -70,8 +72,8 @@ detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_o
   const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z, a, b, e;
-    LoadQuatsAt(d, q, q_one, i, xyzw, w, x, y, z);
-    LoadVectorsAt(d, v, v_one, i, a, b, e);
+    LoadQuatsAt(d, q, kOne1, i, xyzw, w, x, y, z);
+    LoadVectorsAt(d, v, kOne2, i, a, b, e);
     const auto bad = hn::Or(BadQuat(d, w, x, y, z, c), NonFinite(d, a, b, e));
     if (inverse) {  // the conjugate: exact
       x = hn::Neg(x);
@@ -94,15 +96,25 @@ detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_o
 }
 
 template <class T>
-detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
+detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,
+                                    bool xyzw, bool inverse, const detail::InputChecks<T>& c,
+                                    T* out) {
+  if (q_one) return v_one ? ApplyQuaternionT<T, true, true>(q, v, n, xyzw, inverse, c, out) : ApplyQuaternionT<T, true, false>(q, v, n, xyzw, inverse, c, out);
+  return v_one ? ApplyQuaternionT<T, false, true>(q, v, n, xyzw, inverse, c, out) : ApplyQuaternionT<T, false, false>(q, v, n, xyzw, inverse, c, out);
+}
+
+/// ApplyMatrix with the broadcast flags known at compile time: a broadcast operand's vectors and
+/// its input check are then loop-invariant, hoisted out of the loop.
+template <class T, bool kOne1, bool kOne2>
+detail::KernelCount ApplyMatrixT(const T* m, const T* v, std::size_t n,
                                 bool inverse, const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9], a, b, e;
-    LoadMatricesAt(d, m, m_one, i, R);
-    LoadVectorsAt(d, v, v_one, i, a, b, e);
+    LoadMatricesAt(d, m, kOne1, i, R);
+    LoadVectorsAt(d, v, kOne2, i, a, b, e);
     const auto bad = hn::Or(BadMatrix(d, R, c), NonFinite(d, a, b, e));
     V o[3];
     for (int r = 0; r < 3; ++r) {
@@ -115,6 +127,13 @@ detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, 
     hn::StoreInterleaved3(o[0], o[1], o[2], d, dst);
     return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o[0], o[1], o[2])));
   });
+}
+
+template <class T>
+detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
+                                bool inverse, const detail::InputChecks<T>& c, T* out) {
+  if (m_one) return v_one ? ApplyMatrixT<T, true, true>(m, v, n, inverse, c, out) : ApplyMatrixT<T, true, false>(m, v, n, inverse, c, out);
+  return v_one ? ApplyMatrixT<T, false, true>(m, v, n, inverse, c, out) : ApplyMatrixT<T, false, false>(m, v, n, inverse, c, out);
 }
 
 template <class T>
@@ -158,17 +177,18 @@ detail::KernelCount InverseMatrix(const T* m, std::size_t n, const detail::Input
   });
 }
 
-template <class T>
-detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b_one,
-                                      std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+/// ComposeQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
+/// its input check are then loop-invariant, hoisted out of the loop.
+template <class T, bool kOne1, bool kOne2>
+detail::KernelCount ComposeQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
                                       T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V aw, ax, ay, az, bw, bx, by, bz;
-    LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
-    LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
+    LoadQuatsAt(d, a, kOne1, i, xyzw, aw, ax, ay, az);
+    LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
     const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
     V w, x, y, z;
     HamiltonProduct(aw, ax, ay, az, bw, bx, by, bz, w, x, y, z);
@@ -183,15 +203,25 @@ detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b
 }
 
 template <class T>
-detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b_one,
+                                      std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+                                      T* out) {
+  if (a_one) return b_one ? ComposeQuaternionT<T, true, true>(a, b, n, xyzw, c, out) : ComposeQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
+  return b_one ? ComposeQuaternionT<T, false, true>(a, b, n, xyzw, c, out) : ComposeQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
+}
+
+/// ComposeMatrix with the broadcast flags known at compile time: a broadcast operand's vectors and
+/// its input check are then loop-invariant, hoisted out of the loop.
+template <class T, bool kOne1, bool kOne2>
+detail::KernelCount ComposeMatrixT(const T* a, const T* b, std::size_t n,
                                   const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V A[9], B[9];
-    LoadMatricesAt(d, a, a_one, i, A);
-    LoadMatricesAt(d, b, b_one, i, B);
+    LoadMatricesAt(d, a, kOne1, i, A);
+    LoadMatricesAt(d, b, kOne2, i, B);
     const auto bad = hn::Or(BadMatrix(d, A, c), BadMatrix(d, B, c));
     V C[9];
     for (int r = 0; r < 3; ++r)
@@ -206,8 +236,16 @@ detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one
 }
 
 template <class T>
-detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool b_one,
-                                       std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                  const detail::InputChecks<T>& c, T* out) {
+  if (a_one) return b_one ? ComposeMatrixT<T, true, true>(a, b, n, c, out) : ComposeMatrixT<T, true, false>(a, b, n, c, out);
+  return b_one ? ComposeMatrixT<T, false, true>(a, b, n, c, out) : ComposeMatrixT<T, false, false>(a, b, n, c, out);
+}
+
+/// GeodesicQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
+/// its input check are then loop-invariant, hoisted out of the loop.
+template <class T, bool kOne1, bool kOne2>
+detail::KernelCount GeodesicQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
                                        T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
@@ -215,8 +253,8 @@ detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool 
   const V two = hn::Set(d, T(2));
   return StreamBlocks<1>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V aw, ax, ay, az, bw, bx, by, bz;
-    LoadQuatsAt(d, a, a_one, i, xyzw, aw, ax, ay, az);
-    LoadQuatsAt(d, b, b_one, i, xyzw, bw, bx, by, bz);
+    LoadQuatsAt(d, a, kOne1, i, xyzw, aw, ax, ay, az);
+    LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
     const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
     if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // identities there; NaN out below
       const V zero = hn::Zero(d), one = hn::Set(d, T(1));
@@ -237,8 +275,8 @@ detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool 
     if (HWY_UNLIKELY(!hn::AllTrue(d, PlainNorm3(d, x, y, z, ss, nrm)))) {
       std::size_t count = 0;
       for (std::size_t j = 0; j < N; ++j)
-        count += detail::geodesic_quaternion_one(a + (a_one ? 0 : 4 * (i + j)),
-                                                 b + (b_one ? 0 : 4 * (i + j)), xyzw, c, dst + j);
+        count += detail::geodesic_quaternion_one(a + (kOne1 ? 0 : 4 * (i + j)),
+                                                 b + (kOne2 ? 0 : 4 * (i + j)), xyzw, c, dst + j);
       return count;
     }
     hn::StoreU(hn::IfThenElse(bad, hn::Set(d, std::numeric_limits<T>::quiet_NaN()),
@@ -246,6 +284,14 @@ detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool 
                d, dst);
     return static_cast<std::size_t>(hn::CountTrue(d, bad));
   });
+}
+
+template <class T>
+detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool b_one,
+                                       std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
+                                       T* out) {
+  if (a_one) return b_one ? GeodesicQuaternionT<T, true, true>(a, b, n, xyzw, c, out) : GeodesicQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
+  return b_one ? GeodesicQuaternionT<T, false, true>(a, b, n, xyzw, c, out) : GeodesicQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
 }
 
 /// Adds the lane sums of `acc` (K vectors) to sums[0 .. K).

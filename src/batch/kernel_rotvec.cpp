@@ -74,7 +74,7 @@ std::size_t RotvecToMatrixScalar(const T* x, T* o) {
 /// division) interleave, which the single-vector loop left latency-bound. False when a lane of
 /// any of them needs the scalar path (NaN, Inf, a norm where scaled_norm rescales), nothing
 /// written; every lane's value is the same for any K.
-template <std::size_t K, class D, class V>
+template <std::size_t K, bool kCanonical = true, class D, class V>
 HWY_INLINE bool RotvecLanesK(D d, const V (&x)[K], const V (&y)[K], const V (&z)[K], V (&w)[K],
                              V (&qx)[K], V (&qy)[K], V (&qz)[K]) {
   using T = hn::TFromD<D>;
@@ -108,7 +108,8 @@ HWY_INLINE bool RotvecLanesK(D d, const V (&x)[K], const V (&y)[K], const V (&z)
     qx[j] = hn::Mul(k, x[j]);
     qy[j] = hn::Mul(k, y[j]);
     qz[j] = hn::Mul(k, z[j]);
-    Canonicalize(d, w[j], qx[j], qy[j], qz[j]);
+    // The matrix of q and of -q are the same bits ((-a)(-b) = a b): the matrix kernels skip it.
+    if (kCanonical) Canonicalize(d, w[j], qx[j], qy[j], qz[j]);
   }
   return true;
 }
@@ -245,7 +246,8 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
     V x[K], y[K], z[K], w[K], qx[K], qy[K], qz[K];
     PrefetchAhead(r + 3 * i, 3 * K * N * sizeof(T));
     for (std::size_t j = 0; j < K; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
-    if (HWY_UNLIKELY(!RotvecLanesK<K>(d, x, y, z, w, qx, qy, qz))) {
+    const bool ok = RotvecLanesK<K, false>(d, x, y, z, w, qx, qy, qz);
+    if (HWY_UNLIKELY(!ok)) {
       std::size_t bad = 0;
       for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + 9 * N * j);
       return bad;
@@ -304,7 +306,7 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
 /// once (interleaved chains). False when a lane needs the scalar path (an axis not finite,
 /// zero or with a norm that scaled_norm rescales), nothing written. A non-finite angle gives
 /// NaN through sin and cos.
-template <std::size_t K, class D, class V>
+template <std::size_t K, bool kCanonical = true, class D, class V>
 HWY_INLINE bool AxisAngleLanesK(D d, const V (&ax)[K], const V (&ay)[K], const V (&az)[K],
                                 const V (&angle)[K], V (&w)[K], V (&x)[K], V (&y)[K],
                                 V (&z)[K]) {
@@ -328,7 +330,7 @@ HWY_INLINE bool AxisAngleLanesK(D d, const V (&ax)[K], const V (&ay)[K], const V
     x[j] = hn::Mul(s[j], hn::Div(ax[j], nrm[j]));
     y[j] = hn::Mul(s[j], hn::Div(ay[j], nrm[j]));
     z[j] = hn::Mul(s[j], hn::Div(az[j], nrm[j]));
-    Canonicalize(d, w[j], x[j], y[j], z[j]);
+    if (kCanonical) Canonicalize(d, w[j], x[j], y[j], z[j]);
   }
   return true;
 }
@@ -371,7 +373,9 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
     V x[K], y[K], z[K], a[K], qw[K], qx[K], qy[K], qz[K];
     for (std::size_t j = 0; j < K; ++j) load(i + j * N, x[j], y[j], z[j], a[j]);
     std::size_t bad = 0;
-    if (HWY_UNLIKELY(!AxisAngleLanesK<K>(d, x, y, z, a, qw, qx, qy, qz))) {
+    const bool ok = matrix ? AxisAngleLanesK<K, false>(d, x, y, z, a, qw, qx, qy, qz)
+                           : AxisAngleLanesK<K>(d, x, y, z, a, qw, qx, qy, qz);
+    if (HWY_UNLIKELY(!ok)) {
       for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + W * N * j);
       return bad;
     }
