@@ -18,9 +18,10 @@ input check on):
             read + bytes written), timed --repeats times among the row's own calls, best
 
 and the ratios SciPy / gimbal, SciPy / out= and out= / floor. A row meets issue 24's bar when
-SciPy / gimbal >= 10 or out= / floor <= 1.5 ("bar" column). Every figure is wall time, the
-calls of a row (the copy included) interleaved round robin so that load from other processes
-hits them alike; SciPy gets more repeats on its fast rows (up to 15, about 1 s).
+SciPy / gimbal >= 10 or out= / floor <= 1.5 ("bar" column). Every figure is wall time; gimbal's
+two calls and the copy of a row are interleaved round robin so that load from other processes
+hits them alike; SciPy runs just before them, with more repeats on its fast rows (up to 15,
+about 1 s).
 """
 
 import argparse
@@ -203,17 +204,18 @@ def main():
         t_s = timed(s)
         # SciPy: --scipy-repeats, more for the fast rows (up to 15, about 1 s of SciPy calls).
         s_reps = max(args.scipy_repeats, min(15, int(1.0 / max(t_s, 1e-3))))
+        for _ in range(s_reps - 1):
+            t_s = min(t_s, timed(s))
+        # gimbal round robin with the copy that sets the floor: load from other processes (and
+        # their use of the memory bus) hits the three alike. SciPy runs apart, before: its
+        # temporaries change the heap, after which a fresh 32 MB array came from new pages
+        # (inverse quat: 3.8 ms alone, 10.6 ms with SciPy calls in between).
         t_g = t_o = t_c = float("inf")
-        # Round robin, the copy that sets the floor among them: load from other processes
-        # (and their use of the memory bus) hits every figure of the row alike.
-        for k in range(max(args.repeats, s_reps)):
-            if k < s_reps - 1:
-                t_s = min(t_s, timed(s))
-            if k < args.repeats:
-                t_c = min(t_c, timed(copy))
-                t_g = min(t_g, timed(g))
-                if out is not None:
-                    t_o = min(t_o, timed(lambda: g(out)))
+        for _ in range(args.repeats):
+            t_c = min(t_c, timed(copy))
+            t_g = min(t_g, timed(g))
+            if out is not None:
+                t_o = min(t_o, timed(lambda: g(out)))
         bw = 2 * csrc.nbytes / t_c
         floor = (bin_ + bout) * n / bw
         r_g = t_s / t_g

@@ -54,9 +54,7 @@ py::array_t<T> output_for(const py::object& out, const Plan& p, std::vector<py::
 }
 
 /// Argument k's element count for the batch calls: n, or 1 when it is broadcast (stride 0).
-std::size_t count_of(const Plan& p, std::size_t k) {
-  return p.args[k].stride == 0 ? 1 : p.count;
-}
+std::size_t count_of(const Plan& p, std::size_t k) { return p.args[k].stride == 0 ? 1 : p.count; }
 
 /// The engine's input check for rotations in the form `rep` under the policy: matrices by
 /// rotation_tolerance (when the policy checks), quaternions unit to rounding (unit_tolerance,
@@ -80,8 +78,8 @@ O engine_checks(Rep rep, const RotationPolicy& pol) {
 template <class T>
 py::object from_rotvec_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
                             bool continuous, const py::object& out_obj) {
-  auto out = output_for<T>(out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
-                                                          : std::vector<py::ssize_t>{4});
+  auto out = output_for<T>(
+      out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{4});
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
   // The batch kernels (kernel_rotvec.cpp: rotvec -> quaternion, or fused rotvec -> matrix) over
@@ -149,8 +147,8 @@ py::object to_rotvec_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
     const batch::BatchOptions bo = engine_checks<T>(rep, pol);
     const T* src = p.at<T>(0, 0);
     const std::size_t n = p.count;
-    const std::size_t chunk = degrees ? chunk_size<T>(rep == Rep::matrix ? 9 : 4)
-                                      : std::max<std::size_t>(1, n);
+    const std::size_t chunk =
+        degrees ? chunk_size<T>(rep == Rep::matrix ? 9 : 4) : std::max<std::size_t>(1, n);
     for (std::size_t s = 0; s < n && bad == 0; s += chunk) {
       const std::size_t m = std::min(chunk, n - s);
       bad = rep == Rep::matrix ? batch::matrix_to_rotvec(src + 9 * s, m, o + 3 * s, bo)
@@ -189,8 +187,8 @@ py::object to_rotvec_py(const py::object& rot, const char* name, Rep want, bool 
 template <class T>
 py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuaternionOrder qo, bool degrees,
                                 bool continuous, const py::object& out_obj) {
-  auto out = output_for<T>(out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3}
-                                                          : std::vector<py::ssize_t>{4});
+  auto out = output_for<T>(
+      out_obj, p, to == Rep::matrix ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{4});
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
   // The batch kernel (kernel_rotvec.cpp, AxisAngle) over the whole array, a broadcast axis or
@@ -202,9 +200,8 @@ py::object from_axis_angle_impl(const Plan& p, Rep to, batch::QuaternionOrder qo
     const std::size_t n = p.count, nx = count_of(p, 0), na = count_of(p, 1);
     const auto convert = [&](const T* ax, std::size_t mx, const T* an, std::size_t ma,
                              std::size_t m, std::size_t s) {
-      return to == Rep::matrix
-                 ? batch::axis_angle_to_matrix(ax, mx, an, ma, m, o + 9 * s)
-                 : batch::axis_angle_to_quaternion(ax, mx, an, ma, m, qo, o + 4 * s);
+      return to == Rep::matrix ? batch::axis_angle_to_matrix(ax, mx, an, ma, m, o + 9 * s)
+                               : batch::axis_angle_to_quaternion(ax, mx, an, ma, m, qo, o + 4 * s);
     };
     if (!degrees) {
       bad = convert(p.at<T>(0, 0), nx, p.at<T>(1, 0), na, n, 0);
@@ -318,10 +315,10 @@ py::object compose_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
     const batch::BatchOptions bo = engine_checks<T>(rep, pol);
     const T* a = p.at<T>(0, 0);
     const T* b = p.at<T>(1, 0);
-    bad = rep == Rep::matrix
-              ? batch::compose_matrices(a, count_of(p, 0), b, count_of(p, 1), p.count, o, bo)
-              : batch::compose_quaternions(a, count_of(p, 0), b, count_of(p, 1), p.count, qo, o,
-                                           bo);
+    bad =
+        rep == Rep::matrix
+            ? batch::compose_matrices(a, count_of(p, 0), b, count_of(p, 1), p.count, o, bo)
+            : batch::compose_quaternions(a, count_of(p, 0), b, count_of(p, 1), p.count, qo, o, bo);
   }
   if (bad != 0) {
     const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0, 1});
@@ -418,8 +415,7 @@ py::object apply_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo, const R
     const T* v = p.at<T>(1, 0);
     bad = rep == Rep::matrix
               ? batch::apply_matrices(r, count_of(p, 0), v, count_of(p, 1), p.count, o, bo)
-              : batch::apply_quaternions(r, count_of(p, 0), v, count_of(p, 1), p.count, qo, o,
-                                         bo);
+              : batch::apply_quaternions(r, count_of(p, 0), v, count_of(p, 1), p.count, qo, o, bo);
   }
   if (bad == 0) return std::move(out);
   const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
@@ -512,8 +508,8 @@ py::object distance_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
     py::gil_scoped_release release;
     const batch::BatchOptions bo = engine_checks<T>(rep, pol);
     const std::size_t n = p.count, na = count_of(p, 0), nb = count_of(p, 1);
-    const std::size_t chunk = rep == Rep::matrix || degrees ? std::size_t{4096}
-                                                             : std::max<std::size_t>(1, n);
+    const std::size_t chunk =
+        rep == Rep::matrix || degrees ? std::size_t{4096} : std::max<std::size_t>(1, n);
     std::vector<T> qa(rep == Rep::matrix ? 4 * std::min(chunk, na) : 0);
     std::vector<T> qb(rep == Rep::matrix ? 4 * std::min(chunk, nb) : 0);
     for (std::size_t s = 0; s < n && bad == 0; s += chunk) {

@@ -12,7 +12,7 @@ namespace {
   "the zero quaternion always raise ValueError; orthonormalize=True projects; check=False\n"   \
   "skips). float32 only when every argument is float32, else float64.\n"
 
-#define GIMBAL_TK_OUT                                                                        \
+#define GIMBAL_TK_OUT                                                                         \
   "out=None: an array of the result's exact shape and dtype, C-contiguous, not overlapping\n" \
   "an input, to write into; it is returned (docs/python.md, \"out=\").\n"
 
@@ -46,14 +46,13 @@ constexpr const char* kQuaternionToRotvecDoc =
 constexpr const char* kAxisAngleToMatrixDoc =
     "axis_angle_to_matrix(axis, angle, degrees=False, *, out=None) -> ndarray\n\n"
     "Rotation matrices of the right-handed rotations by `angle` (...) about `axis` (..., 3),\n"
-    "which need not be unit (a zero axis raises ValueError). axis and angle broadcast.\n"
-    GIMBAL_TK_OUT;
+    "which need not be unit (a zero axis raises ValueError). axis and angle "
+    "broadcast.\n" GIMBAL_TK_OUT;
 constexpr const char* kAxisAngleToQuaternionDoc =
     "axis_angle_to_quaternion(axis, angle, degrees=False, scalar_first=False, *, "
     "continuous=False,\n"
     "                         out=None) -> ndarray\n\n"
-    "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n"
-    GIMBAL_TK_OUT;
+    "Unit quaternions (..., 4) of axis-angle rotations (see axis_angle_to_matrix).\n" GIMBAL_TK_OUT;
 constexpr const char* kMatrixToAxisAngleDoc =
     "matrix_to_axis_angle(R, degrees=False, *, tol=None, orthonormalize=False, check=True)\n"
     "    -> (axis, angle)\n\n"

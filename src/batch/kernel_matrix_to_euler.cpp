@@ -130,9 +130,8 @@ HWY_INLINE std::size_t SolveAndStore(D d, const V (&M)[detail::kNumCanonical],
 template <bool kProper, class D, class V = hn::Vec<D>>
 HWY_INLINE std::size_t SolveAndStore2(D d, const V (&M0)[detail::kNumCanonical],
                                       const V (&M1)[detail::kNumCanonical],
-                                      const detail::EulerParams<hn::TFromD<D>>& p,
-                                      hn::Mask<D> bad0, hn::Mask<D> bad1, hn::TFromD<D>* out,
-                                      std::uint8_t* flags) {
+                                      const detail::EulerParams<hn::TFromD<D>>& p, hn::Mask<D> bad0,
+                                      hn::Mask<D> bad1, hn::TFromD<D>* out, std::uint8_t* flags) {
   const std::size_t N = hn::Lanes(d);
   const EulerSetup<D> s0 = EulerPrepare<kProper>(d, M0, p);
   const EulerSetup<D> s1 = EulerPrepare<kProper>(d, M1, p);
@@ -156,7 +155,7 @@ detail::KernelCount MatrixToEulerImpl(const T* m, std::size_t n, const detail::E
   for (int e = 0; e < kNumCanonical; ++e) sign[e] = hn::Set(d, p.sign[e]);
   std::size_t i = 0, nonfinite = 0;
   // The signed canonical entries of the block at `at` and its bad-input mask.
-  const auto load = [&](std::size_t at, V (&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
+  const auto load = [&](std::size_t at, V(&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9];
     LoadMatrices(d, m + 9 * at, R);
     // NaN (or Inf) in any of the 9 inputs -> NaN, also in the entries the solver never reads.
@@ -198,7 +197,7 @@ detail::KernelCount QuaternionToEulerImpl(const T* q, std::size_t n, bool xyzw,
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0, nonfinite = 0;
   // The signed canonical entries of the block at `at` (through its matrix) and its bad mask.
-  const auto load = [&](std::size_t at, V (&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
+  const auto load = [&](std::size_t at, V(&M)[kNumCanonical]) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
     LoadQuats(d, q + 4 * at, xyzw, w, x, y, z);
     auto bad = NonFinite(d, w, x, y, z);

@@ -117,8 +117,8 @@ struct TypedKernels {
   /// Rotation vectors (n x 3) <-> quaternions (n x 4), as convert/axis_angle.hpp
   /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
   KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;
-  KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw,
-                                      const InputChecks<T>& c, T* r) = nullptr;
+  KernelCount (*quaternion_to_rotvec)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
+                                      T* r) = nullptr;
   /// Rotation vectors (n x 3) -> matrices (n x 9) and back, fused (kernel_rotvec.cpp).
   KernelCount (*rotvec_to_matrix)(const T* r, std::size_t n, T* m) = nullptr;
   KernelCount (*matrix_to_rotvec)(const T* m, std::size_t n, const InputChecks<T>& c,
@@ -142,9 +142,8 @@ struct TypedKernels {
                                     bool xyzw, const InputChecks<T>& c, T* out) = nullptr;
   KernelCount (*compose_matrix)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
                                 const InputChecks<T>& c, T* out) = nullptr;
-  KernelCount (*geodesic_quaternion)(const T* a, bool a_one, const T* b, bool b_one,
-                                     std::size_t n, bool xyzw, const InputChecks<T>& c,
-                                     T* out) = nullptr;
+  KernelCount (*geodesic_quaternion)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                     bool xyzw, const InputChecks<T>& c, T* out) = nullptr;
 };
 
 struct KernelTable {

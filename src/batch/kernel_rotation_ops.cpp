@@ -61,12 +61,11 @@ HWY_INLINE void HamiltonProduct(V aw, V ax, V ay, V az, V bw, V bx, V by, V bz, 
   z = hn::Add(hn::Sub(hn::Add(hn::Mul(aw, bz), hn::Mul(ax, by)), hn::Mul(ay, bx)), hn::Mul(az, bw));
 }
 
-/// ApplyQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
-/// its input check are then loop-invariant, hoisted out of the loop.
+/// ApplyQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors
+/// and its input check are then loop-invariant, hoisted out of the loop.
 template <class T, bool kOne1, bool kOne2>
-detail::KernelCount ApplyQuaternionT(const T* q, const T* v, std::size_t n,
-                                    bool xyzw, bool inverse, const detail::InputChecks<T>& c,
-                                    T* out) {
+detail::KernelCount ApplyQuaternionT(const T* q, const T* v, std::size_t n, bool xyzw, bool inverse,
+                                     const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -99,15 +98,18 @@ template <class T>
 detail::KernelCount ApplyQuaternion(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,
                                     bool xyzw, bool inverse, const detail::InputChecks<T>& c,
                                     T* out) {
-  if (q_one) return v_one ? ApplyQuaternionT<T, true, true>(q, v, n, xyzw, inverse, c, out) : ApplyQuaternionT<T, true, false>(q, v, n, xyzw, inverse, c, out);
-  return v_one ? ApplyQuaternionT<T, false, true>(q, v, n, xyzw, inverse, c, out) : ApplyQuaternionT<T, false, false>(q, v, n, xyzw, inverse, c, out);
+  if (q_one)
+    return v_one ? ApplyQuaternionT<T, true, true>(q, v, n, xyzw, inverse, c, out)
+                 : ApplyQuaternionT<T, true, false>(q, v, n, xyzw, inverse, c, out);
+  return v_one ? ApplyQuaternionT<T, false, true>(q, v, n, xyzw, inverse, c, out)
+               : ApplyQuaternionT<T, false, false>(q, v, n, xyzw, inverse, c, out);
 }
 
 /// ApplyMatrix with the broadcast flags known at compile time: a broadcast operand's vectors and
 /// its input check are then loop-invariant, hoisted out of the loop.
 template <class T, bool kOne1, bool kOne2>
-detail::KernelCount ApplyMatrixT(const T* m, const T* v, std::size_t n,
-                                bool inverse, const detail::InputChecks<T>& c, T* out) {
+detail::KernelCount ApplyMatrixT(const T* m, const T* v, std::size_t n, bool inverse,
+                                 const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -132,8 +134,11 @@ detail::KernelCount ApplyMatrixT(const T* m, const T* v, std::size_t n,
 template <class T>
 detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
                                 bool inverse, const detail::InputChecks<T>& c, T* out) {
-  if (m_one) return v_one ? ApplyMatrixT<T, true, true>(m, v, n, inverse, c, out) : ApplyMatrixT<T, true, false>(m, v, n, inverse, c, out);
-  return v_one ? ApplyMatrixT<T, false, true>(m, v, n, inverse, c, out) : ApplyMatrixT<T, false, false>(m, v, n, inverse, c, out);
+  if (m_one)
+    return v_one ? ApplyMatrixT<T, true, true>(m, v, n, inverse, c, out)
+                 : ApplyMatrixT<T, true, false>(m, v, n, inverse, c, out);
+  return v_one ? ApplyMatrixT<T, false, true>(m, v, n, inverse, c, out)
+               : ApplyMatrixT<T, false, false>(m, v, n, inverse, c, out);
 }
 
 template <class T>
@@ -177,11 +182,11 @@ detail::KernelCount InverseMatrix(const T* m, std::size_t n, const detail::Input
   });
 }
 
-/// ComposeQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
-/// its input check are then loop-invariant, hoisted out of the loop.
+/// ComposeQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors
+/// and its input check are then loop-invariant, hoisted out of the loop.
 template <class T, bool kOne1, bool kOne2>
-detail::KernelCount ComposeQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
-                                      T* out) {
+detail::KernelCount ComposeQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw,
+                                       const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -203,18 +208,20 @@ detail::KernelCount ComposeQuaternionT(const T* a, const T* b, std::size_t n, bo
 }
 
 template <class T>
-detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b_one,
-                                      std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
-                                      T* out) {
-  if (a_one) return b_one ? ComposeQuaternionT<T, true, true>(a, b, n, xyzw, c, out) : ComposeQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
-  return b_one ? ComposeQuaternionT<T, false, true>(a, b, n, xyzw, c, out) : ComposeQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
+detail::KernelCount ComposeQuaternion(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
+                                      bool xyzw, const detail::InputChecks<T>& c, T* out) {
+  if (a_one)
+    return b_one ? ComposeQuaternionT<T, true, true>(a, b, n, xyzw, c, out)
+                 : ComposeQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
+  return b_one ? ComposeQuaternionT<T, false, true>(a, b, n, xyzw, c, out)
+               : ComposeQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
 }
 
 /// ComposeMatrix with the broadcast flags known at compile time: a broadcast operand's vectors and
 /// its input check are then loop-invariant, hoisted out of the loop.
 template <class T, bool kOne1, bool kOne2>
 detail::KernelCount ComposeMatrixT(const T* a, const T* b, std::size_t n,
-                                  const detail::InputChecks<T>& c, T* out) {
+                                   const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -238,15 +245,18 @@ detail::KernelCount ComposeMatrixT(const T* a, const T* b, std::size_t n,
 template <class T>
 detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
                                   const detail::InputChecks<T>& c, T* out) {
-  if (a_one) return b_one ? ComposeMatrixT<T, true, true>(a, b, n, c, out) : ComposeMatrixT<T, true, false>(a, b, n, c, out);
-  return b_one ? ComposeMatrixT<T, false, true>(a, b, n, c, out) : ComposeMatrixT<T, false, false>(a, b, n, c, out);
+  if (a_one)
+    return b_one ? ComposeMatrixT<T, true, true>(a, b, n, c, out)
+                 : ComposeMatrixT<T, true, false>(a, b, n, c, out);
+  return b_one ? ComposeMatrixT<T, false, true>(a, b, n, c, out)
+               : ComposeMatrixT<T, false, false>(a, b, n, c, out);
 }
 
-/// GeodesicQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors and
-/// its input check are then loop-invariant, hoisted out of the loop.
+/// GeodesicQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors
+/// and its input check are then loop-invariant, hoisted out of the loop.
 template <class T, bool kOne1, bool kOne2>
-detail::KernelCount GeodesicQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
-                                       T* out) {
+detail::KernelCount GeodesicQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw,
+                                        const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t N = hn::Lanes(d);
@@ -290,8 +300,11 @@ template <class T>
 detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool b_one,
                                        std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
                                        T* out) {
-  if (a_one) return b_one ? GeodesicQuaternionT<T, true, true>(a, b, n, xyzw, c, out) : GeodesicQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
-  return b_one ? GeodesicQuaternionT<T, false, true>(a, b, n, xyzw, c, out) : GeodesicQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
+  if (a_one)
+    return b_one ? GeodesicQuaternionT<T, true, true>(a, b, n, xyzw, c, out)
+                 : GeodesicQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
+  return b_one ? GeodesicQuaternionT<T, false, true>(a, b, n, xyzw, c, out)
+               : GeodesicQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
 }
 
 /// Adds the lane sums of `acc` (K vectors) to sums[0 .. K).

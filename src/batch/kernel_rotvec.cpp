@@ -18,8 +18,8 @@
 #include <limits>
 
 #include "gimbal/convert/axis_angle.hpp"
-#include "rotation_ops_scalar.hpp"
 #include "hwy/highway.h"
+#include "rotation_ops_scalar.hpp"
 #include "simd-inl.hpp"
 
 #ifndef GIMBAL_MATRIX_STEP
@@ -100,8 +100,7 @@ HWY_INLINE bool RotvecLanesK(D d, const V (&x)[K], const V (&y)[K], const V (&z)
     V k = hn::Div(s[j], hn::IfThenElse(small, half, t[j]));
     if (HWY_UNLIKELY(!hn::AllFalse(d, small))) {
       const V t2 = hn::Mul(t[j], t[j]);
-      const V series =
-          hn::Add(hn::Sub(half, hn::Div(t2, c48)), hn::Div(hn::Mul(t2, t2), c3840));
+      const V series = hn::Add(hn::Sub(half, hn::Div(t2, c48)), hn::Div(hn::Mul(t2, t2), c3840));
       k = hn::IfThenElse(small, series, k);
     }
     w[j] = c[j];
@@ -161,7 +160,8 @@ detail::KernelCount RotvecToQuaternion(const T* r, std::size_t n, bool xyzw, T* 
     hn::LoadInterleaved3(d, r + 3 * i, x, y, z);
     if (HWY_UNLIKELY(!RotvecLanes(d, x, y, z, w, qx, qy, qz))) {
       std::size_t bad = 0;
-      for (std::size_t j = 0; j < N; ++j) bad += RotvecScalar(r + 3 * (i + j), 0, xyzw, dst + 4 * j);
+      for (std::size_t j = 0; j < N; ++j)
+        bad += RotvecScalar(r + 3 * (i + j), 0, xyzw, dst + 4 * j);
       return bad;
     }
     StoreQuats(d, w, qx, qy, qz, xyzw, dst);
@@ -173,13 +173,15 @@ detail::KernelCount RotvecToQuaternion(const T* r, std::size_t n, bool xyzw, T* 
   const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     PrefetchAhead(r + 3 * i, 3 * K * N * sizeof(T));
     V x[K], y[K], z[K], w[K], qx[K], qy[K], qz[K];
-    for (std::size_t j = 0; j < K; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    for (std::size_t j = 0; j < K; ++j)
+      hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
     if (HWY_UNLIKELY(!RotvecLanesK<K>(d, x, y, z, w, qx, qy, qz))) {
       std::size_t bad = 0;
       for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + 4 * N * j);
       return bad;
     }
-    for (std::size_t j = 0; j < K; ++j) StoreQuats(d, w[j], qx[j], qy[j], qz[j], xyzw, dst + 4 * N * j);
+    for (std::size_t j = 0; j < K; ++j)
+      StoreQuats(d, w[j], qx[j], qy[j], qz[j], xyzw, dst + 4 * N * j);
     return std::size_t{0};
   };
   return StreamBlocks<4, K>(d, n, q, block, wide);
@@ -245,7 +247,8 @@ detail::KernelCount RotvecToMatrix(const T* r, std::size_t n, T* m) {
   const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x[K], y[K], z[K], w[K], qx[K], qy[K], qz[K];
     PrefetchAhead(r + 3 * i, 3 * K * N * sizeof(T));
-    for (std::size_t j = 0; j < K; ++j) hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
+    for (std::size_t j = 0; j < K; ++j)
+      hn::LoadInterleaved3(d, r + 3 * (i + j * N), x[j], y[j], z[j]);
     const bool ok = RotvecLanesK<K, false>(d, x, y, z, w, qx, qy, qz);
     if (HWY_UNLIKELY(!ok)) {
       std::size_t bad = 0;
@@ -308,8 +311,7 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
 /// NaN through sin and cos.
 template <std::size_t K, bool kCanonical = true, class D, class V>
 HWY_INLINE bool AxisAngleLanesK(D d, const V (&ax)[K], const V (&ay)[K], const V (&az)[K],
-                                const V (&angle)[K], V (&w)[K], V (&x)[K], V (&y)[K],
-                                V (&z)[K]) {
+                                const V (&angle)[K], V (&w)[K], V (&x)[K], V (&y)[K], V (&z)[K]) {
   using T = hn::TFromD<D>;
   const V half = hn::Set(d, T(0.5));
   const V lo = hn::Set(d, T(2) * std::sqrt(std::numeric_limits<T>::min()));

@@ -79,16 +79,16 @@ std::size_t apply_quaternions_t(const T* q, std::size_t nq, const T* v, std::siz
 }
 
 template <class T>
-std::size_t apply_matrices_t(const T* m, std::size_t nm, const T* v, std::size_t nv,
-                             std::size_t n, T* out, const ApplyOptions& o) {
+std::size_t apply_matrices_t(const T* m, std::size_t nm, const T* v, std::size_t nv, std::size_t n,
+                             T* out, const ApplyOptions& o) {
   const auto* k = kernels<T>();
   const auto kernel = k ? k->apply_matrix : nullptr;
   const InputChecks<T> c = detail::make_input_checks<T>(o);
   return run_two(
       m, nm, 9, v, nv, 3, out, 3, n, thread_count(o),
       [&](std::size_t b, std::size_t e) {
-        return kernel ? kernel(at(m, nm, 9, b), nm == 1, at(v, nv, 3, b), nv == 1, e - b,
-                               o.inverse, c, out + 3 * b)
+        return kernel ? kernel(at(m, nm, 9, b), nm == 1, at(v, nv, 3, b), nv == 1, e - b, o.inverse,
+                               c, out + 3 * b)
                       : KernelCount{};
       },
       [&](std::size_t i) {
@@ -109,7 +109,9 @@ std::size_t inverse_quaternions_t(const T* q, std::size_t n, QuaternionOrder ord
       [&](std::size_t b, std::size_t e) {
         return kernel ? kernel(q + 4 * b, e - b, xyzw, c, out + 4 * b) : KernelCount{};
       },
-      [&](std::size_t i) { return detail::inverse_quaternion_one(q + 4 * i, xyzw, c, out + 4 * i); });
+      [&](std::size_t i) {
+        return detail::inverse_quaternion_one(q + 4 * i, xyzw, c, out + 4 * i);
+      });
 }
 
 template <class T>
@@ -244,8 +246,8 @@ std::size_t mean_sums(std::size_t n, unsigned threads, const Block& block, long 
   const std::size_t blocks = (n + kMeanBlock - 1) / kMeanBlock;
   std::vector<double> sums(blocks * K, 0.0);
   // run_chunks over blocks: a thread only for 16384 blocks (16 M elements) or more.
-  const std::size_t refused = detail::run_chunks(
-      blocks, threads, [&](std::size_t b, std::size_t e) {
+  const std::size_t refused =
+      detail::run_chunks(blocks, threads, [&](std::size_t b, std::size_t e) {
         std::size_t bad = 0;
         for (std::size_t k = b; k < e; ++k) {
           const std::size_t first = k * kMeanBlock;
@@ -278,8 +280,8 @@ bool weight_ok(const T* w, std::size_t i) {
 }
 
 template <class T>
-std::size_t mean_quaternions_t(const T* q, std::size_t n, QuaternionOrder order, const T* w,
-                               T* out, const BatchOptions& o) {
+std::size_t mean_quaternions_t(const T* q, std::size_t n, QuaternionOrder order, const T* w, T* out,
+                               const BatchOptions& o) {
   const auto* table = detail::current_kernels();
   const auto kernel = table ? table->quaternion_moments : nullptr;
   const InputChecks<double> c = detail::make_input_checks<double>(o);
@@ -322,7 +324,8 @@ std::size_t mean_quaternions_t(const T* q, std::size_t n, QuaternionOrder order,
     for (int col = r; col < 4; ++col) K[r][col] = K[col][r] = static_cast<double>(s[e++] / s[10]);
   const gimbal::detail::Eigen4<double> eig = gimbal::detail::symmetric_eigen4(K);
   const double* v = eig.dominant;
-  const Quaternion<double> m = Quaternion<double>::from_wxyz(v[0], v[1], v[2], v[3]).normalized().canonical();
+  const Quaternion<double> m =
+      Quaternion<double>::from_wxyz(v[0], v[1], v[2], v[3]).normalized().canonical();
   const Quaternion<T> mt = Quaternion<T>::from_wxyz(static_cast<T>(m.w()), static_cast<T>(m.x()),
                                                     static_cast<T>(m.y()), static_cast<T>(m.z()));
   mt.store(order, out);
@@ -330,8 +333,7 @@ std::size_t mean_quaternions_t(const T* q, std::size_t n, QuaternionOrder order,
 }
 
 template <class T>
-std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out,
-                            const BatchOptions& o) {
+std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out, const BatchOptions& o) {
   const auto* table = detail::current_kernels();
   const auto kernel = table ? table->matrix_sums : nullptr;
   const InputChecks<double> c = detail::make_input_checks<double>(o);
@@ -371,69 +373,67 @@ std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out,
 
 }  // namespace
 
-#define GIMBAL_BATCH_DEFINE_OPS(T)                                                                 \
-  std::size_t apply_quaternions(const T* quats, std::size_t quat_count, const T* vectors,          \
-                                std::size_t vector_count, std::size_t n, QuaternionOrder order,    \
-                                T* out, const ApplyOptions& options) {                             \
-    return apply_quaternions_t<T>(quats, quat_count, vectors, vector_count, n, order, out,         \
-                                  options);                                                        \
-  }                                                                                                \
-  std::size_t apply_matrices(const T* matrices, std::size_t matrix_count, const T* vectors,        \
-                             std::size_t vector_count, std::size_t n, T* out,                      \
-                             const ApplyOptions& options) {                                        \
-    return apply_matrices_t<T>(matrices, matrix_count, vectors, vector_count, n, out, options);    \
-  }                                                                                                \
-  std::size_t inverse_quaternions(const T* quats, std::size_t n, QuaternionOrder order, T* out,    \
-                                  const BatchOptions& options) {                                   \
-    return inverse_quaternions_t<T>(quats, n, order, out, options);                                \
-  }                                                                                                \
-  std::size_t inverse_matrices(const T* matrices, std::size_t n, T* out,                           \
-                               const BatchOptions& options) {                                      \
-    return inverse_matrices_t<T>(matrices, n, out, options);                                       \
-  }                                                                                                \
-  std::size_t compose_quaternions(const T* a, std::size_t a_count, const T* b,                     \
-                                  std::size_t b_count, std::size_t n, QuaternionOrder order,       \
-                                  T* out, const BatchOptions& options) {                           \
-    return compose_quaternions_t<T>(a, a_count, b, b_count, n, order, out, options);               \
-  }                                                                                                \
-  std::size_t compose_matrices(const T* a, std::size_t a_count, const T* b, std::size_t b_count,   \
-                               std::size_t n, T* out, const BatchOptions& options) {               \
-    return compose_matrices_t<T>(a, a_count, b, b_count, n, out, options);                         \
-  }                                                                                                \
-  std::size_t geodesic_distance_quaternions(const T* a, std::size_t a_count, const T* b,           \
-                                            std::size_t b_count, std::size_t n,                    \
-                                            QuaternionOrder order, T* out,                         \
-                                            const BatchOptions& options) {                         \
-    return geodesic_t<T>(a, a_count, b, b_count, n, order, out, options);                          \
-  }                                                                                                \
-  std::size_t rotvec_to_matrix(const T* rotvecs, std::size_t n, T* matrices,                       \
-                               const BatchOptions& options) {                                      \
-    return rotvec_to_matrix_t<T>(rotvecs, n, matrices, options);                                   \
-  }                                                                                                \
-  std::size_t matrix_to_rotvec(const T* matrices, std::size_t n, T* rotvecs,                       \
-                               const BatchOptions& options) {                                      \
-    return matrix_to_rotvec_t<T>(matrices, n, rotvecs, options);                                   \
-  }                                                                                                \
-  std::size_t axis_angle_to_quaternion(const T* axes, std::size_t axis_count, const T* angles,     \
-                                       std::size_t angle_count, std::size_t n,                     \
-                                       QuaternionOrder order, T* quats,                            \
-                                       const BatchOptions& options) {                              \
-    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, false, order, quats,          \
-                           options);                                                               \
-  }                                                                                                \
-  std::size_t axis_angle_to_matrix(const T* axes, std::size_t axis_count, const T* angles,         \
-                                   std::size_t angle_count, std::size_t n, T* matrices,            \
-                                   const BatchOptions& options) {                                  \
-    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, true,                         \
-                           QuaternionOrder::wxyz, matrices, options);                              \
-  }                                                                                                \
-  std::size_t mean_quaternions(const T* quats, std::size_t n, QuaternionOrder order,               \
-                               const T* weights, T* out, const BatchOptions& options) {            \
-    return mean_quaternions_t<T>(quats, n, order, weights, out, options);                          \
-  }                                                                                                \
-  std::size_t mean_matrices(const T* matrices, std::size_t n, const T* weights, T* out,            \
-                            const BatchOptions& options) {                                         \
-    return mean_matrices_t<T>(matrices, n, weights, out, options);                                 \
+#define GIMBAL_BATCH_DEFINE_OPS(T)                                                                \
+  std::size_t apply_quaternions(const T* quats, std::size_t quat_count, const T* vectors,         \
+                                std::size_t vector_count, std::size_t n, QuaternionOrder order,   \
+                                T* out, const ApplyOptions& options) {                            \
+    return apply_quaternions_t<T>(quats, quat_count, vectors, vector_count, n, order, out,        \
+                                  options);                                                       \
+  }                                                                                               \
+  std::size_t apply_matrices(const T* matrices, std::size_t matrix_count, const T* vectors,       \
+                             std::size_t vector_count, std::size_t n, T* out,                     \
+                             const ApplyOptions& options) {                                       \
+    return apply_matrices_t<T>(matrices, matrix_count, vectors, vector_count, n, out, options);   \
+  }                                                                                               \
+  std::size_t inverse_quaternions(const T* quats, std::size_t n, QuaternionOrder order, T* out,   \
+                                  const BatchOptions& options) {                                  \
+    return inverse_quaternions_t<T>(quats, n, order, out, options);                               \
+  }                                                                                               \
+  std::size_t inverse_matrices(const T* matrices, std::size_t n, T* out,                          \
+                               const BatchOptions& options) {                                     \
+    return inverse_matrices_t<T>(matrices, n, out, options);                                      \
+  }                                                                                               \
+  std::size_t compose_quaternions(const T* a, std::size_t a_count, const T* b,                    \
+                                  std::size_t b_count, std::size_t n, QuaternionOrder order,      \
+                                  T* out, const BatchOptions& options) {                          \
+    return compose_quaternions_t<T>(a, a_count, b, b_count, n, order, out, options);              \
+  }                                                                                               \
+  std::size_t compose_matrices(const T* a, std::size_t a_count, const T* b, std::size_t b_count,  \
+                               std::size_t n, T* out, const BatchOptions& options) {              \
+    return compose_matrices_t<T>(a, a_count, b, b_count, n, out, options);                        \
+  }                                                                                               \
+  std::size_t geodesic_distance_quaternions(                                                      \
+      const T* a, std::size_t a_count, const T* b, std::size_t b_count, std::size_t n,            \
+      QuaternionOrder order, T* out, const BatchOptions& options) {                               \
+    return geodesic_t<T>(a, a_count, b, b_count, n, order, out, options);                         \
+  }                                                                                               \
+  std::size_t rotvec_to_matrix(const T* rotvecs, std::size_t n, T* matrices,                      \
+                               const BatchOptions& options) {                                     \
+    return rotvec_to_matrix_t<T>(rotvecs, n, matrices, options);                                  \
+  }                                                                                               \
+  std::size_t matrix_to_rotvec(const T* matrices, std::size_t n, T* rotvecs,                      \
+                               const BatchOptions& options) {                                     \
+    return matrix_to_rotvec_t<T>(matrices, n, rotvecs, options);                                  \
+  }                                                                                               \
+  std::size_t axis_angle_to_quaternion(                                                           \
+      const T* axes, std::size_t axis_count, const T* angles, std::size_t angle_count,            \
+      std::size_t n, QuaternionOrder order, T* quats, const BatchOptions& options) {              \
+    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, false, order, quats,         \
+                           options);                                                              \
+  }                                                                                               \
+  std::size_t axis_angle_to_matrix(const T* axes, std::size_t axis_count, const T* angles,        \
+                                   std::size_t angle_count, std::size_t n, T* matrices,           \
+                                   const BatchOptions& options) {                                 \
+    return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, true, QuaternionOrder::wxyz, \
+                           matrices, options);                                                    \
+  }                                                                                               \
+  std::size_t mean_quaternions(const T* quats, std::size_t n, QuaternionOrder order,              \
+                               const T* weights, T* out, const BatchOptions& options) {           \
+    return mean_quaternions_t<T>(quats, n, order, weights, out, options);                         \
+  }                                                                                               \
+  std::size_t mean_matrices(const T* matrices, std::size_t n, const T* weights, T* out,           \
+                            const BatchOptions& options) {                                        \
+    return mean_matrices_t<T>(matrices, n, weights, out, options);                                \
   }
 
 GIMBAL_BATCH_DEFINE_OPS(double)

@@ -100,11 +100,10 @@ std::size_t apply_quaternion_one(const T* q, const T* v, bool xyzw, bool inverse
 }
 
 template <class T>
-std::size_t apply_matrix_one(const T* m, const T* v, bool inverse_rotation,
-                             const InputChecks<T>& c, T* o) {
+std::size_t apply_matrix_one(const T* m, const T* v, bool inverse_rotation, const InputChecks<T>& c,
+                             T* o) {
   const Mat3<T> a = Mat3<T>::from_row_major(m);
-  if (!finite_values(m, 9) || !finite_values(v, 3) || !passes_rotation(c, a))
-    return nan_out(o, 3);
+  if (!finite_values(m, 9) || !finite_values(v, 3) || !passes_rotation(c, a)) return nan_out(o, 3);
   const Vec3<T> r = rotate(inverse_rotation ? inverse(a) : a, Vec3<T>{{v[0], v[1], v[2]}});
   for (int k = 0; k < 3; ++k) o[k] = r[k];
   return count_out(o, 3);

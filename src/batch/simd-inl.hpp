@@ -11,8 +11,8 @@
 #define GIMBAL_BATCH_SIMD_INL_HPP_
 #endif
 
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -332,7 +332,7 @@ HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
     // shuffles) and eight unaligned stores, the ninth entries one by one; the two stride-3
     // passes below take about three times the shuffles, the bottleneck of quaternion ->
     // matrix on Zen.
-    const auto transpose = [&](const V* a, V (&row)[4]) {
+    const auto transpose = [&](const V* a, V(&row)[4]) {
       const V t0 = hn::InterleaveLower(d, a[0], a[1]), t1 = hn::InterleaveUpper(d, a[0], a[1]);
       const V t2 = hn::InterleaveLower(d, a[2], a[3]), t3 = hn::InterleaveUpper(d, a[2], a[3]);
       row[0] = hn::ConcatLowerLower(d, t2, t0);
@@ -508,8 +508,8 @@ inline constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
 /// chunk, which starts on a multiple of 64 elements). The blocks and their lanes are the same
 /// either way: only the kind of store differs.
 template <std::size_t W, std::size_t U, class D, class F, class G>
-HWY_INLINE detail::KernelCount StreamBlocks(D d, std::size_t n, hn::TFromD<D>* out,
-                                            const F& block, const G& wide) {
+HWY_INLINE detail::KernelCount StreamBlocks(D d, std::size_t n, hn::TFromD<D>* out, const F& block,
+                                            const G& wide) {
   using T = hn::TFromD<D>;
   const std::size_t N = hn::Lanes(d);
   std::size_t i = 0, nonfinite = 0;

@@ -44,20 +44,23 @@ std::vector<T> hard_quats(std::mt19937_64& rng, std::size_t n, QuaternionOrder o
   std::vector<T> wxyz = test::random_quats<T>(rng, n);
   const T s = static_cast<T>(std::sqrt(0.5));
   const std::vector<std::array<T, 4>> hard = {
-      {1, 0, 0, 0},  {-1, 0, 0, 0}, {0, 1, 0, 0},       {0, 0, -1, 0},     {0, 0, 0, 1},
+      {1, 0, 0, 0},  {-1, 0, 0, 0}, {0, 1, 0, 0},       {0, 0, -1, 0},       {0, 0, 0, 1},
       {0, s, -s, 0}, {0, 0, s, -s}, {1, T(1e-9), 0, 0}, {1, 0, T(-3e-20), 0}};
   for (std::size_t i = 0; i < n; ++i) {
     if (i % 5 == 1) {
       const auto& h = hard[(i / 5) % hard.size()];
-      for (int k = 0; k < 4; ++k) wxyz[4 * i + static_cast<std::size_t>(k)] = h[static_cast<std::size_t>(k)];
+      for (int k = 0; k < 4; ++k)
+        wxyz[4 * i + static_cast<std::size_t>(k)] = h[static_cast<std::size_t>(k)];
     } else if (i % 7 == 3 && i > 0) {
       for (int k = 0; k < 4; ++k)
-        wxyz[4 * i + static_cast<std::size_t>(k)] = -wxyz[4 * (i - 1) + static_cast<std::size_t>(k)];
+        wxyz[4 * i + static_cast<std::size_t>(k)] =
+            -wxyz[4 * (i - 1) + static_cast<std::size_t>(k)];
     }
   }
   std::vector<T> out(4 * n);
   for (std::size_t i = 0; i < n; ++i)
-    Quaternion<T>::from(QuaternionOrder::wxyz, wxyz.data() + 4 * i).store(order, out.data() + 4 * i);
+    Quaternion<T>::from(QuaternionOrder::wxyz, wxyz.data() + 4 * i)
+        .store(order, out.data() + 4 * i);
   return out;
 }
 
@@ -67,7 +70,8 @@ std::vector<T> hard_matrices(std::mt19937_64& rng, std::size_t n) {
   const std::vector<T> q = hard_quats<T>(rng, n, QuaternionOrder::wxyz);
   std::vector<T> out(9 * n);
   for (std::size_t i = 0; i < n; ++i)
-    to_matrix(Quaternion<T>::from(QuaternionOrder::wxyz, q.data() + 4 * i)).to_row_major(out.data() + 9 * i);
+    to_matrix(Quaternion<T>::from(QuaternionOrder::wxyz, q.data() + 4 * i))
+        .to_row_major(out.data() + 9 * i);
   return out;
 }
 
@@ -278,8 +282,8 @@ void geodesic_within_budget() {
             }
           poison(a, 4, na);
           std::vector<T> out(n);
-          const std::size_t bad =
-              batch::geodesic_distance_quaternions(a.data(), na, b.data(), nb, n, order, out.data());
+          const std::size_t bad = batch::geodesic_distance_quaternions(a.data(), na, b.data(), nb,
+                                                                       n, order, out.data());
           std::size_t expected = 0;
           for (std::size_t i = 0; i < n; ++i) {
             const T* ai = el(a, na, 4, i);
@@ -311,8 +315,8 @@ void rotvec_matrix_fused() {
     SCOPED_TRACE(target);
     ASSERT_TRUE(batch::force_target(target));
     for (std::size_t n : kSizes) {
-      const double norms[] = {0.0, 1e-300, 1e-12, 2e-3, 0.1, 1.0, kPi<double> - 1e-9,
-                              kPi<double>, 5.0, 1e5};
+      const double norms[] = {0.0,         1e-300, 1e-12, 2e-3, 0.1, 1.0, kPi<double> - 1e-9,
+                              kPi<double>, 5.0,    1e5};
       std::vector<T> r(3 * n);
       for (std::size_t i = 0; i < n; ++i) {
         const double x = g(rng), y = g(rng), z = g(rng);
@@ -325,7 +329,8 @@ void rotvec_matrix_fused() {
       // rotvec -> matrix: the two batch calls composed, bit for bit; the scalar within budget.
       std::vector<T> m(9 * n), q(4 * n), m2(9 * n);
       const std::size_t bad = batch::rotvec_to_matrix(r.data(), n, m.data());
-      const std::size_t bad_q = batch::rotvec_to_quaternion(r.data(), n, QuaternionOrder::wxyz, q.data());
+      const std::size_t bad_q =
+          batch::rotvec_to_quaternion(r.data(), n, QuaternionOrder::wxyz, q.data());
       static_cast<void>(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::wxyz, m2.data()));
       EXPECT_EQ(bad, bad_q);
       for (std::size_t i = 0; i < n; ++i) {
@@ -333,15 +338,18 @@ void rotvec_matrix_fused() {
         expect_bits(m.data() + 9 * i, m2.data() + 9 * i, 9, b, "rotvec -> matrix", i);
         if (b) continue;
         T ref[9];
-        to_matrix(RotationVector<T>(Vec3<T>{{r[3 * i], r[3 * i + 1], r[3 * i + 2]}})).to_row_major(ref);
+        to_matrix(RotationVector<T>(Vec3<T>{{r[3 * i], r[3 * i + 1], r[3 * i + 2]}}))
+            .to_row_major(ref);
         for (int k = 0; k < 9; ++k)
-          EXPECT_LE(test::unit_ulp_distance(m[9 * i + static_cast<std::size_t>(k)], ref[k]), kBatchUlpBudget);
+          EXPECT_LE(test::unit_ulp_distance(m[9 * i + static_cast<std::size_t>(k)], ref[k]),
+                    kBatchUlpBudget);
       }
       // matrix -> rotvec: matrix_to_quaternion then quaternion_to_rotvec, bit for bit.
       std::vector<T> back(3 * n), q2(4 * n), back2(3 * n);
       const std::size_t bad2 = batch::matrix_to_rotvec(m.data(), n, back.data());
       static_cast<void>(batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::wxyz, q2.data()));
-      static_cast<void>(batch::quaternion_to_rotvec(q2.data(), n, QuaternionOrder::wxyz, back2.data()));
+      static_cast<void>(
+          batch::quaternion_to_rotvec(q2.data(), n, QuaternionOrder::wxyz, back2.data()));
       EXPECT_EQ(bad2, bad);
       for (std::size_t i = 0; i < n; ++i)
         // The zero vector's sign of zero: the scalar's {} or the kernel's 0 * (-0) (a block
@@ -387,10 +395,10 @@ void axis_angle_within_budget() {
             const std::size_t w = matrix ? 9 : 4;
             std::vector<T> out(w * n);
             const std::size_t bad =
-                matrix ? batch::axis_angle_to_matrix(axes.data(), nx, angles.data(), na, n,
-                                                     out.data())
-                       : batch::axis_angle_to_quaternion(axes.data(), nx, angles.data(), na, n,
-                                                         order, out.data());
+                matrix
+                    ? batch::axis_angle_to_matrix(axes.data(), nx, angles.data(), na, n, out.data())
+                    : batch::axis_angle_to_quaternion(axes.data(), nx, angles.data(), na, n, order,
+                                                      out.data());
             std::size_t expected = 0;
             for (std::size_t i = 0; i < n; ++i) {
               const T* ax = el(axes, nx, 3, i);
@@ -436,7 +444,9 @@ TEST(BatchRotationOps, InverseComposeMatchScalarBitForBitFloat) {
 }
 TEST(BatchRotationOps, GeodesicDistanceWithinBudgetDouble) { geodesic_within_budget<double>(); }
 TEST(BatchRotationOps, GeodesicDistanceWithinBudgetFloat) { geodesic_within_budget<float>(); }
-TEST(BatchRotationOps, RotvecMatrixFusedEqualsTheCompositionDouble) { rotvec_matrix_fused<double>(); }
+TEST(BatchRotationOps, RotvecMatrixFusedEqualsTheCompositionDouble) {
+  rotvec_matrix_fused<double>();
+}
 TEST(BatchRotationOps, RotvecMatrixFusedEqualsTheCompositionFloat) { rotvec_matrix_fused<float>(); }
 
 // The input checks refuse what the conversions refuse: non-unit quaternions, non-rotations.
@@ -469,8 +479,8 @@ TEST(BatchRotationOps, InputChecksRefuseAndCount) {
     EXPECT_EQ(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data()), 0u);
 
     std::vector<double> m = hard_matrices<double>(rng, n);
-    m[9 * 60 + 4] += 1e-3;   // beyond tolerance
-    m[9 * 61 + 0] *= -1;     // first row negated: still orthogonal, det = -1
+    m[9 * 60 + 4] += 1e-3;  // beyond tolerance
+    m[9 * 61 + 0] *= -1;    // first row negated: still orthogonal, det = -1
     m[9 * 61 + 1] *= -1;
     m[9 * 61 + 2] *= -1;
     std::vector<double> mo(9 * n);
@@ -498,47 +508,70 @@ TEST(BatchRotationOps, ThreadCountAndStorePathDoNotChangeResults) {
   for (std::size_t i = 0; i < 3 * n; ++i) r[i] = v[i] * 0.1;
   using Fn = std::function<void(const batch::BatchOptions&, double*)>;
   const std::vector<std::pair<const char*, std::pair<std::size_t, Fn>>> cases = {
-      {"apply quat", {3, [&](const batch::BatchOptions& o, double* out) {
-         batch::ApplyOptions a;
-         a.threads = o.threads;
-         static_cast<void>(batch::apply_quaternions(q.data(), n, v.data(), n, n, QuaternionOrder::xyzw, out, a));
-       }}},
-      {"apply matrix 1 x N", {3, [&](const batch::BatchOptions& o, double* out) {
-         batch::ApplyOptions a;
-         a.threads = o.threads;
-         a.inverse = true;
-         static_cast<void>(batch::apply_matrices(m.data(), 1, v.data(), n, n, out, a));
-       }}},
-      {"inverse quat", {4, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out, o));
-       }}},
-      {"inverse matrix", {9, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::inverse_matrices(m.data(), n, out, o));
-       }}},
-      {"compose quat", {4, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::compose_quaternions(q.data(), n, q2.data(), n, n, QuaternionOrder::xyzw, out, o));
-       }}},
-      {"compose matrix", {9, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::compose_matrices(m.data(), n, m.data(), 1, n, out, o));
-       }}},
-      {"geodesic", {1, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::geodesic_distance_quaternions(q.data(), n, q2.data(), n, n, QuaternionOrder::xyzw, out, o));
-       }}},
-      {"rotvec -> matrix", {9, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::rotvec_to_matrix(r.data(), n, out, o));
-       }}},
-      {"matrix -> rotvec", {3, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::matrix_to_rotvec(m.data(), n, out, o));
-       }}},
-      {"rotvec -> quat", {4, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::rotvec_to_quaternion(r.data(), n, QuaternionOrder::xyzw, out, o));
-       }}},
-      {"axis-angle -> matrix", {9, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::axis_angle_to_matrix(v.data(), n, r.data(), n, n, out, o));
-       }}},
-      {"quat -> matrix", {9, [&](const batch::BatchOptions& o, double* out) {
-         static_cast<void>(batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::xyzw, out, o));
-       }}},
+      {"apply quat",
+       {3,
+        [&](const batch::BatchOptions& o, double* out) {
+          batch::ApplyOptions a;
+          a.threads = o.threads;
+          static_cast<void>(
+              batch::apply_quaternions(q.data(), n, v.data(), n, n, QuaternionOrder::xyzw, out, a));
+        }}},
+      {"apply matrix 1 x N",
+       {3,
+        [&](const batch::BatchOptions& o, double* out) {
+          batch::ApplyOptions a;
+          a.threads = o.threads;
+          a.inverse = true;
+          static_cast<void>(batch::apply_matrices(m.data(), 1, v.data(), n, n, out, a));
+        }}},
+      {"inverse quat",
+       {4,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out, o));
+        }}},
+      {"inverse matrix",
+       {9, [&](const batch::BatchOptions& o,
+               double* out) { static_cast<void>(batch::inverse_matrices(m.data(), n, out, o)); }}},
+      {"compose quat",
+       {4,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(batch::compose_quaternions(q.data(), n, q2.data(), n, n,
+                                                       QuaternionOrder::xyzw, out, o));
+        }}},
+      {"compose matrix",
+       {9,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(batch::compose_matrices(m.data(), n, m.data(), 1, n, out, o));
+        }}},
+      {"geodesic",
+       {1,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(batch::geodesic_distance_quaternions(q.data(), n, q2.data(), n, n,
+                                                                 QuaternionOrder::xyzw, out, o));
+        }}},
+      {"rotvec -> matrix",
+       {9, [&](const batch::BatchOptions& o,
+               double* out) { static_cast<void>(batch::rotvec_to_matrix(r.data(), n, out, o)); }}},
+      {"matrix -> rotvec",
+       {3, [&](const batch::BatchOptions& o,
+               double* out) { static_cast<void>(batch::matrix_to_rotvec(m.data(), n, out, o)); }}},
+      {"rotvec -> quat",
+       {4,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(
+              batch::rotvec_to_quaternion(r.data(), n, QuaternionOrder::xyzw, out, o));
+        }}},
+      {"axis-angle -> matrix",
+       {9,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(batch::axis_angle_to_matrix(v.data(), n, r.data(), n, n, out, o));
+        }}},
+      {"quat -> matrix",
+       {9,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(
+              batch::quaternion_to_matrix(q.data(), n, QuaternionOrder::xyzw, out, o));
+        }}},
   };
   for (const std::string& target : batch::available_targets()) {
     SCOPED_TRACE(target);
@@ -584,9 +617,11 @@ void mean_matches_eigen() {
         Quaternion<double> qi = (centre * d).normalized();
         if (i % 2) qi = Quaternion<double>::from_wxyz(-qi.w(), -qi.x(), -qi.y(), -qi.z());
         const auto c = qi.to_xyzw();
-        for (int k = 0; k < 4; ++k) q[4 * i + static_cast<std::size_t>(k)] = static_cast<T>(c[static_cast<std::size_t>(k)]);
+        for (int k = 0; k < 4; ++k)
+          q[4 * i + static_cast<std::size_t>(k)] = static_cast<T>(c[static_cast<std::size_t>(k)]);
         w[i] = static_cast<T>(uw(rng));
-        to_matrix(Quaternion<T>::from(QuaternionOrder::xyzw, q.data() + 4 * i)).to_row_major(m.data() + 9 * i);
+        to_matrix(Quaternion<T>::from(QuaternionOrder::xyzw, q.data() + 4 * i))
+            .to_row_major(m.data() + 9 * i);
       }
       for (bool weighted : {false, true}) {
         const T* wp = weighted ? w.data() : nullptr;
@@ -599,7 +634,8 @@ void mean_matches_eigen() {
           const long double wi = weighted ? w[i] : 1;
           K += wi * e * e.transpose();
           for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) M(r, c) += wi * m[9 * i + static_cast<std::size_t>(3 * r + c)];
+            for (int c = 0; c < 3; ++c)
+              M(r, c) += wi * m[9 * i + static_cast<std::size_t>(3 * r + c)];
         }
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix<long double, 4, 4>> es(K);
         const Eigen::Matrix<long double, 4, 1> top = es.eigenvectors().col(3);
@@ -611,17 +647,20 @@ void mean_matches_eigen() {
         EXPECT_NEAR(static_cast<double>(std::fabs(dot)), 1.0, tol) << n;
         EXPECT_GE(got[3], T(0));  // canonical: w >= 0
         // Matrices: the nearest rotation to sum w R (polar factor by SVD; det > 0 here).
-        Eigen::JacobiSVD<Eigen::Matrix<long double, 3, 3>> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::JacobiSVD<Eigen::Matrix<long double, 3, 3>> svd(
+            M, Eigen::ComputeFullU | Eigen::ComputeFullV);
         const Eigen::Matrix<long double, 3, 3> P = svd.matrixU() * svd.matrixV().transpose();
         T gm[9];
         ASSERT_EQ(batch::mean_matrices(m.data(), n, wp, gm), 0u);
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c)
-            EXPECT_NEAR(static_cast<double>(gm[3 * r + c]), static_cast<double>(P(r, c)), sizeof(T) == 8 ? 1e-13 : 2e-6);
+            EXPECT_NEAR(static_cast<double>(gm[3 * r + c]), static_cast<double>(P(r, c)),
+                        sizeof(T) == 8 ? 1e-13 : 2e-6);
         // The quaternion and matrix means are the same rotation.
         const Mat3<T> from_q = to_matrix(Quaternion<T>::from(QuaternionOrder::xyzw, got));
         for (int k = 0; k < 9; ++k)
-          EXPECT_NEAR(static_cast<double>(from_q.m[static_cast<std::size_t>(k)]), static_cast<double>(gm[k]), sizeof(T) == 8 ? 1e-12 : 1e-5);
+          EXPECT_NEAR(static_cast<double>(from_q.m[static_cast<std::size_t>(k)]),
+                      static_cast<double>(gm[k]), sizeof(T) == 8 ? 1e-12 : 1e-5);
         // Threads: the same bits.
         batch::BatchOptions o;
         o.threads = 3;
@@ -647,9 +686,11 @@ void mean_matches_eigen() {
         for (int k = 0; k < 4; ++k) nu[4 * 7 + static_cast<std::size_t>(k)] *= T(1.1);
         batch::BatchOptions o;
         o.unit_tolerance = 1e-4;
-        EXPECT_EQ(batch::mean_quaternions(nu.data(), n, QuaternionOrder::xyzw, nullptr, got, o), 1u);
+        EXPECT_EQ(batch::mean_quaternions(nu.data(), n, QuaternionOrder::xyzw, nullptr, got, o),
+                  1u);
         std::vector<T> zero(n, T(0));
-        EXPECT_EQ(batch::mean_quaternions(q.data(), n, QuaternionOrder::xyzw, zero.data(), got), 0u);
+        EXPECT_EQ(batch::mean_quaternions(q.data(), n, QuaternionOrder::xyzw, zero.data(), got),
+                  0u);
         EXPECT_TRUE(std::isnan(got[0]));  // weights sum to 0
       }
     }

@@ -195,8 +195,8 @@ struct ApplyOptions : BatchOptions {
 
 /// out_i = compose(a_i, b_i).canonical() (Hamilton product a_i b_i, ops/compose.hpp), n x 4;
 /// a_count and b_count are n or 1.
-[[nodiscard]] std::size_t compose_quaternions(const double* a, std::size_t a_count,
-                                              const double* b, std::size_t b_count, std::size_t n,
+[[nodiscard]] std::size_t compose_quaternions(const double* a, std::size_t a_count, const double* b,
+                                              std::size_t b_count, std::size_t n,
                                               QuaternionOrder order, double* out,
                                               const BatchOptions& options = {});
 [[nodiscard]] std::size_t compose_quaternions(const float* a, std::size_t a_count, const float* b,
@@ -243,8 +243,7 @@ struct ApplyOptions : BatchOptions {
 [[nodiscard]] std::size_t axis_angle_to_quaternion(const double* axes, std::size_t axis_count,
                                                    const double* angles, std::size_t angle_count,
                                                    std::size_t n, QuaternionOrder order,
-                                                   double* quats,
-                                                   const BatchOptions& options = {});
+                                                   double* quats, const BatchOptions& options = {});
 [[nodiscard]] std::size_t axis_angle_to_quaternion(const float* axes, std::size_t axis_count,
                                                    const float* angles, std::size_t angle_count,
                                                    std::size_t n, QuaternionOrder order,
@@ -270,8 +269,8 @@ struct ApplyOptions : BatchOptions {
 [[nodiscard]] std::size_t mean_quaternions(const double* quats, std::size_t n,
                                            QuaternionOrder order, const double* weights,
                                            double* out, const BatchOptions& options = {});
-[[nodiscard]] std::size_t mean_quaternions(const float* quats, std::size_t n,
-                                           QuaternionOrder order, const float* weights, float* out,
+[[nodiscard]] std::size_t mean_quaternions(const float* quats, std::size_t n, QuaternionOrder order,
+                                           const float* weights, float* out,
                                            const BatchOptions& options = {});
 /// The weighted chordal L2 mean of n rotation matrices: nearest_rotation(sum_i w_i R_i / sum_i
 /// w_i) (convert/rotation_check.hpp, the 4x4 eigenproblem once), the sum as in
