@@ -1,7 +1,7 @@
 // The toolkit in NumPy form: rotation vectors and axis-angle, composition, inverse, applying to
 // vectors, slerp, geodesic distance, the chordal mean, Euler-rate kinematics and small-angle
-// matrices. Rotation vectors, axis-angle -> rotation, compose, inverse, apply, geodesic distance
-// and mean call the batch
+// matrices. Rotation vectors, axis-angle, compose, inverse, apply, geodesic distance and mean
+// call the batch
 // engine (gimbal/batch/batch.hpp: SIMD kernels, the policy's input test inside them, validated
 // by the count they return); a call whose count is not 0 takes the checked path, a loop over
 // the scalar C++ core (gimbal/convert, gimbal/ops) that names the problem or normalises. The
@@ -249,21 +249,36 @@ py::object from_axis_angle_py(const py::object& axis, const py::object& angle, R
 }
 
 template <class T>
-py::object to_axis_angle_impl(const Plan& p, const RotationReader<T>& rd, bool degrees) {
+py::object to_axis_angle_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
+                              const RotationPolicy& pol, bool degrees) {
   py::array_t<T> axis(p.out_shape({3}));
   py::array_t<T> angle(p.shape);
   T* ax = axis.mutable_data();
   T* an = angle.mutable_data();
   const T k = degrees ? kRadToDeg<T> : T(1);
-  run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
-    failed = 0;
-    Quaternion<T> q;
-    if (!rd.quat(p, 0, i, q, f)) return false;
-    const AxisAngle<T> aa = to_axis_angle(q);
-    store(aa.axis, ax + 3 * i);
-    an[i] = aa.angle * k;
-    return true;
-  });
+  // The batch kernel (kernel_rotvec.cpp, ToAxisAngle; matrices through the batch matrix ->
+  // quaternion) with the policy's test in the engine; a non-zero count takes the checked loop.
+  std::size_t bad = 0;
+  {
+    py::gil_scoped_release release;
+    const batch::BatchOptions bo = engine_checks<T>(rep, pol);
+    bad = rep == Rep::matrix
+              ? batch::matrix_to_axis_angle(p.at<T>(0, 0), p.count, ax, an, bo)
+              : batch::quaternion_to_axis_angle(p.at<T>(0, 0), p.count, qo, ax, an, bo);
+    if (bad == 0 && degrees) scale_in_place(an, p.count, k);
+  }
+  if (bad != 0) {
+    const RotationReader<T> rd = make_reader<T>(p, rep, qo, pol, {0});
+    run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
+      failed = 0;
+      Quaternion<T> q;
+      if (!rd.quat(p, 0, i, q, f)) return false;
+      const AxisAngle<T> aa = to_axis_angle(q);
+      store(aa.axis, ax + 3 * i);
+      an[i] = aa.angle * k;
+      return true;
+    });
+  }
   if (p.shape.empty()) return py::make_tuple(axis, py::float_(an[0]));
   return py::make_tuple(axis, angle);
 }
@@ -277,10 +292,8 @@ py::object to_axis_angle_py(const py::object& rot, const char* name, Rep want, b
                                                    ? ": expected shape (3, 3) or (..., 3, 3)"
                                                    : ": expected shape (4,) or (..., 4)"));
   if (p.dtype == DType::f64)
-    return to_axis_angle_impl<double>(p, make_reader<double>(p, rep, order(scalar_first), pol, {0}),
-                                      degrees);
-  return to_axis_angle_impl<float>(p, make_reader<float>(p, rep, order(scalar_first), pol, {0}),
-                                   degrees);
+    return to_axis_angle_impl<double>(p, rep, order(scalar_first), pol, degrees);
+  return to_axis_angle_impl<float>(p, rep, order(scalar_first), pol, degrees);
 }
 
 // ---------------------------------------------------------------------------------------------

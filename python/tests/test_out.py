@@ -176,3 +176,21 @@ def test_results_match_scipy_large(data):
     ref = a.mean().as_quat()
     assert min(np.abs(m - ref).max(), np.abs(m + ref).max()) < 1e-10
     np.testing.assert_allclose(gimbal.mean(a.as_matrix()), a.mean().as_matrix(), atol=1e-10)
+
+
+def test_axis_angle_from_rotations_match_scipy():
+    rng = np.random.default_rng(9)
+    n = 20_001
+    q = unit_quats(rng, n)
+    ref = Rotation.from_quat(q).as_rotvec()
+    for axis, angle in (gimbal.quaternion_to_axis_angle(q), gimbal.matrix_to_axis_angle(Rotation.from_quat(q).as_matrix())):
+        np.testing.assert_allclose(axis * angle[:, None], ref, atol=1e-12)
+        np.testing.assert_allclose(np.linalg.norm(axis, axis=1), 1, atol=1e-15)
+    axis, angle = gimbal.quaternion_to_axis_angle(q, degrees=True)
+    np.testing.assert_allclose(np.deg2rad(angle), np.linalg.norm(ref, axis=1), atol=1e-12)
+    axis, angle = gimbal.quaternion_to_axis_angle([0, 0, 0, 1])
+    assert angle == 0 and list(axis) == [1, 0, 0]
+    with pytest.raises(ValueError, match="not a unit quaternion"):
+        gimbal.quaternion_to_axis_angle(q * 1.01)
+    a2, g2 = gimbal.quaternion_to_axis_angle(q * (1 + 1e-7))  # within tol: normalised
+    np.testing.assert_allclose(a2 * g2[:, None], ref, atol=1e-12)

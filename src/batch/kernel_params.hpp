@@ -127,6 +127,10 @@ struct TypedKernels {
   /// quaternions (n x 4) or matrices (n x 9), as to_quaternion(AxisAngle) (kernel_rotvec.cpp).
   KernelCount (*axis_angle)(const T* axes, bool axis_one, const T* angles, bool angle_one,
                             std::size_t n, bool matrix, bool xyzw, T* out) = nullptr;
+  /// Quaternions (n x 4) or matrices (n x 9) -> axis-angle (n x 3 unit axes, n angles), as
+  /// to_axis_angle (kernel_rotvec.cpp).
+  KernelCount (*to_axis_angle)(const T* in, std::size_t n, bool matrix, bool xyzw,
+                               const InputChecks<T>& c, T* axes, T* angles) = nullptr;
   /// Rotation operations (kernel_rotation_ops.cpp). An operand flagged `one` is a single
   /// element used in every lane (a broadcast), else one per element.
   KernelCount (*apply_quaternion)(const T* q, bool q_one, const T* v, bool v_one, std::size_t n,

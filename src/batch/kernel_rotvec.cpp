@@ -388,6 +388,74 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
                 : StreamBlocks<4, K>(d, n, out, block, wide);
 }
 
+/// Quaternions or matrices -> axis-angle, as to_axis_angle(Quaternion): canonical sign,
+/// n = |v|, axis (1/n) v, angle 2 atan2(n, w); the identity (n = 0) gives axis +x, angle 0.
+/// Matrices through MatrixToQuaternionLanes (the batch matrix_to_quaternion). Refused and
+/// non-finite lanes compute the identity instead and come out NaN; a vector with a lane whose
+/// norm the scalar's scaled_norm rescales takes the scalar to_axis_angle of the lanes'
+/// quaternions.
+template <class T>
+detail::KernelCount ToAxisAngle(const T* in, std::size_t n, bool matrix, bool xyzw,
+                                const detail::InputChecks<T>& c, T* axes, T* angles) {
+  const hn::ScalableTag<T> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t N = hn::Lanes(d);
+  const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
+  const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  std::size_t i = 0, nonfinite = 0;
+  for (; i + N <= n; i += N) {
+    V w, x, y, z;
+    hn::Mask<decltype(d)> bad;
+    if (matrix) {
+      V R[9];
+      LoadMatrices(d, in + 9 * i, R);
+      bad = NonFinite(d, R);
+      if (c.rotation) bad = hn::Or(bad, NotRotation(d, R, c.rotation_tolerance));
+      if (HWY_UNLIKELY(!hn::AllFalse(d, bad)))
+        for (int k = 0; k < 9; ++k) R[k] = hn::IfThenElse(bad, k % 4 == 0 ? one : zero, R[k]);
+      MatrixToQuaternionLanes(d, R, w, x, y, z);
+    } else {
+      LoadQuats(d, in + 4 * i, xyzw, w, x, y, z);
+      bad = NonFinite(d, w, x, y, z);
+      if (c.unit) bad = hn::Or(bad, NotUnit(d, w, x, y, z, c.unit_tolerance));
+      if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {
+        w = hn::IfThenElse(bad, one, w);
+        x = hn::IfThenElse(bad, zero, x);
+        y = hn::IfThenElse(bad, zero, y);
+        z = hn::IfThenElse(bad, zero, z);
+      }
+      Canonicalize(d, w, x, y, z);
+    }
+    const V ss = hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z));
+    const V nrm = hn::Sqrt(ss);
+    V ax, ay, az, an;
+    if (HWY_LIKELY(hn::AllTrue(d, PlainNorm3(d, x, y, z, ss, nrm)))) {
+      const auto null = hn::Eq(nrm, zero);
+      const V inv = hn::Div(one, hn::IfThenElse(null, one, nrm));  // T(1) / n, as the scalar
+      ax = hn::IfThenElse(null, one, hn::Mul(inv, x));
+      ay = hn::IfThenZeroElse(null, hn::Mul(inv, y));
+      az = hn::IfThenZeroElse(null, hn::Mul(inv, z));
+      an = hn::IfThenZeroElse(null, hn::Mul(two, Atan2(d, nrm, w)));
+    } else {
+      HWY_ALIGN T qs[4 * hn::MaxLanes(d)], a3[3 * hn::MaxLanes(d)], a1[hn::MaxLanes(d)];
+      StoreQuats(d, w, x, y, z, false, qs);
+      for (std::size_t j = 0; j < N; ++j) {
+        const gimbal::AxisAngle<T> aa =
+            to_axis_angle(Quaternion<T>::from(QuaternionOrder::wxyz, qs + 4 * j));
+        for (int k = 0; k < 3; ++k) a3[3 * j + static_cast<std::size_t>(k)] = aa.axis[k];
+        a1[j] = aa.angle;
+      }
+      hn::LoadInterleaved3(d, a3, ax, ay, az);
+      an = hn::Load(d, a1);
+    }
+    nonfinite += hn::CountTrue(d, bad);
+    hn::StoreInterleaved3(hn::IfThenElse(bad, nan, ax), hn::IfThenElse(bad, nan, ay),
+                          hn::IfThenElse(bad, nan, az), d, axes + 3 * i);
+    hn::StoreU(hn::IfThenElse(bad, nan, an), d, angles + i);
+  }
+  return {i, nonfinite};
+}
+
 void FillRotvec(detail::KernelTable& t) {
   t.d.rotvec_to_quaternion = &RotvecToQuaternion<double>;
   t.f.rotvec_to_quaternion = &RotvecToQuaternion<float>;
@@ -399,6 +467,8 @@ void FillRotvec(detail::KernelTable& t) {
   t.f.matrix_to_rotvec = &MatrixToRotvec<float>;
   t.d.axis_angle = &AxisAngle<double>;
   t.f.axis_angle = &AxisAngle<float>;
+  t.d.to_axis_angle = &ToAxisAngle<double>;
+  t.f.to_axis_angle = &ToAxisAngle<float>;
 }
 
 #else

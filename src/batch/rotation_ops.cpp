@@ -231,6 +231,27 @@ std::size_t axis_angle_t(const T* axes, std::size_t nx, const T* angles, std::si
       });
 }
 
+template <class T>
+std::size_t to_axis_angle_t(const T* in, std::size_t n, bool matrix, QuaternionOrder order, T* axes,
+                            T* angles, const BatchOptions& o) {
+  const auto* k = kernels<T>();
+  const auto kernel = k ? k->to_axis_angle : nullptr;
+  const InputChecks<T> c = detail::make_input_checks<T>(o);
+  const bool xyzw = xyzw_of(order);
+  const std::size_t w = matrix ? 9 : 4;
+  // Two outputs: the overlap test of run_two on the axes, and on the angles here.
+  const bool alias = detail::overlaps(in, n * w * sizeof(T), angles, n * sizeof(T));
+  return run_two<T>(
+      in, n, w, nullptr, 0, 0, axes, 3, n, alias ? 1u : thread_count(o),
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(in + w * b, e - b, matrix, xyzw, c, axes + 3 * b, angles + b)
+                      : KernelCount{};
+      },
+      [&](std::size_t i) {
+        return detail::to_axis_angle_one(in + w * i, matrix, xyzw, c, axes + 3 * i, angles + i);
+      });
+}
+
 // ---- means ----
 
 /// Elements per accumulation block: each block is summed in double, in vector lanes, and the
@@ -426,6 +447,14 @@ std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out, const
                                    const BatchOptions& options) {                                 \
     return axis_angle_t<T>(axes, axis_count, angles, angle_count, n, true, QuaternionOrder::wxyz, \
                            matrices, options);                                                    \
+  }                                                                                               \
+  std::size_t quaternion_to_axis_angle(const T* quats, std::size_t n, QuaternionOrder order,      \
+                                       T* axes, T* angles, const BatchOptions& options) {         \
+    return to_axis_angle_t<T>(quats, n, false, order, axes, angles, options);                     \
+  }                                                                                               \
+  std::size_t matrix_to_axis_angle(const T* matrices, std::size_t n, T* axes, T* angles,          \
+                                   const BatchOptions& options) {                                 \
+    return to_axis_angle_t<T>(matrices, n, true, QuaternionOrder::wxyz, axes, angles, options);   \
   }                                                                                               \
   std::size_t mean_quaternions(const T* quats, std::size_t n, QuaternionOrder order,              \
                                const T* weights, T* out, const BatchOptions& options) {           \

@@ -80,6 +80,27 @@ std::size_t axis_angle_one(const T* axis, const T* angle, bool matrix, bool xyzw
   return count_out(o, w);
 }
 
+/// to_axis_angle of one quaternion (4 numbers in `xyzw` order) or matrix (9), under the
+/// checks; NaN axis and angle for refused input.
+template <class T>
+std::size_t to_axis_angle_one(const T* x, bool matrix, bool xyzw, const InputChecks<T>& c, T* axis,
+                              T* angle) {
+  AxisAngle<T> aa;
+  if (matrix) {
+    const Mat3<T> m = Mat3<T>::from_row_major(x);
+    if (!finite_values(x, 9) || !passes_rotation(c, m))
+      return nan_out(axis, 3) + nan_out(angle, 1) - 1;
+    aa = to_axis_angle(m);
+  } else {
+    const Quaternion<T> q = Quaternion<T>::from(order_of(xyzw), x);
+    if (!finite_values(x, 4) || !passes_unit(c, q)) return nan_out(axis, 3) + nan_out(angle, 1) - 1;
+    aa = to_axis_angle(q);
+  }
+  for (int k = 0; k < 3; ++k) axis[k] = aa.axis[k];
+  angle[0] = aa.angle;
+  return count_out(axis, 3) | count_out(angle, 1);
+}
+
 template <class T>
 std::size_t matrix_to_rotvec_one(const T* x, const InputChecks<T>& c, T* o) {
   const Mat3<T> m = Mat3<T>::from_row_major(x);

@@ -434,6 +434,67 @@ void axis_angle_within_budget() {
 TEST(BatchRotationOps, AxisAngleWithinBudgetDouble) { axis_angle_within_budget<double>(); }
 TEST(BatchRotationOps, AxisAngleWithinBudgetFloat) { axis_angle_within_budget<float>(); }
 
+template <class T>
+void to_axis_angle_within_budget() {
+  std::mt19937_64 rng(test::test_seed() + 8);
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    for (std::size_t n : kSizes)
+      for (QuaternionOrder order : kOrders) {
+        std::vector<T> q = hard_quats<T>(rng, n, order);
+        if (n > 100) {
+          q[4 * 20] = std::numeric_limits<T>::quiet_NaN();
+          for (std::size_t k = 0; k < 4; ++k) q[4 * 21 + k] *= T(3);  // not unit: scale-free
+          q[4 * 22 + 1] = T(1e-160);  // a tiny vector part beside a zero one (scalar path)
+        }
+        std::vector<T> axes(3 * n), angles(n);
+        const std::size_t bad =
+            batch::quaternion_to_axis_angle(q.data(), n, order, axes.data(), angles.data());
+        std::size_t expected = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool b = !finite_all(q.data() + 4 * i, 4);
+          expected += b ? 1 : 0;
+          if (b) {
+            EXPECT_TRUE(std::isnan(angles[i]) && std::isnan(axes[3 * i]));
+            continue;
+          }
+          const AxisAngle<T> ref = to_axis_angle(Quaternion<T>::from(order, q.data() + 4 * i));
+          for (std::size_t k = 0; k < 3; ++k)
+            EXPECT_LE(test::unit_ulp_distance(axes[3 * i + k], ref.axis[static_cast<int>(k)]),
+                      kBatchUlpBudget)
+                << "axis " << i;
+          EXPECT_LE(test::ulp_distance(angles[i], ref.angle), kBatchUlpBudget) << "angle " << i;
+        }
+        EXPECT_EQ(bad, expected);
+        // Matrices: the batch matrix -> quaternion composed with the quaternion kernel.
+        std::vector<T> m(9 * n), qm(4 * n), ax2(3 * n), an2(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!finite_all(q.data() + 4 * i, 4)) {
+            for (std::size_t k = 0; k < 9; ++k) m[9 * i + k] = std::numeric_limits<T>::quiet_NaN();
+            continue;
+          }
+          to_matrix(Quaternion<T>::from(order, q.data() + 4 * i).normalized())
+              .to_row_major(m.data() + 9 * i);
+        }
+        EXPECT_EQ(batch::matrix_to_axis_angle(m.data(), n, axes.data(), angles.data()), expected);
+        static_cast<void>(
+            batch::matrix_to_quaternion(m.data(), n, QuaternionOrder::wxyz, qm.data()));
+        static_cast<void>(batch::quaternion_to_axis_angle(qm.data(), n, QuaternionOrder::wxyz,
+                                                          ax2.data(), an2.data()));
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool b = !finite_all(m.data() + 9 * i, 9);
+          expect_bits(axes.data() + 3 * i, ax2.data() + 3 * i, 3, b, "matrix -> axis", i);
+          expect_bits(angles.data() + i, an2.data() + i, 1, b, "matrix -> angle", i);
+        }
+      }
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+TEST(BatchRotationOps, ToAxisAngleWithinBudgetDouble) { to_axis_angle_within_budget<double>(); }
+TEST(BatchRotationOps, ToAxisAngleWithinBudgetFloat) { to_axis_angle_within_budget<float>(); }
+
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitDouble) { apply_matches_scalar<double>(); }
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitFloat) { apply_matches_scalar<float>(); }
 TEST(BatchRotationOps, InverseComposeMatchScalarBitForBitDouble) {

@@ -258,6 +258,22 @@ struct ApplyOptions : BatchOptions {
                                                std::size_t n, float* matrices,
                                                const BatchOptions& options = {});
 
+/// quats (n x 4, `order`, any non-zero norm) -> unit axes (n x 3) and angles (n, in [0, pi]),
+/// as to_axis_angle(Quaternion) (the identity: axis +x, angle 0); returns the non-finite count.
+[[nodiscard]] std::size_t quaternion_to_axis_angle(const double* quats, std::size_t n,
+                                                   QuaternionOrder order, double* axes,
+                                                   double* angles,
+                                                   const BatchOptions& options = {});
+[[nodiscard]] std::size_t quaternion_to_axis_angle(const float* quats, std::size_t n,
+                                                   QuaternionOrder order, float* axes,
+                                                   float* angles, const BatchOptions& options = {});
+/// matrices (n x 9) -> axes and angles, as to_axis_angle(Mat3), through the batch
+/// matrix_to_quaternion in registers.
+[[nodiscard]] std::size_t matrix_to_axis_angle(const double* matrices, std::size_t n, double* axes,
+                                               double* angles, const BatchOptions& options = {});
+[[nodiscard]] std::size_t matrix_to_axis_angle(const float* matrices, std::size_t n, float* axes,
+                                               float* angles, const BatchOptions& options = {});
+
 /// The weighted chordal L2 mean of n unit quaternions (SciPy's Rotation.mean, Markley et al.):
 /// the dominant eigenvector of K = sum_i w_i q_i q_i^T, canonical sign, written to out[0..4) in
 /// `order`. K is summed in double (float input too) in vector lanes over fixed blocks of 1024
