@@ -7,8 +7,9 @@
 
 Every gimbal call runs with its default input check on (matrices and quaternions tested
 against the tolerance policy inside the batch engine), and "raw" times the C++ batch call with
-the same check (_time_batch(checked=True)). The toolkit rows (apply, compose, ...) have no raw
-batch call to compare with: they are loops over the scalar C++ core.
+the same check (_time_batch(checked=True)). The toolkit rows (apply, compose, ...) call the
+batch engine's rotation operations but have no raw-call column here; bench_floor.py times
+every function against SciPy and the streaming floor, with and without out=.
 
 Each figure is the best of --repeats calls (SciPy: --scipy-repeats). SciPy times the whole user
 operation (Rotation.from_matrix(R).as_euler(seq) etc.), as a SciPy user must write it.
