@@ -33,19 +33,33 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/gimbal-fuzz.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 artifacts="$here/$build/fuzz-artifacts"
 mkdir -p "$artifacts"
-status=0
-for t in $targets; do
+# One target: its seeds copied to a scratch corpus, then libFuzzer for $seconds; the log in
+# $work/$t.log, the exit status its verdict.
+run_one() {
+  local t=$1
   mkdir -p "$work/$t"
   [ -d "fuzz/corpus/$t" ] && cp -R "fuzz/corpus/$t/." "$work/$t/"
-  dict=()
+  local dict=()
   [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
   echo "== fuzz: $t for ${seconds}s ($(ls "$work/$t" | wc -l) seeds)"
-  log="$work/$t.log"
   # -timeout: any single input running 5 s is a hang; -rss_limit_mb: a leak or blow-up.
-  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=0 \
-     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     "$build/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len=512 \
-       -print_final_stats=1 -artifact_prefix="$artifacts/$t-" "${dict[@]}" "$work/$t" >"$log" 2>&1; then
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=0 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$build/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len=512 \
+    -print_final_stats=1 -artifact_prefix="$artifacts/$t-" "${dict[@]}" "$work/$t" >"$work/$t.log" 2>&1
+}
+# The targets run side by side (each is one process; their time is bounded, not their work),
+# then each verdict is read in order.
+declare -A pid
+for t in $targets; do
+  run_one "$t" &
+  pid[$t]=$!
+done
+status=0
+for t in $targets; do
+  log="$work/$t.log"
+  if wait "${pid[$t]}"; then
+    echo "== fuzz: $t"
     grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::new_units_added)" "$log" || true
   else
     status=1

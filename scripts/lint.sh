@@ -28,13 +28,12 @@ fi
 tidy_sources=("${units[@]}" tests/core/test_assert.cpp tests/core/test_flat_arrays.cpp)
 echo "lint: clang-tidy on ${#tidy_sources[@]} translation units"
 # GCC 12 defaults to C++17, so the compile commands carry no -std flag; clang-tidy's does not.
+# One process per core; a unit that fails is run again to print its findings.
 status=0
-for f in "${tidy_sources[@]}"; do
-  clang-tidy-14 -p "$build" --quiet --extra-arg=-std=c++17 --extra-arg=-Wno-gnu-zero-variadic-macro-arguments "$f" 2>/dev/null || {
-    clang-tidy-14 -p "$build" --quiet --extra-arg=-std=c++17 --extra-arg=-Wno-gnu-zero-variadic-macro-arguments "$f" 2>&1 | grep -E "error:|warning:"
-    status=1
-  }
-done
+printf '%s\0' "${tidy_sources[@]}" | xargs -0 -n 1 -P "$(nproc)" bash -c '
+  tidy=(clang-tidy-14 -p "$1" --quiet --extra-arg=-std=c++17 --extra-arg=-Wno-gnu-zero-variadic-macro-arguments)
+  "${tidy[@]}" "$2" 2>/dev/null || { "${tidy[@]}" "$2" 2>&1 | grep -E "error:|warning:"; exit 1; }' tidy "$build" ||
+  status=1
 # [[nodiscard]] on every value-returning function of the public headers (clang-query; the
 # matcher and its self-test fixture are in scripts/lint/).
 query_for() { sed "s#FILES#$1#" scripts/lint/nodiscard.query.in; }

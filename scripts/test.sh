@@ -22,6 +22,20 @@ release() {
   cmake --build build -j"$jobs"
   ctest --test-dir build --output-on-failure -j"$jobs"
 }
+# The wheels, then two things side by side: the Python suites (scripts/test_python.sh, one
+# process at a time) and the sdist, pip-installed with Debian's Highway/SLEEF/pybind11 hidden
+# (scripts/test_sdist.sh, a C++ build; GIMBAL_SKIP_SDIST=1 skips it). Its output follows.
+python_and_sdist() {
+  bash scripts/wheels.sh "$here/build/py/dist"
+  local log=$here/build/sdist-stage.log pid rc=0 sdist_rc=0
+  bash scripts/test_sdist.sh >"$log" 2>&1 &
+  pid=$!
+  GIMBAL_PY_WORK=$here/build/py GIMBAL_PY_WHEELS_BUILT=1 bash scripts/test_python.sh || rc=$?
+  wait "$pid" || sdist_rc=$?
+  cat "$log"
+  [ "$sdist_rc" = 0 ] || echo "== sdist stage FAILED (exit $sdist_rc)" >&2
+  [ "$rc" = 0 ] && [ "$sdist_rc" = 0 ]
+}
 lint() {
   [ "${GIMBAL_SKIP_LINT:-0}" = 1 ] && { echo "== lint: skipped (GIMBAL_SKIP_LINT=1)"; return; }
   echo "== clang-format + clang-tidy"
@@ -39,9 +53,7 @@ stage "Release build and ctest" release
 stage ".deb" bash scripts/test_deb.sh
 # Every example in README.md and docs/*.md; GIMBAL_SKIP_DOC_EXAMPLES=1 skips it.
 stage "doc examples" bash scripts/test_docs_examples.sh
-stage "Python wheels and suites" bash scripts/test_python.sh
-# The sdist, pip-installed with Debian's Highway/SLEEF/pybind11 hidden; GIMBAL_SKIP_SDIST=1 skips it.
-stage "sdist" bash scripts/test_sdist.sh
+stage "Python wheels, suites and sdist" python_and_sdist
 # The API reference (Doxygen, Sphinx), warnings as errors, link check.
 stage "API reference" bash scripts/docs.sh
 stage "web page" bash scripts/test_web.sh

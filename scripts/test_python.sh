@@ -14,7 +14,8 @@
 #   bash scripts/test_python.sh          (called by scripts/test.sh)
 # Environment: GIMBAL_PY_WORK (default build/py) holds the wheels and the venvs;
 # GIMBAL_PY_QUICK="3.13" runs only an import check and a subset of the suite on the versions
-# named (default: none, the whole suite everywhere); GIMBAL_PY_NO_HIDE=1 skips the namespace (for
+# named (default "3.13": it has the same NumPy 2.5.5 / SciPy 1.18.1 pins as 3.12, whose whole
+# suite runs; GIMBAL_PY_QUICK= runs the whole suite everywhere); GIMBAL_PY_NO_HIDE=1 skips the namespace (for
 # machines without mount namespaces; the ldd check still runs).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,8 +24,8 @@ work=${GIMBAL_PY_WORK:-$here/build/py}
 start=$SECONDS
 mkdir -p "$work"
 
-# 1. The wheels.
-bash scripts/wheels.sh "$work/dist"
+# 1. The wheels (GIMBAL_PY_WHEELS_BUILT=1: scripts/test.sh has just made them in "$work/dist").
+[ "${GIMBAL_PY_WHEELS_BUILT:-0}" = 1 ] || bash scripts/wheels.sh "$work/dist"
 wheels_done=$SECONDS
 
 # 2. The namespace runner: a private mount namespace (root: unshare -m; otherwise a user
@@ -100,7 +101,7 @@ for line in "${pythons[@]}"; do
   wheel=$(ls "$work"/dist/gimbal-*-"$tag"-"$tag"-manylinux*.whl)
   fresh=$work/venv-test-$minor
   quick=0
-  [[ " ${GIMBAL_PY_QUICK:-} " == *" $minor "* ]] && quick=1
+  [[ " ${GIMBAL_PY_QUICK-3.13} " == *" $minor "* ]] && quick=1
   what="the whole suite"
   [ "$quick" = 1 ] && what="import check and test_interface + test_vs_scipy (GIMBAL_PY_QUICK)"
   echo "== python $minor: $(basename "$wheel"), fresh venv, system libhwy/libsleef hidden (${#hidden[@]} files), $what"

@@ -33,28 +33,33 @@ endforeach()
 
 # Every public header compiles on its own (includes what it uses): one translation unit per
 # header, built with the tests, and a ctest that fails when that target does not build.
-file(GLOB_RECURSE _gimbal_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
-     CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/gimbal/*.hpp)
-set(_gimbal_header_units)
-foreach(h ${_gimbal_public_headers})
-  if(h STREQUAL "gimbal/eigen.hpp")
-    continue()  # needs Eigen: added below when it is found
+# GIMBAL_HEADER_CHECK=OFF leaves it out (the clang sanitizer stage: the GCC build checks it and
+# scripts/lint.sh reads its units from there).
+option(GIMBAL_HEADER_CHECK "Compile every public header on its own (gimbal_header_check)" ON)
+if(GIMBAL_HEADER_CHECK)
+  file(GLOB_RECURSE _gimbal_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+       CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/gimbal/*.hpp)
+  set(_gimbal_header_units)
+  foreach(h ${_gimbal_public_headers})
+    if(h STREQUAL "gimbal/eigen.hpp")
+      continue()  # needs Eigen: added below when it is found
+    endif()
+    string(MAKE_C_IDENTIFIER ${h} _unit)
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/${_unit}.cpp)
+    file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"${h}\"  // and nothing before it\n")
+    list(APPEND _gimbal_header_units ${_file})
+  endforeach()
+  add_library(gimbal_header_check OBJECT ${_gimbal_header_units})
+  target_link_libraries(gimbal_header_check PRIVATE gimbal::gimbal)
+  find_package(Eigen3 3.4 NO_MODULE QUIET)
+  if(TARGET Eigen3::Eigen)
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/gimbal_eigen_hpp.cpp)
+    file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"gimbal/eigen.hpp\"  // and nothing before it\n")
+    target_sources(gimbal_header_check PRIVATE ${_file})
+    target_link_libraries(gimbal_header_check PRIVATE Eigen3::Eigen)
   endif()
-  string(MAKE_C_IDENTIFIER ${h} _unit)
-  set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/${_unit}.cpp)
-  file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"${h}\"  // and nothing before it\n")
-  list(APPEND _gimbal_header_units ${_file})
-endforeach()
-add_library(gimbal_header_check OBJECT ${_gimbal_header_units})
-target_link_libraries(gimbal_header_check PRIVATE gimbal::gimbal)
-find_package(Eigen3 3.4 NO_MODULE QUIET)
-if(TARGET Eigen3::Eigen)
-  set(_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/gimbal_eigen_hpp.cpp)
-  file(CONFIGURE OUTPUT ${_file} CONTENT "#include \"gimbal/eigen.hpp\"  // and nothing before it\n")
-  target_sources(gimbal_header_check PRIVATE ${_file})
-  target_link_libraries(gimbal_header_check PRIVATE Eigen3::Eigen)
+  gimbal_set_warnings(gimbal_header_check)
+  add_test(NAME public_headers_compile_alone
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target gimbal_header_check)
+  set_tests_properties(public_headers_compile_alone PROPERTIES LABELS headers)
 endif()
-gimbal_set_warnings(gimbal_header_check)
-add_test(NAME public_headers_compile_alone
-         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target gimbal_header_check)
-set_tests_properties(public_headers_compile_alone PROPERTIES LABELS headers)
