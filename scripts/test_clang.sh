@@ -2,7 +2,7 @@
 # test_clang.sh: the second compiler and the run-time checks in one build. The C++ library and
 # its tests built again with clang 14 (Debian's clang++-14, scripts/setup.sh installs
 # it) beside the GCC 12 Release build: warnings as errors, Debug (no NDEBUG: GIMBAL_ASSERT on;
-# -O1 and line tables only keep it fast), AddressSanitizer (leak checks on) +
+# -O1 without debug information keeps it fast), AddressSanitizer (leak checks on) +
 # UndefinedBehaviorSanitizer, and every ctest test but the `slow` ones run on it. The batch
 # engine's dispatch targets (SSE4, AVX2, AVX3 as the CPU has them) are all exercised, each
 # against the scalar reference and MPFR. The Python module is left out: a sanitized extension
@@ -39,7 +39,7 @@ else
   # The CLI and its tests, and the one-header units, are left to the GCC build here (the
   # fuzzers run the CLI's row parser under both sanitizers), to keep the stage short.
   bash scripts/configure.sh "$build" "${common[@]}" -DCMAKE_BUILD_TYPE=Debug \
-    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DGIMBAL_SANITIZE=address,undefined \
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1" -DGIMBAL_SANITIZE=address,undefined \
     -DGIMBAL_BUILD_CLI=OFF -DGIMBAL_HEADER_CHECK=OFF "$@" >/dev/null
   cmake --build "$build" -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
