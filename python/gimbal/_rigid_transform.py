@@ -102,8 +102,9 @@ class RigidTransform:
                 f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
             )
         quat = rotation._quat
-        return RigidTransform._from_raw_matrix(
-            _gimbal.pose_from_components(np.zeros(quat.shape[:-1] + (3,)), quat, check=False))
+        # one compiled pass writing [R(q) 0; 0 0 0 1] (bind_rotation.cpp)
+        m = _gimbal._rt_from_quat(quat.reshape(-1, 4))
+        return RigidTransform._from_raw_matrix(m.reshape(quat.shape[:-1] + (4, 4)))
 
     @staticmethod
     def from_translation(translation) -> "RigidTransform":
@@ -340,13 +341,11 @@ class RigidTransform:
         axes = tuple(sorted(set(a % nb for a in axes))) if nb else ()
         t = self._matrix[..., :3, 3]
         if axes == tuple(range(nb)):
-            # over every axis: gimbal.mean of the rotation blocks themselves (the chordal mean,
-            # Rotation.mean's), with no conversion to quaternions first
-            r_block = _gimbal.mean(self._matrix[..., :3, :3], None if weights is None else w,
-                                   check=False)
-            t_mean = np.mean(t, axis=axes) if weights is None else \
-                np.sum(t * w[..., None], axis=axes) / np.sum(w)
-            return RigidTransform._from_raw_matrix(_make(t_mean, r_block))
+            # over every axis: gimbal.pose_mean, one pass over the 4x4 matrices (the chordal
+            # mean of the rotation blocks, Rotation.mean's, and the mean translation)
+            return RigidTransform._from_raw_matrix(
+                _gimbal.pose_mean(self._matrix, None if weights is None else w.reshape(-1),
+                                  check=False))
         if weights is None:
             r_mean = self.rotation.mean(axis=axes)
             t_mean = np.mean(t, axis=axes) if axes else t

@@ -50,40 +50,42 @@ Arg sized_arg(const py::object& obj, const char* name, py::ssize_t width, const 
 }
 
 /// True when every pose of argument k passes the policy in one vectorised pass
-/// (count_non_poses), so that a batch function can take the array as it is; false sends the
-/// caller to the per-element path (messages, orthonormalize).
+/// (count_non_poses; with check=False every entry finite), so that a batch function can take
+/// the array as it is; false sends the caller to the per-element path (messages,
+/// orthonormalize).
 template <class T>
 bool poses_clean(const Plan& p, std::size_t k, const RotationPolicy& pol) {
   if (pol.orthonormalize) return false;
   const T* x = static_cast<const T*>(p.args[k].in.array.data());
   const std::size_t n = p.args[k].in.count;
   py::gil_scoped_release release;
-  if (!pol.check) {
-    T s = T(0);
-    for (std::size_t i = 0; i < 16 * n; ++i) s += x[i] * T(0);
-    return s == s;
-  }
+  if (!pol.check) return all_finite(x, 16 * n);
   return count_non_poses(x, n, pol.tolerance<T>()) == 0;
 }
 
-/// The options of a batch call that checks its pose arguments `pose_args` as the policy does,
-/// or nothing when the per-element loop must run (orthonormalize, or check=False with a
-/// non-finite entry): with check=True the check is fused into the batch pass
-/// (rotation_tolerance: a pose take_pose refuses gives NaN outputs, counted), and a non-zero
-/// count sends the caller to the loop, which names the element and the reason.
+/// The options of a batch call that checks its pose arguments as the policy does, or nothing
+/// when the per-element loop must run (orthonormalize). The check is fused into the batch pass
+/// (rotation_tolerance: a pose it refuses gives NaN outputs, counted): with check=True the
+/// policy's tolerance; with check=False an infinite one, which refuses exactly the poses with a
+/// non-finite entry (the bottom row included) or a block of det <= 0 or whose R^T R overflows.
+/// A non-zero count sends the caller to the loop, which names the element and the reason (or,
+/// for a finite pose with check=False, computes the same numbers element by element).
 template <class T>
-std::optional<batch::BatchOptions> batch_checks(const Plan& p,
-                                                std::initializer_list<std::size_t> pose_args,
-                                                const RotationPolicy& pol) {
+std::optional<batch::BatchOptions> batch_checks(const RotationPolicy& pol) {
   if (pol.orthonormalize) return std::nullopt;
   batch::BatchOptions o;
-  if (pol.check) {
-    o.rotation_tolerance = static_cast<double>(pol.tolerance<T>());
-    return o;
-  }
-  for (const std::size_t k : pose_args)
-    if (!poses_clean<T>(p, k, pol)) return std::nullopt;
+  o.rotation_tolerance =
+      pol.check ? static_cast<double>(pol.tolerance<T>()) : std::numeric_limits<double>::infinity();
   return o;
+}
+
+/// The output of core shape `core`: a new array, or `out` checked as NumPy's out= (exact
+/// shape and dtype, C-contiguous, writeable, no overlap with any argument of p).
+template <class T>
+py::array_t<T> pose_output(const py::object& out, const Plan& p, std::vector<py::ssize_t> core) {
+  std::vector<const Input*> ins;
+  for (const auto& a : p.args) ins.push_back(&a.in);
+  return make_output<T>(out, p.out_shape(std::move(core)), ins);
 }
 
 /// Number of elements of argument k the batch call reads: p.count, or 1 when broadcast.
@@ -113,12 +115,10 @@ bool take_two_poses(const Plan& p, std::size_t i, const RotationPolicy& pol, Pos
 
 /// The loop of the functions of one pose (argument 0): out element i, of core shape `core`,
 /// is written by fn(pose i, out + width i).
+/// map_poses into `out` (a new array or the caller's out=), of the result's shape.
 template <class T, class Fn>
-py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::ssize_t> core,
-                     Fn&& fn) {
-  std::size_t width = 1;
-  for (const auto c : core) width *= static_cast<std::size_t>(c);
-  py::array_t<T> out(p.out_shape(std::move(core)));
+py::object map_poses_into(const Plan& p, const RotationPolicy& pol, py::array_t<T> out, Fn&& fn) {
+  const std::size_t width = p.count ? static_cast<std::size_t>(out.size()) / p.count : 0;
   T* o = out.mutable_data();
   run(p, [&](std::size_t i, Failure& f, std::size_t&) {
     Pose<T> x;
@@ -127,6 +127,13 @@ py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::s
     return true;
   });
   return std::move(out);
+}
+
+template <class T, class Fn>
+py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::ssize_t> core,
+                     Fn&& fn) {
+  return map_poses_into<T>(p, pol, py::array_t<T>(p.out_shape(std::move(core))),
+                           std::forward<Fn>(fn));
 }
 
 template <class T>
@@ -170,6 +177,15 @@ py::object from_components_py(const py::object& translation, const py::object& r
         bad = batch::poses_from_matrices(p.at<T>(0, 0), p.at<T>(1, 0), p.count, o);
       }
       if (bad == 0) return std::move(out);  // else a NaN translation: the loop names it
+    }
+    if (rep == Rep::quat && rd.clean[1] && p.args[0].stride == 3 && p.args[1].stride == 4) {
+      std::size_t bad;  // unit quaternions (clean): to_matrix of each, as the loop's reader
+      {
+        py::gil_scoped_release release;
+        bad = batch::poses_from_quaternions(p.at<T>(0, 0), p.at<T>(1, 0), p.count,
+                                            order(scalar_first), o);
+      }
+      if (bad == 0) return std::move(out);
     }
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       failed = 0;
@@ -217,14 +233,14 @@ py::object to_components_py(const py::object& pose, const std::string& rotation,
 // Algebra
 
 py::object compose_py(const py::object& a, const py::object& b, const py::object& tol,
-                      bool orthonormalize, bool check) {
+                      bool orthonormalize, bool check, const py::object& out_obj) {
   const Plan p = make_plan({pose_arg(a, "a"), pose_arg(b, "b")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
+    py::array_t<T> out = pose_output<T>(out_obj, p, {4, 4});
     T* o = out.mutable_data();
-    if (const auto opt = batch_checks<T>(p, {0, 1}, pol))
+    if (const auto opt = batch_checks<T>(pol))
       if (batch_done([&] {
             return batch::compose_poses(p.at<T>(0, 0), arg_count(p, 0), p.at<T>(1, 0),
                                         arg_count(p, 1), p.count, o, *opt);
@@ -241,28 +257,80 @@ py::object compose_py(const py::object& a, const py::object& b, const py::object
 }
 
 py::object inverse_py(const py::object& pose, const py::object& tol, bool orthonormalize,
-                      bool check) {
+                      bool check, const py::object& out_obj) {
   const Plan p = make_plan({pose_arg(pose, "pose")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    if (const auto opt = batch_checks<T>(p, {0}, pol)) {
-      py::array_t<T> out(p.out_shape({4, 4}));
+    py::array_t<T> out = pose_output<T>(out_obj, p, {4, 4});
+    if (const auto opt = batch_checks<T>(pol)) {
       T* o = out.mutable_data();
       if (batch_done([&] { return batch::inverse_poses(p.at<T>(0, 0), p.count, o, *opt); }))
         return std::move(out);
     }
-    return map_poses<T>(p, pol, {4, 4}, [](const Pose<T>& x, T* o) { store_pose(x.inverse(), o); });
+    return map_poses_into<T>(p, pol, std::move(out),
+                             [](const Pose<T>& x, T* o) { store_pose(x.inverse(), o); });
+  });
+}
+
+py::object mean_py(const py::object& pose, const py::object& weights, const py::object& tol,
+                   bool orthonormalize, bool check) {
+  const Plan p = make_plan({pose_arg(pose, "pose")});
+  if (p.count == 0) throw py::value_error("pose: the mean of no poses is undefined");
+  const RotationPolicy pol = take_policy(tol, orthonormalize, check);
+  return dispatch(p, [&](auto zero) -> py::object {
+    using T = decltype(zero);
+    py::array_t<T, py::array::c_style | py::array::forcecast> w;
+    if (!weights.is_none()) {
+      w = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(weights);
+      if (!w || static_cast<std::size_t>(w.size()) != p.count)
+        throw py::value_error("weights: expected " + std::to_string(p.count) +
+                              " weights, one per pose");
+    }
+    const T* wp = weights.is_none() ? nullptr : w.data();
+    py::array_t<T> out(std::vector<py::ssize_t>{4, 4});
+    T* o = out.mutable_data();
+    if (const auto opt = batch_checks<T>(pol)) {
+      std::size_t refused;
+      {
+        py::gil_scoped_release release;
+        refused = batch::mean_poses(p.at<T>(0, 0), p.count, wp, o, *opt);
+      }
+      if (refused == 0) {
+        if (!(o[0] == o[0])) throw py::value_error("weights: they sum to 0");
+        return std::move(out);
+      }
+    }
+    // A refused pose or weight (or orthonormalize): the first one named, else the poses as
+    // the policy takes them (orthonormalised), averaged as above.
+    std::vector<T> taken(16 * p.count);
+    run(p, [&](std::size_t i, Failure& f, std::size_t&) {
+      Pose<T> x;
+      if (!take_pose(p.at<T>(0, i), i, pol, x, f)) return false;
+      if (wp && !(std::isfinite(wp[i]) && wp[i] >= 0))
+        throw py::value_error("weights[" + std::to_string(i) + "] = " + std::to_string(wp[i]) +
+                              ": weights must be finite and >= 0");
+      store_pose(x, taken.data() + 16 * i);
+      return true;
+    });
+    std::size_t refused;
+    {
+      py::gil_scoped_release release;
+      refused = batch::mean_poses(taken.data(), p.count, wp, o);
+    }
+    if (refused != 0 || !(o[0] == o[0])) throw py::value_error("weights: they sum to 0");
+    return std::move(out);
   });
 }
 
 py::object apply_py(const py::object& pose, const py::object& points, bool direction,
-                    bool inverse_pose, const py::object& tol, bool orthonormalize, bool check) {
+                    bool inverse_pose, const py::object& tol, bool orthonormalize, bool check,
+                    const py::object& out_obj) {
   const Plan p = make_plan({pose_arg(pose, "pose"), vector_arg(points, "points")});
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({3}));
+    py::array_t<T> out = pose_output<T>(out_obj, p, {3});
     T* o = out.mutable_data();
     // The batch kernels when the poses pass the policy as they are and the points are not
     // broadcast (the common cases: one pose for many points, one pose per point).
@@ -276,7 +344,7 @@ py::object apply_py(const py::object& pose, const py::object& points, bool direc
         if (poses_clean<T>(p, 0, pol) &&
             batch_done([&] { return batch::apply_pose(p.at<T>(0, 0), x, p.count, o, direction); }))
           return std::move(out);
-      } else if (const auto opt = batch_checks<T>(p, {0}, pol)) {
+      } else if (const auto opt = batch_checks<T>(pol)) {
         if (batch_done(
                 [&] { return batch::apply_poses(p.at<T>(0, 0), x, p.count, o, direction, *opt); }))
           return std::move(out);
@@ -593,12 +661,15 @@ void bind_pose(py::module_& m) {
   m.def("pose_to_components", &to_components_py, kPoseToComponentsDoc, py::arg("pose"),
         py::kw_only(), py::arg("rotation") = "matrix", py::arg("scalar_first") = false, tol, ortho,
         check);
+  const auto out = py::arg("out") = py::none();
   m.def("pose_compose", &compose_py, kPoseComposeDoc, py::arg("a"), py::arg("b"), py::kw_only(),
-        tol, ortho, check);
+        tol, ortho, check, out);
   m.def("pose_inverse", &inverse_py, kPoseInverseDoc, py::arg("pose"), py::kw_only(), tol, ortho,
-        check);
+        check, out);
   m.def("pose_apply", &apply_py, kPoseApplyDoc, py::arg("pose"), py::arg("points"), py::kw_only(),
-        py::arg("direction") = false, py::arg("inverse") = false, tol, ortho, check);
+        py::arg("direction") = false, py::arg("inverse") = false, tol, ortho, check, out);
+  m.def("pose_mean", &mean_py, kPoseMeanDoc, py::arg("pose"), py::arg("weights") = py::none(),
+        py::kw_only(), tol, ortho, check);
   m.def("pose_interpolate", &interpolate_py, kPoseInterpolateDoc, py::arg("a"), py::arg("b"),
         py::arg("s"), py::kw_only(), py::arg("method") = "sclerp", tol, ortho, check);
   m.def("pose_interpolate_series", &interpolate_series_py, kPoseInterpolateSeriesDoc,

@@ -18,6 +18,7 @@
 #include <string>
 #include <utility>
 
+#include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/core/quaternion.hpp"
 #include "gimbal/ops/align_vectors.hpp"
@@ -392,6 +393,22 @@ QArray pose_of_translation_py(const QArray& t) {
   return out;
 }
 
+/// [R(q) 0; 0 0 0 1] (N, 4, 4) of the class's unit quaternions (N, 4), x y z w: one compiled
+/// pass (batch::poses_from_quaternions without a translation).
+QArray pose_of_quaternion_py(const QArray& q) {
+  if (q.ndim() != 2 || q.shape(1) != 4) throw py::value_error("q: expected shape (N, 4)");
+  const std::size_t n = static_cast<std::size_t>(q.shape(0));
+  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
+  std::size_t bad;
+  {
+    py::gil_scoped_release release;
+    bad = batch::poses_from_quaternions(nullptr, q.data(), n, batch::QuaternionOrder::xyzw,
+                                        out.mutable_data());
+  }
+  if (bad != 0) throw py::value_error("q: a quaternion is not finite");
+  return out;
+}
+
 /// The shortest-arc rotation taking the direction of b onto that of a (SciPy's align_vectors
 /// with one pair), as gimbal's align_vectors aligns a primary pair: the half-angle arc, then a
 /// second arc from the rotated b to a, which takes the error back to rounding near a half turn.
@@ -460,6 +477,10 @@ void bind_rotation(py::module_& m) {
         "_rt_from_translation(t) -> ndarray\n\nPrivate (gimbal.RigidTransform.from_translation): "
         "[I t; 0 0 0 1] (N, 4, 4) of translations (N, 3).",
         py::arg("t"));
+  m.def("_rt_from_quat", &pose_of_quaternion_py,
+        "_rt_from_quat(q) -> ndarray\n\nPrivate (gimbal.RigidTransform.from_rotation): "
+        "[R(q) 0; 0 0 0 1] (N, 4, 4) of unit quaternions (N, 4), x y z w.",
+        py::arg("q"));
   m.def("_rot_shortest_arc", &shortest_arc_py,
         "_rot_shortest_arc(a, b) -> ndarray\n\nPrivate (gimbal.Rotation.align_vectors with one "
         "pair): the shortest-arc quaternion taking the direction of b onto that of a.",

@@ -23,19 +23,30 @@ constexpr const char* kPoseToComponentsDoc =
     "                   orthonormalize=False, check=True) -> (translation, rotation)\n\n"
     "Translations (..., 3) and rotations of poses: (..., 3, 3) matrices, or with\n"
     "rotation='quat' (..., 4) quaternions in canonical sign (w >= 0). " GIMBAL_POSE_IN;
+#define GIMBAL_POSE_OUT                                                                       \
+  "out=None: an array of the result's exact shape and dtype, C-contiguous, not overlapping\n" \
+  "an input, to write into; it is returned (docs/python.md, \"out=\").\n"
+
 constexpr const char* kPoseComposeDoc =
-    "pose_compose(a, b, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
+    "pose_compose(a, b, *, tol=None, orthonormalize=False, check=True, out=None) -> ndarray\n\n"
     "a @ b: b first, then a (a_from_c = a_from_b @ b_from_c), [Ra Rb, Ra tb + "
-    "ta].\n" GIMBAL_POSE_IN;
+    "ta].\n" GIMBAL_POSE_IN GIMBAL_POSE_OUT;
 constexpr const char* kPoseInverseDoc =
-    "pose_inverse(pose, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
-    "child_from_parent of parent_from_child: [R^T, -R^T t].\n" GIMBAL_POSE_IN;
+    "pose_inverse(pose, *, tol=None, orthonormalize=False, check=True, out=None) -> ndarray\n\n"
+    "child_from_parent of parent_from_child: [R^T, -R^T t].\n" GIMBAL_POSE_IN GIMBAL_POSE_OUT;
 constexpr const char* kPoseApplyDoc =
     "pose_apply(pose, points, *, direction=False, inverse=False, tol=None,\n"
-    "           orthonormalize=False, check=True) -> ndarray\n\n"
+    "           orthonormalize=False, check=True, out=None) -> ndarray\n\n"
     "R x + t for points (..., 3); with direction=True R x (directions ignore the translation);\n"
     "with inverse=True the inverse pose is applied. One pose for many points is checked "
-    "once.\n" GIMBAL_POSE_IN;
+    "once.\n" GIMBAL_POSE_IN GIMBAL_POSE_OUT;
+constexpr const char* kPoseMeanDoc =
+    "pose_mean(pose, weights=None, *, tol=None, orthonormalize=False, check=True) -> ndarray\n\n"
+    "The (weighted) mean of N poses (N, 4, 4) (the batch axes flattened): the rotation is the\n"
+    "chordal L2 mean of the rotation blocks (the nearest rotation to sum w R / sum w, the same\n"
+    "as gimbal.mean of their quaternions and SciPy's Rotation.mean), the translation\n"
+    "sum w t / sum w; one (4, 4) pose, as SciPy's RigidTransform.mean(weights). weights: N\n"
+    "numbers, finite and >= 0, not all 0. One pass over the poses.\n" GIMBAL_POSE_IN;
 constexpr const char* kPoseInterpolateDoc =
     "pose_interpolate(a, b, s, *, method='sclerp', tol=None, orthonormalize=False, check=True)\n"
     "    -> ndarray\n\n"

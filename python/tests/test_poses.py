@@ -442,3 +442,141 @@ def test_pose_series_interpolation(rng):
     bad[2, 3, 0] = 0.5
     with pytest.raises(ValueError, match=r"poses: not a rigid transform at index \(2,\)"):
         gimbal.pose_interpolate_series(times, bad, [1.0])
+
+
+# ----------------------------------------------------------------------------- mean, out=, quats
+
+
+def test_pose_mean_against_scipy_and_closed_forms(rng):
+    """pose_mean: the rotation is the chordal L2 mean (against SciPy's Rotation.mean of the
+    rotation blocks where SciPy has it, and against gimbal.mean of their quaternions), the
+    translation np.average; symmetric pairs C exp(+d), C exp(-d) average to C; one pose is its
+    own mean; bad poses and weights raise with the index."""
+    centre = quaternion_to_matrix_rounded(rng.normal(size=4))
+    d = 0.3 * rng.normal(size=(1001, 3))
+    R = np.einsum("ij,njk->nik", centre, gimbal.rotvec_to_matrix(d))
+    t = 1e3 * rng.normal(size=(1001, 3))
+    T = np.array([make_pose(R[i], t[i]) for i in range(len(R))])
+    w = rng.uniform(0, 2, len(R))
+    for weights in [None, w]:
+        got = gimbal.pose_mean(T, weights)
+        assert got.shape == (4, 4)
+        np.testing.assert_array_equal(got[3], [0, 0, 0, 1])
+        np.testing.assert_allclose(got[:3, 3], np.average(t, axis=0, weights=weights),
+                                   rtol=1e-13, atol=1e-12)
+        q = gimbal.matrix_to_quaternion(R)
+        Rq = gimbal.quaternion_to_matrix(gimbal.mean(q, weights))
+        np.testing.assert_allclose(got[:3, :3], Rq, atol=1e-13)
+        if RigidTransform is not None:
+            ref = RigidTransform.from_matrix(T).mean(weights=weights).as_matrix()
+            np.testing.assert_allclose(got, ref, atol=1e-12)
+        # float32 in: the sums in double, the result float32 near the double one
+        got32 = gimbal.pose_mean(T.astype(np.float32), None if weights is None else
+                                 weights.astype(np.float32))
+        assert got32.dtype == np.float32
+        np.testing.assert_allclose(got32[:3, :3], got[:3, :3], atol=2e-6)
+    # symmetric pairs about the centre, translations +-s about (1, 2, 3): the centre exactly
+    sym_R = np.concatenate([np.einsum("ij,njk->nik", centre, gimbal.rotvec_to_matrix(s * d))
+                            for s in (1, -1)])
+    sym_t = np.concatenate([[1, 2, 3] + t, [1, 2, 3] - t])
+    S = np.array([make_pose(sym_R[i], sym_t[i]) for i in range(len(sym_R))])
+    got = gimbal.pose_mean(S)
+    np.testing.assert_allclose(got[:3, :3], centre, atol=1e-14)
+    np.testing.assert_allclose(got[:3, 3], [1, 2, 3], atol=1e-12)
+    np.testing.assert_allclose(gimbal.pose_mean(T[7]), T[7], atol=1e-15)
+    np.testing.assert_allclose(gimbal.pose_mean(T.reshape(7, 11, 13, 4, 4)), gimbal.pose_mean(T))
+    bad = T.copy()
+    bad[500, 1, 1] = np.nan
+    with pytest.raises(ValueError, match=r"index \(500, 1, 1\)"):
+        gimbal.pose_mean(bad)
+    bad = T.copy()
+    bad[998, :3, 0] *= -1  # a reflection, in the tail after the last full block of four
+    with pytest.raises(ValueError, match=r"index \(998,\)"):
+        gimbal.pose_mean(bad)
+    ww = w.copy()
+    ww[3] = -1
+    with pytest.raises(ValueError, match=r"weights\[3\]"):
+        gimbal.pose_mean(T, ww)
+    with pytest.raises(ValueError, match="sum to 0"):
+        gimbal.pose_mean(T, np.zeros(len(T)))
+    with pytest.raises(ValueError, match="one per pose"):
+        gimbal.pose_mean(T, w[:-1])
+    with pytest.raises(ValueError, match="no poses"):
+        gimbal.pose_mean(np.zeros((0, 4, 4)))
+
+
+def test_pose_out_is_written_and_checked(rng):
+    """out= on pose_apply / pose_inverse / pose_compose: the same bits as a fresh result, the
+    array itself returned, on the batch path and the checked per-element path; wrong shape,
+    dtype, layout or an overlap with an input raise and write nothing."""
+    T = random_poses(rng, 1003, scale=10.0)
+    x = rng.normal(size=(1003, 3))
+    cases = [
+        (gimbal.pose_apply, (T, x), {}, (1003, 3)),
+        (gimbal.pose_apply, (T[0], x), {"direction": True}, (1003, 3)),
+        (gimbal.pose_apply, (T, x), {"inverse": True}, (1003, 3)),
+        (gimbal.pose_inverse, (T,), {}, (1003, 4, 4)),
+        (gimbal.pose_compose, (T, T[::-1]), {}, (1003, 4, 4)),
+        (gimbal.pose_compose, (T[3], T), {"check": False}, (1003, 4, 4)),
+    ]
+    for fn, args, kw, shape in cases:
+        fresh = fn(*args, **kw)
+        # the batch path; the per-element path (orthonormalize=True, which needs the check)
+        for extra in [{}] if "check" in kw else [{}, {"orthonormalize": True}]:
+            out = np.full(shape, np.nan)
+            got = fn(*args, **kw, **extra, out=out)
+            assert got is out
+            np.testing.assert_array_equal(out, fresh)
+        for bad_out, msg in [(np.empty(shape[:-1] + (shape[-1] + 1,)), "shape"),
+                             (np.empty(shape, np.float32), "dtype"),
+                             (np.empty(shape[::-1]).T, "C-contiguous")]:
+            with pytest.raises(ValueError, match=msg):
+                fn(*args, **kw, out=bad_out)
+    xx = x.copy()
+    with pytest.raises(ValueError, match="overlaps"):
+        gimbal.pose_apply(T, xx, out=xx)
+    # a bad pose raises with its index; out= is then partly written, the input untouched
+    B = T.copy()
+    B[9, 3, 3] = 2.0
+    keep = B.copy()
+    with pytest.raises(ValueError, match=r"index \(9,\)"):
+        gimbal.pose_inverse(B, out=np.empty_like(B))
+    np.testing.assert_array_equal(B, keep)
+
+
+def test_check_false_batch_path_equals_per_element(rng):
+    """check=False takes the batch kernels with the finiteness test fused (an infinite
+    tolerance): finite poses that are not rigid give the numbers of the per-element path, a
+    NaN or Inf anywhere (the bottom row included) still raises with its index."""
+    T = random_poses(rng, 517, scale=3.0)
+    T[:, 0, 1] += 0.25 * rng.normal(size=517)  # skewed blocks: not rotations
+    T[200, :3, 2] *= -1  # a reflection (det < 0): the batch kernel refuses it, the loop takes it
+    x = rng.normal(size=(517, 3))
+    for fn, args in [(gimbal.pose_apply, (T, x)), (gimbal.pose_inverse, (T,)),
+                     (gimbal.pose_compose, (T, T[::-1].copy()))]:
+        got = fn(*args, check=False)
+        ref = np.stack([fn(*(a[i] for a in args), check=False) for i in range(len(T))])
+        np.testing.assert_array_equal(got, ref)
+        for where in [(100, 0, 1), (301, 3, 3), (516, 3, 0)]:  # block, bottom row, tail
+            B = T.copy()
+            B[where] = np.nan
+            pattern = r"non-finite value nan at index \(%d, %d, %d\)" % where
+            with pytest.raises(ValueError, match=pattern):
+                fn(B, *args[1:], check=False)
+
+
+def test_from_components_quaternion_batch_path(rng):
+    """Quaternion rotations take the compiled poses_from_quaternions pass: the same bits as
+    the matrix route (quaternion_to_matrix then components), both component orders."""
+    q = rng.normal(size=(2001, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    t = 1e6 * rng.normal(size=(2001, 3))
+    for scalar_first in [True, False]:
+        got = gimbal.pose_from_components(t, q, scalar_first=scalar_first)
+        R = gimbal.quaternion_to_matrix(q, scalar_first=scalar_first)
+        np.testing.assert_array_equal(got, gimbal.pose_from_components(t, R))
+        np.testing.assert_array_equal(got[:, :3, 3], t)
+    if RigidTransform is not None:  # got: x y z w, SciPy's order
+        from scipy.spatial.transform import Rotation as SR
+        ref = RigidTransform.from_components(t, SR.from_quat(q)).as_matrix()
+        np.testing.assert_allclose(got[:, :3, :3], ref[:, :3, :3], atol=1e-15)

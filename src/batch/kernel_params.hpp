@@ -123,6 +123,15 @@ struct TypedKernels {
                                T* out) = nullptr;
   KernelCount (*compose_poses)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,
                                const InputChecks<T>& c, T* out) = nullptr;
+  /// n translations (null: zero) and quaternions -> n poses (n x 16), [R(q) t; 0 0 0 1] as
+  /// to_matrix(Quaternion) lane by lane; with c.unit a quaternion that fails gives NaN.
+  KernelCount (*poses_from_quaternions)(const T* t, const T* q, std::size_t n, bool xyzw,
+                                        const InputChecks<T>& c, T* out) = nullptr;
+  /// Adds w_i times entries 0..11 of n poses (n x 16; w = 1 when null) to sums[0..12) (in
+  /// double), the weight to sums[12]; counts the poses refused (non-finite entry or weight,
+  /// negative weight, the c.rotation check), which add nothing.
+  KernelCount (*pose_sums)(const T* poses, const T* w, std::size_t n, const InputChecks<T>& c,
+                           double* sums) = nullptr;
   /// Rotation vectors (n x 3) <-> quaternions (n x 4), as convert/axis_angle.hpp
   /// (kernel_rotvec.cpp); these handle non-finite lanes themselves (NaN out, counted).
   KernelCount (*rotvec_to_quaternion)(const T* r, std::size_t n, bool xyzw, T* q) = nullptr;

@@ -283,6 +283,57 @@ detail::KernelCount ComposePosesKernel(const T* a, bool a_one, const T* b, bool 
   return {i, bad};
 }
 
+template <class T>
+detail::KernelCount PosesFromQuaternionsKernel(const T* t, const T* q, std::size_t n, bool xyzw,
+                                               const detail::InputChecks<T>& c, T* o) {
+  const hn::FixedTag<T, 4> d;
+  using V = hn::Vec<decltype(d)>;
+  const V zero = hn::Zero(d);
+  std::size_t i = 0, bad = 0;
+  for (; i + 4 <= n; i += 4) {
+    V w, x, y, z, r[9];
+    LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
+    QuaternionToMatrix(d, w, x, y, z, r);
+    V tx = zero, ty = zero, tz = zero;
+    if (t) hn::LoadInterleaved3(d, t + 3 * i, tx, ty, tz);
+    V out[12] = {r[0], r[1], r[2], tx, r[3], r[4], r[5], ty, r[6], r[7], r[8], tz};
+    const auto ok = hn::Not(NotUnit(d, w, x, y, z, c.unit_tolerance));  // (unused unless c.unit)
+    bad += Finish(d, c.unit ? &ok : nullptr, out, 12);
+    StorePoses4(d, out, o + 16 * i);
+  }
+  return {i, bad};
+}
+
+#if GIMBAL_POSE4_DOUBLE
+/// sums[k] += w_i e_k over four poses a step, k < 12 (the rotation block and the translation),
+/// sums[12] += w_i, in lane accumulators folded at the end; a pose with a non-finite entry or
+/// weight, a negative weight or (c.rotation) a failed RigidMask adds nothing and is counted.
+detail::KernelCount PoseSumsKernel(const double* poses, const double* w, std::size_t n,
+                                   const detail::InputChecks<double>& c, double* sums) {
+  const hn::FixedTag<double, 4> d;
+  using V = hn::Vec<decltype(d)>;
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  V acc[13];
+  for (V& a : acc) a = zero;
+  std::size_t i = 0, bad = 0;
+  for (; i + 4 <= n; i += 4) {
+    V e[16];
+    LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
+    const V wk = w ? hn::LoadU(d, w + i) : one;
+    V s = hn::Mul(wk, zero);  // NaN exactly where an entry or the weight is not finite
+    for (int k = 0; k < 12; ++k) s = hn::Add(s, hn::Mul(e[k], zero));
+    auto ok = hn::And(hn::Not(hn::IsNaN(s)), hn::Ge(wk, zero));
+    if (c.rotation) ok = hn::And(ok, RigidMask(d, e, c.rotation_tolerance));
+    const V wm = hn::IfThenElseZero(ok, wk);
+    for (int k = 0; k < 12; ++k) acc[k] = hn::MulAdd(wm, hn::IfThenElseZero(ok, e[k]), acc[k]);
+    acc[12] = hn::Add(acc[12], wm);
+    bad += 4 - hn::CountTrue(d, ok);
+  }
+  for (int k = 0; k < 13; ++k) sums[k] += hn::GetLane(hn::SumOfLanes(d, acc[k]));
+  return {i, bad};
+}
+#endif  // GIMBAL_POSE4_DOUBLE
+
 void FillPose(detail::KernelTable& t) {
   t.d.apply_pose = &ApplyPoseKernel<double>;
   t.f.apply_pose = &ApplyPoseKernel<float>;
@@ -290,7 +341,10 @@ void FillPose(detail::KernelTable& t) {
   t.d.apply_poses = &ApplyPosesKernel<double>;
   t.d.inverse_poses = &InversePosesKernel<double>;
   t.d.compose_poses = &ComposePosesKernel<double>;
+  t.d.poses_from_quaternions = &PosesFromQuaternionsKernel<double>;
+  t.d.pose_sums = &PoseSumsKernel;
 #endif
+  t.f.poses_from_quaternions = &PosesFromQuaternionsKernel<float>;
   t.f.apply_poses = &ApplyPosesKernel<float>;
   t.f.inverse_poses = &InversePosesKernel<float>;
   t.f.compose_poses = &ComposePosesKernel<float>;

@@ -11,7 +11,11 @@
 #include <initializer_list>
 #include <limits>
 #include <utility>
+#include <vector>
 
+#include "block_sums.hpp"
+#include "gimbal/convert/quaternion_matrix.hpp"
+#include "gimbal/convert/rotation_check.hpp"
 #include "kernel_params.hpp"
 #include "run_chunks.hpp"
 
@@ -234,6 +238,86 @@ std::size_t from_matrices_t(const T* t, const T* R, std::size_t n, T* out,
                             });
 }
 
+template <class T>
+std::size_t from_quaternions_t(const T* t, const T* q, std::size_t n, QuaternionOrder order, T* out,
+                               const BatchOptions& options) {
+  const InputChecks<T> checks = detail::make_input_checks<T>(options);
+  const TypedKernels<T>* k = kernels<T>();
+  const bool xyzw = order == QuaternionOrder::xyzw;
+  return run(
+      n, options.threads.value_or(1u),
+      [&](std::size_t b, std::size_t e) {
+        return k && k->poses_from_quaternions
+                   ? k->poses_from_quaternions(t ? t + 3 * b : nullptr, q + 4 * b, e - b, xyzw,
+                                               checks, out + 16 * b)
+                   : KernelCount{};
+      },
+      [&](std::size_t i) {
+        const Quaternion<T> qi = Quaternion<T>::from(order, q + 4 * i);
+        const bool ok = !checks.unit || std::abs(qi.squared_norm() - T(1)) <= checks.unit_tolerance;
+        const Mat3<T> r = gimbal::detail::unchecked_to_matrix(qi);
+        T c[12];
+        for (int row = 0; row < 3; ++row) {
+          for (int j = 0; j < 3; ++j) c[4 * row + j] = r(row, j);
+          c[4 * row + 3] = t ? t[3 * i + static_cast<std::size_t>(row)] : T(0);
+        }
+        T* o = out + 16 * i;
+        o[12] = o[13] = o[14] = T(0);
+        o[15] = T(1);
+        return finish(c, 12, ok, o);
+      });
+}
+
+/// Sums for mean_poses: w_i times entries 0..11 (the rotation block and the translation) and
+/// w_i, in double; returns the refused count.
+std::size_t sum_poses(const double* m, const double* w, std::size_t count,
+                      const InputChecks<double>& c, double* acc) {
+  const TypedKernels<double>* k = kernels<double>();
+  const KernelCount kc = k && k->pose_sums ? k->pose_sums(m, w, count, c, acc) : KernelCount{};
+  std::size_t bad = kc.nonfinite;
+  for (std::size_t i = kc.done; i < count; ++i) {
+    const double* e = m + 16 * i;
+    if (non_finite(e, 12) || !detail::weight_ok(w, i) || !rigid(c, e)) {
+      ++bad;
+      continue;
+    }
+    const double wi = w ? w[i] : 1.0;
+    for (std::size_t j = 0; j < 12; ++j) acc[j] += wi * e[j];
+    acc[12] += wi;
+  }
+  return bad;
+}
+
+template <class T>
+std::size_t mean_poses_t(const T* m, std::size_t n, const T* w, T* out, const BatchOptions& o) {
+  const InputChecks<double> c = detail::make_input_checks<double>(o);
+  long double s[13];
+  const std::size_t refused = detail::mean_sums<13>(
+      n, o.threads.value_or(1u),
+      [&](std::size_t first, std::size_t count, double* acc) {
+        std::vector<double> ms, ws;
+        const double* md = detail::as_double(m + 16 * first, 16 * count, ms);
+        const double* wd = w ? detail::as_double(w + first, count, ws) : nullptr;
+        return sum_poses(md, wd, count, c, acc);
+      },
+      s);
+  if (refused != 0 || n == 0 || !(s[12] > 0)) {
+    for (int k = 0; k < 16; ++k) out[k] = std::numeric_limits<T>::quiet_NaN();
+    return refused;
+  }
+  Mat3<double> M;
+  for (int row = 0; row < 3; ++row)
+    for (int j = 0; j < 3; ++j) M(row, j) = static_cast<double>(s[4 * row + j] / s[12]);
+  const Mat3<double> R = nearest_rotation(M);
+  for (int row = 0; row < 3; ++row) {
+    for (int j = 0; j < 3; ++j) out[4 * row + j] = static_cast<T>(R(row, j));
+    out[4 * row + 3] = static_cast<T>(s[4 * row + 3] / s[12]);
+  }
+  out[12] = out[13] = out[14] = T(0);
+  out[15] = T(1);
+  return 0;
+}
+
 }  // namespace
 
 std::size_t apply_pose(const double* pose, const double* points, std::size_t n, double* out,
@@ -276,6 +360,24 @@ std::size_t poses_from_matrices(const double* translations, const double* matric
 std::size_t poses_from_matrices(const float* translations, const float* matrices, std::size_t n,
                                 float* out, const BatchOptions& options) {
   return from_matrices_t(translations, matrices, n, out, options);
+}
+
+std::size_t poses_from_quaternions(const double* translations, const double* quats, std::size_t n,
+                                   QuaternionOrder order, double* out,
+                                   const BatchOptions& options) {
+  return from_quaternions_t(translations, quats, n, order, out, options);
+}
+std::size_t poses_from_quaternions(const float* translations, const float* quats, std::size_t n,
+                                   QuaternionOrder order, float* out, const BatchOptions& options) {
+  return from_quaternions_t(translations, quats, n, order, out, options);
+}
+std::size_t mean_poses(const double* poses, std::size_t n, const double* weights, double* out,
+                       const BatchOptions& options) {
+  return mean_poses_t(poses, n, weights, out, options);
+}
+std::size_t mean_poses(const float* poses, std::size_t n, const float* weights, float* out,
+                       const BatchOptions& options) {
+  return mean_poses_t(poses, n, weights, out, options);
 }
 
 }  // namespace gimbal::batch

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "gimbal/batch/batch.hpp"
 #include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/convert/pose_matrix4.hpp"
@@ -376,6 +378,191 @@ void on_every_target_many() {
 
 TEST(BatchPose, ManyPosesMatchScalarDouble) { on_every_target_many<double>(); }
 TEST(BatchPose, ManyPosesMatchScalarFloat) { on_every_target_many<float>(); }
+
+/// poses_from_quaternions against Pose(to_matrix(q), t) bit for bit: both component orders, a
+/// null translation (zero), unaligned views, threads; with unit_tolerance a non-unit quaternion
+/// gives NaN outputs, counted.
+template <class T>
+void run_from_quaternion_cases() {
+  std::mt19937_64 rng(test::test_seed() + 7);
+  for (std::size_t n : {0u, 1u, 3u, 4u, 5u, 64u, 1001u, 40003u}) {
+    std::vector<T> q(4 * n + 4), t = random_points<T>(rng, n + 1);
+    for (std::size_t i = 0; i < n + 1; ++i) {
+      const Quaternion<T> qi = test::random_quaternion<T>(rng);
+      const auto c = i % 3 == 0 ? qi.to_xyzw() : qi.to_wxyz();  // any unit 4 numbers
+      for (int k = 0; k < 4; ++k)
+        q[4 * i + static_cast<std::size_t>(k)] = c[static_cast<std::size_t>(k)];
+    }
+    const T* qv = q.data() + 4;  // unaligned views: one element in
+    const T* tv = t.data() + 3;
+    std::vector<T> out(16 * n + 1);
+    for (QuaternionOrder order : {QuaternionOrder::xyzw, QuaternionOrder::wxyz})
+      for (bool with_t : {true, false})
+        for (unsigned threads : {1u, 3u}) {
+          batch::BatchOptions o;
+          o.threads = threads;
+          ASSERT_EQ(
+              batch::poses_from_quaternions(with_t ? tv : nullptr, qv, n, order, out.data() + 1, o),
+              0u);
+          for (std::size_t i = 0; i < n; ++i) {
+            const Quaternion<T> qi = Quaternion<T>::from(order, qv + 4 * i);
+            const Vec3<T> ti = with_t ? Vec3<T>{{tv[3 * i], tv[3 * i + 1], tv[3 * i + 2]}}
+                                      : Vec3<T>{{T(0), T(0), T(0)}};
+            const auto ref = to_matrix4(Pose<T>(to_matrix(qi), ti), MatrixLayout::row_major);
+            for (std::size_t k = 0; k < 16; ++k)
+              ASSERT_EQ(out[1 + 16 * i + k], ref[k]) << n << " " << i << " " << k;
+          }
+        }
+    if (n >= 64) {  // refused: a long quaternion (one in a SIMD block, one in the tail), a NaN
+      std::vector<T> bad(qv, qv + 4 * n);
+      for (int k = 0; k < 4; ++k) {
+        bad[4 * 9 + static_cast<std::size_t>(k)] *= T(1.01);
+        bad[4 * (n - 1) + static_cast<std::size_t>(k)] *= T(0.99);
+      }
+      bad[4 * 20 + 1] = std::numeric_limits<T>::quiet_NaN();
+      batch::BatchOptions o;
+      o.unit_tolerance = 1e-4;
+      EXPECT_EQ(
+          batch::poses_from_quaternions(tv, bad.data(), n, QuaternionOrder::wxyz, out.data(), o),
+          3u);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool refused = i == 9 || i == 20 || i == n - 1;
+        EXPECT_EQ(std::isnan(out[16 * i]), refused) << i;
+        EXPECT_EQ(std::isnan(out[16 * i + 3]), refused) << i;
+        EXPECT_EQ(out[16 * i + 15], T(1)) << i;
+      }
+      // Unchecked: only the NaN counts.
+      EXPECT_EQ(batch::poses_from_quaternions(tv, bad.data(), n, QuaternionOrder::wxyz, out.data()),
+                1u);
+    }
+  }
+}
+
+TEST(BatchPose, PosesFromQuaternionsMatchScalar) {
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    run_from_quaternion_cases<double>();
+    run_from_quaternion_cases<float>();
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+/// mean_poses: the rotation against mean_quaternions of the poses' quaternions (Markley's
+/// eigenvector, the other route to the chordal L2 mean) and, for rotations spread
+/// symmetrically about a centre (pairs C exp(+d), C exp(-d)), against the centre itself; the
+/// translation against a long double weighted average; threads give the same bits; refused
+/// poses and weights as mean_quaternions.
+template <class T>
+void run_mean_pose_cases() {
+  std::mt19937_64 rng(test::test_seed() + 8);
+  std::uniform_real_distribution<double> uw(0, 2);
+  std::normal_distribution<double> g(0, 0.3);
+  for (std::size_t n : {1u, 2u, 6u, 64u, 1025u, 5003u}) {
+    const Quaternion<T> centre = test::random_quaternion<T>(rng);
+    std::vector<T> poses(16 * n), q(4 * n), w(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Quaternion<T> d =
+          to_quaternion(RotationVector<T>(Vec3<T>{{T(g(rng)), T(g(rng)), T(g(rng))}}));
+      const Quaternion<T> qi = (centre * d).normalized();
+      qi.store(QuaternionOrder::xyzw, q.data() + 4 * i);
+      const Vec3<T> ti{{T(1e3 * g(rng)), T(g(rng)), T(-5 + g(rng))}};
+      const auto m = to_matrix4(Pose<T>(to_matrix(qi), ti), MatrixLayout::row_major);
+      std::copy(m.begin(), m.end(), poses.begin() + static_cast<std::ptrdiff_t>(16 * i));
+      w[i] = T(uw(rng));
+    }
+    const double tol = sizeof(T) == 8 ? 1e-13 : 3e-6;
+    for (bool weighted : {false, true}) {
+      const T* wp = weighted ? w.data() : nullptr;
+      T got[16];
+      ASSERT_EQ(batch::mean_poses(poses.data(), n, wp, got), 0u) << n;
+      // The rotation: the same as the quaternion route (mean_quaternions on the quaternions
+      // the poses were made from).
+      T qm[4];
+      ASSERT_EQ(batch::mean_quaternions(q.data(), n, QuaternionOrder::xyzw, wp, qm), 0u);
+      const Mat3<T> Rq = to_matrix(Quaternion<T>::from(QuaternionOrder::xyzw, qm));
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(static_cast<double>(got[4 * r + c]), static_cast<double>(Rq(r, c)), tol)
+              << n << " " << r << c;
+      // The translation: sum w t / sum w in long double.
+      long double st[3] = {0, 0, 0}, sw = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const long double wi = weighted ? w[i] : 1;
+        sw += wi;
+        for (int k = 0; k < 3; ++k)
+          st[k] += wi * poses[16 * i + 4 * static_cast<std::size_t>(k) + 3];
+      }
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(static_cast<double>(got[4 * k + 3]), static_cast<double>(st[k] / sw),
+                    (sizeof(T) == 8 ? 1e-15 : 1e-6) *
+                        (1 + std::fabs(static_cast<double>(st[k] / sw))) * 1e3);
+      EXPECT_EQ(got[12], T(0));
+      EXPECT_EQ(got[15], T(1));
+      batch::BatchOptions o;
+      o.threads = 3;
+      T got3[16];
+      ASSERT_EQ(batch::mean_poses(poses.data(), n, wp, got3, o), 0u);
+      EXPECT_EQ(std::memcmp(got, got3, sizeof got), 0);
+    }
+    if (n >= 64) {
+      // Symmetric pairs about the centre: the mean is the centre.
+      std::vector<T> sym(16 * n);
+      for (std::size_t i = 0; i + 1 < n; i += 2) {
+        const Vec3<T> v{{T(g(rng)), T(g(rng)), T(g(rng))}};
+        const Vec3<T> mv{{-v[0], -v[1], -v[2]}};
+        const Quaternion<T> a = (centre * to_quaternion(RotationVector<T>(v))).normalized();
+        const Quaternion<T> b = (centre * to_quaternion(RotationVector<T>(mv))).normalized();
+        const auto ma =
+            to_matrix4(Pose<T>(to_matrix(a), Vec3<T>{{T(1), T(2), T(3)}}), MatrixLayout::row_major);
+        const auto mb =
+            to_matrix4(Pose<T>(to_matrix(b), Vec3<T>{{T(1), T(2), T(3)}}), MatrixLayout::row_major);
+        std::copy(ma.begin(), ma.end(), sym.begin() + static_cast<std::ptrdiff_t>(16 * i));
+        std::copy(mb.begin(), mb.end(), sym.begin() + static_cast<std::ptrdiff_t>(16 * i + 16));
+      }
+      const std::size_t even = n - n % 2;
+      T got[16];
+      ASSERT_EQ(batch::mean_poses(sym.data(), even, nullptr, got), 0u);
+      const Mat3<T> C = to_matrix(centre);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(static_cast<double>(got[4 * r + c]), static_cast<double>(C(r, c)),
+                      sizeof(T) == 8 ? 1e-14 : 2e-6);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(static_cast<double>(got[4 * k + 3]), k + 1.0, tol);
+      // Refused: a NaN (SIMD block), a reflection under rotation_tolerance (tail), weights.
+      std::vector<T> bad = poses;
+      bad[16 * 5 + 6] = std::numeric_limits<T>::quiet_NaN();
+      EXPECT_EQ(batch::mean_poses(bad.data(), n, nullptr, got), 1u);
+      EXPECT_TRUE(std::isnan(got[0]));
+      EXPECT_TRUE(std::isnan(got[3]));
+      for (int k = 0; k < 3; ++k) bad[16 * (n - 1) + static_cast<std::size_t>(k)] *= T(-1);
+      batch::BatchOptions o;
+      o.rotation_tolerance = 1e-4;
+      EXPECT_EQ(batch::mean_poses(bad.data(), n, nullptr, got, o), 2u);
+      EXPECT_EQ(batch::mean_poses(bad.data(), n, nullptr, got), 1u);  // unchecked: the NaN
+      std::vector<T> bw = w;
+      bw[3] = T(-1);
+      bw[n - 1] = std::numeric_limits<T>::infinity();
+      EXPECT_EQ(batch::mean_poses(poses.data(), n, bw.data(), got), 2u);
+      std::vector<T> zero(n, T(0));
+      EXPECT_EQ(batch::mean_poses(poses.data(), n, zero.data(), got), 0u);
+      EXPECT_TRUE(std::isnan(got[5]));  // weights sum to 0
+    }
+  }
+  T got[16];
+  EXPECT_EQ(batch::mean_poses(static_cast<const T*>(nullptr), 0, nullptr, got), 0u);
+  EXPECT_TRUE(std::isnan(got[0]));
+}
+
+TEST(BatchPose, MeanPosesChordalRotationAndAverageTranslation) {
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    run_mean_pose_cases<double>();
+    run_mean_pose_cases<float>();
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
 
 }  // namespace
 }  // namespace gimbal

@@ -54,6 +54,31 @@ namespace gimbal::batch {
 [[nodiscard]] std::size_t inverse_poses(const float* poses, std::size_t n, float* out,
                                         const BatchOptions& options = {});
 
+/// n translations (n x 3, or null for zero translations) and unit quaternions (n x 4 in
+/// `order`) -> n poses (n x 16): [R(q) t; 0 0 0 1], R(q) as gimbal::to_matrix(Quaternion).
+/// BatchOptions::unit_tolerance refuses a quaternion as batch.hpp's functions do (NaN outputs,
+/// counted); without it a non-unit q gives (1 - s^2) I + s^2 R(u) as to_matrix does.
+[[nodiscard]] std::size_t poses_from_quaternions(const double* translations, const double* quats,
+                                                 std::size_t n, QuaternionOrder order, double* out,
+                                                 const BatchOptions& options = {});
+[[nodiscard]] std::size_t poses_from_quaternions(const float* translations, const float* quats,
+                                                 std::size_t n, QuaternionOrder order, float* out,
+                                                 const BatchOptions& options = {});
+
+/// The weighted mean of n poses (n x 16) -> one pose (16 numbers): the rotation is the chordal
+/// L2 mean of the rotation blocks, nearest_rotation(sum_i w_i R_i / sum_i w_i), as
+/// mean_matrices (the same rotation as mean_quaternions of their quaternions: the chordal L2
+/// mean, docs/references.md, Hartley et al. and Markley et al.); the translation is
+/// sum_i w_i t_i / sum_i w_i. Sums as mean_quaternions (double, fixed blocks, long double
+/// across blocks: the same result for any thread count). `weights`: n numbers, or null for all
+/// 1. Returns how many poses were refused (a non-finite entry, a weight that is negative or not
+/// finite, or a pose the rotation_tolerance check refuses); out is NaN when that is not 0, when
+/// n == 0 or when the weights sum to 0.
+[[nodiscard]] std::size_t mean_poses(const double* poses, std::size_t n, const double* weights,
+                                     double* out, const BatchOptions& options = {});
+[[nodiscard]] std::size_t mean_poses(const float* poses, std::size_t n, const float* weights,
+                                     float* out, const BatchOptions& options = {});
+
 /// n translations (n x 3) and rotation matrices (n x 9) -> n poses (n x 16).
 [[nodiscard]] std::size_t poses_from_matrices(const double* translations, const double* matrices,
                                               std::size_t n, double* out,
