@@ -96,6 +96,15 @@ def main():
     R = gimbal.quaternion_to_matrix(q)
     rot = Rotation.from_quat(q)
 
+    o_big, o_x, o_T = np.empty_like(big), np.empty_like(x), np.empty_like(T)
+    # gimbal's call writing into an array of the caller's (out=), where the function has it
+    outs = {
+        "apply one pose": lambda: gimbal.pose_apply(one_T, big, out=o_big),
+        "apply N poses": lambda: gimbal.pose_apply(T, x, out=o_x),
+        "compose N x N": lambda: gimbal.pose_compose(T, T2, out=o_T),
+        "compose 1 x N": lambda: gimbal.pose_compose(one_T, T2, out=o_T),
+        "inverse": lambda: gimbal.pose_inverse(T, out=o_T),
+    }
     rows = [
         # name, gimbal, scipy, bytes in, bytes out
         (f"apply one pose to {a.points:.0e} points", lambda: gimbal.pose_apply(one_T, big),
@@ -124,15 +133,18 @@ def main():
           f"NumPy {np.__version__}, Python {platform.python_version()}; N = {n}; "
           f"clock {a.clock}; CPU: {cpu_model()} x {os.cpu_count()}; "
           f"load {os.getloadavg()[0]:.1f}")
-    print(f"{'function':40s} {'SciPy ms':>9s} {'gimbal ms':>9s} {'floor':>7s} {'fresh':>7s} "
-          f"{'SciPy/gimbal':>12s} {'gimbal/floor':>12s} {'gimbal/fresh':>12s} "
-          f"{'SciPy/fresh':>11s}")
+    print(f"{'function':40s} {'SciPy ms':>9s} {'gimbal ms':>9s} {'out= ms':>8s} {'floor':>7s} "
+          f"{'fresh':>7s} {'SciPy/gimbal':>12s} {'SciPy/out=':>10s} {'gimbal/fresh':>12s} "
+          f"{'out=/floor':>10s} {'SciPy/fresh':>11s}")
     for name, g, s, bin_, bout in rows:
         tg, ts = best(g, a.repeat), best(s, a.repeat)
+        into = next((f for key, f in outs.items() if name.startswith(key)), None)
+        to = best(into, a.repeat) if into else float("nan")
         fl = floor_seconds(bin_, bout, a.repeat)
         ff = fl + fresh_output_seconds(bout, a.repeat)
-        print(f"{name:40s} {ts * 1e3:9.1f} {tg * 1e3:9.1f} {fl * 1e3:7.1f} {ff * 1e3:7.1f} "
-              f"{ts / tg:12.1f} {tg / fl:12.2f} {tg / ff:12.2f} {ts / ff:11.1f}")
+        print(f"{name:40s} {ts * 1e3:9.1f} {tg * 1e3:9.1f} {to * 1e3:8.1f} {fl * 1e3:7.1f} "
+              f"{ff * 1e3:7.1f} {ts / tg:12.1f} {ts / to:10.1f} {tg / ff:12.2f} {to / fl:10.2f} "
+              f"{ts / ff:11.1f}")
     print(f"load at the end {os.getloadavg()[0]:.1f}")
     # N = 1: object creation plus the call, as a user writes it.
     one = T[0]

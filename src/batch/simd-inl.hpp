@@ -437,12 +437,23 @@ HWY_INLINE void MatrixToQuaternionLanes(D d, const V (&R)[9], V& w, V& x, V& y, 
   x = hn::IfThenElse(c1, s4, QuotientByReciprocal(xn, s, inv_s));
   y = hn::IfThenElse(c2, s4, QuotientByReciprocal(yn, s, inv_s));
   z = hn::IfThenElse(c3, s4, QuotientByReciprocal(zn, s, inv_s));
-  // normalized(): each component / n, n = sqrt(w w + x x + y y + z z), through one
-  // reciprocal as above. (A series for 1/n near 1 would save the square root too, but rounds
-  // differently from the scalar's division where sqrt(n^2) rounds to 1.)
-  const V nrm = hn::Sqrt(
-      hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z)));
-  const V inv_n = hn::Div(one, nrm);
+  // normalized(): each component / n, n = sqrt(ss), ss = w w + x x + y y + z z, through a
+  // reciprocal as above. For a rotation to rounding ss = 1 + e with |e| a few ulp: in a lane
+  // with |e| <= 2^-20 the reciprocal is the Taylor polynomial of 1 / sqrt(1 + e),
+  // 1 - e/2 + 3 e^2/8 (remainder below (5/16) |e|^3 < 3e-19 relative; within an ulp of
+  // 1 / n, n rounded), two FMAs instead of a division: the remainder step of
+  // QuotientByReciprocal makes the quotient the same correctly rounded w / n either way (the
+  // divider, shared by the square roots and divisions, bounds this kernel on AVX2). Other
+  // lanes (a matrix far from orthonormal, read unchecked; NaN) divide; a block computes the
+  // division only when it has such a lane, and each lane's result depends on that lane alone.
+  const V ss =
+      hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
+  const V nrm = hn::Sqrt(ss);
+  const V e = hn::Sub(ss, one);
+  const auto near_one = hn::Le(hn::Abs(e), hn::Set(d, T(0x1p-20)));
+  V inv_n = hn::MulAdd(e, hn::MulAdd(e, hn::Set(d, T(0.375)), hn::Set(d, T(-0.5))), one);
+  if (HWY_UNLIKELY(!hn::AllTrue(d, near_one)))
+    inv_n = hn::IfThenElse(near_one, inv_n, hn::Div(one, nrm));
   w = QuotientByReciprocal(w, nrm, inv_n);
   x = QuotientByReciprocal(x, nrm, inv_n);
   y = QuotientByReciprocal(y, nrm, inv_n);
