@@ -24,6 +24,7 @@
 // clang-format on
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "hwy/highway.h"
@@ -34,6 +35,65 @@ HWY_BEFORE_NAMESPACE();
 namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
+
+/// Output bytes per batch of StreamStaggered (at most: a whole number of blocks).
+inline constexpr std::size_t kStaggerBytes = 1024;
+/// The offsets (out - in modulo 4096) that StreamStaggered staggers: inverse quat measured
+/// 1.9-2.2x slower than elsewhere from 32 to 256 bytes, 1.1x at 288 (AVX2, EPYC VM); the
+/// staggered order costs about 5 % where it is not needed.
+inline constexpr std::size_t kAliasWindow = 512;
+
+/// StreamBlocks for a kernel with an input stream `in` that advances as fast as its output
+/// (W numbers per element each; nullptr for none), robust to 4K aliasing. Where out lies
+/// delta = 1 .. kAliasWindow bytes past `in` modulo 4096, the loads of the next blocks share
+/// their address bits 0-11 with the stores just issued, and the core takes them for a possible
+/// store-to-load forwarding and stalls them (Intel 64 and IA-32 Architectures Optimization
+/// Reference Manual, "4-KByte aliasing"): inverse quat ran at twice its time there. Those blocks
+/// go in batches of B >= delta bytes (about kStaggerBytes) through two L1 buffers, batch k + 1
+/// computed before batch k is streamed out: the next loads after batch k's stores are those of
+/// batch k + 2, 2 B - delta .. 3 B - delta bytes past them, far from every multiple of 4096.
+/// Every lane gets the value StreamBlocks gives it; only the order of the stores differs.
+template <std::size_t W, class D, class F>
+HWY_INLINE detail::KernelCount StreamStaggered(D d, const hn::TFromD<D>* in, std::size_t n,
+                                               hn::TFromD<D>* out, const F& block) {
+  using T = hn::TFromD<D>;
+  const std::size_t N = hn::Lanes(d);
+  constexpr std::size_t kMaxN = hn::MaxLanes(D());
+  constexpr std::size_t kBlocks = kStaggerBytes / (W * sizeof(T) * kMaxN);
+  static_assert(kBlocks >= 1, "a block is larger than a batch");
+  const std::size_t batch = kBlocks * N, batch_bytes = batch * W * sizeof(T);
+  const auto o = reinterpret_cast<std::uintptr_t>(out);
+  const std::size_t delta = (o - reinterpret_cast<std::uintptr_t>(in)) % 4096;
+  if (in == nullptr || delta == 0 || delta > kAliasWindow || delta > batch_bytes ||
+      n * W * sizeof(T) < kStreamingBytes || o % 16 != 0)
+    return StreamBlocks<W>(d, n, out, block);
+  const hn::Full128<T> d16;
+  const std::size_t N16 = hn::Lanes(d16);
+  HWY_ALIGN T buf[2][W * kBlocks * kMaxN];
+  const auto stream = [&](const T* src, std::size_t at, std::size_t count) {
+    T* dst = out + W * at;
+    for (std::size_t k = 0; k < W * count; k += N16)
+      hn::Stream(hn::Load(d16, src + k), d16, dst + k);
+  };
+  std::size_t i = 0, nonfinite = 0;
+  if (n >= batch) {
+    for (std::size_t b = 0; b < kBlocks; ++b) nonfinite += block(b * N, buf[0] + W * N * b);
+    std::size_t cur = 1, prev = 0;
+    for (i = batch; i + batch <= n; i += batch) {
+      for (std::size_t b = 0; b < kBlocks; ++b) nonfinite += block(i + b * N, buf[cur] + W * N * b);
+      stream(buf[cur ^ 1], prev, batch);
+      prev = i;
+      cur ^= 1;
+    }
+    stream(buf[cur ^ 1], prev, batch);
+  }
+  for (; i + N <= n; i += N) {
+    nonfinite += block(i, buf[0]);
+    stream(buf[0], i, N);
+  }
+  hwy::FlushStream();
+  return {i, nonfinite};
+}
 
 /// Lanes that fail the quaternion input checks (non-finite, or unit_tolerance).
 template <class D, class V, class T = hn::TFromD<D>>
@@ -69,29 +129,33 @@ detail::KernelCount ApplyQuaternionT(const T* q, const T* v, std::size_t n, bool
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
-    V w, x, y, z, a, b, e;
-    LoadQuatsAt(d, q, kOne1, i, xyzw, w, x, y, z);
-    LoadVectorsAt(d, v, kOne2, i, a, b, e);
-    const auto bad = hn::Or(BadQuat(d, w, x, y, z, c), NonFinite(d, a, b, e));
-    if (inverse) {  // the conjugate: exact
-      x = hn::Neg(x);
-      y = hn::Neg(y);
-      z = hn::Neg(z);
-    }
-    // t = 2 (u x v); out = (v + w t) + u x t.
-    const V t0 = hn::Mul(two, hn::Sub(hn::Mul(y, e), hn::Mul(z, b)));
-    const V t1 = hn::Mul(two, hn::Sub(hn::Mul(z, a), hn::Mul(x, e)));
-    const V t2 = hn::Mul(two, hn::Sub(hn::Mul(x, b), hn::Mul(y, a)));
-    V o0 = hn::Add(hn::Add(a, hn::Mul(w, t0)), hn::Sub(hn::Mul(y, t2), hn::Mul(z, t1)));
-    V o1 = hn::Add(hn::Add(b, hn::Mul(w, t1)), hn::Sub(hn::Mul(z, t0), hn::Mul(x, t2)));
-    V o2 = hn::Add(hn::Add(e, hn::Mul(w, t2)), hn::Sub(hn::Mul(x, t1), hn::Mul(y, t0)));
-    o0 = hn::IfThenElse(bad, nan, o0);
-    o1 = hn::IfThenElse(bad, nan, o1);
-    o2 = hn::IfThenElse(bad, nan, o2);
-    hn::StoreInterleaved3(o0, o1, o2, d, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o0, o1, o2)));
-  });
+  // The vectors advance as fast as the output; the quaternions 4/3 as fast (their offset
+  // from the output drifts, past any aliasing within a few blocks).
+  const T* same_rate = kOne2 ? nullptr : v;
+  return StreamStaggered<3>(
+      d, same_rate, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+        V w, x, y, z, a, b, e;
+        LoadQuatsAt(d, q, kOne1, i, xyzw, w, x, y, z);
+        LoadVectorsAt(d, v, kOne2, i, a, b, e);
+        const auto bad = hn::Or(BadQuat(d, w, x, y, z, c), NonFinite(d, a, b, e));
+        if (inverse) {  // the conjugate: exact
+          x = hn::Neg(x);
+          y = hn::Neg(y);
+          z = hn::Neg(z);
+        }
+        // t = 2 (u x v); out = (v + w t) + u x t.
+        const V t0 = hn::Mul(two, hn::Sub(hn::Mul(y, e), hn::Mul(z, b)));
+        const V t1 = hn::Mul(two, hn::Sub(hn::Mul(z, a), hn::Mul(x, e)));
+        const V t2 = hn::Mul(two, hn::Sub(hn::Mul(x, b), hn::Mul(y, a)));
+        V o0 = hn::Add(hn::Add(a, hn::Mul(w, t0)), hn::Sub(hn::Mul(y, t2), hn::Mul(z, t1)));
+        V o1 = hn::Add(hn::Add(b, hn::Mul(w, t1)), hn::Sub(hn::Mul(z, t0), hn::Mul(x, t2)));
+        V o2 = hn::Add(hn::Add(e, hn::Mul(w, t2)), hn::Sub(hn::Mul(x, t1), hn::Mul(y, t0)));
+        o0 = hn::IfThenElse(bad, nan, o0);
+        o1 = hn::IfThenElse(bad, nan, o1);
+        o2 = hn::IfThenElse(bad, nan, o2);
+        hn::StoreInterleaved3(o0, o1, o2, d, dst);
+        return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o0, o1, o2)));
+      });
 }
 
 template <class T>
@@ -113,22 +177,24 @@ detail::KernelCount ApplyMatrixT(const T* m, const T* v, std::size_t n, bool inv
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<3>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
-    V R[9], a, b, e;
-    LoadMatricesAt(d, m, kOne1, i, R);
-    LoadVectorsAt(d, v, kOne2, i, a, b, e);
-    const auto bad = hn::Or(BadMatrix(d, R, c), NonFinite(d, a, b, e));
-    V o[3];
-    for (int r = 0; r < 3; ++r) {
-      // Row r of R, or of R^T (column r of R).
-      const V m0 = inverse ? R[r] : R[3 * r], m1 = inverse ? R[3 + r] : R[3 * r + 1],
-              m2 = inverse ? R[6 + r] : R[3 * r + 2];
-      o[r] = hn::IfThenElse(bad, nan,
-                            hn::Add(hn::Add(hn::Mul(m0, a), hn::Mul(m1, b)), hn::Mul(m2, e)));
-    }
-    hn::StoreInterleaved3(o[0], o[1], o[2], d, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o[0], o[1], o[2])));
-  });
+  const T* same_rate = kOne2 ? nullptr : v;  // the matrices advance 3 times as fast
+  return StreamStaggered<3>(
+      d, same_rate, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+        V R[9], a, b, e;
+        LoadMatricesAt(d, m, kOne1, i, R);
+        LoadVectorsAt(d, v, kOne2, i, a, b, e);
+        const auto bad = hn::Or(BadMatrix(d, R, c), NonFinite(d, a, b, e));
+        V o[3];
+        for (int r = 0; r < 3; ++r) {
+          // Row r of R, or of R^T (column r of R).
+          const V m0 = inverse ? R[r] : R[3 * r], m1 = inverse ? R[3 + r] : R[3 * r + 1],
+                  m2 = inverse ? R[6 + r] : R[3 * r + 2];
+          o[r] = hn::IfThenElse(bad, nan,
+                                hn::Add(hn::Add(hn::Mul(m0, a), hn::Mul(m1, b)), hn::Mul(m2, e)));
+        }
+        hn::StoreInterleaved3(o[0], o[1], o[2], d, dst);
+        return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, o[0], o[1], o[2])));
+      });
 }
 
 template <class T>
@@ -147,7 +213,7 @@ detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw,
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+  return StreamStaggered<4>(d, q, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
     LoadQuats(d, q + 4 * i, xyzw, w, x, y, z);
     const auto bad = BadQuat(d, w, x, y, z, c);
@@ -170,7 +236,7 @@ detail::KernelCount InverseMatrix(const T* m, std::size_t n, const detail::Input
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+  return StreamStaggered<9>(d, m, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V R[9];
     LoadMatrices(d, m + 9 * i, R);
     const auto bad = BadMatrix(d, R, c);
@@ -190,21 +256,25 @@ detail::KernelCount ComposeQuaternionT(const T* a, const T* b, std::size_t n, bo
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<4>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
-    V aw, ax, ay, az, bw, bx, by, bz;
-    LoadQuatsAt(d, a, kOne1, i, xyzw, aw, ax, ay, az);
-    LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
-    const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
-    V w, x, y, z;
-    HamiltonProduct(aw, ax, ay, az, bw, bx, by, bz, w, x, y, z);
-    Canonicalize(d, w, x, y, z);
-    w = hn::IfThenElse(bad, nan, w);
-    x = hn::IfThenElse(bad, nan, x);
-    y = hn::IfThenElse(bad, nan, y);
-    z = hn::IfThenElse(bad, nan, z);
-    StoreQuats(d, w, x, y, z, xyzw, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
-  });
+  // With one operand broadcast, the other advances as fast as the output. (With both streams,
+  // staggering for one of them does nothing for the other.)
+  const T* same_rate = kOne1 == kOne2 ? nullptr : (kOne1 ? b : a);
+  return StreamStaggered<4>(
+      d, same_rate, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+        V aw, ax, ay, az, bw, bx, by, bz;
+        LoadQuatsAt(d, a, kOne1, i, xyzw, aw, ax, ay, az);
+        LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
+        const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
+        V w, x, y, z;
+        HamiltonProduct(aw, ax, ay, az, bw, bx, by, bz, w, x, y, z);
+        Canonicalize(d, w, x, y, z);
+        w = hn::IfThenElse(bad, nan, w);
+        x = hn::IfThenElse(bad, nan, x);
+        y = hn::IfThenElse(bad, nan, y);
+        z = hn::IfThenElse(bad, nan, z);
+        StoreQuats(d, w, x, y, z, xyzw, dst);
+        return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
+      });
 }
 
 template <class T>
@@ -225,21 +295,23 @@ detail::KernelCount ComposeMatrixT(const T* a, const T* b, std::size_t n,
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
-  return StreamBlocks<9>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
-    V A[9], B[9];
-    LoadMatricesAt(d, a, kOne1, i, A);
-    LoadMatricesAt(d, b, kOne2, i, B);
-    const auto bad = hn::Or(BadMatrix(d, A, c), BadMatrix(d, B, c));
-    V C[9];
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k)
-        C[3 * r + k] = hn::IfThenElse(
-            bad, nan,
-            hn::Add(hn::Add(hn::Mul(A[3 * r], B[k]), hn::Mul(A[3 * r + 1], B[3 + k])),
-                    hn::Mul(A[3 * r + 2], B[6 + k])));
-    StoreMatrices(d, C, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, C)));
-  });
+  const T* same_rate = kOne1 == kOne2 ? nullptr : (kOne1 ? b : a);  // as ComposeQuaternionT
+  return StreamStaggered<9>(
+      d, same_rate, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+        V A[9], B[9];
+        LoadMatricesAt(d, a, kOne1, i, A);
+        LoadMatricesAt(d, b, kOne2, i, B);
+        const auto bad = hn::Or(BadMatrix(d, A, c), BadMatrix(d, B, c));
+        V C[9];
+        for (int r = 0; r < 3; ++r)
+          for (int k = 0; k < 3; ++k)
+            C[3 * r + k] = hn::IfThenElse(
+                bad, nan,
+                hn::Add(hn::Add(hn::Mul(A[3 * r], B[k]), hn::Mul(A[3 * r + 1], B[3 + k])),
+                        hn::Mul(A[3 * r + 2], B[6 + k])));
+        StoreMatrices(d, C, dst);
+        return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, C)));
+      });
 }
 
 template <class T>
@@ -252,59 +324,133 @@ detail::KernelCount ComposeMatrix(const T* a, bool a_one, const T* b, bool b_one
                : ComposeMatrixT<T, false, false>(a, b, n, c, out);
 }
 
+/// Which operand of the geodesic distance is a broadcast identity (w = +-1, x = y = z = 0
+/// exactly): none, a or b.
+enum class GeodesicIdentity { kNone, kA, kB };
+
 /// GeodesicQuaternion with the broadcast flags known at compile time: a broadcast operand's vectors
-/// and its input check are then loop-invariant, hoisted out of the loop.
-template <class T, bool kOne1, bool kOne2>
+/// and its input check are then loop-invariant, hoisted out of the loop. With kId, the operand it
+/// names is the broadcast identity (+-1): a^* b is then +-b (or +-a^*) exactly, since every other
+/// term of the Hamilton product is a product with 0 and the remaining one a product with +-1, so
+/// the product is skipped and the lanes get the values of the general path bit for bit (up to the
+/// sign of zero components, which the squares and |w| below ignore).
+template <class T, bool kOne1, bool kOne2, GeodesicIdentity kId>
 detail::KernelCount GeodesicQuaternionT(const T* a, const T* b, std::size_t n, bool xyzw,
                                         const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
-  using V = hn::Vec<decltype(d)>;
+  using D = decltype(d);
+  using V = hn::Vec<D>;
+  using M = hn::Mask<D>;
   const std::size_t N = hn::Lanes(d);
-  const V two = hn::Set(d, T(2));
-  return StreamBlocks<1>(d, n, out, [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
-    V aw, ax, ay, az, bw, bx, by, bz;
-    LoadQuatsAt(d, a, kOne1, i, xyzw, aw, ax, ay, az);
-    LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
-    const auto bad = hn::Or(BadQuat(d, aw, ax, ay, az, c), BadQuat(d, bw, bx, by, bz, c));
-    if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // identities there; NaN out below
-      const V zero = hn::Zero(d), one = hn::Set(d, T(1));
-      aw = hn::IfThenElse(bad, one, aw);
-      bw = hn::IfThenElse(bad, one, bw);
-      ax = hn::IfThenElse(bad, zero, ax);
-      ay = hn::IfThenElse(bad, zero, ay);
-      az = hn::IfThenElse(bad, zero, az);
-      bx = hn::IfThenElse(bad, zero, bx);
-      by = hn::IfThenElse(bad, zero, by);
-      bz = hn::IfThenElse(bad, zero, bz);
-    }
-    // a.conjugate() * b, then scaled_norm's ((0 + x x) + y y) + z z = (x x + y y) + z z.
+  const V two = hn::Set(d, T(2)), nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
+  // Block i's atan2 arguments (|v|, |w|) of a^* b and its refused lanes; false when a lane's
+  // norm needs the scalar's rescaling (PlainNorm3), which then takes the block lane by lane.
+  const auto prepare = [&](std::size_t i, V& nrm, V& aw, M& bad) GIMBAL_BATCH_LAMBDA_INLINE {
     V w, x, y, z;
-    HamiltonProduct(aw, hn::Neg(ax), hn::Neg(ay), hn::Neg(az), bw, bx, by, bz, w, x, y, z);
+    if constexpr (kId != GeodesicIdentity::kNone) {
+      // a^* b = +-b (kA) or +-a^* (kB): the conjugate's signs, like the overall sign, do not
+      // reach |v| or |w|. The identity itself passes every input check.
+      if constexpr (kId == GeodesicIdentity::kA)
+        LoadQuatsAt(d, b, kOne2, i, xyzw, w, x, y, z);
+      else
+        LoadQuatsAt(d, a, kOne1, i, xyzw, w, x, y, z);
+      bad = BadQuat(d, w, x, y, z, c);
+      if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // identities there; NaN out below
+        w = hn::IfThenElse(bad, hn::Set(d, T(1)), w);
+        x = hn::IfThenZeroElse(bad, x);
+        y = hn::IfThenZeroElse(bad, y);
+        z = hn::IfThenZeroElse(bad, z);
+      }
+    } else {
+      V bw, bx, by, bz;
+      LoadQuatsAt(d, a, kOne1, i, xyzw, aw, x, y, z);
+      LoadQuatsAt(d, b, kOne2, i, xyzw, bw, bx, by, bz);
+      bad = hn::Or(BadQuat(d, aw, x, y, z, c), BadQuat(d, bw, bx, by, bz, c));
+      if (HWY_UNLIKELY(!hn::AllFalse(d, bad))) {  // identities there; NaN out below
+        const V zero = hn::Zero(d), one = hn::Set(d, T(1));
+        aw = hn::IfThenElse(bad, one, aw);
+        bw = hn::IfThenElse(bad, one, bw);
+        x = hn::IfThenElse(bad, zero, x);
+        y = hn::IfThenElse(bad, zero, y);
+        z = hn::IfThenElse(bad, zero, z);
+        bx = hn::IfThenElse(bad, zero, bx);
+        by = hn::IfThenElse(bad, zero, by);
+        bz = hn::IfThenElse(bad, zero, bz);
+      }
+      // a.conjugate() * b.
+      const V ax = x, ay = y, az = z;
+      HamiltonProduct(aw, hn::Neg(ax), hn::Neg(ay), hn::Neg(az), bw, bx, by, bz, w, x, y, z);
+    }
+    // scaled_norm's ((0 + x x) + y y) + z z = (x x + y y) + z z.
     const V ss = hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z));
-    const V nrm = hn::Sqrt(ss);
-    if (HWY_UNLIKELY(!hn::AllTrue(d, PlainNorm3(d, x, y, z, ss, nrm)))) {
+    nrm = hn::Sqrt(ss);
+    aw = hn::Abs(w);
+    return hn::AllTrue(d, PlainNorm3(d, x, y, z, ss, nrm));
+  };
+  const auto lane_by_lane = [&](std::size_t i, T* dst) {
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < N; ++j)
+      count += detail::geodesic_quaternion_one(a + (kOne1 ? 0 : 4 * (i + j)),
+                                               b + (kOne2 ? 0 : 4 * (i + j)), xyzw, c, dst + j);
+    return count;
+  };
+  const auto block = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+    V nrm, aw;
+    M bad;
+    if (HWY_UNLIKELY(!prepare(i, nrm, aw, bad))) return lane_by_lane(i, dst);
+    hn::StoreU(hn::IfThenElse(bad, nan, hn::Mul(two, Atan2(d, nrm, aw))), d, dst);
+    return static_cast<std::size_t>(hn::CountTrue(d, bad));
+  };
+  // kU blocks per step, their atan2 side by side: one atan2's dependency chain (division,
+  // Horner's rule) alone leaves the FMA units idle most of the time. Every lane gets the value
+  // `block` gives it (Atan2's path never changes a lane's result).
+  constexpr std::size_t kU = 4;
+  const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
+    V nrm[kU], aw[kU], res[kU];
+    M bad[kU];
+    bool plain = true;
+    for (std::size_t u = 0; u < kU; ++u) plain &= prepare(i + u * N, nrm[u], aw[u], bad[u]);
+    if (HWY_UNLIKELY(!plain)) {
       std::size_t count = 0;
-      for (std::size_t j = 0; j < N; ++j)
-        count += detail::geodesic_quaternion_one(a + (kOne1 ? 0 : 4 * (i + j)),
-                                                 b + (kOne2 ? 0 : 4 * (i + j)), xyzw, c, dst + j);
+      for (std::size_t u = 0; u < kU; ++u) count += block(i + u * N, dst + u * N);
       return count;
     }
-    hn::StoreU(hn::IfThenElse(bad, hn::Set(d, std::numeric_limits<T>::quiet_NaN()),
-                              hn::Mul(two, Atan2(d, nrm, hn::Abs(w)))),
-               d, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, bad));
-  });
+    Atan2(d, nrm, aw, res);
+    std::size_t count = 0;
+    for (std::size_t u = 0; u < kU; ++u) {
+      hn::StoreU(hn::IfThenElse(bad[u], nan, hn::Mul(two, res[u])), d, dst + u * N);
+      count += static_cast<std::size_t>(hn::CountTrue(d, bad[u]));
+    }
+    return count;
+  };
+  return StreamBlocks<1, kU>(d, n, out, block, wide);
+}
+
+/// Whether the quaternion at p is +-1 (w = +-1, x = y = z = 0, exactly).
+template <class T>
+bool IsIdentityQuat(const T* p, bool xyzw) {
+  const T w = p[xyzw ? 3 : 0];
+  return (w == T(1) || w == T(-1)) && p[xyzw ? 0 : 1] == T(0) && p[xyzw ? 1 : 2] == T(0) &&
+         p[xyzw ? 2 : 3] == T(0);
 }
 
 template <class T>
 detail::KernelCount GeodesicQuaternion(const T* a, bool a_one, const T* b, bool b_one,
                                        std::size_t n, bool xyzw, const detail::InputChecks<T>& c,
                                        T* out) {
+  using G = GeodesicIdentity;
+  // A broadcast identity (Rotation.magnitude: the angle of 1^* q) skips the product.
+  if (a_one && IsIdentityQuat(a, xyzw))
+    return b_one ? GeodesicQuaternionT<T, true, true, G::kA>(a, b, n, xyzw, c, out)
+                 : GeodesicQuaternionT<T, true, false, G::kA>(a, b, n, xyzw, c, out);
+  if (b_one && IsIdentityQuat(b, xyzw))
+    return a_one ? GeodesicQuaternionT<T, true, true, G::kB>(a, b, n, xyzw, c, out)
+                 : GeodesicQuaternionT<T, false, true, G::kB>(a, b, n, xyzw, c, out);
   if (a_one)
-    return b_one ? GeodesicQuaternionT<T, true, true>(a, b, n, xyzw, c, out)
-                 : GeodesicQuaternionT<T, true, false>(a, b, n, xyzw, c, out);
-  return b_one ? GeodesicQuaternionT<T, false, true>(a, b, n, xyzw, c, out)
-               : GeodesicQuaternionT<T, false, false>(a, b, n, xyzw, c, out);
+    return b_one ? GeodesicQuaternionT<T, true, true, G::kNone>(a, b, n, xyzw, c, out)
+                 : GeodesicQuaternionT<T, true, false, G::kNone>(a, b, n, xyzw, c, out);
+  return b_one ? GeodesicQuaternionT<T, false, true, G::kNone>(a, b, n, xyzw, c, out)
+               : GeodesicQuaternionT<T, false, false, G::kNone>(a, b, n, xyzw, c, out);
 }
 
 /// Adds the lane sums of `acc` (K vectors) to sums[0 .. K).
