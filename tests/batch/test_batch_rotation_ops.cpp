@@ -9,12 +9,16 @@
 // SelfAdjointEigenSolver and JacobiSVD.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gimbal/batch/batch.hpp"
@@ -494,6 +498,208 @@ void to_axis_angle_within_budget() {
 
 TEST(BatchRotationOps, ToAxisAngleWithinBudgetDouble) { to_axis_angle_within_budget<double>(); }
 TEST(BatchRotationOps, ToAxisAngleWithinBudgetFloat) { to_axis_angle_within_budget<float>(); }
+
+// 2 atan2(|v|, |w|) of the working-type input in long double against the kernel: the norm's
+// roundings (sum of squares, square root: about 1 ulp of |v|, which moves the angle by at most
+// as much, relatively), the atan2 (1 ulp) and the rounding to T (0.5 ulp).
+constexpr std::int64_t kIdentityAngleUlps = 3;
+
+/// Quaternions with the identity-distance hard cases mixed into hard_quats: +-identity, angles
+/// 1e-8 and 1e-12, a half turn, pi - 1e-9, a component whose square underflows (the kernel
+/// hands that block to the scalar reference), NaN, Inf and a non-unit quaternion (refused).
+template <class T>
+std::vector<T> identity_distance_quats(std::mt19937_64& rng, std::size_t n, QuaternionOrder order) {
+  std::vector<T> q = hard_quats<T>(rng, n, order);
+  const T sub = std::is_same_v<T, float> ? T(1e-25) : T(1e-170);
+  const auto half = [](double angle, int axis) {
+    std::array<T, 4> r{static_cast<T>(std::cos(angle / 2)), 0, 0, 0};
+    r[static_cast<std::size_t>(axis)] = static_cast<T>(std::sin(angle / 2));
+    return r;
+  };
+  const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
+  const std::vector<std::array<T, 4>> hard = {{1, 0, 0, 0},
+                                              {-1, 0, 0, 0},
+                                              half(1e-8, 1),
+                                              half(1e-12, 2),
+                                              half(kPi<double>, 3),
+                                              {0, 0, -1, 0},
+                                              half(kPi<double> - 1e-9, 1),
+                                              {1, sub, 0, 0},
+                                              {-1, 0, 0, -sub},
+                                              {nan, 0, 0, 1},
+                                              {1, 0, inf, 0},
+                                              {T(1.25), 0, 0, 0}};
+  for (std::size_t i = 0; i < n; ++i)
+    if (i % 3 == 2) {
+      const auto& h = hard[(i / 3) % hard.size()];
+      Quaternion<T>::from_wxyz(h[0], h[1], h[2], h[3]).store(order, q.data() + 4 * i);
+    }
+  return q;
+}
+
+template <class T>
+void geodesic_identity_broadcast() {
+  std::mt19937_64 rng(test::test_seed() + 7);
+  batch::BatchOptions o;
+  o.unit_tolerance = 1e-3;  // refuses (1.25, 0, 0, 0) only
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{1001}})
+      for (QuaternionOrder order : kOrders) {
+        const std::vector<T> q = identity_distance_quats<T>(rng, n, order);
+        for (T sign : {T(1), T(-1)}) {
+          T id[4];
+          Quaternion<T>::from_wxyz(sign, 0, 0, 0).store(order, id);
+          std::vector<T> ids(4 * n);
+          for (std::size_t i = 0; i < 4 * n; ++i) ids[i] = id[i % 4];
+          for (bool id_first : {true, false}) {
+            SCOPED_TRACE(std::string("identity ") + (sign > 0 ? "+1" : "-1") +
+                         (id_first ? " as a" : " as b") + ", n " + std::to_string(n));
+            std::vector<T> got(n), general(n);
+            const std::size_t bad = id_first ? batch::geodesic_distance_quaternions(
+                                                   id, 1, q.data(), n, n, order, got.data(), o)
+                                             : batch::geodesic_distance_quaternions(
+                                                   q.data(), n, id, 1, n, order, got.data(), o);
+            const std::size_t general_bad =
+                id_first ? batch::geodesic_distance_quaternions(ids.data(), n, q.data(), n, n,
+                                                                order, general.data(), o)
+                         : batch::geodesic_distance_quaternions(q.data(), n, ids.data(), n, n,
+                                                                order, general.data(), o);
+            EXPECT_EQ(bad, general_bad);
+            std::size_t expected = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+              const Quaternion<T> qi = Quaternion<T>::from(order, q.data() + 4 * i);
+              const test::LD x = qi.x(), y = qi.y(), z = qi.z(), w = qi.w();
+              const bool refused = !finite_all(q.data() + 4 * i, 4) ||
+                                   std::fabs(w * w + x * x + y * y + z * z - 1) > 1e-3L;
+              expected += refused ? 1 : 0;
+              if (refused) {
+                EXPECT_TRUE(std::isnan(got[i])) << i;
+                EXPECT_TRUE(std::isnan(general[i])) << i;
+                continue;
+              }
+              EXPECT_EQ(std::memcmp(&got[i], &general[i], sizeof(T)), 0)
+                  << i << ": " << got[i] << " vs " << general[i];
+              const T ref =
+                  static_cast<T>(2 * std::atan2(std::sqrt(x * x + y * y + z * z), std::fabs(w)));
+              // Below sqrt(min), |v|^2 underflows in the scalar reference's norm (core/vec3.hpp),
+              // whose angle the kernel repeats there: 0 for |v| < sqrt(min), not 2 |v|.
+              const bool underflow =
+                  std::sqrt(x * x + y * y + z * z) <
+                  std::sqrt(static_cast<test::LD>(std::numeric_limits<T>::min()));
+              if (underflow)
+                EXPECT_LE(got[i], T(2) * std::sqrt(std::numeric_limits<T>::min())) << i;
+              else
+                EXPECT_LE(test::ulp_distance(got[i], ref), kIdentityAngleUlps)
+                    << i << ": " << got[i] << " vs " << ref;
+            }
+            EXPECT_EQ(bad, expected);
+          }
+        }
+      }
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+TEST(BatchRotationOps, GeodesicFromBroadcastIdentityDouble) {
+  geodesic_identity_broadcast<double>();
+}
+TEST(BatchRotationOps, GeodesicFromBroadcastIdentityFloat) { geodesic_identity_broadcast<float>(); }
+
+/// `count` T at a 16-byte aligned address `delta` bytes past `ref` modulo 4096 (ref 16-aligned),
+/// inside `storage`.
+template <class T>
+T* place_at(std::vector<T>& storage, const void* ref, std::size_t count, std::size_t delta) {
+  storage.assign(count + (4096 + 16) / sizeof(T), T(0));
+  const std::uintptr_t base =
+      (reinterpret_cast<std::uintptr_t>(storage.data()) + 15) & ~std::uintptr_t{15};
+  const std::uintptr_t shift = (reinterpret_cast<std::uintptr_t>(ref) + delta - base) % 4096;
+  return reinterpret_cast<T*>(base + shift);
+}
+
+/// Large outputs lying 16 .. 512 bytes past their same-rate input modulo 4096 are stored in a
+/// staggered order (kernel_rotation_ops.cpp, StreamStaggered: 4K aliasing); other offsets, and
+/// the unaligned output, the plain one. The bits and counts are the same at every offset, and
+/// the inverse equals the scalar reference.
+template <class T>
+void staggered_stores() {
+  std::mt19937_64 rng(test::test_seed() + 8);
+  // Above 4 MiB of output (streamed) for every operation below, with a block tail.
+  const std::size_t n = (std::size_t{6} << 20) / (3 * sizeof(T)) + 5;
+  std::vector<T> qs, vs, ms;
+  T* q = place_at(qs, nullptr, 4 * n, 0);
+  T* v = place_at(vs, nullptr, 3 * n, 0);
+  T* m = place_at(ms, nullptr, 9 * n, 0);
+  {
+    const std::vector<T> hq = hard_quats<T>(rng, n, QuaternionOrder::xyzw);
+    const std::vector<T> hm = hard_matrices<T>(rng, n);
+    const std::vector<T> hv = random_vectors<T>(rng, n);
+    std::copy(hq.begin(), hq.end(), q);
+    std::copy(hm.begin(), hm.end(), m);
+    std::copy(hv.begin(), hv.end(), v);
+  }
+  q[4 * 1000 + 2] = std::numeric_limits<T>::quiet_NaN();
+  v[3 * 5001] = std::numeric_limits<T>::infinity();
+  m[9 * 77 + 4] = std::numeric_limits<T>::quiet_NaN();
+  const T* q1 = q + 4 * 3;  // a broadcast rotation
+  const T* m1 = m + 9 * 3;
+  struct Case {
+    const char* name;
+    const T* in;  // the input that advances as fast as the output
+    std::size_t width;
+    std::function<std::size_t(T*)> run;
+  };
+  const std::vector<Case> cases = {
+      {"inverse quat", q, 4,
+       [&](T* out) { return batch::inverse_quaternions(q, n, QuaternionOrder::xyzw, out); }},
+      {"inverse matrix", m, 9, [&](T* out) { return batch::inverse_matrices(m, n, out); }},
+      {"apply quat 1 x N", v, 3,
+       [&](T* out) {
+         return batch::apply_quaternions(q1, 1, v, n, n, QuaternionOrder::xyzw, out);
+       }},
+      {"apply matrix 1 x N", v, 3,
+       [&](T* out) { return batch::apply_matrices(m1, 1, v, n, n, out); }},
+      {"compose quat N x 1", q, 4,
+       [&](T* out) {
+         return batch::compose_quaternions(q, n, q1, 1, n, QuaternionOrder::xyzw, out);
+       }},
+      {"compose matrix 1 x N", m, 9,
+       [&](T* out) { return batch::compose_matrices(m1, 1, m, n, n, out); }},
+  };
+  for (const std::string& target : batch::available_targets()) {
+    SCOPED_TRACE(target);
+    ASSERT_TRUE(batch::force_target(target));
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.name);
+      std::vector<T> ref_store, out_store;
+      T* ref = place_at(ref_store, c.in, c.width * n, 2048);
+      const std::size_t ref_bad = c.run(ref);
+      EXPECT_GT(ref_bad, 0u);
+      for (std::size_t delta : {16, 64, 128, 200, 256, 512, 528, 8, 0}) {
+        T* out = place_at(out_store, c.in, c.width * n, delta);
+        EXPECT_EQ(c.run(out), ref_bad) << "offset " << delta;
+        EXPECT_EQ(std::memcmp(out, ref, c.width * n * sizeof(T)), 0) << "offset " << delta;
+      }
+      if (std::string(c.name) == "inverse quat") {  // staggered, against the scalar
+        T* out = place_at(out_store, c.in, c.width * n, 64);
+        EXPECT_EQ(c.run(out), ref_bad);
+        for (std::size_t i = 0; i < n; i += 7) {
+          const bool b = !finite_all(q + 4 * i, 4);
+          T r[4];
+          inverse(Quaternion<T>::from(QuaternionOrder::xyzw, q + 4 * i))
+              .canonical()
+              .store(QuaternionOrder::xyzw, r);
+          expect_bits(out + 4 * i, r, 4, b, "staggered inverse quat", i);
+        }
+      }
+    }
+  }
+  ASSERT_TRUE(batch::force_target(""));
+}
+
+TEST(BatchRotationOps, StaggeredStoresChangeNoBitDouble) { staggered_stores<double>(); }
+TEST(BatchRotationOps, StaggeredStoresChangeNoBitFloat) { staggered_stores<float>(); }
 
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitDouble) { apply_matches_scalar<double>(); }
 TEST(BatchRotationOps, ApplyMatchesScalarBitForBitFloat) { apply_matches_scalar<float>(); }
