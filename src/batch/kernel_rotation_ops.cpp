@@ -36,11 +36,11 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
 
-/// Output bytes per batch of StreamStaggered (at most: a whole number of blocks).
-inline constexpr std::size_t kStaggerBytes = 1024;
+/// How far (in output bytes, at most: a whole number of blocks) StreamStaggered's stores trail
+/// the blocks being computed.
+inline constexpr std::size_t kStaggerBytes = 2048;
 /// The offsets (out - in modulo 4096) that StreamStaggered staggers: inverse quat measured
-/// 1.9-2.2x slower than elsewhere from 32 to 256 bytes, 1.1x at 288 (AVX2, EPYC VM); the
-/// staggered order costs about 5 % where it is not needed.
+/// 1.9-2.2x slower than elsewhere from 32 to 256 bytes, 1.1x at 288 (AVX2, EPYC VM).
 inline constexpr std::size_t kAliasWindow = 512;
 
 /// StreamBlocks for a kernel with an input stream `in` that advances as fast as its output
@@ -48,48 +48,44 @@ inline constexpr std::size_t kAliasWindow = 512;
 /// delta = 1 .. kAliasWindow bytes past `in` modulo 4096, the loads of the next blocks share
 /// their address bits 0-11 with the stores just issued, and the core takes them for a possible
 /// store-to-load forwarding and stalls them (Intel 64 and IA-32 Architectures Optimization
-/// Reference Manual, "4-KByte aliasing"): inverse quat ran at twice its time there. Those blocks
-/// go in batches of B >= delta bytes (about kStaggerBytes) through two L1 buffers, batch k + 1
-/// computed before batch k is streamed out: the next loads after batch k's stores are those of
-/// batch k + 2, 2 B - delta .. 3 B - delta bytes past them, far from every multiple of 4096.
-/// Every lane gets the value StreamBlocks gives it; only the order of the stores differs.
+/// Reference Manual, "4-KByte aliasing"): inverse quat ran at twice its time there. There each
+/// block is computed into a ring of L1 buffers and streamed out L blocks later (L about
+/// kStaggerBytes of output, at least kAliasWindow + 1 KiB): the stores then lie L - delta bytes
+/// behind the loads, 1 KiB or more from every multiple of 4096. Every lane gets the value
+/// StreamBlocks gives it; only the order of the stores differs.
 template <std::size_t W, class D, class F>
 HWY_INLINE detail::KernelCount StreamStaggered(D d, const hn::TFromD<D>* in, std::size_t n,
                                                hn::TFromD<D>* out, const F& block) {
   using T = hn::TFromD<D>;
   const std::size_t N = hn::Lanes(d);
   constexpr std::size_t kMaxN = hn::MaxLanes(D());
-  constexpr std::size_t kBlocks = kStaggerBytes / (W * sizeof(T) * kMaxN);
-  static_assert(kBlocks >= 1, "a block is larger than a batch");
-  const std::size_t batch = kBlocks * N, batch_bytes = batch * W * sizeof(T);
+  constexpr std::size_t kLag = kStaggerBytes / (W * sizeof(T) * kMaxN);  // blocks
+  static_assert(kLag >= 1, "a block is larger than the lag");
+  const std::size_t lag_bytes = kLag * N * W * sizeof(T);
   const auto o = reinterpret_cast<std::uintptr_t>(out);
   const std::size_t delta = (o - reinterpret_cast<std::uintptr_t>(in)) % 4096;
-  if (in == nullptr || delta == 0 || delta > kAliasWindow || delta > batch_bytes ||
+  if (in == nullptr || delta == 0 || delta > kAliasWindow || lag_bytes < delta + 1024 ||
       n * W * sizeof(T) < kStreamingBytes || o % 16 != 0)
     return StreamBlocks<W>(d, n, out, block);
   const hn::Full128<T> d16;
   const std::size_t N16 = hn::Lanes(d16);
-  HWY_ALIGN T buf[2][W * kBlocks * kMaxN];
-  const auto stream = [&](const T* src, std::size_t at, std::size_t count) {
+  constexpr std::size_t kSlots = kLag + 1, kSlot = W * kMaxN;
+  HWY_ALIGN T ring[kSlots * kSlot];
+  const auto stream = [&](const T* src, std::size_t at) {
     T* dst = out + W * at;
-    for (std::size_t k = 0; k < W * count; k += N16)
-      hn::Stream(hn::Load(d16, src + k), d16, dst + k);
+    for (std::size_t k = 0; k < W * N; k += N16) hn::Stream(hn::Load(d16, src + k), d16, dst + k);
   };
-  std::size_t i = 0, nonfinite = 0;
-  if (n >= batch) {
-    for (std::size_t b = 0; b < kBlocks; ++b) nonfinite += block(b * N, buf[0] + W * N * b);
-    std::size_t cur = 1, prev = 0;
-    for (i = batch; i + batch <= n; i += batch) {
-      for (std::size_t b = 0; b < kBlocks; ++b) nonfinite += block(i + b * N, buf[cur] + W * N * b);
-      stream(buf[cur ^ 1], prev, batch);
-      prev = i;
-      cur ^= 1;
-    }
-    stream(buf[cur ^ 1], prev, batch);
-  }
+  std::size_t i = 0, nonfinite = 0, slot = 0;  // block i goes into ring slot `slot`
   for (; i + N <= n; i += N) {
-    nonfinite += block(i, buf[0]);
-    stream(buf[0], i, N);
+    nonfinite += block(i, ring + kSlot * slot);
+    slot = slot + 1 == kSlots ? 0 : slot + 1;  // now the slot of block i - kLag N
+    if (i >= kLag * N) stream(ring + kSlot * slot, i - kLag * N);
+  }
+  // The last kLag blocks (or all of them, fewer) still in the ring.
+  const std::size_t blocks = i / N, left = blocks < kLag ? blocks : kLag;
+  for (std::size_t k = left; k > 0; --k) {
+    const std::size_t b = blocks - k;
+    stream(ring + kSlot * (b % kSlots), b * N);
   }
   hwy::FlushStream();
   return {i, nonfinite};
