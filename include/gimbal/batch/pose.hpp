@@ -68,7 +68,7 @@ namespace gimbal::batch {
 /// The weighted mean of n poses (n x 16) -> one pose (16 numbers): the rotation is the chordal
 /// L2 mean of the rotation blocks, nearest_rotation(sum_i w_i R_i / sum_i w_i), as
 /// mean_matrices (the same rotation as mean_quaternions of their quaternions: the chordal L2
-/// mean, docs/references.md, Hartley et al. and Markley et al.); the translation is
+/// mean, docs/references.md [27]); the translation is
 /// sum_i w_i t_i / sum_i w_i. Sums as mean_quaternions (double, fixed blocks, long double
 /// across blocks: the same result for any thread count). `weights`: n numbers, or null for all
 /// 1. Returns how many poses were refused (a non-finite entry, a weight that is negative or not
