@@ -308,7 +308,11 @@ detail::KernelCount MatrixToRotvec(const T* m, std::size_t n, const detail::Inpu
 /// divisions, as the scalar), (cos(angle/2), sin(angle/2) u), canonical sign; K vectors at
 /// once (interleaved chains). False when a lane needs the scalar path (an axis not finite,
 /// zero or with a norm that scaled_norm rescales), nothing written. A non-finite angle gives
-/// NaN through sin and cos.
+/// NaN through sin and cos, and only it: every other output is finite (|sin|, |cos| <= 1,
+/// |axis component| / |axis| <= 1). (Taylor polynomials of cos and sin(angle/2)/angle in
+/// angle^2 over [0, pi], without the reduction, were 20 % faster but their sine, up to 1
+/// epsilon off near angle = pi, put matrix entries up to 7 ulps of 1 from
+/// to_matrix(AxisAngle)'s in 2^22 random cases, beyond kBatchUlpBudget; these stay within 4.)
 template <std::size_t K, bool kCanonical = true, class D, class V>
 HWY_INLINE bool AxisAngleLanesK(D d, const V (&ax)[K], const V (&ay)[K], const V (&az)[K],
                                 const V (&angle)[K], V (&w)[K], V (&x)[K], V (&y)[K], V (&z)[K]) {
@@ -353,10 +357,13 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
       V R[9];
       QuaternionToMatrix(d, w, x, y, z, R);
       StoreMatrices(d, R, dst);
-      return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, R)));
+    } else {
+      StoreQuats(d, w, x, y, z, xyzw, dst);
     }
-    StoreQuats(d, w, x, y, z, xyzw, dst);
-    return static_cast<std::size_t>(hn::CountTrue(d, NonFinite(d, w, x, y, z)));
+  };
+  // The non-finite outputs are the lanes of a non-finite angle (AxisAngleLanesK).
+  const auto count = [&](V a) GIMBAL_BATCH_LAMBDA_INLINE {
+    return static_cast<std::size_t>(hn::CountTrue(d, hn::Not(hn::IsFinite(a))));
   };
   const auto block = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x[1], y[1], z[1], a[1], qw[1], qx[1], qy[1], qz[1];
@@ -368,11 +375,13 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
                                       angles + (angle_one ? 0 : i + j), matrix, xyzw, dst + W * j);
       return bad;
     }
-    return emit(qw[0], qx[0], qy[0], qz[0], dst);
+    emit(qw[0], qx[0], qy[0], qz[0], dst);
+    return count(a[0]);
   };
   constexpr std::size_t K = kMatrixStep;
   const auto wide = [&](std::size_t i, T* dst) GIMBAL_BATCH_LAMBDA_INLINE {
     V x[K], y[K], z[K], a[K], qw[K], qx[K], qy[K], qz[K];
+    if (!angle_one) PrefetchAhead(angles + i, K * N * sizeof(T));
     for (std::size_t j = 0; j < K; ++j) load(i + j * N, x[j], y[j], z[j], a[j]);
     std::size_t bad = 0;
     const bool ok = matrix ? AxisAngleLanesK<K, false>(d, x, y, z, a, qw, qx, qy, qz)
@@ -381,7 +390,11 @@ detail::KernelCount AxisAngle(const T* axes, bool axis_one, const T* angles, boo
       for (std::size_t j = 0; j < K; ++j) bad += block(i + j * N, dst + W * N * j);
       return bad;
     }
-    for (std::size_t j = 0; j < K; ++j) bad += emit(qw[j], qx[j], qy[j], qz[j], dst + W * N * j);
+    for (std::size_t j = 0; j < K; ++j) emit(qw[j], qx[j], qy[j], qz[j], dst + W * N * j);
+    // One test for the K angle vectors first (NonFinite: their sum), as they are all finite
+    // but for rare inputs.
+    if (HWY_UNLIKELY(!hn::AllFalse(d, NonFinite(d, a))))
+      for (std::size_t j = 0; j < K; ++j) bad += count(a[j]);
     return bad;
   };
   return matrix ? StreamBlocks<9, K>(d, n, out, block, wide)
