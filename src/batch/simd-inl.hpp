@@ -312,6 +312,34 @@ HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
   using T = hn::TFromD<D>;
   const std::size_t N = hn::Lanes(d);
   PrefetchAhead(p, 9 * N * sizeof(T));
+#if HWY_TARGET == HWY_AVX2
+  if constexpr (sizeof(T) == 8 && hn::MaxLanes(D()) == 4) {
+    // 4 doubles: StoreMatrices backwards. Entries 0-3 and 4-7 of the four matrices by two 4x4
+    // transposes of unaligned loads (16 in-lane shuffles), entry 8 as the last row of a third
+    // transpose of entries 5-8 (3 shuffles; those loads hit the lines just read), where the
+    // two stride-3 passes below take about 50 shuffles and a round trip through memory.
+    const auto transpose = [&](const V(&a)[4], V* row) {
+      const V t0 = hn::InterleaveLower(d, a[0], a[1]), t1 = hn::InterleaveUpper(d, a[0], a[1]);
+      const V t2 = hn::InterleaveLower(d, a[2], a[3]), t3 = hn::InterleaveUpper(d, a[2], a[3]);
+      row[0] = hn::ConcatLowerLower(d, t2, t0);
+      row[1] = hn::ConcatLowerLower(d, t3, t1);
+      row[2] = hn::ConcatUpperUpper(d, t2, t0);
+      row[3] = hn::ConcatUpperUpper(d, t3, t1);
+    };
+    V lo[4], hi[4], tail[4];
+    for (std::size_t j = 0; j < 4; ++j) {
+      lo[j] = hn::LoadU(d, p + 9 * j);
+      hi[j] = hn::LoadU(d, p + 9 * j + 4);
+      tail[j] = hn::LoadU(d, p + 9 * j + 5);  // entries 5-8: entry 8 in the last lane
+    }
+    transpose(lo, r);
+    transpose(hi, r + 4);
+    const V u1 = hn::InterleaveUpper(d, tail[0], tail[1]);
+    const V u3 = hn::InterleaveUpper(d, tail[2], tail[3]);
+    r[8] = hn::ConcatUpperUpper(d, u3, u1);
+    return;
+  }
+#endif
   V x[3][3];  // x[block][c]
   for (std::size_t b = 0; b < 3; ++b)
     hn::LoadInterleaved3(d, p + 3 * N * b, x[b][0], x[b][1], x[b][2]);
