@@ -1,11 +1,13 @@
 // SIMD kernels: rotation vector <-> unit quaternion. Each lane repeats the scalar reference
-// (convert/axis_angle.hpp) operation by operation: rotvec -> quaternion is t = |r|, the weight
-// sin(t/2)/t (the series 1/2 - t^2/48 + t^4/3840 below kHalfSincCutoff), w = cos(t/2), then
-// canonical(); quaternion -> rotvec is canonical(), n = |v|, angle = 2 atan2(n, w), r =
-// (angle / n) v. sin, cos and atan2 are the engine's own 1-ulp vector functions (SLEEF beyond
-// their range), so the results are within kBatchUlpBudget of the scalar's libm. A block with a
-// non-finite lane, or a norm where the scalar's scaled_norm rescales (below 2 sqrt(min)), is
-// done lane by lane with the scalar reference itself.
+// (convert/axis_angle.hpp) to within kBatchUlpBudget: rotvec -> quaternion is t = |r|, the
+// weight sin(t/2)/t (the series 1/2 - t^2/48 + t^4/3840 below kHalfSincCutoff), w = cos(t/2),
+// then canonical(); quaternion -> rotvec is canonical(), n = |v|, angle = 2 atan2(n, w), r =
+// (angle / n) v. Lanes with t^2 <= kMaxSquare (t up to pi minus 7e-7: every rotation vector
+// SciPy or gimbal return) take cos(t/2) and sin(t/2)/t as polynomials in t^2 (HalfAngleK),
+// with no square root, division or series branch; the others take the engine's own 1-ulp
+// vector sin, cos and atan2 (SLEEF beyond their range). The choice is made lane by lane. A
+// block with a non-finite lane, or (outside the polynomials' range) a norm where the scalar's
+// scaled_norm rescales (below 2 sqrt(min)), is done lane by lane with the scalar reference.
 
 // foreach_target.h comes first (Highway's per-target re-inclusion of this file).
 // clang-format off
@@ -26,7 +28,7 @@
 #define GIMBAL_MATRIX_STEP 4
 #endif
 #ifndef GIMBAL_ROTVEC_STEP
-#define GIMBAL_ROTVEC_STEP 4
+#define GIMBAL_ROTVEC_STEP 8
 #endif
 
 HWY_BEFORE_NAMESPACE();
@@ -69,44 +71,163 @@ std::size_t RotvecToMatrixScalar(const T* x, T* o) {
   return detail::rotvec_to_matrix_one(x, o);
 }
 
+// cos(t/2) and sin(t/2)/t as polynomials in u = t^2, for 0 <= u <= kMaxSquare (t <= pi - 7e-7
+// double, pi - 1.7e-5 float; h = t/2 < pi/2):
+//   cos(h)       = sum_n (-1)^n u^n / (4^n (2n)!),        n = 0 .. kCosTerms - 1,
+//   sin(h) / t   = sum_n (-1)^n u^n / (2 4^n (2n + 1)!),  n = 0 .. kSincTerms - 1,
+// the Taylor series of cos and sin at 0 (the coefficients: those rationals rounded to the
+// working type). Both series alternate with terms that decrease from n = 1 on (h^2 < 12), so
+// the truncation error is at most the first omitted term at h = pi/2: double (12 and 11
+// terms) 8.3e-20 and 4.0e-19, float (7 and 7) 6.4e-9 and 2.2e-10, i.e. under 0.001 and 0.06
+// of epsilon. Rounding (HalfAngleK's forms; each partial sum's half-ulp rounding times the
+// power of u that multiplies it, Higham [28], sec. 5.1, term by term): about 0.6 epsilon for
+// cos, at most 0.5 ulp of 1/2 + kt plus 0.1 epsilon for the components v sin(t/2) / t with
+// |v| <= pi. Measured against long double over [0, pi] (tests/batch/test_batch_rotvec.cpp,
+// HalfAnglePolynomials): quaternion components within 1.02 epsilon (double, the scalar
+// reference 1.26 there, whose t = |r| is rounded first) and 1.07 (float, the scalar 1.23). The
+// range stops short of pi so that w = cos(t/2) stays above 3.5e-7 (8e-6 float), far above
+// those errors: its sign is the scalar's, and canonical() keeps every such lane as it is.
+template <class T>
+struct HalfAngleConstants;
+
+template <>
+struct HalfAngleConstants<double> {
+  static constexpr int kCosTerms = 12, kSincTerms = 11;
+  static constexpr double kC[kCosTerms] = {1.0,
+                                           -0.125,
+                                           0.0026041666666666665,
+                                           -2.170138888888889e-05,
+                                           9.68812003968254e-08,
+                                           -2.691144455467372e-10,
+                                           5.096864498991235e-13,
+                                           -7.001187498614334e-16,
+                                           7.292903644389931e-19,
+                                           -5.958254611429682e-22,
+                                           3.919904349624791e-25,
+                                           -2.1211603623510776e-28};
+  static constexpr double kS[kSincTerms] = {0.5,
+                                            -0.020833333333333332,
+                                            0.00026041666666666666,
+                                            -1.5500992063492063e-06,
+                                            5.382288910934745e-09,
+                                            -1.2232474797578965e-11,
+                                            1.9603324996120133e-14,
+                                            -2.333729166204778e-17,
+                                            2.1449716601146855e-20,
+                                            -1.5679617398499164e-23,
+                                            9.333105594344741e-27};
+  static constexpr double kMaxSquare = 9.8696;  // pi^2 - 4.4e-6
+};
+
+template <>
+struct HalfAngleConstants<float> {
+  static constexpr int kCosTerms = 7, kSincTerms = 7;
+  static constexpr float kC[kCosTerms] = {1.0f,
+                                          -0.125f,
+                                          0.0026041667442768812f,
+                                          -2.1701389414374717e-05f,
+                                          9.688120172768322e-08f,
+                                          -2.691144529443079e-10f,
+                                          5.0968642284141e-13f};
+  static constexpr float kS[kSincTerms] = {0.5f,
+                                           -0.02083333395421505f,
+                                           0.0002604166802484542f,
+                                           -1.5500992276429315e-06f,
+                                           5.382288836841553e-09f,
+                                           -1.2232474581874708e-11f,
+                                           1.960332564950474e-14f};
+  static constexpr float kMaxSquare = 9.8695f;  // pi^2 - 1.0e-4
+};
+
+/// Lanes where HalfAngleK applies: u <= kMaxSquare (false for NaN).
+template <class D, class V>
+HWY_INLINE hn::Mask<D> HalfAngleInRange(D d, V u) {
+  return hn::Le(u, hn::Set(d, HalfAngleConstants<hn::TFromD<D>>::kMaxSquare));
+}
+
+/// For u = t^2 (lanes in HalfAngleInRange; others unspecified): c = cos(t/2) and kt with
+/// sin(t/2) / t = 1/2 + kt, K vectors side by side (their Horner chains interleave). The
+/// leading terms stay out of the rounded sums: c = (1 - u/8) + u^2 P(u), 1 - u/8 as an exact
+/// sum hi + lo (Fast2Sum, |u/8| < 2); callers form 1/2 v + kt v (one FMA) for sin(t/2) v / t.
+template <std::size_t K, class D, class V>
+HWY_INLINE void HalfAngleK(D d, const V (&u)[K], V (&c)[K], V (&kt)[K]) {
+  using T = hn::TFromD<D>;
+  using C = HalfAngleConstants<T>;
+  V p[K];
+  for (std::size_t j = 0; j < K; ++j) {
+    p[j] = hn::Set(d, C::kC[C::kCosTerms - 1]);
+    kt[j] = hn::Set(d, C::kS[C::kSincTerms - 1]);
+  }
+  HornerSteps<C::kCosTerms - 4>(d, u, C::kC + 2, p);    // P(u) = c2 + c3 u + ...
+  HornerSteps<C::kSincTerms - 3>(d, u, C::kS + 1, kt);  // s1 + s2 u + ...
+  const V eighth = hn::Set(d, T(-0.125)), one = hn::Set(d, T(1));
+  for (std::size_t j = 0; j < K; ++j) {
+    const V a = hn::Mul(u[j], eighth);  // -u/8, exact
+    const V hi = hn::Add(one, a);
+    const V lo = hn::Sub(a, hn::Sub(hi, one));
+    c[j] = hn::Add(hi, hn::MulAdd(hn::Mul(u[j], u[j]), p[j], lo));
+    kt[j] = hn::Mul(kt[j], u[j]);
+  }
+}
+
 /// rotvec -> quaternion lanes as to_quaternion(RotationVector) (canonical sign), for K vectors
-/// of lanes at once: their dependency chains (square root, sine and cosine polynomials,
-/// division) interleave, which the single-vector loop left latency-bound. False when a lane of
-/// any of them needs the scalar path (NaN, Inf, a norm where scaled_norm rescales), nothing
-/// written; every lane's value is the same for any K.
+/// of lanes at once: their dependency chains interleave, which the single-vector loop left
+/// latency-bound. Lanes in HalfAngleInRange of their t^2 take the polynomials (w > 0 there:
+/// canonical already), the others the square root, sin and cos of t/2 and the division of
+/// the scalar. False when a lane of any of them needs the scalar path (NaN, Inf; outside the
+/// polynomials' range, a norm where scaled_norm rescales), nothing written; every lane's value
+/// depends on that lane alone (and is the same for any K).
 template <std::size_t K, bool kCanonical = true, class D, class V>
 HWY_INLINE bool RotvecLanesK(D d, const V (&x)[K], const V (&y)[K], const V (&z)[K], V (&w)[K],
                              V (&qx)[K], V (&qy)[K], V (&qz)[K]) {
   using T = hn::TFromD<D>;
-  const V half = hn::Set(d, T(0.5)), cutoff = hn::Set(d, gimbal::detail::kHalfSincCutoff<T>);
+  V ss[K], k[K];
+  auto fast = hn::FirstN(d, hn::Lanes(d));
+  for (std::size_t j = 0; j < K; ++j) {
+    // ((x x + y y) + z z), as scaled_norm sums.
+    ss[j] = hn::Add(hn::Add(hn::Mul(x[j], x[j]), hn::Mul(y[j], y[j])), hn::Mul(z[j], z[j]));
+    fast = hn::And(fast, HalfAngleInRange(d, ss[j]));
+  }
+  HalfAngleK<K>(d, ss, w, k);
+  const V half = hn::Set(d, T(0.5));
+  // sin(t/2) v / t = v/2 + kt v, v/2 exact.
+  const auto scaled = [&](V kt, V v) { return hn::MulAdd(v, kt, hn::Mul(half, v)); };
+  if (HWY_LIKELY(hn::AllTrue(d, fast))) {
+    for (std::size_t j = 0; j < K; ++j) {
+      qx[j] = scaled(k[j], x[j]);
+      qy[j] = scaled(k[j], y[j]);
+      qz[j] = scaled(k[j], z[j]);
+    }
+    return true;
+  }
+  const V cutoff = hn::Set(d, gimbal::detail::kHalfSincCutoff<T>);
   const V c48 = hn::Set(d, T(48)), c3840 = hn::Set(d, T(3840));
   V t[K], h[K], s[K], c[K];
   auto plain = hn::FirstN(d, hn::Lanes(d));
   for (std::size_t j = 0; j < K; ++j) {
-    // ((x x + y y) + z z), as scaled_norm sums.
-    const V ss = hn::Add(hn::Add(hn::Mul(x[j], x[j]), hn::Mul(y[j], y[j])), hn::Mul(z[j], z[j]));
-    t[j] = hn::Sqrt(ss);
-    plain = hn::And(plain, PlainNorm(d, ss, t[j]));
+    t[j] = hn::Sqrt(ss[j]);
+    plain = hn::And(plain, hn::Or(HalfAngleInRange(d, ss[j]), PlainNorm(d, ss[j], t[j])));
   }
-  if (HWY_UNLIKELY(!hn::AllTrue(d, plain))) return false;  // NaN, Inf, tiny
+  if (HWY_UNLIKELY(!hn::AllTrue(d, plain))) return false;  // NaN, Inf
   // t / 2 as the scalar writes it: t * 0.5 is the same number (both are t / 2 correctly
   // rounded), without the division.
   for (std::size_t j = 0; j < K; ++j) h[j] = hn::Mul(t[j], half);
   SinCosK<K>(h, s, c);
   for (std::size_t j = 0; j < K; ++j) {
     // half_sinc: sin(t/2) / t, or 1/2 - t^2/48 + t^4/3840 below the cutoff (its two
-    // divisions only for a vector that has such a lane: rare but for vectors near zero).
+    // divisions only for a vector that has such a lane).
     const auto small = hn::Lt(t[j], cutoff);
-    V k = hn::Div(s[j], hn::IfThenElse(small, half, t[j]));
+    V kj = hn::Div(s[j], hn::IfThenElse(small, half, t[j]));
     if (HWY_UNLIKELY(!hn::AllFalse(d, small))) {
       const V t2 = hn::Mul(t[j], t[j]);
       const V series = hn::Add(hn::Sub(half, hn::Div(t2, c48)), hn::Div(hn::Mul(t2, t2), c3840));
-      k = hn::IfThenElse(small, series, k);
+      kj = hn::IfThenElse(small, series, kj);
     }
-    w[j] = c[j];
-    qx[j] = hn::Mul(k, x[j]);
-    qy[j] = hn::Mul(k, y[j]);
-    qz[j] = hn::Mul(k, z[j]);
+    const auto in_range = HalfAngleInRange(d, ss[j]);
+    w[j] = hn::IfThenElse(in_range, w[j], c[j]);
+    qx[j] = hn::IfThenElse(in_range, scaled(k[j], x[j]), hn::Mul(kj, x[j]));
+    qy[j] = hn::IfThenElse(in_range, scaled(k[j], y[j]), hn::Mul(kj, y[j]));
+    qz[j] = hn::IfThenElse(in_range, scaled(k[j], z[j]), hn::Mul(kj, z[j]));
     // The matrix of q and of -q are the same bits ((-a)(-b) = a b): the matrix kernels skip it.
     if (kCanonical) Canonicalize(d, w[j], qx[j], qy[j], qz[j]);
   }
@@ -144,9 +265,13 @@ HWY_INLINE bool QuatToRotvecLanes(D d, V w, V x, V y, V z, V& rx, V& ry, V& rz) 
   return true;
 }
 
-/// Vectors of lanes per step in the rotation-vector and axis-angle kernels (RotvecLanesK).
+/// Vectors of lanes per step in rotvec -> quaternion (RotvecLanesK). With the polynomials,
+/// 8 measured 3.3-3.5 ns per rotation on L2-resident data against 3.6 for 4 and 3.9 for 2
+/// (AVX2, Zen; streaming from memory level within noise).
 inline constexpr std::size_t kRotvecStep = GIMBAL_ROTVEC_STEP;
-/// The same for the kernels that go on to a matrix (more registers live per vector).
+/// The same for the kernels that go on to a matrix and for axis-angle (more registers live
+/// per vector): 4 measured 5.2-5.4 ns per rotvec -> matrix on L2-resident data, 2 and 3
+/// slower (6.0, 5.6), 6 and 8 level.
 inline constexpr std::size_t kMatrixStep = GIMBAL_MATRIX_STEP;
 
 template <class T>
