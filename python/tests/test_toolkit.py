@@ -48,15 +48,16 @@ def rotvec_reference(r):
 def test_rotvec_to_matrix_and_quat_match_scipy(rng):
     """Against the long-double truth (the bars: a component of the quaternion within 1.5 eps;
     the matrix, whose entries are products of components, within 8 eps Frobenius: SciPy's own
-    reach 5.6 eps on 2e5 random vectors, gimbal's 7.4), and against SciPy to 1e-14 (two
-    implementations that round differently: neither bar of a few eps can hold between them)."""
+    errors reach 5.6 eps on 2e5 random vectors, gimbal's 7.4) and against SciPy: quaternions to
+    4 eps, matrices to 8 eps (two implementations that round differently: even the correctly
+    rounded matrix is more than 4 eps from SciPy's for 0.15 % of random vectors)."""
     r = hard_rotvecs(rng)
     ref = Rotation.from_rotvec(r)
     q_true, R_true = rotvec_reference(r)
     err = lambda a, b: np.sqrt(np.sum((np.asarray(a, np.longdouble) - b) ** 2, axis=(-2, -1)))
     R = gimbal.rotvec_to_matrix(r)
     assert err(R, R_true).max() <= 8 * EPS
-    assert frobenius(R, ref.as_matrix()).max() <= 1e-14
+    assert frobenius(R, ref.as_matrix()).max() <= 8 * EPS
     q = gimbal.rotvec_to_quaternion(r)  # x y z w
     ql = np.asarray(q, np.longdouble)  # q and -q are the same rotation (at pi, both are near)
     assert np.minimum(np.abs(ql - q_true).max(-1), np.abs(ql + q_true).max(-1)).max() <= 1.5 * EPS
@@ -64,7 +65,7 @@ def test_rotvec_to_matrix_and_quat_match_scipy(rng):
     assert (q[:, 3] >= 0).all()
     assert quat_diff(gimbal.rotvec_to_quaternion(r, scalar_first=True), ref.as_quat()[:, [3, 0, 1, 2]]).max() <= 4 * EPS
     deg = gimbal.rotvec_to_matrix(np.degrees(r), degrees=True)
-    assert frobenius(deg, ref.as_matrix()).max() <= 1e-14
+    assert frobenius(deg, ref.as_matrix()).max() <= 8 * EPS
 
 
 def test_matrix_and_quat_to_rotvec_match_scipy(rng):
