@@ -113,9 +113,8 @@ bool take_two_poses(const Plan& p, std::size_t i, const RotationPolicy& pol, Pos
   return take_pose(p.at<T>(1, i), i, pol, y, f);
 }
 
-/// The loop of the functions of one pose (argument 0): out element i, of core shape `core`,
-/// is written by fn(pose i, out + width i).
-/// map_poses into `out` (a new array or the caller's out=), of the result's shape.
+/// The loop of the functions of one pose (argument 0): element i of `out` (a new array or the
+/// caller's out=, of the result's shape) is written by fn(pose i, out + width i).
 template <class T, class Fn>
 py::object map_poses_into(const Plan& p, const RotationPolicy& pol, py::array_t<T> out, Fn&& fn) {
   const std::size_t width = p.count ? static_cast<std::size_t>(out.size()) / p.count : 0;
@@ -129,6 +128,7 @@ py::object map_poses_into(const Plan& p, const RotationPolicy& pol, py::array_t<
   return std::move(out);
 }
 
+/// map_poses_into a new array of core shape `core`.
 template <class T, class Fn>
 py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::ssize_t> core,
                      Fn&& fn) {
