@@ -132,24 +132,6 @@ detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool 
 #define GIMBAL_POSE4_DOUBLE 0
 #endif
 
-/// The columns of the 4x4 matrix whose rows are a, b, c, e (4-lane vectors).
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE void Transpose4(D d, V a, V b, V c, V e, V* col) {
-  const V t0 = hn::InterleaveLower(a, b), t1 = hn::InterleaveUpper(d, a, b);
-  const V t2 = hn::InterleaveLower(c, e), t3 = hn::InterleaveUpper(d, c, e);
-  if constexpr (sizeof(hn::TFromD<D>) == 8) {  // two 128-bit blocks: t0 = [a0 b0 | a2 b2]
-    col[0] = hn::ConcatLowerLower(d, t2, t0);
-    col[1] = hn::ConcatLowerLower(d, t3, t1);
-    col[2] = hn::ConcatUpperUpper(d, t2, t0);
-    col[3] = hn::ConcatUpperUpper(d, t3, t1);
-  } else {  // one block: t0 = [a0 b0 a1 b1]
-    col[0] = hn::ConcatLowerLower(d, t2, t0);
-    col[1] = hn::ConcatUpperUpper(d, t2, t0);
-    col[2] = hn::ConcatLowerLower(d, t3, t1);
-    col[3] = hn::ConcatUpperUpper(d, t3, t1);
-  }
-}
-
 /// e[k] = entry k of the four poses at p (stride 16), k < 4 rows; one pose for every lane when
 /// `one` (stride 0).
 template <class D, class V = hn::Vec<D>, class T = hn::TFromD<D>>

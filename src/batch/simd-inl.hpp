@@ -300,6 +300,24 @@ HWY_INLINE void QuaternionToMatrix(D d, V w, V x, V y, V z, V (&r)[9]) {
   r[8] = hn::Sub(one, hn::Mul(two, hn::Add(xx, yy)));
 }
 
+/// The columns of the 4x4 matrix whose rows are a, b, c, e (4-lane vectors).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE void Transpose4(D d, V a, V b, V c, V e, V* col) {
+  const V t0 = hn::InterleaveLower(a, b), t1 = hn::InterleaveUpper(d, a, b);
+  const V t2 = hn::InterleaveLower(c, e), t3 = hn::InterleaveUpper(d, c, e);
+  if constexpr (sizeof(hn::TFromD<D>) == 8) {  // two 128-bit blocks: t0 = [a0 b0 | a2 b2]
+    col[0] = hn::ConcatLowerLower(d, t2, t0);
+    col[1] = hn::ConcatLowerLower(d, t3, t1);
+    col[2] = hn::ConcatUpperUpper(d, t2, t0);
+    col[3] = hn::ConcatUpperUpper(d, t3, t1);
+  } else {  // one block: t0 = [a0 b0 a1 b1]
+    col[0] = hn::ConcatLowerLower(d, t2, t0);
+    col[1] = hn::ConcatUpperUpper(d, t2, t0);
+    col[2] = hn::ConcatLowerLower(d, t3, t1);
+    col[3] = hn::ConcatUpperUpper(d, t3, t1);
+  }
+}
+
 // Matrices (n x 9) <-> 9 entry vectors, without gathers (which starve the memory pipeline on
 // Zen 4: 60% of the matrix -> Euler time went into them). Matrix m's entry (r, c) sits at
 // 9 m + 3 r + c = 3 t + c with t = 3 m + r: LoadInterleaved3 over the L-matrix block (three
@@ -318,22 +336,14 @@ HWY_INLINE void LoadMatrices(D d, const hn::TFromD<D>* p, V (&r)[9]) {
     // transposes of unaligned loads (16 in-lane shuffles), entry 8 as the last row of a third
     // transpose of entries 5-8 (3 shuffles; those loads hit the lines just read), where the
     // two stride-3 passes below take about 50 shuffles and a round trip through memory.
-    const auto transpose = [&](const V(&a)[4], V* row) {
-      const V t0 = hn::InterleaveLower(d, a[0], a[1]), t1 = hn::InterleaveUpper(d, a[0], a[1]);
-      const V t2 = hn::InterleaveLower(d, a[2], a[3]), t3 = hn::InterleaveUpper(d, a[2], a[3]);
-      row[0] = hn::ConcatLowerLower(d, t2, t0);
-      row[1] = hn::ConcatLowerLower(d, t3, t1);
-      row[2] = hn::ConcatUpperUpper(d, t2, t0);
-      row[3] = hn::ConcatUpperUpper(d, t3, t1);
-    };
     V lo[4], hi[4], tail[4];
     for (std::size_t j = 0; j < 4; ++j) {
       lo[j] = hn::LoadU(d, p + 9 * j);
       hi[j] = hn::LoadU(d, p + 9 * j + 4);
       tail[j] = hn::LoadU(d, p + 9 * j + 5);  // entries 5-8: entry 8 in the last lane
     }
-    transpose(lo, r);
-    transpose(hi, r + 4);
+    Transpose4(d, lo[0], lo[1], lo[2], lo[3], r);
+    Transpose4(d, hi[0], hi[1], hi[2], hi[3], r + 4);
     const V u1 = hn::InterleaveUpper(d, tail[0], tail[1]);
     const V u3 = hn::InterleaveUpper(d, tail[2], tail[3]);
     r[8] = hn::ConcatUpperUpper(d, u3, u1);
@@ -360,17 +370,9 @@ HWY_INLINE void StoreMatrices(D d, const V (&r)[9], hn::TFromD<D>* p) {
     // shuffles) and eight unaligned stores, the ninth entries one by one; the two stride-3
     // passes below take about three times the shuffles, the bottleneck of quaternion ->
     // matrix on Zen.
-    const auto transpose = [&](const V* a, V(&row)[4]) {
-      const V t0 = hn::InterleaveLower(d, a[0], a[1]), t1 = hn::InterleaveUpper(d, a[0], a[1]);
-      const V t2 = hn::InterleaveLower(d, a[2], a[3]), t3 = hn::InterleaveUpper(d, a[2], a[3]);
-      row[0] = hn::ConcatLowerLower(d, t2, t0);
-      row[1] = hn::ConcatLowerLower(d, t3, t1);
-      row[2] = hn::ConcatUpperUpper(d, t2, t0);
-      row[3] = hn::ConcatUpperUpper(d, t3, t1);
-    };
     V lo[4], hi[4];
-    transpose(r, lo);
-    transpose(r + 4, hi);
+    Transpose4(d, r[0], r[1], r[2], r[3], lo);
+    Transpose4(d, r[4], r[5], r[6], r[7], hi);
     HWY_ALIGN T last[4];
     hn::Store(r[8], d, last);
     for (std::size_t j = 0; j < 4; ++j) {
