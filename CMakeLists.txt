@@ -17,6 +17,11 @@ option(GIMBAL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GIMBAL_WERROR "Treat warnings in gimbal's own code as errors" ${GIMBAL_IS_TOP})
 option(GIMBAL_INSTALL "Generate gimbal's install rules (headers, targets, package files)" ${GIMBAL_IS_TOP})
 set(GIMBAL_SANITIZE "" CACHE STRING "Sanitizers for gimbal's own targets, e.g. address,undefined")
+# Highway targets the batch engine is not compiled for (HWY_DISABLED_TARGETS). SSSE3 always
+# (no SLEEF code for it); scripts/test_clang.sh adds the AVX-512 ones on a CPU without AVX-512,
+# where their kernels could not run under its sanitizers anyway.
+set(GIMBAL_BATCH_DISABLED_TARGETS "HWY_SSSE3" CACHE STRING
+    "Highway targets left out of the batch engine, e.g. HWY_SSSE3|HWY_AVX3|HWY_AVX3_DL")
 
 # Defaults that are the top-level project's to choose: a subproject leaves them to its parent.
 if(GIMBAL_IS_TOP)

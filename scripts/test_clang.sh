@@ -38,9 +38,14 @@ else
   echo "== clang 14, Debug (GIMBAL_ASSERT on) + AddressSanitizer + UndefinedBehaviorSanitizer"
   # The CLI and its tests, and the one-header units, are left to the GCC build here (the
   # fuzzers run the CLI's row parser under both sanitizers), to keep the stage short.
+  # On a CPU without AVX-512 the AVX-512 kernels cannot run, so they are not compiled here
+  # (the GCC build compiles every target); where the CPU has it, they are built and tested.
+  disabled=HWY_SSSE3
+  grep -qw avx512f /proc/cpuinfo 2>/dev/null || disabled="HWY_SSSE3|HWY_AVX3|HWY_AVX3_DL"
   bash scripts/configure.sh "$build" "${common[@]}" -DCMAKE_BUILD_TYPE=Debug \
     "-DCMAKE_CXX_FLAGS_DEBUG=-O1" -DGIMBAL_SANITIZE=address,undefined \
-    -DGIMBAL_BUILD_CLI=OFF -DGIMBAL_HEADER_CHECK=OFF "$@" >/dev/null
+    -DGIMBAL_BUILD_CLI=OFF -DGIMBAL_HEADER_CHECK=OFF \
+    "-DGIMBAL_BATCH_DISABLED_TARGETS=$disabled" "$@" >/dev/null
   cmake --build "$build" -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -LE slow

@@ -40,7 +40,8 @@ target_link_libraries(gimbal_batch PRIVATE hwy::hwy SLEEF::sleef Threads::Thread
 target_include_directories(gimbal_batch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # hwy::hwy brings HWY_SHARED_DEFINE (Debian's shared libhwy). SSSE3 is left out (no SLEEF
 # code for it; such CPUs take the scalar path); Highway's EMU128 baseline has no kernels either.
-target_compile_definitions(gimbal_batch PRIVATE HWY_DISABLED_TARGETS=HWY_SSSE3)
+target_compile_definitions(gimbal_batch PRIVATE
+                           "HWY_DISABLED_TARGETS=(${GIMBAL_BATCH_DISABLED_TARGETS})")
 # No FMA contraction: the kernels repeat the scalar reference operation by operation, so that
 # h (and with it every gimbal-lock decision) and the quaternion paths agree bit for bit.
 target_compile_options(gimbal_batch PRIVATE -ffp-contract=off)

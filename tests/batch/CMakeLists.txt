@@ -34,5 +34,6 @@ target_sources(test_batch_math PRIVATE $<TARGET_OBJECTS:gimbal_batch_sleef>)
 target_include_directories(test_batch_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/src/batch ${GIMBAL_MPFR_INCLUDE_DIR})
 # hwy::hwy brings HWY_SHARED_DEFINE; SSSE3 is left out as in the library (src/batch).
-target_compile_definitions(test_batch_math PRIVATE HWY_DISABLED_TARGETS=HWY_SSSE3)
+target_compile_definitions(test_batch_math PRIVATE
+                           "HWY_DISABLED_TARGETS=(${GIMBAL_BATCH_DISABLED_TARGETS})")
 target_compile_options(test_batch_math PRIVATE -ffp-contract=off)
