@@ -29,6 +29,19 @@ namespace gimbal::batch::HWY_NAMESPACE {
 /// input and the output. The streaming floor (memcpy, which streams too) has two.
 constexpr std::size_t kStreamingPoints = std::size_t{1} << 17;
 
+/// How far ahead of its round each stream of the streaming loop prefetches its input (6 KB of
+/// doubles). Without it, or with one stream, the loads wait on memory: the kernel's work per
+/// cache line leaves fewer misses in flight than a copy loop has, and the hardware prefetcher
+/// alone does not make up for it (one pose to 10^7 points: 1.25-1.4x memcpy with either alone,
+/// 1.0-1.1x with both, measured on AVX2 over output offsets 0-4000 bytes; docs/benchmarks.md).
+constexpr std::size_t kPrefetchPoints = 256;
+/// The same for ApplyPosesKernel, in poses (2 KB of double poses). The n-pose kernels were
+/// measured each way (10^6 poses, AVX2; docs/benchmarks.md, "Poses"): apply N poses to N points
+/// is 1.9x faster with two streams and the prefetch, inverse 1.4x with two streams (the
+/// prefetch adds nothing there); compose, with two input arrays, is slower with either and
+/// keeps one stream.
+constexpr std::size_t kPosesPrefetch = 16;
+
 /// The pose's twelve numbers as vectors, set once per call (the translation zero for a
 /// direction: R p + 0, as the scalar adds).
 template <class D, class T = hn::TFromD<D>>
@@ -93,12 +106,28 @@ detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool 
     // 4 N points a round: interleaved in L1, then 12 whole vectors (whole cache lines for
     // AVX2 and AVX-512) streamed out.
     HWY_ALIGN T buf[12 * hn::MaxLanes(d)];
-    for (; i + 4 * N <= n; i += 4 * N) {
+    constexpr std::size_t kRoundBytes = 12 * hn::MaxLanes(d) * sizeof(T);
+    const auto round = [&](std::size_t at) GIMBAL_BATCH_LAMBDA_INLINE {
+      // (An address, not a pointer into `p`: near the end it lies past the array, where a
+      // prefetch is harmless.)
+      const auto ahead = reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(p) +
+                                                       3 * sizeof(T) * (at + kPrefetchPoints));
+      for (std::size_t b = 0; b < kRoundBytes; b += 64) hwy::Prefetch(ahead + b);
       for (std::size_t q = 0; q < 4; ++q)
-        TransformPoints(d, pose, p + 3 * (i + q * N), buf + 3 * q * N, flag);
+        TransformPoints(d, pose, p + 3 * (at + q * N), buf + 3 * q * N, flag);
       for (std::size_t k = 0; k < 12; ++k)
-        hn::Stream(hn::Load(d, buf + k * N), d, o + 3 * i + k * N);
+        hn::Stream(hn::Load(d, buf + k * N), d, o + 3 * at + k * N);
+    };
+    // Two streams: the rounds of the first and the second half of the points in turns, so
+    // that two input streams are in flight (and prefetched) at once. Every point gets the same
+    // value; only the order of the stores differs.
+    const std::size_t half = (n - i) / (8 * N) * (4 * N);
+    for (std::size_t j = 0; j < half; j += 4 * N) {
+      round(i + j);
+      round(i + half + j);
     }
+    i += 2 * half;
+    for (; i + 4 * N <= n; i += 4 * N) round(i);
     for (; i + N <= n; i += N) {
       TransformPoints(d, pose, p + 3 * i, buf, flag);
       for (std::size_t k = 0; k < 3; ++k)
@@ -190,14 +219,38 @@ int rows_to_load(const detail::InputChecks<T>& c) {
   return c.rotation ? 4 : 3;
 }
 
+/// Prefetches the bytes [at, at + bytes) of `base` (an address: near the end of an array it lies
+/// past it, where a prefetch is harmless), one cache line at a time.
+template <class T>
+HWY_INLINE void PrefetchAhead(const T* base, std::size_t at, std::size_t bytes) {
+  const auto a = reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(base) + at);
+  for (std::size_t b = 0; b < bytes; b += 64) hwy::Prefetch(a + b);
+}
+
+/// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
+/// turns (two input streams in flight at once; kPrefetchPoints); returns the first i not run.
+template <class F>
+HWY_INLINE std::size_t InTwoStreams(std::size_t n, std::size_t step, const F& body) {
+  const std::size_t half = n / (2 * step) * step;
+  for (std::size_t j = 0; j < half; j += step) {
+    body(j);
+    body(half + j);
+  }
+  std::size_t i = 2 * half;
+  for (; i + step <= n; i += step) body(i);
+  return i;
+}
+
 template <class T>
 detail::KernelCount ApplyPosesKernel(const T* poses, const T* p, std::size_t n, bool direction,
                                      const detail::InputChecks<T>& c, T* o) {
   const hn::FixedTag<T, 4> d;
   using V = hn::Vec<decltype(d)>;
   const V k = hn::Set(d, direction ? T(0) : T(1));
-  std::size_t i = 0, bad = 0;
-  for (; i + 4 <= n; i += 4) {
+  std::size_t bad = 0;
+  const std::size_t end = InTwoStreams(n, 4, [&](std::size_t i) GIMBAL_BATCH_LAMBDA_INLINE {
+    PrefetchAhead(poses, 16 * sizeof(T) * (i + kPosesPrefetch), 64 * sizeof(T));
+    PrefetchAhead(p, 3 * sizeof(T) * (i + kPosesPrefetch), 12 * sizeof(T));
     V e[16];
     LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
     V x, y, z;
@@ -210,8 +263,8 @@ detail::KernelCount ApplyPosesKernel(const T* poses, const T* p, std::size_t n, 
     const auto ok = RigidMask(d, e, c.rotation_tolerance);  // (unused when not checking)
     bad += Finish(d, c.rotation ? &ok : nullptr, r, 3);
     hn::StoreInterleaved3(r[0], r[1], r[2], d, o + 3 * i);
-  }
-  return {i, bad};
+  });
+  return {end, bad};
 }
 
 template <class T>
@@ -219,8 +272,8 @@ detail::KernelCount InversePosesKernel(const T* poses, std::size_t n,
                                        const detail::InputChecks<T>& c, T* o) {
   const hn::FixedTag<T, 4> d;
   using V = hn::Vec<decltype(d)>;
-  std::size_t i = 0, bad = 0;
-  for (; i + 4 <= n; i += 4) {
+  std::size_t bad = 0;
+  const std::size_t end = InTwoStreams(n, 4, [&](std::size_t i) GIMBAL_BATCH_LAMBDA_INLINE {
     V e[16];
     LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
     V out[12];
@@ -232,8 +285,8 @@ detail::KernelCount InversePosesKernel(const T* poses, std::size_t n,
     const auto ok = RigidMask(d, e, c.rotation_tolerance);
     bad += Finish(d, c.rotation ? &ok : nullptr, out, 12);
     StorePoses4(d, out, o + 16 * i);
-  }
-  return {i, bad};
+  });
+  return {end, bad};
 }
 
 template <class T>
