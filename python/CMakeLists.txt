@@ -53,7 +53,7 @@ set(_gimbal_pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/gimbal)
 if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
-pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/rotation_input.cpp
+pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/output_cache.cpp src/rotation_input.cpp
                     src/bind_toolkit.cpp src/bind_identify.cpp
                     src/bind_series.cpp src/bind_pose.cpp src/bind_rotation.cpp
                     src/bind_frames.cpp)

@@ -20,6 +20,7 @@
 #include "gimbal/batch/batch.hpp"
 #include "gimbal/core/convention.hpp"
 #include "gimbal/core/scalar.hpp"
+#include "output_cache.hpp"
 
 namespace gimbal::python {
 
@@ -118,13 +119,13 @@ inline std::vector<py::ssize_t> with_core(std::vector<py::ssize_t> batch,
 
 inline const char* dtype_name(DType d) { return d == DType::f64 ? "float64" : "float32"; }
 
-/// The output array: a new one, or `out` after checking it as NumPy's out= is checked (the
-/// exact shape and dtype, C-contiguous, writeable; ValueError naming expected vs got) and that
-/// it shares no memory with any of the inputs `ins` (the arrays actually read).
+/// The output array: a new one (output_cache.hpp), or `out` after checking it as NumPy's out= is
+/// checked (the exact shape and dtype, C-contiguous, writeable; ValueError naming expected vs got)
+/// and that it shares no memory with any of the inputs `ins` (the arrays actually read).
 template <class T>
 py::array_t<T> make_output(const py::object& out, const std::vector<py::ssize_t>& shape,
                            const std::vector<const Input*>& ins) {
-  if (out.is_none()) return py::array_t<T>(shape);
+  if (out.is_none()) return output_cache::new_array<T>(shape);
   if (!py::isinstance<py::array>(out))
     throw py::value_error(std::string("out: must be a NumPy array, got ") +
                           py::str(py::type::of(out).attr("__name__")).cast<std::string>());

@@ -97,7 +97,7 @@ py::object change_frame_py(const py::object& x, const std::string& from, const s
     return dispatch(p, [&](auto zero) -> py::object {
       using T = decltype(zero);
       const FrameChange<T> c = take_change<T>(from, to);
-      py::array_t<T> out(p.out_shape({4, 4}));
+      auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
       T* o = out.mutable_data();
       run(p, [&](std::size_t i, Failure& f, std::size_t&) {
         Pose<T> P;
@@ -119,7 +119,8 @@ py::object change_frame_py(const py::object& x, const std::string& from, const s
     const FrameChange<T> c = take_change<T>(from, to);
     const auto qo = order(scalar_first);
     const RotationReader<T> rd = make_reader<T>(p, r, qo, pol, {0});
-    py::array_t<T> out(r == Rep::matrix ? p.out_shape({3, 3}) : p.out_shape({4}));
+    auto out =
+        output_cache::new_array<T>(r == Rep::matrix ? p.out_shape({3, 3}) : p.out_shape({4}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       if (r == Rep::matrix) {
@@ -145,7 +146,7 @@ py::object change_frame_euler_py(const py::object& angles, const std::string& fr
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
     const FrameChange<T> c = frame_change<T>(ecosystem_frames(ea), ecosystem_frames(eb));
-    py::array_t<T> out(p.out_shape({3}));
+    auto out = output_cache::new_array<T>(p.out_shape({3}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       const T* x = p.at<T>(0, i);

@@ -132,7 +132,7 @@ py::object map_poses_into(const Plan& p, const RotationPolicy& pol, py::array_t<
 template <class T, class Fn>
 py::object map_poses(const Plan& p, const RotationPolicy& pol, std::vector<py::ssize_t> core,
                      Fn&& fn) {
-  return map_poses_into<T>(p, pol, py::array_t<T>(p.out_shape(std::move(core))),
+  return map_poses_into<T>(p, pol, output_cache::new_array<T>(p.out_shape(std::move(core))),
                            std::forward<Fn>(fn));
 }
 
@@ -168,7 +168,7 @@ py::object from_components_py(const py::object& translation, const py::object& r
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
     const RotationReader<T> rd = make_reader<T>(p, rep, order(scalar_first), pol, {1});
-    py::array_t<T> out(p.out_shape({4, 4}));
+    auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
     T* o = out.mutable_data();
     if (rep == Rep::matrix && rd.clean[1] && p.args[0].stride == 3 && p.args[1].stride == 9) {
       std::size_t bad;
@@ -210,8 +210,8 @@ py::object to_components_py(const py::object& pose, const std::string& rotation,
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> t_out(p.out_shape({3}));
-    py::array_t<T> r_out(as_quat ? p.out_shape({4}) : p.out_shape({3, 3}));
+    auto t_out = output_cache::new_array<T>(p.out_shape({3}));
+    auto r_out = output_cache::new_array<T>(as_quat ? p.out_shape({4}) : p.out_shape({3, 3}));
     T* to = t_out.mutable_data();
     T* ro = r_out.mutable_data();
     const auto qo = order(scalar_first);
@@ -385,7 +385,7 @@ py::object interpolate_py(const py::object& a, const py::object& b, const py::ob
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
+    auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       Pose<T> x, y;
@@ -435,7 +435,7 @@ py::object interpolate_series_py(const py::object& times, const py::object& pose
     if (!take_pose(pp + 16 * i, i, pol, series[i], f)) raise(f, "poses", P);
   }
   std::vector<py::ssize_t> shape(q.shape(), q.shape() + q.ndim());
-  py::array_t<double> out(with_core(shape, {4, 4}));
+  auto out = output_cache::new_array<double>(with_core(shape, {4, 4}));
   const double* qt = q.data();
   double* o = out.mutable_data();
   const auto count = static_cast<std::size_t>(q.size());
@@ -473,7 +473,7 @@ py::object from_dual_quaternion_py(const py::object& dq, bool scalar_first, cons
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
+    auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
     T* o = out.mutable_data();
     const auto qo = order(scalar_first);
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
@@ -520,7 +520,7 @@ py::object from_exp_coords_py(const py::object& xi, const std::string& order_nam
   const Plan p = make_plan({sized_arg(xi, "exp_coords", 6, "(6,) or (..., 6)")});
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
+    auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       const T* x = p.at<T>(0, i);
@@ -538,8 +538,10 @@ py::object to_screw_py(const py::object& pose, const py::object& tol, bool ortho
   const RotationPolicy pol = take_policy(tol, orthonormalize, check);
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> point(p.out_shape({3})), dir(p.out_shape({3}));
-    py::array_t<T> pitch(p.shape), angle(p.shape);
+    auto point = output_cache::new_array<T>(p.out_shape({3}));
+    auto dir = output_cache::new_array<T>(p.out_shape({3}));
+    auto pitch = output_cache::new_array<T>(p.shape);
+    auto angle = output_cache::new_array<T>(p.shape);
     T *po = point.mutable_data(), *d = dir.mutable_data(), *h = pitch.mutable_data(),
       *a = angle.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
@@ -562,7 +564,7 @@ py::object from_screw_py(const py::object& point, const py::object& direction,
                             scalar_arg(pitch, "pitch"), scalar_arg(angle, "angle")});
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({4, 4}));
+    auto out = output_cache::new_array<T>(p.out_shape({4, 4}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
       failed = 0;
@@ -612,7 +614,7 @@ py::object se3_jacobian_py(const py::object& xi, const std::string& order_name, 
   const Plan p = make_plan({sized_arg(xi, "exp_coords", 6, "(6,) or (..., 6)")});
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({6, 6}));
+    auto out = output_cache::new_array<T>(p.out_shape({6, 6}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       const T* x = p.at<T>(0, i);
@@ -633,7 +635,7 @@ py::object so3_jacobian_py(const py::object& rotvec, JacobianKind kind) {
   const Plan p = make_plan({vector_arg(rotvec, "rotvec")});
   return dispatch(p, [&](auto zero) -> py::object {
     using T = decltype(zero);
-    py::array_t<T> out(p.out_shape({3, 3}));
+    auto out = output_cache::new_array<T>(p.out_shape({3, 3}));
     T* o = out.mutable_data();
     run(p, [&](std::size_t i, Failure& f, std::size_t&) {
       const T* x = p.at<T>(0, i);

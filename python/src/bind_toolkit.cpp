@@ -251,8 +251,8 @@ py::object from_axis_angle_py(const py::object& axis, const py::object& angle, R
 template <class T>
 py::object to_axis_angle_impl(const Plan& p, Rep rep, batch::QuaternionOrder qo,
                               const RotationPolicy& pol, bool degrees) {
-  py::array_t<T> axis(p.out_shape({3}));
-  py::array_t<T> angle(p.shape);
+  auto axis = output_cache::new_array<T>(p.out_shape({3}));
+  auto angle = output_cache::new_array<T>(p.shape);
   T* ax = axis.mutable_data();
   T* an = angle.mutable_data();
   const T k = degrees ? kRadToDeg<T> : T(1);
@@ -465,7 +465,7 @@ py::object apply_py(const py::object& r, const py::object& vectors, bool scalar_
 
 template <class T>
 py::object slerp_impl(const Plan& p, const RotationReader<T>& rd, bool continuous) {
-  py::array_t<T> out(p.out_shape(rep_core(rd.rep)));
+  auto out = output_cache::new_array<T>(p.out_shape(rep_core(rd.rep)));
   T* o = out.mutable_data();
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     Quaternion<T> a, b;
@@ -689,7 +689,7 @@ template <class T>
 py::object rates_impl(const Plan& p, const Convention& conv, VelocityFrame frame, RateOp op,
                       bool return_singular) {
   const bool matrix_out = op == RateOp::matrix || op == RateOp::inverse_matrix;
-  py::array_t<T> out(
+  auto out = output_cache::new_array<T>(
       p.out_shape(matrix_out ? std::vector<py::ssize_t>{3, 3} : std::vector<py::ssize_t>{3}));
   py::array_t<bool> singular(p.shape);
   T* o = out.mutable_data();
@@ -746,7 +746,7 @@ py::object rates_py(const py::object& angles, const py::object* other, const cha
 
 template <class T>
 py::object jacobian_impl(const Plan& p, const Convention& conv) {
-  py::array_t<T> out(p.out_shape({3, 3, 3}));
+  auto out = output_cache::new_array<T>(p.out_shape({3, 3, 3}));
   T* o = out.mutable_data();
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {
     failed = 0;
@@ -769,7 +769,7 @@ enum class SmallOp : std::uint8_t { matrix, bound, error };
 
 template <class T>
 py::object small_impl(const Plan& p, const Convention& conv, int order_, bool degrees, SmallOp op) {
-  py::array_t<T> out(op == SmallOp::matrix ? p.out_shape({3, 3}) : p.shape);
+  auto out = output_cache::new_array<T>(op == SmallOp::matrix ? p.out_shape({3, 3}) : p.shape);
   T* o = out.mutable_data();
   const T k = angle_factor<T>(degrees);
   run(p, [&](std::size_t i, Failure& f, std::size_t& failed) {

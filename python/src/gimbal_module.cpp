@@ -443,7 +443,7 @@ py::object is_rotation_py(const py::object& R, const py::object& tol) {
 
 template <class T>
 py::array nearest_rotation_impl(const Input& in) {
-  py::array_t<T> out(with_core(in.batch_shape, {3, 3}));
+  auto out = output_cache::new_array<T>(with_core(in.batch_shape, {3, 3}));
   const T* src = static_cast<const T*>(in.array.data());
   T* dst = out.mutable_data();
   Failure f;
@@ -604,6 +604,7 @@ PYBIND11_MODULE(_gimbal, m) {
   m.attr("LockInfo") = lock_info_type();
   lock_info_type().attr("__module__") = "gimbal";
   m.attr("__version__") = GIMBAL_VERSION;
+  output_cache::bind(m);
   bind_series(m);
   bind_pose(m);
   bind_frames(m);
