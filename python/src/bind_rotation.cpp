@@ -24,12 +24,18 @@
 #include "gimbal/ops/align_vectors.hpp"
 #include "gimbal/ops/compose.hpp"
 #include "gimbal/ops/rotation_spline.hpp"
+#include "output_cache.hpp"
 
 namespace gimbal::python {
 namespace {
 
 namespace py = pybind11;
 using QArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// A new output array (output_cache.hpp).
+QArray new_rows(const std::vector<py::ssize_t>& shape) {
+  return output_cache::new_array<double, py::array::c_style | py::array::forcecast>(shape);
+}
 
 std::size_t rows(const QArray& q, const char* name) {
   if (q.ndim() != 2 || q.shape(1) != 4)
@@ -53,7 +59,7 @@ constexpr double kNormSqMax = 1e290;
 /// component raises gimbal's (SciPy would carry the NaN on).
 QArray normalize_py(const QArray& q, bool scalar_first) {
   const std::size_t n = rows(q, "quat");
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* in = q.data();
   double* o = out.mutable_data();
   const std::size_t ix = scalar_first ? 1 : 0, iw = scalar_first ? 0 : 3;
@@ -109,7 +115,7 @@ QArray normalize_py(const QArray& q, bool scalar_first) {
 QArray from_mrp_py(const QArray& mrp) {
   if (mrp.ndim() != 2 || mrp.shape(1) != 3) throw py::value_error("mrp: expected shape (N, 3)");
   const std::size_t n = static_cast<std::size_t>(mrp.shape(0));
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* in = mrp.data();
   double* o = out.mutable_data();
   bool finite = true;
@@ -138,7 +144,7 @@ QArray from_mrp_py(const QArray& mrp) {
 /// the same number (s = +-1 makes both exact rewritings); SciPy's Rotation.as_mrp.
 QArray as_mrp_py(const QArray& q) {
   const std::size_t n = rows(q, "quat");
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{3}});
   const double* in = q.data();
   double* o = out.mutable_data();
   {
@@ -162,7 +168,7 @@ QArray compose_py(const QArray& p, const QArray& q) {
   if (np != nq && np != 1 && nq != 1) throw py::value_error("p, q: row counts do not broadcast");
   const std::size_t n = np == 1 ? nq : np;
   const std::size_t sp = np == 1 ? 0 : 4, sq = nq == 1 ? 0 : 4;
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* a = p.data();
   const double* b = q.data();
   double* o = out.mutable_data();
@@ -179,7 +185,7 @@ QArray compose_py(const QArray& p, const QArray& q) {
 /// The conjugate (the inverse of a unit quaternion), sign of w kept (SciPy's Rotation.inv).
 QArray inverse_py(const QArray& q) {
   const std::size_t n = rows(q, "quat");
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* in = q.data();
   double* o = out.mutable_data();
   {
@@ -195,7 +201,7 @@ QArray inverse_py(const QArray& q) {
 /// as_quat(canonical=True) rule) when asked, w first with scalar_first.
 QArray as_quat_py(const QArray& q, bool canonical, bool scalar_first) {
   const std::size_t n = rows(q, "quat");
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* in = q.data();
   double* o = out.mutable_data();
   const std::size_t ox = scalar_first ? 1 : 0, ow = scalar_first ? 0 : 3;
@@ -225,7 +231,7 @@ QArray as_quat_py(const QArray& q, bool canonical, bool scalar_first) {
 /// quaternions, without the toolkit's argument plan and input check.
 QArray rotvec_py(const QArray& q, bool degrees) {
   const std::size_t n = rows(q, "quat");
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{3}});
   const double* in = q.data();
   double* o = out.mutable_data();
   {
@@ -251,7 +257,7 @@ QArray from_davenport_py(const QArray& axes, const QArray& angles, bool extrinsi
   if (angles.ndim() != 2 || static_cast<std::size_t>(angles.shape(1)) != k_axes)
     throw py::value_error("angles: expected shape (N, K)");
   const std::size_t n = static_cast<std::size_t>(angles.shape(0));
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
   const double* ax = axes.data();
   const double* an = angles.data();
   double* o = out.mutable_data();
@@ -304,7 +310,7 @@ QArray as_davenport_py(const QArray& q, const QArray& axes, bool extrinsic, bool
   const double sl = std::sin(lamb / 2);
   const Quatd quat_lamb = Quatd::from_wxyz(std::cos(lamb / 2), sl * n2[0], sl * n2[1], sl * n2[2]);
   const std::size_t first = extrinsic ? 0 : 2, third = extrinsic ? 2 : 0;
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{3}});
   const double* in = q.data();
   double* o = out.mutable_data();
   {
@@ -344,7 +350,7 @@ QArray spline_end_py(const QArray& coeff, const QArray& s, int order) {
   if (order < 0 || order > 2) throw py::value_error("order: 0, 1 or 2");
   const std::size_t m = static_cast<std::size_t>(s.size());
   const Vec3d a = load3(coeff.data()), b = load3(coeff.data() + 3), c = load3(coeff.data() + 6);
-  QArray out({static_cast<py::ssize_t>(m), py::ssize_t{3}});
+  QArray out = new_rows({static_cast<py::ssize_t>(m), py::ssize_t{3}});
   const double* t = s.data();
   double* o = out.mutable_data();
   {
@@ -376,7 +382,7 @@ QArray pose_of_translation_py(const QArray& t) {
                                                      0, 0, 1, 0, 0, 0, 0, 1};
   if (t.ndim() != 2 || t.shape(1) != 3) throw py::value_error("t: expected shape (N, 3)");
   const std::size_t n = static_cast<std::size_t>(t.shape(0));
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
   const double* in = t.data();
   double* o = out.mutable_data();
   {
@@ -398,7 +404,7 @@ QArray pose_of_translation_py(const QArray& t) {
 QArray pose_of_quaternion_py(const QArray& q) {
   if (q.ndim() != 2 || q.shape(1) != 4) throw py::value_error("q: expected shape (N, 4)");
   const std::size_t n = static_cast<std::size_t>(q.shape(0));
-  QArray out({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
   std::size_t bad;
   {
     py::gil_scoped_release release;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <mutex>
 #include <new>
@@ -20,6 +21,14 @@ namespace {
 /// them, so that arrays of nearly the same size share buffers and transparent huge pages can
 /// back them.
 constexpr std::size_t kStep = std::size_t{2} << 20;
+
+/// Where in its first page a buffer's array starts: 16 bytes in, where glibc puts a block this
+/// large (after its header), so that an array from the cache lies relative to one from NumPy's
+/// allocator as two of NumPy's do. Kernels reading one and writing the other run up to twice as
+/// slow when the output starts 1-512 bytes past the input modulo 4096 (4K aliasing,
+/// docs/references.md [26]): a page-aligned buffer made inverting NumPy's poses into gimbal's
+/// 1.5x slower, measured.
+constexpr std::size_t kOffset = 16;
 
 struct Buffer {
   void* data;
@@ -40,6 +49,7 @@ struct Cache {
   std::mutex mutex;
   std::deque<Buffer> free;  // oldest first
   std::size_t max_bytes = default_max_bytes(), cached_bytes = 0, reused = 0, allocated = 0;
+  bool poison = false;  // tests: fill each buffer given back with NaN (all bits set)
 
   /// Frees the oldest buffers until `room` more bytes fit under the cap (mutex held).
   void make_room(std::size_t room) {
@@ -63,6 +73,7 @@ void give_back(Buffer b) {
     std::free(b.data);
     return;
   }
+  if (c.poison) std::memset(b.data, 0xff, b.capacity);
   c.make_room(b.capacity);
   c.free.push_back(b);
   c.cached_bytes += b.capacity;
@@ -72,7 +83,7 @@ void give_back(Buffer b) {
 
 Block acquire(std::size_t bytes) {
   Cache& c = cache();
-  const std::size_t capacity = (bytes + kStep - 1) / kStep * kStep;
+  const std::size_t capacity = (bytes + kOffset + kStep - 1) / kStep * kStep;
   Buffer b{nullptr, 0};
   {
     const std::lock_guard<std::mutex> lock(c.mutex);
@@ -102,7 +113,7 @@ Block acquire(std::size_t bytes) {
     give_back(*h);
     delete h;
   });
-  return {b.data, std::move(owner)};
+  return {static_cast<char*>(b.data) + kOffset, std::move(owner)};
 }
 
 Stats stats() {
@@ -154,6 +165,16 @@ void bind(py::module_& m) {
       "    >>> gimbal.quaternion_to_matrix(q).ctypes.data == address\n"
       "    True\n",
       py::arg("max_bytes") = py::none());
+  m.def(
+      "_output_cache_poison",
+      [](bool on) {
+        Cache& c = cache();
+        const std::lock_guard<std::mutex> lock(c.mutex);
+        c.poison = on;
+      },
+      "_output_cache_poison(on) -> None\n\nPrivate (tests): fill every buffer given back to the "
+      "cache with NaN, so that a function writing only part of a reused buffer shows it.",
+      py::arg("on"));
 }
 
 }  // namespace gimbal::python::output_cache

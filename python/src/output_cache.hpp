@@ -19,8 +19,8 @@ namespace py = pybind11;
 /// Outputs smaller than this come from NumPy's allocator as before (glibc reuses those itself).
 inline constexpr std::size_t kMinBytes = std::size_t{4} << 20;
 
-/// Storage for a new output of `bytes` bytes (64-byte aligned), and the capsule that gives it
-/// back to the cache when the array that holds it is freed.
+/// Storage for a new output of `bytes` bytes (16 bytes past a page boundary, as glibc's), and the
+/// capsule that gives it back to the cache when the array that holds it is freed.
 struct Block {
   void* data;
   py::capsule owner;
@@ -30,14 +30,14 @@ Block acquire(std::size_t bytes);
 /// A new C-contiguous array of `shape`, its storage from the cache when it is large enough and
 /// the cache is on, else NumPy's own (py::array_t<T>(shape)). Contents are undefined, as
 /// np.empty's: every caller writes every element.
-template <class T>
-py::array_t<T> new_array(const std::vector<py::ssize_t>& shape) {
+template <class T, int Flags = py::array::forcecast>
+py::array_t<T, Flags> new_array(const std::vector<py::ssize_t>& shape) {
   std::size_t count = 1;
   for (py::ssize_t s : shape) count *= static_cast<std::size_t>(s);
-  if (count * sizeof(T) < kMinBytes) return py::array_t<T>(shape);
+  if (count * sizeof(T) < kMinBytes) return py::array_t<T, Flags>(shape);
   Block b = acquire(count * sizeof(T));
-  if (b.data == nullptr) return py::array_t<T>(shape);  // the cache is off
-  return py::array_t<T>(shape, static_cast<T*>(b.data), b.owner);
+  if (b.data == nullptr) return py::array_t<T, Flags>(shape);  // the cache is off
+  return py::array_t<T, Flags>(shape, static_cast<T*>(b.data), b.owner);
 }
 
 /// The cache's state: its cap, what it holds now, and how many requests it served.

@@ -1,9 +1,11 @@
 """gimbal.output_cache: large outputs reuse freed buffers (python/src/output_cache.hpp).
 
 What could go wrong and is checked: a reused buffer still holding the last array's numbers
-where a function writes only part of its output (every function below is run on a buffer
-poisoned with NaN and must equal its result with the cache off, bit for bit); two live arrays
-sharing memory; the cap not respected; the switch not freeing."""
+where a function writes only part of its output (with the private poison switch on, every
+buffer given back to the cache is filled with NaN, so every function below, intermediate
+arrays of the classes included, runs on poisoned buffers and must equal its result with the
+cache off, bit for bit); two live arrays sharing memory; the cap not respected; the switch not
+freeing."""
 
 import numpy as np
 import pytest
@@ -18,7 +20,9 @@ MIN_BYTES = 4 << 20
 def restore_cap():
     cap = gimbal.output_cache()["max_bytes"]
     gimbal.output_cache(256 << 20)
+    gimbal._gimbal._output_cache_poison(True)  # every buffer given back is filled with NaN
     yield
+    gimbal._gimbal._output_cache_poison(False)
     gimbal.output_cache(cap)
 
 
@@ -54,6 +58,18 @@ CALLS = {
     "pose_to_exp_coords": lambda: gimbal.pose_to_exp_coords(T),
     "pose_to_dual_quaternion": lambda: gimbal.pose_to_dual_quaternion(T),
     "Rotation.as_matrix": lambda: gimbal.Rotation.from_quat(Q).as_matrix(),
+    # The classes' own compiled helpers (python/src/bind_rotation.cpp).
+    "Rotation.from_quat": lambda: gimbal.Rotation.from_quat(Q * 2.0).as_quat(),
+    "Rotation.inv": lambda: gimbal.Rotation.from_quat(Q).inv().as_quat(),
+    "Rotation.as_quat canonical": lambda: gimbal.Rotation.from_quat(Q).as_quat(canonical=True),
+    "Rotation.mul": lambda: (gimbal.Rotation.from_quat(Q) * gimbal.Rotation.from_quat(Q[::-1])).as_quat(),
+    "Rotation.as_mrp": lambda: gimbal.Rotation.from_quat(Q).as_mrp(),
+    "Rotation.from_mrp": lambda: gimbal.Rotation.from_mrp(ANGLES / 4).as_quat(),
+    "Rotation.as_rotvec": lambda: gimbal.Rotation.from_quat(Q).as_rotvec(),
+    "Rotation.as_davenport": lambda: gimbal.Rotation.from_quat(Q).as_davenport(np.eye(3), "extrinsic"),
+    "RigidTransform.from_translation": lambda: gimbal.RigidTransform.from_translation(TR).as_matrix(),
+    "RigidTransform.from_rotation": lambda: gimbal.RigidTransform.from_rotation(
+        gimbal.Rotation.from_quat(Q)).as_matrix(),
     "RigidTransform.apply": lambda: gimbal.RigidTransform.from_matrix(T).apply(PTS),
 }
 
