@@ -108,11 +108,7 @@ detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool 
     HWY_ALIGN T buf[12 * hn::MaxLanes(d)];
     constexpr std::size_t kRoundBytes = 12 * hn::MaxLanes(d) * sizeof(T);
     const auto round = [&](std::size_t at) GIMBAL_BATCH_LAMBDA_INLINE {
-      // (An address, not a pointer into `p`: near the end it lies past the array, where a
-      // prefetch is harmless.)
-      const auto ahead = reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(p) +
-                                                       3 * sizeof(T) * (at + kPrefetchPoints));
-      for (std::size_t b = 0; b < kRoundBytes; b += 64) hwy::Prefetch(ahead + b);
+      PrefetchAt(p + 3 * at, 3 * sizeof(T) * kPrefetchPoints, kRoundBytes);  // simd-inl.hpp
       for (std::size_t q = 0; q < 4; ++q)
         TransformPoints(d, pose, p + 3 * (at + q * N), buf + 3 * q * N, flag);
       for (std::size_t k = 0; k < 12; ++k)
@@ -219,14 +215,6 @@ int rows_to_load(const detail::InputChecks<T>& c) {
   return c.rotation ? 4 : 3;
 }
 
-/// Prefetches the bytes [at, at + bytes) of `base` (an address: near the end of an array it lies
-/// past it, where a prefetch is harmless), one cache line at a time.
-template <class T>
-HWY_INLINE void PrefetchAhead(const T* base, std::size_t at, std::size_t bytes) {
-  const auto a = reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(base) + at);
-  for (std::size_t b = 0; b < bytes; b += 64) hwy::Prefetch(a + b);
-}
-
 /// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
 /// turns (two input streams in flight at once; kPrefetchPoints); returns the first i not run.
 template <class F>
@@ -249,8 +237,8 @@ detail::KernelCount ApplyPosesKernel(const T* poses, const T* p, std::size_t n, 
   const V k = hn::Set(d, direction ? T(0) : T(1));
   std::size_t bad = 0;
   const std::size_t end = InTwoStreams(n, 4, [&](std::size_t i) GIMBAL_BATCH_LAMBDA_INLINE {
-    PrefetchAhead(poses, 16 * sizeof(T) * (i + kPosesPrefetch), 64 * sizeof(T));
-    PrefetchAhead(p, 3 * sizeof(T) * (i + kPosesPrefetch), 12 * sizeof(T));
+    PrefetchAt(poses + 16 * i, 16 * sizeof(T) * kPosesPrefetch, 64 * sizeof(T));
+    PrefetchAt(p + 3 * i, 3 * sizeof(T) * kPosesPrefetch, 12 * sizeof(T));
     V e[16];
     LoadPoses4(d, poses + 16 * i, false, rows_to_load(c), e);
     V x, y, z;

@@ -248,11 +248,18 @@ HWY_INLINE void Canonicalize(D d, V& w, V& x, V& y, V& z) {
 // level with 2 KiB). Prefetching past the end of the array is harmless (a hint, never a fault).
 inline constexpr std::size_t kPrefetchBytes = 3072;
 
-/// Prefetches the `bytes` bytes that start kPrefetchBytes after p, one hint per cache line.
+/// Prefetches the `bytes` bytes that start `offset` bytes after p, one hint per cache line (the
+/// address computed as an integer, since it may lie past the end of the array).
+template <class T>
+HWY_INLINE void PrefetchAt(const T* p, std::size_t offset, std::size_t bytes) {
+  const auto q = reinterpret_cast<const char*>(reinterpret_cast<std::uintptr_t>(p) + offset);
+  for (std::size_t k = 0; k < bytes; k += 64) hwy::Prefetch(q + k);
+}
+
+/// Prefetches the `bytes` bytes that start kPrefetchBytes after p.
 template <class T>
 HWY_INLINE void PrefetchAhead(const T* p, std::size_t bytes) {
-  const char* q = reinterpret_cast<const char*>(p) + kPrefetchBytes;
-  for (std::size_t k = 0; k < bytes; k += 64) hwy::Prefetch(q + k);
+  PrefetchAt(p, kPrefetchBytes, bytes);
 }
 
 /// Loads a block of Lanes(d) quaternions (n x 4) as w, x, y, z.
