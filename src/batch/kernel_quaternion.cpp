@@ -13,6 +13,7 @@
 // clang-format on
 
 #include <limits>
+#include <type_traits>
 
 #include "hwy/highway.h"
 #include "simd-inl.hpp"
@@ -22,6 +23,10 @@ namespace gimbal::batch::HWY_NAMESPACE {
 
 #if GIMBAL_BATCH_SIMD
 
+/// Vectors of matrices per step in MatrixToQuaternion (MatrixToQuaternionLanesK): two chains
+/// side by side.
+constexpr int kMatrixToQuaternionStep = 2;
+
 template <class T>
 detail::KernelCount MatrixToQuaternion(const T* m, std::size_t n, bool xyzw,
                                        const detail::InputChecks<T>& checks, T* q) {
@@ -30,21 +35,31 @@ detail::KernelCount MatrixToQuaternion(const T* m, std::size_t n, bool xyzw,
   const std::size_t N = hn::Lanes(d);
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
   std::size_t i = 0, nonfinite = 0;
-  for (; i + N <= n; i += N) {
-    V R[9];
-    LoadMatrices(d, m + 9 * i, R);
-    auto bad = NonFinite(d, R);
-    if (checks.rotation) bad = hn::Or(bad, NotRotation(d, R, checks.rotation_tolerance));
-    V w, x, y, z;
-    MatrixToQuaternionLanes(d, R, w, x, y, z);  // simd-inl.hpp
-    w = hn::IfThenElse(bad, nan, w);
-    x = hn::IfThenElse(bad, nan, x);
-    y = hn::IfThenElse(bad, nan, y);
-    z = hn::IfThenElse(bad, nan, z);
-    StoreQuats(d, w, x, y, z, xyzw, q + 4 * i);
-    // Each component is in [-1, 1] after the division by the norm, or NaN: the sum finds them.
-    nonfinite += hn::CountTrue(d, hn::IsNaN(hn::Add(hn::Add(w, x), hn::Add(y, z))));
-  }
+  // K vectors from element i: load, check, convert side by side, store.
+  const auto step = [&](auto k_const) GIMBAL_BATCH_LAMBDA_INLINE {
+    constexpr int K = decltype(k_const)::value;
+    V R[K][9], w[K], x[K], y[K], z[K];
+    hn::Mask<decltype(d)> bad[K];
+    for (int k = 0; k < K; ++k) {
+      LoadMatrices(d, m + 9 * (i + k * N), R[k]);
+      bad[k] = NonFinite(d, R[k]);
+      if (checks.rotation) bad[k] = hn::Or(bad[k], NotRotation(d, R[k], checks.rotation_tolerance));
+    }
+    MatrixToQuaternionLanesK<K>(d, R, w, x, y, z);  // simd-inl.hpp
+    for (int k = 0; k < K; ++k) {
+      w[k] = hn::IfThenElse(bad[k], nan, w[k]);
+      x[k] = hn::IfThenElse(bad[k], nan, x[k]);
+      y[k] = hn::IfThenElse(bad[k], nan, y[k]);
+      z[k] = hn::IfThenElse(bad[k], nan, z[k]);
+      StoreQuats(d, w[k], x[k], y[k], z[k], xyzw, q + 4 * (i + k * N));
+      // Each component is in [-1, 1] after the division by the norm, or NaN: the sum finds
+      // them.
+      nonfinite += hn::CountTrue(d, hn::IsNaN(hn::Add(hn::Add(w[k], x[k]), hn::Add(y[k], z[k]))));
+    }
+  };
+  for (; i + kMatrixToQuaternionStep * N <= n; i += kMatrixToQuaternionStep * N)
+    step(std::integral_constant<int, kMatrixToQuaternionStep>());
+  for (; i + N <= n; i += N) step(std::integral_constant<int, 1>());
   return {i, nonfinite};
 }
 

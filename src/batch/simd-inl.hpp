@@ -436,44 +436,57 @@ HWY_INLINE V QuotientByReciprocal(V n, V s, V inv_s) {
 }
 
 /// gimbal::to_quaternion(Mat3) lane-wise in the working type (Shepperd's method, the four
-/// cases chosen by the scalar's comparisons, then normalized() and canonical()); see
-/// kernel_quaternion.cpp for the divisions through one reciprocal each.
-template <class D, class V>
-HWY_INLINE void MatrixToQuaternionLanes(D d, const V (&R)[9], V& w, V& x, V& y, V& z) {
+/// cases chosen by the scalar's comparisons, then normalized() and canonical()), for K vectors
+/// of matrices side by side: the chain of one vector (two square roots, a division, the
+/// quotients) is longer than the out-of-order window hides, and K independent chains
+/// interleave (kMatrixToQuaternionStep in kernel_quaternion.cpp). Each lane's value is that of
+/// the one-vector function: every branch below only decides whether a lane-wise select is
+/// computed.
+template <int K, class D, class V>
+HWY_INLINE void MatrixToQuaternionLanesK(D d, const V (&R)[K][9], V (&w)[K], V (&x)[K], V (&y)[K],
+                                         V (&z)[K]) {
   using T = hn::TFromD<D>;
   const V zero = hn::Zero(d), one = hn::Set(d, T(1)), two = hn::Set(d, T(2));
   const V quarter = hn::Set(d, T(0.25));  // s / 4 == s * 0.25 exactly
-  const V r00 = R[0], r11 = R[4], r22 = R[8];
-  const V t = hn::Add(hn::Add(r00, r11), r22);
-  // Shepperd's case: the scalar's if / else if chain as disjoint masks.
-  const auto c0 = hn::And(hn::And(hn::Ge(t, r00), hn::Ge(t, r11)), hn::Ge(t, r22));
-  const auto c1 = hn::AndNot(c0, hn::And(hn::Ge(r00, r11), hn::Ge(r00, r22)));
-  const auto c2 = hn::AndNot(hn::Or(c0, c1), hn::Ge(r11, r22));
-  const auto c3 = hn::Not(hn::Or(hn::Or(c0, c1), c2));
-  // Radicand per case: 1 + t, 1 + r00 - r11 - r22, 1 + r11 - r00 - r22, 1 + r22 - r00 - r11.
-  V rad = hn::Add(one, t);
-  rad = hn::IfThenElse(c1, hn::Sub(hn::Sub(hn::Add(one, r00), r11), r22), rad);
-  rad = hn::IfThenElse(c2, hn::Sub(hn::Sub(hn::Add(one, r11), r00), r22), rad);
-  rad = hn::IfThenElse(c3, hn::Sub(hn::Sub(hn::Add(one, r22), r00), r11), rad);
-  const V s = hn::Mul(two, hn::Sqrt(rad));
-  const V d21 = hn::Sub(R[7], R[5]), d02 = hn::Sub(R[2], R[6]), d10 = hn::Sub(R[3], R[1]);
-  const V s01 = hn::Add(R[1], R[3]), s02 = hn::Add(R[2], R[6]), s12 = hn::Add(R[5], R[7]);
-  // Numerators per component and case (case k puts s / 4 in its own component).
-  const V wn = hn::IfThenElse(c0, zero, hn::IfThenElse(c1, d21, hn::IfThenElse(c2, d02, d10)));
-  const V xn = hn::IfThenElse(c0, d21, hn::IfThenElse(c1, zero, hn::IfThenElse(c2, s01, s02)));
-  const V yn = hn::IfThenElse(c0, d02, hn::IfThenElse(c1, s01, hn::IfThenElse(c2, zero, s12)));
-  const V zn = hn::IfThenElse(c0, d10, hn::IfThenElse(c1, s02, hn::IfThenElse(c2, s12, zero)));
-  const V s4 = hn::Mul(s, quarter);
+  V s[K], inv_s[K];
+  hn::Mask<D> c0[K], c1[K], c2[K], c3[K];
+  for (int k = 0; k < K; ++k) {
+    const V r00 = R[k][0], r11 = R[k][4], r22 = R[k][8];
+    const V t = hn::Add(hn::Add(r00, r11), r22);
+    // Shepperd's case: the scalar's if / else if chain as disjoint masks.
+    c0[k] = hn::And(hn::And(hn::Ge(t, r00), hn::Ge(t, r11)), hn::Ge(t, r22));
+    c1[k] = hn::AndNot(c0[k], hn::And(hn::Ge(r00, r11), hn::Ge(r00, r22)));
+    c2[k] = hn::AndNot(hn::Or(c0[k], c1[k]), hn::Ge(r11, r22));
+    c3[k] = hn::Not(hn::Or(hn::Or(c0[k], c1[k]), c2[k]));
+    // Radicand per case: 1 + t, 1 + r00 - r11 - r22, 1 + r11 - r00 - r22, 1 + r22 - r00 - r11.
+    V rad = hn::Add(one, t);
+    rad = hn::IfThenElse(c1[k], hn::Sub(hn::Sub(hn::Add(one, r00), r11), r22), rad);
+    rad = hn::IfThenElse(c2[k], hn::Sub(hn::Sub(hn::Add(one, r11), r00), r22), rad);
+    rad = hn::IfThenElse(c3[k], hn::Sub(hn::Sub(hn::Add(one, r22), r00), r11), rad);
+    s[k] = hn::Mul(two, hn::Sqrt(rad));
+  }
   // numerator / s for the four components with one division: x = n (1/s), corrected by
   // the exact remainder n - x s (FMA), is the quotient to about 2^-104 relative, i.e. the
   // correctly rounded one but for the rarest near-halfway cases (the AVX-512 divider takes
   // 16 cycles per vector; the eight divisions of this kernel held it to twice its streaming
   // time).
-  const V inv_s = hn::Div(one, s);
-  w = hn::IfThenElse(c0, s4, QuotientByReciprocal(wn, s, inv_s));
-  x = hn::IfThenElse(c1, s4, QuotientByReciprocal(xn, s, inv_s));
-  y = hn::IfThenElse(c2, s4, QuotientByReciprocal(yn, s, inv_s));
-  z = hn::IfThenElse(c3, s4, QuotientByReciprocal(zn, s, inv_s));
+  for (int k = 0; k < K; ++k) inv_s[k] = hn::Div(one, s[k]);
+  for (int k = 0; k < K; ++k) {
+    const V(&M)[9] = R[k];
+    const V d21 = hn::Sub(M[7], M[5]), d02 = hn::Sub(M[2], M[6]), d10 = hn::Sub(M[3], M[1]);
+    const V s01 = hn::Add(M[1], M[3]), s02 = hn::Add(M[2], M[6]), s12 = hn::Add(M[5], M[7]);
+    // Numerators per component and case (case k puts s / 4 in its own component).
+    const auto &a0 = c0[k], &a1 = c1[k], &a2 = c2[k];
+    const V wn = hn::IfThenElse(a0, zero, hn::IfThenElse(a1, d21, hn::IfThenElse(a2, d02, d10)));
+    const V xn = hn::IfThenElse(a0, d21, hn::IfThenElse(a1, zero, hn::IfThenElse(a2, s01, s02)));
+    const V yn = hn::IfThenElse(a0, d02, hn::IfThenElse(a1, s01, hn::IfThenElse(a2, zero, s12)));
+    const V zn = hn::IfThenElse(a0, d10, hn::IfThenElse(a1, s02, hn::IfThenElse(a2, s12, zero)));
+    const V s4 = hn::Mul(s[k], quarter);
+    w[k] = hn::IfThenElse(a0, s4, QuotientByReciprocal(wn, s[k], inv_s[k]));
+    x[k] = hn::IfThenElse(a1, s4, QuotientByReciprocal(xn, s[k], inv_s[k]));
+    y[k] = hn::IfThenElse(a2, s4, QuotientByReciprocal(yn, s[k], inv_s[k]));
+    z[k] = hn::IfThenElse(c3[k], s4, QuotientByReciprocal(zn, s[k], inv_s[k]));
+  }
   // normalized(): each component / n, n = sqrt(ss), ss = w w + x x + y y + z z, through a
   // reciprocal as above. For a rotation to rounding ss = 1 + e with |e| a few ulp: in a lane
   // with |e| <= 2^-20 the reciprocal is the Taylor polynomial of 1 / sqrt(1 + e),
@@ -481,21 +494,37 @@ HWY_INLINE void MatrixToQuaternionLanes(D d, const V (&R)[9], V& w, V& x, V& y, 
   // 1 / n, n rounded), two FMAs instead of a division: the remainder step of
   // QuotientByReciprocal makes the quotient the same correctly rounded w / n either way (the
   // divider, shared by the square roots and divisions, bounds this kernel on AVX2). Other
-  // lanes (a matrix far from orthonormal, read unchecked; NaN) divide; a block computes the
+  // lanes (a matrix far from orthonormal, read unchecked; NaN) divide; a vector computes the
   // division only when it has such a lane, and each lane's result depends on that lane alone.
-  const V ss =
-      hn::Add(hn::Add(hn::Add(hn::Mul(w, w), hn::Mul(x, x)), hn::Mul(y, y)), hn::Mul(z, z));
-  const V nrm = hn::Sqrt(ss);
-  const V e = hn::Sub(ss, one);
-  const auto near_one = hn::Le(hn::Abs(e), hn::Set(d, T(0x1p-20)));
-  V inv_n = hn::MulAdd(e, hn::MulAdd(e, hn::Set(d, T(0.375)), hn::Set(d, T(-0.5))), one);
-  if (HWY_UNLIKELY(!hn::AllTrue(d, near_one)))
-    inv_n = hn::IfThenElse(near_one, inv_n, hn::Div(one, nrm));
-  w = QuotientByReciprocal(w, nrm, inv_n);
-  x = QuotientByReciprocal(x, nrm, inv_n);
-  y = QuotientByReciprocal(y, nrm, inv_n);
-  z = QuotientByReciprocal(z, nrm, inv_n);
-  Canonicalize(d, w, x, y, z);
+  for (int k = 0; k < K; ++k) {
+    const V ss =
+        hn::Add(hn::Add(hn::Add(hn::Mul(w[k], w[k]), hn::Mul(x[k], x[k])), hn::Mul(y[k], y[k])),
+                hn::Mul(z[k], z[k]));
+    const V nrm = hn::Sqrt(ss);
+    const V e = hn::Sub(ss, one);
+    const auto near_one = hn::Le(hn::Abs(e), hn::Set(d, T(0x1p-20)));
+    V inv_n = hn::MulAdd(e, hn::MulAdd(e, hn::Set(d, T(0.375)), hn::Set(d, T(-0.5))), one);
+    if (HWY_UNLIKELY(!hn::AllTrue(d, near_one)))
+      inv_n = hn::IfThenElse(near_one, inv_n, hn::Div(one, nrm));
+    w[k] = QuotientByReciprocal(w[k], nrm, inv_n);
+    x[k] = QuotientByReciprocal(x[k], nrm, inv_n);
+    y[k] = QuotientByReciprocal(y[k], nrm, inv_n);
+    z[k] = QuotientByReciprocal(z[k], nrm, inv_n);
+    Canonicalize(d, w[k], x[k], y[k], z[k]);
+  }
+}
+
+/// MatrixToQuaternionLanesK for one vector of matrices.
+template <class D, class V>
+HWY_INLINE void MatrixToQuaternionLanes(D d, const V (&R)[9], V& w, V& x, V& y, V& z) {
+  V Rs[1][9];
+  for (int k = 0; k < 9; ++k) Rs[0][k] = R[k];
+  V ws[1], xs[1], ys[1], zs[1];
+  MatrixToQuaternionLanesK<1>(d, Rs, ws, xs, ys, zs);
+  w = ws[0];
+  x = xs[0];
+  y = ys[0];
+  z = zs[0];
 }
 
 // ---- Broadcast operands and streamed output (the rotation-operation kernels) ----
