@@ -189,9 +189,15 @@ QArray inverse_py(const QArray& q) {
   const double* in = q.data();
   double* o = out.mutable_data();
   {
+    // inverse(q) = q.conjugate() (ops/compose.hpp) written out as sign flips of x, y, z, so that
+    // the loop vectorises: the same bits, at the speed of a copy.
     py::gil_scoped_release release;
-    for (std::size_t i = 0; i < n; ++i)
-      inverse(load(in + 4 * i)).store(QuaternionOrder::xyzw, o + 4 * i);
+    for (std::size_t k = 0; k < 4 * n; k += 4) {
+      o[k] = -in[k];
+      o[k + 1] = -in[k + 1];
+      o[k + 2] = -in[k + 2];
+      o[k + 3] = in[k + 3];
+    }
   }
   return out;
 }
