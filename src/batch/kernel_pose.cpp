@@ -42,6 +42,20 @@ constexpr std::size_t kPrefetchPoints = 256;
 /// keeps one stream.
 constexpr std::size_t kPosesPrefetch = 16;
 
+/// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
+/// turns (two input streams in flight at once; kPrefetchPoints); returns the first i not run.
+template <class F>
+HWY_INLINE std::size_t InTwoStreams(std::size_t n, std::size_t step, const F& body) {
+  const std::size_t half = n / (2 * step) * step;
+  for (std::size_t j = 0; j < half; j += step) {
+    body(j);
+    body(half + j);
+  }
+  std::size_t i = 2 * half;
+  for (; i + step <= n; i += step) body(i);
+  return i;
+}
+
 /// The pose's twelve numbers as vectors, set once per call (the translation zero for a
 /// direction: R p + 0, as the scalar adds).
 template <class D, class T = hn::TFromD<D>>
@@ -114,16 +128,10 @@ detail::KernelCount ApplyPoseKernel(const T* m, const T* p, std::size_t n, bool 
       for (std::size_t k = 0; k < 12; ++k)
         hn::Stream(hn::Load(d, buf + k * N), d, o + 3 * at + k * N);
     };
-    // Two streams: the rounds of the first and the second half of the points in turns, so
-    // that two input streams are in flight (and prefetched) at once. Every point gets the same
-    // value; only the order of the stores differs.
-    const std::size_t half = (n - i) / (8 * N) * (4 * N);
-    for (std::size_t j = 0; j < half; j += 4 * N) {
-      round(i + j);
-      round(i + half + j);
-    }
-    i += 2 * half;
-    for (; i + 4 * N <= n; i += 4 * N) round(i);
+    // On two streams: every point gets the same value; only the order of the stores differs.
+    const std::size_t start = i;
+    i = start + InTwoStreams(n - start, 4 * N,
+                             [&](std::size_t j) GIMBAL_BATCH_LAMBDA_INLINE { round(start + j); });
     for (; i + N <= n; i += N) {
       TransformPoints(d, pose, p + 3 * i, buf, flag);
       for (std::size_t k = 0; k < 3; ++k)
@@ -213,20 +221,6 @@ HWY_INLINE std::size_t Finish(D d, const hn::Mask<D>* ok, V* out, std::size_t co
 template <class T>
 int rows_to_load(const detail::InputChecks<T>& c) {
   return c.rotation ? 4 : 3;
-}
-
-/// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
-/// turns (two input streams in flight at once; kPrefetchPoints); returns the first i not run.
-template <class F>
-HWY_INLINE std::size_t InTwoStreams(std::size_t n, std::size_t step, const F& body) {
-  const std::size_t half = n / (2 * step) * step;
-  for (std::size_t j = 0; j < half; j += step) {
-    body(j);
-    body(half + j);
-  }
-  std::size_t i = 2 * half;
-  for (; i + step <= n; i += step) body(i);
-  return i;
 }
 
 template <class T>
