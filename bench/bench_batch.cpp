@@ -7,7 +7,7 @@
 //   EulerAnglesZYX::toRotationMatrix matrix -> quat  batch | scalar to_quaternion | Eigen
 //   Quaternion(Matrix3) quat -> matrix  batch | scalar to_matrix | Eigen
 //   Quaternion::toRotationMatrix matrix -> ZXZ   batch | scalar | Eigen eulerAngles(2, 0, 2) |
-//   EulerAnglesZXZ (proper Euler)
+//   EulerAnglesZXZ (proper Euler)   quat conjugate  batch | scalar conjugate | Eigen conjugate
 // plus the batch with its input checks on (rotation_tolerance for matrix input, unit_tolerance
 // for quaternion input, at kInputTolerance), to price them against the batch without,
 // and, per operation, its two floors (floors.hpp): StreamFloor (the same bytes in and out,
@@ -29,6 +29,7 @@
 #include "gimbal/convert/matrix_to_euler.hpp"
 #include "gimbal/convert/quaternion_matrix.hpp"
 #include "gimbal/convert/rotation_check.hpp"
+#include "gimbal/core/quaternion.hpp"
 
 namespace {
 
@@ -338,6 +339,46 @@ void BM_QuaternionToMatrix_EigenQuaternion(benchmark::State& state) {
   finish(state, d.out9);
 }
 
+// ---- quaternion conjugate (w's sign kept: gimbal.Rotation.inv) ----
+
+template <class T>
+void BM_QuaternionConjugate_GimbalBatch(benchmark::State& state) {
+  auto& d = data<T>();
+  gimbal::batch::BatchOptions o;
+  o.threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(gimbal::batch::conjugate_quaternions(
+        d.quats.data(), kN, gimbal::QuaternionOrder::wxyz, d.out4.data(), o));
+  finish(state, d.out4);
+}
+
+template <class T>
+void BM_QuaternionConjugate_GimbalScalar(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i)
+      gimbal::Quaternion<T>::from(gimbal::QuaternionOrder::wxyz, d.quats.data() + 4 * i)
+          .conjugate()
+          .store(gimbal::QuaternionOrder::wxyz, d.out4.data() + 4 * i);
+  finish(state, d.out4);
+}
+
+template <class T>
+void BM_QuaternionConjugate_EigenConjugate(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state)
+    for (std::size_t i = 0; i < kN; ++i) {
+      const T* p = d.quats.data() + 4 * i;
+      const Eigen::Quaternion<T> q = Eigen::Quaternion<T>(p[0], p[1], p[2], p[3]).conjugate();
+      T* o = d.out4.data() + 4 * i;
+      o[0] = q.w();
+      o[1] = q.x();
+      o[2] = q.y();
+      o[3] = q.z();
+    }
+  finish(state, d.out4);
+}
+
 // ---- floors (floors.hpp): the same bytes streamed, and the transcendental calls alone ----
 
 template <class T>
@@ -368,6 +409,10 @@ void BM_MatrixToQuaternion_StreamFloor(benchmark::State& state) {
 template <class T>
 void BM_QuaternionToMatrix_StreamFloor(benchmark::State& state) {
   stream(state, data<T>().quats, 4, data<T>().out9, 9);
+}
+template <class T>
+void BM_QuaternionConjugate_StreamFloor(benchmark::State& state) {
+  stream(state, data<T>().quats, 4, data<T>().out4, 4);
 }
 
 // matrix -> Euler: 3 atan2 per rotation; Euler -> matrix: 3 sincos.
@@ -499,6 +544,9 @@ GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalChecked)
 GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_QuaternionToMatrix_EigenQuaternion)
+GIMBAL_BENCH_THREADS(BM_QuaternionConjugate_GimbalBatch)
+GIMBAL_BENCH_BOTH(BM_QuaternionConjugate_GimbalScalar)
+GIMBAL_BENCH_BOTH(BM_QuaternionConjugate_EigenConjugate)
 GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_GimbalBatch)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_GimbalScalar)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_EigenEulerAngles)
@@ -508,6 +556,7 @@ GIMBAL_BENCH_THREADS(BM_MatrixToZXZ_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_ZYXToMatrix_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_MatrixToQuaternion_StreamFloor)
 GIMBAL_BENCH_THREADS(BM_QuaternionToMatrix_StreamFloor)
+GIMBAL_BENCH_THREADS(BM_QuaternionConjugate_StreamFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZYX_ComputeFloor)
 GIMBAL_BENCH_BOTH(BM_MatrixToZXZ_ComputeFloor)
 GIMBAL_BENCH_BOTH(BM_ZYXToMatrix_ComputeFloor)

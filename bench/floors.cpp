@@ -146,6 +146,9 @@ void Stream(const T* in, std::size_t in_per, T* out, std::size_t out_per, std::s
     case 43:
       StreamBlock<T, 4, 3>(in, out, n);
       break;
+    case 44:
+      StreamBlock<T, 4, 4>(in, out, n);
+      break;
     default:
       break;
   }

@@ -45,10 +45,12 @@ ctx = doc["context"]
 print(f"host: {ctx.get('host_name')}, {ctx.get('num_cpus')} CPUs @ {ctx.get('mhz_per_cpu')} MHz, "
       f"load avg {ctx.get('load_avg')}, best of {doc['benchmarks'][0].get('repetitions', '?')} "
       f"repetitions, floors on {label}")
-ops = ["MatrixToZYX", "MatrixToZXZ", "ZYXToMatrix", "MatrixToQuaternion", "QuaternionToMatrix"]
+ops = ["MatrixToZYX", "MatrixToZXZ", "ZYXToMatrix", "MatrixToQuaternion", "QuaternionToMatrix",
+       "QuaternionConjugate"]
 peers = {"MatrixToZYX": ["EigenEulerAngles", "EigenModule"], "MatrixToZXZ": ["EigenEulerAngles", "EigenModule"],
          "ZYXToMatrix": ["EigenAngleAxis", "EigenModule"],
-         "MatrixToQuaternion": ["EigenQuaternion"], "QuaternionToMatrix": ["EigenQuaternion"]}
+         "MatrixToQuaternion": ["EigenQuaternion"], "QuaternionToMatrix": ["EigenQuaternion"],
+         "QuaternionConjugate": ["EigenConjugate"]}
 def M(x): return f"{x / 1e6:7.1f}" if x else "    n/a"
 def R(a, b): return f"{a / b:5.2f}x" if a and b else "  n/a"
 def table(rate, title):

@@ -156,8 +156,9 @@ struct TypedKernels {
                                   T* out) = nullptr;
   KernelCount (*apply_matrix)(const T* m, bool m_one, const T* v, bool v_one, std::size_t n,
                               bool inverse, const InputChecks<T>& c, T* out) = nullptr;
-  KernelCount (*inverse_quaternion)(const T* q, std::size_t n, bool xyzw, const InputChecks<T>& c,
-                                    T* out) = nullptr;
+  /// The conjugates; with `canonical`, in the canonical sign (Quaternion::canonical).
+  KernelCount (*inverse_quaternion)(const T* q, std::size_t n, bool xyzw, bool canonical,
+                                    const InputChecks<T>& c, T* out) = nullptr;
   KernelCount (*inverse_matrix)(const T* m, std::size_t n, const InputChecks<T>& c,
                                 T* out) = nullptr;
   KernelCount (*compose_quaternion)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,

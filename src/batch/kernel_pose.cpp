@@ -42,20 +42,6 @@ constexpr std::size_t kPrefetchPoints = 256;
 /// keeps one stream.
 constexpr std::size_t kPosesPrefetch = 16;
 
-/// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
-/// turns (two input streams in flight at once; kPrefetchPoints); returns the first i not run.
-template <class F>
-HWY_INLINE std::size_t InTwoStreams(std::size_t n, std::size_t step, const F& body) {
-  const std::size_t half = n / (2 * step) * step;
-  for (std::size_t j = 0; j < half; j += step) {
-    body(j);
-    body(half + j);
-  }
-  std::size_t i = 2 * half;
-  for (; i + step <= n; i += step) body(i);
-  return i;
-}
-
 /// The pose's twelve numbers as vectors, set once per call (the translation zero for a
 /// direction: R p + 0, as the scalar adds).
 template <class D, class T = hn::TFromD<D>>

@@ -4,7 +4,7 @@
 //   apply (quaternion)  rotate(q, v) = v + w t + u x t, t = 2 u x v (core/quaternion.hpp),
 //                       u negated for the inverse (the conjugate);
 //   apply (matrix)      R v or R^T v, ((r0 x + r1 y) + r2 z) per row (core/mat3.hpp);
-//   inverse             the conjugate, canonical sign; the transpose;
+//   inverse             the conjugate, canonical sign or w's sign kept; the transpose;
 //   compose             the Hamilton product (core/quaternion.hpp), canonical sign; the
 //                       matrix product (core/mat3.hpp);
 //   geodesic distance   2 atan2(|v|, |w|) of a^* b (ops/distance.hpp), with the engine's
@@ -203,9 +203,81 @@ detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, 
                : ApplyMatrixT<T, false, false>(m, v, n, inverse, c, out);
 }
 
+/// How far ahead of its round each of ConjugateRounds' two streams prefetches its input.
+/// Measured with 10^6 double quaternions, AVX2 (EPYC VM), over in/out offsets 0-4080 bytes:
+/// 2.2-2.6 ms with two streams and this prefetch, 2.7-3.0 with two streams alone, 3.3-3.6 for
+/// the one-stream staggered loop and for memcpy (docs/benchmarks.md, "Python classes").
+inline constexpr std::size_t kConjugatePrefetchBytes = 3072;
+
+/// The conjugates (w's sign kept) of n quaternions without an input check but the finite one:
+/// the sign bits of x, y, z flipped in place in the interleaved layout (no shuffle), N
+/// quaternions (4 vectors of D) a round, the rounds on two streams with a prefetch each
+/// (InTwoStreams). kStream: non-temporal stores, which need `out` aligned to a vector of D. A
+/// round with a non-finite number goes quaternion by quaternion through the scalar reference
+/// (NaN out, counted) before anything of it is stored, so in place works too.
+template <bool kStream, class D, class T = hn::TFromD<D>>
+HWY_INLINE detail::KernelCount ConjugateRounds(D d, const T* q, std::size_t n, bool xyzw,
+                                               const detail::InputChecks<T>& c, T* out) {
+  using V = hn::Vec<D>;
+  const std::size_t N = hn::Lanes(d);
+  // Lane j of vector k of a round holds number kN + j of its quaternions: component
+  // (kN + j) mod 4, negated unless it is w (index 3 in x, y, z, w, else 0).
+  const std::size_t w_at = xyzw ? 3 : 0;
+  HWY_ALIGN T signs[4 * hn::MaxLanes(D())];
+  for (std::size_t k = 0; k < 4 * N; ++k) signs[k] = k % 4 == w_at ? T(0) : -T(0);
+  const V s0 = hn::Load(d, signs), s1 = hn::Load(d, signs + N), s2 = hn::Load(d, signs + 2 * N),
+          s3 = hn::Load(d, signs + 3 * N);
+  std::size_t nonfinite = 0;
+  const std::size_t end = InTwoStreams(n, N, [&](std::size_t i) GIMBAL_BATCH_LAMBDA_INLINE {
+    const T* p = q + 4 * i;
+    T* o = out + 4 * i;
+    PrefetchAt(p, kConjugatePrefetchBytes, 4 * N * sizeof(T));
+    const V a = hn::LoadU(d, p), b = hn::LoadU(d, p + N), e = hn::LoadU(d, p + 2 * N),
+            f = hn::LoadU(d, p + 3 * N);
+    // v - v is NaN exactly where v is NaN or infinite.
+    const V z =
+        hn::Add(hn::Add(hn::Sub(a, a), hn::Sub(b, b)), hn::Add(hn::Sub(e, e), hn::Sub(f, f)));
+    if (HWY_UNLIKELY(!hn::AllFalse(d, hn::IsNaN(z)))) {
+      for (std::size_t k = 0; k < N; ++k)
+        nonfinite += detail::conjugate_quaternion_one(p + 4 * k, xyzw, c, o + 4 * k);
+      return;
+    }
+    if constexpr (kStream) {
+      hn::Stream(hn::Xor(a, s0), d, o);
+      hn::Stream(hn::Xor(b, s1), d, o + N);
+      hn::Stream(hn::Xor(e, s2), d, o + 2 * N);
+      hn::Stream(hn::Xor(f, s3), d, o + 3 * N);
+    } else {
+      hn::StoreU(hn::Xor(a, s0), d, o);
+      hn::StoreU(hn::Xor(b, s1), d, o + N);
+      hn::StoreU(hn::Xor(e, s2), d, o + 2 * N);
+      hn::StoreU(hn::Xor(f, s3), d, o + 3 * N);
+    }
+  });
+  if constexpr (kStream) hwy::FlushStream();
+  return {end, nonfinite};
+}
+
+/// The conjugates with w's sign kept and only the finite check: ConjugateRounds with
+/// non-temporal stores from kStreamingBytes of output (it will not be read again soon; a plain
+/// store first reads each line, a third stream), in full vectors where `out` is aligned to one,
+/// else in 16-byte vectors (a quaternion is 16 or 32 bytes: every one of a 16-byte aligned
+/// array is aligned to them; NumPy's large arrays start 16 bytes into a page).
 template <class T>
-detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw,
+detail::KernelCount ConjugateQuaternions(const T* q, std::size_t n, bool xyzw,
+                                         const detail::InputChecks<T>& c, T* out) {
+  const hn::ScalableTag<T> d;
+  const auto o = reinterpret_cast<std::uintptr_t>(out);
+  if (n * 4 * sizeof(T) < kStreamingBytes || o % 16 != 0)
+    return ConjugateRounds<false>(d, q, n, xyzw, c, out);
+  if (o % (hn::Lanes(d) * sizeof(T)) == 0) return ConjugateRounds<true>(d, q, n, xyzw, c, out);
+  return ConjugateRounds<true>(hn::Full128<T>(), q, n, xyzw, c, out);
+}
+
+template <class T>
+detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw, bool canonical,
                                       const detail::InputChecks<T>& c, T* out) {
+  if (!canonical && !c.unit) return ConjugateQuaternions(q, n, xyzw, c, out);
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -216,7 +288,7 @@ detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw,
     x = hn::Neg(x);
     y = hn::Neg(y);
     z = hn::Neg(z);
-    Canonicalize(d, w, x, y, z);
+    if (canonical) Canonicalize(d, w, x, y, z);
     w = hn::IfThenElse(bad, nan, w);
     x = hn::IfThenElse(bad, nan, x);
     y = hn::IfThenElse(bad, nan, y);

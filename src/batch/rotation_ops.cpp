@@ -101,9 +101,10 @@ std::size_t apply_matrices_t(const T* m, std::size_t nm, const T* v, std::size_t
       });
 }
 
+/// inverse_quaternions (canonical) and conjugate_quaternions (w's sign kept).
 template <class T>
-std::size_t inverse_quaternions_t(const T* q, std::size_t n, QuaternionOrder order, T* out,
-                                  const BatchOptions& o) {
+std::size_t inverse_quaternions_t(const T* q, std::size_t n, QuaternionOrder order, bool canonical,
+                                  T* out, const BatchOptions& o) {
   const auto* k = kernels<T>();
   const auto kernel = k ? k->inverse_quaternion : nullptr;
   const InputChecks<T> c = detail::make_input_checks<T>(o);
@@ -111,10 +112,11 @@ std::size_t inverse_quaternions_t(const T* q, std::size_t n, QuaternionOrder ord
   return run_two<T>(
       q, n, 4, nullptr, 0, 0, out, 4, n, thread_count(o),
       [&](std::size_t b, std::size_t e) {
-        return kernel ? kernel(q + 4 * b, e - b, xyzw, c, out + 4 * b) : KernelCount{};
+        return kernel ? kernel(q + 4 * b, e - b, xyzw, canonical, c, out + 4 * b) : KernelCount{};
       },
       [&](std::size_t i) {
-        return detail::inverse_quaternion_one(q + 4 * i, xyzw, c, out + 4 * i);
+        return canonical ? detail::inverse_quaternion_one(q + 4 * i, xyzw, c, out + 4 * i)
+                         : detail::conjugate_quaternion_one(q + 4 * i, xyzw, c, out + 4 * i);
       });
 }
 
@@ -366,7 +368,11 @@ std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out, const
   }                                                                                               \
   std::size_t inverse_quaternions(const T* quats, std::size_t n, QuaternionOrder order, T* out,   \
                                   const BatchOptions& options) {                                  \
-    return inverse_quaternions_t<T>(quats, n, order, out, options);                               \
+    return inverse_quaternions_t<T>(quats, n, order, true, out, options);                         \
+  }                                                                                               \
+  std::size_t conjugate_quaternions(const T* quats, std::size_t n, QuaternionOrder order, T* out, \
+                                    const BatchOptions& options) {                                \
+    return inverse_quaternions_t<T>(quats, n, order, false, out, options);                        \
   }                                                                                               \
   std::size_t inverse_matrices(const T* matrices, std::size_t n, T* out,                          \
                                const BatchOptions& options) {                                     \

@@ -138,6 +138,15 @@ std::size_t inverse_quaternion_one(const T* q, bool xyzw, const InputChecks<T>& 
   return 0;
 }
 
+/// The conjugate with w's sign kept (inverse(q) of ops/compose.hpp without canonical()).
+template <class T>
+std::size_t conjugate_quaternion_one(const T* q, bool xyzw, const InputChecks<T>& c, T* o) {
+  const Quaternion<T> a = Quaternion<T>::from(order_of(xyzw), q);
+  if (!finite_values(q, 4) || !passes_unit(c, a)) return nan_out(o, 4);
+  inverse(a).store(order_of(xyzw), o);
+  return 0;
+}
+
 template <class T>
 std::size_t inverse_matrix_one(const T* m, const InputChecks<T>& c, T* o) {
   const Mat3<T> a = Mat3<T>::from_row_major(m);

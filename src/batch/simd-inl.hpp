@@ -262,6 +262,24 @@ HWY_INLINE void PrefetchAhead(const T* p, std::size_t bytes) {
   PrefetchAt(p, kPrefetchBytes, bytes);
 }
 
+/// Runs body(i) for i = 0, step, ... while i + step <= n, the first and second half of them in
+/// turns; returns the first i not run. For a streaming kernel whose loads wait on memory: its
+/// work per cache line leaves fewer misses in flight than a copy loop has, and two input
+/// streams (with a software prefetch in each) bring it to a copy's time (kernel_pose.cpp's and
+/// kernel_rotation_ops.cpp's measurements). Every i gets the same value; only the order of the
+/// stores differs.
+template <class F>
+HWY_INLINE std::size_t InTwoStreams(std::size_t n, std::size_t step, const F& body) {
+  const std::size_t half = n / (2 * step) * step;
+  for (std::size_t j = 0; j < half; j += step) {
+    body(j);
+    body(half + j);
+  }
+  std::size_t i = 2 * half;
+  for (; i + step <= n; i += step) body(i);
+  return i;
+}
+
 /// Loads a block of Lanes(d) quaternions (n x 4) as w, x, y, z.
 template <class D, class V>
 HWY_INLINE void LoadQuats(D d, const hn::TFromD<D>* p, bool xyzw, V& w, V& x, V& y, V& z) {

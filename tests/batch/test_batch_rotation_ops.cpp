@@ -211,6 +211,23 @@ void inverse_and_compose_match_scalar() {
         for (std::size_t i = 0; i < 4 * n; ++i)
           EXPECT_TRUE(std::memcmp(&in_place[i], &out[i], sizeof(T)) == 0 ||
                       (std::isnan(in_place[i]) && std::isnan(out[i])));
+        // The conjugate, w's sign kept: x, y, z negated, against the formula itself (the
+        // scalar inverse is q.conjugate()); here and in place.
+        bad = batch::conjugate_quaternions(q.data(), n, order, out.data());
+        EXPECT_EQ(bad, expected);
+        const std::size_t w_at = order == QuaternionOrder::xyzw ? 3 : 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool b = !finite_all(q.data() + 4 * i, 4);
+          T ref[4];
+          for (std::size_t k = 0; k < 4; ++k) ref[k] = k == w_at ? q[4 * i + k] : -q[4 * i + k];
+          expect_bits(out.data() + 4 * i, ref, 4, b, "conjugate quat", i);
+        }
+        in_place = q;
+        EXPECT_EQ(batch::conjugate_quaternions(in_place.data(), n, order, in_place.data()),
+                  expected);
+        for (std::size_t i = 0; i < 4 * n; ++i)
+          EXPECT_TRUE(std::memcmp(&in_place[i], &out[i], sizeof(T)) == 0 ||
+                      (std::isnan(in_place[i]) && std::isnan(out[i])));
       }
       std::vector<T> m = hard_matrices<T>(rng, n);
       poison(m, 9, n);
@@ -653,6 +670,8 @@ void staggered_stores() {
   const std::vector<Case> cases = {
       {"inverse quat", q, 4,
        [&](T* out) { return batch::inverse_quaternions(q, n, QuaternionOrder::xyzw, out); }},
+      {"conjugate quat", q, 4,
+       [&](T* out) { return batch::conjugate_quaternions(q, n, QuaternionOrder::xyzw, out); }},
       {"inverse matrix", m, 9, [&](T* out) { return batch::inverse_matrices(m, n, out); }},
       {"apply quat 1 x N", v, 3,
        [&](T* out) {
@@ -680,6 +699,17 @@ void staggered_stores() {
         T* out = place_at(out_store, c.in, c.width * n, delta);
         EXPECT_EQ(c.run(out), ref_bad) << "offset " << delta;
         EXPECT_EQ(std::memcmp(out, ref, c.width * n * sizeof(T)), 0) << "offset " << delta;
+      }
+      if (std::string(c.name) == "conjugate quat") {  // 16-byte and full-vector streams
+        for (std::size_t delta : {16, 64}) {
+          T* out = place_at(out_store, c.in, c.width * n, delta);
+          EXPECT_EQ(c.run(out), ref_bad);
+          for (std::size_t i = 0; i < n; i += 7) {
+            const bool b = !finite_all(q + 4 * i, 4);
+            const T r[4] = {-q[4 * i], -q[4 * i + 1], -q[4 * i + 2], q[4 * i + 3]};
+            expect_bits(out + 4 * i, r, 4, b, "streamed conjugate quat", i);
+          }
+        }
       }
       if (std::string(c.name) == "inverse quat") {  // staggered, against the scalar
         T* out = place_at(out_store, c.in, c.width * n, 64);
@@ -742,8 +772,14 @@ TEST(BatchRotationOps, InputChecksRefuseAndCount) {
     EXPECT_EQ(batch::geodesic_distance_quaternions(q.data(), n, q.data() + 4, 1, n,
                                                    QuaternionOrder::xyzw, d.data(), o),
               2u);
+    EXPECT_EQ(batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data(), o), 2u);
+    EXPECT_TRUE(std::isnan(out[4 * 50 + 3]) && std::isnan(out[4 * 201]));
+    EXPECT_TRUE(std::isfinite(out[4 * 49]) && std::isfinite(out[4 * 51 + 3]));
     // Without the check the same input converts (finite output, count 0).
     EXPECT_EQ(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data()), 0u);
+    EXPECT_EQ(batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data()), 0u);
+    EXPECT_EQ(out[4 * 50 + 3], q[4 * 50 + 3]);
+    EXPECT_EQ(out[4 * 50], -q[4 * 50]);
 
     std::vector<double> m = hard_matrices<double>(rng, n);
     m[9 * 60 + 4] += 1e-3;  // beyond tolerance
@@ -795,6 +831,12 @@ TEST(BatchRotationOps, ThreadCountAndStorePathDoNotChangeResults) {
        {4,
         [&](const batch::BatchOptions& o, double* out) {
           static_cast<void>(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out, o));
+        }}},
+      {"conjugate quat",
+       {4,
+        [&](const batch::BatchOptions& o, double* out) {
+          static_cast<void>(
+              batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out, o));
         }}},
       {"inverse matrix",
        {9, [&](const batch::BatchOptions& o,

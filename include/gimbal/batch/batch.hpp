@@ -187,6 +187,14 @@ struct ApplyOptions : BatchOptions {
 [[nodiscard]] std::size_t inverse_quaternions(const float* quats, std::size_t n,
                                               QuaternionOrder order, float* out,
                                               const BatchOptions& options = {});
+/// out_i = inverse(q_i) (ops/compose.hpp: the conjugate, w's sign kept, as SciPy's
+/// Rotation.inv), n x 4: x, y, z negated, bit for bit.
+[[nodiscard]] std::size_t conjugate_quaternions(const double* quats, std::size_t n,
+                                                QuaternionOrder order, double* out,
+                                                const BatchOptions& options = {});
+[[nodiscard]] std::size_t conjugate_quaternions(const float* quats, std::size_t n,
+                                                QuaternionOrder order, float* out,
+                                                const BatchOptions& options = {});
 /// out_i = R_i^T, n x 9.
 [[nodiscard]] std::size_t inverse_matrices(const double* matrices, std::size_t n, double* out,
                                            const BatchOptions& options = {});
