@@ -49,7 +49,8 @@ def cpu_model() -> str:
 # libraries. Every public method of Rotation and RigidTransform has a row (the properties
 # `single` and `shape` and `len` are attribute reads). A floor statement is timed once at N =
 # 10^6 (NumPy, the same for both): the memory traffic any implementation of that row pays (a
-# copy of the data it returns), for the rows where SciPy is itself near it.
+# copy of the data it returns), for the rows where SciPy is itself near it, and for inv (a
+# copy with three signs flipped, which SciPy is not near).
 ROTATION_CASES = [
     ("from_quat", "", "R.from_quat(q)", "np.copy(q)"),
     ("from_quat scalar_first", "", "R.from_quat(q, scalar_first=True)"),
@@ -79,7 +80,7 @@ ROTATION_CASES = [
     ("apply", "r = R.from_quat(q)", "r.apply(p)"),
     ("apply inverse", "r = R.from_quat(q)", "r.apply(p, inverse=True)"),
     ("r1 * r2", "r = R.from_quat(q); r2 = R.from_quat(q2)", "r * r2"),
-    ("inv", "r = R.from_quat(q)", "r.inv()"),
+    ("inv", "r = R.from_quat(q)", "r.inv()", "np.copy(q)"),
     ("r ** 0.5", "r = R.from_quat(q)", "r ** 0.5"),
     ("magnitude", "r = R.from_quat(q)", "r.magnitude()"),
     ("approx_equal", "r = R.from_quat(q); r2 = R.from_quat(q2)", "r.approx_equal(r2)"),

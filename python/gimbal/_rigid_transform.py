@@ -12,6 +12,7 @@ SciPy: docs/python.md, "Switching from SciPy".
 
 from __future__ import annotations
 
+import math
 from types import GenericAlias
 
 import numpy as np
@@ -21,7 +22,6 @@ from ._rotation import Rotation
 
 
 _IDENTITY_QUAT = np.array([0.0, 0.0, 0.0, 1.0])
-_EYE4 = np.eye(4)
 
 
 def _as_float(x) -> np.ndarray:
@@ -166,7 +166,11 @@ class RigidTransform:
             shape = (int(shape),)
         elif not isinstance(shape, tuple):
             raise ValueError("`shape` must be an int or a tuple of ints or None.")
-        return RigidTransform._from_raw_matrix(np.tile(_EYE4, tuple(shape) + (1, 1)))
+        shape = tuple(shape)
+        count = math.prod(shape)
+        if count < 0 or any(k < 0 for k in shape):
+            raise ValueError(f"negative dimensions are not allowed: shape {shape}")
+        return RigidTransform._from_raw_matrix(_gimbal._rt_identity(count).reshape(shape + (4, 4)))
 
     @staticmethod
     def concatenate(transforms) -> "RigidTransform":

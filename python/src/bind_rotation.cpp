@@ -18,6 +18,7 @@
 #include <string>
 #include <utility>
 
+#include "gimbal/batch/batch.hpp"
 #include "gimbal/batch/pose.hpp"
 #include "gimbal/convert/axis_angle.hpp"
 #include "gimbal/core/quaternion.hpp"
@@ -189,15 +190,11 @@ QArray inverse_py(const QArray& q) {
   const double* in = q.data();
   double* o = out.mutable_data();
   {
-    // inverse(q) = q.conjugate() (ops/compose.hpp) written out as sign flips of x, y, z, so that
-    // the loop vectorises: the same bits, at the speed of a copy.
+    // inverse(q) = q.conjugate() (ops/compose.hpp), w's sign kept as SciPy keeps it: the batch
+    // kernel flips the sign bits of x, y, z on two streams, below a NumPy copy's time. The
+    // stored quaternions are finite (the constructors check), so nothing is counted.
     py::gil_scoped_release release;
-    for (std::size_t k = 0; k < 4 * n; k += 4) {
-      o[k] = -in[k];
-      o[k + 1] = -in[k + 1];
-      o[k + 2] = -in[k + 2];
-      o[k + 3] = in[k + 3];
-    }
+    static_cast<void>(batch::conjugate_quaternions(in, n, QuaternionOrder::xyzw, o));
   }
   return out;
 }
@@ -383,9 +380,22 @@ QArray spline_end_py(const QArray& coeff, const QArray& s, int order) {
 /// The rigid transforms [I t; 0 0 0 1] (N, 4, 4) of translations t (N, 3), written in one pass
 /// over the new memory (RigidTransform.from_translation: no rotation to convert, so no call of
 /// the pose functions; NumPy's fill and column assignment are two passes).
+constexpr std::array<double, 16> kIdentity4{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+/// n identity poses (n, 4, 4), one compiled pass into the output buffer (np.tile's result,
+/// without its intermediate arrays).
+QArray pose_identity_py(py::ssize_t n) {
+  if (n < 0) throw py::value_error("n: expected a count >= 0");
+  QArray out = new_rows({n, py::ssize_t{4}, py::ssize_t{4}});
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i) std::copy(kIdentity4.begin(), kIdentity4.end(), o + 16 * i);
+  }
+  return out;
+}
+
 QArray pose_of_translation_py(const QArray& t) {
-  static constexpr std::array<double, 16> kIdentity4{1, 0, 0, 0, 0, 1, 0, 0,
-                                                     0, 0, 1, 0, 0, 0, 0, 1};
   if (t.ndim() != 2 || t.shape(1) != 3) throw py::value_error("t: expected shape (N, 3)");
   const std::size_t n = static_cast<std::size_t>(t.shape(0));
   QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}, py::ssize_t{4}});
@@ -485,6 +495,10 @@ void bind_rotation(py::module_& m) {
         "its knots): the rotation vector (order 0), body rate (1) or acceleration (2), (M, 3), "
         "of the cubic with rows a, b, c of coeff at offsets s.",
         py::arg("coeff"), py::arg("s"), py::arg("order"));
+  m.def("_rt_identity", &pose_identity_py,
+        "_rt_identity(n) -> ndarray\n\nPrivate (gimbal.RigidTransform.identity): n identity "
+        "poses (n, 4, 4).",
+        py::arg("n"));
   m.def("_rt_from_translation", &pose_of_translation_py,
         "_rt_from_translation(t) -> ndarray\n\nPrivate (gimbal.RigidTransform.from_translation): "
         "[I t; 0 0 0 1] (N, 4, 4) of translations (N, 3).",

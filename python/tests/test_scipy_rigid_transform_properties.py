@@ -103,6 +103,25 @@ def test_conversions_and_round_trips_match_scipy_for_random_shapes(shape, seed):
 
 
 @SETTINGS
+@given(shape=st.one_of(st.just(()), batch_shapes))
+def test_identity_of_every_shape_as_scipy(shape):
+    # the compiled fill (_rt_identity) against SciPy's, for empty and N-d shapes too
+    kwargs = {"shape": shape} if ND else {"num": None if shape == () else shape[0]}
+    ours, ref = RigidTransform.identity(**kwargs), ST.identity(**kwargs)
+    assert ours.single == ref.single and ours.shape == ref.shape
+    m = ours.as_matrix()
+    assert m.shape == ref.as_matrix().shape
+    assert np.array_equal(m, ref.as_matrix())
+    assert np.array_equal(m, np.broadcast_to(np.eye(4), m.shape))  # the definition
+
+
+def test_identity_refuses_a_negative_count():
+    with pytest.raises(ValueError):
+        RigidTransform.identity(-1)
+    with pytest.raises(ValueError):
+        ST.identity(-1)
+
+
 @given(shapes=hnp.mutually_broadcastable_shapes(num_shapes=2, max_dims=3 if ND else 1,
                                                min_side=1, max_side=3), seed=seeds)
 def test_products_apply_inv_and_pow_broadcast_as_scipy(shapes, seed):

@@ -67,6 +67,27 @@ def test_identity_tiny_angles_half_turns_and_pi():
         assert repr(Rotation.identity()) == repr(SR.identity())
 
 
+@pytest.mark.parametrize("n", [1, 3, 200003])
+def test_inv_is_the_conjugate_with_scipys_sign(n):
+    # x, y, z negated and w kept, bit for bit (w < 0 stays negative, as in SciPy; gimbal.inverse
+    # canonicalises instead). 200003 quaternions (6.4 MB) take the kernel's streaming path,
+    # with a tail; a slice starts 32 bytes into the first array.
+    rng = np.random.default_rng(26)
+    q = unit_quats(rng, (n,))
+    q[0] = [0.0, 0.0, -0.0, -1.0]  # identity with w = -1, signed zeros
+    for r in (Rotation.from_quat(q), Rotation.from_quat(q)[1:] if n > 1 else Rotation.from_quat(q)):
+        stored = r.as_quat()
+        got = r.inv().as_quat()
+        expected = np.concatenate([-stored[:, :3], stored[:, 3:]], axis=1)
+        assert got.tobytes() == expected.tobytes()
+        ref = SR.from_quat(stored).inv().as_quat()  # SciPy normalises again: an ulp
+        if SCIPY < (1, 11):  # SciPy negated w before 1.11 (scipy/scipy#17334): -q, the same
+            assert_same_rotation(got, ref, tol=1e-15)
+            continue
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
+        assert np.array_equal(np.signbit(got[:, 3]), np.signbit(ref[:, 3]))
+
+
 @pytest.mark.parametrize("seq", ["ZYX", "xyz", "XZY", "ZXZ", "yzy"])
 def test_gimbal_lock_no_warning_exact_angles_and_lock_report(seq):
     proper = seq[0].lower() == seq[2].lower()
