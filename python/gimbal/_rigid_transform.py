@@ -18,7 +18,7 @@ from types import GenericAlias
 import numpy as np
 
 from . import _gimbal
-from ._rotation import Rotation
+from ._rotation import Rotation, _copy
 
 
 _IDENTITY_QUAT = np.array([0.0, 0.0, 0.0, 1.0])
@@ -186,7 +186,7 @@ class RigidTransform:
     # Accessors
 
     def as_matrix(self) -> np.ndarray:
-        return self._matrix.copy()
+        return _copy(self._matrix)
 
     def as_components(self):
         return self.translation, self.rotation

@@ -199,6 +199,20 @@ QArray inverse_py(const QArray& q) {
   return out;
 }
 
+/// A copy of (N, 4) rows of finite numbers (the stored quaternions; the rows of 4x4 poses) through
+/// the batch copy: two prefetched streams, non-temporal stores, into the output buffer.
+QArray copy_rows4_py(const QArray& a) {
+  const std::size_t n = rows(a, "a");
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  const double* in = a.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    static_cast<void>(batch::copy_quaternions(in, n, o));
+  }
+  return out;
+}
+
 /// The stored quaternions (N, 4), x, y, z, w, written out in one pass: with the canonical sign
 /// (Quaternion::canonical: w >= 0, at w == 0 the first non-zero of x, y, z positive, SciPy's
 /// as_quat(canonical=True) rule) when asked, w first with scalar_first.
@@ -473,6 +487,11 @@ void bind_rotation(py::module_& m) {
         "_rot_inverse(q) -> ndarray\n\nPrivate (gimbal.Rotation.inv): the conjugates, w's sign "
         "kept.",
         py::arg("q"));
+  m.def("_copy_rows4", &copy_rows4_py,
+        "_copy_rows4(a) -> ndarray\n\nPrivate (gimbal.Rotation.as_quat, RigidTransform."
+        "as_matrix, from 4 MiB): a copy of (N, 4) rows of finite numbers, below the time of "
+        "NumPy's copy (NaN rows for non-finite ones).",
+        py::arg("a"));
   m.def("_rot_as_quat", &as_quat_py,
         "_rot_as_quat(q, canonical, scalar_first) -> ndarray\n\nPrivate (gimbal.Rotation."
         "as_quat): the (N, 4) quaternions, with w >= 0 (at w == 0 the first non-zero of x, y, z "

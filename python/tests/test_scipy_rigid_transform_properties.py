@@ -115,6 +115,20 @@ def test_identity_of_every_shape_as_scipy(shape):
     assert np.array_equal(m, np.broadcast_to(np.eye(4), m.shape))  # the definition
 
 
+def test_as_matrix_of_a_large_batch_is_a_copy():
+    # 300001 poses (38 MB): the batch copy's streamed path, also of a strided view (t[::2])
+    ours, ref = random_pair(np.random.default_rng(27), (300001,))
+    m = ref.as_matrix()
+    for got, want in ((ours, m), (ours[::2], m[::2]), (ours[1:], m[1:])):
+        out = got.as_matrix()
+        assert out.flags.c_contiguous and out.flags.writeable
+        assert_close(out, want)
+        for k in (0, 77777, len(got) - 1000):  # against NumPy's copy (the path below 4 MiB)
+            assert out[k:k + 1000].tobytes() == got[k:k + 1000].as_matrix().tobytes()
+        out[0, 0, 3] += 1.0  # a copy: the transform keeps its translation
+        assert_close(got.translation[0], want[0, :3, 3])
+
+
 def test_identity_refuses_a_negative_count():
     with pytest.raises(ValueError):
         RigidTransform.identity(-1)

@@ -68,7 +68,7 @@ def test_identity_tiny_angles_half_turns_and_pi():
 
 
 @pytest.mark.parametrize("n", [1, 3, 200003])
-def test_inv_is_the_conjugate_with_scipys_sign(n):
+def test_inv_is_the_conjugate_with_scipys_sign_and_as_quat_a_copy(n):
     # x, y, z negated and w kept, bit for bit (w < 0 stays negative, as in SciPy; gimbal.inverse
     # canonicalises instead). 200003 quaternions (6.4 MB) take the kernel's streaming path,
     # with a tail; a slice starts 32 bytes into the first array.
@@ -77,6 +77,11 @@ def test_inv_is_the_conjugate_with_scipys_sign(n):
     q[0] = [0.0, 0.0, -0.0, -1.0]  # identity with w = -1, signed zeros
     for r in (Rotation.from_quat(q), Rotation.from_quat(q)[1:] if n > 1 else Rotation.from_quat(q)):
         stored = r.as_quat()
+        # as_quat's two paths (NumPy's copy below 4 MiB, the batch copy above) against its
+        # reordering loop (scalar_first), and against SciPy's stored numbers
+        assert stored.tobytes() == np.ascontiguousarray(
+            r.as_quat(scalar_first=True)[:, [1, 2, 3, 0]]).tobytes()
+        np.testing.assert_allclose(stored, SR.from_quat(stored).as_quat(), rtol=0, atol=1e-15)
         got = r.inv().as_quat()
         expected = np.concatenate([-stored[:, :3], stored[:, 3:]], axis=1)
         assert got.tobytes() == expected.tobytes()

@@ -159,6 +159,9 @@ struct TypedKernels {
   /// The conjugates; with `canonical`, in the canonical sign (Quaternion::canonical).
   KernelCount (*inverse_quaternion)(const T* q, std::size_t n, bool xyzw, bool canonical,
                                     const InputChecks<T>& c, T* out) = nullptr;
+  /// Copies (the finite check only).
+  KernelCount (*copy_quaternion)(const T* q, std::size_t n, const InputChecks<T>& c,
+                                 T* out) = nullptr;
   KernelCount (*inverse_matrix)(const T* m, std::size_t n, const InputChecks<T>& c,
                                 T* out) = nullptr;
   KernelCount (*compose_quaternion)(const T* a, bool a_one, const T* b, bool b_one, std::size_t n,

@@ -209,22 +209,24 @@ detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, 
 /// the one-stream staggered loop and for memcpy (docs/benchmarks.md, "Python classes").
 inline constexpr std::size_t kConjugatePrefetchBytes = 3072;
 
-/// The conjugates (w's sign kept) of n quaternions without an input check but the finite one:
-/// the sign bits of x, y, z flipped in place in the interleaved layout (no shuffle), N
-/// quaternions (4 vectors of D) a round, the rounds on two streams with a prefetch each
-/// (InTwoStreams). kStream: non-temporal stores, which need `out` aligned to a vector of D. A
-/// round with a non-finite number goes quaternion by quaternion through the scalar reference
-/// (NaN out, counted) before anything of it is stored, so in place works too.
+/// The conjugates (w's sign kept) of n quaternions, or with `conjugate` false their copies,
+/// without an input check but the finite one: the sign bits of x, y, z flipped where they lie
+/// in the interleaved layout (no shuffle), N quaternions (4 vectors of D) a round, the rounds on
+/// two streams with a prefetch each (InTwoStreams). kStream: non-temporal stores, which need
+/// `out` aligned to a vector of D. A round with a non-finite number goes quaternion by
+/// quaternion through the scalar reference (NaN out, counted) before anything of it is stored,
+/// so in place works too.
 template <bool kStream, class D, class T = hn::TFromD<D>>
 HWY_INLINE detail::KernelCount ConjugateRounds(D d, const T* q, std::size_t n, bool xyzw,
-                                               const detail::InputChecks<T>& c, T* out) {
+                                               bool conjugate, const detail::InputChecks<T>& c,
+                                               T* out) {
   using V = hn::Vec<D>;
   const std::size_t N = hn::Lanes(d);
   // Lane j of vector k of a round holds number kN + j of its quaternions: component
   // (kN + j) mod 4, negated unless it is w (index 3 in x, y, z, w, else 0).
   const std::size_t w_at = xyzw ? 3 : 0;
   HWY_ALIGN T signs[4 * hn::MaxLanes(D())];
-  for (std::size_t k = 0; k < 4 * N; ++k) signs[k] = k % 4 == w_at ? T(0) : -T(0);
+  for (std::size_t k = 0; k < 4 * N; ++k) signs[k] = conjugate && k % 4 != w_at ? -T(0) : T(0);
   const V s0 = hn::Load(d, signs), s1 = hn::Load(d, signs + N), s2 = hn::Load(d, signs + 2 * N),
           s3 = hn::Load(d, signs + 3 * N);
   std::size_t nonfinite = 0;
@@ -239,7 +241,8 @@ HWY_INLINE detail::KernelCount ConjugateRounds(D d, const T* q, std::size_t n, b
         hn::Add(hn::Add(hn::Sub(a, a), hn::Sub(b, b)), hn::Add(hn::Sub(e, e), hn::Sub(f, f)));
     if (HWY_UNLIKELY(!hn::AllFalse(d, hn::IsNaN(z)))) {
       for (std::size_t k = 0; k < N; ++k)
-        nonfinite += detail::conjugate_quaternion_one(p + 4 * k, xyzw, c, o + 4 * k);
+        nonfinite += conjugate ? detail::conjugate_quaternion_one(p + 4 * k, xyzw, c, o + 4 * k)
+                               : detail::copy_quaternion_one(p + 4 * k, c, o + 4 * k);
       return;
     }
     if constexpr (kStream) {
@@ -264,20 +267,29 @@ HWY_INLINE detail::KernelCount ConjugateRounds(D d, const T* q, std::size_t n, b
 /// else in 16-byte vectors (a quaternion is 16 or 32 bytes: every one of a 16-byte aligned
 /// array is aligned to them; NumPy's large arrays start 16 bytes into a page).
 template <class T>
-detail::KernelCount ConjugateQuaternions(const T* q, std::size_t n, bool xyzw,
+detail::KernelCount ConjugateQuaternions(const T* q, std::size_t n, bool xyzw, bool conjugate,
                                          const detail::InputChecks<T>& c, T* out) {
   const hn::ScalableTag<T> d;
   const auto o = reinterpret_cast<std::uintptr_t>(out);
   if (n * 4 * sizeof(T) < kStreamingBytes || o % 16 != 0)
-    return ConjugateRounds<false>(d, q, n, xyzw, c, out);
-  if (o % (hn::Lanes(d) * sizeof(T)) == 0) return ConjugateRounds<true>(d, q, n, xyzw, c, out);
-  return ConjugateRounds<true>(hn::Full128<T>(), q, n, xyzw, c, out);
+    return ConjugateRounds<false>(d, q, n, xyzw, conjugate, c, out);
+  if (o % (hn::Lanes(d) * sizeof(T)) == 0)
+    return ConjugateRounds<true>(d, q, n, xyzw, conjugate, c, out);
+  return ConjugateRounds<true>(hn::Full128<T>(), q, n, xyzw, conjugate, c, out);
+}
+
+/// Copies of n quaternions (the finite check only; unit_tolerance is not read), at the speed
+/// of ConjugateQuaternions.
+template <class T>
+detail::KernelCount CopyQuaternion(const T* q, std::size_t n, const detail::InputChecks<T>& c,
+                                   T* out) {
+  return ConjugateQuaternions(q, n, true, false, c, out);
 }
 
 template <class T>
 detail::KernelCount InverseQuaternion(const T* q, std::size_t n, bool xyzw, bool canonical,
                                       const detail::InputChecks<T>& c, T* out) {
-  if (!canonical && !c.unit) return ConjugateQuaternions(q, n, xyzw, c, out);
+  if (!canonical && !c.unit) return ConjugateQuaternions(q, n, xyzw, true, c, out);
   const hn::ScalableTag<T> d;
   using V = hn::Vec<decltype(d)>;
   const V nan = hn::Set(d, std::numeric_limits<T>::quiet_NaN());
@@ -612,6 +624,8 @@ void FillRotationOps(detail::KernelTable& t) {
   t.f.apply_matrix = &ApplyMatrix<float>;
   t.d.inverse_quaternion = &InverseQuaternion<double>;
   t.f.inverse_quaternion = &InverseQuaternion<float>;
+  t.d.copy_quaternion = &CopyQuaternion<double>;
+  t.f.copy_quaternion = &CopyQuaternion<float>;
   t.d.inverse_matrix = &InverseMatrix<double>;
   t.f.inverse_matrix = &InverseMatrix<float>;
   t.d.compose_quaternion = &ComposeQuaternion<double>;

@@ -121,6 +121,19 @@ std::size_t inverse_quaternions_t(const T* q, std::size_t n, QuaternionOrder ord
 }
 
 template <class T>
+std::size_t copy_quaternions_t(const T* q, std::size_t n, T* out, const BatchOptions& o) {
+  const auto* k = kernels<T>();
+  const auto kernel = k ? k->copy_quaternion : nullptr;
+  const InputChecks<T> c = detail::make_input_checks<T>(o);
+  return run_two<T>(
+      q, n, 4, nullptr, 0, 0, out, 4, n, thread_count(o),
+      [&](std::size_t b, std::size_t e) {
+        return kernel ? kernel(q + 4 * b, e - b, c, out + 4 * b) : KernelCount{};
+      },
+      [&](std::size_t i) { return detail::copy_quaternion_one(q + 4 * i, c, out + 4 * i); });
+}
+
+template <class T>
 std::size_t inverse_matrices_t(const T* m, std::size_t n, T* out, const BatchOptions& o) {
   const auto* k = kernels<T>();
   const auto kernel = k ? k->inverse_matrix : nullptr;
@@ -373,6 +386,10 @@ std::size_t mean_matrices_t(const T* m, std::size_t n, const T* w, T* out, const
   std::size_t conjugate_quaternions(const T* quats, std::size_t n, QuaternionOrder order, T* out, \
                                     const BatchOptions& options) {                                \
     return inverse_quaternions_t<T>(quats, n, order, false, out, options);                        \
+  }                                                                                               \
+  std::size_t copy_quaternions(const T* quats, std::size_t n, T* out,                             \
+                               const BatchOptions& options) {                                     \
+    return copy_quaternions_t<T>(quats, n, out, options);                                         \
   }                                                                                               \
   std::size_t inverse_matrices(const T* matrices, std::size_t n, T* out,                          \
                                const BatchOptions& options) {                                     \

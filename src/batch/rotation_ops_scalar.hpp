@@ -147,6 +147,14 @@ std::size_t conjugate_quaternion_one(const T* q, bool xyzw, const InputChecks<T>
   return 0;
 }
 
+/// The quaternion as it is (the finite check only).
+template <class T>
+std::size_t copy_quaternion_one(const T* q, const InputChecks<T>&, T* o) {
+  if (!finite_values(q, 4)) return nan_out(o, 4);
+  for (int k = 0; k < 4; ++k) o[k] = q[k];
+  return 0;
+}
+
 template <class T>
 std::size_t inverse_matrix_one(const T* m, const InputChecks<T>& c, T* o) {
   const Mat3<T> a = Mat3<T>::from_row_major(m);

@@ -228,6 +228,11 @@ void inverse_and_compose_match_scalar() {
         for (std::size_t i = 0; i < 4 * n; ++i)
           EXPECT_TRUE(std::memcmp(&in_place[i], &out[i], sizeof(T)) == 0 ||
                       (std::isnan(in_place[i]) && std::isnan(out[i])));
+        // The copy: the same numbers, NaN for a non-finite element.
+        EXPECT_EQ(batch::copy_quaternions(q.data(), n, out.data()), expected);
+        for (std::size_t i = 0; i < n; ++i)
+          expect_bits(out.data() + 4 * i, q.data() + 4 * i, 4, !finite_all(q.data() + 4 * i, 4),
+                      "copy quat", i);
       }
       std::vector<T> m = hard_matrices<T>(rng, n);
       poison(m, 9, n);
@@ -672,6 +677,7 @@ void staggered_stores() {
        [&](T* out) { return batch::inverse_quaternions(q, n, QuaternionOrder::xyzw, out); }},
       {"conjugate quat", q, 4,
        [&](T* out) { return batch::conjugate_quaternions(q, n, QuaternionOrder::xyzw, out); }},
+      {"copy quat", q, 4, [&](T* out) { return batch::copy_quaternions(q, n, out); }},
       {"inverse matrix", m, 9, [&](T* out) { return batch::inverse_matrices(m, n, out); }},
       {"apply quat 1 x N", v, 3,
        [&](T* out) {
@@ -700,14 +706,17 @@ void staggered_stores() {
         EXPECT_EQ(c.run(out), ref_bad) << "offset " << delta;
         EXPECT_EQ(std::memcmp(out, ref, c.width * n * sizeof(T)), 0) << "offset " << delta;
       }
-      if (std::string(c.name) == "conjugate quat") {  // 16-byte and full-vector streams
+      const std::string name = c.name;
+      if (name == "conjugate quat" || name == "copy quat") {  // 16-byte and full-vector streams
+        const T sign = name == "copy quat" ? T(1) : T(-1);
         for (std::size_t delta : {16, 64}) {
           T* out = place_at(out_store, c.in, c.width * n, delta);
           EXPECT_EQ(c.run(out), ref_bad);
           for (std::size_t i = 0; i < n; i += 7) {
             const bool b = !finite_all(q + 4 * i, 4);
-            const T r[4] = {-q[4 * i], -q[4 * i + 1], -q[4 * i + 2], q[4 * i + 3]};
-            expect_bits(out + 4 * i, r, 4, b, "streamed conjugate quat", i);
+            const T r[4] = {sign * q[4 * i], sign * q[4 * i + 1], sign * q[4 * i + 2],
+                            q[4 * i + 3]};
+            expect_bits(out + 4 * i, r, 4, b, "streamed conjugate / copy quat", i);
           }
         }
       }
@@ -775,6 +784,9 @@ TEST(BatchRotationOps, InputChecksRefuseAndCount) {
     EXPECT_EQ(batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data(), o), 2u);
     EXPECT_TRUE(std::isnan(out[4 * 50 + 3]) && std::isnan(out[4 * 201]));
     EXPECT_TRUE(std::isfinite(out[4 * 49]) && std::isfinite(out[4 * 51 + 3]));
+    // The copy does not read unit_tolerance (batch.hpp): the non-unit rows as they are.
+    EXPECT_EQ(batch::copy_quaternions(q.data(), n, out.data(), o), 0u);
+    EXPECT_EQ(std::memcmp(out.data(), q.data(), 4 * n * sizeof(double)), 0);
     // Without the check the same input converts (finite output, count 0).
     EXPECT_EQ(batch::inverse_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data()), 0u);
     EXPECT_EQ(batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out.data()), 0u);
@@ -838,6 +850,9 @@ TEST(BatchRotationOps, ThreadCountAndStorePathDoNotChangeResults) {
           static_cast<void>(
               batch::conjugate_quaternions(q.data(), n, QuaternionOrder::xyzw, out, o));
         }}},
+      {"copy quat",
+       {4, [&](const batch::BatchOptions& o,
+               double* out) { static_cast<void>(batch::copy_quaternions(q.data(), n, out, o)); }}},
       {"inverse matrix",
        {9, [&](const batch::BatchOptions& o,
                double* out) { static_cast<void>(batch::inverse_matrices(m.data(), n, out, o)); }}},

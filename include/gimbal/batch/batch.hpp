@@ -195,6 +195,13 @@ struct ApplyOptions : BatchOptions {
 [[nodiscard]] std::size_t conjugate_quaternions(const float* quats, std::size_t n,
                                                 QuaternionOrder order, float* out,
                                                 const BatchOptions& options = {});
+/// out_i = q_i, n x 4, bit for bit, at the streaming floor: conjugate_quaternions' loop without
+/// the signs (two prefetched input streams, non-temporal stores above 4 MiB; faster than a
+/// memcpy of the same bytes, docs/batch.md). unit_tolerance is not read.
+[[nodiscard]] std::size_t copy_quaternions(const double* quats, std::size_t n, double* out,
+                                           const BatchOptions& options = {});
+[[nodiscard]] std::size_t copy_quaternions(const float* quats, std::size_t n, float* out,
+                                           const BatchOptions& options = {});
 /// out_i = R_i^T, n x 9.
 [[nodiscard]] std::size_t inverse_matrices(const double* matrices, std::size_t n, double* out,
                                            const BatchOptions& options = {});
