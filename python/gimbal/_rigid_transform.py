@@ -18,7 +18,7 @@ from types import GenericAlias
 import numpy as np
 
 from . import _gimbal
-from ._rotation import Rotation, _copy
+from ._rotation import _STREAMED_COPY_BYTES, Rotation, _copy
 
 
 _IDENTITY_QUAT = np.array([0.0, 0.0, 0.0, 1.0])
@@ -204,7 +204,11 @@ class RigidTransform:
 
     @property
     def translation(self) -> np.ndarray:
-        return self._matrix[..., :3, 3].copy()
+        m = self._matrix
+        if m.nbytes < _STREAMED_COPY_BYTES:
+            return m[..., :3, 3].copy()
+        # one compiled gather into the output buffer cache (no fresh pages to fault in)
+        return _gimbal._rt_translation(m.reshape(-1, 4, 4)).reshape(m.shape[:-2] + (3,))
 
     @property
     def single(self) -> bool:

@@ -409,6 +409,26 @@ QArray pose_identity_py(py::ssize_t n) {
   return out;
 }
 
+/// The translations (N, 3) of poses (N, 4, 4): one compiled gather into the output buffer.
+QArray translation_of_pose_py(const QArray& m) {
+  if (m.ndim() != 3 || m.shape(1) != 4 || m.shape(2) != 4)
+    throw py::value_error("m: expected shape (N, 4, 4)");
+  const std::size_t n = static_cast<std::size_t>(m.shape(0));
+  QArray out = new_rows({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  const double* in = m.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* p = in + 16 * i;
+      o[3 * i] = p[3];
+      o[3 * i + 1] = p[7];
+      o[3 * i + 2] = p[11];
+    }
+  }
+  return out;
+}
+
 QArray pose_of_translation_py(const QArray& t) {
   if (t.ndim() != 2 || t.shape(1) != 3) throw py::value_error("t: expected shape (N, 3)");
   const std::size_t n = static_cast<std::size_t>(t.shape(0));
@@ -514,6 +534,10 @@ void bind_rotation(py::module_& m) {
         "its knots): the rotation vector (order 0), body rate (1) or acceleration (2), (M, 3), "
         "of the cubic with rows a, b, c of coeff at offsets s.",
         py::arg("coeff"), py::arg("s"), py::arg("order"));
+  m.def("_rt_translation", &translation_of_pose_py,
+        "_rt_translation(m) -> ndarray\n\nPrivate (gimbal.RigidTransform.translation): the "
+        "translations (N, 3) of poses (N, 4, 4).",
+        py::arg("m"));
   m.def("_rt_identity", &pose_identity_py,
         "_rt_identity(n) -> ndarray\n\nPrivate (gimbal.RigidTransform.identity): n identity "
         "poses (n, 4, 4).",

@@ -115,7 +115,7 @@ def test_identity_of_every_shape_as_scipy(shape):
     assert np.array_equal(m, np.broadcast_to(np.eye(4), m.shape))  # the definition
 
 
-def test_as_matrix_of_a_large_batch_is_a_copy():
+def test_as_matrix_and_translation_of_a_large_batch():
     # 300001 poses (38 MB): the batch copy's streamed path, also of a strided view (t[::2])
     ours, ref = random_pair(np.random.default_rng(27), (300001,))
     m = ref.as_matrix()
@@ -127,6 +127,8 @@ def test_as_matrix_of_a_large_batch_is_a_copy():
             assert out[k:k + 1000].tobytes() == got[k:k + 1000].as_matrix().tobytes()
         out[0, 0, 3] += 1.0  # a copy: the transform keeps its translation
         assert_close(got.translation[0], want[0, :3, 3])
+        # the translation's compiled gather (from 4 MiB of poses) against SciPy's stored numbers
+        assert np.array_equal(got.translation, want[:, :3, 3])
 
 
 def test_identity_refuses_a_negative_count():
