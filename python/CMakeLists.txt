@@ -54,7 +54,8 @@ if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 endif()
 pybind11_add_module(gimbal_python MODULE src/gimbal_module.cpp src/arrays.cpp src/output_cache.cpp src/rotation_input.cpp
-                    src/bind_toolkit.cpp src/bind_identify.cpp
+                    src/bind_rotvec.cpp src/bind_toolkit.cpp src/bind_kinematics.cpp
+                    src/bind_identify.cpp
                     src/bind_series.cpp src/bind_pose.cpp src/bind_rotation.cpp
                     src/bind_frames.cpp)
 target_link_libraries(gimbal_python PRIVATE gimbal::batch)

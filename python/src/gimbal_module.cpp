@@ -13,7 +13,8 @@
 //      orthonormalisation), while it is in cache;
 //   3. with the GIL held again: a ValueError naming the argument, the problem and the index,
 //      or the result.
-// The toolkit functions are in bind_toolkit.cpp, the shared argument code in arrays.hpp.
+// The toolkit functions are in bind_rotvec.cpp, bind_toolkit.cpp and bind_kinematics.cpp, the
+// shared argument code in arrays.hpp.
 // No Python code runs per element. docs/python.md documents every choice made here.
 
 #include <pybind11/numpy.h>
@@ -586,8 +587,10 @@ std::vector<std::string> convention_names() {
 
 #include "docstrings.inc"
 
-void bind_toolkit(pybind11::module_& m);   // bind_toolkit.cpp
-void bind_identify(pybind11::module_& m);  // bind_identify.cpp
+void bind_rotvec(pybind11::module_& m);      // bind_rotvec.cpp
+void bind_toolkit(pybind11::module_& m);     // bind_toolkit.cpp
+void bind_kinematics(pybind11::module_& m);  // bind_kinematics.cpp
+void bind_identify(pybind11::module_& m);    // bind_identify.cpp
 namespace gimbal::python {
 void bind_series(py::module_& m);    // bind_series.cpp
 void bind_pose(py::module_& m);      // bind_pose.cpp
@@ -659,6 +662,8 @@ PYBIND11_MODULE(_gimbal, m) {
       py::arg("kind"), py::arg("array"), py::arg("repeats"), py::arg("seq") = "ZYX",
       py::arg("scalar_first") = false, py::arg("fresh_output") = false, py::arg("clock") = "wall",
       py::arg("checked") = true, py::arg("out") = py::none());
+  bind_rotvec(m);
   bind_toolkit(m);
+  bind_kinematics(m);
   bind_rotation(m);
 }

@@ -205,8 +205,9 @@ detail::KernelCount ApplyMatrix(const T* m, bool m_one, const T* v, bool v_one, 
 
 /// How far ahead of its round each of ConjugateRounds' two streams prefetches its input.
 /// Measured with 10^6 double quaternions, AVX2 (EPYC VM), over in/out offsets 0-4080 bytes:
-/// 2.2-2.6 ms with two streams and this prefetch, 2.7-3.0 with two streams alone, 3.3-3.6 for
-/// the one-stream staggered loop and for memcpy (docs/benchmarks.md, "Python classes").
+/// 2.2-2.8 ms with two streams and this prefetch, 2.7-3.0 with two streams alone, 3.3-3.6 for
+/// the one-stream staggered loop, 3.3-4.0 for memcpy (docs/batch.md, "The conjugate on two
+/// streams").
 inline constexpr std::size_t kConjugatePrefetchBytes = 3072;
 
 /// The conjugates (w's sign kept) of n quaternions, or with `conjugate` false their copies,
