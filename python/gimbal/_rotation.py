@@ -34,9 +34,10 @@ _STREAMED_COPY_BYTES = 4 << 20
 
 
 def _copy(a: np.ndarray) -> np.ndarray:
-    """A copy of a C-contiguous float64 array whose last axes hold a multiple of 4 numbers (the
-    stored quaternions, (..., 4); the stored poses, (..., 4, 4))."""
-    if a.nbytes < _STREAMED_COPY_BYTES:
+    """A C-contiguous copy of a float64 array whose last axes hold a multiple of 4 numbers (the
+    stored quaternions, (..., 4); the stored poses, (..., 4, 4)). A strided view (a slice's
+    copy-on-write storage) goes through NumPy's copy, which gathers it in one pass."""
+    if a.nbytes < _STREAMED_COPY_BYTES or not a.flags.c_contiguous:
         return a.copy()
     return _gimbal._copy_rows4(a.reshape(-1, 4)).reshape(a.shape)
 
